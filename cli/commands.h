@@ -1,0 +1,14 @@
+// The xenoscope subcommands. Each Add...Command registers one CLI11 subcommand with its options struct and
+// stores the command's exit status in `exit_code` when it runs. Commands print results to stdout and a
+// one-line error ("xenoscope CMD: ...") to stderr; they never write partial output files.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace xs::cli {
+
+void AddFormatsCommand(CLI::App& app, int& exit_code);
+void AddEncodeDecodeCommands(CLI::App& app, int& exit_code);
+void AddEdramCommand(CLI::App& app, int& exit_code);
+
+}  // namespace xs::cli

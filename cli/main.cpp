@@ -1,0 +1,33 @@
+// xenoscope: bit-exact study of the Xbox 360 (Xenos) render-target path. Parsing and dispatch only.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "xenoscope — a bit-exact CPU model of the Xbox 360 GPU render-target path (Xenos 7e3, fp16, EDRAM ...)"};
+  app.name("xenoscope");
+  app.require_subcommand(1, 1);
+  app.failure_message(CLI::FailureMessage::simple);
+  int exit_code = 0;
+  xs::cli::AddFormatsCommand(app, exit_code);
+  xs::cli::AddEncodeDecodeCommands(app, exit_code);
+  xs::cli::AddEdramCommand(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "xenoscope: %s\n", e.what());
+    return 2;
+  }
+  std::fflush(stdout);
+  if (std::ferror(stdout)) {
+    std::fprintf(stderr, "xenoscope: could not write to standard output\n");
+    return 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,28 @@
+# Warnings and floating-point strictness live in INTERFACE targets (DESIGN.md: never global flags).
+# Bit-exactness is the product: every FP operation must be the IEEE single operation the source says,
+# so contraction into FMA is off and fast-math is never enabled.
+add_library(xs_strict_fp INTERFACE)
+add_library(xs::strict_fp ALIAS xs_strict_fp)
+target_compile_options(xs_strict_fp INTERFACE
+  -ffp-contract=off -fno-fast-math)
+
+add_library(xs_warnings INTERFACE)
+add_library(xs::warnings ALIAS xs_warnings)
+target_compile_options(xs_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -Werror=switch)
+if(XS_WERROR)
+  target_compile_options(xs_warnings INTERFACE -Werror)
+endif()
+
+add_library(xs_sanitize INTERFACE)
+add_library(xs::sanitize ALIAS xs_sanitize)
+if(XS_SANITIZE)
+  target_compile_options(xs_sanitize INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(xs_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
+
+# Every project target links this one bundle.
+add_library(xs_build INTERFACE)
+add_library(xs::build ALIAS xs_build)
+target_link_libraries(xs_build INTERFACE xs_strict_fp xs_warnings xs_sanitize)
