@@ -1,7 +1,141 @@
+// `xenoscope encode --codec NAME [VALUE...]` and `xenoscope decode --codec NAME [CODE...]`: one scalar codec
+// applied to values given as arguments or, with none, one per line on standard input. Output is produced
+// only when every input parsed, so a bad line never leaves a partial result behind.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "cli/commands.h"
+#include "core/parse_number.h"
+#include "xenos_formats/f32_bits.h"
+#include "xenos_formats/scalar_codec.h"
+
 namespace xs::cli {
-void AddEncodeDecodeCommands(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("encode", "stub");
-  cmd->callback([&exit_code] { exit_code = 1; });
+namespace {
+
+struct CodecOptions {
+  std::string codec_name;
+  std::vector<std::string> inputs;
+  std::string fp16_range = "ieee";
+  std::string fp16_rounding = "nearest-even";
+};
+
+std::string CodecNameList() {
+  std::string names;
+  for (const ScalarCodecInfo& info : kScalarCodecs) {
+    if (!names.empty()) names += ", ";
+    names += info.name;
+  }
+  return names;
 }
+
+std::string HexCode(uint32_t code, int bits) {
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "0x%0*X", (bits + 3) / 4, code);
+  return buffer;
+}
+
+// Each input with where it came from, for error messages.
+struct Input {
+  std::string text;
+  std::string where;
+};
+
+std::vector<Input> GatherInputs(const CodecOptions& options) {
+  std::vector<Input> inputs;
+  if (!options.inputs.empty()) {
+    for (std::size_t i = 0; i < options.inputs.size(); ++i) {
+      inputs.push_back({options.inputs[i], "argument " + std::to_string(i + 1)});
+    }
+    return inputs;
+  }
+  std::string line;
+  std::size_t line_number = 0;
+  while (std::getline(std::cin, line)) {
+    ++line_number;
+    if (TrimBlanks(line).empty()) continue;  // blank lines are skipped
+    inputs.push_back({std::string(TrimBlanks(line)), "stdin line " + std::to_string(line_number)});
+  }
+  return inputs;
+}
+
+int RunCodec(const CodecOptions& options, bool encode) {
+  const char* command = encode ? "encode" : "decode";
+  const auto codec = ParseScalarCodec(options.codec_name);
+  if (!codec) {
+    std::fprintf(stderr, "xenoscope %s: unknown codec '%s' (known: %s)\n", command,
+                 options.codec_name.c_str(), CodecNameList().c_str());
+    return 2;
+  }
+  XenosUnknowns unknowns;
+  unknowns.fp16_range = options.fp16_range == "extended" ? Fp16Range::kExtended131008 : Fp16Range::kIeee65504;
+  unknowns.fp16_rounding =
+      options.fp16_rounding == "toward-zero" ? Fp16Rounding::kTowardZero : Fp16Rounding::kNearestEven;
+  const ScalarCodecInfo& info = Info(*codec);
+  const std::vector<Input> inputs = GatherInputs(options);
+  std::string output;
+  output.reserve(inputs.size() * 32);
+  for (const Input& input : inputs) {
+    if (encode) {
+      const Expected<float> value = ParseFloatInput(input.text);
+      if (!value) {
+        std::fprintf(stderr, "xenoscope encode: %s: %s\n", input.where.c_str(),
+                     value.error().message.c_str());
+        return 2;
+      }
+      output += input.text;
+      output += ' ';
+      output += HexCode(EncodeScalar(*codec, *value, unknowns), info.code_bits);
+      output += '\n';
+    } else {
+      const Expected<uint32_t> code = ParseCodeInput(input.text, info.code_bits);
+      if (!code) {
+        std::fprintf(stderr, "xenoscope decode: %s: %s for codec %s\n", input.where.c_str(),
+                     code.error().message.c_str(), std::string(info.name).c_str());
+        return 2;
+      }
+      const float value = DecodeScalar(*codec, *code);
+      char buffer[96];
+      std::snprintf(buffer, sizeof buffer, "%s 0x%08X %.9g\n", HexCode(*code, info.code_bits).c_str(),
+                    F32Bits(value), static_cast<double>(value));
+      output += buffer;
+    }
+  }
+  std::fwrite(output.data(), 1, output.size(), stdout);
+  return 0;
+}
+
+void AddCodecCommand(CLI::App& app, bool encode, int& exit_code) {
+  auto options = std::make_shared<CodecOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      encode ? "encode" : "decode",
+      encode ? "Encode values (decimal, hex-float, nan, inf, -0) with a codec; prints 'input 0xCODE'"
+             : "Decode codes (hex 0x... or decimal) with a codec; prints 'CODE 0xF32BITS value'");
+  cmd->add_option("--codec", options->codec_name, "Codec: " + CodecNameList())->required();
+  // Values are taken from the unparsed arguments in order, so that "-1", "-inf" and "-0" are values, not
+  // options (CLI11 would reject "-inf" as an unknown option).
+  cmd->allow_extras();
+  cmd->footer(encode ? "Values: VALUE... after the options; none: one per line from stdin."
+                     : "Codes: CODE... after the options; none: one per line from stdin.");
+  cmd->add_option("--fp16-range", options->fp16_range, "f16 range policy: ieee (65504) or extended (131008)")
+      ->check(CLI::IsMember({"ieee", "extended"}))
+      ->capture_default_str();
+  cmd->add_option("--fp16-rounding", options->fp16_rounding, "f16 rounding: nearest-even or toward-zero")
+      ->check(CLI::IsMember({"nearest-even", "toward-zero"}))
+      ->capture_default_str();
+  cmd->callback([cmd, options, encode, &exit_code] {
+    options->inputs = cmd->remaining();
+    exit_code = RunCodec(*options, encode);
+  });
+}
+
+}  // namespace
+
+void AddEncodeDecodeCommands(CLI::App& app, int& exit_code) {
+  AddCodecCommand(app, true, exit_code);
+  AddCodecCommand(app, false, exit_code);
+}
+
 }  // namespace xs::cli

@@ -6,7 +6,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "xenoscope — a bit-exact CPU model of the Xbox 360 GPU render-target path (Xenos 7e3, fp16, EDRAM ...)"};
+      "xenoscope — a bit-exact CPU model of the Xbox 360 GPU render-target path (Xenos 7e3, fp16, EDRAM "
+      "...)"};
   app.name("xenoscope");
   app.require_subcommand(1, 1);
   app.failure_message(CLI::FailureMessage::simple);

@@ -19,7 +19,7 @@ struct Error {
 template <typename T>
 class [[nodiscard]] Expected {
  public:
-  Expected(T value) : state_(std::move(value)) {}  // NOLINT: implicit like std::expected
+  Expected(T value) : state_(std::move(value)) {}      // NOLINT: implicit like std::expected
   Expected(Error error) : state_(std::move(error)) {}  // NOLINT
 
   bool has_value() const { return state_.index() == 0; }

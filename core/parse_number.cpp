@@ -73,7 +73,8 @@ Expected<uint32_t> ParseCodeInput(std::string_view raw, int max_bits) {
   }
   const uint64_t limit = max_bits >= 32 ? 0xFFFFFFFFull : (uint64_t{1} << max_bits) - 1u;
   if (value > limit) {
-    return MakeError("code '" + std::string(trimmed) + "' does not fit in " + std::to_string(max_bits) + " bits");
+    return MakeError("code '" + std::string(trimmed) + "' does not fit in " + std::to_string(max_bits) +
+                     " bits");
   }
   return static_cast<uint32_t>(value);
 }

@@ -16,18 +16,30 @@ std::string Lower(std::string_view text) {
 
 std::string_view ColorFormatName(ColorFormat format) {
   switch (format) {
-    case ColorFormat::k_8_8_8_8: return "8_8_8_8";
-    case ColorFormat::k_8_8_8_8_GAMMA: return "8_8_8_8_gamma";
-    case ColorFormat::k_2_10_10_10: return "2_10_10_10";
-    case ColorFormat::k_2_10_10_10_FLOAT: return "2_10_10_10_float";
-    case ColorFormat::k_16_16: return "16_16";
-    case ColorFormat::k_16_16_16_16: return "16_16_16_16";
-    case ColorFormat::k_16_16_FLOAT: return "16_16_float";
-    case ColorFormat::k_16_16_16_16_FLOAT: return "16_16_16_16_float";
-    case ColorFormat::k_2_10_10_10_AS_10_10_10_10: return "2_10_10_10_as_10_10_10_10";
-    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16: return "2_10_10_10_float_as_16_16_16_16";
-    case ColorFormat::k_32_FLOAT: return "32_float";
-    case ColorFormat::k_32_32_FLOAT: return "32_32_float";
+    case ColorFormat::k_8_8_8_8:
+      return "8_8_8_8";
+    case ColorFormat::k_8_8_8_8_GAMMA:
+      return "8_8_8_8_gamma";
+    case ColorFormat::k_2_10_10_10:
+      return "2_10_10_10";
+    case ColorFormat::k_2_10_10_10_FLOAT:
+      return "2_10_10_10_float";
+    case ColorFormat::k_16_16:
+      return "16_16";
+    case ColorFormat::k_16_16_16_16:
+      return "16_16_16_16";
+    case ColorFormat::k_16_16_FLOAT:
+      return "16_16_float";
+    case ColorFormat::k_16_16_16_16_FLOAT:
+      return "16_16_16_16_float";
+    case ColorFormat::k_2_10_10_10_AS_10_10_10_10:
+      return "2_10_10_10_as_10_10_10_10";
+    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+      return "2_10_10_10_float_as_16_16_16_16";
+    case ColorFormat::k_32_FLOAT:
+      return "32_float";
+    case ColorFormat::k_32_32_FLOAT:
+      return "32_32_float";
   }
   return "?";
 }

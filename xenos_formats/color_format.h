@@ -14,7 +14,7 @@ namespace xs {
 
 enum class ColorFormat : uint8_t {
   k_8_8_8_8 = 0,
-  k_8_8_8_8_GAMMA = 1,                     // PWL gamma RGB, linear alpha
+  k_8_8_8_8_GAMMA = 1,  // PWL gamma RGB, linear alpha
   k_2_10_10_10 = 2,
   k_2_10_10_10_FLOAT = 3,                  // 7e3 RGB [0, 31.875], 2-bit unorm alpha
   k_16_16 = 4,                             // fixed point [-32, 32]
@@ -28,30 +28,48 @@ enum class ColorFormat : uint8_t {
 };
 
 inline constexpr std::array<ColorFormat, 12> kAllColorFormats = {
-    ColorFormat::k_8_8_8_8,          ColorFormat::k_8_8_8_8_GAMMA,
-    ColorFormat::k_2_10_10_10,       ColorFormat::k_2_10_10_10_FLOAT,
-    ColorFormat::k_16_16,            ColorFormat::k_16_16_16_16,
-    ColorFormat::k_16_16_FLOAT,      ColorFormat::k_16_16_16_16_FLOAT,
-    ColorFormat::k_2_10_10_10_AS_10_10_10_10, ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16,
-    ColorFormat::k_32_FLOAT,         ColorFormat::k_32_32_FLOAT,
+    ColorFormat::k_8_8_8_8,
+    ColorFormat::k_8_8_8_8_GAMMA,
+    ColorFormat::k_2_10_10_10,
+    ColorFormat::k_2_10_10_10_FLOAT,
+    ColorFormat::k_16_16,
+    ColorFormat::k_16_16_16_16,
+    ColorFormat::k_16_16_FLOAT,
+    ColorFormat::k_16_16_16_16_FLOAT,
+    ColorFormat::k_2_10_10_10_AS_10_10_10_10,
+    ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16,
+    ColorFormat::k_32_FLOAT,
+    ColorFormat::k_32_32_FLOAT,
 };
 
 // Position of a format in kAllColorFormats. No default case: with -Werror=switch a new enumerator without
 // a row here fails to compile, and format_traits.h static_asserts that its table follows this order.
 constexpr std::size_t ColorFormatIndex(ColorFormat format) {
   switch (format) {
-    case ColorFormat::k_8_8_8_8: return 0;
-    case ColorFormat::k_8_8_8_8_GAMMA: return 1;
-    case ColorFormat::k_2_10_10_10: return 2;
-    case ColorFormat::k_2_10_10_10_FLOAT: return 3;
-    case ColorFormat::k_16_16: return 4;
-    case ColorFormat::k_16_16_16_16: return 5;
-    case ColorFormat::k_16_16_FLOAT: return 6;
-    case ColorFormat::k_16_16_16_16_FLOAT: return 7;
-    case ColorFormat::k_2_10_10_10_AS_10_10_10_10: return 8;
-    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16: return 9;
-    case ColorFormat::k_32_FLOAT: return 10;
-    case ColorFormat::k_32_32_FLOAT: return 11;
+    case ColorFormat::k_8_8_8_8:
+      return 0;
+    case ColorFormat::k_8_8_8_8_GAMMA:
+      return 1;
+    case ColorFormat::k_2_10_10_10:
+      return 2;
+    case ColorFormat::k_2_10_10_10_FLOAT:
+      return 3;
+    case ColorFormat::k_16_16:
+      return 4;
+    case ColorFormat::k_16_16_16_16:
+      return 5;
+    case ColorFormat::k_16_16_FLOAT:
+      return 6;
+    case ColorFormat::k_16_16_16_16_FLOAT:
+      return 7;
+    case ColorFormat::k_2_10_10_10_AS_10_10_10_10:
+      return 8;
+    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+      return 9;
+    case ColorFormat::k_32_FLOAT:
+      return 10;
+    case ColorFormat::k_32_32_FLOAT:
+      return 11;
   }
   return kAllColorFormats.size();
 }
@@ -65,8 +83,10 @@ inline constexpr std::array<DepthFormat, 2> kAllDepthFormats = {DepthFormat::kD2
 
 constexpr std::string_view DepthFormatName(DepthFormat format) {
   switch (format) {
-    case DepthFormat::kD24S8: return "d24s8";
-    case DepthFormat::kD24FS8: return "d24fs8";
+    case DepthFormat::kD24S8:
+      return "d24s8";
+    case DepthFormat::kD24FS8:
+      return "d24fs8";
   }
   return "?";
 }

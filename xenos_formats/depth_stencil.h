@@ -22,12 +22,14 @@ constexpr uint32_t StencilOf(uint32_t packed) { return packed & 0xFFu; }
 constexpr uint32_t EncodeDepth24(DepthFormat format, float depth, Depth20e4Rounding rounding) {
   if (format == DepthFormat::kD24S8) return EncodeUnorm24F32MulRne(depth);
   const float saturated = SaturateNanToZero(depth);
-  return rounding == Depth20e4Rounding::kNearestEven ? Float20e4::EncodeXeniaShiftThenRne(saturated).Bits()
-                                                     : Float20e4::EncodeXeniaShiftThenTruncate(saturated).Bits();
+  return rounding == Depth20e4Rounding::kNearestEven
+             ? Float20e4::EncodeXeniaShiftThenRne(saturated).Bits()
+             : Float20e4::EncodeXeniaShiftThenTruncate(saturated).Bits();
 }
 
 constexpr float DecodeDepth24(DepthFormat format, uint32_t depth24_bits) {
-  return format == DepthFormat::kD24S8 ? DecodeUnorm24(depth24_bits) : Float20e4::FromBits(depth24_bits).ToFloat();
+  return format == DepthFormat::kD24S8 ? DecodeUnorm24(depth24_bits)
+                                       : Float20e4::FromBits(depth24_bits).ToFloat();
 }
 
 }  // namespace xs

@@ -5,8 +5,8 @@
 //   bit 15..0: two's complement n; value = n * 32 / 32767. 0x7FFF = +32, 0x8001 = -32, 0x0400 = 1.0000305
 //   (1.0 is not exact), 0x8000 = -32.000977 (never produced by the encoder).
 // Source: research xenos.md §2.2; Xenia draw_util.cc GetResolveInfo comment (0x7FFF = 32, 0x8001 = -32),
-// dxbc_shader_translator_om.cc ROV_PackPreClampedColor; the range comes from the Inferred Lighting paper quoted
-// in Xenia's pixel_formats.xesli ("fixed point with a range of -32 to 32").
+// dxbc_shader_translator_om.cc ROV_PackPreClampedColor; the range comes from the Inferred Lighting paper
+// quoted in Xenia's pixel_formats.xesli ("fixed point with a range of -32 to 32").
 #pragma once
 
 #include <cstdint>

@@ -22,13 +22,15 @@ class Float7e3 {
  public:
   static constexpr uint32_t kCodeCount = 1024;
   static constexpr uint32_t kMaxBits = 0x3FF;
-  static constexpr float kMaxValue = 31.875f;             // 0x3FF
-  static constexpr float kMinNormal = 0.25f;              // 0x080
-  static constexpr float kMinDenormal = 0.001953125f;     // 0x001 = 2^-9
-  static constexpr float kMaxDenormal = 0.248046875f;     // 0x07F = 127/512
+  static constexpr float kMaxValue = 31.875f;          // 0x3FF
+  static constexpr float kMinNormal = 0.25f;           // 0x080
+  static constexpr float kMinDenormal = 0.001953125f;  // 0x001 = 2^-9
+  static constexpr float kMaxDenormal = 0.248046875f;  // 0x07F = 127/512
 
   constexpr Float7e3() = default;
-  static constexpr Float7e3 FromBits(uint32_t bits) { return Float7e3(static_cast<uint16_t>(bits & kMaxBits)); }
+  static constexpr Float7e3 FromBits(uint32_t bits) {
+    return Float7e3(static_cast<uint16_t>(bits & kMaxBits));
+  }
   constexpr uint32_t Bits() const { return bits_; }
 
   // Exact: every 7e3 value is representable in binary32.
@@ -40,11 +42,11 @@ class Float7e3 {
   }
 
   // The hardware-model encoder (Xenia's UnclampedFloat32To7e3/PreClampedFloat32To7e3, adapted by Xenia from
-  // DirectXTex; research §1.3). Clamp to [0, 31.875] with NaN, -0.0 and every negative -> 0 and +Inf -> 0x3FF;
-  // then round to nearest even at bit 16 of the re-biased binary32 pattern. Below 0.25 (the 7e3 denormals)
-  // the mantissa is shifted right BEFORE rounding, so the bits shifted out do not act as sticky bits:
-  // a value a hair above a tie rounds as the tie (to even). Example: 2^-10 * (1 + 2^-20) -> 0x000, where
-  // exact RNE gives 0x001. Normal range: true round-to-nearest-even.
+  // DirectXTex; research §1.3). Clamp to [0, 31.875] with NaN, -0.0 and every negative -> 0 and +Inf ->
+  // 0x3FF; then round to nearest even at bit 16 of the re-biased binary32 pattern. Below 0.25 (the 7e3
+  // denormals) the mantissa is shifted right BEFORE rounding, so the bits shifted out do not act as sticky
+  // bits: a value a hair above a tie rounds as the tie (to even). Example: 2^-10 * (1 + 2^-20) -> 0x000,
+  // where exact RNE gives 0x001. Normal range: true round-to-nearest-even.
   static constexpr Float7e3 EncodeXeniaShiftThenRne(float value) {
     const uint32_t u = F32Bits(ClampNanToLow(value, 0.0f, kMaxValue));
     uint32_t t;
@@ -64,11 +66,12 @@ class Float7e3 {
   static constexpr Float7e3 EncodeExactRne(float value) {
     const uint32_t u = F32Bits(ClampNanToLow(value, 0.0f, kMaxValue));
     if (u >= 0x3E800000u) return EncodeXeniaShiftThenRne(value);  // normal path loses no bits
-    if ((u >> 23) == 0) return FromBits(0);                         // f32 denormal or zero: < 2^-126
-    // value = significand * 2^(exponent - 150); 7e3 denormal code = value * 2^9 = significand >> (141 - exponent)
+    if ((u >> 23) == 0) return FromBits(0);                       // f32 denormal or zero: < 2^-126
+    // value = significand * 2^(exponent - 150); 7e3 denormal code = value * 2^9 = significand >> (141 -
+    // exponent)
     const uint64_t significand = (u & kF32MantissaMask) | 0x00800000u;
     const uint32_t shift = 141u - (u >> 23);  // >= 17 because exponent <= 124
-    if (shift >= 26u) return FromBits(0);      // value < 2^-11: below half of the smallest denormal step
+    if (shift >= 26u) return FromBits(0);     // value < 2^-11: below half of the smallest denormal step
     const uint64_t quotient = significand >> shift;
     const uint64_t remainder = significand & ((uint64_t{1} << shift) - 1u);
     const uint64_t half = uint64_t{1} << (shift - 1u);

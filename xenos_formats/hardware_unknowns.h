@@ -22,8 +22,8 @@ enum class Fp16Rounding : uint8_t { kNearestEven, kTowardZero };
 // ownership transfers, research xenos.md §1.3) or exact round-to-nearest-even.
 enum class Float7e3Rounding : uint8_t { kXeniaShiftThenRne, kExactRne };
 
-// D24FS8 (20e4) rounding: [unknown]. Default kNearestEven (Xenia's ROV path, "the same rounding mode as in the
-// Direct3D 9 reference rasterizer"); kTruncate is Xenia's host-depth default (research xenos.md §3.2).
+// D24FS8 (20e4) rounding: [unknown]. Default kNearestEven (Xenia's ROV path, "the same rounding mode as in
+// the Direct3D 9 reference rasterizer"); kTruncate is Xenia's host-depth default (research xenos.md §3.2).
 enum class Depth20e4Rounding : uint8_t { kNearestEven, kTruncate };
 
 // What a NaN written to a render target becomes: [unknown]. Default kZero: current Xenia for 7e3, PWL gamma,
@@ -31,9 +31,9 @@ enum class Depth20e4Rounding : uint8_t { kNearestEven, kTruncate };
 // clamp (commit a6304cd9f), which sent +NaN to the maximum code.
 enum class NanPolicy : uint8_t { kZero, kFormatMax };
 
-// Precision the blender works at: [unknown] (research xenos.md §1.4). Default kF32: decode destination to f32,
-// blend in f32, clamp, re-encode (Xenia ROV). Format 12 (7e3 AS_16_16_16_16) is a separate blend-precision
-// flag in the traits table even while both are blended in f32.
+// Precision the blender works at: [unknown] (research xenos.md §1.4). Default kF32: decode destination to
+// f32, blend in f32, clamp, re-encode (Xenia ROV). Format 12 (7e3 AS_16_16_16_16) is a separate
+// blend-precision flag in the traits table even while both are blended in f32.
 enum class BlendPrecision : uint8_t { kF32 };
 
 // Whether the shader output is quantised to the target format before blending: [unknown]. Default false
@@ -50,8 +50,10 @@ struct XenosUnknowns {
 
 constexpr const char* Fp16RangeName(Fp16Range range) {
   switch (range) {
-    case Fp16Range::kIeee65504: return "ieee";
-    case Fp16Range::kExtended131008: return "extended";
+    case Fp16Range::kIeee65504:
+      return "ieee";
+    case Fp16Range::kExtended131008:
+      return "extended";
   }
   return "?";
 }

@@ -33,36 +33,50 @@ constexpr uint32_t EncodeChannel(ChannelKind kind, int bits, float value, const 
     value = F32FromBits(kF32PositiveInfinityBits);  // every clamp below sends +Inf to the format maximum
   }
   switch (kind) {
-    case ChannelKind::kNone: return 0;
-    case ChannelKind::kUnorm: return EncodeUnormF32MulAddTrunc(value, bits);
-    case ChannelKind::kPwlGamma8: return EncodeLinearToPwlGammaF32(value);
+    case ChannelKind::kNone:
+      return 0;
+    case ChannelKind::kUnorm:
+      return EncodeUnormF32MulAddTrunc(value, bits);
+    case ChannelKind::kPwlGamma8:
+      return EncodeLinearToPwlGammaF32(value);
     case ChannelKind::kFloat7e3:
-      return unknowns.float7e3_rounding == Float7e3Rounding::kExactRne ? Float7e3::EncodeExactRne(value).Bits()
-                                                                       : Float7e3::EncodeXeniaShiftThenRne(value).Bits();
-    case ChannelKind::kFixed16: return Fixed16::EncodeRoundHalfAway(value).Bits();
+      return unknowns.float7e3_rounding == Float7e3Rounding::kExactRne
+                 ? Float7e3::EncodeExactRne(value).Bits()
+                 : Float7e3::EncodeXeniaShiftThenRne(value).Bits();
+    case ChannelKind::kFixed16:
+      return Fixed16::EncodeRoundHalfAway(value).Bits();
     case ChannelKind::kXenosHalf:
       return XenosHalf::Encode(value, unknowns.fp16_range, unknowns.fp16_rounding).Bits();
-    case ChannelKind::kFloat32: return F32Bits(value);  // raw, no clamp (research xenos.md §2 table)
+    case ChannelKind::kFloat32:
+      return F32Bits(value);  // raw, no clamp (research xenos.md §2 table)
   }
   return 0;
 }
 
 constexpr float DecodeChannel(ChannelKind kind, int bits, uint32_t code) {
   switch (kind) {
-    case ChannelKind::kNone: return 0.0f;
-    case ChannelKind::kUnorm: return DecodeUnormF32Div(code, bits);
-    case ChannelKind::kPwlGamma8: return DecodePwlGammaToLinearF32(code);
-    case ChannelKind::kFloat7e3: return Float7e3::FromBits(code).ToFloat();
-    case ChannelKind::kFixed16: return Fixed16::FromBits(code).ToFloat();
-    case ChannelKind::kXenosHalf: return XenosHalf::FromBits(code).ToFloat();
-    case ChannelKind::kFloat32: return F32FromBits(code);
+    case ChannelKind::kNone:
+      return 0.0f;
+    case ChannelKind::kUnorm:
+      return DecodeUnormF32Div(code, bits);
+    case ChannelKind::kPwlGamma8:
+      return DecodePwlGammaToLinearF32(code);
+    case ChannelKind::kFloat7e3:
+      return Float7e3::FromBits(code).ToFloat();
+    case ChannelKind::kFixed16:
+      return Fixed16::FromBits(code).ToFloat();
+    case ChannelKind::kXenosHalf:
+      return XenosHalf::FromBits(code).ToFloat();
+    case ChannelKind::kFloat32:
+      return F32FromBits(code);
   }
   return 0.0f;
 }
 
 constexpr uint32_t ChannelMask(int bits) { return bits >= 32 ? 0xFFFFFFFFu : (uint32_t{1} << bits) - 1u; }
 
-constexpr PackedPixel EncodePixel(ColorFormat format, const Float4& rgba, const XenosUnknowns& unknowns = {}) {
+constexpr PackedPixel EncodePixel(ColorFormat format, const Float4& rgba,
+                                  const XenosUnknowns& unknowns = {}) {
   PackedPixel out;
   const ColorFormatTraits& traits = Traits(format);
   for (std::size_t i = 0; i < 4; ++i) {

@@ -35,13 +35,16 @@ struct ScalarCodecInfo {
 };
 
 inline constexpr std::array<ScalarCodecInfo, 12> kScalarCodecs = {{
-    {ScalarCodec::k7e3, "7e3", 10, "clamp [0,31.875] (NaN,-0 -> 0); RNE at bit 16, denormals shifted before rounding"},
+    {ScalarCodec::k7e3, "7e3", 10,
+     "clamp [0,31.875] (NaN,-0 -> 0); RNE at bit 16, denormals shifted before rounding"},
     {ScalarCodec::k7e3Exact, "7e3-exact", 10, "clamp [0,31.875] (NaN,-0 -> 0); exact round-to-nearest-even"},
     {ScalarCodec::kUnorm2, "unorm2", 2, "trunc(f32(f32(sat(x)*3) + 0.5)), NaN -> 0"},
     {ScalarCodec::kUnorm8, "unorm8", 8, "trunc(f32(f32(sat(x)*255) + 0.5)), NaN -> 0"},
-    {ScalarCodec::kPwlGamma8, "pwl-gamma8", 8, "x = f32(sat(L)*1023); truncating PWL pieces 1, 1/2, 1/4, 1/8"},
+    {ScalarCodec::kPwlGamma8, "pwl-gamma8", 8,
+     "x = f32(sat(L)*1023); truncating PWL pieces 1, 1/2, 1/4, 1/8"},
     {ScalarCodec::kUnorm10, "unorm10", 10, "trunc(f32(f32(sat(x)*1023) + 0.5)), NaN -> 0"},
-    {ScalarCodec::kFixed16, "fixed16", 16, "clamp [-32,32] (NaN -> 0); f32 x*32767/32, +-0.5 by sign, truncate"},
+    {ScalarCodec::kFixed16, "fixed16", 16,
+     "clamp [-32,32] (NaN -> 0); f32 x*32767/32, +-0.5 by sign, truncate"},
     {ScalarCodec::kF16, "f16", 16, "Xenos fp16: clamp to range max, round (default RNE), NaN -> +0"},
     {ScalarCodec::kF32, "f32", 32, "raw bits"},
     {ScalarCodec::kUnorm24, "unorm24", 24, "RNE(f32(sat(z)*16777215)), NaN -> 0"},

@@ -31,7 +31,8 @@ constexpr float DecodeUnormF32Div(uint32_t code, int bits) {
 
 // D24S8 depth (research xenos.md §3.1, [X-verified]): d = round-half-to-even(z * 16777215) on saturated z,
 // the product formed in binary32 first as Xenia's ROV_DepthTo24Bit does (for z >= 0.5 the f32 product already
-// has an ulp of 1, so its own RNE decides). Halo 3 clear shaders need the ties-to-even rule (0.5 -> 0x800000).
+// has an ulp of 1, so its own RNE decides). Halo 3 clear shaders need the ties-to-even rule (0.5 ->
+// 0x800000).
 constexpr uint32_t EncodeUnorm24F32MulRne(float depth) {
   const float product = SaturateNanToZero(depth) * 16777215.0f;
   return static_cast<uint32_t>(RoundHalfToEven(static_cast<double>(product)));

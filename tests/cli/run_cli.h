@@ -3,12 +3,12 @@
 
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace xs::test {
 
@@ -31,8 +31,8 @@ inline CliResult RunCli(const std::string& args, const std::string& stdin_text =
   const std::string dir = mkdtemp(dir_template);
   const std::string in_path = dir + "/in", out_path = dir + "/out", err_path = dir + "/err";
   std::ofstream(in_path, std::ios::binary) << stdin_text;
-  const std::string command = std::string(XS_CLI_PATH) + " " + args + " <" + in_path + " >" + out_path + " 2>" +
-                              err_path;
+  const std::string command =
+      std::string(XS_CLI_PATH) + " " + args + " <" + in_path + " >" + out_path + " 2>" + err_path;
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
