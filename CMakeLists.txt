@@ -22,6 +22,8 @@ include(cmake/XsDependencies.cmake)
 
 add_subdirectory(xenos_formats)
 add_subdirectory(core)
+add_subdirectory(raster)
+add_subdirectory(scenes)
 add_subdirectory(cli)
 
 if(XS_BUILD_TESTS)

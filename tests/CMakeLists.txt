@@ -11,4 +11,6 @@ endfunction()
 
 add_subdirectory(xenos_formats)
 add_subdirectory(core)
+add_subdirectory(raster)
+add_subdirectory(scenes)
 add_subdirectory(cli)

@@ -1,0 +1,5 @@
+file(GLOB XS_SCENES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(XS_SCENES_TESTS)
+  xs_add_gtest(xs_scenes_tests SOURCES ${XS_SCENES_TESTS} LINK xs::scenes)
+  target_include_directories(xs_scenes_tests PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
