@@ -12,3 +12,19 @@ if(XS_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)                   # libgtest-dev: the test suite
 endif()
 find_package(benchmark CONFIG QUIET)                    # libbenchmark-dev: micro-benchmarks (optional)
+
+# Debian 12's OpenImageIOConfig.cmake lists /usr/include/opencv4 in the imported target's include directories
+# although libopenimageio-dev does not depend on OpenCV's headers; CMake refuses a non-existent include path.
+# Drop include directories that do not exist rather than installing OpenCV for nothing.
+foreach(xs_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  get_target_property(xs_oiio_includes ${xs_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(xs_oiio_includes)
+    set(xs_oiio_kept "")
+    foreach(dir IN LISTS xs_oiio_includes)
+      if(EXISTS "${dir}")
+        list(APPEND xs_oiio_kept "${dir}")
+      endif()
+    endforeach()
+    set_target_properties(${xs_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${xs_oiio_kept}")
+  endif()
+endforeach()
