@@ -1,0 +1,50 @@
+// The 10 MiB of EDRAM as raster writes it: one array of 2048 x 1280 dwords, and per-surface address tables
+// that turn (x, y, sample) into the dword address of xenos_formats/edram.h's rule in two table lookups.
+// Owns: the storage and the fast addressing. Does not own: the addressing rule itself (edram.h, which the
+// tables are built from and tested against) or what the bits mean (rt_pixel_codec.h).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "xenos_formats/edram.h"
+
+namespace xs::raster {
+
+class EdramStorage {
+ public:
+  static constexpr uint32_t kDwords = kEdramTileCount * kEdramTileDwords;
+  EdramStorage() : dwords_(kDwords, 0u) {}
+  uint32_t* Data() { return dwords_.data(); }
+  const uint32_t* Data() const { return dwords_.data(); }
+
+ private:
+  std::vector<uint32_t> dwords_;
+};
+
+// dword(x, y, s) = (base + row[sy] + column[sx]) mod kDwords, where (sx, sy) is the sample position of
+// edram.h. The rule of edram.h is separable because the tile index only wraps modulo 2048 and (tile mod 2048)
+// * 1280 + inner == (tile * 1280 + inner) mod (2048 * 1280) for inner < 1280.
+class SurfaceAddressing {
+ public:
+  SurfaceAddressing() = default;
+  SurfaceAddressing(const EdramSurface& surface, uint32_t height_px);
+
+  uint32_t DwordAddress(uint32_t x_px, uint32_t y_px, uint32_t sample) const {
+    const uint32_t sx = x_px * scale_x_ + ((sample >> 1) & 1u);
+    const uint32_t sy = y_px * scale_y_ + (sample & 1u);
+    uint32_t address = base_dwords_ + row_[sy] + column_[sx];
+    while (address >= EdramStorage::kDwords) address -= EdramStorage::kDwords;
+    return address;
+  }
+  bool Is64bpp() const { return is_64bpp_; }
+
+ private:
+  uint32_t base_dwords_ = 0;
+  uint32_t scale_x_ = 1, scale_y_ = 1;
+  bool is_64bpp_ = false;
+  std::vector<uint32_t> row_;     // per sample row
+  std::vector<uint32_t> column_;  // per sample column
+};
+
+}  // namespace xs::raster

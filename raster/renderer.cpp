@@ -1,0 +1,602 @@
+#include "raster/renderer.h"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cstring>
+#include <variant>
+
+#include "xenos_formats/depth_stencil.h"
+#include "xenos_formats/format_traits.h"
+
+namespace xs::raster {
+
+std::vector<SampleOffset> SampleOffsets(MsaaSamples msaa, SamplePattern pattern) {
+  if (pattern == SamplePattern::kCentered || msaa == MsaaSamples::k1x) {
+    return std::vector<SampleOffset>(SampleCount(msaa), SampleOffset{0, 0});
+  }
+  // Direct3D 10 standard positions in 1/16 px (Xenia draw_util.cc kD3D10StandardSamplePositions*), in EDRAM
+  // storage order: 2x sample 0 is the top one, 1 the bottom one (draw_util.h
+  // GetD3D10SampleIndexForGuest2xMSAA); 4x guest samples 0,1,2,3 (TL, BL, TR, BR) use host positions 0,2,1,3
+  // (dxbc_shader_translator_om.cc).
+  if (msaa == MsaaSamples::k2x) return {{-4, -4}, {4, 4}};
+  return {{-2, -6}, {-6, 2}, {6, -2}, {2, 6}};
+}
+
+namespace {
+
+struct ClearCommand {
+  int target;  // -1 = depth/stencil
+  PackedPixel bits;
+};
+
+struct DrawRecord {
+  PipelineState state;
+  const PixelShader* shader = nullptr;
+  int varying_count = 0;
+  int color_outputs = 0;
+  bool early_z = false;
+  std::vector<TriangleSetup> triangles;
+  std::vector<float> attributes;
+  std::vector<std::vector<uint32_t>> bins;
+};
+
+using Command = std::variant<ClearCommand, DrawRecord>;
+
+struct Rect {
+  int32_t x0, y0, x1, y1;
+};
+
+bool Compare(CompareFunc func, uint32_t value, uint32_t stored) {
+  switch (func) {
+    case CompareFunc::kNever:
+      return false;
+    case CompareFunc::kLess:
+      return value < stored;
+    case CompareFunc::kEqual:
+      return value == stored;
+    case CompareFunc::kLessEqual:
+      return value <= stored;
+    case CompareFunc::kGreater:
+      return value > stored;
+    case CompareFunc::kNotEqual:
+      return value != stored;
+    case CompareFunc::kGreaterEqual:
+      return value >= stored;
+    case CompareFunc::kAlways:
+      return true;
+  }
+  return false;
+}
+
+bool CompareFloat(CompareFunc func, float value, float ref) {
+  switch (func) {
+    case CompareFunc::kNever:
+      return false;
+    case CompareFunc::kLess:
+      return value < ref;
+    case CompareFunc::kEqual:
+      return value == ref;
+    case CompareFunc::kLessEqual:
+      return value <= ref;
+    case CompareFunc::kGreater:
+      return value > ref;
+    case CompareFunc::kNotEqual:
+      return value != ref;
+    case CompareFunc::kGreaterEqual:
+      return value >= ref;
+    case CompareFunc::kAlways:
+      return true;
+  }
+  return false;
+}
+
+uint32_t ApplyStencilOp(StencilOp op, uint32_t stored, uint32_t ref) {
+  switch (op) {
+    case StencilOp::kKeep:
+      return stored;
+    case StencilOp::kZero:
+      return 0;
+    case StencilOp::kReplace:
+      return ref & 0xFFu;
+    case StencilOp::kIncrSat:
+      return stored < 255u ? stored + 1u : 255u;
+    case StencilOp::kDecrSat:
+      return stored > 0u ? stored - 1u : 0u;
+    case StencilOp::kInvert:
+      return ~stored & 0xFFu;
+    case StencilOp::kIncr:
+      return (stored + 1u) & 0xFFu;
+    case StencilOp::kDecr:
+      return (stored - 1u) & 0xFFu;
+  }
+  return stored;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RendererOptions options;
+  TargetSetup targets;
+  bool in_frame = false;
+  std::vector<Command> commands;
+  EdramStorage edram;
+  std::vector<SampleOffset> sample_offsets;
+  uint32_t samples = 1;
+  int bins_x = 0, bins_y = 0;
+  FrameStats stats;
+
+  // Per band:
+  std::vector<SurfaceAddressing> color_addressing;
+  SurfaceAddressing depth_addressing;
+  int32_t band_y0 = 0;
+
+  // --- depth/stencil of one sample; returns whether the sample passes. Updates the stored value.
+  bool DepthStencilSample(const DrawRecord& draw, const TriangleSetup& tri, uint32_t x, uint32_t y,
+                          uint32_t s, float z) {
+    const DepthStencilState& ds = draw.state.depth_stencil;
+    if (!targets.depth || (!ds.depth_test && !ds.stencil_test)) return true;
+    uint32_t& word = edram.Data()[depth_addressing.DwordAddress(x, y - static_cast<uint32_t>(band_y0), s)];
+    const uint32_t stored = word;
+    uint32_t depth_bits = DepthBitsOf(stored);
+    uint32_t stencil = StencilOf(stored);
+    const StencilFace& face = tri.front_facing ? ds.front : ds.back;
+    bool stencil_pass = true;
+    if (ds.stencil_test) {
+      stencil_pass =
+          Compare(face.func, ds.stencil_ref & ds.stencil_read_mask, stencil & ds.stencil_read_mask);
+    }
+    bool depth_pass = true;
+    const uint32_t new_depth = EncodeDepth24(*targets.depth, z, options.unknowns.depth20e4_rounding);
+    if (stencil_pass && ds.depth_test) depth_pass = Compare(ds.depth_func, new_depth, depth_bits);
+    if (ds.stencil_test) {
+      const StencilOp op = !stencil_pass ? face.fail : (!depth_pass ? face.depth_fail : face.pass);
+      const uint32_t updated = ApplyStencilOp(op, stencil, ds.stencil_ref);
+      stencil = (stencil & ~uint32_t{ds.stencil_write_mask}) | (updated & ds.stencil_write_mask);
+    }
+    const bool pass = stencil_pass && depth_pass;
+    if (pass && ds.depth_test && ds.depth_write) depth_bits = new_depth;
+    word = PackDepthStencil(depth_bits, stencil);
+    return pass;
+  }
+
+  void ClearRect(const ClearCommand& clear, const Rect& rect) {
+    const bool depth = clear.target < 0;
+    if (depth && !targets.depth) return;
+    if (!depth && clear.target >= static_cast<int>(targets.colors.size())) return;
+    const SurfaceAddressing& addressing = depth ? depth_addressing : color_addressing[clear.target];
+    uint32_t* data = edram.Data();
+    for (int32_t y = rect.y0; y < rect.y1; ++y) {
+      for (int32_t x = rect.x0; x < rect.x1; ++x) {
+        for (uint32_t s = 0; s < samples; ++s) {
+          const uint32_t a =
+              addressing.DwordAddress(static_cast<uint32_t>(x), static_cast<uint32_t>(y - band_y0), s);
+          data[a] = clear.bits.lo;
+          if (addressing.Is64bpp()) data[a + 1] = clear.bits.hi;
+        }
+      }
+    }
+  }
+
+  // Rasterise, shade and merge one triangle inside `rect`, one 4x4 block (fast) or one 2x2 quad (reference)
+  // at a time.
+  void DrawTriangle(const DrawRecord& draw, const TriangleSetup& tri, const Rect& rect, PixelInputs& in,
+                    PixelOutputs& out) {
+    const int32_t x0 = std::max(tri.x0_px, rect.x0), y0 = std::max(tri.y0_px, rect.y0);
+    const int32_t x1 = std::min(tri.x1_px, rect.x1), y1 = std::min(tri.y1_px, rect.y1);
+    if (x0 >= x1 || y0 >= y1) return;
+    const int step = options.reference ? 2 : kBlockSizePx;
+    for (int32_t by = y0 & ~(step - 1); by < y1; by += step) {
+      for (int32_t bx = x0 & ~(step - 1); bx < x1; bx += step) {
+        DrawBlock(draw, tri, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
+      }
+    }
+  }
+
+  void DrawBlock(const DrawRecord& draw, const TriangleSetup& tri, const Rect& r, int32_t bx, int32_t by,
+                 int size, PixelInputs& in, PixelOutputs& out) {
+    // Coverage per sample, lanes in the shader's quad order. The reference size-2 block fills lanes 0..3.
+    uint32_t sample_mask[kMaxSamples] = {0, 0, 0, 0};
+    uint32_t valid = 0;
+    const int lanes = size * size;
+    int64_t e_center[3][kBlockLanes];
+    for (int lane = 0; lane < lanes; ++lane) {
+      const int32_t px = bx + LaneX(lane), py = by + LaneY(lane);
+      const bool inside = px >= r.x0 && px < r.x1 && py >= r.y0 && py < r.y1;
+      if (inside) valid |= 1u << lane;
+      const int64_t cx = int64_t{px} * kSubpixelScale + kSubpixelScale / 2;
+      const int64_t cy = int64_t{py} * kSubpixelScale + kSubpixelScale / 2;
+      for (int e = 0; e < 3; ++e) e_center[e][lane] = tri.a[e] * cx + tri.b[e] * cy + tri.c[e];
+      if (!inside) continue;
+      for (uint32_t s = 0; s < samples; ++s) {
+        const int64_t sx = cx + sample_offsets[s].x, sy = cy + sample_offsets[s].y;
+        bool covered = true;
+        for (int e = 0; e < 3; ++e) covered &= tri.a[e] * sx + tri.b[e] * sy + tri.c[e] + tri.bias[e] >= 0;
+        if (covered) sample_mask[s] |= 1u << lane;
+      }
+    }
+    uint32_t pixel_mask = 0;
+    for (uint32_t s = 0; s < samples; ++s) pixel_mask |= sample_mask[s];
+    if (pixel_mask == 0) return;
+
+    const auto sample_z = [&](int lane, uint32_t s) {
+      const int32_t px = bx + LaneX(lane), py = by + LaneY(lane);
+      const int64_t sx = int64_t{px} * kSubpixelScale + kSubpixelScale / 2 + sample_offsets[s].x;
+      const int64_t sy = int64_t{py} * kSubpixelScale + kSubpixelScale / 2 + sample_offsets[s].y;
+      const float b1 = static_cast<float>(tri.a[1] * sx + tri.b[1] * sy + tri.c[1]) * tri.inv_area2;
+      const float b2 = static_cast<float>(tri.a[2] * sx + tri.b[2] * sy + tri.c[2]) * tri.inv_area2;
+      return tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
+    };
+    const bool has_depth_work =
+        targets.depth && (draw.state.depth_stencil.depth_test || draw.state.depth_stencil.stencil_test);
+    const bool early = draw.early_z && !options.reference;
+    if (early && has_depth_work) {
+      pixel_mask = 0;
+      for (uint32_t s = 0; s < samples; ++s) {
+        for (int lane = 0; lane < lanes; ++lane) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          const uint32_t px = static_cast<uint32_t>(bx + LaneX(lane)),
+                         py = static_cast<uint32_t>(by + LaneY(lane));
+          if (!DepthStencilSample(draw, tri, px, py, s, sample_z(lane, s))) sample_mask[s] &= ~(1u << lane);
+        }
+        pixel_mask |= sample_mask[s];
+      }
+      if (pixel_mask == 0) return;
+    }
+
+    // Shader inputs for every lane (helpers included).
+    in.varying_count = draw.varying_count;
+    in.live_mask = pixel_mask;
+    in.front_facing = tri.front_facing;
+    const float* planes = draw.attributes.data() + tri.attr_offset;
+    for (int lane = 0; lane < kBlockLanes; ++lane) {
+      const int src_lane = lane < lanes ? lane : (lane & 3);  // reference: lanes beyond the quad copy it
+      const int32_t px = bx + LaneX(src_lane), py = by + LaneY(src_lane);
+      in.x_px[lane] = static_cast<float>(px) + 0.5f;
+      in.y_px[lane] = static_cast<float>(py) + 0.5f;
+      float b1 = static_cast<float>(e_center[1][src_lane]) * tri.inv_area2;
+      float b2 = static_cast<float>(e_center[2][src_lane]) * tri.inv_area2;
+      in.z[lane] = tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
+      float cb1 = b1, cb2 = b2;
+      if (draw.state.centroid_mask != 0 && samples > 1) {
+        // Centroid: the pixel centre when every sample is covered, else the first covered sample in sample
+        // order ([unknown] on Xenos; Direct3D only requires a covered location).
+        bool all = true;
+        int first = -1;
+        for (uint32_t s = 0; s < samples; ++s) {
+          const bool c = (sample_mask[s] >> src_lane) & 1u;
+          all &= c;
+          if (c && first < 0) first = static_cast<int>(s);
+        }
+        if (!all && first >= 0) {
+          const int64_t sx = int64_t{px} * kSubpixelScale + kSubpixelScale / 2 + sample_offsets[first].x;
+          const int64_t sy = int64_t{py} * kSubpixelScale + kSubpixelScale / 2 + sample_offsets[first].y;
+          cb1 = static_cast<float>(tri.a[1] * sx + tri.b[1] * sy + tri.c[1]) * tri.inv_area2;
+          cb2 = static_cast<float>(tri.a[2] * sx + tri.b[2] * sy + tri.c[2]) * tri.inv_area2;
+        }
+      }
+      const float w_center = 1.0f / (tri.inv_w[0] + b1 * tri.inv_w[1] + b2 * tri.inv_w[2]);
+      const float w_centroid = (cb1 == b1 && cb2 == b2)
+                                   ? w_center
+                                   : 1.0f / (tri.inv_w[0] + cb1 * tri.inv_w[1] + cb2 * tri.inv_w[2]);
+      for (int v = 0; v < draw.varying_count; ++v) {
+        const bool centroid = (draw.state.centroid_mask >> v) & 1u;
+        const float u1 = centroid ? cb1 : b1, u2 = centroid ? cb2 : b2;
+        const float w = centroid ? w_centroid : w_center;
+        const float* p = planes + v * 12;
+        for (int c = 0; c < 4; ++c)
+          in.varyings[v][c][lane] = (p[c * 3] + u1 * p[c * 3 + 1] + u2 * p[c * 3 + 2]) * w;
+      }
+    }
+    out.discard_mask = 0;
+    draw.shader->Shade(in, out);
+
+    // Discard and alpha test (RT0 alpha, before the exponent bias).
+    uint32_t keep = pixel_mask & ~out.discard_mask;
+    if (draw.state.alpha_test.enable) {
+      for (int lane = 0; lane < lanes; ++lane) {
+        if (!CompareFloat(draw.state.alpha_test.func, out.color[0][3][lane], draw.state.alpha_test.ref))
+          keep &= ~(1u << lane);
+      }
+    }
+    for (uint32_t s = 0; s < samples; ++s) sample_mask[s] &= keep;
+    if (!early && has_depth_work) {
+      for (uint32_t s = 0; s < samples; ++s) {
+        for (int lane = 0; lane < lanes; ++lane) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          const uint32_t px = static_cast<uint32_t>(bx + LaneX(lane)),
+                         py = static_cast<uint32_t>(by + LaneY(lane));
+          const float z = draw.shader->WritesDepth() ? out.depth[lane] : sample_z(lane, s);
+          if (!DepthStencilSample(draw, tri, px, py, s, z)) sample_mask[s] &= ~(1u << lane);
+        }
+      }
+    }
+
+    // Output merger.
+    uint32_t* data = edram.Data();
+    const Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
+                             draw.state.blend_constant[2], draw.state.blend_constant[3]};
+    const int target_count = std::min<int>(draw.color_outputs, static_cast<int>(targets.colors.size()));
+    for (int t = 0; t < target_count; ++t) {
+      const ColorTargetSetup& target = targets.colors[t];
+      const BlendState& blend = draw.state.blend[t];
+      if ((blend.write_mask & 0xF) == 0) continue;
+      const SurfaceAddressing& addressing = color_addressing[t];
+      const bool plain = !blend.enable && (blend.write_mask & 0xF) == 0xF && !options.reference;
+      for (int lane = 0; lane < lanes; ++lane) {
+        const Float4 src = {out.color[t][0][lane], out.color[t][1][lane], out.color[t][2][lane],
+                            out.color[t][3][lane]};
+        const uint32_t px = static_cast<uint32_t>(bx + LaneX(lane));
+        const uint32_t py = static_cast<uint32_t>(by + LaneY(lane) - band_y0);
+        bool have_plain = false;
+        PackedPixel plain_bits;
+        for (uint32_t s = 0; s < samples; ++s) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          const uint32_t a = addressing.DwordAddress(px, py, s);
+          if (plain) {  // fast path: no read needed, one encode per pixel
+            if (!have_plain) {
+              plain_bits = OutputMergeSample(target.format, blend, target.exp_bias, src, {}, constant,
+                                             options.unknowns);
+              have_plain = true;
+            }
+            data[a] = plain_bits.lo;
+            if (addressing.Is64bpp()) data[a + 1] = plain_bits.hi;
+            continue;
+          }
+          const PackedPixel old_bits{data[a], addressing.Is64bpp() ? data[a + 1] : 0u};
+          const PackedPixel bits = OutputMergeSample(target.format, blend, target.exp_bias, src, old_bits,
+                                                     constant, options.unknowns);
+          data[a] = bits.lo;
+          if (addressing.Is64bpp()) data[a + 1] = bits.hi;
+        }
+      }
+    }
+  }
+
+  void ExecuteBin(int bin, int32_t band_begin, int32_t band_end) {
+    const int bin_px = options.bin_tile_px;
+    const int bxi = bin % bins_x, byi = bin / bins_x;
+    Rect rect{bxi * bin_px, byi * bin_px,
+              std::min<int32_t>((bxi + 1) * bin_px, static_cast<int32_t>(targets.width_px)),
+              std::min<int32_t>((byi + 1) * bin_px, static_cast<int32_t>(targets.height_px))};
+    rect.y0 = std::max(rect.y0, band_begin);
+    rect.y1 = std::min(rect.y1, band_end);
+    if (rect.y0 >= rect.y1) return;
+    auto in = std::make_unique<PixelInputs>();
+    auto out = std::make_unique<PixelOutputs>();
+    for (const Command& command : commands) {
+      if (const auto* clear = std::get_if<ClearCommand>(&command)) {
+        ClearRect(*clear, rect);
+        continue;
+      }
+      const DrawRecord& draw = std::get<DrawRecord>(command);
+      for (uint32_t tri : draw.bins[bin]) DrawTriangle(draw, draw.triangles[tri], rect, *in, *out);
+    }
+  }
+};
+
+Renderer::Renderer(RendererOptions options) : options_(options), impl_(std::make_unique<Impl>()) {
+  impl_->options = options_;
+}
+Renderer::~Renderer() = default;
+
+const EdramStorage& Renderer::Edram() const { return impl_->edram; }
+
+Expected<bool> Renderer::BeginFrame(const TargetSetup& targets) {
+  if (targets.width_px == 0 || targets.height_px == 0 || targets.width_px > kMaxTargetSizePx ||
+      targets.height_px > kMaxTargetSizePx) {
+    return MakeError("render target size " + std::to_string(targets.width_px) + "x" +
+                     std::to_string(targets.height_px) + " is outside 1..8192");
+  }
+  if (targets.colors.size() > kMaxColorTargets) return MakeError("more than 4 colour targets");
+  if (targets.colors.empty() && !targets.depth) return MakeError("a frame needs a colour or depth target");
+  for (const ColorTargetSetup& c : targets.colors) {
+    if (c.exp_bias < -32 || c.exp_bias > 31) return MakeError("color_exp_bias outside -32..31");
+  }
+  if (options_.bin_tile_px < kBlockSizePx || options_.bin_tile_px > kMaxBinTilePx ||
+      options_.bin_tile_px % kBlockSizePx != 0) {
+    return MakeError("bin tile size must be a multiple of 4 in 4..256");
+  }
+  Impl& impl = *impl_;
+  impl.targets = targets;
+  impl.commands.clear();
+  impl.in_frame = true;
+  impl.sample_offsets = SampleOffsets(targets.msaa, options_.sample_pattern);
+  impl.samples = SampleCount(targets.msaa);
+  impl.bins_x = static_cast<int>((targets.width_px + options_.bin_tile_px - 1) / options_.bin_tile_px);
+  impl.bins_y = static_cast<int>((targets.height_px + options_.bin_tile_px - 1) / options_.bin_tile_px);
+  impl.stats = {};
+  return true;
+}
+
+void Renderer::ClearColor(int target, PackedPixel bits) {
+  impl_->commands.emplace_back(ClearCommand{target, bits});
+}
+void Renderer::ClearDepthStencil(uint32_t packed_bits) {
+  impl_->commands.emplace_back(ClearCommand{-1, {packed_bits, 0}});
+}
+
+Expected<bool> Renderer::Draw(const DrawCall& call) {
+  Impl& impl = *impl_;
+  if (!impl.in_frame) return MakeError("Draw outside BeginFrame/EndFrame");
+  if (call.pixel_shader == nullptr) return MakeError("draw without a pixel shader");
+  if (!call.vertex_stage) return MakeError("draw without a vertex stage");
+  if (call.varying_count < 0 || call.varying_count > kMaxVaryings)
+    return MakeError("varying count outside 0..16");
+  if (!call.indices16.empty() && !call.indices32.empty())
+    return MakeError("a draw has one index buffer at most");
+  const int outputs =
+      std::min<int>(call.pixel_shader->ColorOutputs(), static_cast<int>(impl.targets.colors.size()));
+  for (int t = 0; t < outputs; ++t) {
+    const ColorFormat format = impl.targets.colors[t].format;
+    if (call.state.blend[t].enable && !Traits(format).Blendable() &&
+        options_.float_blend == FloatBlendPolicy::kRefuse) {
+      return MakeError("blending into " + std::string(ColorFormatName(format)) +
+                       " is refused: Xenos cannot blend fp16/fp32 targets (use the 'host' float-blend policy "
+                       "for a what-if)");
+    }
+  }
+  const uint64_t index_count = !call.indices16.empty()   ? call.indices16.size()
+                               : !call.indices32.empty() ? call.indices32.size()
+                                                         : call.vertex_count;
+  if (index_count > kMaxIndicesPerDraw) return MakeError("draw has more than 2^28 indices");
+  const auto index_at = [&](uint64_t i) -> uint32_t {
+    if (!call.indices16.empty()) return call.indices16[i];
+    if (!call.indices32.empty()) return call.indices32[i];
+    return static_cast<uint32_t>(i);
+  };
+  for (uint64_t i = 0; i < index_count; ++i) {
+    if (index_at(i) >= call.vertex_count) {
+      return MakeError("index " + std::to_string(index_at(i)) + " at position " + std::to_string(i) +
+                       " is not below the vertex count " + std::to_string(call.vertex_count));
+    }
+  }
+  // Vertex stage over every vertex.
+  std::vector<VertexOutput> vertices(call.vertex_count);
+  for (uint32_t v = 0; v < call.vertex_count; ++v) call.vertex_stage(v, vertices[v]);
+
+  DrawRecord draw;
+  draw.state = call.state;
+  draw.shader = call.pixel_shader;
+  draw.varying_count = call.varying_count;
+  draw.color_outputs = outputs;
+  draw.early_z =
+      !call.pixel_shader->WritesDepth() && !call.pixel_shader->MayDiscard() && !call.state.alpha_test.enable;
+  SetupContext context{impl.targets.width_px, impl.targets.height_px, options_.snap, &draw.state,
+                       call.varying_count};
+  const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3
+                                  : index_count >= 3                       ? index_count - 2
+                                                                           : 0;
+  for (uint64_t t = 0; t < triangle_count; ++t) {
+    uint32_t i0, i1, i2;
+    if (call.topology == Topology::kTriangleList) {
+      i0 = index_at(3 * t), i1 = index_at(3 * t + 1), i2 = index_at(3 * t + 2);
+    } else if (t % 2 == 0) {
+      i0 = index_at(t), i1 = index_at(t + 1), i2 = index_at(t + 2);
+    } else {  // odd strip triangles swap the first two to keep the winding
+      i0 = index_at(t + 1), i1 = index_at(t), i2 = index_at(t + 2);
+    }
+    SetupTriangle(context, vertices[i0], vertices[i1], vertices[i2], draw.triangles, draw.attributes);
+  }
+  impl.stats.triangles_in += triangle_count;
+  impl.stats.triangles_setup += draw.triangles.size();
+  impl.stats.draws += 1;
+  // Bin.
+  const int bin_px = options_.bin_tile_px;
+  draw.bins.resize(static_cast<std::size_t>(impl.bins_x) * impl.bins_y);
+  for (uint32_t t = 0; t < draw.triangles.size(); ++t) {
+    const TriangleSetup& tri = draw.triangles[t];
+    for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
+      for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+        draw.bins[static_cast<std::size_t>(by) * impl.bins_x + bx].push_back(t);
+  }
+  impl.commands.emplace_back(std::move(draw));
+  return true;
+}
+
+FrameOutput Renderer::EndFrame() {
+  Impl& impl = *impl_;
+  const TargetSetup& targets = impl.targets;
+  FrameOutput output;
+  // EDRAM placement: the set's footprint; predicated tiling in horizontal bands when it exceeds the budget.
+  RenderTargetSet set;
+  set.width_px = targets.width_px;
+  set.height_px = targets.height_px;
+  set.msaa = targets.msaa;
+  set.color_count = static_cast<uint32_t>(targets.colors.size());
+  for (std::size_t i = 0; i < targets.colors.size(); ++i) set.color_formats[i] = targets.colors[i].format;
+  set.depth_format = targets.depth;
+  const EdramFootprint footprint = ComputeEdramFootprint(set);
+  const uint32_t budget = std::min<uint32_t>(options_.edram_tiles, kEdramTileCount);
+  uint32_t rows_per_band = footprint.tile_rows;
+  if (footprint.total_tiles > budget)
+    rows_per_band = std::max<uint32_t>(1, budget / footprint.row_pitch_tiles);
+  const uint32_t band_height_px = rows_per_band * TileRowHeightPx(targets.msaa);
+  const uint32_t passes = (targets.height_px + band_height_px - 1) / band_height_px;
+  impl.stats.passes = passes;
+  impl.stats.edram_tiles = footprint.total_tiles;
+
+  // Output images.
+  const uint32_t samples = impl.samples;
+  for (const ColorTargetSetup& c : targets.colors) {
+    SurfaceImage image;
+    image.color_format = c.format;
+    image.width_px = targets.width_px;
+    image.height_px = targets.height_px;
+    image.samples = samples;
+    image.words_per_sample = Traits(c.format).Is64bpp() ? 2 : 1;
+    image.words.assign(
+        static_cast<std::size_t>(image.width_px) * image.height_px * samples * image.words_per_sample, 0);
+    output.colors.push_back(std::move(image));
+  }
+  if (targets.depth) {
+    SurfaceImage image;
+    image.is_depth = true;
+    image.depth_format = *targets.depth;
+    image.width_px = targets.width_px;
+    image.height_px = targets.height_px;
+    image.samples = samples;
+    image.words.assign(static_cast<std::size_t>(image.width_px) * image.height_px * samples, 0);
+    output.depth = std::move(image);
+  }
+
+  const int bin_count = impl.bins_x * impl.bins_y;
+  for (uint32_t band = 0; band < passes; ++band) {
+    const int32_t band_begin = static_cast<int32_t>(band * band_height_px);
+    const int32_t band_end = static_cast<int32_t>(std::min(targets.height_px, (band + 1) * band_height_px));
+    const uint32_t band_rows = static_cast<uint32_t>(band_end - band_begin);
+    // Surfaces placed consecutively from tile 0, in footprint order (colour 0..3, then depth).
+    impl.color_addressing.clear();
+    uint32_t base = 0;
+    for (std::size_t i = 0; i < footprint.surface_count; ++i) {
+      const EdramSurfaceFootprint& f = footprint.surfaces[i];
+      EdramSurface surface{base, targets.width_px, targets.msaa, f.is_64bpp, f.is_depth};
+      if (f.is_depth) {
+        impl.depth_addressing = SurfaceAddressing(surface, band_rows);
+      } else {
+        impl.color_addressing.emplace_back(surface, band_rows);
+      }
+      base += f.pitch_tiles * rows_per_band;
+    }
+    impl.band_y0 = band_begin;
+    // The model starts every band (and so every frame) from zeroed EDRAM, so that predicated tiling and a
+    // single pass give identical bytes whatever the frame clears; the console would keep stale contents.
+    std::memset(impl.edram.Data(), 0, EdramStorage::kDwords * sizeof(uint32_t));
+    const auto run_bin = [&](int bin) { impl.ExecuteBin(bin, band_begin, band_end); };
+    if (options_.threads <= 0) {
+      for (int bin = 0; bin < bin_count; ++bin) run_bin(bin);
+    } else {
+      tbb::task_arena arena(options_.threads);
+      arena.execute([&] { tbb::parallel_for(0, bin_count, run_bin); });
+    }
+    // Raw copy-out of the band (a 1-sample, no-conversion resolve of every sample).
+    const uint32_t* data = impl.edram.Data();
+    for (std::size_t t = 0; t < output.colors.size(); ++t) {
+      SurfaceImage& image = output.colors[t];
+      for (uint32_t y = static_cast<uint32_t>(band_begin); y < static_cast<uint32_t>(band_end); ++y)
+        for (uint32_t x = 0; x < image.width_px; ++x)
+          for (uint32_t s = 0; s < samples; ++s) {
+            const uint32_t a =
+                impl.color_addressing[t].DwordAddress(x, y - static_cast<uint32_t>(band_begin), s);
+            const uint32_t w = image.WordIndex(x, y, s);
+            image.words[w] = data[a];
+            if (image.words_per_sample == 2) image.words[w + 1] = data[a + 1];
+          }
+    }
+    if (output.depth) {
+      SurfaceImage& image = *output.depth;
+      for (uint32_t y = static_cast<uint32_t>(band_begin); y < static_cast<uint32_t>(band_end); ++y)
+        for (uint32_t x = 0; x < image.width_px; ++x)
+          for (uint32_t s = 0; s < samples; ++s)
+            image.words[image.WordIndex(x, y, s)] =
+                data[impl.depth_addressing.DwordAddress(x, y - static_cast<uint32_t>(band_begin), s)];
+    }
+  }
+  output.stats = impl.stats;
+  impl.commands.clear();
+  impl.in_frame = false;
+  return output;
+}
+
+}  // namespace xs::raster

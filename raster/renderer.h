@@ -1,0 +1,134 @@
+// The frame-level pipeline: bind a render-target set, record clears and draws, then execute them tile by tile
+// into EDRAM and copy the surfaces out. Owns: binning, per-tile execution, depth/stencil, predicated tiling
+// and the raw copy-out. Does not own: triangle setup (setup.h), blend arithmetic (output_merger.h), resolve
+// with conversion (resolve.h), shading (PixelShader).
+//
+// Invariants (DESIGN.md, llvmpipe's model):
+//  - one bin tile is owned by one thread while the frame executes; bins never share a pixel;
+//  - commands in a bin run in submission order;
+//  - `threads = 0` executes synchronously on the calling thread;
+//  - the bytes produced do not depend on the thread count, the bin size or the execution order of bins;
+//  - the reference mode (every fast path off: one quad at a time, late depth, generic per-sample merge)
+//  produces
+//    the same bytes as the fast path; tests compare them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/expected.h"
+#include "raster/edram_storage.h"
+#include "raster/output_merger.h"
+#include "raster/setup.h"
+#include "raster/shader.h"
+#include "raster/state.h"
+#include "xenos_formats/color_format.h"
+#include "xenos_formats/edram.h"
+#include "xenos_formats/hardware_unknowns.h"
+
+namespace xs::raster {
+
+// MSAA sample positions: [unknown] on Xenos (research xenos.md §5). Default: the Direct3D 10 standard
+// positions Xenia substitutes, mapped to the storage order of EDRAM samples (0 = top-left, 1 = bottom-left, 2
+// = top-right, 3 = bottom-right at 4x; 0 = top, 1 = bottom at 2x).
+enum class SamplePattern : uint8_t { kD3D10Standard, kCentered };
+
+struct SampleOffset {
+  int32_t x, y;  // 1/16 px from the pixel centre
+};
+std::vector<SampleOffset> SampleOffsets(MsaaSamples msaa, SamplePattern pattern);
+
+struct RendererOptions {
+  int threads = 0;  // 0: synchronous on the caller; N >= 1: N worker threads
+  int bin_tile_px = kDefaultBinTilePx;
+  bool reference = false;  // every fast path off
+  SnapSettings snap;
+  SamplePattern sample_pattern = SamplePattern::kD3D10Standard;
+  FloatBlendPolicy float_blend = FloatBlendPolicy::kRefuse;
+  XenosUnknowns unknowns;
+  uint32_t edram_tiles =
+      kEdramTileCount;  // < 2048 only in tests, to force predicated tiling on small targets
+};
+
+struct ColorTargetSetup {
+  ColorFormat format = ColorFormat::k_8_8_8_8;
+  int exp_bias = 0;  // RB_COLOR_INFO.color_exp_bias, -32..31
+};
+
+struct TargetSetup {
+  uint32_t width_px = 0, height_px = 0;
+  MsaaSamples msaa = MsaaSamples::k1x;
+  std::vector<ColorTargetSetup> colors;
+  std::optional<DepthFormat> depth;
+};
+
+enum class Topology : uint8_t { kTriangleList, kTriangleStrip };
+
+struct DrawCall {
+  Topology topology = Topology::kTriangleList;
+  uint32_t vertex_count = 0;  // non-indexed draws use vertices 0..vertex_count-1
+  std::span<const uint16_t> indices16;
+  std::span<const uint32_t> indices32;  // at most one index span is set
+  VertexStage vertex_stage;
+  int varying_count = 0;
+  const PixelShader* pixel_shader = nullptr;  // must outlive EndFrame
+  PipelineState state;
+};
+
+// A surface copied out of EDRAM: row-major, top row first, the samples of a pixel consecutive; one word per
+// sample for 32bpp formats and two (low dword first) for 64bpp.
+struct SurfaceImage {
+  bool is_depth = false;
+  ColorFormat color_format = ColorFormat::k_8_8_8_8;
+  DepthFormat depth_format = DepthFormat::kD24S8;
+  uint32_t width_px = 0, height_px = 0, samples = 1, words_per_sample = 1;
+  std::vector<uint32_t> words;
+  uint32_t WordIndex(uint32_t x, uint32_t y, uint32_t s) const {
+    return ((y * width_px + x) * samples + s) * words_per_sample;
+  }
+};
+
+struct FrameStats {
+  uint32_t passes = 1;  // predicated-tiling passes
+  uint32_t edram_tiles = 0;
+  uint64_t triangles_in = 0, triangles_setup = 0, draws = 0;
+};
+
+struct FrameOutput {
+  std::vector<SurfaceImage> colors;
+  std::optional<SurfaceImage> depth;
+  FrameStats stats;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(RendererOptions options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Starts a frame on a target set. Errors: sizes out of range, more than 4 colour targets.
+  Expected<bool> BeginFrame(const TargetSetup& targets);
+  // Clears write raw bit patterns (research xenos.md §4.4), like the resolve-clear of the hardware.
+  void ClearColor(int target, PackedPixel bits);
+  void ClearDepthStencil(uint32_t packed_bits);
+  // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndFrame.
+  // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.
+  Expected<bool> Draw(const DrawCall& draw);
+  // Executes every recorded command (in predicated-tiling bands when the set exceeds EDRAM).
+  FrameOutput EndFrame();
+
+  const RendererOptions& Options() const { return options_; }
+  const EdramStorage& Edram() const;
+
+ private:
+  struct Impl;
+  RendererOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace xs::raster

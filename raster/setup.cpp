@@ -1,0 +1,221 @@
+#include "raster/setup.h"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cmath>
+
+#include "xenos_formats/f32_bits.h"
+
+namespace xs::raster {
+namespace {
+
+constexpr int64_t FloorDiv(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+struct ClipVertex {
+  Vec4 position;
+  std::array<Vec4, kMaxVaryings> varyings;
+};
+
+struct ClipPlanes {
+  // plane p: dot((k_x, k_y, k_z, k_w), position) >= 0 is inside
+  std::array<Vec4, 6> planes;
+};
+
+float PlaneDistance(const Vec4& plane, const Vec4& p) {
+  return plane[0] * p[0] + plane[1] * p[1] + plane[2] * p[2] + plane[3] * p[3];
+}
+
+ClipPlanes MakeClipPlanes(const SetupContext& context, float vp_x, float vp_y, float vp_w, float vp_h,
+                          float offset) {
+  const float lo = -kGuardBandClipPx, hi = kGuardBandClipPx;
+  const float x_lo = ((lo - vp_x - offset) / vp_w - 0.5f) * 2.0f;
+  const float x_hi = ((hi - vp_x - offset) / vp_w - 0.5f) * 2.0f;
+  const float y_hi = (0.5f - (lo - vp_y - offset) / vp_h) * 2.0f;  // y is flipped
+  const float y_lo = (0.5f - (hi - vp_y - offset) / vp_h) * 2.0f;
+  (void)context;
+  ClipPlanes planes;
+  planes.planes[0] = {0.0f, 0.0f, 1.0f, 0.0f};   // near: z >= 0
+  planes.planes[1] = {0.0f, 0.0f, -1.0f, 1.0f};  // far: z <= w
+  planes.planes[2] = {1.0f, 0.0f, 0.0f, -x_lo};  // x >= x_lo * w
+  planes.planes[3] = {-1.0f, 0.0f, 0.0f, x_hi};  // x <= x_hi * w
+  planes.planes[4] = {0.0f, 1.0f, 0.0f, -y_lo};  // y >= y_lo * w
+  planes.planes[5] = {0.0f, -1.0f, 0.0f, y_hi};  // y <= y_hi * w
+  return planes;
+}
+
+ClipVertex Lerp(const ClipVertex& a, const ClipVertex& b, float t, int varying_count) {
+  ClipVertex out;
+  for (int c = 0; c < 4; ++c) out.position[c] = a.position[c] + t * (b.position[c] - a.position[c]);
+  for (int v = 0; v < varying_count; ++v)
+    for (int c = 0; c < 4; ++c)
+      out.varyings[v][c] = a.varyings[v][c] + t * (b.varyings[v][c] - a.varyings[v][c]);
+  return out;
+}
+
+bool Finite(const Vec4& p) {
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
+}
+
+}  // namespace
+
+int32_t SnapToGrid(float window_px, VertexQuantization quantization, VertexRounding rounding) {
+  const int32_t step = 1 << static_cast<int>(quantization);                      // in 1/16 px
+  const double scaled = static_cast<double>(window_px) * kSubpixelScale / step;  // exact: power-of-two scale
+  double rounded = 0.0;
+  switch (rounding) {
+    case VertexRounding::kTruncate:
+      rounded = std::trunc(scaled);
+      break;
+    case VertexRounding::kRound:
+      rounded = std::round(scaled);
+      break;  // half away from zero
+    case VertexRounding::kRoundToEven:
+      rounded = static_cast<double>(xs::RoundHalfToEven(scaled));
+      break;
+    case VertexRounding::kRoundToOdd: {
+      const double f = std::floor(scaled);
+      const double frac = scaled - f;
+      rounded = frac > 0.5 ? f + 1.0 : (frac < 0.5 ? f : (std::fmod(f, 2.0) != 0.0 ? f : f + 1.0));
+      break;
+    }
+  }
+  return static_cast<int32_t>(rounded) * step;
+}
+
+void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const VertexOutput& v1,
+                   const VertexOutput& v2, std::vector<TriangleSetup>& out, std::vector<float>& attributes) {
+  const PipelineState& state = *context.state;
+  if (!Finite(v0.position) || !Finite(v1.position) || !Finite(v2.position)) return;  // documented: dropped
+  const float vp_w =
+      state.viewport.width > 0.0f ? state.viewport.width : static_cast<float>(context.target_width_px);
+  const float vp_h =
+      state.viewport.height > 0.0f ? state.viewport.height : static_cast<float>(context.target_height_px);
+  const float vp_x = state.viewport.width > 0.0f ? state.viewport.x : 0.0f;
+  const float vp_y = state.viewport.height > 0.0f ? state.viewport.y : 0.0f;
+  const float center_offset = context.snap.pixel_center == PixelCenter::kD3D9 ? 0.5f : 0.0f;
+  const int varying_count = context.varying_count;
+
+  // Clip (Sutherland-Hodgman against the planes a vertex lies outside of).
+  const ClipPlanes planes = MakeClipPlanes(context, vp_x, vp_y, vp_w, vp_h, center_offset);
+  std::array<ClipVertex, 12> polygon_a, polygon_b;
+  int count = 3;
+  const VertexOutput* input[3] = {&v0, &v1, &v2};
+  uint32_t outside_any = 0;
+  for (int i = 0; i < 3; ++i) {
+    polygon_a[i].position = input[i]->position;
+    for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i]->varyings[v];
+    for (int p = 0; p < 6; ++p)
+      if (!(PlaneDistance(planes.planes[p], input[i]->position) >= 0.0f)) outside_any |= 1u << p;
+  }
+  ClipVertex* current = polygon_a.data();
+  ClipVertex* next = polygon_b.data();
+  for (int p = 0; p < 6 && count >= 3; ++p) {
+    if ((outside_any & (1u << p)) == 0) continue;
+    int next_count = 0;
+    for (int i = 0; i < count; ++i) {
+      const ClipVertex& a = current[i];
+      const ClipVertex& b = current[(i + 1) % count];
+      const float da = PlaneDistance(planes.planes[p], a.position);
+      const float db = PlaneDistance(planes.planes[p], b.position);
+      if (da >= 0.0f) next[next_count++] = a;
+      if ((da >= 0.0f) != (db >= 0.0f)) next[next_count++] = Lerp(a, b, da / (da - db), varying_count);
+    }
+    std::swap(current, next);
+    count = next_count;
+  }
+  if (count < 3) return;
+
+  // Project, map to the window, snap.
+  struct Projected {
+    int64_t x, y;
+    float z, inv_w;
+  };
+  std::array<Projected, 12> projected;
+  for (int i = 0; i < count; ++i) {
+    const Vec4& p = current[i].position;
+    if (!(p[3] > 0.0f)) return;  // only a degenerate input reaches w <= 0 inside the clip volume
+    const float inv_w = 1.0f / p[3];
+    const float ndc_x = p[0] * inv_w, ndc_y = p[1] * inv_w, ndc_z = p[2] * inv_w;
+    const float win_x = vp_x + (ndc_x * 0.5f + 0.5f) * vp_w + center_offset;
+    const float win_y = vp_y + (0.5f - ndc_y * 0.5f) * vp_h + center_offset;
+    projected[i].x = SnapToGrid(win_x, context.snap.quantization, context.snap.rounding);
+    projected[i].y = SnapToGrid(win_y, context.snap.quantization, context.snap.rounding);
+    projected[i].z = state.viewport.min_z + ndc_z * (state.viewport.max_z - state.viewport.min_z);
+    projected[i].inv_w = inv_w;
+  }
+
+  // Scissor and target rectangle.
+  int32_t clip_x0 = 0, clip_y0 = 0;
+  int32_t clip_x1 = static_cast<int32_t>(context.target_width_px);
+  int32_t clip_y1 = static_cast<int32_t>(context.target_height_px);
+  if (state.scissor.enable) {
+    clip_x0 = std::max(clip_x0, state.scissor.x0);
+    clip_y0 = std::max(clip_y0, state.scissor.y0);
+    clip_x1 = std::min(clip_x1, state.scissor.x1);
+    clip_y1 = std::min(clip_y1, state.scissor.y1);
+  }
+  if (clip_x0 >= clip_x1 || clip_y0 >= clip_y1) return;
+
+  for (int fan = 1; fan + 1 < count; ++fan) {
+    int index[3] = {0, fan, fan + 1};
+    const auto area_of = [&](const int* idx) {
+      const Projected &p0 = projected[idx[0]], &p1 = projected[idx[1]], &p2 = projected[idx[2]];
+      return (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x);
+    };
+    int64_t area2 = area_of(index);
+    if (area2 == 0) continue;
+    const bool clockwise = area2 > 0;  // y down: positive signed area is clockwise on screen
+    if ((state.cull == CullMode::kCw && clockwise) || (state.cull == CullMode::kCcw && !clockwise)) continue;
+    if (!clockwise) {
+      std::swap(index[1], index[2]);
+      area2 = -area2;
+    }
+    TriangleSetup tri;
+    tri.front_facing = clockwise != state.front_counter_clockwise;
+    tri.area2 = area2;
+    tri.inv_area2 = 1.0f / static_cast<float>(area2);
+    int64_t min_x = INT64_MAX, min_y = INT64_MAX, max_x = INT64_MIN, max_y = INT64_MIN;
+    for (int e = 0; e < 3; ++e) {
+      const Projected& a = projected[index[(e + 1) % 3]];
+      const Projected& b = projected[index[(e + 2) % 3]];
+      const int64_t dx = b.x - a.x, dy = b.y - a.y;
+      tri.a[e] = -dy;
+      tri.b[e] = dx;
+      tri.c[e] = dy * a.x - dx * a.y;
+      tri.bias[e] = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : -1;
+      const Projected& p = projected[index[e]];
+      min_x = std::min(min_x, p.x);
+      min_y = std::min(min_y, p.y);
+      max_x = std::max(max_x, p.x);
+      max_y = std::max(max_y, p.y);
+    }
+    // Pixels whose samples (offsets within [-8, 8) of 1/16 px around the centre) can be covered.
+    tri.x0_px = static_cast<int32_t>(std::max<int64_t>(FloorDiv(min_x, kSubpixelScale), clip_x0));
+    tri.y0_px = static_cast<int32_t>(std::max<int64_t>(FloorDiv(min_y, kSubpixelScale), clip_y0));
+    tri.x1_px = static_cast<int32_t>(std::min<int64_t>(FloorDiv(max_x, kSubpixelScale) + 1, clip_x1));
+    tri.y1_px = static_cast<int32_t>(std::min<int64_t>(FloorDiv(max_y, kSubpixelScale) + 1, clip_y1));
+    if (tri.x0_px >= tri.x1_px || tri.y0_px >= tri.y1_px) continue;
+    const Projected &p0 = projected[index[0]], &p1 = projected[index[1]], &p2 = projected[index[2]];
+    tri.z[0] = p0.z;
+    tri.z[1] = p1.z - p0.z;
+    tri.z[2] = p2.z - p0.z;
+    tri.inv_w[0] = p0.inv_w;
+    tri.inv_w[1] = p1.inv_w - p0.inv_w;
+    tri.inv_w[2] = p2.inv_w - p0.inv_w;
+    tri.attr_offset = static_cast<uint32_t>(attributes.size());
+    for (int v = 0; v < varying_count; ++v) {
+      for (int c = 0; c < 4; ++c) {
+        const float g0 = current[index[0]].varyings[v][c] * p0.inv_w;
+        const float g1 = current[index[1]].varyings[v][c] * p1.inv_w;
+        const float g2 = current[index[2]].varyings[v][c] * p2.inv_w;
+        attributes.push_back(g0);
+        attributes.push_back(g1 - g0);
+        attributes.push_back(g2 - g0);
+      }
+    }
+    out.push_back(tri);
+  }
+}
+
+}  // namespace xs::raster

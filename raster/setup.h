@@ -1,0 +1,58 @@
+// Triangle setup: clip in homogeneous space (near z = 0, far z = w, the guard band), perspective divide,
+// viewport with the Xenos pixel-centre rule, snap to the sub-pixel grid, cull, and the integer edge equations
+// with the top-left fill rule. Owns: those steps and the per-triangle data execution reads. Does not own:
+// binning or pixels (renderer.cpp).
+//
+// Conventions: window coordinates in px with y down; pixel (i, j) covers [i, i+1) x [j, j+1) and its centre
+// is (i + 0.5, j + 0.5). Fixed-point coordinates are in 1/16 px. Edge i is opposite vertex i and
+//   E_i(X, Y) = A_i * X + B_i * Y + C_i   (int64, X and Y in 1/16 px),  E_0 + E_1 + E_2 = twice the area > 0,
+// so E_i / (2 area) is vertex i's screen-space barycentric weight. A sample is covered when every
+// E_i + bias_i >= 0, with bias_i = 0 on top and left edges and -1 elsewhere (Direct3D's top-left rule, which
+// Xenia assumes for Xenos, research xenos.md §5).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/limits.h"
+#include "raster/shader.h"
+#include "raster/state.h"
+
+namespace xs::raster {
+
+struct SnapSettings {
+  PixelCenter pixel_center = PixelCenter::kD3D9;
+  VertexQuantization quantization = VertexQuantization::k1_16;
+  VertexRounding rounding = VertexRounding::kRoundToEven;
+};
+
+// Window coordinate (px) -> fixed point (1/16 px) on the quantisation grid with the rounding mode.
+int32_t SnapToGrid(float window_px, VertexQuantization quantization, VertexRounding rounding);
+
+// The data execution needs for one triangle.
+struct TriangleSetup {
+  int64_t a[3], b[3], c[3];  // edge equations (see header comment)
+  int32_t bias[3];           // 0 or -1: the fill rule
+  int64_t area2;             // twice the area in (1/16 px)^2, > 0
+  float inv_area2;           // 1 / float(area2)
+  int32_t x0_px, y0_px, x1_px,
+      y1_px;  // pixel bounding box [x0, x1) x [y0, y1), clipped to target and scissor
+  bool front_facing;
+  // Interpolation planes, value(b1, b2) = v0 + b1 * d1 + b2 * d2 with b_i the barycentrics:
+  float z[3];            // z (viewport-mapped): z0, z1 - z0, z2 - z0 (screen-linear)
+  float inv_w[3];        // 1/w planes
+  uint32_t attr_offset;  // into the draw's attribute array: varying_count * 4 * 3 floats (v/w planes)
+};
+
+struct SetupContext {
+  uint32_t target_width_px = 0, target_height_px = 0;
+  SnapSettings snap;
+  const PipelineState* state = nullptr;
+  int varying_count = 0;
+};
+
+// Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`.
+void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const VertexOutput& v1,
+                   const VertexOutput& v2, std::vector<TriangleSetup>& out, std::vector<float>& attributes);
+
+}  // namespace xs::raster

@@ -1,0 +1,58 @@
+// Helpers shared by the raster tests: draws from screen-space triangles and byte comparisons of frames.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "raster/renderer.h"
+
+namespace xs::raster::test {
+
+// A vertex given in window pixels (x right, y down) with z in [0, 1] and w = 1, plus varying 0.
+struct ScreenVertex {
+  float x_px, y_px, z = 0.5f;
+  Vec4 color = {1.0f, 1.0f, 1.0f, 1.0f};
+};
+
+// Clip-space position of a window position for a target of the given size, for the D3D9 pixel-centre rule
+// (window x = (ndc_x * 0.5 + 0.5) * W + 0.5).
+inline Vec4 ClipFromWindow(float x_px, float y_px, float z, uint32_t width, uint32_t height) {
+  const float ndc_x = ((x_px - 0.5f) / static_cast<float>(width) - 0.5f) * 2.0f;
+  const float ndc_y = (0.5f - (y_px - 0.5f) / static_cast<float>(height)) * 2.0f;
+  return {ndc_x, ndc_y, z, 1.0f};
+}
+
+struct TriangleSoup {
+  std::vector<ScreenVertex> vertices;  // three per triangle
+};
+
+inline DrawCall MakeDraw(const TriangleSoup& soup, uint32_t width, uint32_t height, const PixelShader* shader,
+                         PipelineState state = {}) {
+  DrawCall draw;
+  draw.topology = Topology::kTriangleList;
+  draw.vertex_count = static_cast<uint32_t>(soup.vertices.size());
+  const std::vector<ScreenVertex>* vertices = &soup.vertices;
+  draw.vertex_stage = [vertices, width, height](uint32_t i, VertexOutput& out) {
+    const ScreenVertex& v = (*vertices)[i];
+    out.position = ClipFromWindow(v.x_px, v.y_px, v.z, width, height);
+    out.varyings[0] = v.color;
+  };
+  draw.varying_count = 1;
+  draw.pixel_shader = shader;
+  draw.state = state;
+  return draw;
+}
+
+inline TargetSetup SingleTarget(uint32_t width, uint32_t height, ColorFormat format,
+                                MsaaSamples msaa = MsaaSamples::k1x, std::optional<DepthFormat> depth = {}) {
+  TargetSetup setup;
+  setup.width_px = width;
+  setup.height_px = height;
+  setup.msaa = msaa;
+  setup.colors.push_back({format, 0});
+  setup.depth = depth;
+  return setup;
+}
+
+}  // namespace xs::raster::test
