@@ -10,5 +10,6 @@ namespace xs::cli {
 void AddFormatsCommand(CLI::App& app, int& exit_code);
 void AddEncodeDecodeCommands(CLI::App& app, int& exit_code);
 void AddEdramCommand(CLI::App& app, int& exit_code);
+void AddBenchCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

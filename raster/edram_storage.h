@@ -39,6 +39,27 @@ class SurfaceAddressing {
   }
   bool Is64bpp() const { return is_64bpp_; }
 
+  // The addresses of sample `sample` of the 4x4 block at (x_px, y_px), in the shader's lane order
+  // (shader.h LaneX/LaneY). Pixels outside the surface get unspecified addresses and must not be used.
+  void BlockAddresses(uint32_t x_px, uint32_t y_px, uint32_t sample, uint32_t out[16]) const {
+    uint32_t rows[4], columns[4];
+    const uint32_t sample_rows = static_cast<uint32_t>(row_.size()),
+                   sample_columns = static_cast<uint32_t>(column_.size());
+    for (uint32_t i = 0; i < 4; ++i) {
+      const uint32_t sy = (y_px + i) * scale_y_ + (sample & 1u),
+                     sx = (x_px + i) * scale_x_ + ((sample >> 1) & 1u);
+      rows[i] = sy < sample_rows ? row_[sy] : 0u;
+      columns[i] = sx < sample_columns ? column_[sx] : 0u;
+    }
+    for (int lane = 0; lane < 16; ++lane) {
+      const int lx = ((lane >> 2) & 1) * 2 + (lane & 1), ly = ((lane >> 3) & 1) * 2 + ((lane >> 1) & 1);
+      uint32_t address = base_dwords_ + rows[ly] + columns[lx];
+      address -= address >= EdramStorage::kDwords ? EdramStorage::kDwords : 0u;
+      address -= address >= EdramStorage::kDwords ? EdramStorage::kDwords : 0u;
+      out[lane] = address;
+    }
+  }
+
  private:
   uint32_t base_dwords_ = 0;
   uint32_t scale_x_ = 1, scale_y_ = 1;

@@ -76,3 +76,117 @@ PackedPixel OutputMergeSample(ColorFormat format, const BlendState& blend, int c
 }
 
 }  // namespace xs::raster
+
+namespace xs::raster {
+
+void EncodeBlock(ColorFormat format, const BlockColor& color, uint32_t lo[kBlockLanes],
+                 uint32_t hi[kBlockLanes], const XenosUnknowns& unknowns) {
+  const ColorFormatTraits& traits = Traits(format);
+  for (int lane = 0; lane < kBlockLanes; ++lane) lo[lane] = hi[lane] = 0;
+  for (int c = 0; c < 4; ++c) {
+    const ChannelLayout& ch = traits.channels[c];
+    if (ch.kind == ChannelKind::kNone) continue;
+    float v[kBlockLanes];
+    for (int lane = 0; lane < kBlockLanes; ++lane) v[lane] = color[c][lane];
+    if (unknowns.nan_policy == NanPolicy::kFormatMax && ch.kind != ChannelKind::kFloat32) {
+      for (int lane = 0; lane < kBlockLanes; ++lane)
+        if (F32IsNan(v[lane])) v[lane] = F32FromBits(kF32PositiveInfinityBits);
+    }
+    uint32_t code[kBlockLanes] = {};
+    const int bits = ch.bits;
+    switch (ch.kind) {
+      case ChannelKind::kNone:
+        break;
+      case ChannelKind::kUnorm:
+        for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = EncodeUnormF32MulAddTrunc(v[lane], bits);
+        break;
+      case ChannelKind::kPwlGamma8:
+        for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = EncodeLinearToPwlGammaF32(v[lane]);
+        break;
+      case ChannelKind::kFloat7e3:
+        if (unknowns.float7e3_rounding == Float7e3Rounding::kExactRne) {
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            code[lane] = Float7e3::EncodeExactRne(v[lane]).Bits();
+        } else {
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            code[lane] = Float7e3::EncodeXeniaShiftThenRne(v[lane]).Bits();
+        }
+        break;
+      case ChannelKind::kFixed16:
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          code[lane] = Fixed16::EncodeRoundHalfAway(v[lane]).Bits();
+        break;
+      case ChannelKind::kXenosHalf:
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          code[lane] = XenosHalf::Encode(v[lane], unknowns.fp16_range, unknowns.fp16_rounding).Bits();
+        break;
+      case ChannelKind::kFloat32:
+        for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = F32Bits(v[lane]);
+        break;
+    }
+    const uint32_t mask = ChannelMask(bits);
+    uint32_t* word = ch.word == 0 ? lo : hi;
+    for (int lane = 0; lane < kBlockLanes; ++lane) word[lane] |= (code[lane] & mask) << ch.shift;
+  }
+}
+
+void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
+                 BlockColor& out) {
+  const ColorFormatTraits& traits = Traits(format);
+  for (int c = 0; c < 4; ++c) {
+    const ChannelLayout& ch = traits.channels[c];
+    if (ch.kind == ChannelKind::kNone) {
+      for (int lane = 0; lane < kBlockLanes; ++lane) out[c][lane] = c == 3 ? 1.0f : 0.0f;
+      continue;
+    }
+    const uint32_t* word = ch.word == 0 ? lo : hi;
+    const uint32_t mask = ChannelMask(ch.bits);
+    if (ch.kind == ChannelKind::kPwlGamma8) {
+      for (int lane = 0; lane < kBlockLanes; ++lane)
+        out[c][lane] = DecodePwlGammaToLinearF32((word[lane] >> ch.shift) & mask);
+      continue;
+    }
+    for (int lane = 0; lane < kBlockLanes; ++lane)
+      out[c][lane] = DecodeChannel(ch.kind, ch.bits, (word[lane] >> ch.shift) & mask);
+  }
+}
+
+void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst_in,
+                const Float4& constant_in) {
+  const ColorFormatTraits& traits = Traits(format);
+  const BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
+  const BlendClamp alpha_clamp = BlendClampFor(
+      traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
+  BlockColor s, d;
+  Float4 k = constant_in;
+  for (int c = 0; c < 4; ++c) {
+    const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
+    for (int lane = 0; lane < kBlockLanes; ++lane) {
+      s[c][lane] = cl.clamp_inputs ? Clamp(src[c][lane], cl.input_min, cl.input_max) : src[c][lane];
+      d[c][lane] = cl.clamp_inputs ? Clamp(dst_in[c][lane], cl.input_min, cl.input_max) : dst_in[c][lane];
+    }
+    if (cl.clamp_inputs) k[c] = Clamp(k[c], cl.input_min, cl.input_max);
+  }
+  for (int c = 0; c < 4; ++c) {
+    const bool is_alpha = c == 3;
+    const BlendClamp& own = is_alpha ? alpha_clamp : clamp;
+    const BlendFactor sf_kind = is_alpha ? blend.src_alpha : blend.src_color;
+    const BlendFactor df_kind = is_alpha ? blend.dst_alpha : blend.dst_color;
+    const BlendOp op = is_alpha ? blend.alpha_op : blend.color_op;
+    for (int lane = 0; lane < kBlockLanes; ++lane) {
+      const Float4 sl = {s[0][lane], s[1][lane], s[2][lane], s[3][lane]};
+      const Float4 dl = {d[0][lane], d[1][lane], d[2][lane], d[3][lane]};
+      float sf = BlendFactorValue(sf_kind, c, sl, dl, k);
+      float df = BlendFactorValue(df_kind, c, sl, dl, k);
+      if (own.clamp_inputs) {
+        sf = Clamp(sf, own.input_min, own.input_max);
+        df = Clamp(df, own.input_min, own.input_max);
+      }
+      float result = BlendEquation(op, sl[c], sf, dl[c], df);
+      if (own.clamp_result) result = Clamp(result, own.result_min, own.result_max);
+      src[c][lane] = result;
+    }
+  }
+}
+
+}  // namespace xs::raster

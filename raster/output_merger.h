@@ -128,3 +128,19 @@ PackedPixel OutputMergeSample(ColorFormat format, const BlendState& blend, int c
 inline float ExpBiasScale(int bias) { return std::ldexp(1.0f, bias); }
 
 }  // namespace xs::raster
+
+namespace xs::raster {
+
+// Structure-of-arrays forms of the same rules for a block of 16 lanes (the fast path). Each lane's result is
+// bit-identical to the per-pixel functions above (same operations in the same order); tests compare them.
+using BlockColor = float[4][kBlockLanes];
+
+void EncodeBlock(ColorFormat format, const BlockColor& color, uint32_t lo[kBlockLanes],
+                 uint32_t hi[kBlockLanes], const XenosUnknowns& unknowns);
+void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
+                 BlockColor& out);
+// src <- blend(src, dst) for every lane.
+void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
+                const Float4& constant);
+
+}  // namespace xs::raster

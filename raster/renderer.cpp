@@ -4,7 +4,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <cstring>
 #include <variant>
 
 #include "xenos_formats/depth_stencil.h"
@@ -37,6 +36,7 @@ struct DrawRecord {
   int varying_count = 0;
   int color_outputs = 0;
   bool early_z = false;
+  bool needs_z = false;  // depth/stencil work or a shader that writes depth
   std::vector<TriangleSetup> triangles;
   std::vector<float> attributes;
   std::vector<std::vector<uint32_t>> bins;
@@ -126,6 +126,7 @@ struct Renderer::Impl {
   uint32_t samples = 1;
   int bins_x = 0, bins_y = 0;
   FrameStats stats;
+  std::unique_ptr<tbb::task_arena> arena;
 
   // Per band:
   std::vector<SurfaceAddressing> color_addressing;
@@ -189,7 +190,11 @@ struct Renderer::Impl {
     const int step = options.reference ? 2 : kBlockSizePx;
     for (int32_t by = y0 & ~(step - 1); by < y1; by += step) {
       for (int32_t bx = x0 & ~(step - 1); bx < x1; bx += step) {
-        DrawBlock(draw, tri, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
+        if (options.reference) {
+          DrawBlock(draw, tri, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
+        } else {
+          DrawBlockFast(draw, tri, Rect{x0, y0, x1, y1}, bx, by, in, out);
+        }
       }
     }
   }
@@ -354,6 +359,222 @@ struct Renderer::Impl {
     }
   }
 
+  // The fast path for one 4x4 block: block-level trivial accept/reject, incremental edge stepping, inputs
+  // only as the draw needs them, and the structure-of-arrays encode/blend of output_merger.h.
+  void DrawBlockFast(const DrawRecord& draw, const TriangleSetup& tri, const Rect& r, int32_t bx, int32_t by,
+                     PixelInputs& in, PixelOutputs& out) {
+    // Samples of the block lie in [16 bx, 16 bx + 63] x [16 by, 16 by + 63] (offsets within [-8, 7]).
+    const int64_t x_lo = int64_t{bx} * kSubpixelScale, y_lo = int64_t{by} * kSubpixelScale;
+    const int64_t span = kBlockSizePx * kSubpixelScale - 1;
+    bool full = true;
+    for (int e = 0; e < 3; ++e) {
+      const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
+      const int64_t da = tri.a[e] * span, db = tri.b[e] * span;
+      const int64_t min_v = base + std::min<int64_t>(da, 0) + std::min<int64_t>(db, 0);
+      const int64_t max_v = base + std::max<int64_t>(da, 0) + std::max<int64_t>(db, 0);
+      if (max_v < 0) return;
+      if (min_v < 0) full = false;
+    }
+    uint32_t valid = 0xFFFFu;
+    if (bx < r.x0 || by < r.y0 || bx + kBlockSizePx > r.x1 || by + kBlockSizePx > r.y1) {
+      valid = 0;
+      for (int lane = 0; lane < kBlockLanes; ++lane) {
+        const int32_t px = bx + LaneX(lane), py = by + LaneY(lane);
+        if (px >= r.x0 && px < r.x1 && py >= r.y0 && py < r.y1) valid |= 1u << lane;
+      }
+    }
+    uint32_t sample_mask[kMaxSamples];
+    int64_t e_center[3][kBlockLanes];
+    const int64_t cx0 = x_lo + kSubpixelScale / 2, cy0 = y_lo + kSubpixelScale / 2;
+    const bool need_bary = draw.varying_count > 0 || draw.needs_z;
+    if (need_bary || !full) {
+      for (int e = 0; e < 3; ++e) {
+        const int64_t base = tri.a[e] * cx0 + tri.b[e] * cy0 + tri.c[e];
+        const int64_t step_x = tri.a[e] * kSubpixelScale, step_y = tri.b[e] * kSubpixelScale;
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          e_center[e][lane] = base + step_x * LaneX(lane) + step_y * LaneY(lane);
+      }
+    }
+    if (full) {
+      for (uint32_t s = 0; s < samples; ++s) sample_mask[s] = valid;
+    } else {
+      for (uint32_t s = 0; s < samples; ++s) {
+        uint32_t m = 0;
+        const int64_t ox = sample_offsets[s].x, oy = sample_offsets[s].y;
+        for (int lane = 0; lane < kBlockLanes; ++lane) {
+          bool covered = true;
+          for (int e = 0; e < 3; ++e)
+            covered &= e_center[e][lane] + tri.a[e] * ox + tri.b[e] * oy + tri.bias[e] >= 0;
+          m |= static_cast<uint32_t>(covered) << lane;
+        }
+        sample_mask[s] = m & valid;
+      }
+    }
+    uint32_t pixel_mask = 0;
+    for (uint32_t s = 0; s < samples; ++s) pixel_mask |= sample_mask[s];
+    if (pixel_mask == 0) return;
+
+    const auto sample_z = [&](int lane, uint32_t s) {
+      const int64_t ox = sample_offsets[s].x, oy = sample_offsets[s].y;
+      const float b1 = static_cast<float>(e_center[1][lane] + tri.a[1] * ox + tri.b[1] * oy) * tri.inv_area2;
+      const float b2 = static_cast<float>(e_center[2][lane] + tri.a[2] * ox + tri.b[2] * oy) * tri.inv_area2;
+      return tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
+    };
+    const bool has_depth_work =
+        targets.depth && (draw.state.depth_stencil.depth_test || draw.state.depth_stencil.stencil_test);
+    if (draw.early_z && has_depth_work) {
+      pixel_mask = 0;
+      for (uint32_t s = 0; s < samples; ++s) {
+        for (int lane = 0; lane < kBlockLanes; ++lane) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          if (!DepthStencilSample(draw, tri, static_cast<uint32_t>(bx + LaneX(lane)),
+                                  static_cast<uint32_t>(by + LaneY(lane)), s, sample_z(lane, s)))
+            sample_mask[s] &= ~(1u << lane);
+        }
+        pixel_mask |= sample_mask[s];
+      }
+      if (pixel_mask == 0) return;
+    }
+
+    in.varying_count = draw.varying_count;
+    in.live_mask = pixel_mask;
+    in.front_facing = tri.front_facing;
+    for (int lane = 0; lane < kBlockLanes; ++lane) {
+      in.x_px[lane] = static_cast<float>(bx + LaneX(lane)) + 0.5f;
+      in.y_px[lane] = static_cast<float>(by + LaneY(lane)) + 0.5f;
+    }
+    if (need_bary) {
+      float b1[kBlockLanes], b2[kBlockLanes];
+      for (int lane = 0; lane < kBlockLanes; ++lane) {
+        b1[lane] = static_cast<float>(e_center[1][lane]) * tri.inv_area2;
+        b2[lane] = static_cast<float>(e_center[2][lane]) * tri.inv_area2;
+        in.z[lane] = tri.z[0] + b1[lane] * tri.z[1] + b2[lane] * tri.z[2];
+      }
+      if (draw.varying_count > 0) {
+        const bool centroid_any = draw.state.centroid_mask != 0 && samples > 1;
+        float w[kBlockLanes], cb1[kBlockLanes], cb2[kBlockLanes], cw[kBlockLanes];
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          w[lane] = 1.0f / (tri.inv_w[0] + b1[lane] * tri.inv_w[1] + b2[lane] * tri.inv_w[2]);
+        if (centroid_any) {
+          for (int lane = 0; lane < kBlockLanes; ++lane) {
+            cb1[lane] = b1[lane], cb2[lane] = b2[lane], cw[lane] = w[lane];
+            bool all = true;
+            int first = -1;
+            for (uint32_t s = 0; s < samples; ++s) {
+              const bool c = (sample_mask[s] >> lane) & 1u;
+              all &= c;
+              if (c && first < 0) first = static_cast<int>(s);
+            }
+            if (!all && first >= 0) {
+              const int64_t ox = sample_offsets[first].x, oy = sample_offsets[first].y;
+              cb1[lane] =
+                  static_cast<float>(e_center[1][lane] + tri.a[1] * ox + tri.b[1] * oy) * tri.inv_area2;
+              cb2[lane] =
+                  static_cast<float>(e_center[2][lane] + tri.a[2] * ox + tri.b[2] * oy) * tri.inv_area2;
+              if (cb1[lane] != b1[lane] || cb2[lane] != b2[lane])
+                cw[lane] = 1.0f / (tri.inv_w[0] + cb1[lane] * tri.inv_w[1] + cb2[lane] * tri.inv_w[2]);
+            }
+          }
+        }
+        const float* planes = draw.attributes.data() + tri.attr_offset;
+        for (int v = 0; v < draw.varying_count; ++v) {
+          const bool centroid = centroid_any && ((draw.state.centroid_mask >> v) & 1u);
+          const float* u1 = centroid ? cb1 : b1;
+          const float* u2 = centroid ? cb2 : b2;
+          const float* ww = centroid ? cw : w;
+          for (int c = 0; c < 4; ++c) {
+            const float p0 = planes[v * 12 + c * 3], p1 = planes[v * 12 + c * 3 + 1],
+                        p2 = planes[v * 12 + c * 3 + 2];
+            float* dst = in.varyings[v][c];
+            for (int lane = 0; lane < kBlockLanes; ++lane)
+              dst[lane] = (p0 + u1[lane] * p1 + u2[lane] * p2) * ww[lane];
+          }
+        }
+      }
+    }
+    out.discard_mask = 0;
+    draw.shader->Shade(in, out);
+
+    uint32_t keep = pixel_mask & ~out.discard_mask;
+    if (draw.state.alpha_test.enable) {
+      for (int lane = 0; lane < kBlockLanes; ++lane)
+        if (!CompareFloat(draw.state.alpha_test.func, out.color[0][3][lane], draw.state.alpha_test.ref))
+          keep &= ~(1u << lane);
+    }
+    for (uint32_t s = 0; s < samples; ++s) sample_mask[s] &= keep;
+    if (!draw.early_z && has_depth_work) {
+      for (uint32_t s = 0; s < samples; ++s) {
+        for (int lane = 0; lane < kBlockLanes; ++lane) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          const float z = draw.shader->WritesDepth() ? out.depth[lane] : sample_z(lane, s);
+          if (!DepthStencilSample(draw, tri, static_cast<uint32_t>(bx + LaneX(lane)),
+                                  static_cast<uint32_t>(by + LaneY(lane)), s, z))
+            sample_mask[s] &= ~(1u << lane);
+        }
+      }
+    }
+
+    uint32_t* data = edram.Data();
+    const Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
+                             draw.state.blend_constant[2], draw.state.blend_constant[3]};
+    const int target_count = std::min<int>(draw.color_outputs, static_cast<int>(targets.colors.size()));
+    for (int t = 0; t < target_count; ++t) {
+      const ColorTargetSetup& target = targets.colors[t];
+      const BlendState& blend = draw.state.blend[t];
+      if ((blend.write_mask & 0xF) == 0) continue;
+      const SurfaceAddressing& addressing = color_addressing[t];
+      const bool wide = addressing.Is64bpp();
+      BlockColor& src =
+          out.color[t];  // the exponent bias is applied in place: the shader's output is consumed
+      if (target.exp_bias != 0) {
+        const float scale = ExpBiasScale(target.exp_bias);
+        for (int c = 0; c < 4; ++c)
+          for (int lane = 0; lane < kBlockLanes; ++lane) src[c][lane] *= scale;
+      }
+      const bool plain = !blend.enable && (blend.write_mask & 0xF) == 0xF;
+      uint32_t lo[kBlockLanes], hi[kBlockLanes];
+      if (plain) EncodeBlock(target.format, src, lo, hi, options.unknowns);
+      for (uint32_t s = 0; s < samples; ++s) {
+        const uint32_t m = sample_mask[s];
+        if (m == 0) continue;
+        uint32_t address[kBlockLanes];
+        addressing.BlockAddresses(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band_y0), s, address);
+        if (!plain) {
+          uint32_t old_lo[kBlockLanes] = {}, old_hi[kBlockLanes] = {};
+          for (int lane = 0; lane < kBlockLanes; ++lane) {
+            if (!((m >> lane) & 1u)) continue;
+            old_lo[lane] = data[address[lane]];
+            if (wide) old_hi[lane] = data[address[lane] + 1];
+          }
+          BlockColor blended;
+          for (int c = 0; c < 4; ++c)
+            for (int lane = 0; lane < kBlockLanes; ++lane) blended[c][lane] = src[c][lane];
+          if (blend.enable) {
+            if (options.unknowns.quantize_source_before_blend) {
+              uint32_t qlo[kBlockLanes], qhi[kBlockLanes];
+              EncodeBlock(target.format, blended, qlo, qhi, options.unknowns);
+              DecodeBlock(target.format, qlo, qhi, blended);
+            }
+            BlockColor dst;
+            DecodeBlock(target.format, old_lo, old_hi, dst);
+            BlendBlock(target.format, blend, blended, dst, constant);
+          }
+          EncodeBlock(target.format, blended, lo, hi, options.unknowns);
+          for (int lane = 0; lane < kBlockLanes; ++lane) {
+            const PackedPixel merged = MergeWriteMask(target.format, blend.write_mask, {lo[lane], hi[lane]},
+                                                      {old_lo[lane], old_hi[lane]});
+            lo[lane] = merged.lo, hi[lane] = merged.hi;
+          }
+        }
+        for (int lane = 0; lane < kBlockLanes; ++lane) {
+          if (!((m >> lane) & 1u)) continue;
+          data[address[lane]] = lo[lane];
+          if (wide) data[address[lane] + 1] = hi[lane];
+        }
+      }
+    }
+  }
+
   void ExecuteBin(int bin, int32_t band_begin, int32_t band_end) {
     const int bin_px = options.bin_tile_px;
     const int bxi = bin % bins_x, byi = bin / bins_x;
@@ -495,7 +716,7 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
   return true;
 }
 
-FrameOutput Renderer::EndFrame() {
+FrameOutput Renderer::EndFrame(bool copy_out) {
   Impl& impl = *impl_;
   const TargetSetup& targets = impl.targets;
   FrameOutput output;
@@ -519,7 +740,9 @@ FrameOutput Renderer::EndFrame() {
 
   // Output images.
   const uint32_t samples = impl.samples;
+  const bool allocate = copy_out || passes > 1;
   for (const ColorTargetSetup& c : targets.colors) {
+    if (!allocate) break;
     SurfaceImage image;
     image.color_format = c.format;
     image.width_px = targets.width_px;
@@ -530,7 +753,7 @@ FrameOutput Renderer::EndFrame() {
         static_cast<std::size_t>(image.width_px) * image.height_px * samples * image.words_per_sample, 0);
     output.colors.push_back(std::move(image));
   }
-  if (targets.depth) {
+  if (targets.depth && allocate) {
     SurfaceImage image;
     image.is_depth = true;
     image.depth_format = *targets.depth;
@@ -560,16 +783,14 @@ FrameOutput Renderer::EndFrame() {
       base += f.pitch_tiles * rows_per_band;
     }
     impl.band_y0 = band_begin;
-    // The model starts every band (and so every frame) from zeroed EDRAM, so that predicated tiling and a
-    // single pass give identical bytes whatever the frame clears; the console would keep stale contents.
-    std::memset(impl.edram.Data(), 0, EdramStorage::kDwords * sizeof(uint32_t));
     const auto run_bin = [&](int bin) { impl.ExecuteBin(bin, band_begin, band_end); };
     if (options_.threads <= 0) {
       for (int bin = 0; bin < bin_count; ++bin) run_bin(bin);
     } else {
-      tbb::task_arena arena(options_.threads);
-      arena.execute([&] { tbb::parallel_for(0, bin_count, run_bin); });
+      if (!impl.arena) impl.arena = std::make_unique<tbb::task_arena>(options_.threads);
+      impl.arena->execute([&] { tbb::parallel_for(0, bin_count, run_bin); });
     }
+    if (!copy_out && passes == 1) break;
     // Raw copy-out of the band (a 1-sample, no-conversion resolve of every sample).
     const uint32_t* data = impl.edram.Data();
     for (std::size_t t = 0; t < output.colors.size(); ++t) {

@@ -8,6 +8,9 @@
 //  - commands in a bin run in submission order;
 //  - `threads = 0` executes synchronously on the calling thread;
 //  - the bytes produced do not depend on the thread count, the bin size or the execution order of bins;
+//  - EDRAM is zero when a Renderer is made and keeps its contents between frames, as the console's does; so a
+//    frame rendered by predicated tiling equals the single-pass frame when it clears its targets first (as
+//    every predicated-tiling frame does: each band is cleared and resolved);
 //  - the reference mode (every fast path off: one quad at a time, late depth, generic per-sample merge)
 //  produces
 //    the same bytes as the fast path; tests compare them.
@@ -119,8 +122,10 @@ class Renderer {
   // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndFrame.
   // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.
   Expected<bool> Draw(const DrawCall& draw);
-  // Executes every recorded command (in predicated-tiling bands when the set exceeds EDRAM).
-  FrameOutput EndFrame();
+  // Executes every recorded command (in predicated-tiling bands when the set exceeds EDRAM) and, unless
+  // `copy_out` is false, copies the surfaces out of EDRAM. Without copy-out a single-pass frame's pixels stay
+  // in EDRAM (Edram()), as on the console before a resolve; predicated tiling always copies each band out.
+  FrameOutput EndFrame(bool copy_out = true);
 
   const RendererOptions& Options() const { return options_; }
   const EdramStorage& Edram() const;

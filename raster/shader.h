@@ -58,6 +58,8 @@ class PixelShader {
   virtual void Shade(const PixelInputs& in, PixelOutputs& out) const = 0;
   virtual bool WritesDepth() const { return false; }
   virtual bool MayDiscard() const { return false; }
+  // Whether Shade reads PixelInputs::z (the fast path skips interpolating it otherwise).
+  virtual bool ReadsDepth() const { return false; }
   // Number of colour targets the shader writes (the rest of a bound target set is left untouched).
   virtual int ColorOutputs() const { return 1; }
 };

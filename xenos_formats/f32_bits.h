@@ -22,9 +22,9 @@ constexpr bool F32SignBit(float value) { return (F32Bits(value) & kF32SignBit) !
 // Written with `x > lo` rather than std::max so that neither NaN nor -0.0 can slip through
 // (research xenos.md §1.3: std::max(-0.0f, 0.0f) returns -0.0, which 7e3 would encode as 2.0).
 constexpr float ClampNanToLow(float value, float lo, float hi) {
-  if (!(value > lo)) return lo;
-  if (value > hi) return hi;
-  return value;
+  // Written so that it compiles to MAXSS/MINSS (whose NaN rule is exactly "return the second operand").
+  const float at_least_lo = value > lo ? value : lo;
+  return at_least_lo < hi ? at_least_lo : hi;
 }
 
 // Saturate to [0, 1]: NaN and every value <= 0 (including -0.0) give +0.0.

@@ -20,7 +20,8 @@ constexpr uint32_t UnormMaxCode(int bits) { return (uint32_t{1} << bits) - 1u; }
 constexpr uint32_t EncodeUnormF32MulAddTrunc(float value, int bits) {
   const float scale = static_cast<float>(UnormMaxCode(bits));
   const float scaled = SaturateNanToZero(value) * scale;
-  return static_cast<uint32_t>(scaled + 0.5f);
+  // scaled + 0.5 is in [0.5, 2^24]: the signed conversion (CVTTPS2DQ) truncates identically and vectorises.
+  return static_cast<uint32_t>(static_cast<int32_t>(scaled + 0.5f));
 }
 
 // n / (2^n - 1) as one correctly rounded binary32 division (both operands are exact integers). For 8 and

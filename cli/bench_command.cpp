@@ -1,0 +1,105 @@
+// `xenoscope bench`: the shared workloads of ../shared/bench/WORKLOADS.md, one `case=... value=... unit=...`
+// line per case. Each case: 3 warm-up frames, then `--reps` repetitions of at least `--seconds` each; the
+// median is printed. Timings belong in docs/benchmarks.md, never in tests.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/bench_workloads.h"
+#include "cli/commands.h"
+
+namespace xs::cli {
+namespace {
+
+struct BenchOptions {
+  double seconds = 1.0;
+  int reps = 3;
+  int threads = 2;
+  std::string only;
+  bool list = false;
+  bool copy_out = false;
+};
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+int RunBench(const BenchOptions& options) {
+  const std::vector<BenchCase> cases = AllBenchCases();
+  if (options.list) {
+    for (const BenchCase& c : cases) std::printf("%s\n", c.name.c_str());
+    return 0;
+  }
+  std::vector<std::string> wanted;
+  std::stringstream only(options.only);
+  for (std::string item; std::getline(only, item, ',');)
+    if (!item.empty()) wanted.push_back(item);
+  for (const std::string& w : wanted) {
+    if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; })) {
+      std::fprintf(stderr, "xenoscope bench: unknown case '%s' (see --list)\n", w.c_str());
+      return 2;
+    }
+  }
+  raster::RendererOptions renderer_options;
+  renderer_options.threads = options.threads;
+  renderer_options.snap.pixel_center = raster::PixelCenter::kOpenGL;  // the workloads are defined in GL terms
+  for (const BenchCase& c : cases) {
+    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), c.name) == wanted.end()) continue;
+    raster::Renderer renderer(renderer_options);
+    BenchScene scene(c);
+    unsigned frame = 0;
+    const auto run = [&](unsigned n) {
+      const double t0 = Now();
+      for (unsigned i = 0; i < n; ++i) {
+        (void)renderer.BeginFrame(scene.Targets());
+        scene.DrawFrame(renderer, frame++);
+        (void)renderer.EndFrame(options.copy_out);
+      }
+      return Now() - t0;
+    };
+    run(3);  // warm-up
+    unsigned n = 1;
+    while (run(n) < options.seconds * 0.25 && n < (1u << 24)) n *= 2;  // calibrate
+    const double per_frame_estimate = run(n) / n;
+    const unsigned frames = std::max(1u, static_cast<unsigned>(options.seconds / per_frame_estimate));
+    std::vector<double> values;
+    for (int r = 0; r < options.reps; ++r) {
+      const double elapsed = run(frames);
+      const double per_frame = elapsed / frames;
+      values.push_back(c.unit == "us/frame" ? per_frame * 1e6 : c.work_per_frame / per_frame / 1e6);
+    }
+    std::sort(values.begin(), values.end());
+    std::printf("case=%s value=%.2f unit=%s threads=%d frames=%u reps=%d copy_out=%d\n", c.name.c_str(),
+                values[values.size() / 2], c.unit.c_str(), options.threads, frames, options.reps,
+                options.copy_out ? 1 : 0);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Run the shared benchmark workloads (../shared/bench/WORKLOADS.md)");
+  cmd->add_option("--seconds", options->seconds, "Minimum seconds per repetition")
+      ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--reps", options->reps, "Repetitions (the median is printed)")
+      ->check(CLI::Range(1, 99))
+      ->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Worker threads (0 = synchronous on the main thread)")
+      ->check(CLI::Range(0, 256))
+      ->capture_default_str();
+  cmd->add_option("--only", options->only, "Comma-separated case names");
+  cmd->add_flag("--list", options->list, "List the cases");
+  cmd->add_flag("--copy-out", options->copy_out, "Also copy every frame out of EDRAM (a raw resolve)");
+  cmd->callback([options, &exit_code] { exit_code = RunBench(*options); });
+}
+
+}  // namespace xs::cli

@@ -1,0 +1,224 @@
+#include "cli/bench_workloads.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace xs::cli {
+namespace {
+
+constexpr uint32_t kWidth = 1152, kHeight = 640;
+constexpr int kCellW = 4, kCellH = 5, kGridX = 288, kGridY = 128;
+
+// Flat colour from a per-frame uniform.
+class FlatShader final : public raster::PixelShader {
+ public:
+  raster::Vec4 color{};
+  void Shade(const raster::PixelInputs&, raster::PixelOutputs& out) const override {
+    for (int c = 0; c < 4; ++c)
+      for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][c][lane] = color[c];
+  }
+};
+
+// colour = interpolated (x/1152, y/640, 0.5) times a uniform (WORKLOADS.md tris10_varying).
+class VaryingShader final : public raster::PixelShader {
+ public:
+  raster::Vec4 color{};
+  void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
+    for (int c = 0; c < 3; ++c)
+      for (int lane = 0; lane < raster::kBlockLanes; ++lane)
+        out.color[0][c][lane] = in.varyings[0][c][lane] * color[c];
+    for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][3][lane] = color[3];
+  }
+};
+
+// The heavy shader of WORKLOADS.md: GGX + Smith-Schlick + Schlick Fresnel with one point light, SH9 ambient
+// with Ramamoorthi-Hanrahan's Grace Cathedral coefficients, Reinhard, sqrt. Varying 0 = position, 1 = normal.
+class HeavyShader final : public raster::PixelShader {
+ public:
+  float light_y = 0.5f;
+  float alpha = 1.0f;
+  void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
+    static const float kSh[9][3] = {
+        {0.79f, 0.44f, 0.54f},    {0.39f, 0.35f, 0.60f},    {-0.34f, -0.18f, -0.27f},
+        {-0.29f, -0.06f, 0.01f},  {-0.11f, -0.05f, -0.12f}, {-0.26f, -0.22f, -0.47f},
+        {-0.16f, -0.09f, -0.15f}, {0.56f, 0.21f, 0.14f},    {0.21f, -0.05f, -0.30f}};
+    const float kPi = 3.14159265f;
+    const float albedo[3] = {0.8f, 0.55f, 0.35f};
+    const float rough = 0.45f, metal = 0.2f;
+    for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+      const float px = in.varyings[0][0][lane], py = in.varyings[0][1][lane], pz = in.varyings[0][2][lane];
+      float nx = in.varyings[1][0][lane], ny = in.varyings[1][1][lane], nz = in.varyings[1][2][lane];
+      const float n_len = 1.0f / std::sqrt(nx * nx + ny * ny + nz * nz);
+      nx *= n_len, ny *= n_len, nz *= n_len;
+      float vx = 0.0f - px, vy = 0.0f - py, vz = 3.0f - pz;
+      const float v_len = 1.0f / std::sqrt(vx * vx + vy * vy + vz * vz);
+      vx *= v_len, vy *= v_len, vz *= v_len;
+      const float lx0 = 0.8f - px, ly0 = light_y - py, lz0 = 1.5f - pz;
+      const float d2 = lx0 * lx0 + ly0 * ly0 + lz0 * lz0;
+      const float l_len = 1.0f / std::sqrt(d2);
+      const float lx = lx0 * l_len, ly = ly0 * l_len, lz = lz0 * l_len;
+      float hx = lx + vx, hy = ly + vy, hz = lz + vz;
+      const float h_len = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
+      hx *= h_len, hy *= h_len, hz *= h_len;
+      const float n_dot_l = std::max(nx * lx + ny * ly + nz * lz, 0.0f);
+      const float n_dot_v = std::max(nx * vx + ny * vy + nz * vz, 1e-4f);
+      const float n_dot_h = std::max(nx * hx + ny * hy + nz * hz, 0.0f);
+      const float v_dot_h = std::max(vx * hx + vy * hy + vz * hz, 0.0f);
+      const float a = rough * rough, a2 = a * a;
+      const float dd = n_dot_h * n_dot_h * (a2 - 1.0f) + 1.0f;
+      const float d = a2 / (kPi * dd * dd);
+      const float k = (rough + 1.0f) * (rough + 1.0f) * 0.125f;
+      const float g = (n_dot_l / (n_dot_l * (1.0f - k) + k)) * (n_dot_v / (n_dot_v * (1.0f - k) + k));
+      const float x = 1.0f - v_dot_h, x2 = x * x, fc = x2 * x2 * x;
+      const float sh_basis[9] = {0.282095f,
+                                 0.488603f * ny,
+                                 0.488603f * nz,
+                                 0.488603f * nx,
+                                 1.092548f * nx * ny,
+                                 1.092548f * ny * nz,
+                                 0.315392f * (3.0f * nz * nz - 1.0f),
+                                 1.092548f * nx * nz,
+                                 0.546274f * (nx * nx - ny * ny)};
+      for (int c = 0; c < 3; ++c) {
+        const float f0 = 0.04f + (albedo[c] - 0.04f) * metal;
+        const float f = f0 + (1.0f - f0) * fc;
+        const float spec = (d * g) * f / (4.0f * n_dot_l * n_dot_v + 1e-4f);
+        const float kd = (1.0f - f) * (1.0f - metal);
+        const float radiance = 6.0f / d2;
+        const float direct = (kd * albedo[c] * (1.0f / kPi) + spec) * radiance * n_dot_l;
+        float sh = 0.0f;
+        for (int i = 0; i < 9; ++i) sh += kSh[i][c] * sh_basis[i];
+        const float ambient = kd * albedo[c] * std::max(sh, 0.0f);
+        float color = ambient + direct;
+        color = color / (1.0f + color);
+        out.color[0][c][lane] = std::sqrt(color);
+      }
+      out.color[0][3][lane] = alpha;
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<BenchCase> AllBenchCases() {
+  const double pixels = double{kWidth} * kHeight;
+  const double tris = double{kGridX} * kGridY * 2.0;
+  std::vector<BenchCase> cases;
+  struct Target {
+    const char* suffix;
+    ColorFormat format;
+  };
+  for (const Target& t :
+       {Target{"rgba8", ColorFormat::k_8_8_8_8}, Target{"7e3", ColorFormat::k_2_10_10_10_FLOAT},
+        Target{"rgba16f", ColorFormat::k_16_16_16_16_FLOAT}}) {
+    const std::string s = t.suffix;
+    const bool can_blend = Traits(t.format).Blendable();
+    if (s == "rgba8") cases.push_back({"frame_overhead_" + s, "tiny", t.format, false, 1.0, "us/frame"});
+    cases.push_back({"fill_" + s, "fill", t.format, false, pixels, "Mpix/s"});
+    if (can_blend) cases.push_back({"fill_" + s + "_blend", "fill", t.format, true, pixels, "Mpix/s"});
+    if (s == "rgba8")
+      cases.push_back({"fill_" + s + "_layers", "layers", t.format, false, pixels * 8, "Mpix/s"});
+    cases.push_back({"tris10_" + s, "tris", t.format, false, tris, "Mtris/s"});
+    if (s == "rgba8")
+      cases.push_back({"tris10_varying_" + s, "tris_varying", t.format, false, tris, "Mtris/s"});
+    cases.push_back({"heavy_" + s, "heavy", t.format, false, pixels, "Mpix/s"});
+    if (can_blend) cases.push_back({"heavy_" + s + "_blend", "heavy", t.format, true, pixels, "Mpix/s"});
+  }
+  return cases;
+}
+
+struct BenchScene::Impl {
+  BenchCase bench_case;
+  std::vector<std::array<float, 2>> positions;  // window px, GL orientation (y up), as the harness
+  std::vector<uint32_t> indices;
+  FlatShader flat;
+  std::array<FlatShader, 8> layer_shaders;  // draws execute at EndFrame: one shader object per layer
+  VaryingShader varying;
+  HeavyShader heavy;
+};
+
+BenchScene::BenchScene(const BenchCase& bench_case) : impl_(std::make_unique<Impl>()) {
+  impl_->bench_case = bench_case;
+  auto& p = impl_->positions;
+  auto& idx = impl_->indices;
+  if (bench_case.scene == "tiny") {
+    p = {{0, 0}, {2, 0}, {2, 2}, {0, 0}, {2, 2}, {0, 2}};
+  } else if (bench_case.scene == "tris" || bench_case.scene == "tris_varying") {
+    const int vx = kGridX + 1, vy = kGridY + 1;
+    for (int j = 0; j < vy; ++j)
+      for (int i = 0; i < vx; ++i)
+        p.push_back({static_cast<float>(i * kCellW), static_cast<float>(j * kCellH)});
+    for (int j = 0; j < kGridY; ++j)
+      for (int i = 0; i < kGridX; ++i) {
+        const uint32_t a = static_cast<uint32_t>(j * vx + i), b = a + 1,
+                       c = a + static_cast<uint32_t>(vx) + 1, d = a + static_cast<uint32_t>(vx);
+        idx.insert(idx.end(), {a, b, c, a, c, d});
+      }
+  } else {  // full-screen quad
+    p = {{0, 0},
+         {float{kWidth}, 0},
+         {float{kWidth}, float{kHeight}},
+         {0, 0},
+         {float{kWidth}, float{kHeight}},
+         {0, float{kHeight}}};
+  }
+}
+BenchScene::~BenchScene() = default;
+
+raster::TargetSetup BenchScene::Targets() const {
+  raster::TargetSetup setup;
+  setup.width_px = kWidth;
+  setup.height_px = kHeight;
+  setup.colors.push_back({impl_->bench_case.format, 0});
+  return setup;
+}
+
+void BenchScene::DrawFrame(raster::Renderer& renderer, unsigned f) {
+  Impl& impl = *impl_;
+  const BenchCase& bc = impl.bench_case;
+  const float g = static_cast<float>(f & 255u) / 255.0f;
+  const float alpha = bc.blend ? 0.5f : 1.0f;
+  raster::DrawCall draw;
+  draw.state.blend[0] = bc.blend ? raster::AlphaBlend() : raster::BlendState{};
+  const auto* positions = &impl.positions;
+  // Window px in GL orientation (y up) -> clip space; the bench uses OpenGL pixel centres (RendererOptions).
+  draw.vertex_stage = [positions](uint32_t i, raster::VertexOutput& out) {
+    const auto& q = (*positions)[i];
+    const float ndc_x = q[0] * (2.0f / kWidth) - 1.0f, ndc_y = q[1] * (2.0f / kHeight) - 1.0f;
+    out.position = {ndc_x, ndc_y, 0.0f, 1.0f};
+    out.varyings[0] = {ndc_x * 1.8f, ndc_y, 0.0f, 1.0f};                // heavy: plane position (1.8u, v, 0)
+    out.varyings[1] = {0.5f * ndc_x * 1.8f, 0.5f * ndc_y, 1.0f, 0.0f};  // heavy: normal (0.5x, 0.5y, 1)
+  };
+  draw.vertex_count = static_cast<uint32_t>(impl.positions.size());
+  if (!impl.indices.empty()) draw.indices32 = impl.indices;
+  if (bc.scene == "heavy") {
+    impl.heavy.light_y = 0.5f + 0.001f * static_cast<float>(f & 7u);
+    impl.heavy.alpha = alpha;
+    draw.pixel_shader = &impl.heavy;
+    draw.varying_count = 2;
+  } else if (bc.scene == "tris_varying") {
+    impl.varying.color = {1.0f, g, 1.0f, alpha};
+    draw.pixel_shader = &impl.varying;
+    draw.varying_count = 1;
+    draw.vertex_stage = [positions](uint32_t i, raster::VertexOutput& out) {
+      const auto& q = (*positions)[i];
+      out.position = {q[0] * (2.0f / kWidth) - 1.0f, q[1] * (2.0f / kHeight) - 1.0f, 0.0f, 1.0f};
+      out.varyings[0] = {q[0] * (1.0f / kWidth), q[1] * (1.0f / kHeight), 0.5f, 1.0f};
+    };
+  } else {
+    impl.flat.color = {0.25f, g, 0.75f, alpha};
+    draw.pixel_shader = &impl.flat;
+    draw.varying_count = 0;
+  }
+  const int layers = bc.scene == "layers" ? 8 : 1;
+  for (int l = 0; l < layers; ++l) {
+    if (bc.scene == "layers") {
+      impl.layer_shaders[l].color = {0.25f, g, static_cast<float>(l) / 8.0f, alpha};
+      draw.pixel_shader = &impl.layer_shaders[l];
+    }
+    (void)renderer.Draw(draw);
+  }
+}
+
+}  // namespace xs::cli

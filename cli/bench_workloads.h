@@ -1,0 +1,39 @@
+// The shared benchmark workloads of ../shared/bench/WORKLOADS.md expressed as raster draws, so that
+// `xenoscope bench` times the same work as the llvmpipe harness. Owns: the geometry, the flat, varying and
+// heavy pixel shaders of those cases and the case list. Does not own: timing or printing (bench_command.cpp).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "raster/renderer.h"
+
+namespace xs::cli {
+
+struct BenchCase {
+  std::string name;   // e.g. "fill_rgba8", "fill_7e3_blend"
+  std::string scene;  // tiny | fill | layers | tris | tris_varying | heavy
+  ColorFormat format;
+  bool blend;
+  double work_per_frame;  // pixels, triangles or 1 (per frame)
+  std::string unit;       // Mpix/s, Mtris/s, us/frame
+};
+
+std::vector<BenchCase> AllBenchCases();
+
+// Everything one case needs to draw frames; frame index f varies the colour as the harness does.
+class BenchScene {
+ public:
+  explicit BenchScene(const BenchCase& bench_case);
+  ~BenchScene();
+  // Records the draws of frame f into `renderer` (between BeginFrame and EndFrame).
+  void DrawFrame(raster::Renderer& renderer, unsigned f);
+  raster::TargetSetup Targets() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace xs::cli
