@@ -1,0 +1,375 @@
+// Texture checks, builders and the filter (texture.h).
+#include "raster/texture.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+
+#include "xenos_formats/hardware_unknowns.h"
+
+namespace xs::raster {
+
+namespace {
+
+[[noreturn]] void CheckFailed(const char* condition, uint64_t value, uint64_t limit) {
+  std::fprintf(stderr, "raster/texture: check failed: %s (value %llu, limit %llu)\n", condition,
+               static_cast<unsigned long long>(value), static_cast<unsigned long long>(limit));
+  std::abort();
+}
+void Check(bool ok, const char* condition, uint64_t value = 0, uint64_t limit = 0) {
+  if (!ok) CheckFailed(condition, value, limit);
+}
+
+uint32_t MipSize(uint32_t size, uint32_t level) {
+  const uint32_t s = level < 32u ? size >> level : 0u;
+  return s == 0u ? 1u : s;
+}
+
+void StoreLe16(std::vector<uint8_t>& out, std::size_t at, uint32_t v) {
+  out[at] = static_cast<uint8_t>(v);
+  out[at + 1] = static_cast<uint8_t>(v >> 8);
+}
+void StoreLe32(std::vector<uint8_t>& out, std::size_t at, uint32_t v) {
+  StoreLe16(out, at, v & 0xFFFFu);
+  StoreLe16(out, at + 2, v >> 16);
+}
+
+}  // namespace
+
+uint32_t FullMipLevelCount(uint32_t width_px, uint32_t height_px) {
+  uint32_t size = width_px > height_px ? width_px : height_px;
+  uint32_t count = 1;
+  while (size > 1u) {
+    size >>= 1;
+    ++count;
+  }
+  return count;
+}
+
+uint64_t LevelSizeBytes(TextureFormat format, uint32_t width_px, uint32_t height_px) {
+  const TextureFormatLayout layout = TextureLayout(format);
+  const uint64_t b = layout.block_size_px;
+  return ((width_px + b - 1) / b) * ((height_px + b - 1) / b) * layout.bytes_per_block;
+}
+
+void CheckTexture(const Texture& texture) {
+  const uint64_t face_count = texture.dimension == TextureDimension::kCube ? 6u : 1u;
+  Check(texture.faces.size() == face_count, "face count matches the dimension", texture.faces.size(),
+        face_count);
+  Check(texture.exp_adjust >= -32 && texture.exp_adjust <= 31, "exp_adjust in [-32, 31]",
+        static_cast<uint64_t>(static_cast<int64_t>(texture.exp_adjust)), 31);
+  Check(!texture.faces[0].empty(), "at least one level");
+  const uint32_t w = texture.faces[0][0].width_px, h = texture.faces[0][0].height_px;
+  Check(w >= 1 && h >= 1, "base level is at least 1 x 1", w, h);
+  if (texture.dimension == TextureDimension::kCube) Check(w == h, "cube faces are square", w, h);
+  const uint32_t levels = static_cast<uint32_t>(texture.faces[0].size());
+  Check(levels <= FullMipLevelCount(w, h), "level count <= full chain", levels, FullMipLevelCount(w, h));
+  for (const auto& face : texture.faces) {
+    Check(face.size() == levels, "every face has the same level count", face.size(), levels);
+    for (uint32_t l = 0; l < levels; ++l) {
+      const TextureLevel& level = face[l];
+      Check(level.width_px == MipSize(w, l), "level width = max(1, w >> l)", level.width_px, MipSize(w, l));
+      Check(level.height_px == MipSize(h, l), "level height = max(1, h >> l)", level.height_px,
+            MipSize(h, l));
+      const uint64_t bytes = LevelSizeBytes(texture.format, level.width_px, level.height_px);
+      Check(level.bytes.size() == bytes, "level byte count", level.bytes.size(), bytes);
+    }
+  }
+}
+
+// --- Builders
+// --------------------------------------------------------------------------------------------------
+
+std::vector<uint8_t> BoxDownsampleRgba8(std::span<const uint8_t> rgba8, uint32_t width_px,
+                                        uint32_t height_px) {
+  Check(rgba8.size() == uint64_t{width_px} * height_px * 4u, "RGBA8 size", rgba8.size(),
+        uint64_t{width_px} * height_px * 4u);
+  const uint32_t w = MipSize(width_px, 1), h = MipSize(height_px, 1);
+  std::vector<uint8_t> out(std::size_t{w} * h * 4u);
+  for (uint32_t y = 0; y < h; ++y) {
+    for (uint32_t x = 0; x < w; ++x) {
+      const uint32_t x0 = 2 * x < width_px ? 2 * x : width_px - 1,
+                     x1 = 2 * x + 1 < width_px ? 2 * x + 1 : width_px - 1;
+      const uint32_t y0 = 2 * y < height_px ? 2 * y : height_px - 1,
+                     y1 = 2 * y + 1 < height_px ? 2 * y + 1 : height_px - 1;
+      for (uint32_t c = 0; c < 4; ++c) {
+        const auto at = [&](uint32_t sx, uint32_t sy) {
+          return uint32_t{rgba8[(std::size_t{sy} * width_px + sx) * 4 + c]};
+        };
+        out[(std::size_t{y} * w + x) * 4 + c] =
+            static_cast<uint8_t>((at(x0, y0) + at(x1, y0) + at(x0, y1) + at(x1, y1) + 2u) >> 2);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<float> BoxDownsampleF32(std::span<const float> rgba, uint32_t width_px, uint32_t height_px) {
+  Check(rgba.size() == uint64_t{width_px} * height_px * 4u, "RGBA f32 size", rgba.size(),
+        uint64_t{width_px} * height_px * 4u);
+  const uint32_t w = MipSize(width_px, 1), h = MipSize(height_px, 1);
+  std::vector<float> out(std::size_t{w} * h * 4u);
+  for (uint32_t y = 0; y < h; ++y) {
+    for (uint32_t x = 0; x < w; ++x) {
+      const uint32_t x0 = 2 * x < width_px ? 2 * x : width_px - 1,
+                     x1 = 2 * x + 1 < width_px ? 2 * x + 1 : width_px - 1;
+      const uint32_t y0 = 2 * y < height_px ? 2 * y : height_px - 1,
+                     y1 = 2 * y + 1 < height_px ? 2 * y + 1 : height_px - 1;
+      for (uint32_t c = 0; c < 4; ++c) {
+        const auto at = [&](uint32_t sx, uint32_t sy) {
+          return rgba[(std::size_t{sy} * width_px + sx) * 4 + c];
+        };
+        out[(std::size_t{y} * w + x) * 4 + c] =
+            ((at(x0, y0) + at(x1, y0)) + (at(x0, y1) + at(x1, y1))) * 0.25f;
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<uint8_t> EncodeLevelF32(TextureFormat format, std::span<const float> rgba, uint32_t width_px,
+                                    uint32_t height_px) {
+  const TextureFormatLayout layout = TextureLayout(format);
+  Check(!layout.Compressed(), "EncodeLevelF32 needs an uncompressed format", static_cast<uint64_t>(format));
+  const uint64_t texels = uint64_t{width_px} * height_px;
+  Check(rgba.size() == texels * 4u, "RGBA f32 size", rgba.size(), texels * 4u);
+  std::vector<uint8_t> out(LevelSizeBytes(format, width_px, height_px));
+  const XenosUnknowns unknowns;
+  for (std::size_t i = 0; i < texels; ++i) {
+    const float* p = &rgba[i * 4];
+    const std::size_t at = i * layout.bytes_per_block;
+    const auto unorm = [](float v, int bits) { return EncodeUnormF32MulAddTrunc(v, bits); };
+    const auto half = [&](float v) {
+      return XenosHalf::Encode(v, unknowns.fp16_range, unknowns.fp16_rounding).Bits();
+    };
+    switch (format) {
+      case TextureFormat::k_8:
+        out[at] = static_cast<uint8_t>(unorm(p[0], 8));
+        break;
+      case TextureFormat::k_8_8:
+        for (int c = 0; c < 2; ++c) out[at + c] = static_cast<uint8_t>(unorm(p[c], 8));
+        break;
+      case TextureFormat::k_8_8_8_8:
+        for (int c = 0; c < 4; ++c) out[at + c] = static_cast<uint8_t>(unorm(p[c], 8));
+        break;
+      case TextureFormat::k_2_10_10_10:
+        StoreLe32(
+            out, at,
+            unorm(p[0], 10) | (unorm(p[1], 10) << 10) | (unorm(p[2], 10) << 20) | (unorm(p[3], 2) << 30));
+        break;
+      case TextureFormat::k_2_10_10_10_FLOAT: {
+        const auto f7e3 = [](float v) { return Float7e3::EncodeXeniaShiftThenRne(v).Bits(); };
+        StoreLe32(out, at, f7e3(p[0]) | (f7e3(p[1]) << 10) | (f7e3(p[2]) << 20) | (unorm(p[3], 2) << 30));
+        break;
+      }
+      case TextureFormat::k_16_16_FLOAT:
+        for (int c = 0; c < 2; ++c) StoreLe16(out, at + 2 * c, half(p[c]));
+        break;
+      case TextureFormat::k_16_16_16_16_FLOAT:
+        for (int c = 0; c < 4; ++c) StoreLe16(out, at + 2 * c, half(p[c]));
+        break;
+      case TextureFormat::k_32_FLOAT:
+        StoreLe32(out, at, F32Bits(p[0]));
+        break;
+      case TextureFormat::k_32_32_32_32_FLOAT:
+        for (int c = 0; c < 4; ++c) StoreLe32(out, at + 4 * c, F32Bits(p[c]));
+        break;
+      default:
+        break;  // compressed: rejected above
+    }
+  }
+  return out;
+}
+
+Texture MakeTexture2DFromRgba8(std::span<const uint8_t> rgba8, uint32_t width_px, uint32_t height_px,
+                               bool mips) {
+  Texture texture;
+  texture.format = TextureFormat::k_8_8_8_8;
+  std::vector<TextureLevel> levels;
+  std::vector<uint8_t> current(rgba8.begin(), rgba8.end());
+  const uint32_t count = mips ? FullMipLevelCount(width_px, height_px) : 1u;
+  for (uint32_t l = 0; l < count; ++l) {
+    const uint32_t w = MipSize(width_px, l), h = MipSize(height_px, l);
+    std::vector<uint8_t> next = l + 1 < count ? BoxDownsampleRgba8(current, w, h) : std::vector<uint8_t>{};
+    levels.push_back({w, h, std::move(current)});
+    current = std::move(next);
+  }
+  texture.faces.push_back(std::move(levels));
+  CheckTexture(texture);
+  return texture;
+}
+
+namespace {
+std::vector<TextureLevel> ChainFromF32(TextureFormat format, std::span<const float> rgba, uint32_t width_px,
+                                       uint32_t height_px, bool mips) {
+  std::vector<TextureLevel> levels;
+  std::vector<float> current(rgba.begin(), rgba.end());
+  const uint32_t count = mips ? FullMipLevelCount(width_px, height_px) : 1u;
+  for (uint32_t l = 0; l < count; ++l) {
+    const uint32_t w = MipSize(width_px, l), h = MipSize(height_px, l);
+    levels.push_back({w, h, EncodeLevelF32(format, current, w, h)});
+    if (l + 1 < count) current = BoxDownsampleF32(current, w, h);
+  }
+  return levels;
+}
+}  // namespace
+
+Texture MakeTexture2DFromF32(TextureFormat format, std::span<const float> rgba, uint32_t width_px,
+                             uint32_t height_px, bool mips) {
+  Texture texture;
+  texture.format = format;
+  texture.faces.push_back(ChainFromF32(format, rgba, width_px, height_px, mips));
+  CheckTexture(texture);
+  return texture;
+}
+
+Texture MakeCubeFromF32(TextureFormat format, const std::array<std::span<const float>, 6>& faces_rgba,
+                        uint32_t size_px, bool mips) {
+  Texture texture;
+  texture.format = format;
+  texture.dimension = TextureDimension::kCube;
+  for (const auto& face : faces_rgba)
+    texture.faces.push_back(ChainFromF32(format, face, size_px, size_px, mips));
+  CheckTexture(texture);
+  return texture;
+}
+
+Texture MakeTexture2DFromLevels(TextureFormat format, std::vector<TextureLevel> levels) {
+  Texture texture;
+  texture.format = format;
+  texture.faces.push_back(std::move(levels));
+  CheckTexture(texture);
+  return texture;
+}
+
+Texture MakeCubeFromLevels(TextureFormat format, std::vector<std::vector<TextureLevel>> faces) {
+  Texture texture;
+  texture.format = format;
+  texture.dimension = TextureDimension::kCube;
+  texture.faces = std::move(faces);
+  CheckTexture(texture);
+  return texture;
+}
+
+// --- Sampling
+// --------------------------------------------------------------------------------------------------
+
+std::array<float, 4> FetchTexel(const Texture& texture, uint32_t face, uint32_t level, uint32_t x, uint32_t y,
+                                bool defer_gamma) {
+  const TextureLevel& l = texture.faces[face][level];
+  Check(x < l.width_px && y < l.height_px, "texel inside the level", x, l.width_px);
+  const TexelCodes codes = FetchTexelCodes(texture.format, l.bytes, l.width_px, x, y, texture.bc1_rounding);
+  return DecodeTexelCodes(texture.format, codes, texture.signs, defer_gamma);
+}
+
+namespace {
+
+using Value = std::array<float, 4>;
+
+// One tap after addressing: the texel, or the border colour.
+Value Tap(const Texture& texture, const SamplerState& sampler, uint32_t face, uint32_t level, int32_t i,
+          int32_t j) {
+  const TextureLevel& l = texture.faces[face][level];
+  const auto x = AddressTexel(sampler.address_u, i, l.width_px);
+  const auto y = AddressTexel(sampler.address_v, j, l.height_px);
+  if (!x || !y) return sampler.border_color;
+  return FetchTexel(texture, face, level, *x, *y, sampler.model.gamma_after_filter);
+}
+
+Value Lerp(const Value& a, const Value& b, float w) {
+  Value out;
+  for (int c = 0; c < 4; ++c) out[c] = a[c] + (b[c] - a[c]) * w;
+  return out;
+}
+
+Value FilterLevel(const Texture& texture, const SamplerState& sampler, uint32_t face, uint32_t level,
+                  TextureFilter filter, float u, float v) {
+  const TextureLevel& l = texture.faces[face][level];
+  if (filter == TextureFilter::kPoint) {
+    return Tap(texture, sampler, face, level, PointTexelIndex(u, l.width_px),
+               PointTexelIndex(v, l.height_px));
+  }
+  const LinearTaps tx = LinearTexelTaps(u, l.width_px, sampler.model.subtexel_bits);
+  const LinearTaps ty = LinearTexelTaps(v, l.height_px, sampler.model.subtexel_bits);
+  const Value t00 = Tap(texture, sampler, face, level, tx.i0, ty.i0);
+  const Value t10 = Tap(texture, sampler, face, level, tx.i0 + 1, ty.i0);
+  const Value t01 = Tap(texture, sampler, face, level, tx.i0, ty.i0 + 1);
+  const Value t11 = Tap(texture, sampler, face, level, tx.i0 + 1, ty.i0 + 1);
+  return Lerp(Lerp(t00, t10, tx.weight), Lerp(t01, t11, tx.weight), ty.weight);
+}
+
+Float4 SampleFace(const Texture& texture, const SamplerState& sampler, uint32_t face, float u, float v,
+                  float lod) {
+  const MipSelection mip = SelectMipLevels(sampler, lod, texture.LevelCount());
+  const TextureFilter filter = mip.magnify ? sampler.mag_filter : sampler.min_filter;
+  Value value = FilterLevel(texture, sampler, face, mip.level0, filter, u, v);
+  if (mip.weight != 0.0f)
+    value = Lerp(value, FilterLevel(texture, sampler, face, mip.level1, filter, u, v), mip.weight);
+  const float scale =
+      F32FromBits(static_cast<uint32_t>(127 + texture.exp_adjust) << 23);  // 2^exp_adjust, exact
+  Float4 out;
+  for (int c = 0; c < 4; ++c) {
+    float x = value[c];
+    if (sampler.model.gamma_after_filter &&
+        EffectiveSign(texture.format, texture.signs, c) == TextureSign::kGamma &&
+        EffectiveKind(texture.format, c) == ComponentKind::kFixed) {
+      x = PwlGammaToLinearXeniaF32(x);
+    }
+    out[c] = x * scale;
+  }
+  return out;
+}
+
+}  // namespace
+
+Float4 SampleLevel(const Texture& texture, const SamplerState& sampler, float u, float v, float lod) {
+  Check(texture.dimension == TextureDimension::k2D, "SampleLevel needs a 2D texture");
+  return SampleFace(texture, sampler, 0, u, v, lod);
+}
+
+Float4 SampleCubeLevel(const Texture& texture, const SamplerState& sampler, float x, float y, float z,
+                       float lod) {
+  Check(texture.dimension == TextureDimension::kCube, "SampleCubeLevel needs a cube texture");
+  const CubeFaceCoord c = SelectCubeFace(x, y, z);
+  return SampleFace(texture, sampler, static_cast<uint32_t>(c.face), c.u, c.v, lod);
+}
+
+void SampleQuad(const Texture& texture, const SamplerState& sampler, const float u[4], const float v[4],
+                float bias, Float4 out[4]) {
+  for (int lane = 0; lane < 4; ++lane) {
+    const QuadDerivativeLanes d = DerivativeLanes(sampler.model.derivatives, lane);
+    const float rho2 = FootprintSquared(u[d.x1] - u[d.x0], v[d.x1] - v[d.x0], u[d.y1] - u[d.y0],
+                                        v[d.y1] - v[d.y0], texture.WidthPx(), texture.HeightPx());
+    out[lane] = SampleLevel(texture, sampler, u[lane], v[lane], LodFromRhoSquared(rho2) + bias);
+  }
+}
+
+void SampleCubeQuad(const Texture& texture, const SamplerState& sampler, const float x[4], const float y[4],
+                    const float z[4], float bias, Float4 out[4]) {
+  const float* dirs[3] = {x, y, z};
+  for (int lane = 0; lane < 4; ++lane) {
+    const QuadDerivativeLanes d = DerivativeLanes(sampler.model.derivatives, lane);
+    // The face of the lane whose position the derivatives are taken at (lane itself for fine, 0 for coarse).
+    const int at = sampler.model.derivatives == QuadDerivatives::kCoarse ? 0 : lane;
+    const CubeFaceCoord c = SelectCubeFace(x[at], y[at], z[at]);
+    const float ma = dirs[c.major_axis][at];
+    const float abs_ma = ma < 0.0f ? -ma : ma;
+    const float ma_sign = ma < 0.0f ? -1.0f : 1.0f;
+    const float sc = c.s_sign * dirs[c.s_axis][at], tc = c.t_sign * dirs[c.t_axis][at];
+    const float denominator = ma * ma;
+    // Derivative of one face coordinate along lane pair (a -> b).
+    const auto face_derivative = [&](int axis, float sign, float coordinate, int a, int b) {
+      const float d_coord = sign * (dirs[axis][b] - dirs[axis][a]);
+      const float d_abs_ma = ma_sign * (dirs[c.major_axis][b] - dirs[c.major_axis][a]);
+      return 0.5f * ((d_coord * abs_ma - coordinate * d_abs_ma) / denominator);
+    };
+    const float du_dx = face_derivative(c.s_axis, c.s_sign, sc, d.x0, d.x1);
+    const float dv_dx = face_derivative(c.t_axis, c.t_sign, tc, d.x0, d.x1);
+    const float du_dy = face_derivative(c.s_axis, c.s_sign, sc, d.y0, d.y1);
+    const float dv_dy = face_derivative(c.t_axis, c.t_sign, tc, d.y0, d.y1);
+    const float rho2 = FootprintSquared(du_dx, dv_dx, du_dy, dv_dy, texture.WidthPx(), texture.HeightPx());
+    out[lane] = SampleCubeLevel(texture, sampler, x[lane], y[lane], z[lane], LodFromRhoSquared(rho2) + bias);
+  }
+}
+
+}  // namespace xs::raster
