@@ -22,6 +22,7 @@ struct BenchOptions {
   std::string only;
   bool list = false;
   bool copy_out = false;
+  unsigned frames = 0;  // fixed frame count (no calibration), for instruction counting
 };
 
 double Now() {
@@ -61,6 +62,11 @@ int RunBench(const BenchOptions& options) {
       }
       return Now() - t0;
     };
+    if (options.frames > 0) {
+      const double elapsed = run(options.frames);
+      std::printf("case=%s frames=%u seconds=%.4f\n", c.name.c_str(), options.frames, elapsed);
+      continue;
+    }
     run(3);  // warm-up
     unsigned n = 1;
     while (run(n) < options.seconds * 0.25 && n < (1u << 24)) n *= 2;  // calibrate
@@ -98,6 +104,8 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--only", options->only, "Comma-separated case names");
   cmd->add_flag("--list", options->list, "List the cases");
+  cmd->add_option("--frames", options->frames,
+                  "Run exactly this many frames and print the time (no warm-up)");
   cmd->add_flag("--copy-out", options->copy_out, "Also copy every frame out of EDRAM (a raw resolve)");
   cmd->callback([options, &exit_code] { exit_code = RunBench(*options); });
 }

@@ -14,6 +14,7 @@ constexpr int kCellW = 4, kCellH = 5, kGridX = 288, kGridY = 128;
 class FlatShader final : public raster::PixelShader {
  public:
   raster::Vec4 color{};
+  const raster::Vec4* UniformColor(int) const override { return &color; }
   void Shade(const raster::PixelInputs&, raster::PixelOutputs& out) const override {
     for (int c = 0; c < 4; ++c)
       for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][c][lane] = color[c];

@@ -1,5 +1,7 @@
 #include "raster/output_merger.h"
 
+#include "raster/block_codec_sse2.h"
+
 namespace xs::raster {
 
 Float4 BlendPixel(ColorFormat format, const BlendState& blend, const Float4& src_in, const Float4& dst_in,
@@ -86,44 +88,68 @@ void EncodeBlock(ColorFormat format, const BlockColor& color, uint32_t lo[kBlock
   for (int c = 0; c < 4; ++c) {
     const ChannelLayout& ch = traits.channels[c];
     if (ch.kind == ChannelKind::kNone) continue;
-    float v[kBlockLanes];
-    for (int lane = 0; lane < kBlockLanes; ++lane) v[lane] = color[c][lane];
+    float nan_fixed[kBlockLanes];
+    const float* v = color[c];
     if (unknowns.nan_policy == NanPolicy::kFormatMax && ch.kind != ChannelKind::kFloat32) {
       for (int lane = 0; lane < kBlockLanes; ++lane)
-        if (F32IsNan(v[lane])) v[lane] = F32FromBits(kF32PositiveInfinityBits);
+        nan_fixed[lane] = F32IsNan(v[lane]) ? F32FromBits(kF32PositiveInfinityBits) : v[lane];
+      v = nan_fixed;
     }
     uint32_t code[kBlockLanes] = {};
     const int bits = ch.bits;
+#if XS_HAVE_SSE2
+    bool done = true;
     switch (ch.kind) {
-      case ChannelKind::kNone:
-        break;
       case ChannelKind::kUnorm:
-        for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = EncodeUnormF32MulAddTrunc(v[lane], bits);
-        break;
-      case ChannelKind::kPwlGamma8:
-        for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = EncodeLinearToPwlGammaF32(v[lane]);
+        EncodeUnorm16Lanes(v, bits, code);
         break;
       case ChannelKind::kFloat7e3:
-        if (unknowns.float7e3_rounding == Float7e3Rounding::kExactRne) {
-          for (int lane = 0; lane < kBlockLanes; ++lane)
-            code[lane] = Float7e3::EncodeExactRne(v[lane]).Bits();
-        } else {
-          for (int lane = 0; lane < kBlockLanes; ++lane)
-            code[lane] = Float7e3::EncodeXeniaShiftThenRne(v[lane]).Bits();
-        }
+        Encode7e316Lanes(v, unknowns.float7e3_rounding, code);
         break;
       case ChannelKind::kFixed16:
-        for (int lane = 0; lane < kBlockLanes; ++lane)
-          code[lane] = Fixed16::EncodeRoundHalfAway(v[lane]).Bits();
+        EncodeFixed1616Lanes(v, code);
         break;
       case ChannelKind::kXenosHalf:
-        for (int lane = 0; lane < kBlockLanes; ++lane)
-          code[lane] = XenosHalf::Encode(v[lane], unknowns.fp16_range, unknowns.fp16_rounding).Bits();
+        EncodeHalf16Lanes(v, unknowns.fp16_range, unknowns.fp16_rounding, code);
         break;
-      case ChannelKind::kFloat32:
-        for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = F32Bits(v[lane]);
+      default:
+        done = false;
         break;
     }
+#else
+    const bool done = false;
+#endif
+    if (!done) switch (ch.kind) {
+        case ChannelKind::kNone:
+          break;
+        case ChannelKind::kUnorm:
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            code[lane] = EncodeUnormF32MulAddTrunc(v[lane], bits);
+          break;
+        case ChannelKind::kPwlGamma8:
+          for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = EncodeLinearToPwlGammaF32(v[lane]);
+          break;
+        case ChannelKind::kFloat7e3:
+          if (unknowns.float7e3_rounding == Float7e3Rounding::kExactRne) {
+            for (int lane = 0; lane < kBlockLanes; ++lane)
+              code[lane] = Float7e3::EncodeExactRne(v[lane]).Bits();
+          } else {
+            for (int lane = 0; lane < kBlockLanes; ++lane)
+              code[lane] = Float7e3::EncodeXeniaShiftThenRne(v[lane]).Bits();
+          }
+          break;
+        case ChannelKind::kFixed16:
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            code[lane] = Fixed16::EncodeRoundHalfAway(v[lane]).Bits();
+          break;
+        case ChannelKind::kXenosHalf:
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            code[lane] = XenosHalf::Encode(v[lane], unknowns.fp16_range, unknowns.fp16_rounding).Bits();
+          break;
+        case ChannelKind::kFloat32:
+          for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = F32Bits(v[lane]);
+          break;
+      }
     const uint32_t mask = ChannelMask(bits);
     uint32_t* word = ch.word == 0 ? lo : hi;
     for (int lane = 0; lane < kBlockLanes; ++lane) word[lane] |= (code[lane] & mask) << ch.shift;
@@ -151,6 +177,65 @@ void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint3
   }
 }
 
+namespace {
+
+// factor[lane] for colour channel c (0..2) or alpha (3), structure-of-arrays twin of BlendFactorValue.
+void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColor& d, const Float4& k,
+                 float out[kBlockLanes]) {
+  switch (factor) {
+    case BlendFactor::kZero:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 0.0f;
+      return;
+    case BlendFactor::kOne:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f;
+      return;
+    case BlendFactor::kSrcColor:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = s[c][l];
+      return;
+    case BlendFactor::kInvSrcColor:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - s[c][l];
+      return;
+    case BlendFactor::kSrcAlpha:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = s[3][l];
+      return;
+    case BlendFactor::kInvSrcAlpha:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - s[3][l];
+      return;
+    case BlendFactor::kDestColor:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = d[c][l];
+      return;
+    case BlendFactor::kInvDestColor:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - d[c][l];
+      return;
+    case BlendFactor::kDestAlpha:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = d[3][l];
+      return;
+    case BlendFactor::kInvDestAlpha:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - d[3][l];
+      return;
+    case BlendFactor::kConstantColor:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = k[c];
+      return;
+    case BlendFactor::kInvConstantColor:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - k[c];
+      return;
+    case BlendFactor::kConstantAlpha:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = k[3];
+      return;
+    case BlendFactor::kInvConstantAlpha:
+      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - k[3];
+      return;
+    case BlendFactor::kSrcAlphaSaturate:
+      for (int l = 0; l < kBlockLanes; ++l) {
+        const float inv = 1.0f - d[3][l];
+        out[l] = c == 3 ? 1.0f : (s[3][l] < inv ? s[3][l] : inv);
+      }
+      return;
+  }
+}
+
+}  // namespace
+
 void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst_in,
                 const Float4& constant_in) {
   const ColorFormatTraits& traits = Traits(format);
@@ -161,30 +246,46 @@ void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, co
   Float4 k = constant_in;
   for (int c = 0; c < 4; ++c) {
     const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
-    for (int lane = 0; lane < kBlockLanes; ++lane) {
-      s[c][lane] = cl.clamp_inputs ? Clamp(src[c][lane], cl.input_min, cl.input_max) : src[c][lane];
-      d[c][lane] = cl.clamp_inputs ? Clamp(dst_in[c][lane], cl.input_min, cl.input_max) : dst_in[c][lane];
+    if (cl.clamp_inputs) {
+      for (int l = 0; l < kBlockLanes; ++l) s[c][l] = Clamp(src[c][l], cl.input_min, cl.input_max);
+      for (int l = 0; l < kBlockLanes; ++l) d[c][l] = Clamp(dst_in[c][l], cl.input_min, cl.input_max);
+      k[c] = Clamp(k[c], cl.input_min, cl.input_max);
+    } else {
+      for (int l = 0; l < kBlockLanes; ++l) s[c][l] = src[c][l];
+      for (int l = 0; l < kBlockLanes; ++l) d[c][l] = dst_in[c][l];
     }
-    if (cl.clamp_inputs) k[c] = Clamp(k[c], cl.input_min, cl.input_max);
   }
   for (int c = 0; c < 4; ++c) {
     const bool is_alpha = c == 3;
     const BlendClamp& own = is_alpha ? alpha_clamp : clamp;
-    const BlendFactor sf_kind = is_alpha ? blend.src_alpha : blend.src_color;
-    const BlendFactor df_kind = is_alpha ? blend.dst_alpha : blend.dst_color;
     const BlendOp op = is_alpha ? blend.alpha_op : blend.color_op;
-    for (int lane = 0; lane < kBlockLanes; ++lane) {
-      const Float4 sl = {s[0][lane], s[1][lane], s[2][lane], s[3][lane]};
-      const Float4 dl = {d[0][lane], d[1][lane], d[2][lane], d[3][lane]};
-      float sf = BlendFactorValue(sf_kind, c, sl, dl, k);
-      float df = BlendFactorValue(df_kind, c, sl, dl, k);
-      if (own.clamp_inputs) {
-        sf = Clamp(sf, own.input_min, own.input_max);
-        df = Clamp(df, own.input_min, own.input_max);
-      }
-      float result = BlendEquation(op, sl[c], sf, dl[c], df);
-      if (own.clamp_result) result = Clamp(result, own.result_min, own.result_max);
-      src[c][lane] = result;
+    float sf[kBlockLanes], df[kBlockLanes];
+    FactorLanes(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k, sf);
+    FactorLanes(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k, df);
+    if (own.clamp_inputs) {
+      for (int l = 0; l < kBlockLanes; ++l) sf[l] = Clamp(sf[l], own.input_min, own.input_max);
+      for (int l = 0; l < kBlockLanes; ++l) df[l] = Clamp(df[l], own.input_min, own.input_max);
+    }
+    float* r = src[c];
+    switch (op) {
+      case BlendOp::kAdd:
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] * sf[l] + d[c][l] * df[l];
+        break;
+      case BlendOp::kSubtract:
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] * sf[l] - d[c][l] * df[l];
+        break;
+      case BlendOp::kReverseSubtract:
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = d[c][l] * df[l] - s[c][l] * sf[l];
+        break;
+      case BlendOp::kMin:
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] < d[c][l] ? s[c][l] : d[c][l];
+        break;
+      case BlendOp::kMax:
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] > d[c][l] ? s[c][l] : d[c][l];
+        break;
+    }
+    if (own.clamp_result) {
+      for (int l = 0; l < kBlockLanes; ++l) r[l] = Clamp(r[l], own.result_min, own.result_max);
     }
   }
 }

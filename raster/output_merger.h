@@ -49,7 +49,12 @@ constexpr BlendClamp BlendClampFor(ChannelKind kind) {
   return {};
 }
 
-constexpr float Clamp(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
+// Clamp with NaN -> lo (the blender's NaN rule is [unknown]; this matches the codecs' NaN -> low end).
+// Written as max-then-min so that it vectorises to MAXPS/MINPS with identical results.
+constexpr float Clamp(float v, float lo, float hi) {
+  const float t = v > lo ? v : lo;
+  return t < hi ? t : hi;
+}
 
 // A blend factor for colour channel `c` (0..2) or alpha (c = 3); src, dst, constant already clamped.
 constexpr float BlendFactorValue(BlendFactor factor, int c, const Float4& src, const Float4& dst,

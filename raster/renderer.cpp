@@ -36,7 +36,11 @@ struct DrawRecord {
   int varying_count = 0;
   int color_outputs = 0;
   bool early_z = false;
-  bool needs_z = false;  // depth/stencil work or a shader that writes depth
+  bool needs_z = false;  // a depth target or a shader that reads z
+  // Flat shaders: every output uniform, nothing discarded; then shading is skipped in the fast path and
+  // unblended targets store `uniform_bits`, encoded once with the exponent bias applied.
+  bool uniform = false;
+  std::array<PackedPixel, kMaxColorTargets> uniform_bits{};
   std::vector<TriangleSetup> triangles;
   std::vector<float> attributes;
   std::vector<std::vector<uint32_t>> bins;
@@ -436,6 +440,10 @@ struct Renderer::Impl {
       if (pixel_mask == 0) return;
     }
 
+    if (draw.uniform) {
+      MergeUniform(draw, bx, by, sample_mask, out);
+      return;
+    }
     in.varying_count = draw.varying_count;
     in.live_mask = pixel_mask;
     in.front_facing = tri.front_facing;
@@ -514,6 +522,12 @@ struct Renderer::Impl {
       }
     }
 
+    MergeTargets(draw, bx, by, sample_mask, out, /*skip_plain=*/false);
+  }
+
+  // The general output merger of one block: exponent bias, optional source quantisation, blend, encode, mask.
+  void MergeTargets(const DrawRecord& draw, int32_t bx, int32_t by, const uint32_t* sample_mask,
+                    PixelOutputs& out, bool skip_plain) {
     uint32_t* data = edram.Data();
     const Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
                              draw.state.blend_constant[2], draw.state.blend_constant[3]};
@@ -532,6 +546,7 @@ struct Renderer::Impl {
           for (int lane = 0; lane < kBlockLanes; ++lane) src[c][lane] *= scale;
       }
       const bool plain = !blend.enable && (blend.write_mask & 0xF) == 0xF;
+      if (plain && skip_plain) continue;
       uint32_t lo[kBlockLanes], hi[kBlockLanes];
       if (plain) EncodeBlock(target.format, src, lo, hi, options.unknowns);
       for (uint32_t s = 0; s < samples; ++s) {
@@ -573,6 +588,44 @@ struct Renderer::Impl {
         }
       }
     }
+  }
+
+  // The output merger of a flat draw: unblended targets store the draw's pre-encoded bits; blended or masked
+  // ones get the uniform colour in `out` and go through the general merge.
+  void MergeUniform(const DrawRecord& draw, int32_t bx, int32_t by, const uint32_t* sample_mask,
+                    PixelOutputs& out) {
+    uint32_t* data = edram.Data();
+    const int target_count = std::min<int>(draw.color_outputs, static_cast<int>(targets.colors.size()));
+    bool any_general = false;
+    for (int t = 0; t < target_count; ++t) {
+      const BlendState& blend = draw.state.blend[t];
+      if ((blend.write_mask & 0xF) == 0) continue;
+      if (blend.enable || (blend.write_mask & 0xF) != 0xF) {
+        const Vec4& color = *draw.shader->UniformColor(t);
+        for (int c = 0; c < 4; ++c)
+          for (int lane = 0; lane < kBlockLanes; ++lane) out.color[t][c][lane] = color[c];
+        any_general = true;
+        continue;
+      }
+      const SurfaceAddressing& addressing = color_addressing[t];
+      const PackedPixel bits = draw.uniform_bits[t];
+      for (uint32_t s = 0; s < samples; ++s) {
+        const uint32_t m = sample_mask[s];
+        if (m == 0) continue;
+        uint32_t address[kBlockLanes];
+        addressing.BlockAddresses(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band_y0), s, address);
+        if (addressing.Is64bpp()) {
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            if ((m >> lane) & 1u) data[address[lane]] = bits.lo, data[address[lane] + 1] = bits.hi;
+        } else if (m == 0xFFFFu) {
+          for (int lane = 0; lane < kBlockLanes; ++lane) data[address[lane]] = bits.lo;
+        } else {
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            if ((m >> lane) & 1u) data[address[lane]] = bits.lo;
+        }
+      }
+    }
+    if (any_general) MergeTargets(draw, bx, by, sample_mask, out, /*skip_plain=*/true);
   }
 
   void ExecuteBin(int bin, int32_t band_begin, int32_t band_end) {
@@ -684,6 +737,23 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
   draw.color_outputs = outputs;
   draw.early_z =
       !call.pixel_shader->WritesDepth() && !call.pixel_shader->MayDiscard() && !call.state.alpha_test.enable;
+  draw.needs_z = impl.targets.depth.has_value() || call.pixel_shader->ReadsDepth();
+  draw.uniform =
+      !call.pixel_shader->MayDiscard() && !call.pixel_shader->WritesDepth() && !call.state.alpha_test.enable;
+  for (int t = 0; t < outputs && draw.uniform; ++t) {
+    const Vec4* color = call.pixel_shader->UniformColor(t);
+    if (color == nullptr) {
+      draw.uniform = false;
+      break;
+    }
+    const ColorTargetSetup& target = impl.targets.colors[t];
+    const Float4 src = {(*color)[0], (*color)[1], (*color)[2], (*color)[3]};
+    BlendState plain = call.state.blend[t];
+    plain.enable = false;
+    plain.write_mask = 0xF;
+    draw.uniform_bits[t] =
+        OutputMergeSample(target.format, plain, target.exp_bias, src, {}, {}, options_.unknowns);
+  }
   SetupContext context{impl.targets.width_px, impl.targets.height_px, options_.snap, &draw.state,
                        call.varying_count};
   const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3

@@ -62,6 +62,9 @@ class PixelShader {
   virtual bool ReadsDepth() const { return false; }
   // Number of colour targets the shader writes (the rest of a bound target set is left untouched).
   virtual int ColorOutputs() const { return 1; }
+  // The colour written to `target` when it is the same for every lane of every block (a flat shader), else
+  // nullptr. The fast path then encodes it once per draw; the result is the same as encoding every lane.
+  virtual const Vec4* UniformColor(int /*target*/) const { return nullptr; }
 };
 
 // A shader that writes one constant colour to every target it outputs.
@@ -74,6 +77,7 @@ class ConstantColorShader final : public PixelShader {
         for (int lane = 0; lane < kBlockLanes; ++lane) out.color[t][c][lane] = color_[c];
   }
   int ColorOutputs() const override { return outputs_; }
+  const Vec4* UniformColor(int) const override { return &color_; }
   const Vec4& Color() const { return color_; }
 
  private:
