@@ -26,93 +26,79 @@ namespace xs::raster {
 
 #if XS_HAVE_SSE2
 
-// EncodeUnormF32MulAddTrunc for 16 lanes.
-inline void EncodeUnorm16Lanes(const float* v, int bits, uint32_t* code) {
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f), half = _mm_set1_ps(0.5f);
-  const __m128 scale = _mm_set1_ps(static_cast<float>(UnormMaxCode(bits)));
-  for (int i = 0; i < kBlockLanes; i += 4) {
-    __m128 x = _mm_loadu_ps(v + i);
-    x = _mm_min_ps(_mm_max_ps(x, zero), one);
-    x = _mm_add_ps(_mm_mul_ps(x, scale), half);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(code + i), _mm_cvttps_epi32(x));
-  }
+// EncodeUnormF32MulAddTrunc for 4 lanes.
+inline __m128i EncodeUnorm4(const float* v, int bits) {
+  __m128 x = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v), _mm_setzero_ps()), _mm_set1_ps(1.0f));
+  x = _mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(static_cast<float>(UnormMaxCode(bits)))), _mm_set1_ps(0.5f));
+  return _mm_cvttps_epi32(x);
 }
 
-// Float7e3 encode for 16 lanes: the normal path (>= 0.25) in vector form, denormal lanes by the scalar codec.
-inline void Encode7e316Lanes(const float* v, Float7e3Rounding rounding, uint32_t* code) {
-  const __m128 zero = _mm_setzero_ps(), max = _mm_set1_ps(Float7e3::kMaxValue);
-  const __m128i rebias = _mm_set1_epi32(124 << 23), round = _mm_set1_epi32(0x7FFF), one = _mm_set1_epi32(1);
-  const __m128i mask10 = _mm_set1_epi32(0x3FF), min_normal = _mm_set1_epi32(0x3E800000 - 1);
-  for (int i = 0; i < kBlockLanes; i += 4) {
-    const __m128 x = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v + i), zero), max);
-    const __m128i u = _mm_castps_si128(x);
-    __m128i t = _mm_sub_epi32(u, rebias);
-    t = _mm_add_epi32(t, _mm_add_epi32(round, _mm_and_si128(_mm_srli_epi32(t, 16), one)));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(code + i), _mm_and_si128(_mm_srli_epi32(t, 16), mask10));
-    const int denormal = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(u, min_normal))) ^ 0xF;
-    if (denormal != 0) {
-      for (int k = 0; k < 4; ++k) {
-        if (!((denormal >> k) & 1)) continue;
-        code[i + k] = rounding == Float7e3Rounding::kExactRne
-                          ? Float7e3::EncodeExactRne(v[i + k]).Bits()
-                          : Float7e3::EncodeXeniaShiftThenRne(v[i + k]).Bits();
-      }
+// Float7e3 encode for 4 lanes: the normal path (>= 0.25) in vector form, denormal lanes by the scalar codec.
+inline __m128i Encode7e34(const float* v, Float7e3Rounding rounding) {
+  const __m128 x = _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v), _mm_setzero_ps()), _mm_set1_ps(Float7e3::kMaxValue));
+  const __m128i u = _mm_castps_si128(x);
+  __m128i t = _mm_sub_epi32(u, _mm_set1_epi32(124 << 23));
+  t = _mm_add_epi32(t, _mm_add_epi32(_mm_set1_epi32(0x7FFF), _mm_and_si128(_mm_srli_epi32(t, 16), _mm_set1_epi32(1))));
+  __m128i code = _mm_and_si128(_mm_srli_epi32(t, 16), _mm_set1_epi32(0x3FF));
+  const int denormal = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(u, _mm_set1_epi32(0x3E800000 - 1)))) ^ 0xF;
+  if (denormal != 0) {
+    alignas(16) uint32_t lanes[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), code);
+    for (int k = 0; k < 4; ++k) {
+      if (!((denormal >> k) & 1)) continue;
+      lanes[k] = rounding == Float7e3Rounding::kExactRne ? Float7e3::EncodeExactRne(v[k]).Bits()
+                                                         : Float7e3::EncodeXeniaShiftThenRne(v[k]).Bits();
     }
+    code = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
   }
+  return code;
 }
 
-// Fixed16::EncodeRoundHalfAway for 16 lanes.
-inline void EncodeFixed1616Lanes(const float* v, uint32_t* code) {
-  const __m128 lo = _mm_set1_ps(-Fixed16::kMaxValue), hi = _mm_set1_ps(Fixed16::kMaxValue);
-  const __m128 scale = _mm_set1_ps(Fixed16::kScale), half = _mm_set1_ps(0.5f), zero = _mm_setzero_ps();
-  const __m128i mask16 = _mm_set1_epi32(0xFFFF);
-  for (int i = 0; i < kBlockLanes; i += 4) {
-    const __m128 x = _mm_loadu_ps(v + i);
-    const __m128 is_number = _mm_cmpord_ps(x, x);
-    const __m128 clamped = _mm_min_ps(_mm_max_ps(x, lo), hi);
-    const __m128 scaled = _mm_mul_ps(clamped, scale);
-    const __m128 negative = _mm_cmplt_ps(scaled, zero);
-    const __m128 biased = _mm_or_ps(_mm_and_ps(negative, _mm_sub_ps(scaled, half)),
-                                    _mm_andnot_ps(negative, _mm_add_ps(scaled, half)));
-    const __m128i n = _mm_and_si128(_mm_cvttps_epi32(biased), mask16);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(code + i), _mm_and_si128(n, _mm_castps_si128(is_number)));
-  }
+// Fixed16::EncodeRoundHalfAway for 4 lanes (16-bit codes in the low half of each lane).
+inline __m128i EncodeFixed164(const float* v) {
+  const __m128 x = _mm_loadu_ps(v);
+  const __m128 is_number = _mm_cmpord_ps(x, x);
+  const __m128 clamped = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-Fixed16::kMaxValue)), _mm_set1_ps(Fixed16::kMaxValue));
+  const __m128 scaled = _mm_mul_ps(clamped, _mm_set1_ps(Fixed16::kScale));
+  const __m128 negative = _mm_cmplt_ps(scaled, _mm_setzero_ps());
+  const __m128 half = _mm_set1_ps(0.5f);
+  const __m128 biased =
+      _mm_or_ps(_mm_and_ps(negative, _mm_sub_ps(scaled, half)), _mm_andnot_ps(negative, _mm_add_ps(scaled, half)));
+  const __m128i n = _mm_and_si128(_mm_cvttps_epi32(biased), _mm_set1_epi32(0xFFFF));
+  return _mm_and_si128(n, _mm_castps_si128(is_number));
 }
 
-// XenosHalf::Encode for 16 lanes: normal results in vector form; NaN, overflow, zero and tiny values by rule;
-// lanes that round into the fp16 denormal range by the scalar codec.
-inline void EncodeHalf16Lanes(const float* v, Fp16Range range, Fp16Rounding rounding, uint32_t* code) {
+// XenosHalf::Encode for 4 lanes: normal results in vector form; NaN, overflow and values that round to a
+// signed zero by rule; lanes in the fp16 denormal range by the scalar codec.
+inline __m128i EncodeHalf4(const float* v, Fp16Range range, Fp16Rounding rounding) {
   const uint32_t max_bits = F32Bits(XenosHalf::RangeMax(range));
   const uint32_t max_code = XenosHalf::Encode(XenosHalf::RangeMax(range), range, rounding).Bits();
-  const __m128i abs_mask = _mm_set1_epi32(0x7FFFFFFF), rebias = _mm_set1_epi32(112 << 23);
-  const __m128i round = _mm_set1_epi32(rounding == Fp16Rounding::kNearestEven ? 0x0FFF : 0);
-  const __m128i one = _mm_set1_epi32(rounding == Fp16Rounding::kNearestEven ? 1 : 0);
-  const __m128i max_v = _mm_set1_epi32(static_cast<int32_t>(max_bits)), nan_v = _mm_set1_epi32(0x7F800000);
-  const __m128i normal_min = _mm_set1_epi32(0x38800000 - 1), tiny = _mm_set1_epi32(0x33000000);
-  const __m128i max_code_v = _mm_set1_epi32(static_cast<int32_t>(max_code));
-  for (int i = 0; i < kBlockLanes; i += 4) {
-    const __m128i u = _mm_castps_si128(_mm_loadu_ps(v + i));
-    const __m128i sign16 = _mm_and_si128(_mm_srli_epi32(u, 16), _mm_set1_epi32(0x8000));
-    const __m128i a = _mm_and_si128(u, abs_mask);
-    __m128i t = _mm_sub_epi32(a, rebias);
-    t = _mm_add_epi32(t, _mm_add_epi32(round, _mm_and_si128(_mm_srli_epi32(t, 13), one)));
-    __m128i result = _mm_or_si128(sign16, _mm_srli_epi32(t, 13));
-    const __m128i over = _mm_cmpgt_epi32(a, max_v);
-    const __m128i is_nan = _mm_cmpgt_epi32(a, nan_v);
-    const __m128i is_tiny = _mm_cmplt_epi32(a, tiny);  // rounds to a signed zero in both modes
-    result =
-        _mm_or_si128(_mm_andnot_si128(over, result), _mm_and_si128(over, _mm_or_si128(sign16, max_code_v)));
-    result = _mm_andnot_si128(is_nan, result);
-    result = _mm_or_si128(_mm_andnot_si128(is_tiny, result), _mm_and_si128(is_tiny, sign16));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(code + i), result);
-    const __m128i denormal =
-        _mm_andnot_si128(_mm_or_si128(is_tiny, _mm_cmpgt_epi32(a, normal_min)), _mm_set1_epi32(-1));
-    const int scalar = _mm_movemask_ps(_mm_castsi128_ps(denormal));
-    if (scalar != 0) {
-      for (int k = 0; k < 4; ++k)
-        if ((scalar >> k) & 1) code[i + k] = XenosHalf::Encode(v[i + k], range, rounding).Bits();
-    }
+  const bool rne = rounding == Fp16Rounding::kNearestEven;
+  const __m128i u = _mm_castps_si128(_mm_loadu_ps(v));
+  const __m128i sign16 = _mm_and_si128(_mm_srli_epi32(u, 16), _mm_set1_epi32(0x8000));
+  const __m128i a = _mm_and_si128(u, _mm_set1_epi32(0x7FFFFFFF));
+  __m128i t = _mm_sub_epi32(a, _mm_set1_epi32(112 << 23));
+  if (rne) {
+    t = _mm_add_epi32(t, _mm_add_epi32(_mm_set1_epi32(0x0FFF), _mm_and_si128(_mm_srli_epi32(t, 13), _mm_set1_epi32(1))));
   }
+  __m128i result = _mm_or_si128(sign16, _mm_srli_epi32(t, 13));
+  const __m128i over = _mm_cmpgt_epi32(a, _mm_set1_epi32(static_cast<int32_t>(max_bits)));
+  const __m128i is_nan = _mm_cmpgt_epi32(a, _mm_set1_epi32(0x7F800000));
+  const __m128i is_tiny = _mm_cmplt_epi32(a, _mm_set1_epi32(0x33000000));  // < 2^-25: a signed zero either way
+  result = _mm_or_si128(_mm_andnot_si128(over, result),
+                        _mm_and_si128(over, _mm_or_si128(sign16, _mm_set1_epi32(static_cast<int32_t>(max_code)))));
+  result = _mm_andnot_si128(is_nan, result);
+  result = _mm_or_si128(_mm_andnot_si128(is_tiny, result), _mm_and_si128(is_tiny, sign16));
+  const __m128i normal = _mm_cmpgt_epi32(a, _mm_set1_epi32(0x38800000 - 1));
+  const int scalar = _mm_movemask_ps(_mm_castsi128_ps(_mm_or_si128(is_tiny, normal))) ^ 0xF;
+  if (scalar != 0) {
+    alignas(16) uint32_t lanes[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), result);
+    for (int k = 0; k < 4; ++k)
+      if ((scalar >> k) & 1) lanes[k] = XenosHalf::Encode(v[k], range, rounding).Bits();
+    result = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
+  }
+  return result;
 }
 
 #endif  // XS_HAVE_SSE2

@@ -81,78 +81,98 @@ PackedPixel OutputMergeSample(ColorFormat format, const BlendState& blend, int c
 
 namespace xs::raster {
 
-void EncodeBlock(ColorFormat format, const BlockColor& color, uint32_t lo[kBlockLanes],
-                 uint32_t hi[kBlockLanes], const XenosUnknowns& unknowns) {
-  const ColorFormatTraits& traits = Traits(format);
-  for (int lane = 0; lane < kBlockLanes; ++lane) lo[lane] = hi[lane] = 0;
-  for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& ch = traits.channels[c];
-    if (ch.kind == ChannelKind::kNone) continue;
-    float nan_fixed[kBlockLanes];
-    const float* v = color[c];
-    if (unknowns.nan_policy == NanPolicy::kFormatMax && ch.kind != ChannelKind::kFloat32) {
-      for (int lane = 0; lane < kBlockLanes; ++lane)
-        nan_fixed[lane] = F32IsNan(v[lane]) ? F32FromBits(kF32PositiveInfinityBits) : v[lane];
-      v = nan_fixed;
-    }
-    uint32_t code[kBlockLanes] = {};
-    const int bits = ch.bits;
+namespace {
+
+// One kernel per format with the channel layout known at compile time (shifts, masks and codec choice fold).
 #if XS_HAVE_SSE2
-    bool done = true;
-    switch (ch.kind) {
-      case ChannelKind::kUnorm:
-        EncodeUnorm16Lanes(v, bits, code);
-        break;
-      case ChannelKind::kFloat7e3:
-        Encode7e316Lanes(v, unknowns.float7e3_rounding, code);
-        break;
-      case ChannelKind::kFixed16:
-        EncodeFixed1616Lanes(v, code);
-        break;
-      case ChannelKind::kXenosHalf:
-        EncodeHalf16Lanes(v, unknowns.fp16_range, unknowns.fp16_rounding, code);
-        break;
-      default:
-        done = false;
-        break;
+template <ColorFormat kFormat, int kChannel>
+inline void EncodeChannelGroup(const BlockColor& color, int group, const XenosUnknowns& unknowns, __m128i* acc) {
+  constexpr ChannelLayout ch = Traits(kFormat).channels[kChannel];
+  if constexpr (ch.kind != ChannelKind::kNone) {
+    const float* v = color[kChannel] + group;
+    __m128i code;
+    if constexpr (ch.kind == ChannelKind::kUnorm) {
+      code = EncodeUnorm4(v, ch.bits);
+    } else if constexpr (ch.kind == ChannelKind::kFloat7e3) {
+      code = Encode7e34(v, unknowns.float7e3_rounding);
+    } else if constexpr (ch.kind == ChannelKind::kFixed16) {
+      code = EncodeFixed164(v);
+    } else if constexpr (ch.kind == ChannelKind::kXenosHalf) {
+      code = EncodeHalf4(v, unknowns.fp16_range, unknowns.fp16_rounding);
+    } else if constexpr (ch.kind == ChannelKind::kFloat32) {
+      code = _mm_castps_si128(_mm_loadu_ps(v));
+    } else {
+      alignas(16) uint32_t lanes[4];
+      for (int k = 0; k < 4; ++k) lanes[k] = EncodeChannel(ch.kind, ch.bits, v[k], unknowns);
+      code = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
     }
-#else
-    const bool done = false;
+    if constexpr (ch.bits < 32) code = _mm_and_si128(code, _mm_set1_epi32(static_cast<int32_t>(ChannelMask(ch.bits))));
+    if constexpr (ch.shift != 0) code = _mm_slli_epi32(code, ch.shift);
+    acc[ch.word] = _mm_or_si128(acc[ch.word], code);
+  }
+}
 #endif
-    if (!done) switch (ch.kind) {
-        case ChannelKind::kNone:
-          break;
-        case ChannelKind::kUnorm:
-          for (int lane = 0; lane < kBlockLanes; ++lane)
-            code[lane] = EncodeUnormF32MulAddTrunc(v[lane], bits);
-          break;
-        case ChannelKind::kPwlGamma8:
-          for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = EncodeLinearToPwlGammaF32(v[lane]);
-          break;
-        case ChannelKind::kFloat7e3:
-          if (unknowns.float7e3_rounding == Float7e3Rounding::kExactRne) {
-            for (int lane = 0; lane < kBlockLanes; ++lane)
-              code[lane] = Float7e3::EncodeExactRne(v[lane]).Bits();
-          } else {
-            for (int lane = 0; lane < kBlockLanes; ++lane)
-              code[lane] = Float7e3::EncodeXeniaShiftThenRne(v[lane]).Bits();
-          }
-          break;
-        case ChannelKind::kFixed16:
-          for (int lane = 0; lane < kBlockLanes; ++lane)
-            code[lane] = Fixed16::EncodeRoundHalfAway(v[lane]).Bits();
-          break;
-        case ChannelKind::kXenosHalf:
-          for (int lane = 0; lane < kBlockLanes; ++lane)
-            code[lane] = XenosHalf::Encode(v[lane], unknowns.fp16_range, unknowns.fp16_rounding).Bits();
-          break;
-        case ChannelKind::kFloat32:
-          for (int lane = 0; lane < kBlockLanes; ++lane) code[lane] = F32Bits(v[lane]);
-          break;
+
+template <ColorFormat kFormat>
+void EncodeBlockFor(const BlockColor& color, uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes],
+                    const XenosUnknowns& unknowns) {
+  for (int group = 0; group < kBlockLanes; group += 4) {
+#if XS_HAVE_SSE2
+    __m128i acc[2] = {_mm_setzero_si128(), _mm_setzero_si128()};
+    EncodeChannelGroup<kFormat, 0>(color, group, unknowns, acc);
+    EncodeChannelGroup<kFormat, 1>(color, group, unknowns, acc);
+    EncodeChannelGroup<kFormat, 2>(color, group, unknowns, acc);
+    EncodeChannelGroup<kFormat, 3>(color, group, unknowns, acc);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(lo + group), acc[0]);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(hi + group), acc[1]);
+#else
+    constexpr ColorFormatTraits kTraits = Traits(kFormat);
+    uint32_t acc[2][4] = {};
+    for (int c = 0; c < 4; ++c) {
+      const ChannelLayout ch = kTraits.channels[c];
+      if (ch.kind == ChannelKind::kNone) continue;
+      for (int k = 0; k < 4; ++k)
+        acc[ch.word][k] |= (EncodeChannel(ch.kind, ch.bits, color[c][group + k], unknowns) & ChannelMask(ch.bits))
+                           << ch.shift;
+    }
+    for (int k = 0; k < 4; ++k) lo[group + k] = acc[0][k], hi[group + k] = acc[1][k];
+#endif
+  }
+}
+
+}  // namespace
+
+void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes],
+                 const XenosUnknowns& unknowns) {
+  const BlockColor* color = &color_in;
+  BlockColor nan_fixed;
+  if (unknowns.nan_policy == NanPolicy::kFormatMax) {
+    const ColorFormatTraits& traits = Traits(format);
+    for (int c = 0; c < 4; ++c) {
+      const bool raw = traits.channels[c].kind == ChannelKind::kFloat32;
+      for (int lane = 0; lane < kBlockLanes; ++lane) {
+        const float v = color_in[c][lane];
+        nan_fixed[c][lane] = !raw && F32IsNan(v) ? F32FromBits(kF32PositiveInfinityBits) : v;
       }
-    const uint32_t mask = ChannelMask(bits);
-    uint32_t* word = ch.word == 0 ? lo : hi;
-    for (int lane = 0; lane < kBlockLanes; ++lane) word[lane] |= (code[lane] & mask) << ch.shift;
+    }
+    color = &nan_fixed;
+  }
+  switch (format) {
+#define XS_ENCODE_CASE(F) \
+  case ColorFormat::F: return EncodeBlockFor<ColorFormat::F>(*color, lo, hi, unknowns);
+    XS_ENCODE_CASE(k_8_8_8_8)
+    XS_ENCODE_CASE(k_8_8_8_8_GAMMA)
+    XS_ENCODE_CASE(k_2_10_10_10)
+    XS_ENCODE_CASE(k_2_10_10_10_FLOAT)
+    XS_ENCODE_CASE(k_16_16)
+    XS_ENCODE_CASE(k_16_16_16_16)
+    XS_ENCODE_CASE(k_16_16_FLOAT)
+    XS_ENCODE_CASE(k_16_16_16_16_FLOAT)
+    XS_ENCODE_CASE(k_2_10_10_10_AS_10_10_10_10)
+    XS_ENCODE_CASE(k_2_10_10_10_FLOAT_AS_16_16_16_16)
+    XS_ENCODE_CASE(k_32_FLOAT)
+    XS_ENCODE_CASE(k_32_32_FLOAT)
+#undef XS_ENCODE_CASE
   }
 }
 
@@ -161,132 +181,187 @@ void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint3
   const ColorFormatTraits& traits = Traits(format);
   for (int c = 0; c < 4; ++c) {
     const ChannelLayout& ch = traits.channels[c];
+    float* o = out[c];
     if (ch.kind == ChannelKind::kNone) {
-      for (int lane = 0; lane < kBlockLanes; ++lane) out[c][lane] = c == 3 ? 1.0f : 0.0f;
+      for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = c == 3 ? 1.0f : 0.0f;
       continue;
     }
     const uint32_t* word = ch.word == 0 ? lo : hi;
     const uint32_t mask = ChannelMask(ch.bits);
-    if (ch.kind == ChannelKind::kPwlGamma8) {
-      for (int lane = 0; lane < kBlockLanes; ++lane)
-        out[c][lane] = DecodePwlGammaToLinearF32((word[lane] >> ch.shift) & mask);
-      continue;
+    const uint32_t shift = ch.shift;
+    switch (ch.kind) {
+      case ChannelKind::kUnorm: {
+        const float scale = static_cast<float>(UnormMaxCode(ch.bits));
+        for (int lane = 0; lane < kBlockLanes; ++lane)  // DecodeUnormF32Div: one correctly rounded division
+          o[lane] = static_cast<float>(static_cast<int32_t>((word[lane] >> shift) & mask)) / scale;
+        break;
+      }
+      case ChannelKind::kPwlGamma8:
+        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = DecodePwlGammaToLinearF32((word[lane] >> shift) & mask);
+        break;
+      case ChannelKind::kFloat7e3:
+        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = Float7e3::FromBits((word[lane] >> shift) & mask).ToFloat();
+        break;
+      case ChannelKind::kFixed16:
+        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = Fixed16::FromBits((word[lane] >> shift) & mask).ToFloat();
+        break;
+      case ChannelKind::kXenosHalf:
+        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = XenosHalf::FromBits((word[lane] >> shift) & mask).ToFloat();
+        break;
+      case ChannelKind::kFloat32:
+        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = F32FromBits(word[lane]);
+        break;
+      case ChannelKind::kNone:
+        break;
     }
-    for (int lane = 0; lane < kBlockLanes; ++lane)
-      out[c][lane] = DecodeChannel(ch.kind, ch.bits, (word[lane] >> ch.shift) & mask);
   }
 }
 
 namespace {
 
+// Lane loops whose only per-lane branch is a compare-select: written with SSE2 MAXPS/MINPS, whose NaN and
+// equal-operand rule is the scalar `a > b ? a : b` / `a < b ? a : b` of Clamp and BlendEquation (GCC does not
+// vectorise those ternaries itself while it honours NaNs).
+inline void ClampLanes(float* v, float lo, float hi) {
+#if XS_HAVE_SSE2
+  const __m128 l = _mm_set1_ps(lo), h = _mm_set1_ps(hi);
+  for (int i = 0; i < kBlockLanes; i += 4) _mm_storeu_ps(v + i, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v + i), l), h));
+#else
+  for (int i = 0; i < kBlockLanes; ++i) v[i] = Clamp(v[i], lo, hi);
+#endif
+}
+
+inline void MinLanes(const float* a, const float* b, float* out) {
+#if XS_HAVE_SSE2
+  for (int i = 0; i < kBlockLanes; i += 4) _mm_storeu_ps(out + i, _mm_min_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
+#else
+  for (int i = 0; i < kBlockLanes; ++i) out[i] = a[i] < b[i] ? a[i] : b[i];
+#endif
+}
+
+inline void MaxLanes(const float* a, const float* b, float* out) {
+#if XS_HAVE_SSE2
+  for (int i = 0; i < kBlockLanes; i += 4) _mm_storeu_ps(out + i, _mm_max_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
+#else
+  for (int i = 0; i < kBlockLanes; ++i) out[i] = a[i] > b[i] ? a[i] : b[i];
+#endif
+}
+
 // factor[lane] for colour channel c (0..2) or alpha (3), structure-of-arrays twin of BlendFactorValue.
 void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColor& d, const Float4& k,
                  float out[kBlockLanes]) {
+  const auto fill = [out](float value) {
+    for (int l = 0; l < kBlockLanes; ++l) out[l] = value;
+  };
+  const auto copy = [out](const float* v) {
+    for (int l = 0; l < kBlockLanes; ++l) out[l] = v[l];
+  };
+  const auto invert = [out](const float* v) {
+    for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - v[l];
+  };
   switch (factor) {
-    case BlendFactor::kZero:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 0.0f;
-      return;
-    case BlendFactor::kOne:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f;
-      return;
-    case BlendFactor::kSrcColor:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = s[c][l];
-      return;
-    case BlendFactor::kInvSrcColor:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - s[c][l];
-      return;
-    case BlendFactor::kSrcAlpha:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = s[3][l];
-      return;
-    case BlendFactor::kInvSrcAlpha:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - s[3][l];
-      return;
-    case BlendFactor::kDestColor:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = d[c][l];
-      return;
-    case BlendFactor::kInvDestColor:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - d[c][l];
-      return;
-    case BlendFactor::kDestAlpha:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = d[3][l];
-      return;
-    case BlendFactor::kInvDestAlpha:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - d[3][l];
-      return;
-    case BlendFactor::kConstantColor:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = k[c];
-      return;
-    case BlendFactor::kInvConstantColor:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - k[c];
-      return;
-    case BlendFactor::kConstantAlpha:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = k[3];
-      return;
-    case BlendFactor::kInvConstantAlpha:
-      for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - k[3];
-      return;
-    case BlendFactor::kSrcAlphaSaturate:
-      for (int l = 0; l < kBlockLanes; ++l) {
-        const float inv = 1.0f - d[3][l];
-        out[l] = c == 3 ? 1.0f : (s[3][l] < inv ? s[3][l] : inv);
-      }
-      return;
+    case BlendFactor::kZero: return fill(0.0f);
+    case BlendFactor::kOne: return fill(1.0f);
+    case BlendFactor::kSrcColor: return copy(s[c]);
+    case BlendFactor::kInvSrcColor: return invert(s[c]);
+    case BlendFactor::kSrcAlpha: return copy(s[3]);
+    case BlendFactor::kInvSrcAlpha: return invert(s[3]);
+    case BlendFactor::kDestColor: return copy(d[c]);
+    case BlendFactor::kInvDestColor: return invert(d[c]);
+    case BlendFactor::kDestAlpha: return copy(d[3]);
+    case BlendFactor::kInvDestAlpha: return invert(d[3]);
+    case BlendFactor::kConstantColor: return fill(k[c]);
+    case BlendFactor::kInvConstantColor: return fill(1.0f - k[c]);
+    case BlendFactor::kConstantAlpha: return fill(k[3]);
+    case BlendFactor::kInvConstantAlpha: return fill(1.0f - k[3]);
+    case BlendFactor::kSrcAlphaSaturate: {
+      if (c == 3) return fill(1.0f);
+      float inv[kBlockLanes];
+      for (int l = 0; l < kBlockLanes; ++l) inv[l] = 1.0f - d[3][l];
+      return MinLanes(s[3], inv, out);
+    }
   }
 }
 
-}  // namespace
-
-void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst_in,
-                const Float4& constant_in) {
-  const ColorFormatTraits& traits = Traits(format);
-  const BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
-  const BlendClamp alpha_clamp = BlendClampFor(
-      traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
+template <ColorFormat kFormat>
+void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& dst_in, const Float4& constant_in) {
+  constexpr ColorFormatTraits traits = Traits(kFormat);
+  constexpr BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
+  constexpr BlendClamp alpha_clamp =
+      BlendClampFor(traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
   BlockColor s, d;
   Float4 k = constant_in;
   for (int c = 0; c < 4; ++c) {
     const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
+    for (int l = 0; l < kBlockLanes; ++l) s[c][l] = src[c][l];
+    for (int l = 0; l < kBlockLanes; ++l) d[c][l] = dst_in[c][l];
     if (cl.clamp_inputs) {
-      for (int l = 0; l < kBlockLanes; ++l) s[c][l] = Clamp(src[c][l], cl.input_min, cl.input_max);
-      for (int l = 0; l < kBlockLanes; ++l) d[c][l] = Clamp(dst_in[c][l], cl.input_min, cl.input_max);
+      ClampLanes(s[c], cl.input_min, cl.input_max);
+      ClampLanes(d[c], cl.input_min, cl.input_max);
       k[c] = Clamp(k[c], cl.input_min, cl.input_max);
-    } else {
-      for (int l = 0; l < kBlockLanes; ++l) s[c][l] = src[c][l];
-      for (int l = 0; l < kBlockLanes; ++l) d[c][l] = dst_in[c][l];
     }
   }
   for (int c = 0; c < 4; ++c) {
     const bool is_alpha = c == 3;
     const BlendClamp& own = is_alpha ? alpha_clamp : clamp;
     const BlendOp op = is_alpha ? blend.alpha_op : blend.color_op;
-    float sf[kBlockLanes], df[kBlockLanes];
-    FactorLanes(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k, sf);
-    FactorLanes(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k, df);
-    if (own.clamp_inputs) {
-      for (int l = 0; l < kBlockLanes; ++l) sf[l] = Clamp(sf[l], own.input_min, own.input_max);
-      for (int l = 0; l < kBlockLanes; ++l) df[l] = Clamp(df[l], own.input_min, own.input_max);
-    }
     float* r = src[c];
-    switch (op) {
-      case BlendOp::kAdd:
-        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] * sf[l] + d[c][l] * df[l];
-        break;
-      case BlendOp::kSubtract:
-        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] * sf[l] - d[c][l] * df[l];
-        break;
-      case BlendOp::kReverseSubtract:
-        for (int l = 0; l < kBlockLanes; ++l) r[l] = d[c][l] * df[l] - s[c][l] * sf[l];
-        break;
-      case BlendOp::kMin:
-        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] < d[c][l] ? s[c][l] : d[c][l];
-        break;
-      case BlendOp::kMax:
-        for (int l = 0; l < kBlockLanes; ++l) r[l] = s[c][l] > d[c][l] ? s[c][l] : d[c][l];
-        break;
+    if (op == BlendOp::kMin) {
+      MinLanes(s[c], d[c], r);
+    } else if (op == BlendOp::kMax) {
+      MaxLanes(s[c], d[c], r);
+    } else {
+      float sf[kBlockLanes], df[kBlockLanes];
+      FactorLanes(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k, sf);
+      FactorLanes(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k, df);
+      if (own.clamp_inputs) {
+        ClampLanes(sf, own.input_min, own.input_max);
+        ClampLanes(df, own.input_min, own.input_max);
+      }
+      const float* sc = s[c];
+      const float* dc = d[c];
+#if XS_HAVE_SSE2
+      for (int l = 0; l < kBlockLanes; l += 4) {
+        const __m128 a = _mm_mul_ps(_mm_loadu_ps(sc + l), _mm_loadu_ps(sf + l));
+        const __m128 b = _mm_mul_ps(_mm_loadu_ps(dc + l), _mm_loadu_ps(df + l));
+        const __m128 v = op == BlendOp::kAdd ? _mm_add_ps(a, b) : op == BlendOp::kSubtract ? _mm_sub_ps(a, b)
+                                                                                          : _mm_sub_ps(b, a);
+        _mm_storeu_ps(r + l, v);
+      }
+#else
+      if (op == BlendOp::kAdd) {
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = sc[l] * sf[l] + dc[l] * df[l];
+      } else if (op == BlendOp::kSubtract) {
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = sc[l] * sf[l] - dc[l] * df[l];
+      } else {
+        for (int l = 0; l < kBlockLanes; ++l) r[l] = dc[l] * df[l] - sc[l] * sf[l];
+      }
+#endif
     }
-    if (own.clamp_result) {
-      for (int l = 0; l < kBlockLanes; ++l) r[l] = Clamp(r[l], own.result_min, own.result_max);
-    }
+    if (own.clamp_result) ClampLanes(r, own.result_min, own.result_max);
+  }
+}
+
+}  // namespace
+
+void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
+                const Float4& constant) {
+  switch (format) {
+#define XS_BLEND_CASE(F) \
+  case ColorFormat::F: return BlendBlockFor<ColorFormat::F>(blend, src, dst, constant);
+    XS_BLEND_CASE(k_8_8_8_8)
+    XS_BLEND_CASE(k_8_8_8_8_GAMMA)
+    XS_BLEND_CASE(k_2_10_10_10)
+    XS_BLEND_CASE(k_2_10_10_10_FLOAT)
+    XS_BLEND_CASE(k_16_16)
+    XS_BLEND_CASE(k_16_16_16_16)
+    XS_BLEND_CASE(k_16_16_FLOAT)
+    XS_BLEND_CASE(k_16_16_16_16_FLOAT)
+    XS_BLEND_CASE(k_2_10_10_10_AS_10_10_10_10)
+    XS_BLEND_CASE(k_2_10_10_10_FLOAT_AS_16_16_16_16)
+    XS_BLEND_CASE(k_32_FLOAT)
+    XS_BLEND_CASE(k_32_32_FLOAT)
+#undef XS_BLEND_CASE
   }
 }
 
