@@ -157,8 +157,9 @@ Status EncodeAndWrite(const std::string& path, const char* format, const OIIO::I
   OIIO::Filesystem::IOVecOutput memory;
   std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create(format, &memory);
   if (!output) return WriteError(path, OIIO::geterror());
-  if (!output->supports("ioproxy"))
+  if (!output->supports("ioproxy")) {
     return WriteError(path, std::string("the ") + format + " writer cannot encode to memory");
+  }
   if (!output->open(path, spec) || !output->write_image(data_type, data) || !output->close()) {
     return WriteError(path, output->geterror());
   }

@@ -221,16 +221,19 @@ TEST_F(ImageIoTest, CorruptFilesAreErrorsNamingThem) {
   }
 }
 
-TEST_F(ImageIoTest, TruncatedPngIsAnError) {
-  const std::string whole = PathOf("whole.png");
-  ASSERT_TRUE(WriteImagePng8(whole, Gradient8(16, 16)).has_value());
+// A truncated EXR (OpenEXR reports by exception). A truncated PNG is refused too, but libpng's longjmp
+// out of OIIO's reader leaks a 31-byte string inside OIIO 2.4, which LeakSanitizer would flag in asan runs.
+TEST_F(ImageIoTest, TruncatedExrIsAnError) {
+  const std::string whole = PathOf("whole.exr");
+  ASSERT_TRUE(WriteImageExr(whole, GradientF(16, 16), ExrPixelType::kFloat).has_value());
   std::vector<uint8_t> bytes = ReadBytes(whole);
   bytes.resize(bytes.size() / 2);
-  const std::string path = PathOf("truncated.png");
+  const std::string path = PathOf("truncated.exr");
   WriteBytes(path, bytes);
   const Expected<ImageRgba32f> read = ReadImage(path);
   ASSERT_FALSE(read.has_value());
-  EXPECT_NE(read.error().message.find("'" + path + "'"), std::string::npos) << read.error().message;
+  EXPECT_EQ(read.error().message.rfind("cannot read '" + path + "': ", 0), 0u) << read.error().message;
+  EXPECT_EQ(read.error().message.find('\n'), std::string::npos) << read.error().message;
 }
 
 TEST_F(ImageIoTest, Rgba8RefusesOtherBitDepths) {

@@ -1,0 +1,24 @@
+// glTF 2.0 (.gltf with external or data: buffers, and binary .glb) -> Scene, through tinygltf. Owns:
+// validation of everything the file says (bounds of every buffer, view and accessor, index ranges, finite
+// positions, a node graph that is a forest), the flattening of the node hierarchy into world-space triangle
+// lists, and which extensions are understood. Does not own: the Scene types (scene.h) or material mapping.
+//
+// Supported extensions: KHR_lights_punctual, KHR_materials_emissive_strength, KHR_texture_transform. Any
+// other extension in extensionsRequired is an error; others in extensionsUsed are ignored with one warning.
+// Primitive modes TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN become triangle lists; points and lines are
+// skipped with a warning. Skins, morph targets and animations are ignored (bind pose, base shape) with a
+// warning. The scene is the file's "scene", else scenes[0], else (no scenes at all) every root node.
+#pragma once
+
+#include <string>
+
+#include "core/expected.h"
+#include "scenes/scene.h"
+
+namespace xs {
+
+// Loads `path`; the format is chosen by content (the GLB magic "glTF"), not by the extension. Errors are
+// one line naming the file: "cannot load '<path>': <reason>". Never aborts on malformed input.
+Expected<Scene> LoadGltf(const std::string& path);
+
+}  // namespace xs
