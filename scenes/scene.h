@@ -103,8 +103,9 @@ struct MeshInstance {
   int primitive = -1;
   glm::mat4 world_from_local{1.0f};   // the node's world matrix, kept for consumers that need local space
   std::vector<glm::vec3> positions;   // world space, metres
-  std::vector<glm::vec3> normals;     // world space, unit (zero only under a degenerate transform); when the
-                                      // file has none, flat normals (vertices unwelded per triangle)
+  std::vector<glm::vec3> normals;     // world space, unit (zero where the file's normal or the transform is
+                                      // degenerate); when the file has none, flat normals (vertices unwelded
+                                      // per triangle)
   std::vector<glm::vec4> tangents;    // world xyz (unit) + handedness w = +-1; empty when absent (also
                                       // when normals were absent: the spec says to ignore them then)
   std::vector<glm::vec2> texcoords0;  // empty when absent; (0,0) = top-left of the image
