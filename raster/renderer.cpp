@@ -1,5 +1,7 @@
 #include "raster/renderer.h"
 
+#include "raster/block_codec_sse2.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -131,6 +133,18 @@ struct Renderer::Impl {
   int bins_x = 0, bins_y = 0;
   FrameStats stats;
   std::unique_ptr<tbb::task_arena> arena;
+  std::vector<VertexOutput> vertex_scratch;
+
+  // Runs f(0..count-1): on the caller when options.threads <= 0, else on the renderer's own worker arena.
+  template <typename F>
+  void RunParallel(uint64_t count, const F& f) {
+    if (options.threads <= 0 || count <= 1) {
+      for (uint64_t i = 0; i < count; ++i) f(i);
+      return;
+    }
+    if (!arena) arena = std::make_unique<tbb::task_arena>(options.threads);
+    arena->execute([&] { tbb::parallel_for(uint64_t{0}, count, [&](uint64_t i) { f(i); }); });
+  }
 
   // Per band:
   std::vector<SurfaceAddressing> color_addressing;
@@ -371,13 +385,14 @@ struct Renderer::Impl {
     const int64_t x_lo = int64_t{bx} * kSubpixelScale, y_lo = int64_t{by} * kSubpixelScale;
     const int64_t span = kBlockSizePx * kSubpixelScale - 1;
     bool full = true;
+    bool partial_edge[3] = {false, false, false};
     for (int e = 0; e < 3; ++e) {
       const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
       const int64_t da = tri.a[e] * span, db = tri.b[e] * span;
       const int64_t min_v = base + std::min<int64_t>(da, 0) + std::min<int64_t>(db, 0);
       const int64_t max_v = base + std::max<int64_t>(da, 0) + std::max<int64_t>(db, 0);
       if (max_v < 0) return;
-      if (min_v < 0) full = false;
+      if (min_v < 0) full = false, partial_edge[e] = true;
     }
     uint32_t valid = 0xFFFFu;
     if (bx < r.x0 || by < r.y0 || bx + kBlockSizePx > r.x1 || by + kBlockSizePx > r.y1) {
@@ -391,7 +406,7 @@ struct Renderer::Impl {
     int64_t e_center[3][kBlockLanes];
     const int64_t cx0 = x_lo + kSubpixelScale / 2, cy0 = y_lo + kSubpixelScale / 2;
     const bool need_bary = draw.varying_count > 0 || draw.needs_z;
-    if (need_bary || !full) {
+    if (need_bary) {
       for (int e = 0; e < 3; ++e) {
         const int64_t base = tri.a[e] * cx0 + tri.b[e] * cy0 + tri.c[e];
         const int64_t step_x = tri.a[e] * kSubpixelScale, step_y = tri.b[e] * kSubpixelScale;
@@ -399,19 +414,37 @@ struct Renderer::Impl {
           e_center[e][lane] = base + step_x * LaneX(lane) + step_y * LaneY(lane);
       }
     }
-    if (full) {
-      for (uint32_t s = 0; s < samples; ++s) sample_mask[s] = valid;
-    } else {
-      for (uint32_t s = 0; s < samples; ++s) {
-        uint32_t m = 0;
-        const int64_t ox = sample_offsets[s].x, oy = sample_offsets[s].y;
-        for (int lane = 0; lane < kBlockLanes; ++lane) {
-          bool covered = true;
-          for (int e = 0; e < 3; ++e)
-            covered &= e_center[e][lane] + tri.a[e] * ox + tri.b[e] * oy + tri.bias[e] >= 0;
-          m |= static_cast<uint32_t>(covered) << lane;
+    for (uint32_t s = 0; s < samples; ++s) sample_mask[s] = valid;
+    if (!full) {
+      // A partial edge spans at most (|A| + |B|) * 63 < 2^26 over the block's samples (limits.h), so its
+      // values there fit int32: step them with 32-bit lanes.
+      for (int e = 0; e < 3; ++e) {
+        if (!partial_edge[e]) continue;
+        const int32_t ax = static_cast<int32_t>(tri.a[e] * kSubpixelScale);
+        const int32_t by16 = static_cast<int32_t>(tri.b[e] * kSubpixelScale);
+        const int32_t xs4[4] = {0, ax, ax + ax, ax + ax + ax};
+        const int32_t ys4[4] = {0, by16, by16 + by16, by16 + by16 + by16};
+        int32_t offset[kBlockLanes];
+        for (int lane = 0; lane < kBlockLanes; ++lane) offset[lane] = xs4[LaneX(lane)] + ys4[LaneY(lane)];
+        const int64_t center = tri.a[e] * cx0 + tri.b[e] * cy0 + tri.c[e] + tri.bias[e];
+        for (uint32_t s = 0; s < samples; ++s) {
+          const int32_t base =
+              static_cast<int32_t>(center + tri.a[e] * sample_offsets[s].x + tri.b[e] * sample_offsets[s].y);
+          uint32_t m = 0;
+#if XS_HAVE_SSE2
+          const __m128i b = _mm_set1_epi32(base), minus_one = _mm_set1_epi32(-1);
+          for (int g = 0; g < 4; ++g) {
+            const __m128i v =
+                _mm_add_epi32(b, _mm_loadu_si128(reinterpret_cast<const __m128i*>(offset + 4 * g)));
+            m |= static_cast<uint32_t>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(v, minus_one))))
+                 << (4 * g);
+          }
+#else
+          for (int lane = 0; lane < kBlockLanes; ++lane)
+            m |= static_cast<uint32_t>(base + offset[lane] >= 0) << lane;
+#endif
+          sample_mask[s] &= m;
         }
-        sample_mask[s] = m & valid;
       }
     }
     uint32_t pixel_mask = 0;
@@ -575,10 +608,12 @@ struct Renderer::Impl {
             BlendBlock(target.format, blend, blended, dst, constant);
           }
           EncodeBlock(target.format, blended, lo, hi, options.unknowns);
-          for (int lane = 0; lane < kBlockLanes; ++lane) {
-            const PackedPixel merged = MergeWriteMask(target.format, blend.write_mask, {lo[lane], hi[lane]},
-                                                      {old_lo[lane], old_hi[lane]});
-            lo[lane] = merged.lo, hi[lane] = merged.hi;
+          if ((blend.write_mask & 0xF) != 0xF) {
+            for (int lane = 0; lane < kBlockLanes; ++lane) {
+              const PackedPixel merged = MergeWriteMask(target.format, blend.write_mask, {lo[lane], hi[lane]},
+                                                        {old_lo[lane], old_hi[lane]});
+              lo[lane] = merged.lo, hi[lane] = merged.hi;
+            }
           }
         }
         for (int lane = 0; lane < kBlockLanes; ++lane) {
@@ -727,8 +762,14 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     }
   }
   // Vertex stage over every vertex.
-  std::vector<VertexOutput> vertices(call.vertex_count);
-  for (uint32_t v = 0; v < call.vertex_count; ++v) call.vertex_stage(v, vertices[v]);
+  std::vector<VertexOutput>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation or clearing
+  if (vertices.size() < call.vertex_count) vertices.resize(call.vertex_count);
+  constexpr uint64_t kChunkVertices = 4096;
+  impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
+    const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
+    for (uint64_t v = c * kChunkVertices; v < end; ++v)
+      call.vertex_stage(static_cast<uint32_t>(v), vertices[v]);
+  });
 
   DrawRecord draw;
   draw.state = call.state;
@@ -754,21 +795,48 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     draw.uniform_bits[t] =
         OutputMergeSample(target.format, plain, target.exp_bias, src, {}, {}, options_.unknowns);
   }
-  SetupContext context{impl.targets.width_px, impl.targets.height_px, options_.snap, &draw.state,
-                       call.varying_count};
+  SetupContext context = MakeSetupContext(impl.targets.width_px, impl.targets.height_px, options_.snap,
+                                          &draw.state, call.varying_count);
+  for (const SampleOffset& o : impl.sample_offsets) {
+    context.sample_min_x = std::min(context.sample_min_x, o.x),
+    context.sample_max_x = std::max(context.sample_max_x, o.x);
+    context.sample_min_y = std::min(context.sample_min_y, o.y),
+    context.sample_max_y = std::max(context.sample_max_y, o.y);
+  }
   const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3
                                   : index_count >= 3                       ? index_count - 2
                                                                            : 0;
-  for (uint64_t t = 0; t < triangle_count; ++t) {
-    uint32_t i0, i1, i2;
-    if (call.topology == Topology::kTriangleList) {
-      i0 = index_at(3 * t), i1 = index_at(3 * t + 1), i2 = index_at(3 * t + 2);
-    } else if (t % 2 == 0) {
-      i0 = index_at(t), i1 = index_at(t + 1), i2 = index_at(t + 2);
-    } else {  // odd strip triangles swap the first two to keep the winding
-      i0 = index_at(t + 1), i1 = index_at(t), i2 = index_at(t + 2);
+  // Setup in chunks of triangles, in parallel when there are workers; the chunks are concatenated in order,
+  // so the result does not depend on the thread count.
+  constexpr uint64_t kChunkTriangles = 2048;
+  const uint64_t chunk_count = (triangle_count + kChunkTriangles - 1) / kChunkTriangles;
+  struct Chunk {
+    std::vector<TriangleSetup> triangles;
+    std::vector<float> attributes;
+  };
+  std::vector<Chunk> chunks(chunk_count);
+  const auto setup_chunk = [&](uint64_t c) {
+    Chunk& chunk = chunks[c];
+    chunk.triangles.reserve(kChunkTriangles);
+    const uint64_t end = std::min(triangle_count, (c + 1) * kChunkTriangles);
+    for (uint64_t t = c * kChunkTriangles; t < end; ++t) {
+      uint32_t i0, i1, i2;
+      if (call.topology == Topology::kTriangleList) {
+        i0 = index_at(3 * t), i1 = index_at(3 * t + 1), i2 = index_at(3 * t + 2);
+      } else if (t % 2 == 0) {
+        i0 = index_at(t), i1 = index_at(t + 1), i2 = index_at(t + 2);
+      } else {  // odd strip triangles swap the first two to keep the winding
+        i0 = index_at(t + 1), i1 = index_at(t), i2 = index_at(t + 2);
+      }
+      SetupTriangle(context, vertices[i0], vertices[i1], vertices[i2], chunk.triangles, chunk.attributes);
     }
-    SetupTriangle(context, vertices[i0], vertices[i1], vertices[i2], draw.triangles, draw.attributes);
+  };
+  impl.RunParallel(chunk_count, setup_chunk);
+  for (Chunk& chunk : chunks) {
+    const uint32_t base = static_cast<uint32_t>(draw.attributes.size());
+    for (TriangleSetup& tri : chunk.triangles) tri.attr_offset += base;
+    draw.triangles.insert(draw.triangles.end(), chunk.triangles.begin(), chunk.triangles.end());
+    draw.attributes.insert(draw.attributes.end(), chunk.attributes.begin(), chunk.attributes.end());
   }
   impl.stats.triangles_in += triangle_count;
   impl.stats.triangles_setup += draw.triangles.size();
@@ -853,13 +921,8 @@ FrameOutput Renderer::EndFrame(bool copy_out) {
       base += f.pitch_tiles * rows_per_band;
     }
     impl.band_y0 = band_begin;
-    const auto run_bin = [&](int bin) { impl.ExecuteBin(bin, band_begin, band_end); };
-    if (options_.threads <= 0) {
-      for (int bin = 0; bin < bin_count; ++bin) run_bin(bin);
-    } else {
-      if (!impl.arena) impl.arena = std::make_unique<tbb::task_arena>(options_.threads);
-      impl.arena->execute([&] { tbb::parallel_for(0, bin_count, run_bin); });
-    }
+    impl.RunParallel(static_cast<uint64_t>(bin_count),
+                     [&](uint64_t bin) { impl.ExecuteBin(static_cast<int>(bin), band_begin, band_end); });
     if (!copy_out && passes == 1) break;
     // Raw copy-out of the band (a 1-sample, no-conversion resolve of every sample).
     const uint32_t* data = impl.edram.Data();

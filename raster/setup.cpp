@@ -17,31 +17,8 @@ struct ClipVertex {
   std::array<Vec4, kMaxVaryings> varyings;
 };
 
-struct ClipPlanes {
-  // plane p: dot((k_x, k_y, k_z, k_w), position) >= 0 is inside
-  std::array<Vec4, 6> planes;
-};
-
 float PlaneDistance(const Vec4& plane, const Vec4& p) {
   return plane[0] * p[0] + plane[1] * p[1] + plane[2] * p[2] + plane[3] * p[3];
-}
-
-ClipPlanes MakeClipPlanes(const SetupContext& context, float vp_x, float vp_y, float vp_w, float vp_h,
-                          float offset) {
-  const float lo = -kGuardBandClipPx, hi = kGuardBandClipPx;
-  const float x_lo = ((lo - vp_x - offset) / vp_w - 0.5f) * 2.0f;
-  const float x_hi = ((hi - vp_x - offset) / vp_w - 0.5f) * 2.0f;
-  const float y_hi = (0.5f - (lo - vp_y - offset) / vp_h) * 2.0f;  // y is flipped
-  const float y_lo = (0.5f - (hi - vp_y - offset) / vp_h) * 2.0f;
-  (void)context;
-  ClipPlanes planes;
-  planes.planes[0] = {0.0f, 0.0f, 1.0f, 0.0f};   // near: z >= 0
-  planes.planes[1] = {0.0f, 0.0f, -1.0f, 1.0f};  // far: z <= w
-  planes.planes[2] = {1.0f, 0.0f, 0.0f, -x_lo};  // x >= x_lo * w
-  planes.planes[3] = {-1.0f, 0.0f, 0.0f, x_hi};  // x <= x_hi * w
-  planes.planes[4] = {0.0f, 1.0f, 0.0f, -y_lo};  // y >= y_lo * w
-  planes.planes[5] = {0.0f, -1.0f, 0.0f, y_hi};  // y <= y_hi * w
-  return planes;
 }
 
 ClipVertex Lerp(const ClipVertex& a, const ClipVertex& b, float t, int varying_count) {
@@ -59,6 +36,43 @@ bool Finite(const Vec4& p) {
 
 }  // namespace
 
+SetupContext MakeSetupContext(uint32_t target_width_px, uint32_t target_height_px, const SnapSettings& snap,
+                              const PipelineState* state, int varying_count) {
+  SetupContext c;
+  c.target_width_px = target_width_px;
+  c.target_height_px = target_height_px;
+  c.snap = snap;
+  c.state = state;
+  c.varying_count = varying_count;
+  const Viewport& vp = state->viewport;
+  c.vp_w = vp.width > 0.0f ? vp.width : static_cast<float>(target_width_px);
+  c.vp_h = vp.height > 0.0f ? vp.height : static_cast<float>(target_height_px);
+  c.vp_x = vp.width > 0.0f ? vp.x : 0.0f;
+  c.vp_y = vp.height > 0.0f ? vp.y : 0.0f;
+  c.center_offset = snap.pixel_center == PixelCenter::kD3D9 ? 0.5f : 0.0f;
+  // Guard band: window coordinates within +-kGuardBandClipPx (limits.h), expressed as NDC bounds.
+  const float lo = -kGuardBandClipPx, hi = kGuardBandClipPx;
+  const float x_lo = ((lo - c.vp_x - c.center_offset) / c.vp_w - 0.5f) * 2.0f;
+  const float x_hi = ((hi - c.vp_x - c.center_offset) / c.vp_w - 0.5f) * 2.0f;
+  const float y_hi = (0.5f - (lo - c.vp_y - c.center_offset) / c.vp_h) * 2.0f;  // y is flipped
+  const float y_lo = (0.5f - (hi - c.vp_y - c.center_offset) / c.vp_h) * 2.0f;
+  c.planes[0] = {0.0f, 0.0f, 1.0f, 0.0f};   // near: z >= 0
+  c.planes[1] = {0.0f, 0.0f, -1.0f, 1.0f};  // far: z <= w
+  c.planes[2] = {1.0f, 0.0f, 0.0f, -x_lo};  // x >= x_lo * w
+  c.planes[3] = {-1.0f, 0.0f, 0.0f, x_hi};  // x <= x_hi * w
+  c.planes[4] = {0.0f, 1.0f, 0.0f, -y_lo};  // y >= y_lo * w
+  c.planes[5] = {0.0f, -1.0f, 0.0f, y_hi};  // y <= y_hi * w
+  c.clip_x1 = static_cast<int32_t>(target_width_px);
+  c.clip_y1 = static_cast<int32_t>(target_height_px);
+  if (state->scissor.enable) {
+    c.clip_x0 = std::max(c.clip_x0, state->scissor.x0);
+    c.clip_y0 = std::max(c.clip_y0, state->scissor.y0);
+    c.clip_x1 = std::min(c.clip_x1, state->scissor.x1);
+    c.clip_y1 = std::min(c.clip_y1, state->scissor.y1);
+  }
+  return c;
+}
+
 int32_t SnapToGrid(float window_px, VertexQuantization quantization, VertexRounding rounding) {
   const int32_t step = 1 << static_cast<int>(quantization);                      // in 1/16 px
   const double scaled = static_cast<double>(window_px) * kSubpixelScale / step;  // exact: power-of-two scale
@@ -71,7 +85,9 @@ int32_t SnapToGrid(float window_px, VertexQuantization quantization, VertexRound
       rounded = std::round(scaled);
       break;  // half away from zero
     case VertexRounding::kRoundToEven:
-      rounded = static_cast<double>(xs::RoundHalfToEven(scaled));
+      // Adding and subtracting 1.5 * 2^52 rounds a double of magnitude < 2^51 to an integer, ties to even
+      // (the IEEE roundTiesToEven of the addition); |scaled| <= 2^19 here.
+      rounded = (scaled + 6755399441055744.0) - 6755399441055744.0;
       break;
     case VertexRounding::kRoundToOdd: {
       const double f = std::floor(scaled);
@@ -87,17 +103,15 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
                    const VertexOutput& v2, std::vector<TriangleSetup>& out, std::vector<float>& attributes) {
   const PipelineState& state = *context.state;
   if (!Finite(v0.position) || !Finite(v1.position) || !Finite(v2.position)) return;  // documented: dropped
-  const float vp_w =
-      state.viewport.width > 0.0f ? state.viewport.width : static_cast<float>(context.target_width_px);
-  const float vp_h =
-      state.viewport.height > 0.0f ? state.viewport.height : static_cast<float>(context.target_height_px);
-  const float vp_x = state.viewport.width > 0.0f ? state.viewport.x : 0.0f;
-  const float vp_y = state.viewport.height > 0.0f ? state.viewport.y : 0.0f;
-  const float center_offset = context.snap.pixel_center == PixelCenter::kD3D9 ? 0.5f : 0.0f;
+  const float vp_w = context.vp_w, vp_h = context.vp_h, vp_x = context.vp_x, vp_y = context.vp_y;
+  const float center_offset = context.center_offset;
   const int varying_count = context.varying_count;
+  const int32_t clip_x0 = context.clip_x0, clip_y0 = context.clip_y0;
+  const int32_t clip_x1 = context.clip_x1, clip_y1 = context.clip_y1;
+  if (clip_x0 >= clip_x1 || clip_y0 >= clip_y1) return;
 
   // Clip (Sutherland-Hodgman against the planes a vertex lies outside of).
-  const ClipPlanes planes = MakeClipPlanes(context, vp_x, vp_y, vp_w, vp_h, center_offset);
+  const std::array<Vec4, 6>& planes = context.planes;
   std::array<ClipVertex, 12> polygon_a, polygon_b;
   int count = 3;
   const VertexOutput* input[3] = {&v0, &v1, &v2};
@@ -106,7 +120,7 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
     polygon_a[i].position = input[i]->position;
     for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i]->varyings[v];
     for (int p = 0; p < 6; ++p)
-      if (!(PlaneDistance(planes.planes[p], input[i]->position) >= 0.0f)) outside_any |= 1u << p;
+      if (!(PlaneDistance(planes[p], input[i]->position) >= 0.0f)) outside_any |= 1u << p;
   }
   ClipVertex* current = polygon_a.data();
   ClipVertex* next = polygon_b.data();
@@ -116,8 +130,8 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
     for (int i = 0; i < count; ++i) {
       const ClipVertex& a = current[i];
       const ClipVertex& b = current[(i + 1) % count];
-      const float da = PlaneDistance(planes.planes[p], a.position);
-      const float db = PlaneDistance(planes.planes[p], b.position);
+      const float da = PlaneDistance(planes[p], a.position);
+      const float db = PlaneDistance(planes[p], b.position);
       if (da >= 0.0f) next[next_count++] = a;
       if ((da >= 0.0f) != (db >= 0.0f)) next[next_count++] = Lerp(a, b, da / (da - db), varying_count);
     }
@@ -139,23 +153,19 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
     const float ndc_x = p[0] * inv_w, ndc_y = p[1] * inv_w, ndc_z = p[2] * inv_w;
     const float win_x = vp_x + (ndc_x * 0.5f + 0.5f) * vp_w + center_offset;
     const float win_y = vp_y + (0.5f - ndc_y * 0.5f) * vp_h + center_offset;
-    projected[i].x = SnapToGrid(win_x, context.snap.quantization, context.snap.rounding);
-    projected[i].y = SnapToGrid(win_y, context.snap.quantization, context.snap.rounding);
+    if (context.snap.quantization == VertexQuantization::k1_16 &&
+        context.snap.rounding == VertexRounding::kRoundToEven) {  // the default: SnapToGrid inlined
+      projected[i].x = static_cast<int64_t>(
+          (static_cast<double>(win_x) * kSubpixelScale + 6755399441055744.0) - 6755399441055744.0);
+      projected[i].y = static_cast<int64_t>(
+          (static_cast<double>(win_y) * kSubpixelScale + 6755399441055744.0) - 6755399441055744.0);
+    } else {
+      projected[i].x = SnapToGrid(win_x, context.snap.quantization, context.snap.rounding);
+      projected[i].y = SnapToGrid(win_y, context.snap.quantization, context.snap.rounding);
+    }
     projected[i].z = state.viewport.min_z + ndc_z * (state.viewport.max_z - state.viewport.min_z);
     projected[i].inv_w = inv_w;
   }
-
-  // Scissor and target rectangle.
-  int32_t clip_x0 = 0, clip_y0 = 0;
-  int32_t clip_x1 = static_cast<int32_t>(context.target_width_px);
-  int32_t clip_y1 = static_cast<int32_t>(context.target_height_px);
-  if (state.scissor.enable) {
-    clip_x0 = std::max(clip_x0, state.scissor.x0);
-    clip_y0 = std::max(clip_y0, state.scissor.y0);
-    clip_x1 = std::min(clip_x1, state.scissor.x1);
-    clip_y1 = std::min(clip_y1, state.scissor.y1);
-  }
-  if (clip_x0 >= clip_x1 || clip_y0 >= clip_y1) return;
 
   for (int fan = 1; fan + 1 < count; ++fan) {
     int index[3] = {0, fan, fan + 1};
@@ -190,11 +200,17 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
       max_x = std::max(max_x, p.x);
       max_y = std::max(max_y, p.y);
     }
-    // Pixels whose samples (offsets within [-8, 8) of 1/16 px around the centre) can be covered.
-    tri.x0_px = static_cast<int32_t>(std::max<int64_t>(FloorDiv(min_x, kSubpixelScale), clip_x0));
-    tri.y0_px = static_cast<int32_t>(std::max<int64_t>(FloorDiv(min_y, kSubpixelScale), clip_y0));
-    tri.x1_px = static_cast<int32_t>(std::min<int64_t>(FloorDiv(max_x, kSubpixelScale) + 1, clip_x1));
-    tri.y1_px = static_cast<int32_t>(std::min<int64_t>(FloorDiv(max_y, kSubpixelScale) + 1, clip_y1));
+    // Pixels with a sample X = 16 x + 8 + o (o within the sample offsets) inside [min, max] of the vertices.
+    const auto ceil_div = [](int64_t a) { return -FloorDiv(-a, kSubpixelScale); };
+    const int64_t half = kSubpixelScale / 2;
+    tri.x0_px =
+        static_cast<int32_t>(std::max<int64_t>(ceil_div(min_x - half - context.sample_max_x), clip_x0));
+    tri.y0_px =
+        static_cast<int32_t>(std::max<int64_t>(ceil_div(min_y - half - context.sample_max_y), clip_y0));
+    tri.x1_px = static_cast<int32_t>(
+        std::min<int64_t>(FloorDiv(max_x - half - context.sample_min_x, kSubpixelScale) + 1, clip_x1));
+    tri.y1_px = static_cast<int32_t>(
+        std::min<int64_t>(FloorDiv(max_y - half - context.sample_min_y, kSubpixelScale) + 1, clip_y1));
     if (tri.x0_px >= tri.x1_px || tri.y0_px >= tri.y1_px) continue;
     const Projected &p0 = projected[index[0]], &p1 = projected[index[1]], &p2 = projected[index[2]];
     tri.z[0] = p0.z;

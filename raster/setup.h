@@ -11,6 +11,7 @@
 // Xenia assumes for Xenos, research xenos.md §5).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -49,7 +50,17 @@ struct SetupContext {
   SnapSettings snap;
   const PipelineState* state = nullptr;
   int varying_count = 0;
+  // Derived once per draw by MakeSetupContext: the viewport, the pixel-centre offset, the six clip planes
+  // (near z >= 0, far z <= w, the guard band in x and y) and the scissor-and-target rectangle.
+  float vp_x = 0.0f, vp_y = 0.0f, vp_w = 0.0f, vp_h = 0.0f, center_offset = 0.0f;
+  std::array<Vec4, 6> planes{};
+  int32_t clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
+  // Extent of the sample offsets from the pixel centre, in 1/16 px (all 0 at 1x): bounds the pixel box.
+  int32_t sample_min_x = 0, sample_max_x = 0, sample_min_y = 0, sample_max_y = 0;
 };
+
+SetupContext MakeSetupContext(uint32_t target_width_px, uint32_t target_height_px, const SnapSettings& snap,
+                              const PipelineState* state, int varying_count);
 
 // Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`.
 void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const VertexOutput& v1,
