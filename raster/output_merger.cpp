@@ -86,7 +86,8 @@ namespace {
 // One kernel per format with the channel layout known at compile time (shifts, masks and codec choice fold).
 #if XS_HAVE_SSE2
 template <ColorFormat kFormat, int kChannel>
-inline void EncodeChannelGroup(const BlockColor& color, int group, const XenosUnknowns& unknowns, __m128i* acc) {
+inline void EncodeChannelGroup(const BlockColor& color, int group, const XenosUnknowns& unknowns,
+                               __m128i* acc) {
   constexpr ChannelLayout ch = Traits(kFormat).channels[kChannel];
   if constexpr (ch.kind != ChannelKind::kNone) {
     const float* v = color[kChannel] + group;
@@ -106,7 +107,8 @@ inline void EncodeChannelGroup(const BlockColor& color, int group, const XenosUn
       for (int k = 0; k < 4; ++k) lanes[k] = EncodeChannel(ch.kind, ch.bits, v[k], unknowns);
       code = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
     }
-    if constexpr (ch.bits < 32) code = _mm_and_si128(code, _mm_set1_epi32(static_cast<int32_t>(ChannelMask(ch.bits))));
+    if constexpr (ch.bits < 32)
+      code = _mm_and_si128(code, _mm_set1_epi32(static_cast<int32_t>(ChannelMask(ch.bits))));
     if constexpr (ch.shift != 0) code = _mm_slli_epi32(code, ch.shift);
     acc[ch.word] = _mm_or_si128(acc[ch.word], code);
   }
@@ -132,8 +134,9 @@ void EncodeBlockFor(const BlockColor& color, uint32_t lo[kBlockLanes], uint32_t 
       const ChannelLayout ch = kTraits.channels[c];
       if (ch.kind == ChannelKind::kNone) continue;
       for (int k = 0; k < 4; ++k)
-        acc[ch.word][k] |= (EncodeChannel(ch.kind, ch.bits, color[c][group + k], unknowns) & ChannelMask(ch.bits))
-                           << ch.shift;
+        acc[ch.word][k] |=
+            (EncodeChannel(ch.kind, ch.bits, color[c][group + k], unknowns) & ChannelMask(ch.bits))
+            << ch.shift;
     }
     for (int k = 0; k < 4; ++k) lo[group + k] = acc[0][k], hi[group + k] = acc[1][k];
 #endif
@@ -142,8 +145,8 @@ void EncodeBlockFor(const BlockColor& color, uint32_t lo[kBlockLanes], uint32_t 
 
 }  // namespace
 
-void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes],
-                 const XenosUnknowns& unknowns) {
+void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBlockLanes],
+                 uint32_t hi[kBlockLanes], const XenosUnknowns& unknowns) {
   const BlockColor* color = &color_in;
   BlockColor nan_fixed;
   if (unknowns.nan_policy == NanPolicy::kFormatMax) {
@@ -159,7 +162,8 @@ void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBl
   }
   switch (format) {
 #define XS_ENCODE_CASE(F) \
-  case ColorFormat::F: return EncodeBlockFor<ColorFormat::F>(*color, lo, hi, unknowns);
+  case ColorFormat::F:    \
+    return EncodeBlockFor<ColorFormat::F>(*color, lo, hi, unknowns);
     XS_ENCODE_CASE(k_8_8_8_8)
     XS_ENCODE_CASE(k_8_8_8_8_GAMMA)
     XS_ENCODE_CASE(k_2_10_10_10)
@@ -197,16 +201,20 @@ void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint3
         break;
       }
       case ChannelKind::kPwlGamma8:
-        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = DecodePwlGammaToLinearF32((word[lane] >> shift) & mask);
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          o[lane] = DecodePwlGammaToLinearF32((word[lane] >> shift) & mask);
         break;
       case ChannelKind::kFloat7e3:
-        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = Float7e3::FromBits((word[lane] >> shift) & mask).ToFloat();
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          o[lane] = Float7e3::FromBits((word[lane] >> shift) & mask).ToFloat();
         break;
       case ChannelKind::kFixed16:
-        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = Fixed16::FromBits((word[lane] >> shift) & mask).ToFloat();
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          o[lane] = Fixed16::FromBits((word[lane] >> shift) & mask).ToFloat();
         break;
       case ChannelKind::kXenosHalf:
-        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = XenosHalf::FromBits((word[lane] >> shift) & mask).ToFloat();
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          o[lane] = XenosHalf::FromBits((word[lane] >> shift) & mask).ToFloat();
         break;
       case ChannelKind::kFloat32:
         for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = F32FromBits(word[lane]);
@@ -225,7 +233,8 @@ namespace {
 inline void ClampLanes(float* v, float lo, float hi) {
 #if XS_HAVE_SSE2
   const __m128 l = _mm_set1_ps(lo), h = _mm_set1_ps(hi);
-  for (int i = 0; i < kBlockLanes; i += 4) _mm_storeu_ps(v + i, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v + i), l), h));
+  for (int i = 0; i < kBlockLanes; i += 4)
+    _mm_storeu_ps(v + i, _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v + i), l), h));
 #else
   for (int i = 0; i < kBlockLanes; ++i) v[i] = Clamp(v[i], lo, hi);
 #endif
@@ -233,7 +242,8 @@ inline void ClampLanes(float* v, float lo, float hi) {
 
 inline void MinLanes(const float* a, const float* b, float* out) {
 #if XS_HAVE_SSE2
-  for (int i = 0; i < kBlockLanes; i += 4) _mm_storeu_ps(out + i, _mm_min_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
+  for (int i = 0; i < kBlockLanes; i += 4)
+    _mm_storeu_ps(out + i, _mm_min_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
 #else
   for (int i = 0; i < kBlockLanes; ++i) out[i] = a[i] < b[i] ? a[i] : b[i];
 #endif
@@ -241,7 +251,8 @@ inline void MinLanes(const float* a, const float* b, float* out) {
 
 inline void MaxLanes(const float* a, const float* b, float* out) {
 #if XS_HAVE_SSE2
-  for (int i = 0; i < kBlockLanes; i += 4) _mm_storeu_ps(out + i, _mm_max_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
+  for (int i = 0; i < kBlockLanes; i += 4)
+    _mm_storeu_ps(out + i, _mm_max_ps(_mm_loadu_ps(a + i), _mm_loadu_ps(b + i)));
 #else
   for (int i = 0; i < kBlockLanes; ++i) out[i] = a[i] > b[i] ? a[i] : b[i];
 #endif
@@ -260,20 +271,34 @@ void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColo
     for (int l = 0; l < kBlockLanes; ++l) out[l] = 1.0f - v[l];
   };
   switch (factor) {
-    case BlendFactor::kZero: return fill(0.0f);
-    case BlendFactor::kOne: return fill(1.0f);
-    case BlendFactor::kSrcColor: return copy(s[c]);
-    case BlendFactor::kInvSrcColor: return invert(s[c]);
-    case BlendFactor::kSrcAlpha: return copy(s[3]);
-    case BlendFactor::kInvSrcAlpha: return invert(s[3]);
-    case BlendFactor::kDestColor: return copy(d[c]);
-    case BlendFactor::kInvDestColor: return invert(d[c]);
-    case BlendFactor::kDestAlpha: return copy(d[3]);
-    case BlendFactor::kInvDestAlpha: return invert(d[3]);
-    case BlendFactor::kConstantColor: return fill(k[c]);
-    case BlendFactor::kInvConstantColor: return fill(1.0f - k[c]);
-    case BlendFactor::kConstantAlpha: return fill(k[3]);
-    case BlendFactor::kInvConstantAlpha: return fill(1.0f - k[3]);
+    case BlendFactor::kZero:
+      return fill(0.0f);
+    case BlendFactor::kOne:
+      return fill(1.0f);
+    case BlendFactor::kSrcColor:
+      return copy(s[c]);
+    case BlendFactor::kInvSrcColor:
+      return invert(s[c]);
+    case BlendFactor::kSrcAlpha:
+      return copy(s[3]);
+    case BlendFactor::kInvSrcAlpha:
+      return invert(s[3]);
+    case BlendFactor::kDestColor:
+      return copy(d[c]);
+    case BlendFactor::kInvDestColor:
+      return invert(d[c]);
+    case BlendFactor::kDestAlpha:
+      return copy(d[3]);
+    case BlendFactor::kInvDestAlpha:
+      return invert(d[3]);
+    case BlendFactor::kConstantColor:
+      return fill(k[c]);
+    case BlendFactor::kInvConstantColor:
+      return fill(1.0f - k[c]);
+    case BlendFactor::kConstantAlpha:
+      return fill(k[3]);
+    case BlendFactor::kInvConstantAlpha:
+      return fill(1.0f - k[3]);
     case BlendFactor::kSrcAlphaSaturate: {
       if (c == 3) return fill(1.0f);
       float inv[kBlockLanes];
@@ -284,11 +309,12 @@ void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColo
 }
 
 template <ColorFormat kFormat>
-void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& dst_in, const Float4& constant_in) {
+void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& dst_in,
+                   const Float4& constant_in) {
   constexpr ColorFormatTraits traits = Traits(kFormat);
   constexpr BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
-  constexpr BlendClamp alpha_clamp =
-      BlendClampFor(traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
+  constexpr BlendClamp alpha_clamp = BlendClampFor(
+      traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
   BlockColor s, d;
   Float4 k = constant_in;
   for (int c = 0; c < 4; ++c) {
@@ -324,8 +350,9 @@ void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& d
       for (int l = 0; l < kBlockLanes; l += 4) {
         const __m128 a = _mm_mul_ps(_mm_loadu_ps(sc + l), _mm_loadu_ps(sf + l));
         const __m128 b = _mm_mul_ps(_mm_loadu_ps(dc + l), _mm_loadu_ps(df + l));
-        const __m128 v = op == BlendOp::kAdd ? _mm_add_ps(a, b) : op == BlendOp::kSubtract ? _mm_sub_ps(a, b)
-                                                                                          : _mm_sub_ps(b, a);
+        const __m128 v = op == BlendOp::kAdd        ? _mm_add_ps(a, b)
+                         : op == BlendOp::kSubtract ? _mm_sub_ps(a, b)
+                                                    : _mm_sub_ps(b, a);
         _mm_storeu_ps(r + l, v);
       }
 #else
@@ -348,7 +375,8 @@ void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, co
                 const Float4& constant) {
   switch (format) {
 #define XS_BLEND_CASE(F) \
-  case ColorFormat::F: return BlendBlockFor<ColorFormat::F>(blend, src, dst, constant);
+  case ColorFormat::F:   \
+    return BlendBlockFor<ColorFormat::F>(blend, src, dst, constant);
     XS_BLEND_CASE(k_8_8_8_8)
     XS_BLEND_CASE(k_8_8_8_8_GAMMA)
     XS_BLEND_CASE(k_2_10_10_10)
@@ -363,6 +391,200 @@ void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, co
     XS_BLEND_CASE(k_32_32_FLOAT)
 #undef XS_BLEND_CASE
   }
+}
+
+}  // namespace xs::raster
+
+namespace xs::raster {
+
+#if XS_HAVE_SSE2
+namespace {
+
+template <ColorFormat kFormat, int kChannel>
+inline __m128 DecodeChannel4(__m128i word_lo, __m128i word_hi) {
+  constexpr ChannelLayout ch = Traits(kFormat).channels[kChannel];
+  if constexpr (ch.kind == ChannelKind::kNone) {
+    return _mm_set1_ps(kChannel == 3 ? 1.0f : 0.0f);
+  } else {
+    const __m128i word = ch.word == 0 ? word_lo : word_hi;
+    if constexpr (ch.kind == ChannelKind::kFloat32) {
+      return _mm_castsi128_ps(word);
+    } else {
+      const __m128i code = ch.shift == 0 && ch.bits == 32
+                               ? word
+                               : _mm_and_si128(_mm_srli_epi32(word, ch.shift),
+                                               _mm_set1_epi32(static_cast<int32_t>(ChannelMask(ch.bits))));
+      if constexpr (ch.kind == ChannelKind::kUnorm) {  // DecodeUnormF32Div
+        return _mm_div_ps(_mm_cvtepi32_ps(code), _mm_set1_ps(static_cast<float>(UnormMaxCode(ch.bits))));
+      } else if constexpr (ch.kind == ChannelKind::kFixed16) {  // Fixed16::ToFloat: float(n * 32) / 32767
+        const __m128i n = _mm_srai_epi32(_mm_slli_epi32(code, 16), 16);
+        return _mm_div_ps(_mm_cvtepi32_ps(_mm_slli_epi32(n, 5)), _mm_set1_ps(32767.0f));
+      } else if constexpr (ch.kind == ChannelKind::kFloat7e3) {  // Float7e3::ToFloat
+        const __m128i e = _mm_srli_epi32(code, 7), m = _mm_and_si128(code, _mm_set1_epi32(0x7F));
+        const __m128i normal_bits =
+            _mm_or_si128(_mm_slli_epi32(_mm_add_epi32(e, _mm_set1_epi32(124)), 23), _mm_slli_epi32(m, 16));
+        const __m128 denormal = _mm_div_ps(_mm_cvtepi32_ps(m), _mm_set1_ps(512.0f));
+        const __m128 is_denormal = _mm_castsi128_ps(_mm_cmpeq_epi32(e, _mm_setzero_si128()));
+        return _mm_or_ps(_mm_and_ps(is_denormal, denormal),
+                         _mm_andnot_ps(is_denormal, _mm_castsi128_ps(normal_bits)));
+      } else {
+        alignas(16) uint32_t codes[4];
+        alignas(16) float values[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(codes), code);
+        for (int k = 0; k < 4; ++k) values[k] = DecodeChannel(ch.kind, ch.bits, codes[k]);
+        return _mm_load_ps(values);
+      }
+    }
+  }
+}
+
+inline __m128 ClampVec(__m128 v, float lo, float hi) {
+  return _mm_min_ps(_mm_max_ps(v, _mm_set1_ps(lo)), _mm_set1_ps(hi));
+}
+
+inline __m128 Factor4(BlendFactor factor, int c, const __m128* s, const __m128* d, const Float4& k) {
+  const __m128 one = _mm_set1_ps(1.0f);
+  switch (factor) {
+    case BlendFactor::kZero:
+      return _mm_setzero_ps();
+    case BlendFactor::kOne:
+      return one;
+    case BlendFactor::kSrcColor:
+      return s[c];
+    case BlendFactor::kInvSrcColor:
+      return _mm_sub_ps(one, s[c]);
+    case BlendFactor::kSrcAlpha:
+      return s[3];
+    case BlendFactor::kInvSrcAlpha:
+      return _mm_sub_ps(one, s[3]);
+    case BlendFactor::kDestColor:
+      return d[c];
+    case BlendFactor::kInvDestColor:
+      return _mm_sub_ps(one, d[c]);
+    case BlendFactor::kDestAlpha:
+      return d[3];
+    case BlendFactor::kInvDestAlpha:
+      return _mm_sub_ps(one, d[3]);
+    case BlendFactor::kConstantColor:
+      return _mm_set1_ps(k[c]);
+    case BlendFactor::kInvConstantColor:
+      return _mm_set1_ps(1.0f - k[c]);
+    case BlendFactor::kConstantAlpha:
+      return _mm_set1_ps(k[3]);
+    case BlendFactor::kInvConstantAlpha:
+      return _mm_set1_ps(1.0f - k[3]);
+    case BlendFactor::kSrcAlphaSaturate:
+      return c == 3 ? one : _mm_min_ps(s[3], _mm_sub_ps(one, d[3]));
+  }
+  return _mm_setzero_ps();
+}
+
+template <ColorFormat kFormat>
+void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_t* old_lo,
+                   const uint32_t* old_hi, const Float4& constant, const XenosUnknowns& unknowns,
+                   uint32_t* lo, uint32_t* hi) {
+  constexpr ColorFormatTraits traits = Traits(kFormat);
+  constexpr BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
+  constexpr BlendClamp alpha_clamp = BlendClampFor(
+      traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
+  Float4 k = constant;
+  for (int c = 0; c < 4; ++c) {
+    const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
+    if (cl.clamp_inputs) k[c] = Clamp(k[c], cl.input_min, cl.input_max);
+  }
+  uint32_t keep_lo = 0, keep_hi = 0;
+  for (int c = 0; c < 4; ++c) {
+    const ChannelLayout& ch = traits.channels[c];
+    if (ch.kind == ChannelKind::kNone || (blend.write_mask >> c) & 1u) continue;
+    (ch.word == 0 ? keep_lo : keep_hi) |= ChannelMask(ch.bits) << ch.shift;
+  }
+  BlockColor result;
+  for (int g = 0; g < kBlockLanes; g += 4) {
+    const __m128i wlo = _mm_loadu_si128(reinterpret_cast<const __m128i*>(old_lo + g));
+    const __m128i whi = _mm_loadu_si128(reinterpret_cast<const __m128i*>(old_hi + g));
+    __m128 s[4] = {_mm_loadu_ps(src[0] + g), _mm_loadu_ps(src[1] + g), _mm_loadu_ps(src[2] + g),
+                   _mm_loadu_ps(src[3] + g)};
+    __m128 r[4] = {s[0], s[1], s[2], s[3]};
+    if (blend.enable) {
+      __m128 d[4] = {DecodeChannel4<kFormat, 0>(wlo, whi), DecodeChannel4<kFormat, 1>(wlo, whi),
+                     DecodeChannel4<kFormat, 2>(wlo, whi), DecodeChannel4<kFormat, 3>(wlo, whi)};
+      for (int c = 0; c < 4; ++c) {
+        const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
+        if (cl.clamp_inputs) {
+          s[c] = ClampVec(s[c], cl.input_min, cl.input_max);
+          d[c] = ClampVec(d[c], cl.input_min, cl.input_max);
+        }
+      }
+      for (int c = 0; c < 4; ++c) {
+        const bool is_alpha = c == 3;
+        const BlendClamp& own = is_alpha ? alpha_clamp : clamp;
+        const BlendOp op = is_alpha ? blend.alpha_op : blend.color_op;
+        __m128 v;
+        if (op == BlendOp::kMin) {
+          v = _mm_min_ps(s[c], d[c]);
+        } else if (op == BlendOp::kMax) {
+          v = _mm_max_ps(s[c], d[c]);
+        } else {
+          __m128 sf = Factor4(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k);
+          __m128 df = Factor4(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k);
+          if (own.clamp_inputs) {
+            sf = ClampVec(sf, own.input_min, own.input_max);
+            df = ClampVec(df, own.input_min, own.input_max);
+          }
+          const __m128 a = _mm_mul_ps(s[c], sf), b = _mm_mul_ps(d[c], df);
+          v = op == BlendOp::kAdd        ? _mm_add_ps(a, b)
+              : op == BlendOp::kSubtract ? _mm_sub_ps(a, b)
+                                         : _mm_sub_ps(b, a);
+        }
+        if (own.clamp_result) v = ClampVec(v, own.result_min, own.result_max);
+        r[c] = v;
+      }
+    }
+    for (int c = 0; c < 4; ++c) _mm_storeu_ps(result[c] + g, r[c]);
+  }
+  EncodeBlockFor<kFormat>(result, lo, hi, unknowns);
+  if (keep_lo != 0 || keep_hi != 0) {
+    for (int lane = 0; lane < kBlockLanes; ++lane) {
+      lo[lane] = (lo[lane] & ~keep_lo) | (old_lo[lane] & keep_lo);
+      hi[lane] = (hi[lane] & ~keep_hi) | (old_hi[lane] & keep_hi);
+    }
+  }
+}
+
+}  // namespace
+#endif
+
+bool BlendMergeBlockFused(ColorFormat format, const BlendState& blend, const BlockColor& src,
+                          const uint32_t old_lo[kBlockLanes], const uint32_t old_hi[kBlockLanes],
+                          const Float4& constant, const XenosUnknowns& unknowns, uint32_t lo[kBlockLanes],
+                          uint32_t hi[kBlockLanes]) {
+#if XS_HAVE_SSE2
+  if (unknowns.nan_policy != NanPolicy::kZero || unknowns.quantize_source_before_blend) return false;
+  switch (format) {
+#define XS_FUSED_CASE(F)                                                                   \
+  case ColorFormat::F:                                                                     \
+    BlendMergeFor<ColorFormat::F>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi); \
+    return true;
+    XS_FUSED_CASE(k_8_8_8_8)
+    XS_FUSED_CASE(k_8_8_8_8_GAMMA)
+    XS_FUSED_CASE(k_2_10_10_10)
+    XS_FUSED_CASE(k_2_10_10_10_FLOAT)
+    XS_FUSED_CASE(k_16_16)
+    XS_FUSED_CASE(k_16_16_16_16)
+    XS_FUSED_CASE(k_16_16_FLOAT)
+    XS_FUSED_CASE(k_16_16_16_16_FLOAT)
+    XS_FUSED_CASE(k_2_10_10_10_AS_10_10_10_10)
+    XS_FUSED_CASE(k_2_10_10_10_FLOAT_AS_16_16_16_16)
+    XS_FUSED_CASE(k_32_FLOAT)
+    XS_FUSED_CASE(k_32_32_FLOAT)
+#undef XS_FUSED_CASE
+  }
+  return false;
+#else
+  (void)format, (void)blend, (void)src, (void)old_lo, (void)old_hi, (void)constant, (void)unknowns, (void)lo,
+      (void)hi;
+  return false;
+#endif
 }
 
 }  // namespace xs::raster

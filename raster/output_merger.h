@@ -149,3 +149,17 @@ void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, co
                 const Float4& constant);
 
 }  // namespace xs::raster
+
+namespace xs::raster {
+
+// The fused fast path of a blended (or write-masked) merge of one block: decode the destination, blend,
+// encode and apply the write mask in registers, four lanes at a time. Returns false when it does not apply
+// (no SSE2, a NaN policy other than kZero, or source quantisation) and the caller uses
+// EncodeBlock/DecodeBlock/BlendBlock. Bit-identical to OutputMergeSample for every lane (tests compare the
+// fast and reference renderers).
+bool BlendMergeBlockFused(ColorFormat format, const BlendState& blend, const BlockColor& src,
+                          const uint32_t old_lo[kBlockLanes], const uint32_t old_hi[kBlockLanes],
+                          const Float4& constant, const XenosUnknowns& unknowns, uint32_t lo[kBlockLanes],
+                          uint32_t hi[kBlockLanes]);
+
+}  // namespace xs::raster

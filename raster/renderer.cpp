@@ -594,25 +594,30 @@ struct Renderer::Impl {
             old_lo[lane] = data[address[lane]];
             if (wide) old_hi[lane] = data[address[lane] + 1];
           }
-          BlockColor blended;
-          for (int c = 0; c < 4; ++c)
-            for (int lane = 0; lane < kBlockLanes; ++lane) blended[c][lane] = src[c][lane];
-          if (blend.enable) {
-            if (options.unknowns.quantize_source_before_blend) {
-              uint32_t qlo[kBlockLanes], qhi[kBlockLanes];
-              EncodeBlock(target.format, blended, qlo, qhi, options.unknowns);
-              DecodeBlock(target.format, qlo, qhi, blended);
+          if (BlendMergeBlockFused(target.format, blend, src, old_lo, old_hi, constant, options.unknowns, lo,
+                                   hi)) {
+            // fused decode-blend-encode-mask (output_merger.h)
+          } else {
+            BlockColor blended;
+            for (int c = 0; c < 4; ++c)
+              for (int lane = 0; lane < kBlockLanes; ++lane) blended[c][lane] = src[c][lane];
+            if (blend.enable) {
+              if (options.unknowns.quantize_source_before_blend) {
+                uint32_t qlo[kBlockLanes], qhi[kBlockLanes];
+                EncodeBlock(target.format, blended, qlo, qhi, options.unknowns);
+                DecodeBlock(target.format, qlo, qhi, blended);
+              }
+              BlockColor dst;
+              DecodeBlock(target.format, old_lo, old_hi, dst);
+              BlendBlock(target.format, blend, blended, dst, constant);
             }
-            BlockColor dst;
-            DecodeBlock(target.format, old_lo, old_hi, dst);
-            BlendBlock(target.format, blend, blended, dst, constant);
-          }
-          EncodeBlock(target.format, blended, lo, hi, options.unknowns);
-          if ((blend.write_mask & 0xF) != 0xF) {
-            for (int lane = 0; lane < kBlockLanes; ++lane) {
-              const PackedPixel merged = MergeWriteMask(target.format, blend.write_mask, {lo[lane], hi[lane]},
-                                                        {old_lo[lane], old_hi[lane]});
-              lo[lane] = merged.lo, hi[lane] = merged.hi;
+            EncodeBlock(target.format, blended, lo, hi, options.unknowns);
+            if ((blend.write_mask & 0xF) != 0xF) {
+              for (int lane = 0; lane < kBlockLanes; ++lane) {
+                const PackedPixel merged = MergeWriteMask(target.format, blend.write_mask,
+                                                          {lo[lane], hi[lane]}, {old_lo[lane], old_hi[lane]});
+                lo[lane] = merged.lo, hi[lane] = merged.hi;
+              }
             }
           }
         }
