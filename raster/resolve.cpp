@@ -1,0 +1,535 @@
+// Resolve: sample selection, averaging, exponent bias, R/B swap, pack, endian swap, clears (resolve.h).
+#include "raster/resolve.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "xenos_formats/depth_stencil.h"
+#include "xenos_formats/fixed16.h"
+#include "xenos_formats/float7e3.h"
+#include "xenos_formats/format_traits.h"
+#include "xenos_formats/pwl_gamma.h"
+#include "xenos_formats/texture_blocks.h"
+#include "xenos_formats/unorm.h"
+#include "xenos_formats/xenos_half.h"
+
+namespace xs::raster {
+
+namespace {
+
+[[noreturn]] void Fail(const std::string& message) {
+  std::fprintf(stderr, "xenoscope: resolve: %s\n", message.c_str());
+  std::abort();
+}
+
+uint32_t ExpectedWordsPerSample(const SurfaceImage& surface) {
+  if (surface.is_depth) return 1;
+  return Traits(surface.color_format).Is64bpp() ? 2u : 1u;
+}
+
+// A SurfaceImage that does not describe itself consistently is a programmer error.
+void CheckSurface(const SurfaceImage& surface) {
+  const uint64_t want_words =
+      uint64_t{surface.width_px} * surface.height_px * surface.samples * surface.words_per_sample;
+  if (!MsaaFromSampleCount(surface.samples) || surface.words_per_sample != ExpectedWordsPerSample(surface) ||
+      surface.words.size() != want_words) {
+    Fail("inconsistent SurfaceImage: " + std::to_string(surface.width_px) + "x" +
+         std::to_string(surface.height_px) + ", " + std::to_string(surface.samples) + " samples, " +
+         std::to_string(surface.words_per_sample) + " words per sample (format wants " +
+         std::to_string(ExpectedWordsPerSample(surface)) + "), " + std::to_string(surface.words.size()) +
+         " words (want " + std::to_string(want_words) + ")");
+  }
+}
+
+bool IsDepthDest(CopyDestFormat format) {
+  return format == CopyDestFormat::k_24_8 || format == CopyDestFormat::k_24_8_FLOAT;
+}
+
+float UnormChannel(uint32_t code, int bits, ResolveDecodeArithmetic arithmetic) {
+  if (arithmetic == ResolveDecodeArithmetic::kXeniaShader) {
+    const uint32_t max_code = UnormMaxCode(bits);
+    return static_cast<float>(code & max_code) * (1.0f / static_cast<float>(max_code));
+  }
+  return DecodeUnormF32Div(code, bits);
+}
+
+float Fixed16Channel(uint32_t code, const ResolveOptions& options) {
+  const Fixed16 fixed = Fixed16::FromBits(code & 0xFFFFu);
+  float value = options.decode_arithmetic == ResolveDecodeArithmetic::kXeniaShader
+                    ? static_cast<float>(fixed.Code()) * (32.0f / 32767.0f)
+                    : fixed.ToFloat();
+  if (options.xenia_16_16_minus_one_clamp && value < -1.0f) value = -1.0f;  // max(-1, v); v is never NaN
+  return value;
+}
+
+float HalfChannel(uint32_t code) { return XenosHalf::FromBits(code & 0xFFFFu).ToFloat(); }
+
+}  // namespace
+
+const char* CopyDestFormatName(CopyDestFormat format) {
+  switch (format) {
+    case CopyDestFormat::k_8_8_8_8:
+      return "k_8_8_8_8";
+    case CopyDestFormat::k_2_10_10_10:
+      return "k_2_10_10_10";
+    case CopyDestFormat::k_24_8:
+      return "k_24_8";
+    case CopyDestFormat::k_24_8_FLOAT:
+      return "k_24_8_FLOAT";
+    case CopyDestFormat::k_16_16:
+      return "k_16_16";
+    case CopyDestFormat::k_16_16_16_16:
+      return "k_16_16_16_16";
+    case CopyDestFormat::k_16_16_FLOAT:
+      return "k_16_16_FLOAT";
+    case CopyDestFormat::k_16_16_16_16_FLOAT:
+      return "k_16_16_16_16_FLOAT";
+    case CopyDestFormat::k_32_FLOAT:
+      return "k_32_FLOAT";
+    case CopyDestFormat::k_32_32_FLOAT:
+      return "k_32_32_FLOAT";
+    case CopyDestFormat::k_32_32_32_32_FLOAT:
+      return "k_32_32_32_32_FLOAT";
+  }
+  return "?";
+}
+
+uint32_t DestWordsPerTexel(CopyDestFormat format) {
+  switch (format) {
+    case CopyDestFormat::k_8_8_8_8:
+    case CopyDestFormat::k_2_10_10_10:
+    case CopyDestFormat::k_24_8:
+    case CopyDestFormat::k_24_8_FLOAT:
+    case CopyDestFormat::k_16_16:
+    case CopyDestFormat::k_16_16_FLOAT:
+    case CopyDestFormat::k_32_FLOAT:
+      return 1;
+    case CopyDestFormat::k_16_16_16_16:
+    case CopyDestFormat::k_16_16_16_16_FLOAT:
+    case CopyDestFormat::k_32_32_FLOAT:
+      return 2;
+    case CopyDestFormat::k_32_32_32_32_FLOAT:
+      return 4;
+  }
+  return 1;
+}
+
+bool IsColorResolveFormatBitwiseEquivalent(ColorFormat rt, CopyDestFormat dest,
+                                           bool float7e3_as_2_10_10_10_bits) {
+  switch (rt) {
+    case ColorFormat::k_8_8_8_8:
+    case ColorFormat::k_8_8_8_8_GAMMA:
+      return dest == CopyDestFormat::k_8_8_8_8;
+    case ColorFormat::k_2_10_10_10:
+    case ColorFormat::k_2_10_10_10_AS_10_10_10_10:
+      return dest == CopyDestFormat::k_2_10_10_10;
+    case ColorFormat::k_2_10_10_10_FLOAT:
+    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+      return float7e3_as_2_10_10_10_bits && dest == CopyDestFormat::k_2_10_10_10;
+    case ColorFormat::k_16_16_FLOAT:
+      return dest == CopyDestFormat::k_16_16_FLOAT;
+    case ColorFormat::k_16_16_16_16_FLOAT:
+      return dest == CopyDestFormat::k_16_16_16_16_FLOAT;
+    case ColorFormat::k_32_FLOAT:
+      return dest == CopyDestFormat::k_32_FLOAT;
+    case ColorFormat::k_32_32_FLOAT:
+      return dest == CopyDestFormat::k_32_32_FLOAT;
+    case ColorFormat::k_16_16:
+    case ColorFormat::k_16_16_16_16:
+      return false;  // the resolve writes unsigned data for fixed-point formats
+  }
+  return false;
+}
+
+Float4 DecodeResolveSample(ColorFormat format, PackedPixel bits, const ResolveOptions& options) {
+  const ResolveDecodeArithmetic arithmetic = options.decode_arithmetic;
+  const float missing_alpha = options.missing_channels == MissingChannelFill::kAlphaOne ? 1.0f : 0.0f;
+  const uint32_t lo = bits.lo, hi = bits.hi;
+  const auto u8 = [&](int shift) { return UnormChannel((lo >> shift) & 0xFFu, 8, arithmetic); };
+  const auto u10 = [&](int shift) { return UnormChannel((lo >> shift) & 0x3FFu, 10, arithmetic); };
+  const auto f7e3 = [&](int shift) { return Float7e3::FromBits(lo >> shift).ToFloat(); };
+  switch (format) {
+    case ColorFormat::k_8_8_8_8:
+      return {u8(0), u8(8), u8(16), u8(24)};
+    case ColorFormat::k_8_8_8_8_GAMMA:
+      if (options.gamma_averaging == GammaResolveAveraging::kLinear) {
+        return {DecodePwlGammaToLinearF32(lo & 0xFFu), DecodePwlGammaToLinearF32((lo >> 8) & 0xFFu),
+                DecodePwlGammaToLinearF32((lo >> 16) & 0xFFu), u8(24)};
+      }
+      return {u8(0), u8(8), u8(16), u8(24)};  // Xenia: the gamma bytes as unorm
+    case ColorFormat::k_2_10_10_10:
+    case ColorFormat::k_2_10_10_10_AS_10_10_10_10:
+      return {u10(0), u10(10), u10(20), UnormChannel(lo >> 30, 2, arithmetic)};
+    case ColorFormat::k_2_10_10_10_FLOAT:
+    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+      return {f7e3(0), f7e3(10), f7e3(20), UnormChannel(lo >> 30, 2, arithmetic)};
+    case ColorFormat::k_16_16:
+      return {Fixed16Channel(lo, options), Fixed16Channel(lo >> 16, options), 0.0f, missing_alpha};
+    case ColorFormat::k_16_16_16_16:
+      return {Fixed16Channel(lo, options), Fixed16Channel(lo >> 16, options), Fixed16Channel(hi, options),
+              Fixed16Channel(hi >> 16, options)};
+    case ColorFormat::k_16_16_FLOAT:
+      return {HalfChannel(lo), HalfChannel(lo >> 16), 0.0f, missing_alpha};
+    case ColorFormat::k_16_16_16_16_FLOAT:
+      return {HalfChannel(lo), HalfChannel(lo >> 16), HalfChannel(hi), HalfChannel(hi >> 16)};
+    case ColorFormat::k_32_FLOAT:
+      return {F32FromBits(lo), 0.0f, 0.0f, missing_alpha};
+    case ColorFormat::k_32_32_FLOAT:
+      return {F32FromBits(lo), F32FromBits(hi), 0.0f, missing_alpha};
+  }
+  return {0.0f, 0.0f, 0.0f, missing_alpha};
+}
+
+DestTexelWords PackResolveTexel(CopyDestFormat format, const Float4& rgba, const XenosUnknowns& unknowns) {
+  const auto u = [&](std::size_t c, int bits) { return EncodeUnormF32MulAddTrunc(rgba[c], bits); };
+  const auto h = [&](std::size_t c) {
+    return XenosHalf::Encode(rgba[c], unknowns.fp16_range, unknowns.fp16_rounding).Bits();
+  };
+  const auto f = [&](std::size_t c) { return F32Bits(rgba[c]); };
+  switch (format) {
+    case CopyDestFormat::k_8_8_8_8:
+      return {u(0, 8) | (u(1, 8) << 8) | (u(2, 8) << 16) | (u(3, 8) << 24), 0, 0, 0};
+    case CopyDestFormat::k_2_10_10_10:
+      return {u(0, 10) | (u(1, 10) << 10) | (u(2, 10) << 20) | (u(3, 2) << 30), 0, 0, 0};
+    case CopyDestFormat::k_16_16:
+      return {u(0, 16) | (u(1, 16) << 16), 0, 0, 0};
+    case CopyDestFormat::k_16_16_16_16:
+      return {u(0, 16) | (u(1, 16) << 16), u(2, 16) | (u(3, 16) << 16), 0, 0};
+    case CopyDestFormat::k_16_16_FLOAT:
+      return {h(0) | (h(1) << 16), 0, 0, 0};
+    case CopyDestFormat::k_16_16_16_16_FLOAT:
+      return {h(0) | (h(1) << 16), h(2) | (h(3) << 16), 0, 0};
+    case CopyDestFormat::k_32_FLOAT:
+      return {f(0), 0, 0, 0};
+    case CopyDestFormat::k_32_32_FLOAT:
+      return {f(0), f(1), 0, 0};
+    case CopyDestFormat::k_32_32_32_32_FLOAT:
+      return {f(0), f(1), f(2), f(3)};
+    case CopyDestFormat::k_24_8:
+    case CopyDestFormat::k_24_8_FLOAT:
+      break;
+  }
+  Fail(std::string("PackResolveTexel: ") + CopyDestFormatName(format) + " is written by depth resolves only");
+}
+
+PackedPixel SwapRedBlueBits(ColorFormat format, PackedPixel bits) {
+  switch (format) {
+    case ColorFormat::k_8_8_8_8:
+    case ColorFormat::k_8_8_8_8_GAMMA:
+      return {(bits.lo & ~0x00FF00FFu) | ((bits.lo & 0xFFu) << 16) | ((bits.lo >> 16) & 0xFFu), bits.hi};
+    case ColorFormat::k_2_10_10_10:
+    case ColorFormat::k_2_10_10_10_AS_10_10_10_10:
+    case ColorFormat::k_2_10_10_10_FLOAT:
+    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+      return {(bits.lo & ~0x3FF003FFu) | ((bits.lo & 0x3FFu) << 20) | ((bits.lo >> 20) & 0x3FFu), bits.hi};
+    case ColorFormat::k_16_16_16_16:
+    case ColorFormat::k_16_16_16_16_FLOAT:
+      return {(bits.lo & ~0xFFFFu) | (bits.hi & 0xFFFFu), (bits.hi & ~0xFFFFu) | (bits.lo & 0xFFFFu)};
+    case ColorFormat::k_16_16:
+    case ColorFormat::k_16_16_FLOAT:
+    case ColorFormat::k_32_FLOAT:
+    case ColorFormat::k_32_32_FLOAT:
+      return bits;
+  }
+  return bits;
+}
+
+Expected<PixelRect> ResolveRectangle(const PixelRect& rect, uint32_t width_px, uint32_t height_px,
+                                     RectAlignment alignment) {
+  const auto describe = [&] {
+    return std::to_string(rect.x_px) + "," + std::to_string(rect.y_px) + " " + std::to_string(rect.width_px) +
+           "x" + std::to_string(rect.height_px);
+  };
+  if (rect.width_px == 0 || rect.height_px == 0)
+    return MakeError("resolve rectangle " + describe() + " is empty");
+  uint64_t x0 = rect.x_px, y0 = rect.y_px;
+  uint64_t x1 = x0 + rect.width_px, y1 = y0 + rect.height_px;
+  constexpr uint64_t kMask = kResolveAlignmentPx - 1u;
+  if (alignment == RectAlignment::kRequire8) {
+    if (((x0 | y0 | x1 | y1) & kMask) != 0) {
+      return MakeError("resolve rectangle " + describe() + " is not aligned to 8 pixels");
+    }
+  } else {
+    x0 &= ~kMask;
+    y0 &= ~kMask;
+    x1 = (x1 + kMask) & ~kMask;
+    y1 = (y1 + kMask) & ~kMask;
+  }
+  x1 = std::min<uint64_t>(x1, width_px);
+  y1 = std::min<uint64_t>(y1, height_px);
+  if (x0 >= x1 || y0 >= y1) {
+    return MakeError("resolve rectangle " + describe() + " lies outside the " + std::to_string(width_px) +
+                     "x" + std::to_string(height_px) + " surface");
+  }
+  return PixelRect{static_cast<uint32_t>(x0), static_cast<uint32_t>(y0), static_cast<uint32_t>(x1 - x0),
+                   static_cast<uint32_t>(y1 - y0)};
+}
+
+std::vector<uint8_t> ResolvedImage::Bytes() const {
+  std::vector<uint8_t> bytes;
+  bytes.reserve(words.size() * 4u);
+  for (uint32_t word : words) {
+    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<uint8_t>(word >> (8 * i)));
+  }
+  return bytes;
+}
+
+Expected<ResolvedImage> Resolve(const SurfaceImage& source, const ResolveParams& params,
+                                const ResolveOptions& options) {
+  CheckSurface(source);
+  if (params.source > kDepthCopySource) {
+    return MakeError("resolve source " + std::to_string(params.source) + " is not 0-3 (colour) or 4 (depth)");
+  }
+  const bool is_depth = params.source == kDepthCopySource;
+  if (is_depth != source.is_depth) {
+    return MakeError(std::string("resolve source select names ") + (is_depth ? "depth" : "a colour target") +
+                     " but the surface is " + (source.is_depth ? "depth" : "colour"));
+  }
+  if (params.exp_bias < -32 || params.exp_bias > 31) {
+    return MakeError("resolve exp_bias " + std::to_string(params.exp_bias) + " is outside -32..31");
+  }
+  if (params.copy_command == CopyCommand::kConstantOne || params.copy_command == CopyCommand::kNull) {
+    return MakeError("resolve copy_command constant-one / null is not supported (Xenia rejects it too)");
+  }
+  const Expected<PixelRect> rect =
+      ResolveRectangle(params.rect, source.width_px, source.height_px, options.rect_alignment);
+  if (!rect) return rect.error();
+
+  const MsaaSamples msaa = *MsaaFromSampleCount(source.samples);
+  CopySampleSelect select = SanitizeCopySampleSelect(params.sample_select, msaa, is_depth);
+
+  ResolvedImage out;
+  out.endian = params.dest_endian;
+  out.source_rect = *rect;
+  out.width_px = rect->width_px;
+  out.height_px = rect->height_px;
+
+  if (is_depth) {  // always the bitwise path: no bias, no averaging, no swap (GetResolveInfo, GetCopyShader)
+    out.format =
+        source.depth_format == DepthFormat::kD24FS8 ? CopyDestFormat::k_24_8_FLOAT : CopyDestFormat::k_24_8;
+    out.words_per_texel = 1;
+    out.words.reserve(std::size_t{out.width_px} * out.height_px);
+    const uint32_t sample = FirstSelectedSample(select);
+    for (uint32_t y = 0; y < out.height_px; ++y) {
+      for (uint32_t x = 0; x < out.width_px; ++x) {
+        const uint32_t word = source.words[source.WordIndex(rect->x_px + x, rect->y_px + y, sample)];
+        out.words.push_back(EndianSwap32(word, params.dest_endian));
+      }
+    }
+    return out;
+  }
+
+  if (IsDepthDest(params.dest_format)) {
+    return MakeError(std::string("resolve of a colour target to ") + CopyDestFormatName(params.dest_format) +
+                     ", a depth format");
+  }
+  const ColorFormat rt = source.color_format;
+  out.format = params.dest_format;
+  out.words_per_texel = DestWordsPerTexel(params.dest_format);
+  out.source_is_gamma = rt == ColorFormat::k_8_8_8_8_GAMMA;
+
+  bool bitwise;
+  if (options.copy_command == CopyCommandPolicy::kRawCopiesBits && params.copy_command == CopyCommand::kRaw) {
+    if (Traits(rt).bits_per_pixel != out.words_per_texel * 32u) {
+      return MakeError(std::string("raw resolve from ") + std::string(ColorFormatName(rt)) + " to " +
+                       CopyDestFormatName(params.dest_format) + ": bits per pixel differ");
+    }
+    bitwise = true;
+    select = static_cast<CopySampleSelect>(FirstSelectedSample(select));
+  } else {
+    bitwise = options.bitwise_copy_when_equivalent && params.exp_bias == 0 &&
+              SelectedSampleCount(select) == 1 &&
+              IsColorResolveFormatBitwiseEquivalent(
+                  rt, params.dest_format, options.float7e3_to_2_10_10_10 == Float7e3To2_10_10_10::kRawBits);
+  }
+
+  const uint32_t first = FirstSelectedSample(select), count = SelectedSampleCount(select);
+  const bool two_words = source.words_per_sample == 2;
+  const auto sample_bits = [&](uint32_t x, uint32_t y, uint32_t s) {
+    const uint32_t i = source.WordIndex(x, y, s);
+    return PackedPixel{source.words[i], two_words ? source.words[i + 1] : 0u};
+  };
+  const float factor = ExpBiasFactor(params.exp_bias, count);
+  const bool gamma_linear = out.source_is_gamma && options.gamma_averaging == GammaResolveAveraging::kLinear;
+
+  out.words.reserve(std::size_t{out.width_px} * out.height_px * out.words_per_texel);
+  for (uint32_t y = 0; y < out.height_px; ++y) {
+    for (uint32_t x = 0; x < out.width_px; ++x) {
+      const uint32_t sx = rect->x_px + x, sy = rect->y_px + y;
+      DestTexelWords words{};
+      if (bitwise) {
+        PackedPixel bits = sample_bits(sx, sy, first);
+        if (params.swap_red_blue) bits = SwapRedBlueBits(rt, bits);
+        words = {bits.lo, bits.hi, 0, 0};
+      } else {
+        Float4 sum = DecodeResolveSample(rt, sample_bits(sx, sy, first), options);
+        for (uint32_t k = 1; k < count; ++k) {  // selections are consecutive samples: 0-1, 2-3, 0-3
+          const Float4 next = DecodeResolveSample(rt, sample_bits(sx, sy, first + k), options);
+          for (std::size_t c = 0; c < 4; ++c) sum[c] += next[c];
+        }
+        Float4 value;
+        for (std::size_t c = 0; c < 4; ++c) value[c] = sum[c] * factor;
+        if (gamma_linear) {
+          for (std::size_t c = 0; c < 3; ++c)
+            value[c] = DecodeUnormF32Div(EncodeLinearToPwlGammaF32(value[c]), 8);
+        }
+        if (params.swap_red_blue) std::swap(value[0], value[2]);
+        words = PackResolveTexel(params.dest_format, value, options.unknowns);
+      }
+      for (uint32_t w = 0; w < out.words_per_texel; ++w) {
+        out.words.push_back(EndianSwap32(words[w], params.dest_endian));
+      }
+    }
+  }
+  return out;
+}
+
+void ClearSurfaceRect(SurfaceImage& surface, const PixelRect& rect, PackedPixel bits) {
+  CheckSurface(surface);
+  const uint32_t x1 = std::min(surface.width_px, rect.x_px + rect.width_px);
+  const uint32_t y1 = std::min(surface.height_px, rect.y_px + rect.height_px);
+  for (uint32_t y = rect.y_px; y < y1; ++y) {
+    for (uint32_t x = rect.x_px; x < x1; ++x) {
+      for (uint32_t s = 0; s < surface.samples; ++s) {
+        const uint32_t i = surface.WordIndex(x, y, s);
+        surface.words[i] = bits.lo;
+        if (surface.words_per_sample == 2) surface.words[i + 1] = bits.hi;
+      }
+    }
+  }
+}
+
+Expected<ResolvedImage> ResolveFrame(FrameOutput& frame, const ResolveParams& params,
+                                     const ResolveOptions& options) {
+  SurfaceImage* source = nullptr;
+  if (params.source == kDepthCopySource) {
+    if (!frame.depth) return MakeError("resolve of depth, but the frame has no depth surface");
+    source = &*frame.depth;
+  } else {
+    if (params.source >= frame.colors.size()) {
+      return MakeError("resolve of colour target " + std::to_string(params.source) + ", but the frame has " +
+                       std::to_string(frame.colors.size()));
+    }
+    source = &frame.colors[params.source];
+  }
+  if (params.clear.depth && !frame.depth) return MakeError("resolve depth clear, but the frame has no depth");
+  Expected<ResolvedImage> image = Resolve(*source, params, options);
+  if (!image) return image;
+  const PixelRect& rect = image->source_rect;
+  if (params.clear.color && params.source != kDepthCopySource)
+    ClearSurfaceRect(*source, rect, params.clear.color_bits);
+  if (params.clear.depth) ClearSurfaceRect(*frame.depth, rect, PackedPixel{params.clear.depth_bits, 0u});
+  return image;
+}
+
+Expected<Texture> ResolvedImageToTexture(const ResolvedImage& image,
+                                         std::optional<std::array<TextureSign, 4>> signs) {
+  TextureFormat format = TextureFormat::k_8_8_8_8;
+  switch (image.format) {
+    case CopyDestFormat::k_8_8_8_8:
+      format = TextureFormat::k_8_8_8_8;
+      break;
+    case CopyDestFormat::k_2_10_10_10:
+      format = TextureFormat::k_2_10_10_10;
+      break;
+    case CopyDestFormat::k_16_16_FLOAT:
+      format = TextureFormat::k_16_16_FLOAT;
+      break;
+    case CopyDestFormat::k_16_16_16_16_FLOAT:
+      format = TextureFormat::k_16_16_16_16_FLOAT;
+      break;
+    case CopyDestFormat::k_32_FLOAT:
+      format = TextureFormat::k_32_FLOAT;
+      break;
+    case CopyDestFormat::k_32_32_32_32_FLOAT:
+      format = TextureFormat::k_32_32_32_32_FLOAT;
+      break;
+    case CopyDestFormat::k_24_8:
+    case CopyDestFormat::k_24_8_FLOAT:
+    case CopyDestFormat::k_16_16:
+    case CopyDestFormat::k_16_16_16_16:
+    case CopyDestFormat::k_32_32_FLOAT:
+      return MakeError(std::string("the texture unit does not read resolved ") +
+                       CopyDestFormatName(image.format));
+  }
+  TextureLevel level{image.width_px, image.height_px, image.Bytes()};
+  ApplyTextureEndianSwap(static_cast<TextureEndian>(static_cast<uint8_t>(image.endian)), level.bytes);
+  std::vector<TextureLevel> levels;
+  levels.push_back(std::move(level));
+  Texture texture = MakeTexture2DFromLevels(format, std::move(levels));
+  if (signs) {
+    texture.signs = *signs;
+  } else if (image.source_is_gamma && image.format == CopyDestFormat::k_8_8_8_8) {
+    texture.signs = {TextureSign::kGamma, TextureSign::kGamma, TextureSign::kGamma, TextureSign::kUnsigned};
+  }
+  return texture;
+}
+
+ImageRgba32f DecodeResolvedImage(const ResolvedImage& image, bool gamma_to_linear) {
+  ImageRgba32f out;
+  out.width = static_cast<int>(image.width_px);
+  out.height = static_cast<int>(image.height_px);
+  out.pixels.reserve(std::size_t{image.width_px} * image.height_px * 4u);
+  const bool gamma = gamma_to_linear && image.format == CopyDestFormat::k_8_8_8_8;
+  for (uint32_t y = 0; y < image.height_px; ++y) {
+    for (uint32_t x = 0; x < image.width_px; ++x) {
+      DestTexelWords w{};
+      for (uint32_t i = 0; i < image.words_per_texel; ++i) {
+        w[i] =
+            EndianSwap32(image.words[image.WordIndex(x, y) + i], image.endian);  // each swap is an involution
+      }
+      const auto u8 = [&](int shift) {
+        const uint32_t code = (w[0] >> shift) & 0xFFu;
+        return gamma ? DecodePwlGammaToLinearF32(code) : DecodeUnormF32Div(code, 8);
+      };
+      const auto u16 = [](uint32_t word, int shift) {
+        return DecodeUnormF32Div((word >> shift) & 0xFFFFu, 16);
+      };
+      const auto h = [](uint32_t word, int shift) { return HalfChannel(word >> shift); };
+      Float4 rgba = {0.0f, 0.0f, 0.0f, 1.0f};
+      switch (image.format) {
+        case CopyDestFormat::k_8_8_8_8:
+          rgba = {u8(0), u8(8), u8(16), DecodeUnormF32Div(w[0] >> 24, 8)};
+          break;
+        case CopyDestFormat::k_2_10_10_10:
+          rgba = {DecodeUnormF32Div(w[0], 10), DecodeUnormF32Div(w[0] >> 10, 10),
+                  DecodeUnormF32Div(w[0] >> 20, 10), DecodeUnormF32Div(w[0] >> 30, 2)};
+          break;
+        case CopyDestFormat::k_24_8:
+        case CopyDestFormat::k_24_8_FLOAT:
+          rgba = {DecodeDepth24(
+                      image.format == CopyDestFormat::k_24_8 ? DepthFormat::kD24S8 : DepthFormat::kD24FS8,
+                      DepthBitsOf(w[0])),
+                  DecodeUnormF32Div(StencilOf(w[0]), 8), 0.0f, 1.0f};
+          break;
+        case CopyDestFormat::k_16_16:
+          rgba = {u16(w[0], 0), u16(w[0], 16), 0.0f, 1.0f};
+          break;
+        case CopyDestFormat::k_16_16_16_16:
+          rgba = {u16(w[0], 0), u16(w[0], 16), u16(w[1], 0), u16(w[1], 16)};
+          break;
+        case CopyDestFormat::k_16_16_FLOAT:
+          rgba = {h(w[0], 0), h(w[0], 16), 0.0f, 1.0f};
+          break;
+        case CopyDestFormat::k_16_16_16_16_FLOAT:
+          rgba = {h(w[0], 0), h(w[0], 16), h(w[1], 0), h(w[1], 16)};
+          break;
+        case CopyDestFormat::k_32_FLOAT:
+          rgba = {F32FromBits(w[0]), 0.0f, 0.0f, 1.0f};
+          break;
+        case CopyDestFormat::k_32_32_FLOAT:
+          rgba = {F32FromBits(w[0]), F32FromBits(w[1]), 0.0f, 1.0f};
+          break;
+        case CopyDestFormat::k_32_32_32_32_FLOAT:
+          rgba = {F32FromBits(w[0]), F32FromBits(w[1]), F32FromBits(w[2]), F32FromBits(w[3])};
+          break;
+      }
+      out.pixels.insert(out.pixels.end(), rgba.begin(), rgba.end());
+    }
+  }
+  return out;
+}
+
+}  // namespace xs::raster
