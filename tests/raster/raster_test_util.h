@@ -1,8 +1,10 @@
 // Helpers shared by the raster tests: draws from screen-space triangles and byte comparisons of frames.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "raster/renderer.h"
@@ -43,6 +45,50 @@ inline DrawCall MakeDraw(const TriangleSoup& soup, uint32_t width, uint32_t heig
   draw.state = state;
   return draw;
 }
+
+// A draw from clip-space positions, three per triangle (triangle list); varying 0 is opaque white. The vertex
+// stage runs inside Renderer::Draw, so `positions` must outlive that call.
+inline DrawCall MakeClipDraw(const std::vector<Vec4>& positions, const PixelShader* shader,
+                             PipelineState state = {}) {
+  DrawCall draw;
+  draw.topology = Topology::kTriangleList;
+  draw.vertex_count = static_cast<uint32_t>(positions.size());
+  const std::vector<Vec4>* p = &positions;
+  draw.vertex_stage = [p](uint32_t i, VertexOutput& out) {
+    out.position = (*p)[i];
+    out.varyings[0] = {1.0f, 1.0f, 1.0f, 1.0f};
+  };
+  draw.varying_count = 1;
+  draw.pixel_shader = shader;
+  draw.state = state;
+  return draw;
+}
+
+// A shader that writes a per-pixel colour from a row-major table of the target's pixels (the pixel is found
+// from PixelInputs::x_px / y_px, the exact pixel centre), one table per target it writes.
+class PixelTableShader final : public PixelShader {
+ public:
+  PixelTableShader(uint32_t width_px, uint32_t height_px, std::vector<std::vector<Vec4>> tables)
+      : width_(width_px), height_(height_px), tables_(std::move(tables)) {}
+  void Shade(const PixelInputs& in, PixelOutputs& out) const override {
+    for (int lane = 0; lane < kBlockLanes; ++lane) {
+      // Helper lanes may lie outside the target: clamp them to a valid entry (their result is unused).
+      const auto x =
+          static_cast<uint32_t>(std::clamp(in.x_px[lane] - 0.5f, 0.0f, static_cast<float>(width_ - 1)));
+      const auto y =
+          static_cast<uint32_t>(std::clamp(in.y_px[lane] - 0.5f, 0.0f, static_cast<float>(height_ - 1)));
+      for (std::size_t t = 0; t < tables_.size(); ++t) {
+        const Vec4& c = tables_[t][y * width_ + x];
+        for (int k = 0; k < 4; ++k) out.color[t][k][lane] = c[k];
+      }
+    }
+  }
+  int ColorOutputs() const override { return static_cast<int>(tables_.size()); }
+
+ private:
+  uint32_t width_, height_;
+  std::vector<std::vector<Vec4>> tables_;
+};
 
 inline TargetSetup SingleTarget(uint32_t width, uint32_t height, ColorFormat format,
                                 MsaaSamples msaa = MsaaSamples::k1x, std::optional<DepthFormat> depth = {}) {
