@@ -1,10 +1,11 @@
 # Warnings and floating-point strictness live in INTERFACE targets (DESIGN.md: never global flags).
 # Bit-exactness is the product: every FP operation must be the IEEE single operation the source says,
-# so contraction into FMA is off and fast-math is never enabled.
+# so contraction into FMA is off and fast-math is never enabled. -fno-math-errno only drops errno writes from
+# sqrt and friends (their results are the same IEEE values) so that they inline and vectorise.
 add_library(xs_strict_fp INTERFACE)
 add_library(xs::strict_fp ALIAS xs_strict_fp)
 target_compile_options(xs_strict_fp INTERFACE
-  -ffp-contract=off -fno-fast-math)
+  -ffp-contract=off -fno-fast-math -fno-math-errno)
 
 add_library(xs_warnings INTERFACE)
 add_library(xs::warnings ALIAS xs_warnings)
