@@ -206,12 +206,25 @@ struct Renderer::Impl {
     const int32_t x1 = std::min(tri.x1_px, rect.x1), y1 = std::min(tri.y1_px, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
     const int step = options.reference ? 2 : kBlockSizePx;
+    EdgeLanes lanes;
+    if (!options.reference) {
+      for (int e = 0; e < 3; ++e) {
+        const int32_t ax = static_cast<int32_t>(tri.a[e] * kSubpixelScale);
+        const int32_t by16 = static_cast<int32_t>(tri.b[e] * kSubpixelScale);
+        const int32_t xs4[4] = {0, ax, ax + ax, ax + ax + ax};
+        const int32_t ys4[4] = {0, by16, by16 + by16, by16 + by16 + by16};
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          lanes.offset[e][lane] = xs4[LaneX(lane)] + ys4[LaneY(lane)];
+        for (uint32_t s = 0; s < samples; ++s)
+          lanes.sample_delta[e][s] = tri.a[e] * sample_offsets[s].x + tri.b[e] * sample_offsets[s].y;
+      }
+    }
     for (int32_t by = y0 & ~(step - 1); by < y1; by += step) {
       for (int32_t bx = x0 & ~(step - 1); bx < x1; bx += step) {
         if (options.reference) {
           DrawBlock(draw, tri, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
         } else {
-          DrawBlockFast(draw, tri, Rect{x0, y0, x1, y1}, bx, by, in, out);
+          DrawBlockFast(draw, tri, lanes, Rect{x0, y0, x1, y1}, bx, by, in, out);
         }
       }
     }
@@ -379,8 +392,14 @@ struct Renderer::Impl {
 
   // The fast path for one 4x4 block: block-level trivial accept/reject, incremental edge stepping, inputs
   // only as the draw needs them, and the structure-of-arrays encode/blend of output_merger.h.
-  void DrawBlockFast(const DrawRecord& draw, const TriangleSetup& tri, const Rect& r, int32_t bx, int32_t by,
-                     PixelInputs& in, PixelOutputs& out) {
+  // Per-triangle lane offsets of the edge functions for the fast path (int32: see DrawBlockFast).
+  struct EdgeLanes {
+    alignas(16) int32_t offset[3][kBlockLanes];
+    int64_t sample_delta[3][kMaxSamples];
+  };
+
+  void DrawBlockFast(const DrawRecord& draw, const TriangleSetup& tri, const EdgeLanes& lanes, const Rect& r,
+                     int32_t bx, int32_t by, PixelInputs& in, PixelOutputs& out) {
     // Samples of the block lie in [16 bx, 16 bx + 63] x [16 by, 16 by + 63] (offsets within [-8, 7]).
     const int64_t x_lo = int64_t{bx} * kSubpixelScale, y_lo = int64_t{by} * kSubpixelScale;
     const int64_t span = kBlockSizePx * kSubpixelScale - 1;
@@ -420,16 +439,10 @@ struct Renderer::Impl {
       // values there fit int32: step them with 32-bit lanes.
       for (int e = 0; e < 3; ++e) {
         if (!partial_edge[e]) continue;
-        const int32_t ax = static_cast<int32_t>(tri.a[e] * kSubpixelScale);
-        const int32_t by16 = static_cast<int32_t>(tri.b[e] * kSubpixelScale);
-        const int32_t xs4[4] = {0, ax, ax + ax, ax + ax + ax};
-        const int32_t ys4[4] = {0, by16, by16 + by16, by16 + by16 + by16};
-        int32_t offset[kBlockLanes];
-        for (int lane = 0; lane < kBlockLanes; ++lane) offset[lane] = xs4[LaneX(lane)] + ys4[LaneY(lane)];
+        const int32_t* offset = lanes.offset[e];
         const int64_t center = tri.a[e] * cx0 + tri.b[e] * cy0 + tri.c[e] + tri.bias[e];
         for (uint32_t s = 0; s < samples; ++s) {
-          const int32_t base =
-              static_cast<int32_t>(center + tri.a[e] * sample_offsets[s].x + tri.b[e] * sample_offsets[s].y);
+          const int32_t base = static_cast<int32_t>(center + lanes.sample_delta[e][s]);
           uint32_t m = 0;
 #if XS_HAVE_SSE2
           const __m128i b = _mm_set1_epi32(base), minus_one = _mm_set1_epi32(-1);

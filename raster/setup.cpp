@@ -117,10 +117,26 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
   const VertexOutput* input[3] = {&v0, &v1, &v2};
   uint32_t outside_any = 0;
   for (int i = 0; i < 3; ++i) {
-    polygon_a[i].position = input[i]->position;
-    for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i]->varyings[v];
+    // The planes' distances with their zero coefficients dropped: the same values as PlaneDistance up to the
+    // sign of a zero, which the >= 0 test ignores.
+    const Vec4& q = input[i]->position;
+    const float distance[6] = {q[2],
+                               q[3] - q[2],
+                               q[0] + planes[2][3] * q[3],
+                               planes[3][3] * q[3] - q[0],
+                               q[1] + planes[4][3] * q[3],
+                               planes[5][3] * q[3] - q[1]};
     for (int p = 0; p < 6; ++p)
-      if (!(PlaneDistance(planes[p], input[i]->position) >= 0.0f)) outside_any |= 1u << p;
+      if (!(distance[p] >= 0.0f)) outside_any |= 1u << p;
+  }
+  // Unclipped triangles (the common case) are read in place; clipped ones from the polygon buffers.
+  const Vec4* position[12] = {&v0.position, &v1.position, &v2.position};
+  const std::array<Vec4, kMaxVaryings>* varyings[12] = {&v0.varyings, &v1.varyings, &v2.varyings};
+  if (outside_any != 0) {
+    for (int i = 0; i < 3; ++i) {
+      polygon_a[i].position = input[i]->position;
+      for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i]->varyings[v];
+    }
   }
   ClipVertex* current = polygon_a.data();
   ClipVertex* next = polygon_b.data();
@@ -139,6 +155,9 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
     count = next_count;
   }
   if (count < 3) return;
+  if (outside_any != 0) {
+    for (int i = 0; i < count; ++i) position[i] = &current[i].position, varyings[i] = &current[i].varyings;
+  }
 
   // Project, map to the window, snap.
   struct Projected {
@@ -147,7 +166,7 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
   };
   std::array<Projected, 12> projected;
   for (int i = 0; i < count; ++i) {
-    const Vec4& p = current[i].position;
+    const Vec4& p = *position[i];
     if (!(p[3] > 0.0f)) return;  // only a degenerate input reaches w <= 0 inside the clip volume
     const float inv_w = 1.0f / p[3];
     const float ndc_x = p[0] * inv_w, ndc_y = p[1] * inv_w, ndc_z = p[2] * inv_w;
@@ -222,9 +241,9 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
     tri.attr_offset = static_cast<uint32_t>(attributes.size());
     for (int v = 0; v < varying_count; ++v) {
       for (int c = 0; c < 4; ++c) {
-        const float g0 = current[index[0]].varyings[v][c] * p0.inv_w;
-        const float g1 = current[index[1]].varyings[v][c] * p1.inv_w;
-        const float g2 = current[index[2]].varyings[v][c] * p2.inv_w;
+        const float g0 = (*varyings[index[0]])[v][c] * p0.inv_w;
+        const float g1 = (*varyings[index[1]])[v][c] * p1.inv_w;
+        const float g2 = (*varyings[index[2]])[v][c] * p2.inv_w;
         attributes.push_back(g0);
         attributes.push_back(g1 - g0);
         attributes.push_back(g2 - g0);
