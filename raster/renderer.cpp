@@ -43,9 +43,15 @@ struct DrawRecord {
   // unblended targets store `uniform_bits`, encoded once with the exponent bias applied.
   bool uniform = false;
   std::array<PackedPixel, kMaxColorTargets> uniform_bits{};
-  std::vector<TriangleSetup> triangles;
-  std::vector<float> attributes;
-  std::vector<std::vector<uint32_t>> bins;
+  // Triangles in setup chunks (in submission order), each binned by a counting sort:
+  // bin b's triangles are bin_triangles[bin_start[b] .. bin_start[b + 1]) of that chunk, in order.
+  struct Chunk {
+    std::vector<TriangleSetup> triangles;
+    std::vector<float> attributes;
+    std::vector<uint32_t> bin_start;
+    std::vector<uint32_t> bin_triangles;
+  };
+  std::vector<Chunk> chunks;
 };
 
 using Command = std::variant<ClearCommand, DrawRecord>;
@@ -200,8 +206,8 @@ struct Renderer::Impl {
 
   // Rasterise, shade and merge one triangle inside `rect`, one 4x4 block (fast) or one 2x2 quad (reference)
   // at a time.
-  void DrawTriangle(const DrawRecord& draw, const TriangleSetup& tri, const Rect& rect, PixelInputs& in,
-                    PixelOutputs& out) {
+  void DrawTriangle(const DrawRecord& draw, const TriangleSetup& tri, const float* attributes,
+                    const Rect& rect, PixelInputs& in, PixelOutputs& out) {
     const int32_t x0 = std::max(tri.x0_px, rect.x0), y0 = std::max(tri.y0_px, rect.y0);
     const int32_t x1 = std::min(tri.x1_px, rect.x1), y1 = std::min(tri.y1_px, rect.y1);
     if (x0 >= x1 || y0 >= y1) return;
@@ -222,16 +228,16 @@ struct Renderer::Impl {
     for (int32_t by = y0 & ~(step - 1); by < y1; by += step) {
       for (int32_t bx = x0 & ~(step - 1); bx < x1; bx += step) {
         if (options.reference) {
-          DrawBlock(draw, tri, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
+          DrawBlock(draw, tri, attributes, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
         } else {
-          DrawBlockFast(draw, tri, lanes, Rect{x0, y0, x1, y1}, bx, by, in, out);
+          DrawBlockFast(draw, tri, attributes, lanes, Rect{x0, y0, x1, y1}, bx, by, in, out);
         }
       }
     }
   }
 
-  void DrawBlock(const DrawRecord& draw, const TriangleSetup& tri, const Rect& r, int32_t bx, int32_t by,
-                 int size, PixelInputs& in, PixelOutputs& out) {
+  void DrawBlock(const DrawRecord& draw, const TriangleSetup& tri, const float* attributes, const Rect& r,
+                 int32_t bx, int32_t by, int size, PixelInputs& in, PixelOutputs& out) {
     // Coverage per sample, lanes in the shader's quad order. The reference size-2 block fills lanes 0..3.
     uint32_t sample_mask[kMaxSamples] = {0, 0, 0, 0};
     uint32_t valid = 0;
@@ -285,7 +291,7 @@ struct Renderer::Impl {
     in.varying_count = draw.varying_count;
     in.live_mask = pixel_mask;
     in.front_facing = tri.front_facing;
-    const float* planes = draw.attributes.data() + tri.attr_offset;
+    const float* planes = attributes + tri.attr_offset;
     for (int lane = 0; lane < kBlockLanes; ++lane) {
       const int src_lane = lane < lanes ? lane : (lane & 3);  // reference: lanes beyond the quad copy it
       const int32_t px = bx + LaneX(src_lane), py = by + LaneY(src_lane);
@@ -398,8 +404,9 @@ struct Renderer::Impl {
     int64_t sample_delta[3][kMaxSamples];
   };
 
-  void DrawBlockFast(const DrawRecord& draw, const TriangleSetup& tri, const EdgeLanes& lanes, const Rect& r,
-                     int32_t bx, int32_t by, PixelInputs& in, PixelOutputs& out) {
+  void DrawBlockFast(const DrawRecord& draw, const TriangleSetup& tri, const float* attributes,
+                     const EdgeLanes& lanes, const Rect& r, int32_t bx, int32_t by, PixelInputs& in,
+                     PixelOutputs& out) {
     // Samples of the block lie in [16 bx, 16 bx + 63] x [16 by, 16 by + 63] (offsets within [-8, 7]).
     const int64_t x_lo = int64_t{bx} * kSubpixelScale, y_lo = int64_t{by} * kSubpixelScale;
     const int64_t span = kBlockSizePx * kSubpixelScale - 1;
@@ -530,7 +537,7 @@ struct Renderer::Impl {
             }
           }
         }
-        const float* planes = draw.attributes.data() + tri.attr_offset;
+        const float* planes = attributes + tri.attr_offset;
         for (int v = 0; v < draw.varying_count; ++v) {
           const bool centroid = centroid_any && ((draw.state.centroid_mask >> v) & 1u);
           const float* u1 = centroid ? cb1 : b1;
@@ -698,7 +705,11 @@ struct Renderer::Impl {
         continue;
       }
       const DrawRecord& draw = std::get<DrawRecord>(command);
-      for (uint32_t tri : draw.bins[bin]) DrawTriangle(draw, draw.triangles[tri], rect, *in, *out);
+      for (const DrawRecord::Chunk& chunk : draw.chunks) {
+        for (uint32_t k = chunk.bin_start[bin]; k < chunk.bin_start[bin + 1]; ++k)
+          DrawTriangle(draw, chunk.triangles[chunk.bin_triangles[k]], chunk.attributes.data(), rect, *in,
+                       *out);
+      }
     }
   }
 };
@@ -824,17 +835,16 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
   const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3
                                   : index_count >= 3                       ? index_count - 2
                                                                            : 0;
-  // Setup in chunks of triangles, in parallel when there are workers; the chunks are concatenated in order,
-  // so the result does not depend on the thread count.
+  // Setup and binning in chunks of triangles, in parallel when there are workers. Execution walks the chunks
+  // in order, so the result does not depend on the thread count.
   constexpr uint64_t kChunkTriangles = 2048;
   const uint64_t chunk_count = (triangle_count + kChunkTriangles - 1) / kChunkTriangles;
-  struct Chunk {
-    std::vector<TriangleSetup> triangles;
-    std::vector<float> attributes;
-  };
-  std::vector<Chunk> chunks(chunk_count);
+  draw.chunks.resize(chunk_count);
+  const int bin_px = options_.bin_tile_px;
+  const std::size_t bin_count = static_cast<std::size_t>(impl.bins_x) * impl.bins_y;
+  const int bins_x = impl.bins_x;
   const auto setup_chunk = [&](uint64_t c) {
-    Chunk& chunk = chunks[c];
+    DrawRecord::Chunk& chunk = draw.chunks[c];
     chunk.triangles.reserve(kChunkTriangles);
     const uint64_t end = std::min(triangle_count, (c + 1) * kChunkTriangles);
     for (uint64_t t = c * kChunkTriangles; t < end; ++t) {
@@ -848,26 +858,26 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
       }
       SetupTriangle(context, vertices[i0], vertices[i1], vertices[i2], chunk.triangles, chunk.attributes);
     }
+    // Counting sort of (bin, triangle) pairs: count, prefix-sum, place (stable, so submission order holds).
+    chunk.bin_start.assign(bin_count + 1, 0u);
+    for (const TriangleSetup& tri : chunk.triangles)
+      for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
+        for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+          ++chunk.bin_start[static_cast<std::size_t>(by) * bins_x + bx + 1];
+    for (std::size_t b = 0; b < bin_count; ++b) chunk.bin_start[b + 1] += chunk.bin_start[b];
+    chunk.bin_triangles.resize(chunk.bin_start[bin_count]);
+    std::vector<uint32_t> cursor(chunk.bin_start.begin(), chunk.bin_start.end() - 1);
+    for (uint32_t t = 0; t < chunk.triangles.size(); ++t) {
+      const TriangleSetup& tri = chunk.triangles[t];
+      for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
+        for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+          chunk.bin_triangles[cursor[static_cast<std::size_t>(by) * bins_x + bx]++] = t;
+    }
   };
   impl.RunParallel(chunk_count, setup_chunk);
-  for (Chunk& chunk : chunks) {
-    const uint32_t base = static_cast<uint32_t>(draw.attributes.size());
-    for (TriangleSetup& tri : chunk.triangles) tri.attr_offset += base;
-    draw.triangles.insert(draw.triangles.end(), chunk.triangles.begin(), chunk.triangles.end());
-    draw.attributes.insert(draw.attributes.end(), chunk.attributes.begin(), chunk.attributes.end());
-  }
   impl.stats.triangles_in += triangle_count;
-  impl.stats.triangles_setup += draw.triangles.size();
+  for (const DrawRecord::Chunk& chunk : draw.chunks) impl.stats.triangles_setup += chunk.triangles.size();
   impl.stats.draws += 1;
-  // Bin.
-  const int bin_px = options_.bin_tile_px;
-  draw.bins.resize(static_cast<std::size_t>(impl.bins_x) * impl.bins_y);
-  for (uint32_t t = 0; t < draw.triangles.size(); ++t) {
-    const TriangleSetup& tri = draw.triangles[t];
-    for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
-      for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
-        draw.bins[static_cast<std::size_t>(by) * impl.bins_x + bx].push_back(t);
-  }
   impl.commands.emplace_back(std::move(draw));
   return true;
 }
