@@ -697,8 +697,9 @@ struct Renderer::Impl {
     rect.y0 = std::max(rect.y0, band_begin);
     rect.y1 = std::min(rect.y1, band_end);
     if (rect.y0 >= rect.y1) return;
-    auto in = std::make_unique<PixelInputs>();
-    auto out = std::make_unique<PixelOutputs>();
+    // Per-thread shader I/O blocks, reused across bins and frames (their contents are rewritten per block).
+    thread_local std::unique_ptr<PixelInputs> in = std::make_unique<PixelInputs>();
+    thread_local std::unique_ptr<PixelOutputs> out = std::make_unique<PixelOutputs>();
     for (const Command& command : commands) {
       if (const auto* clear = std::get_if<ClearCommand>(&command)) {
         ClearRect(*clear, rect);
