@@ -479,7 +479,9 @@ inline __m128 Factor4(BlendFactor factor, int c, const __m128* s, const __m128* 
   return _mm_setzero_ps();
 }
 
-template <ColorFormat kFormat>
+// kStandardAlpha: the state is src*SRC_ALPHA + dst*INV_SRC_ALPHA for colour and alpha (the most common
+// blend), with its factors computed inline; the result is the same as through Factor4.
+template <ColorFormat kFormat, bool kStandardAlpha>
 void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_t* old_lo,
                    const uint32_t* old_hi, const Float4& constant, const XenosUnknowns& unknowns,
                    uint32_t* lo, uint32_t* hi) {
@@ -525,8 +527,14 @@ void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_
         } else if (op == BlendOp::kMax) {
           v = _mm_max_ps(s[c], d[c]);
         } else {
-          __m128 sf = Factor4(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k);
-          __m128 df = Factor4(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k);
+          __m128 sf, df;
+          if constexpr (kStandardAlpha) {
+            sf = s[3];
+            df = _mm_sub_ps(_mm_set1_ps(1.0f), s[3]);
+          } else {
+            sf = Factor4(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k);
+            df = Factor4(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k);
+          }
           if (own.clamp_inputs) {
             sf = ClampVec(sf, own.input_min, own.input_max);
             df = ClampVec(df, own.input_min, own.input_max);
@@ -560,10 +568,17 @@ bool BlendMergeBlockFused(ColorFormat format, const BlendState& blend, const Blo
                           uint32_t hi[kBlockLanes]) {
 #if XS_HAVE_SSE2
   if (unknowns.nan_policy != NanPolicy::kZero || unknowns.quantize_source_before_blend) return false;
+  const bool standard_alpha = blend.enable && blend.src_color == BlendFactor::kSrcAlpha &&
+                              blend.dst_color == BlendFactor::kInvSrcAlpha &&
+                              blend.color_op == BlendOp::kAdd && blend.src_alpha == BlendFactor::kSrcAlpha &&
+                              blend.dst_alpha == BlendFactor::kInvSrcAlpha && blend.alpha_op == BlendOp::kAdd;
   switch (format) {
-#define XS_FUSED_CASE(F)                                                                   \
-  case ColorFormat::F:                                                                     \
-    BlendMergeFor<ColorFormat::F>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi); \
+#define XS_FUSED_CASE(F)                                                                            \
+  case ColorFormat::F:                                                                              \
+    if (standard_alpha)                                                                             \
+      BlendMergeFor<ColorFormat::F, true>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi);  \
+    else                                                                                            \
+      BlendMergeFor<ColorFormat::F, false>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi); \
     return true;
     XS_FUSED_CASE(k_8_8_8_8)
     XS_FUSED_CASE(k_8_8_8_8_GAMMA)
