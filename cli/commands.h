@@ -11,5 +11,6 @@ void AddFormatsCommand(CLI::App& app, int& exit_code);
 void AddEncodeDecodeCommands(CLI::App& app, int& exit_code);
 void AddEdramCommand(CLI::App& app, int& exit_code);
 void AddBenchCommand(CLI::App& app, int& exit_code);
+void AddRenderCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli
