@@ -39,6 +39,22 @@ class SurfaceAddressing {
   }
   bool Is64bpp() const { return is_64bpp_; }
 
+  // For 1x 32bpp surfaces a 4-aligned row of 4 pixels is 4 consecutive dwords (EDRAM tiles are 80 samples
+  // wide, the depth half-swap is at 40, and every base, row and column offset is a multiple of 4, so the four
+  // never straddle a tile or the wrap). Returns the 4 row starts of the block at (x_px, y_px), or false when
+  // the surface is not 1x 32bpp or the block is not entirely inside it.
+  bool BlockRowStarts(uint32_t x_px, uint32_t y_px, uint32_t out[4]) const {
+    if (scale_x_ != 1 || scale_y_ != 1 || is_64bpp_ || (x_px & 3u) != 0) return false;
+    if (x_px + 4 > column_.size() || y_px + 4 > row_.size()) return false;
+    for (uint32_t i = 0; i < 4; ++i) {
+      uint32_t address = base_dwords_ + row_[y_px + i] + column_[x_px];
+      address -= address >= EdramStorage::kDwords ? EdramStorage::kDwords : 0u;
+      address -= address >= EdramStorage::kDwords ? EdramStorage::kDwords : 0u;
+      out[i] = address;
+    }
+    return true;
+  }
+
   // The addresses of sample `sample` of the 4x4 block at (x_px, y_px), in the shader's lane order
   // (shader.h LaneX/LaneY). Pixels outside the surface get unspecified addresses and must not be used.
   void BlockAddresses(uint32_t x_px, uint32_t y_px, uint32_t sample, uint32_t out[16]) const {

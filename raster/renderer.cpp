@@ -602,6 +602,29 @@ struct Renderer::Impl {
       if (plain && skip_plain) continue;
       uint32_t lo[kBlockLanes], hi[kBlockLanes];
       if (plain) EncodeBlock(target.format, src, lo, hi, options.unknowns);
+      uint32_t row_start[4];
+      if (samples == 1 && sample_mask[0] != 0 && !plain &&
+          addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band_y0),
+                                    row_start)) {
+        // Contiguous rows: load the 4x4 destination as 4 row vectors into lane order, merge, store back the
+        // merged lanes and the old value of the others (the block lies inside this thread's bin).
+        uint32_t old_lo[kBlockLanes], old_hi[kBlockLanes] = {};
+        for (int row = 0; row < 4; ++row)
+          for (int x = 0; x < 4; ++x)
+            old_lo[LaneAt(x, row)] = data[row_start[row] + static_cast<uint32_t>(x)];
+        if (!BlendMergeBlockFused(target.format, blend, src, old_lo, old_hi, constant, options.unknowns, lo,
+                                  hi)) {
+          goto general;  // the generic chain below handles every other case
+        }
+        const uint32_t m = sample_mask[0];
+        for (int row = 0; row < 4; ++row)
+          for (int x = 0; x < 4; ++x) {
+            const int lane = LaneAt(x, row);
+            data[row_start[row] + static_cast<uint32_t>(x)] = ((m >> lane) & 1u) ? lo[lane] : old_lo[lane];
+          }
+        continue;
+      }
+    general:
       for (uint32_t s = 0; s < samples; ++s) {
         const uint32_t m = sample_mask[s];
         if (m == 0) continue;
