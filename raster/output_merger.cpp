@@ -514,7 +514,11 @@ void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_
         const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
         if (cl.clamp_inputs) {
           s[c] = ClampVec(s[c], cl.input_min, cl.input_max);
-          d[c] = ClampVec(d[c], cl.input_min, cl.input_max);
+          // A decoded unorm or PWL-gamma value is already in [0, 1]: its clamp is the identity.
+          const ChannelKind kind = traits.channels[c].kind;
+          if (kind != ChannelKind::kUnorm && kind != ChannelKind::kPwlGamma8) {
+            d[c] = ClampVec(d[c], cl.input_min, cl.input_max);
+          }
         }
       }
       for (int c = 0; c < 4; ++c) {
@@ -535,7 +539,11 @@ void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_
             sf = Factor4(is_alpha ? blend.src_alpha : blend.src_color, c, s, d, k);
             df = Factor4(is_alpha ? blend.dst_alpha : blend.dst_color, c, s, d, k);
           }
-          if (own.clamp_inputs) {
+          // With the alpha already clamped to [0, 1], SRC_ALPHA and 1 - SRC_ALPHA lie in [0, 1]: a [0, 1]
+          // factor clamp is the identity there.
+          constexpr bool kUnitFactors = kStandardAlpha && alpha_clamp.clamp_inputs &&
+                                        alpha_clamp.input_min == 0.0f && alpha_clamp.input_max == 1.0f;
+          if (own.clamp_inputs && !(kUnitFactors && own.input_min == 0.0f && own.input_max == 1.0f)) {
             sf = ClampVec(sf, own.input_min, own.input_max);
             df = ClampVec(df, own.input_min, own.input_max);
           }

@@ -43,6 +43,7 @@ struct DrawRecord {
   // unblended targets store `uniform_bits`, encoded once with the exponent bias applied.
   bool uniform = false;
   std::array<PackedPixel, kMaxColorTargets> uniform_bits{};
+  std::array<BlockColor, kMaxColorTargets> uniform_block{};  // colour * 2^exp_bias in every lane
   // Triangles in setup chunks (in submission order), each binned by a counting sort:
   // bin b's triangles are bin_triangles[bin_start[b] .. bin_start[b + 1]) of that chunk, in order.
   struct Chunk {
@@ -579,8 +580,10 @@ struct Renderer::Impl {
   }
 
   // The general output merger of one block: exponent bias, optional source quantisation, blend, encode, mask.
+  // `uniform_sources`: for flat draws, the draw's colour broadcast to a block with the exponent bias already
+  // applied (DrawRecord::uniform_block); otherwise the shader's outputs in `out`, biased here in place.
   void MergeTargets(const DrawRecord& draw, int32_t bx, int32_t by, const uint32_t* sample_mask,
-                    PixelOutputs& out, bool skip_plain) {
+                    PixelOutputs& out, bool skip_plain, bool uniform_sources = false) {
     uint32_t* data = edram.Data();
     const Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
                              draw.state.blend_constant[2], draw.state.blend_constant[3]};
@@ -591,13 +594,13 @@ struct Renderer::Impl {
       if ((blend.write_mask & 0xF) == 0) continue;
       const SurfaceAddressing& addressing = color_addressing[t];
       const bool wide = addressing.Is64bpp();
-      BlockColor& src =
-          out.color[t];  // the exponent bias is applied in place: the shader's output is consumed
-      if (target.exp_bias != 0) {
+      BlockColor& shader_out = out.color[t];
+      if (target.exp_bias != 0 && !uniform_sources) {  // biased in place: the shader's output is consumed
         const float scale = ExpBiasScale(target.exp_bias);
         for (int c = 0; c < 4; ++c)
-          for (int lane = 0; lane < kBlockLanes; ++lane) src[c][lane] *= scale;
+          for (int lane = 0; lane < kBlockLanes; ++lane) shader_out[c][lane] *= scale;
       }
+      const BlockColor& src = uniform_sources ? draw.uniform_block[t] : shader_out;
       const bool plain = !blend.enable && (blend.write_mask & 0xF) == 0xF;
       if (plain && skip_plain) continue;
       uint32_t lo[kBlockLanes], hi[kBlockLanes];
@@ -684,9 +687,6 @@ struct Renderer::Impl {
       const BlendState& blend = draw.state.blend[t];
       if ((blend.write_mask & 0xF) == 0) continue;
       if (blend.enable || (blend.write_mask & 0xF) != 0xF) {
-        const Vec4& color = *draw.shader->UniformColor(t);
-        for (int c = 0; c < 4; ++c)
-          for (int lane = 0; lane < kBlockLanes; ++lane) out.color[t][c][lane] = color[c];
         any_general = true;
         continue;
       }
@@ -708,7 +708,8 @@ struct Renderer::Impl {
         }
       }
     }
-    if (any_general) MergeTargets(draw, bx, by, sample_mask, out, /*skip_plain=*/true);
+    if (any_general)
+      MergeTargets(draw, bx, by, sample_mask, out, /*skip_plain=*/true, /*uniform_sources=*/true);
   }
 
   void ExecuteBin(int bin, int32_t band_begin, int32_t band_end) {
@@ -845,6 +846,10 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     BlendState plain = call.state.blend[t];
     plain.enable = false;
     plain.write_mask = 0xF;
+    const float scale = target.exp_bias != 0 ? ExpBiasScale(target.exp_bias) : 1.0f;
+    for (int c = 0; c < 4; ++c)
+      for (int lane = 0; lane < kBlockLanes; ++lane)
+        draw.uniform_block[t][c][lane] = target.exp_bias != 0 ? src[c] * scale : src[c];
     draw.uniform_bits[t] =
         OutputMergeSample(target.format, plain, target.exp_bias, src, {}, {}, options_.unknowns);
   }
