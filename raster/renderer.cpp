@@ -611,20 +611,49 @@ struct Renderer::Impl {
                                     row_start)) {
         // Contiguous rows: load the 4x4 destination as 4 row vectors into lane order, merge, store back the
         // merged lanes and the old value of the others (the block lies inside this thread's bin).
-        uint32_t old_lo[kBlockLanes], old_hi[kBlockLanes] = {};
+        alignas(16) uint32_t old_lo[kBlockLanes];
+        uint32_t old_hi[kBlockLanes] = {};
+#if XS_HAVE_SSE2
+        // Rows r0..r3 of 4 dwords -> lane order: lanes 0-3 = (r0.x0, r0.x1, r1.x0, r1.x1), 4-7 = the x2, x3
+        // halves, 8-15 the same for rows 2 and 3 (shader.h LaneAt).
+        {
+          __m128i row_v[4];
+          for (int row = 0; row < 4; ++row)
+            row_v[row] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(data + row_start[row]));
+          _mm_store_si128(reinterpret_cast<__m128i*>(old_lo + 0), _mm_unpacklo_epi64(row_v[0], row_v[1]));
+          _mm_store_si128(reinterpret_cast<__m128i*>(old_lo + 4), _mm_unpackhi_epi64(row_v[0], row_v[1]));
+          _mm_store_si128(reinterpret_cast<__m128i*>(old_lo + 8), _mm_unpacklo_epi64(row_v[2], row_v[3]));
+          _mm_store_si128(reinterpret_cast<__m128i*>(old_lo + 12), _mm_unpackhi_epi64(row_v[2], row_v[3]));
+        }
+#else
         for (int row = 0; row < 4; ++row)
           for (int x = 0; x < 4; ++x)
             old_lo[LaneAt(x, row)] = data[row_start[row] + static_cast<uint32_t>(x)];
+#endif
         if (!BlendMergeBlockFused(target.format, blend, src, old_lo, old_hi, constant, options.unknowns, lo,
                                   hi)) {
           goto general;  // the generic chain below handles every other case
         }
         const uint32_t m = sample_mask[0];
+        alignas(16) uint32_t merged[kBlockLanes];
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          merged[lane] = ((m >> lane) & 1u) ? lo[lane] : old_lo[lane];
+#if XS_HAVE_SSE2
+        {
+          const __m128i g0 = _mm_load_si128(reinterpret_cast<const __m128i*>(merged + 0));
+          const __m128i g1 = _mm_load_si128(reinterpret_cast<const __m128i*>(merged + 4));
+          const __m128i g2 = _mm_load_si128(reinterpret_cast<const __m128i*>(merged + 8));
+          const __m128i g3 = _mm_load_si128(reinterpret_cast<const __m128i*>(merged + 12));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(data + row_start[0]), _mm_unpacklo_epi64(g0, g1));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(data + row_start[1]), _mm_unpackhi_epi64(g0, g1));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(data + row_start[2]), _mm_unpacklo_epi64(g2, g3));
+          _mm_storeu_si128(reinterpret_cast<__m128i*>(data + row_start[3]), _mm_unpackhi_epi64(g2, g3));
+        }
+#else
         for (int row = 0; row < 4; ++row)
-          for (int x = 0; x < 4; ++x) {
-            const int lane = LaneAt(x, row);
-            data[row_start[row] + static_cast<uint32_t>(x)] = ((m >> lane) & 1u) ? lo[lane] : old_lo[lane];
-          }
+          for (int x = 0; x < 4; ++x)
+            data[row_start[row] + static_cast<uint32_t>(x)] = merged[LaneAt(x, row)];
+#endif
         continue;
       }
     general:
@@ -692,6 +721,14 @@ struct Renderer::Impl {
       }
       const SurfaceAddressing& addressing = color_addressing[t];
       const PackedPixel bits = draw.uniform_bits[t];
+      uint32_t row_start[4];
+      if (samples == 1 && sample_mask[0] == 0xFFFFu &&
+          addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band_y0),
+                                    row_start)) {
+        for (int row = 0; row < 4; ++row)
+          for (uint32_t x = 0; x < 4; ++x) data[row_start[row] + x] = bits.lo;
+        continue;
+      }
       for (uint32_t s = 0; s < samples; ++s) {
         const uint32_t m = sample_mask[s];
         if (m == 0) continue;
