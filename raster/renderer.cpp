@@ -226,12 +226,31 @@ struct Renderer::Impl {
           lanes.sample_delta[e][s] = tri.a[e] * sample_offsets[s].x + tri.b[e] * sample_offsets[s].y;
       }
     }
+    // Fast path: classify the whole rectangle of blocks once. An edge negative over all its samples rejects
+    // the triangle here; when every edge is non-negative over all of them, every block is fully covered and
+    // the per-block edge tests are skipped (the same decision the per-block test would take).
+    bool rect_full = false;
+    if (!options.reference) {
+      const int64_t x_lo = int64_t{x0 & ~(kBlockSizePx - 1)} * kSubpixelScale;
+      const int64_t y_lo = int64_t{y0 & ~(kBlockSizePx - 1)} * kSubpixelScale;
+      const int64_t x_hi = (int64_t{(x1 + kBlockSizePx - 1) & ~(kBlockSizePx - 1)}) * kSubpixelScale - 1;
+      const int64_t y_hi = (int64_t{(y1 + kBlockSizePx - 1) & ~(kBlockSizePx - 1)}) * kSubpixelScale - 1;
+      rect_full = true;
+      for (int e = 0; e < 3; ++e) {
+        const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
+        const int64_t da = tri.a[e] * (x_hi - x_lo), db = tri.b[e] * (y_hi - y_lo);
+        const int64_t min_v = base + std::min<int64_t>(da, 0) + std::min<int64_t>(db, 0);
+        const int64_t max_v = base + std::max<int64_t>(da, 0) + std::max<int64_t>(db, 0);
+        if (max_v < 0) return;
+        if (min_v < 0) rect_full = false;
+      }
+    }
     for (int32_t by = y0 & ~(step - 1); by < y1; by += step) {
       for (int32_t bx = x0 & ~(step - 1); bx < x1; bx += step) {
         if (options.reference) {
           DrawBlock(draw, tri, attributes, Rect{x0, y0, x1, y1}, bx, by, step, in, out);
         } else {
-          DrawBlockFast(draw, tri, attributes, lanes, Rect{x0, y0, x1, y1}, bx, by, in, out);
+          DrawBlockFast(draw, tri, attributes, lanes, Rect{x0, y0, x1, y1}, bx, by, rect_full, in, out);
         }
       }
     }
@@ -406,14 +425,14 @@ struct Renderer::Impl {
   };
 
   void DrawBlockFast(const DrawRecord& draw, const TriangleSetup& tri, const float* attributes,
-                     const EdgeLanes& lanes, const Rect& r, int32_t bx, int32_t by, PixelInputs& in,
-                     PixelOutputs& out) {
+                     const EdgeLanes& lanes, const Rect& r, int32_t bx, int32_t by, bool known_full,
+                     PixelInputs& in, PixelOutputs& out) {
     // Samples of the block lie in [16 bx, 16 bx + 63] x [16 by, 16 by + 63] (offsets within [-8, 7]).
     const int64_t x_lo = int64_t{bx} * kSubpixelScale, y_lo = int64_t{by} * kSubpixelScale;
     const int64_t span = kBlockSizePx * kSubpixelScale - 1;
     bool full = true;
     bool partial_edge[3] = {false, false, false};
-    for (int e = 0; e < 3; ++e) {
+    for (int e = 0; e < 3 && !known_full; ++e) {
       const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
       const int64_t da = tri.a[e] * span, db = tri.b[e] * span;
       const int64_t min_v = base + std::min<int64_t>(da, 0) + std::min<int64_t>(db, 0);
