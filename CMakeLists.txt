@@ -23,6 +23,7 @@ include(cmake/XsDependencies.cmake)
 add_subdirectory(xenos_formats)
 add_subdirectory(core)
 add_subdirectory(raster)
+add_subdirectory(shaders_cpp)
 add_subdirectory(scenes)
 add_subdirectory(cli)
 
