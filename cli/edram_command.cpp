@@ -42,22 +42,6 @@ std::optional<uint32_t> ParseSize(std::string_view text, uint32_t max) {
   return value;
 }
 
-std::string AcceptedColorFormatNames() {
-  std::string names;
-  for (ColorFormat format : kAllColorFormats) {
-    if (!names.empty()) names += ", ";
-    names += ColorFormatName(format);
-  }
-  names += "; aliases ";
-  bool first = true;
-  for (const ColorFormatAlias& alias : kColorFormatAliases) {
-    if (!first) names += ", ";
-    names += alias.alias;
-    first = false;
-  }
-  return names;
-}
-
 std::string AcceptedDepthFormatNames() {
   std::string names;
   for (DepthFormat format : kAllDepthFormats) {
@@ -96,7 +80,7 @@ std::optional<RenderTargetSet> ParseSet(const EdramOptions& options) {
   for (const std::string& name : options.colors) {
     const std::optional<ColorFormat> format = ParseColorFormat(name);
     if (!format) {
-      PrintError("unknown colour format '" + name + "' (accepted: " + AcceptedColorFormatNames() + ")");
+      PrintError("unknown colour format '" + name + "' (accepted: " + ColorFormatNameList() + ")");
       return std::nullopt;
     }
     set.color_formats[set.color_count++] = *format;

@@ -31,6 +31,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "raster/renderer.h"
+#include "raster/surface_image.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/unlit_draw.h"
 #include "xenos_formats/color_format.h"
@@ -83,22 +84,6 @@ class Progress {
   bool shown_ = false;
 };
 
-std::string AcceptedColorFormatNames() {
-  std::string names;
-  for (ColorFormat format : kAllColorFormats) {
-    if (!names.empty()) names += ", ";
-    names += ColorFormatName(format);
-  }
-  names += "; aliases ";
-  bool first = true;
-  for (const ColorFormatAlias& alias : kColorFormatAliases) {
-    if (!first) names += ", ";
-    names += alias.alias;
-    first = false;
-  }
-  return names;
-}
-
 std::string LowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -116,52 +101,6 @@ std::optional<std::string> MissingFolder(const std::string& path) {
   return "cannot write '" + path + "': no folder '" + folder.string() + "'";
 }
 
-PackedPixel SampleBits(const raster::SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s) {
-  const uint32_t i = image.WordIndex(x, y, s);
-  return {image.words[i], image.words_per_sample == 2 ? image.words[i + 1] : 0u};
-}
-
-ImageRgba32f DecodeAveraged(const raster::SurfaceImage& image) {
-  ImageRgba32f out;
-  out.width = static_cast<int>(image.width_px);
-  out.height = static_cast<int>(image.height_px);
-  out.pixels.resize(static_cast<std::size_t>(image.width_px) * image.height_px * 4);
-  const float weight = 1.0f / static_cast<float>(image.samples);
-  for (uint32_t y = 0; y < image.height_px; ++y) {
-    for (uint32_t x = 0; x < image.width_px; ++x) {
-      Float4 sum = {0.0f, 0.0f, 0.0f, 0.0f};
-      for (uint32_t s = 0; s < image.samples; ++s) {
-        const Float4 v = DecodePixel(image.color_format, SampleBits(image, x, y, s));
-        for (std::size_t c = 0; c < 4; ++c) sum[c] += v[c];
-      }
-      float* p = &out.pixels[(static_cast<std::size_t>(y) * image.width_px + x) * 4];
-      for (std::size_t c = 0; c < 4; ++c) p[c] = sum[c] * weight;
-    }
-  }
-  return out;
-}
-
-ImageRgba8 ToUnorm8(const ImageRgba32f& image) {
-  ImageRgba8 out;
-  out.width = image.width;
-  out.height = image.height;
-  out.pixels.resize(image.pixels.size());
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const float v = image.pixels[i];
-    const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN -> 0
-    out.pixels[i] = static_cast<uint8_t>(clamped * 255.0f + 0.5f);
-  }
-  return out;
-}
-
-std::vector<uint8_t> RawBytes(const raster::SurfaceImage& image) {
-  std::vector<uint8_t> bytes;
-  bytes.reserve(image.words.size() * 4);
-  for (uint32_t word : image.words)
-    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<uint8_t>(word >> (8 * i)));
-  return bytes;
-}
-
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -169,8 +108,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 int RunRender(const RenderOptions& options) {
   const std::optional<ColorFormat> format = ParseColorFormat(options.format);
   if (!format) {
-    PrintError("unknown colour format '" + options.format + "' (accepted: " + AcceptedColorFormatNames() +
-               ")");
+    PrintError("unknown colour format '" + options.format + "' (accepted: " + ColorFormatNameList() + ")");
     return kExitBadInput;
   }
   const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
@@ -248,16 +186,16 @@ int RunRender(const RenderOptions& options) {
   };
   if (!options.raw.empty()) {
     progress.Stage("writing " + options.raw);
-    const Status status = WriteFileAtomically(options.raw, RawBytes(color));
+    const Status status = WriteFileAtomically(options.raw, raster::SurfaceBytesLittleEndian(color));
     if (!status) return fail_write(status.error().message);
     written.push_back(options.raw);
   }
   if (!options.out.empty()) {
     progress.Stage("writing " + options.out);
-    const ImageRgba32f decoded = DecodeAveraged(color);
+    const ImageRgba32f decoded = raster::DecodeSamplesAveraged(color);
     const Status status = LowerExtension(options.out) == ".exr"
                               ? WriteImageExr(options.out, decoded, ExrPixelType::kFloat)
-                              : WriteImagePng8(options.out, ToUnorm8(decoded));
+                              : WriteImagePng8(options.out, raster::ToUnorm8Display(decoded));
     if (!status) return fail_write(status.error().message);
   }
   progress.Done();

@@ -61,44 +61,24 @@ struct Rect {
   int32_t x0, y0, x1, y1;
 };
 
-bool Compare(CompareFunc func, uint32_t value, uint32_t stored) {
+// D3D compare functions, for packed depth/stencil codes (uint32) and for the alpha test (float).
+template <typename T>
+bool Compare(CompareFunc func, T value, T reference) {
   switch (func) {
     case CompareFunc::kNever:
       return false;
     case CompareFunc::kLess:
-      return value < stored;
+      return value < reference;
     case CompareFunc::kEqual:
-      return value == stored;
+      return value == reference;
     case CompareFunc::kLessEqual:
-      return value <= stored;
+      return value <= reference;
     case CompareFunc::kGreater:
-      return value > stored;
+      return value > reference;
     case CompareFunc::kNotEqual:
-      return value != stored;
+      return value != reference;
     case CompareFunc::kGreaterEqual:
-      return value >= stored;
-    case CompareFunc::kAlways:
-      return true;
-  }
-  return false;
-}
-
-bool CompareFloat(CompareFunc func, float value, float ref) {
-  switch (func) {
-    case CompareFunc::kNever:
-      return false;
-    case CompareFunc::kLess:
-      return value < ref;
-    case CompareFunc::kEqual:
-      return value == ref;
-    case CompareFunc::kLessEqual:
-      return value <= ref;
-    case CompareFunc::kGreater:
-      return value > ref;
-    case CompareFunc::kNotEqual:
-      return value != ref;
-    case CompareFunc::kGreaterEqual:
-      return value >= ref;
+      return value >= reference;
     case CompareFunc::kAlways:
       return true;
   }
@@ -171,11 +151,11 @@ struct Renderer::Impl {
     bool stencil_pass = true;
     if (ds.stencil_test) {
       stencil_pass =
-          Compare(face.func, ds.stencil_ref & ds.stencil_read_mask, stencil & ds.stencil_read_mask);
+          Compare<uint32_t>(face.func, ds.stencil_ref & ds.stencil_read_mask, stencil & ds.stencil_read_mask);
     }
     bool depth_pass = true;
     const uint32_t new_depth = EncodeDepth24(*targets.depth, z, options.unknowns.depth20e4_rounding);
-    if (stencil_pass && ds.depth_test) depth_pass = Compare(ds.depth_func, new_depth, depth_bits);
+    if (stencil_pass && ds.depth_test) depth_pass = Compare<uint32_t>(ds.depth_func, new_depth, depth_bits);
     if (ds.stencil_test) {
       const StencilOp op = !stencil_pass ? face.fail : (!depth_pass ? face.depth_fail : face.pass);
       const uint32_t updated = ApplyStencilOp(op, stencil, ds.stencil_ref);
@@ -358,7 +338,7 @@ struct Renderer::Impl {
     uint32_t keep = pixel_mask & ~out.discard_mask;
     if (draw.state.alpha_test.enable) {
       for (int lane = 0; lane < lanes; ++lane) {
-        if (!CompareFloat(draw.state.alpha_test.func, out.color[0][3][lane], draw.state.alpha_test.ref))
+        if (!Compare<float>(draw.state.alpha_test.func, out.color[0][3][lane], draw.state.alpha_test.ref))
           keep &= ~(1u << lane);
       }
     }
@@ -579,7 +559,7 @@ struct Renderer::Impl {
     uint32_t keep = pixel_mask & ~out.discard_mask;
     if (draw.state.alpha_test.enable) {
       for (int lane = 0; lane < kBlockLanes; ++lane)
-        if (!CompareFloat(draw.state.alpha_test.func, out.color[0][3][lane], draw.state.alpha_test.ref))
+        if (!Compare<float>(draw.state.alpha_test.func, out.color[0][3][lane], draw.state.alpha_test.ref))
           keep &= ~(1u << lane);
     }
     for (uint32_t s = 0; s < samples; ++s) sample_mask[s] &= keep;

@@ -56,6 +56,22 @@ std::optional<ColorFormat> ParseColorFormat(std::string_view text) {
   return std::nullopt;
 }
 
+std::string ColorFormatNameList() {
+  std::string names;
+  for (ColorFormat format : kAllColorFormats) {
+    if (!names.empty()) names += ", ";
+    names += ColorFormatName(format);
+  }
+  names += "; aliases ";
+  bool first = true;
+  for (const ColorFormatAlias& alias : kColorFormatAliases) {
+    if (!first) names += ", ";
+    names += alias.alias;
+    first = false;
+  }
+  return names;
+}
+
 std::optional<DepthFormat> ParseDepthFormat(std::string_view text) {
   const std::string name = Lower(text);
   for (DepthFormat format : kAllDepthFormats) {

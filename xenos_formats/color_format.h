@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace xs {
@@ -97,6 +98,9 @@ std::string_view ColorFormatName(ColorFormat format);
 // Accepts the hardware spelling (any case, with or without "k_") or a short alias ("8888", "7e3", "16f" ...).
 std::optional<ColorFormat> ParseColorFormat(std::string_view text);
 std::optional<DepthFormat> ParseDepthFormat(std::string_view text);
+
+// "8_8_8_8, 8_8_8_8_gamma, ...; aliases 8888, rgba8, ...": every accepted name, for error messages and help.
+std::string ColorFormatNameList();
 
 // Every accepted alias, for help texts: pairs of (alias, format).
 struct ColorFormatAlias {

@@ -26,6 +26,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "raster/renderer.h"
+#include "raster/surface_image.h"
 #include "scenes/scene.h"
 #include "scenes/unlit_draw.h"
 #include "xenos_formats/pwl_gamma.h"
@@ -56,43 +57,16 @@ std::string Hex64(uint64_t v) {
 }
 
 // SurfaceImage::words as little-endian bytes: the layout of `xenoscope render --raw`.
-std::vector<uint8_t> RawBytes(const raster::SurfaceImage& image) {
-  std::vector<uint8_t> bytes;
-  bytes.reserve(image.words.size() * 4);
-  for (uint32_t word : image.words)
-    for (int i = 0; i < 4; ++i) bytes.push_back(static_cast<uint8_t>(word >> (8 * i)));
-  return bytes;
-}
+using raster::SampleBits;
 
-PackedPixel SampleBits(const raster::SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s) {
-  const uint32_t i = image.WordIndex(x, y, s);
-  return {image.words[i], image.words_per_sample == 2 ? image.words[i + 1] : 0u};
-}
-
-// Decoded, samples averaged in binary32 (summed in sample order, times 1/samples), x255 clamped: the
-// `xenoscope render --out x.png` rule. Not tone-mapped.
+// `xenoscope render --out x.png`'s rule (raster/surface_image.h): decoded, samples averaged, x255. Not
+// tone-mapped.
 ImageRgba8 DisplayImage(const raster::SurfaceImage& image) {
-  ImageRgba8 out;
-  out.width = static_cast<int>(image.width_px);
-  out.height = static_cast<int>(image.height_px);
-  out.pixels.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4);
-  const float weight = 1.0f / static_cast<float>(image.samples);
-  for (uint32_t y = 0; y < image.height_px; ++y) {
-    for (uint32_t x = 0; x < image.width_px; ++x) {
-      Float4 sum = {0.0f, 0.0f, 0.0f, 0.0f};
-      for (uint32_t s = 0; s < image.samples; ++s) {
-        const Float4 v = DecodePixel(image.color_format, SampleBits(image, x, y, s));
-        for (int c = 0; c < 4; ++c) sum[c] += v[c];
-      }
-      for (int c = 0; c < 4; ++c) {
-        float v = sum[c] * weight;
-        v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN -> 0
-        out.pixels[(static_cast<std::size_t>(y) * image.width_px + x) * 4 + static_cast<std::size_t>(c)] =
-            static_cast<uint8_t>(v * 255.0f + 0.5f);
-      }
-    }
-  }
-  return out;
+  return raster::ToUnorm8Display(raster::DecodeSamplesAveraged(image));
+}
+
+std::vector<uint8_t> RawBytes(const raster::SurfaceImage& image) {
+  return raster::SurfaceBytesLittleEndian(image);
 }
 
 // ---------------------------------------------------------------------------------------------------------
