@@ -3,8 +3,8 @@
 // Owns: the two texel layouts — the early full-float 9-coefficient RGB texel (lightmap_sampling_old.fx) and
 // the shipped "linear SH (4 × RGB) + RGB dominant-light intensity" texel, whose dominant direction is not
 // stored but derived from the linear SH (lightmap_sampling.fx) — their exit radiance at a normal, building a
-// shipped texel from 9 coefficients, the luvw decode of two DXT5 texels, and sampling a compressed light map
-// through raster's texture unit.
+// shipped texel from 9 coefficients, the luvw decode of two DXT5 texels (and a suggested texel-pair encoder),
+// and sampling a compressed light map through raster's texture unit.
 // Does not own: the SH math (sh_basis.h, sh_irradiance.h, sh_dominant_light.h), DXT5 blocks
 // (xenos_formats/texture_blocks.h), filtering (raster/texture.h), baking and compressing light maps (bake/).
 // Coefficients are CS-phase (sh_basis.h). "Exit radiance" is the white Lambertian E/π, Halo's "diffuse".
@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -22,6 +23,7 @@
 #include "shaders_cpp/sh_basis.h"
 #include "shaders_cpp/sh_dominant_light.h"
 #include "shaders_cpp/sh_irradiance.h"
+#include "xenos_formats/texture_blocks.h"
 
 namespace xs::shaders {
 
@@ -126,6 +128,63 @@ ShVec3T<T> DecodeLuvw(const glm::vec<4, T, glm::defaultp>& a, const glm::vec<4, 
                       T range) {
   const T luminance = LuvwLuminance(a.a, b.a, range);
   return LuvwSignedChroma(ShVec3T<T>(a), ShVec3T<T>(b)) * luminance;
+}
+
+// --- Texel-pair encoder (a suggestion: the sources do not give Halo's; research §7 "Encoding")
+// ------------------------------------------------------------------------------------------------
+// L = max_c |c_c|/2 (so one channel's chroma reaches ±2 and the chroma range is used in full), both alphas
+// sqrt(L/r) (in [0, 1] while L <= r, i.e. max|c| <= 2r; larger inputs saturate), chroma u = c/(2L) + 1
+// split evenly, A.rgb = B.rgb = u/2. A zero vector encodes as L = 0, u = 1.
+// Unquantised, DecodeLuvw(EncodeLuvw(c)) = c up to rounding. With `quantise`, A is snapped to the values a
+// DXT5 endpoint decodes to (5:6:5 codes expanded by bit replication, Expand5To8/Expand6To8, over 255; alpha
+// codes / 255) and B is chosen to cancel A's error (B.rgb = nearest(u − A.rgb), B.a = nearest(L/(r·A.a)),
+// A.a rounded up), which the two-texel sum and product allow. A DXT5 block compressor (bake/) adds the error
+// of fitting 16 texels to one palette on top.
+template <typename T>
+struct LuvwTexelPairT {
+  glm::vec<4, T, glm::defaultp> a{0, 0, 0, 0};
+  glm::vec<4, T, glm::defaultp> b{0, 0, 0, 0};
+};
+
+// The value nearest to v in [0, 1] that an endpoint of `bits` (5, 6 or 8) bits decodes to; ties go up.
+template <typename T>
+T SnapToDxtEndpoint(T v, int bits) {
+  const uint32_t max_code = (1u << bits) - 1u;
+  const auto decoded = [&](uint32_t code) {
+    const uint32_t c8 = bits == 5 ? Expand5To8(code) : (bits == 6 ? Expand6To8(code) : code);
+    return T(c8) / T(255);
+  };
+  const T clamped = std::clamp(v, T(0), T(1));
+  const auto guess = static_cast<uint32_t>(std::round(clamped * T(max_code)));
+  T best = decoded(guess);
+  for (const uint32_t code : {guess == 0 ? 0u : guess - 1u, std::min(guess + 1u, max_code)}) {
+    const T candidate = decoded(code);
+    const T gap = std::fabs(candidate - clamped), best_gap = std::fabs(best - clamped);
+    if (gap < best_gap || (gap == best_gap && candidate > best)) best = candidate;
+  }
+  return best;
+}
+
+template <typename T>
+LuvwTexelPairT<T> EncodeLuvw(const ShVec3T<T>& c, T range, bool quantise) {
+  const T half_max = std::max(std::max(std::fabs(c.r), std::fabs(c.g)), std::fabs(c.b)) / T(2);
+  LuvwTexelPairT<T> out;
+  ShVec3T<T> u(1, 1, 1);
+  if (half_max > T(0)) u = c / (T(2) * half_max) + T(1);
+  const T alpha = std::clamp(std::sqrt(half_max / range), T(0), T(1));
+  if (!quantise) {
+    out.a = glm::vec<4, T, glm::defaultp>(u / T(2), alpha);
+    out.b = out.a;
+    return out;
+  }
+  constexpr int kBits[3] = {5, 6, 5};
+  for (int k = 0; k < 3; ++k) {
+    out.a[k] = SnapToDxtEndpoint(u[k] / T(2), kBits[k]);
+    out.b[k] = SnapToDxtEndpoint(u[k] - out.a[k], kBits[k]);
+  }
+  out.a.a = std::min(std::ceil(alpha * T(255)) / T(255), T(1));
+  out.b.a = out.a.a > T(0) ? SnapToDxtEndpoint(half_max / (range * out.a.a), 8) : T(0);
+  return out;
 }
 
 // One coefficient vector from two k_DXT4_5 textures at (u, v) and an explicit LOD. Like Halo, the texture

@@ -237,3 +237,77 @@ TEST(LightmapCompressed, ShippedMapSamplesAllTenSlices) {
 
 }  // namespace
 }  // namespace xs::shaders
+
+namespace xs::shaders {
+namespace {
+
+TEST(LightmapEncode, UnquantisedRoundTripIsExactUpToRounding) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> value(-3.0, 3.0);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const glm::dvec3 c(value(rng), value(rng), value(rng));
+    const LuvwTexelPairT<double> pair = EncodeLuvw(c, 2.0, false);
+    const glm::dvec3 decoded = DecodeLuvw(pair.a, pair.b, 2.0);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(decoded[k], c[k], 1e-12);
+  }
+  // Row 22's coefficient and the zero vector.
+  const glm::dvec3 row22(0.0, 0.8, -0.8);
+  const LuvwTexelPairT<double> pair = EncodeLuvw(row22, 4.0, false);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(DecodeLuvw(pair.a, pair.b, 4.0)[k], row22[k], 1e-12);
+  const LuvwTexelPairT<double> zero = EncodeLuvw(glm::dvec3(0.0), 4.0, false);
+  EXPECT_EQ(DecodeLuvw(zero.a, zero.b, 4.0), glm::dvec3(0.0));
+}
+
+// Half the widest gap between neighbouring decoded endpoint values of `bits` bits.
+double HalfEndpointGap(int bits) {
+  double widest = 0.0;
+  const uint32_t max_code = (1u << bits) - 1u;
+  for (uint32_t v = 0; v < max_code; ++v) {
+    const uint32_t lo = bits == 5 ? Expand5To8(v) : Expand6To8(v);
+    const uint32_t hi = bits == 5 ? Expand5To8(v + 1) : Expand6To8(v + 1);
+    widest = std::fmax(widest, (hi - lo) / 255.0);
+  }
+  return widest / 2.0;
+}
+
+bool OnEndpointGrid(double value, int bits) {
+  for (uint32_t v = 0; v < (1u << bits); ++v) {
+    const uint32_t c8 = bits == 5 ? Expand5To8(v) : (bits == 6 ? Expand6To8(v) : v);
+    if (value == c8 / 255.0) return true;
+  }
+  return false;
+}
+
+TEST(LightmapEncode, QuantisedRoundTripErrorBound) {
+  // Error of one channel: 2L·|Δu| + |2u − 2|·|ΔL| <= max|c|·(|Δu| + |ΔL|/L), with |Δu| <= half the widest
+  // gap of the 5- or 6-bit endpoint values (B cancels A's error) and |ΔL| <= r·A.a/(2·255) (B.a's).
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> value(-3.0, 3.0);
+  const double range = 2.0;
+  const int bits[3] = {5, 6, 5};
+  double worst_relative = 0.0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const glm::dvec3 c(value(rng), value(rng), value(rng));
+    const double max_c = std::fmax(std::fmax(std::fabs(c.r), std::fabs(c.g)), std::fabs(c.b));
+    if (max_c < 0.04) continue;  // L/r >= 0.01: sqrt(L/r) >= 0.1
+    const LuvwTexelPairT<double> pair = EncodeLuvw(c, range, true);
+    for (int k = 0; k < 4; ++k) {
+      const int b = k == 3 ? 8 : bits[k];
+      EXPECT_TRUE(OnEndpointGrid(pair.a[k], b)) << pair.a[k];
+      EXPECT_TRUE(OnEndpointGrid(pair.b[k], b)) << pair.b[k];
+    }
+    const double l = max_c / 2.0;
+    const double bound_luminance = range * pair.a.a / (2.0 * 255.0) / l;
+    const glm::dvec3 decoded = DecodeLuvw(pair.a, pair.b, range);
+    for (int k = 0; k < 3; ++k) {
+      const double error = std::fabs(decoded[k] - c[k]);
+      EXPECT_LE(error, max_c * (HalfEndpointGap(bits[k]) + bound_luminance) * (1.0 + 1e-9) + 1e-12)
+          << trial << " " << k;
+      worst_relative = std::fmax(worst_relative, error / max_c);
+    }
+  }
+  EXPECT_LT(worst_relative, 0.05);
+}
+
+}  // namespace
+}  // namespace xs::shaders
