@@ -12,5 +12,6 @@ void AddEncodeDecodeCommands(CLI::App& app, int& exit_code);
 void AddEdramCommand(CLI::App& app, int& exit_code);
 void AddBenchCommand(CLI::App& app, int& exit_code);
 void AddRenderCommand(CLI::App& app, int& exit_code);
+void AddShCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

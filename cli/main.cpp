@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   xs::cli::AddEdramCommand(app, exit_code);
   xs::cli::AddBenchCommand(app, exit_code);
   xs::cli::AddRenderCommand(app, exit_code);
+  xs::cli::AddShCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

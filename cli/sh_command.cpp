@@ -1,0 +1,314 @@
+// `xenoscope sh`: the order-2 SH projection of an environment map and the diffuse (Lambertian) radiance it
+// gives along the six axes. Parsing and printing only; the maths is shaders_cpp/sh_projection.h and
+// shaders_cpp/sh_irradiance.h, the file reading core/image_io.h.
+//   xenoscope sh ENVMAP [--json] [--layout auto|equirect|cube-cross|cube-strip]
+// Layouts (R, G, B are used; alpha is ignored):
+//   equirect    W = 2H, OpenEXR latitude-longitude axes (+Y up, centre of the image along +Z, a quarter of
+//               the way across along +X), exactly as sh_projection.h's ProjectEquirectToSh.
+//   cube-strip  W = 6N, H = N: six N×N faces side by side in D3D order +X, −X, +Y, −Y, +Z, −Z.
+//   cube-cross  W = 4N, H = 3N, the horizontal cross
+//                        [+Y]
+//                  [−X] [+Z] [+X] [−Z]
+//                        [−Y]
+//               the six other N×N cells unused (their pixels are not read, not even for NaN).
+//   In both cube layouts every face is stored as sh_projection.h's cube convention stores it (the
+//   D3D/OpenGL SelectCubeFace table, top row first, no rotation or flip): face texel (u, v) has the
+//   direction listed there. With that table the cross above is seamless — every shared edge of two cells
+//   is the same cube edge. Note that the D3D table views the cube from inside in a left-handed frame: a
+//   cross looks like the mirror image of an equirect of the same directions (in the equirect +X is left of
+//   +Z, in the cross right of it). auto        equirect when W = 2H, cube-strip when W = 6H, cube-cross when
+//   3W = 4H; otherwise an error.
+// Output: the 9 RGB coefficients L_i = ∮ L y_i dω of the CS-phase basis (sh_basis.h, i = l(l+1)+m) and
+// E(n)/π (IrradianceZonal, LambertianExitRadiance) at ±X, ±Y, ±Z; text with %.9g, or JSON whose numbers
+// are the same doubles printed to round-trip precision.
+// Exit status: 0, or 2 with one line "xenoscope sh: ..." naming the file for a missing/unreadable file, an
+// aspect the layout does not accept, or NaN/Inf in R, G or B of a used pixel.
+// Progress stage lines go to stderr only when it is a terminal, and only for large maps (reading: a file of
+// at least 4 MiB; projecting: at least 2^20 pixels).
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "core/image_io.h"
+#include "raster/sampler.h"
+#include "shaders_cpp/sh_basis.h"
+#include "shaders_cpp/sh_irradiance.h"
+#include "shaders_cpp/sh_projection.h"
+
+namespace xs::cli {
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int64_t kProgressMinPixels = int64_t{1} << 20;
+constexpr std::uintmax_t kProgressMinFileBytes = std::uintmax_t{1} << 22;
+
+struct ShOptions {
+  std::string envmap;
+  std::string layout = "auto";
+  bool json = false;
+};
+
+enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross };
+
+const char* LayoutName(EnvLayout layout) {
+  switch (layout) {
+    case EnvLayout::kEquirect:
+      return "equirect";
+    case EnvLayout::kCubeStrip:
+      return "cube-strip";
+    case EnvLayout::kCubeCross:
+      return "cube-cross";
+  }
+  return "?";
+}
+
+// Cell (column, row) of each face in the cross, in D3D face order +X, −X, +Y, −Y, +Z, −Z.
+constexpr std::array<std::array<int, 2>, 6> kCrossCell = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}};
+
+void PrintError(const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';  // one line, whatever the image library said
+  }
+  std::fprintf(stderr, "xenoscope sh: %s\n", line.c_str());
+}
+
+// Stage messages on a terminal, overwritten in place and erased at the end; nothing when stderr is piped.
+class Progress {
+ public:
+  Progress() : enabled_(isatty(STDERR_FILENO) == 1) {}
+  ~Progress() { Done(); }
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  void Stage(const std::string& text) {
+    if (!enabled_) return;
+    std::fprintf(stderr, "\rxenoscope sh: %s...\033[K", text.c_str());
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void Done() {
+    if (!shown_) return;
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+};
+
+std::string SizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height) + " px";
+}
+
+// The layout of a W×H map, or an error message (without the file name) when the shape does not fit.
+std::optional<EnvLayout> ChooseLayout(const std::string& requested, int width, int height, std::string& why) {
+  const int64_t w = width, h = height;
+  if (requested == "equirect") {
+    if (w == 2 * h) return EnvLayout::kEquirect;
+    why = SizeText(width, height) + " is not 2:1 (equirect needs width = 2 x height)";
+  } else if (requested == "cube-strip") {
+    if (w == 6 * h) return EnvLayout::kCubeStrip;
+    why = SizeText(width, height) + " is not 6:1 (cube-strip needs width = 6 x height)";
+  } else if (requested == "cube-cross") {
+    if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
+    why = SizeText(width, height) + " is not 4:3 (cube-cross needs width = 4N and height = 3N)";
+  } else {
+    if (w == 2 * h) return EnvLayout::kEquirect;
+    if (w == 6 * h) return EnvLayout::kCubeStrip;
+    if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
+    why = SizeText(width, height) +
+          " matches no layout (equirect 2:1, cube-strip 6:1, cube-cross 4:3); pick one with --layout";
+  }
+  return std::nullopt;
+}
+
+// Whether pixel (x, y) of the image is read by the layout.
+bool PixelUsed(EnvLayout layout, int face_size, int x, int y) {
+  if (layout != EnvLayout::kCubeCross) return true;
+  const int cx = x / face_size, cy = y / face_size;
+  for (const auto& cell : kCrossCell) {
+    if (cell[0] == cx && cell[1] == cy) return true;
+  }
+  return false;
+}
+
+// "N pixels ... first at (x, y)" when a used pixel has NaN or Inf in R, G or B.
+std::optional<std::string> FindNonFinite(const ImageRgba32f& image, EnvLayout layout, int face_size) {
+  int64_t count = 0;
+  int first_x = 0, first_y = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const size_t base =
+          (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
+      const bool finite = std::isfinite(image.pixels[base]) && std::isfinite(image.pixels[base + 1]) &&
+                          std::isfinite(image.pixels[base + 2]);
+      if (finite || !PixelUsed(layout, face_size, x, y)) continue;
+      if (count == 0) {
+        first_x = x;
+        first_y = y;
+      }
+      ++count;
+    }
+  }
+  if (count == 0) return std::nullopt;
+  return std::to_string(count) + (count == 1 ? " pixel has" : " pixels have") +
+         " NaN or Inf in R, G or B; the first at (x, y) = (" + std::to_string(first_x) + ", " +
+         std::to_string(first_y) + ")";
+}
+
+// RGB of the whole image (equirect) or of the six faces one after another (cube layouts), as
+// sh_projection.h takes them.
+std::vector<float> GatherRgb(const ImageRgba32f& image, EnvLayout layout, int face_size) {
+  std::vector<float> rgb;
+  rgb.reserve(static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 3);
+  auto append = [&](int x, int y) {
+    const size_t base =
+        (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
+    rgb.insert(rgb.end(), image.pixels.begin() + static_cast<std::ptrdiff_t>(base),
+               image.pixels.begin() + static_cast<std::ptrdiff_t>(base + 3));
+  };
+  if (layout == EnvLayout::kEquirect) {
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = 0; x < image.width; ++x) append(x, y);
+    }
+    return rgb;
+  }
+  for (int face = 0; face < 6; ++face) {
+    const int x0 = layout == EnvLayout::kCubeStrip ? face * face_size : kCrossCell[face][0] * face_size;
+    const int y0 = layout == EnvLayout::kCubeStrip ? 0 : kCrossCell[face][1] * face_size;
+    for (int y = 0; y < face_size; ++y) {
+      for (int x = 0; x < face_size; ++x) append(x0 + x, y0 + y);
+    }
+  }
+  return rgb;
+}
+
+struct AxisRadiance {
+  const char* name;
+  glm::dvec3 direction;
+  glm::dvec3 rgb;
+};
+
+std::array<AxisRadiance, 6> ExitRadianceOnAxes(const shaders::ShRgb9& sh) {
+  std::array<AxisRadiance, 6> axes = {{{"+X", {1, 0, 0}, {}},
+                                       {"-X", {-1, 0, 0}, {}},
+                                       {"+Y", {0, 1, 0}, {}},
+                                       {"-Y", {0, -1, 0}, {}},
+                                       {"+Z", {0, 0, 1}, {}},
+                                       {"-Z", {0, 0, -1}, {}}}};
+  for (AxisRadiance& axis : axes) {
+    axis.rgb = shaders::LambertianExitRadiance(shaders::IrradianceZonal<double>(sh, axis.direction));
+  }
+  return axes;
+}
+
+nlohmann::ordered_json Rgb(const glm::dvec3& v) { return nlohmann::ordered_json::array({v.r, v.g, v.b}); }
+
+void PrintJson(const ShOptions& options, const ImageRgba32f& image, EnvLayout layout, int face_size,
+               const shaders::ShRgb9& sh) {
+  nlohmann::ordered_json out;
+  out["file"] = options.envmap;
+  out["layout"] = LayoutName(layout);
+  out["width_px"] = image.width;
+  out["height_px"] = image.height;
+  if (layout != EnvLayout::kEquirect) out["face_size_px"] = face_size;
+  out["basis"] = "real SH, Condon-Shortley phase, index = l(l+1)+m";
+  out["coefficients"] = nlohmann::ordered_json::array();
+  for (int i = 0; i < 9; ++i) {
+    out["coefficients"].push_back({{"index", i},
+                                   {"l", shaders::ShBand(i)},
+                                   {"m", shaders::ShOrder(i)},
+                                   {"rgb", Rgb(sh[static_cast<size_t>(i)])}});
+  }
+  nlohmann::ordered_json exit;
+  for (const AxisRadiance& axis : ExitRadianceOnAxes(sh)) exit[axis.name] = Rgb(axis.rgb);
+  out["exit_radiance_over_pi"] = exit;
+  std::printf("%s\n", out.dump(2).c_str());
+}
+
+void PrintText(const ShOptions& options, const ImageRgba32f& image, EnvLayout layout, int face_size,
+               const shaders::ShRgb9& sh) {
+  std::printf("%s: %s, %s", options.envmap.c_str(), LayoutName(layout),
+              SizeText(image.width, image.height).c_str());
+  if (layout != EnvLayout::kEquirect) std::printf(", faces %dx%d px", face_size, face_size);
+  std::printf("\nSH coefficients L_i = integral of L y_i (real SH, Condon-Shortley phase, i = l(l+1)+m):\n");
+  std::printf("%5s %2s %3s %16s %16s %16s\n", "index", "l", "m", "R", "G", "B");
+  for (int i = 0; i < 9; ++i) {
+    const glm::dvec3& c = sh[static_cast<size_t>(i)];
+    std::printf("%5d %2d %3d %16.9g %16.9g %16.9g\n", i, shaders::ShBand(i), shaders::ShOrder(i), c.r, c.g,
+                c.b);
+  }
+  std::printf("Lambertian exit radiance E(n)/pi (albedo 1):\n");
+  std::printf("%5s %16s %16s %16s\n", "n", "R", "G", "B");
+  for (const AxisRadiance& axis : ExitRadianceOnAxes(sh)) {
+    std::printf("%5s %16.9g %16.9g %16.9g\n", axis.name, axis.rgb.r, axis.rgb.g, axis.rgb.b);
+  }
+}
+
+int RunSh(const ShOptions& options) {
+  Progress progress;
+  std::error_code size_error;
+  const std::uintmax_t file_bytes = std::filesystem::file_size(options.envmap, size_error);
+  if (!size_error && file_bytes >= kProgressMinFileBytes) progress.Stage("reading " + options.envmap);
+  Expected<ImageRgba32f> image = ReadImage(options.envmap);
+  progress.Done();
+  if (!image) {
+    PrintError(image.error().message);
+    return kExitBadInput;
+  }
+  const int width = image->width, height = image->height;
+  std::string why;
+  const std::optional<EnvLayout> layout = ChooseLayout(options.layout, width, height, why);
+  if (!layout) {
+    PrintError("'" + options.envmap + "': " + why);
+    return kExitBadInput;
+  }
+  const int face_size = *layout == EnvLayout::kCubeCross ? width / 4 : height;
+  if (const std::optional<std::string> bad = FindNonFinite(*image, *layout, face_size)) {
+    PrintError("'" + options.envmap + "': " + *bad);
+    return kExitBadInput;
+  }
+  const bool large = int64_t{width} * height >= kProgressMinPixels;
+  if (large) progress.Stage("projecting " + SizeText(width, height) + " (" + LayoutName(*layout) + ")");
+  const std::vector<float> rgb = GatherRgb(*image, *layout, face_size);
+  const shaders::ShRgb9 sh = *layout == EnvLayout::kEquirect
+                                 ? shaders::ProjectEquirectToSh(width, height, rgb)
+                                 : shaders::ProjectCubeToSh(face_size, rgb);
+  progress.Done();
+  if (options.json) {
+    PrintJson(options, *image, *layout, face_size, sh);
+  } else {
+    PrintText(options, *image, *layout, face_size, sh);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddShCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ShOptions>();
+  auto* cmd =
+      app.add_subcommand("sh", "order-2 SH projection of an environment map and its diffuse radiance");
+  cmd->add_option("ENVMAP", options->envmap, "environment map (EXR, HDR, PNG, ... anything OIIO reads)")
+      ->required();
+  cmd->add_option("--layout", options->layout,
+                  "auto (default), equirect (2:1), cube-strip (6:1, +X -X +Y -Y +Z -Z) or cube-cross (4:3)")
+      ->check(CLI::IsMember({"auto", "equirect", "cube-cross", "cube-strip"}));
+  cmd->add_flag("--json", options->json, "print JSON instead of a table");
+  cmd->callback([options, &exit_code] { exit_code = RunSh(*options); });
+}
+
+}  // namespace xs::cli
