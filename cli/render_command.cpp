@@ -30,6 +30,7 @@
 #include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/terminal_progress.h"
 #include "raster/renderer.h"
 #include "raster/surface_image.h"
 #include "scenes/gltf_loader.h"
@@ -60,29 +61,6 @@ struct RenderOptions {
 void PrintError(const std::string& message) {
   std::fprintf(stderr, "xenoscope render: %s\n", message.c_str());
 }
-
-// Stage messages on a terminal, overwritten in place and erased at the end; nothing when stderr is piped.
-class Progress {
- public:
-  Progress() : enabled_(isatty(STDERR_FILENO) == 1) {}
-  ~Progress() { Done(); }
-  void Stage(const std::string& text) {
-    if (!enabled_) return;
-    std::fprintf(stderr, "\rxenoscope render: %s...\033[K", text.c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void Done() {
-    if (!shown_) return;
-    std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-};
 
 std::string LowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -135,7 +113,7 @@ int RunRender(const RenderOptions& options) {
     }
   }
 
-  Progress progress;
+  TerminalProgress progress("xenoscope render");
   const auto start = std::chrono::steady_clock::now();
   progress.Stage("loading " + options.scene);
   Expected<Scene> scene = LoadGltf(options.scene);

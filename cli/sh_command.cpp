@@ -41,6 +41,7 @@
 
 #include "cli/commands.h"
 #include "core/image_io.h"
+#include "core/terminal_progress.h"
 #include "raster/sampler.h"
 #include "shaders_cpp/sh_basis.h"
 #include "shaders_cpp/sh_irradiance.h"
@@ -83,31 +84,6 @@ void PrintError(const std::string& message) {
   }
   std::fprintf(stderr, "xenoscope sh: %s\n", line.c_str());
 }
-
-// Stage messages on a terminal, overwritten in place and erased at the end; nothing when stderr is piped.
-class Progress {
- public:
-  Progress() : enabled_(isatty(STDERR_FILENO) == 1) {}
-  ~Progress() { Done(); }
-  Progress(const Progress&) = delete;
-  Progress& operator=(const Progress&) = delete;
-  void Stage(const std::string& text) {
-    if (!enabled_) return;
-    std::fprintf(stderr, "\rxenoscope sh: %s...\033[K", text.c_str());
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void Done() {
-    if (!shown_) return;
-    std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-};
 
 std::string SizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height) + " px";
@@ -259,7 +235,7 @@ void PrintText(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
 }
 
 int RunSh(const ShOptions& options) {
-  Progress progress;
+  TerminalProgress progress("xenoscope sh");
   std::error_code size_error;
   const std::uintmax_t file_bytes = std::filesystem::file_size(options.envmap, size_error);
   if (!size_error && file_bytes >= kProgressMinFileBytes) progress.Stage("reading " + options.envmap);
