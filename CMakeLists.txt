@@ -25,6 +25,7 @@ add_subdirectory(core)
 add_subdirectory(raster)
 add_subdirectory(shaders_cpp)
 add_subdirectory(scenes)
+add_subdirectory(bake)
 add_subdirectory(cli)
 
 if(XS_BUILD_TESTS)
