@@ -605,6 +605,20 @@ struct Renderer::Impl {
       uint32_t lo[kBlockLanes], hi[kBlockLanes];
       if (plain) EncodeBlock(target.format, src, lo, hi, options.unknowns);
       uint32_t row_start[4];
+      if (plain && samples == 1 && sample_mask[0] != 0 &&
+          addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band_y0),
+                                    row_start)) {
+        // Unblended 1x 32bpp: write the covered lanes row by row (the rows are contiguous dwords).
+        const uint32_t m = sample_mask[0];
+        for (int row = 0; row < 4; ++row) {
+          uint32_t* dst = data + row_start[row];
+          for (int x = 0; x < 4; ++x) {
+            const int lane = LaneAt(x, row);
+            if ((m >> lane) & 1u) dst[x] = lo[lane];
+          }
+        }
+        continue;
+      }
       if (samples == 1 && sample_mask[0] != 0 && !plain &&
           addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band_y0),
                                     row_start)) {
