@@ -26,10 +26,11 @@ class VaryingShader final : public raster::PixelShader {
  public:
   raster::Vec4 color{};
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
+    const raster::Vec4 k = color;  // a local copy: the compiler cannot prove `out` does not alias the member
     for (int c = 0; c < 3; ++c)
       for (int lane = 0; lane < raster::kBlockLanes; ++lane)
-        out.color[0][c][lane] = in.varyings[0][c][lane] * color[c];
-    for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][3][lane] = color[3];
+        out.color[0][c][lane] = in.varyings[0][c][lane] * k[c];
+    for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][3][lane] = k[3];
   }
 };
 

@@ -422,11 +422,17 @@ struct Renderer::Impl {
     }
     uint32_t valid = 0xFFFFu;
     if (bx < r.x0 || by < r.y0 || bx + kBlockSizePx > r.x1 || by + kBlockSizePx > r.y1) {
-      valid = 0;
-      for (int lane = 0; lane < kBlockLanes; ++lane) {
-        const int32_t px = bx + LaneX(lane), py = by + LaneY(lane);
-        if (px >= r.x0 && px < r.x1 && py >= r.y0 && py < r.y1) valid |= 1u << lane;
+      // Lanes of column x / row y (shader.h LaneAt): valid = union of the in-range columns & of the rows.
+      static constexpr uint32_t kColumnLanes[4] = {0x0505u, 0x0A0Au, 0x5050u, 0xA0A0u};
+      static constexpr uint32_t kRowLanes[4] = {0x0033u, 0x00CCu, 0x3300u, 0xCC00u};
+      static_assert(((kColumnLanes[2] >> LaneAt(2, 3)) & 1u) && ((kRowLanes[3] >> LaneAt(2, 3)) & 1u) &&
+                    ((kColumnLanes[1] >> LaneAt(1, 0)) & 1u) && ((kRowLanes[0] >> LaneAt(1, 0)) & 1u));
+      uint32_t columns = 0, rows = 0;
+      for (int k = 0; k < 4; ++k) {
+        if (bx + k >= r.x0 && bx + k < r.x1) columns |= kColumnLanes[k];
+        if (by + k >= r.y0 && by + k < r.y1) rows |= kRowLanes[k];
       }
+      valid = columns & rows;
     }
     uint32_t sample_mask[kMaxSamples];
     int64_t e_center[3][kBlockLanes];
@@ -435,9 +441,7 @@ struct Renderer::Impl {
     if (need_bary) {
       for (int e = 0; e < 3; ++e) {
         const int64_t base = tri.a[e] * cx0 + tri.b[e] * cy0 + tri.c[e];
-        const int64_t step_x = tri.a[e] * kSubpixelScale, step_y = tri.b[e] * kSubpixelScale;
-        for (int lane = 0; lane < kBlockLanes; ++lane)
-          e_center[e][lane] = base + step_x * LaneX(lane) + step_y * LaneY(lane);
+        for (int lane = 0; lane < kBlockLanes; ++lane) e_center[e][lane] = base + lanes.offset[e][lane];
       }
     }
     for (uint32_t s = 0; s < samples; ++s) sample_mask[s] = valid;
