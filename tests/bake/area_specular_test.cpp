@@ -328,5 +328,39 @@ TEST(AreaSpecularShader, RDotLScalesOnlyTheDirectionalPart) {
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(with[c], manual[c], 1e-5f * std::fabs(manual[c]) + 1e-7f);
 }
 
+// Interpolation error of the talk's 16 roughness x 8 view resolution and of the 32 x 32 default, at points
+// between texel centres (bakes: 256² quadrature for 16 x 8, 128² for 32 x 32). Measured max relative error
+// over RGB, talk / default: m = 0.4, θ_v = 40°: 7.3e-4 / 2.6e-4; m = 0.75, θ_v = 67°: 7.8e-2 / 6.1e-3 (near
+// grazing the tables are steep in sin θ_v and 8 views are coarse); m = 0.2, θ_v = 20°: 1.6e-4 / 8.5e-5.
+// Asserted: talk < 0.12, default < 1.5e-2.
+TEST(AreaSpecularShader, BruteForceResolutions) {
+  const sh::ShRgb9 lighting = TestLighting();
+  const sh::ShRgb9f lighting_f = sh::ShCast<float>(lighting);
+  const glm::vec3 f0(0.04f, 0.3f, 0.9f);
+  sh::AreaSpecularOptions options;
+  options.apply_r_dot_l = false;
+  const sh::AreaSpecularTables talk = BakeAreaSpecularTables(kAreaSpecularTalkResolution, kTestQuadrature);
+  EXPECT_EQ(talk.view_count, 8);
+  EXPECT_EQ(talk.roughness_count, 16);
+  const sh::AreaSpecularTables fine = BakeAreaSpecularTables(kAreaSpecularDefaultResolution, {128, 128});
+  const BruteCase cases[] = {
+      {0.4, 40.0, glm::normalize(glm::vec3(0.2f, 0.1f, 0.9f)), 1.0f},
+      {0.75, 67.0, glm::normalize(glm::vec3(-0.3f, 0.5f, 0.6f)), 3.0f},
+      {0.2, 20.0, glm::normalize(glm::vec3(0.5f, 0.5f, 0.5f)), 5.0f},
+  };
+  for (const BruteCase& bc : cases) {
+    const glm::vec3 v = ViewAt(bc.n, bc.theta_v_degrees * kDegree, bc.view_azimuth);
+    const auto m = static_cast<float>(bc.m);
+    const glm::dvec3 reference = BruteForce(lighting, bc.n, v, m, f0);
+    const double e_talk =
+        MaxRelativeError(sh::AreaSpecularRadiance(talk, lighting_f, bc.n, v, m, f0, options), reference);
+    const double e_fine =
+        MaxRelativeError(sh::AreaSpecularRadiance(fine, lighting_f, bc.n, v, m, f0, options), reference);
+    std::printf("m=%.2f theta_v=%.0f: talk 16x8 %.2e, default 32x32 %.2e\n", bc.m, bc.theta_v_degrees, e_talk,
+                e_fine);
+    EXPECT_LT(e_talk, 0.12) << "m " << bc.m << " theta_v " << bc.theta_v_degrees;
+    EXPECT_LT(e_fine, 1.5e-2) << "m " << bc.m << " theta_v " << bc.theta_v_degrees;
+  }
+}
 }  // namespace
 }  // namespace xs::bake
