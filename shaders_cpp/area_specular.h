@@ -17,7 +17,8 @@
 // Texel layout. view_count N texels along u (view), roughness_count M along v (roughness). Texel (i, j) is
 // centred at u = (i + 0.5)/N, v = (j + 0.5)/M and holds the integrals at sin θ_v = i/N and m = (j + 0.5)/M,
 // so that the shader's u = sin θ_v + 1/(2N) lands on texel i's centre exactly (research §4.2 "Lookup").
-// Bilinear filtering with clamp-to-edge addressing, as a GPU sampler would do.
+// Bilinear filtering with clamp-to-edge addressing, as a GPU sampler would do. (The bake integrates texels
+// with m_j < 0.05 at m = 0.05, the floor of the shipped BRDF; see bake/area_specular_tables.h.)
 #pragma once
 
 #include <array>
