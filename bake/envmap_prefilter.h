@@ -18,14 +18,20 @@
 // the face, no cross-face filtering — the same convention as raster's SampleCubeLevel). The blur is a gather,
 // not a scatter, so a constant map stays exactly constant but energy (Σ L·Ω) is preserved only approximately:
 // the polar gather along meridians moves a lobe's mass towards smaller latitude circles, a factor of about
-// Σ w_k cos((k − 5)δ) = cos¹⁰(δ/2) per pass for a lobe on the equator (more near the poles). Measured (tests,
-// N = 16 delta on the +Z face): energy 0.973, 0.885, 0.745 at levels 1–3 (δ = 0.098, 0.196, 0.393 rad);
-// a single blur at δ = 0.06 on N = 32 keeps 0.989 (cos¹⁰(0.03) = 0.9955; tested within 2 %).
-// δ schedule (our choice; the research gives the shape, not the numbers): level 0 is the source; level l ≥ 1
-// blurs level l − 1 into face size N_l = max(1, N >> l) with δ_l = π/(4 N_l) = half the angle of a level-l
-// texel at the face centre, i.e. one level-(l − 1) texel per tap. Blur widths add in quadrature, so the
-// cumulative standard deviation per axis is σ_l = √2.5 · √(Σ_{k≤l} δ_k²) ≈ √(2.5·4/3)·δ_l ≈ 1.83 δ_l: the
-// lobe doubles per level, as the mip size halves.
+// Σ w_k cos((k − 5)δ) = cos¹⁰(δ/2) per pass for a lobe on the equator (other latitudes differ). Measured
+// (tests, N = 16 delta on the +Z face): energy 0.973, 0.885, 0.745 at levels 1–3 (δ = 0.098, 0.196, 0.393
+// rad); a single blur at δ = 0.06 on N = 32 keeps 0.989 (cos¹⁰(0.03) = 0.9955; tested within 2 %). δ schedule
+// (our choice; the research gives the shape, not the numbers): level 0 is the source; level l ≥ 1 blurs level
+// l − 1 into face size N_l = max(1, N >> l) with δ_l = π/(4 N_l) = half the angle of a level-l texel at the
+// face centre, i.e. one level-(l − 1) texel per tap. Blur widths add in quadrature, so the cumulative
+// standard deviation per axis is σ_l = √2.5 · √(Σ_{k≤l} δ_k²) ≈ √(2.5·4/3)·δ_l ≈ 1.83 δ_l: the lobe doubles
+// per level, as the mip size halves. Equivalence (tests: one blur of a delta at δ = 0.06 rad, N = 32, against
+// BeckmannPrefilterAt over m = 0.04…0.12 in steps of 0.0025): best m = 1.125·δ with a relative L2 error
+// of 2.9 % (small-angle theory: Beckmann's lobe over L is ≈ exp(−θ²/(4m²)), per-axis variance 2m²,
+// against 2.5δ², so m ≈ √1.25·δ = 1.118·δ; the rest is bilinear resampling). So level l of the binomial chain
+// is roughly Beckmann m ≈ 1.125·√(Σ_{k≤l} δ_k²); for N = 16 that is m ≈ 0.110, 0.247, 0.506 at levels 1–3,
+// which the shader's linear LOD = 4·m·scale reaches with scale ≈ 2.3, 2.0, 1.5: a geometric δ schedule and a
+// linear LOD agree at one roughness only. Halo's own δ numbers are not known (research §4.4).
 //
 // (b) Beckmann reference. For an output direction R, with the usual N = V = R assumption, L's density when
 // H is drawn from D(N·H)(N·H) dω_H is D(R·H)/4 (dω_L = 4 (V·H) dω_H, V·H = N·H), so

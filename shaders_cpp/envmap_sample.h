@@ -45,7 +45,9 @@ inline glm::vec3 EnvmapReflect(const glm::vec3& n, const glm::vec3& v) {
   return 2.0f * glm::dot(n, v) * n - v;
 }
 
-// Decodes one filtered texel per `encoding`.
+// Decodes one filtered texel per `encoding`. For RGBM the texture unit filters rgb and a separately, so a
+// filtered decode is filter(rgb)·filter(a)·256, not filter(rgb·a·256): exact for point sampling and for
+// neighbours with equal a (as any RGBM-in-RGBA8 sampler, Halo's included).
 inline glm::vec3 DecodeEnvmapTexel(const xs::Float4& texel, EnvmapEncoding encoding) {
   const glm::vec3 rgb(texel[0], texel[1], texel[2]);
   return encoding == EnvmapEncoding::kRgbm256 ? rgb * (texel[3] * kEnvmapRgbmRange) : rgb;
