@@ -13,5 +13,6 @@ void AddEdramCommand(CLI::App& app, int& exit_code);
 void AddBenchCommand(CLI::App& app, int& exit_code);
 void AddRenderCommand(CLI::App& app, int& exit_code);
 void AddShCommand(CLI::App& app, int& exit_code);
+void AddBakeCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   xs::cli::AddBenchCommand(app, exit_code);
   xs::cli::AddRenderCommand(app, exit_code);
   xs::cli::AddShCommand(app, exit_code);
+  xs::cli::AddBakeCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
