@@ -17,10 +17,6 @@
 #include "shaders_cpp/sky_preetham.h"
 #include "tests/cli/run_cli.h"
 
-// tests/cli links xs::core and xs::formats only (that CMakeLists is not this test's to change), so the
-// Preetham model is compiled into this test from its source; nothing else here uses xs::shaders.
-#include "shaders_cpp/sky_preetham.cpp"  // NOLINT(bugprone-suspicious-include)
-
 namespace xs {
 namespace {
 
