@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 
+#include "bake/area_specular_tables.h"
+#include "shaders_cpp/layered_material_shader.h"
+
 namespace xs::cli {
 namespace {
 
@@ -127,6 +130,8 @@ std::vector<BenchCase> AllBenchCases() {
     cases.push_back({"heavy_" + s, "heavy", t.format, false, pixels, "Mpix/s"});
     if (can_blend) cases.push_back({"heavy_" + s + "_blend", "heavy", t.format, true, pixels, "Mpix/s"});
   }
+  // The layered Halo 3 material (shaders_cpp/material.h) on the heavy case's plane: not a WORKLOADS.md case.
+  cases.push_back({"material_layered_rgba8", "material", ColorFormat::k_8_8_8_8, false, pixels, "Mpix/s"});
   return cases;
 }
 
@@ -138,10 +143,40 @@ struct BenchScene::Impl {
   std::array<FlatShader, 8> layer_shaders;  // draws execute at EndFrame: one shader object per layer
   VaryingShader varying;
   HeavyShader heavy;
+  // Scene "material": the layered material with a coarse area table baked once here.
+  xs::shaders::AreaSpecularTables material_tables;
+  xs::shaders::LayeredMaterialShader material;
 };
+
+namespace {
+
+// Small SH environment (RH01's Grace Cathedral, as the heavy shader, at half level), the talk's 8 x 16 area
+// table at a coarse quadrature, one point light, no textures, no cube map.
+void SetUpMaterial(xs::shaders::AreaSpecularTables& tables, xs::shaders::LayeredMaterialShader& m) {
+  tables = bake::BakeAreaSpecularTables(bake::kAreaSpecularTalkResolution, {64, 64});
+  static const float kSh[9][3] = {
+      {0.79f, 0.44f, 0.54f},    {0.39f, 0.35f, 0.60f},    {-0.34f, -0.18f, -0.27f},
+      {-0.29f, -0.06f, 0.01f},  {-0.11f, -0.05f, -0.12f}, {-0.26f, -0.22f, -0.47f},
+      {-0.16f, -0.09f, -0.15f}, {0.56f, 0.21f, 0.14f},    {0.21f, -0.05f, -0.30f}};
+  for (std::size_t i = 0; i < 9; ++i) m.lighting.sh[i] = glm::vec3(kSh[i][0], kSh[i][1], kSh[i][2]) * 0.5f;
+  m.lighting.area_tables = &tables;
+  xs::shaders::PunctualLight light;
+  light.position = glm::vec3(0.8f, 0.5f, 1.5f);
+  light.intensity = 6.0f;
+  m.lighting.lights.push_back(light);
+  m.params.albedo = glm::vec3(0.8f, 0.55f, 0.35f);
+  m.params.specular_coefficient = 0.5f;
+  m.params.albedo_blend = 0.2f;
+  m.params.roughness = 0.45f;
+  m.params.area_specular.dominant_light = glm::normalize(glm::vec3(0.4f, 0.6f, 0.7f));
+  m.eye = glm::vec3(0.0f, 0.0f, 3.0f);
+}
+
+}  // namespace
 
 BenchScene::BenchScene(const BenchCase& bench_case) : impl_(std::make_unique<Impl>()) {
   impl_->bench_case = bench_case;
+  if (bench_case.scene == "material") SetUpMaterial(impl_->material_tables, impl_->material);
   auto& p = impl_->positions;
   auto& idx = impl_->indices;
   if (bench_case.scene == "tiny") {
@@ -199,6 +234,19 @@ void BenchScene::DrawFrame(raster::Renderer& renderer, unsigned f) {
     impl.heavy.alpha = alpha;
     draw.pixel_shader = &impl.heavy;
     draw.varying_count = 2;
+  } else if (bc.scene == "material") {
+    impl.material.lighting.lights[0].position.y = 0.5f + 0.001f * static_cast<float>(f & 7u);
+    impl.material.alpha = alpha;
+    draw.pixel_shader = &impl.material;
+    draw.varying_count = xs::shaders::kLayeredMaterialVaryingCount;
+    draw.vertex_stage = [positions](uint32_t i, raster::VertexOutput& out) {
+      const auto& q = (*positions)[i];
+      const float ndc_x = q[0] * (2.0f / kWidth) - 1.0f, ndc_y = q[1] * (2.0f / kHeight) - 1.0f;
+      out.position = {ndc_x, ndc_y, 0.0f, 1.0f};
+      out.varyings[0] = {ndc_x * 1.8f, ndc_y, 0.0f, 1.0f};                // plane position (1.8u, v, 0)
+      out.varyings[1] = {0.5f * ndc_x * 1.8f, 0.5f * ndc_y, 1.0f, 0.0f};  // normal (0.5x, 0.5y, 1)
+      out.varyings[2] = {q[0] * (1.0f / kWidth), q[1] * (1.0f / kHeight), 0.0f, 0.0f};  // uv
+    };
   } else if (bc.scene == "tris_varying") {
     impl.varying.color = {1.0f, g, 1.0f, alpha};
     draw.pixel_shader = &impl.varying;
