@@ -80,35 +80,17 @@ void CheckTexture(const Texture& texture) {
 // --- Builders
 // --------------------------------------------------------------------------------------------------
 
-std::vector<uint8_t> BoxDownsampleRgba8(std::span<const uint8_t> rgba8, uint32_t width_px,
-                                        uint32_t height_px) {
-  Check(rgba8.size() == uint64_t{width_px} * height_px * 4u, "RGBA8 size", rgba8.size(),
-        uint64_t{width_px} * height_px * 4u);
-  const uint32_t w = MipSize(width_px, 1), h = MipSize(height_px, 1);
-  std::vector<uint8_t> out(std::size_t{w} * h * 4u);
-  for (uint32_t y = 0; y < h; ++y) {
-    for (uint32_t x = 0; x < w; ++x) {
-      const uint32_t x0 = 2 * x < width_px ? 2 * x : width_px - 1,
-                     x1 = 2 * x + 1 < width_px ? 2 * x + 1 : width_px - 1;
-      const uint32_t y0 = 2 * y < height_px ? 2 * y : height_px - 1,
-                     y1 = 2 * y + 1 < height_px ? 2 * y + 1 : height_px - 1;
-      for (uint32_t c = 0; c < 4; ++c) {
-        const auto at = [&](uint32_t sx, uint32_t sy) {
-          return uint32_t{rgba8[(std::size_t{sy} * width_px + sx) * 4 + c]};
-        };
-        out[(std::size_t{y} * w + x) * 4 + c] =
-            static_cast<uint8_t>((at(x0, y0) + at(x1, y0) + at(x0, y1) + at(x1, y1) + 2u) >> 2);
-      }
-    }
-  }
-  return out;
-}
+namespace {
 
-std::vector<float> BoxDownsampleF32(std::span<const float> rgba, uint32_t width_px, uint32_t height_px) {
-  Check(rgba.size() == uint64_t{width_px} * height_px * 4u, "RGBA f32 size", rgba.size(),
+// The 2x2 box downsample shared by both builders: output texel (x, y) combines source texels (2x, 2y),
+// (2x+1, 2y), (2x, 2y+1), (2x+1, 2y+1) of each channel, with the last row or column reused at odd sizes.
+template <typename T, typename Combine>
+std::vector<T> BoxDownsample(std::span<const T> rgba, uint32_t width_px, uint32_t height_px, const char* what,
+                             Combine combine) {
+  Check(rgba.size() == uint64_t{width_px} * height_px * 4u, what, rgba.size(),
         uint64_t{width_px} * height_px * 4u);
   const uint32_t w = MipSize(width_px, 1), h = MipSize(height_px, 1);
-  std::vector<float> out(std::size_t{w} * h * 4u);
+  std::vector<T> out(std::size_t{w} * h * 4u);
   for (uint32_t y = 0; y < h; ++y) {
     for (uint32_t x = 0; x < w; ++x) {
       const uint32_t x0 = 2 * x < width_px ? 2 * x : width_px - 1,
@@ -119,12 +101,28 @@ std::vector<float> BoxDownsampleF32(std::span<const float> rgba, uint32_t width_
         const auto at = [&](uint32_t sx, uint32_t sy) {
           return rgba[(std::size_t{sy} * width_px + sx) * 4 + c];
         };
-        out[(std::size_t{y} * w + x) * 4 + c] =
-            ((at(x0, y0) + at(x1, y0)) + (at(x0, y1) + at(x1, y1))) * 0.25f;
+        out[(std::size_t{y} * w + x) * 4 + c] = combine(at(x0, y0), at(x1, y0), at(x0, y1), at(x1, y1));
       }
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<uint8_t> BoxDownsampleRgba8(std::span<const uint8_t> rgba8, uint32_t width_px,
+                                        uint32_t height_px) {
+  return BoxDownsample(
+      rgba8, width_px, height_px, "RGBA8 size", [](uint8_t a, uint8_t b, uint8_t c, uint8_t d) {
+        return static_cast<uint8_t>((uint32_t{a} + uint32_t{b} + uint32_t{c} + uint32_t{d} + 2u) >>
+                                    2);  // round half up
+      });
+}
+
+std::vector<float> BoxDownsampleF32(std::span<const float> rgba, uint32_t width_px, uint32_t height_px) {
+  return BoxDownsample(rgba, width_px, height_px, "RGBA f32 size", [](float a, float b, float c, float d) {
+    return ((a + b) + (c + d)) * 0.25f;  // this order of binary32 operations, always
+  });
 }
 
 std::vector<uint8_t> EncodeLevelF32(TextureFormat format, std::span<const float> rgba, uint32_t width_px,
