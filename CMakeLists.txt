@@ -26,6 +26,8 @@ add_subdirectory(raster)
 add_subdirectory(shaders_cpp)
 add_subdirectory(scenes)
 add_subdirectory(bake)
+add_subdirectory(frame)
+add_subdirectory(compare)
 add_subdirectory(cli)
 
 if(XS_BUILD_TESTS)

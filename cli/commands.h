@@ -14,5 +14,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code);
 void AddRenderCommand(CLI::App& app, int& exit_code);
 void AddShCommand(CLI::App& app, int& exit_code);
 void AddBakeCommand(CLI::App& app, int& exit_code);
+void AddScenesCommand(CLI::App& app, int& exit_code);
+void AddCompareCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   xs::cli::AddRenderCommand(app, exit_code);
   xs::cli::AddShCommand(app, exit_code);
   xs::cli::AddBakeCommand(app, exit_code);
+  xs::cli::AddScenesCommand(app, exit_code);
+  xs::cli::AddCompareCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,5 +6,5 @@ endif()
 add_library(xs_scenes ${XS_SCENES_SOURCES})
 add_library(xs::scenes ALIAS xs_scenes)
 target_include_directories(xs_scenes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(xs_scenes PUBLIC xs::raster xs::core glm::glm xs::strict_fp
+target_link_libraries(xs_scenes PUBLIC xs::shaders xs::raster xs::core glm::glm xs::strict_fp
                                 PRIVATE TinyGLTF::TinyGLTF xs::warnings xs::sanitize)

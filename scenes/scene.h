@@ -157,6 +157,26 @@ struct SceneBounds {
   glm::vec3 max{0.0f, 0.0f, 0.0f};
 };
 
+// The light the scene sits in, used for the static-lighting SH probe, the prefiltered environment map and the
+// visible background (frame/). Scene radiance is in cd/m^2 (nits), illuminance in lux, as everywhere in a
+// Scene. glTF files carry no environment; the loader leaves the default (a Preetham sky, sun 45 degrees up).
+enum class EnvironmentKind {
+  kUniform,   // constant radiance `uniform_radiance` from every direction
+  kPreetham,  // Preetham sky (shaders_cpp/sky_preetham.h) + optional sun disk, Rec.709 linear
+};
+
+struct SceneEnvironment {
+  EnvironmentKind kind = EnvironmentKind::kPreetham;
+  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};  // kUniform only, cd/m^2
+  double turbidity = 3.0;                                 // kPreetham: 2..10
+  glm::dvec3 sun_direction{0.0, 0.70710678118654752, 0.70710678118654752};  // unit, towards the sun
+  bool sun_disk = true;   // draw the sun's disk into the sky (background and environment map)
+  bool sun_light = true;  // add the sun as a directional light (illuminance from the disk, per-vertex
+                          // visibility baked with Embree so objects shadow it)
+  float radiance_scale = 1.0f;     // multiplies every sky radiance and the sun (an artist's knob)
+  bool background_visible = true;  // draw the sky where no geometry covers the screen
+};
+
 struct Scene {
   std::string source;  // the file it was loaded from, or the built-in scene's name
   std::vector<MeshInstance> meshes;
@@ -166,6 +186,7 @@ struct Scene {
   std::vector<SceneCamera> cameras;  // every camera instanced by a node, in node traversal order
   SceneCamera camera;                // cameras[0], or DefaultCamera(bounds) when there is none
   std::vector<SceneLight> lights;
+  SceneEnvironment environment;
   SceneBounds bounds;
   std::vector<std::string> warnings;  // one line each, for the CLI to print
 };

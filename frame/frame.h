@@ -1,0 +1,134 @@
+// One Halo 3 frame of a Scene under one HDR scheme: the talk's passes (seeds: "Rendering Passes") drawn
+// through raster/ into the scheme's render targets, resolved, reconstructed, bloomed, exposed and tone-mapped
+// to an 8-bit display image. Owns: which passes run, in what order, into which targets, with which states,
+// and the per-frame report. Does not own: any shading (shaders_cpp/), the rasterizer (raster/), the formats
+// and the split/reconstruct rules (xenos_formats/hdr_scheme.h), baking (bake/).
+//
+// Passes (each a list of raster draws; names as printed by --stats):
+//   "prepare"          PrepareScene only: PRT transfer and sun visibility per vertex (Embree), the sky's
+//                      SH probe, prefiltered environment cube, area-specular tables, material textures.
+//   "meter"            auto exposure only: the frame at 1/4 size under fp32 with exposure 0, metered
+//                      (shaders_cpp/exposure.h) to the exposure used by every later pass.
+//   "albedo+normal"    opaque and masked meshes into RT0 = albedo (k_8_8_8_8), RT1 = shading normal
+//                      (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).
+//   "static lighting"  the depth of the previous pass restored into EDRAM (as Halo's restore shaders do);
+//                      the same meshes again with depth EQUAL, no write: SH diffuse x PRT ratio, area
+//                      specular, prefiltered environment, the sun, self-illumination, reading albedo and
+//                      normal from the albedo+normal surfaces; then the sky where depth is still clear.
+//   "dynamic lights"   per punctual light, the lit meshes once more (depth EQUAL), added with ONE/ONE.
+//   "transparents"     alpha-blended meshes back to front, fully shaded, SrcAlpha/InvSrcAlpha, no depth write.
+//   "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
+//   "postprocess"      bloom (4x4 downsample, curve, blur chain, composite), colour matrix, contrast, tone
+//                      curve, display transfer (PWL gamma or sRGB) to RGBA8.
+// Every lit pixel shader writes exposed radiance c = exposure x L (halo3_math §1.6) through the scheme's
+// split (hdr_scheme.h SplitRadiance): `dual` writes both targets in the same draws (MRT). `fp32` is the host
+// reference: its RGBA binary32 value is stored as two k_32_32_FLOAT targets (RG, BA) blended in binary32.
+// Blending into 16f is refused by the hardware (xenos.md §2.3); FloatBlend::kEmulate then stands for the
+// console workaround (resolve the target, read it back in the shader, write src + dst unblended), whose
+// result equals a binary32 blend followed by the target's encode, and is computed that way.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/expected.h"
+#include "core/image_io.h"
+#include "raster/renderer.h"
+#include "scenes/scene.h"
+#include "shaders_cpp/bloom.h"
+#include "shaders_cpp/exposure.h"
+#include "shaders_cpp/tone_curve.h"
+#include "xenos_formats/hardware_unknowns.h"
+#include "xenos_formats/hdr_scheme.h"
+
+namespace xs::frame {
+
+inline constexpr uint32_t kDefaultFrameWidthPx = 1152;  // Halo 3's frame (halo3_math §1.5)
+inline constexpr uint32_t kDefaultFrameHeightPx = 640;
+
+// What a blended draw into a target that cannot blend does.
+enum class FloatBlend : uint8_t {
+  kEmulate,  // default: resolve + read-back workaround (see the header comment)
+  kRefuse,   // drop the blended draws (dynamic lights and transparents vanish), and say so
+};
+
+// How the blended draws of one frame came out, for the report.
+enum class BlendOutcome : uint8_t {
+  kNone,      // the frame had no blended draws
+  kExact,     // the hardware blends this scheme's targets (at their precision)
+  kHost,      // fp32 reference: binary32 blending on the host
+  kEmulated,  // FloatBlend::kEmulate on a target that cannot blend
+  kRefused,   // FloatBlend::kRefuse on a target that cannot blend: the draws were dropped
+};
+const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "refused"
+
+struct PrepareOptions {
+  uint32_t prt_strata = 8;             // strata x strata visibility rays per vertex (bake/prt_bake.h)
+  uint32_t envmap_face_px = 64;        // sky cube face size before prefiltering
+  uint32_t sky_sh_face_px = 32;        // cube face size the SH probe is projected from
+  bool talk_area_tables = false;       // true: the talk's 16x8 area-specular tables; false: 32x32
+  int threads = 0;                     // 0 = TBB default
+  bool progress = false;               // a progress line on stderr (the caller checks for a terminal)
+};
+
+struct FrameOptions {
+  HdrScheme scheme;
+  uint32_t width_px = kDefaultFrameWidthPx, height_px = kDefaultFrameHeightPx;
+  raster::MsaaSamples msaa = raster::MsaaSamples::k1x;
+  int threads = 0;                      // raster worker threads; 0 = synchronous
+  std::optional<float> exposure_stops;  // fixed exposure; nullopt = auto (the "meter" pass)
+  shaders::AutoExposureParams auto_exposure{};
+  shaders::ExposureMeterParams meter{};
+  bool bloom = true;
+  shaders::BloomCurve bloom_curve{};
+  shaders::CompositeColorParams composite{};
+  shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
+  FloatBlend float_blend = FloatBlend::kEmulate;
+  XenosUnknowns unknowns{};
+  bool progress = false;  // a progress line on stderr (the caller checks for a terminal)
+};
+
+struct PassStats {
+  std::string name;
+  double seconds = 0.0;
+  uint64_t draws = 0;
+  uint64_t triangles = 0;
+  uint32_t edram_tiles = 0;        // tiles of the pass's target set (0 for passes without targets)
+  uint32_t predicated_passes = 0;  // predicated-tiling bands (1 = fits EDRAM; 0 without targets)
+};
+
+struct FrameStats {
+  std::vector<PassStats> passes;
+  double total_seconds = 0.0;
+  float exposure_stops = 0.0f;               // the exposure every lit shader multiplied by (2^stops)
+  std::optional<float> meter_stops;          // the meter's reading when the exposure was automatic
+  BlendOutcome blending = BlendOutcome::kNone;
+  uint64_t blended_draws = 0;                // dynamic-light and transparent draws
+  uint32_t bytes_per_pixel = 0;              // of the scheme's colour targets, per sample
+  uint32_t edram_tiles = 0;                  // of the lighting target set (colours + depth)
+  uint32_t predicated_passes = 1;            // of the lighting target set
+};
+
+struct FrameResult {
+  ImageRgba8 display;       // the tone-mapped 8-bit image (alpha 255)
+  ImageRgba32f exposed;     // reconstructed exposed radiance from the targets, before bloom (alpha 1)
+  ImageRgba32f radiance;    // scene-referred: exposed / 2^exposure_stops, cd/m^2 (alpha 1)
+  std::vector<raster::SurfaceImage> targets;  // the scheme's packed colour targets, as copied out
+  std::vector<std::string> target_names;      // "rt0 k_8_8_8_8", ...
+  FrameStats stats;
+};
+
+// Everything a scene needs before any frame: built once, shared by every scheme (compare renders eight).
+struct PreparedScene;
+Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
+                                                            const PrepareOptions& options = {});
+// Time PrepareScene took, for --stats.
+double PrepareSeconds(const PreparedScene& prepared);
+
+// Errors: sizes outside the renderer's limits, a scene the camera cannot project (ClipFromWorld's errors).
+Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options);
+
+}  // namespace xs::frame
