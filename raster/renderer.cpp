@@ -55,7 +55,13 @@ struct DrawRecord {
   std::vector<Chunk> chunks;
 };
 
-using Command = std::variant<ClearCommand, DrawRecord>;
+// Writes a copied-out depth/stencil surface back into EDRAM (Halo 3's restore_*_depth shaders do this with a
+// full-screen draw; here it is a raw copy of the packed words).
+struct RestoreDepthCommand {
+  std::shared_ptr<const SurfaceImage> image;
+};
+
+using Command = std::variant<ClearCommand, RestoreDepthCommand, DrawRecord>;
 
 struct Rect {
   int32_t x0, y0, x1, y1;
@@ -183,6 +189,17 @@ struct Renderer::Impl {
         }
       }
     }
+  }
+
+  void RestoreDepthRect(const SurfaceImage& image, const Rect& rect) {
+    if (!targets.depth) return;
+    uint32_t* data = edram.Data();
+    for (int32_t y = rect.y0; y < rect.y1; ++y)
+      for (int32_t x = rect.x0; x < rect.x1; ++x)
+        for (uint32_t s = 0; s < samples; ++s)
+          data[depth_addressing.DwordAddress(static_cast<uint32_t>(x), static_cast<uint32_t>(y - band_y0),
+                                             s)] =
+              image.words[image.WordIndex(static_cast<uint32_t>(x), static_cast<uint32_t>(y), s)];
   }
 
   // Rasterise, shade and merge one triangle inside `rect`, one 4x4 block (fast) or one 2x2 quad (reference)
@@ -783,6 +800,10 @@ struct Renderer::Impl {
         ClearRect(*clear, rect);
         continue;
       }
+      if (const auto* restore = std::get_if<RestoreDepthCommand>(&command)) {
+        RestoreDepthRect(*restore->image, rect);
+        continue;
+      }
       const DrawRecord& draw = std::get<DrawRecord>(command);
       for (const DrawRecord::Chunk& chunk : draw.chunks) {
         for (uint32_t k = chunk.bin_start[bin]; k < chunk.bin_start[bin + 1]; ++k)
@@ -832,6 +853,18 @@ void Renderer::ClearColor(int target, PackedPixel bits) {
 }
 void Renderer::ClearDepthStencil(uint32_t packed_bits) {
   impl_->commands.emplace_back(ClearCommand{-1, {packed_bits, 0}});
+}
+
+Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
+  const TargetSetup& t = impl_->targets;
+  if (!t.depth) return MakeError("restore of depth/stencil into a target set without depth");
+  if (!image.is_depth || image.depth_format != *t.depth || image.width_px != t.width_px ||
+      image.height_px != t.height_px || image.samples != impl_->samples || image.words_per_sample != 1 ||
+      image.words.size() != static_cast<std::size_t>(t.width_px) * t.height_px * impl_->samples) {
+    return MakeError("restored depth/stencil surface does not match the target set");
+  }
+  impl_->commands.emplace_back(RestoreDepthCommand{std::make_shared<const SurfaceImage>(std::move(image))});
+  return true;
 }
 
 Expected<bool> Renderer::Draw(const DrawCall& call) {

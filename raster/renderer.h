@@ -119,6 +119,9 @@ class Renderer {
   // Clears write raw bit patterns (research xenos.md §4.4), like the resolve-clear of the hardware.
   void ClearColor(int target, PackedPixel bits);
   void ClearDepthStencil(uint32_t packed_bits);
+  // Writes a depth/stencil surface copied out of an earlier frame (same size, format and sample count) back
+  // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes.
+  Expected<bool> RestoreDepthStencil(SurfaceImage image);
   // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndFrame.
   // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.
   Expected<bool> Draw(const DrawCall& draw);
