@@ -246,6 +246,8 @@ void BenchScene::DrawFrame(raster::Renderer& renderer, unsigned f) {
       out.varyings[0] = {ndc_x * 1.8f, ndc_y, 0.0f, 1.0f};                // plane position (1.8u, v, 0)
       out.varyings[1] = {0.5f * ndc_x * 1.8f, 0.5f * ndc_y, 1.0f, 0.0f};  // normal (0.5x, 0.5y, 1)
       out.varyings[2] = {q[0] * (1.0f / kWidth), q[1] * (1.0f / kHeight), 0.0f, 0.0f};  // uv
+      out.varyings[3] = {1.0f, 1.0f, 1.0f, 0.0f};  // unshadowed PRT, unoccluded, sun visible
+      out.varyings[4] = {0.0f, 0.0f, 0.0f, 0.0f};  // no tangent (no normal map either)
     };
   } else if (bc.scene == "tris_varying") {
     impl.varying.color = {1.0f, g, 1.0f, alpha};

@@ -1,16 +1,20 @@
 // The layered material (shaders_cpp/material.h) and its pixel shader (layered_material_shader.h): the white
 // furnace, the 1981-normalisation energy bound of cook_torrance.h through the area-specular path, one point
-// light against Cook–Torrance called directly, the shader's lanes against the pure function, and the
-// shader's independence from the other quads of a block.
+// light against Cook–Torrance called directly, light visibility, the shader's lanes against the pure
+// function, the shader's independence from the other quads of a block, the G-buffer read-back and the
+// G-buffer shader.
 #include "shaders_cpp/material.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "shaders_cpp/gbuffer.h"
 #include "shaders_cpp/layered_material_shader.h"
 
 namespace xs::shaders {
@@ -182,6 +186,8 @@ void FillRandom(raster::PixelInputs& in, std::mt19937& rng) {
       in.varyings[0][c][lane] = c < 2 ? u(rng) : 0.0f;
       in.varyings[1][c][lane] = c < 2 ? 0.4f * u(rng) : 1.0f;
       in.varyings[2][c][lane] = 0.5f + 0.5f * u(rng);
+      in.varyings[3][c][lane] = 0.6f + 0.4f * u(rng);  // prt ratio, specular occlusion, light visibility
+      in.varyings[4][c][lane] = 0.0f;                  // no tangent
     }
     in.x_px[lane] = in.y_px[lane] = in.z[lane] = 0.0f;
   }
@@ -204,6 +210,9 @@ TEST(LayeredMaterialShader, LanesEqualThePureFunction) {
     s.normal = glm::vec3(in.varyings[1][0][lane], in.varyings[1][1][lane], in.varyings[1][2][lane]);
     s.vertex_normal = s.normal;
     s.eye = shader.eye;
+    s.prt_ratio = in.varyings[3][0][lane];
+    s.specular_occlusion = in.varyings[3][1][lane];
+    s.light_visibility = in.varyings[3][2][lane];
     const glm::vec3 expected = EvaluateLayeredMaterial(shader.params, shader.lighting, s);
     for (int c = 0; c < 3; ++c) EXPECT_EQ(out.color[0][c][lane], expected[c]) << lane;
     EXPECT_EQ(out.color[0][3][lane], 1.0f);
@@ -249,6 +258,180 @@ TEST(LayeredMaterialShader, DualTargetHookWritesTheSameValue) {
   for (int c = 0; c < 4; ++c)
     for (int lane = 0; lane < raster::kBlockLanes; ++lane)
       EXPECT_EQ(out.color[1][c][lane], out.color[0][c][lane]);
+}
+
+// light_visibility scales the punctual lights (diffuse and specular) and nothing else.
+TEST(Material, LightVisibilityScalesOnlyThePunctualLights) {
+  MaterialParams p;
+  p.albedo = glm::vec3(0.6f, 0.5f, 0.4f);
+  p.specular_coefficient = 1.0f;
+  p.roughness = 0.3f;
+  p.self_illum_color = glm::vec3(0.25f);
+  p.self_illum_intensity = 1.0f;
+  MaterialLighting lights_only;
+  PunctualLight light;
+  light.position = glm::vec3(0.3f, 0.2f, 1.0f);
+  light.intensity = 3.0f;
+  lights_only.lights.push_back(light);
+  MaterialLighting sh_only;
+  sh_only.sh = ConstantRadiance(2.0f);
+  MaterialSurface s;
+  s.eye = glm::vec3(-0.2f, 0.1f, 2.0f);
+  const MaterialTerms lit = EvaluateLayeredMaterialTerms(p, lights_only, s);
+  const MaterialTerms sh_lit = EvaluateLayeredMaterialTerms(p, sh_only, s);
+  ASSERT_GT(lit.specular.r, 0.0f);
+  ASSERT_GT(lit.diffuse.r, 0.0f);
+  s.light_visibility = 0.25f;
+  const MaterialTerms shadowed = EvaluateLayeredMaterialTerms(p, lights_only, s);
+  const MaterialTerms sh_shadowed = EvaluateLayeredMaterialTerms(p, sh_only, s);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(shadowed.diffuse[c], 0.25f * lit.diffuse[c], 1e-6f * lit.diffuse[c]);
+    EXPECT_NEAR(shadowed.specular[c], 0.25f * lit.specular[c], 1e-6f * lit.specular[c]);
+    EXPECT_EQ(shadowed.self_illum[c], 0.25f);
+    EXPECT_EQ(sh_shadowed.diffuse[c], sh_lit.diffuse[c]);  // SH diffuse: 0.6/0.5/0.4 · 2 (white furnace)
+    EXPECT_NEAR(sh_lit.diffuse[c], 2.0f * p.albedo[c], 1e-6f);
+  }
+}
+
+// A 5×3 image whose pixel (x, y) holds (x, y, x + 10 y, 1) scaled into [0, 1).
+ImageRgba32f CoordinateImage() {
+  ImageRgba32f img;
+  img.width = 5;
+  img.height = 3;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+      img.pixels.insert(img.pixels.end(),
+                        {0.1f + 0.15f * fx, 0.2f + 0.3f * fy, 0.01f * (fx + 10.0f * fy), 1.0f});
+    }
+  return img;
+}
+
+TEST(GBuffer, TexelIsTheFlooredClampedPixel) {
+  const ImageRgba32f img = CoordinateImage();
+  const auto at = [&](int x, int y) {
+    const size_t i = (static_cast<size_t>(y) * 5u + static_cast<size_t>(x)) * 4u;
+    return glm::vec4(img.pixels[i], img.pixels[i + 1], img.pixels[i + 2], img.pixels[i + 3]);
+  };
+  EXPECT_EQ(GBufferTexel(img, 0.5f, 0.5f), at(0, 0));
+  EXPECT_EQ(GBufferTexel(img, 3.5f, 1.5f), at(3, 1));   // D3D9 centre of pixel (3, 1)
+  EXPECT_EQ(GBufferTexel(img, 3.99f, 2.0f), at(3, 2));  // floor, not round
+  EXPECT_EQ(GBufferTexel(img, 9.5f, -4.5f), at(4, 0));  // clamped
+  EXPECT_EQ(GBufferTexel(img, -0.5f, 7.5f), at(0, 2));
+}
+
+TEST(GBuffer, NormalEncodingRoundTrips) {
+  const glm::vec3 n(0.6f, -0.8f, 0.0f);
+  const glm::vec3 e = EncodeGBufferNormal(n);
+  EXPECT_NEAR(e.x, 0.8f, 1e-7f);
+  EXPECT_NEAR(e.y, 0.1f, 1e-7f);
+  EXPECT_EQ(e.z, 0.5f);
+  const glm::vec3 d = DecodeGBufferNormal(e, glm::vec3(0, 0, 1));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(d[c], n[c], 1e-6f);
+  EXPECT_EQ(DecodeGBufferNormal(glm::vec3(0.5f), glm::vec3(0, 1, 0)), glm::vec3(0, 1, 0));
+}
+
+TEST(LayeredMaterialShader, ReadsAlbedoAndNormalFromTheGBuffer) {
+  double rho = 0.0;
+  const AreaSpecularTables tables = NormalViewTable(0.4f, &rho);
+  LayeredMaterialShader shader = MakeShader(&tables);
+  const ImageRgba32f albedo = CoordinateImage();
+  ImageRgba32f normal = CoordinateImage();
+  for (size_t i = 0; i < normal.pixels.size(); i += 4) normal.pixels[i + 2] = 0.9f;  // mostly +z, varied x, y
+  std::mt19937 rng(21);
+  raster::PixelInputs in{};
+  FillRandom(in, rng);
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) {  // a 4×4 block at (3, 1): columns 5, 6 clamp to 4
+    in.x_px[lane] = static_cast<float>(3 + raster::LaneX(lane)) + 0.5f;
+    in.y_px[lane] = static_cast<float>(1 + raster::LaneY(lane)) + 0.5f;
+  }
+  raster::PixelOutputs plain{};
+  shader.Shade(in, plain);
+  shader.gbuffer.albedo = &albedo;
+  shader.gbuffer.normal = &normal;
+  raster::PixelOutputs out{};
+  shader.Shade(in, out);
+  int differs = 0;
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+    const int x = std::min(3 + raster::LaneX(lane), 4), y = std::min(1 + raster::LaneY(lane), 2);
+    const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+    MaterialSurface s = shader.LaneSurface(in, lane);
+    s.complete_albedo = glm::vec3(0.1f + 0.15f * fx, 0.2f + 0.3f * fy, 0.01f * (fx + 10.0f * fy));
+    s.normal = glm::normalize(glm::vec3(0.1f + 0.15f * fx, 0.2f + 0.3f * fy, 0.9f) * 2.0f - 1.0f);
+    const glm::vec3 expected = EvaluateLayeredMaterial(shader.params, shader.lighting, s);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(out.color[0][c][lane], expected[c], 1e-6f * std::abs(expected[c]) + 1e-7f) << lane;
+      if (out.color[0][c][lane] != plain.color[0][c][lane]) ++differs;
+    }
+  }
+  EXPECT_GT(differs, 40);
+}
+
+// A 2×2 RGBA8 texture (no mips) with every texel `rgba` codes.
+raster::Texture ConstantTexture(uint8_t r, uint8_t g, uint8_t b, uint8_t a) {
+  const std::vector<uint8_t> px = {r, g, b, a, r, g, b, a, r, g, b, a, r, g, b, a};
+  return raster::MakeTexture2DFromRgba8(px, 2, 2, false);
+}
+
+TEST(LayeredMaterialShader, AlphaIsAlphaTimesAlbedoTextureAlpha) {
+  LayeredMaterialShader shader = MakeShader(nullptr);
+  const raster::Texture tex = ConstantTexture(255, 255, 255, 102);  // a = 0.4
+  shader.params.albedo_texture = &tex;
+  shader.alpha = 0.5f;
+  std::mt19937 rng(2);
+  raster::PixelInputs in{};
+  FillRandom(in, rng);
+  raster::PixelOutputs out{};
+  shader.Shade(in, out);
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) EXPECT_FLOAT_EQ(out.color[0][3][lane], 0.2f);
+}
+
+TEST(AlbedoNormalShader, WritesAlbedoTimesTextureAndTheEncodedNormal) {
+  AlbedoNormalShader shader;
+  EXPECT_EQ(shader.ColorOutputs(), 2);
+  shader.params.albedo = glm::vec3(0.5f, 0.25f, 1.0f);
+  const raster::Texture tex = ConstantTexture(255, 51, 102, 204);  // (1, 0.2, 0.4, 0.8)
+  shader.params.albedo_texture = &tex;
+  shader.alpha = 0.5f;
+  std::mt19937 rng(4);
+  raster::PixelInputs in{};
+  FillRandom(in, rng);
+  raster::PixelOutputs out{};
+  shader.Shade(in, out);
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+    EXPECT_FLOAT_EQ(out.color[0][0][lane], 0.5f);
+    EXPECT_FLOAT_EQ(out.color[0][1][lane], 0.05f);
+    EXPECT_FLOAT_EQ(out.color[0][2][lane], 0.4f);
+    EXPECT_FLOAT_EQ(out.color[0][3][lane], 0.4f);
+    const glm::vec3 n = glm::normalize(glm::vec3(in.varyings[1][0][lane], in.varyings[1][1][lane], 1.0f));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(out.color[1][c][lane], n[c] * 0.5f + 0.5f, 1e-6f);
+    EXPECT_EQ(out.color[1][3][lane], 1.0f);
+  }
+}
+
+// Two-sided lighting: a back face is shaded with the negated normal (here: lit from below).
+TEST(LayeredMaterialShader, TwoSidedNegatesTheNormalOnBackFaces) {
+  LayeredMaterialShader shader;
+  shader.params.albedo = glm::vec3(1.0f);
+  PunctualLight light;
+  light.kind = PunctualLightKind::kDirectional;
+  light.direction = glm::vec3(0.0f, 0.0f, 1.0f);  // shines up: lights -z facing surfaces
+  light.intensity = static_cast<float>(kPi);
+  shader.lighting.lights.push_back(light);
+  std::mt19937 rng(6);
+  raster::PixelInputs in{};
+  FillRandom(in, rng);
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+    in.varyings[1][0][lane] = in.varyings[1][1][lane] = 0.0f;  // n = +z
+    in.varyings[3][2][lane] = 1.0f;
+  }
+  in.front_facing = false;
+  raster::PixelOutputs out{};
+  shader.Shade(in, out);
+  EXPECT_EQ(out.color[0][0][0], 0.0f);  // one-sided: the back face's +z normal faces away
+  shader.two_sided = true;
+  shader.Shade(in, out);
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) EXPECT_NEAR(out.color[0][0][lane], 1.0f, 1e-6f);
 }
 
 }  // namespace
