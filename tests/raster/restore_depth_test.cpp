@@ -1,0 +1,419 @@
+// Renderer::RestoreDepthStencil: a depth/stencil surface copied out of one frame and written back into EDRAM
+// in a later frame with a different colour target set (so a different EDRAM placement) must hold exactly the
+// same packed words, per sample, in every band of predicated tiling and at every MSAA level; drawing the same
+// geometry with depth EQUAL then passes on exactly the samples the first frame covered (and on none when z is
+// shifted); the restore is a command, ordered with clears and draws; mismatched surfaces are refused.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "raster/renderer.h"
+#include "tests/raster/raster_test_util.h"
+#include "xenos_formats/depth_stencil.h"
+
+namespace xs::raster {
+namespace {
+
+using test::MakeDraw;
+using test::ScreenVertex;
+using test::TriangleSoup;
+
+constexpr Vec4 kRed = {1.0f, 0.0f, 0.0f, 1.0f}, kGreen = {0.0f, 1.0f, 0.0f, 1.0f};
+
+uint32_t Code(DepthFormat format, float z) {
+  return EncodeDepth24(format, z, Depth20e4Rounding::kNearestEven);
+}
+
+TargetSetup Targets(uint32_t width, uint32_t height, MsaaSamples msaa, const std::vector<ColorFormat>& colors,
+                    std::optional<DepthFormat> depth) {
+  TargetSetup setup;
+  setup.width_px = width;
+  setup.height_px = height;
+  setup.msaa = msaa;
+  for (ColorFormat f : colors) setup.colors.push_back({f, 0});
+  setup.depth = depth;
+  return setup;
+}
+
+// Overlapping random triangles with a different z at every vertex (sloped planes), partly off screen.
+TriangleSoup OverlappingScene(uint32_t width, uint32_t height, int count, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  const auto w = static_cast<float>(width), h = static_cast<float>(height);
+  TriangleSoup soup;
+  for (int i = 0; i < count; ++i) {
+    const float cx = -0.1f * w + 1.2f * w * u01(rng), cy = -0.1f * h + 1.2f * h * u01(rng);
+    const float size = (i % 7 == 0 ? 0.9f : 0.3f) * w;
+    for (int k = 0; k < 3; ++k)
+      soup.vertices.push_back(
+          {cx + size * (u01(rng) - 0.5f), cy + size * (u01(rng) - 0.5f), 0.05f + 0.9f * u01(rng), kRed});
+  }
+  return soup;
+}
+
+// A grid of cells, two triangles each, with shared vertices of random z: every sample is covered by exactly
+// one triangle, so its stored depth comes from that triangle alone.
+TriangleSoup TilingMesh(uint32_t width, uint32_t height, int cells_x, int cells_y, uint32_t seed, float dz) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  std::vector<std::vector<ScreenVertex>> p(static_cast<size_t>(cells_y) + 1,
+                                           std::vector<ScreenVertex>(static_cast<size_t>(cells_x) + 1));
+  for (int j = 0; j <= cells_y; ++j)
+    for (int i = 0; i <= cells_x; ++i) {
+      float x = static_cast<float>(i) * static_cast<float>(width) / static_cast<float>(cells_x);
+      float y = static_cast<float>(j) * static_cast<float>(height) / static_cast<float>(cells_y);
+      if (i == 0) x = -1.0f;
+      if (j == 0) y = -1.0f;
+      if (i == cells_x) x = static_cast<float>(width) + 1.0f;
+      if (j == cells_y) y = static_cast<float>(height) + 1.0f;
+      p[static_cast<size_t>(j)][static_cast<size_t>(i)] = {x, y, 0.2f + 0.6f * u01(rng) + dz, kRed};
+    }
+  TriangleSoup soup;
+  for (size_t j = 0; j < static_cast<size_t>(cells_y); ++j)
+    for (size_t i = 0; i < static_cast<size_t>(cells_x); ++i) {
+      const ScreenVertex a = p[j][i], b = p[j][i + 1], c = p[j + 1][i], d = p[j + 1][i + 1];
+      soup.vertices.insert(soup.vertices.end(), {a, b, c, b, d, c});
+    }
+  return soup;
+}
+
+PipelineState DepthState(CompareFunc func, bool write) {
+  PipelineState state;
+  state.depth_stencil.depth_test = true;
+  state.depth_stencil.depth_write = write;
+  state.depth_stencil.depth_func = func;
+  return state;
+}
+
+// Frame A: colour k_8_8_8_8 + depth, cleared (depth 1.0, stencil 0x5A), the soup drawn red with depth LESS.
+FrameOutput RenderDepthPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup) {
+  const ConstantColorShader red(kRed);
+  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  renderer.ClearColor(0, {0u, 0u});
+  renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0x5Au));
+  EXPECT_TRUE(
+      renderer
+          .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &red, DepthState(CompareFunc::kLess, true)))
+          .has_value());
+  return renderer.EndFrame();
+}
+
+// Frame B: colour targets cleared to 0, `depth` restored (or depth cleared to 1.0 when absent), the soup
+// drawn green into every colour target with depth EQUAL and no depth write.
+FrameOutput RenderEqualPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup,
+                            const std::optional<SurfaceImage>& depth) {
+  const ConstantColorShader green(kGreen, static_cast<int>(setup.colors.size()));
+  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t) renderer.ClearColor(t, {0u, 0u});
+  if (depth) {
+    const auto restored = renderer.RestoreDepthStencil(*depth);
+    EXPECT_TRUE(restored.has_value()) << (restored ? "" : restored.error().message);
+  } else {
+    renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0u));
+  }
+  EXPECT_TRUE(renderer
+                  .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &green,
+                                 DepthState(CompareFunc::kEqual, false)))
+                  .has_value());
+  return renderer.EndFrame();
+}
+
+bool Written(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s) {
+  const uint32_t w = image.WordIndex(x, y, s);
+  return image.words[w] != 0u || (image.words_per_sample == 2 && image.words[w + 1] != 0u);
+}
+
+void ExpectSameWords(const SurfaceImage& got, const SurfaceImage& expected, const std::string& what) {
+  ASSERT_EQ(got.words.size(), expected.words.size()) << what;
+  uint32_t wrong = 0;
+  for (uint32_t y = 0; y < got.height_px; ++y)
+    for (uint32_t x = 0; x < got.width_px; ++x)
+      for (uint32_t s = 0; s < got.samples; ++s) {
+        const uint32_t w = got.WordIndex(x, y, s);
+        if (got.words[w] != expected.words[w] && wrong++ < 3)
+          ADD_FAILURE() << what << ": pixel (" << x << "," << y << ") sample " << s << ": 0x" << std::hex
+                        << got.words[w] << " != 0x" << expected.words[w];
+      }
+  EXPECT_EQ(wrong, 0u) << what;
+}
+
+struct RestoreCase {
+  const char* name;
+  MsaaSamples msaa;
+  DepthFormat depth;
+  uint32_t edram_tiles;  // kEdramTileCount = single pass
+  bool bands_differ;     // the two target sets are split into different bands
+};
+
+const RestoreCase kCases[] = {
+    {"1x D24S8", MsaaSamples::k1x, DepthFormat::kD24S8, kEdramTileCount, false},
+    {"1x D24FS8", MsaaSamples::k1x, DepthFormat::kD24FS8, kEdramTileCount, false},
+    {"2x D24S8", MsaaSamples::k2x, DepthFormat::kD24S8, kEdramTileCount, false},
+    {"4x D24FS8", MsaaSamples::k4x, DepthFormat::kD24FS8, kEdramTileCount, false},
+    {"1x D24S8 tiled", MsaaSamples::k1x, DepthFormat::kD24S8, 8, true},
+    {"4x D24S8 tiled", MsaaSamples::k4x, DepthFormat::kD24S8, 13, true},
+    {"4x D24FS8 one tile row per band", MsaaSamples::k4x, DepthFormat::kD24FS8, 3, false},
+};
+
+constexpr uint32_t kW = 83, kH = 57;  // not a multiple of a bin, a block or a tile
+
+TEST(RestoreDepth, EqualPassesOnExactlyTheSamplesTheDepthPassCovered) {
+  const TriangleSoup soup = OverlappingScene(kW, kH, 40, 5);
+  for (const RestoreCase& c : kCases) {
+    for (bool reference : {false, true}) {
+      RendererOptions options;
+      options.reference = reference;
+      options.edram_tiles = c.edram_tiles;
+      options.threads = reference ? 0 : 2;
+      options.bin_tile_px = 16;
+      Renderer renderer(options);
+      const TargetSetup setup_a = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8}, c.depth);
+      const FrameOutput a = RenderDepthPass(renderer, setup_a, soup);
+      // A second target set: other formats, another EDRAM placement of the depth surface.
+      const TargetSetup setup_b =
+          Targets(kW, kH, c.msaa, {ColorFormat::k_16_16_16_16, ColorFormat::k_2_10_10_10}, c.depth);
+      const FrameOutput b = RenderEqualPass(renderer, setup_b, soup, a.depth);
+      const std::string what = std::string(c.name) + (reference ? " reference" : " fast");
+      ASSERT_TRUE(a.depth && b.depth) << what;
+      if (c.edram_tiles < kEdramTileCount) {
+        EXPECT_GT(a.stats.passes, 1u) << what;
+        EXPECT_GT(b.stats.passes, 1u) << what;
+        if (c.bands_differ) {
+          EXPECT_NE(a.stats.passes, b.stats.passes) << what;
+        }
+      }
+      // No depth write in B: its depth is the restored surface, word for word.
+      ExpectSameWords(*b.depth, *a.depth, what + " depth");
+      uint32_t covered = 0, mismatched = 0;
+      for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x)
+          for (uint32_t s = 0; s < a.colors[0].samples; ++s) {
+            const bool in_a = Written(a.colors[0], x, y, s);
+            covered += in_a;
+            for (int t = 0; t < 2; ++t) {
+              if (Written(b.colors[static_cast<size_t>(t)], x, y, s) != in_a && mismatched++ < 5)
+                ADD_FAILURE() << what << " target " << t << " pixel (" << x << "," << y << ") sample " << s
+                              << ": depth pass covered " << in_a;
+            }
+          }
+      EXPECT_EQ(mismatched, 0u) << what;
+      // Not vacuous: part of the target covered, part not.
+      const auto total = static_cast<uint32_t>(a.depth->words.size());
+      EXPECT_GT(covered, total / 4) << what;
+      EXPECT_LT(covered, total) << what;
+    }
+  }
+}
+
+TEST(RestoreDepth, ShiftedZAndAClearedDepthPassNowhere) {
+  for (const RestoreCase& c : kCases) {
+    RendererOptions options;
+    options.edram_tiles = c.edram_tiles;
+    Renderer renderer(options);
+    const TriangleSoup mesh = TilingMesh(kW, kH, 7, 5, 3, 0.0f);
+    // 2^-10 in z: thousands of D24S8 codes, and at least one D24FS8 code at z < 1.
+    const TriangleSoup shifted = TilingMesh(kW, kH, 7, 5, 3, 1.0f / 1024.0f);
+    const TargetSetup setup_a = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8}, c.depth);
+    const TargetSetup setup_b = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8_GAMMA}, c.depth);
+    const FrameOutput a = RenderDepthPass(renderer, setup_a, mesh);
+    ASSERT_TRUE(a.depth) << c.name;
+    const auto count_written = [](const SurfaceImage& image) {
+      uint32_t n = 0;
+      for (uint32_t y = 0; y < image.height_px; ++y)
+        for (uint32_t x = 0; x < image.width_px; ++x)
+          for (uint32_t s = 0; s < image.samples; ++s) n += Written(image, x, y, s);
+      return n;
+    };
+    const auto samples = static_cast<uint32_t>(a.depth->words.size());
+    EXPECT_EQ(count_written(a.colors[0]), samples) << c.name << ": the mesh covers every sample";
+    EXPECT_EQ(count_written(RenderEqualPass(renderer, setup_b, mesh, a.depth).colors[0]), samples) << c.name;
+    EXPECT_EQ(count_written(RenderEqualPass(renderer, setup_b, shifted, a.depth).colors[0]), 0u) << c.name;
+    EXPECT_EQ(count_written(RenderEqualPass(renderer, setup_b, mesh, std::nullopt).colors[0]), 0u) << c.name;
+  }
+}
+
+// Any packed words (the restore is a raw copy: no decode, stencil included) come back unchanged, whatever the
+// colour targets in front of the depth surface, the band split, the bin size and the threads.
+TEST(RestoreDepth, ArbitraryWordsRoundTripThroughEdram) {
+  struct Layout {
+    std::vector<ColorFormat> colors;
+    uint32_t edram_tiles;
+  };
+  const Layout layouts[] = {{{}, kEdramTileCount},
+                            {{ColorFormat::k_8_8_8_8}, kEdramTileCount},
+                            {{ColorFormat::k_16_16_16_16, ColorFormat::k_32_32_FLOAT}, kEdramTileCount},
+                            {{ColorFormat::k_32_32_FLOAT, ColorFormat::k_32_32_FLOAT}, 7},
+                            {{ColorFormat::k_8_8_8_8}, 3}};
+  std::mt19937 rng(77);
+  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k2x, MsaaSamples::k4x}) {
+    for (DepthFormat format : kAllDepthFormats) {
+      SurfaceImage image;
+      image.is_depth = true;
+      image.depth_format = format;
+      image.width_px = kW;
+      image.height_px = kH;
+      image.samples = SampleCount(msaa);
+      image.words.resize(static_cast<size_t>(kW) * kH * image.samples);
+      for (uint32_t& w : image.words) w = static_cast<uint32_t>(rng());
+      for (const Layout& layout : layouts) {
+        for (int threads : {0, 3}) {
+          RendererOptions options;
+          options.edram_tiles = layout.edram_tiles;
+          options.threads = threads;
+          options.bin_tile_px = threads == 0 ? 64 : 8;
+          Renderer renderer(options);
+          const TargetSetup setup = Targets(kW, kH, msaa, layout.colors, format);
+          ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+          for (int t = 0; t < static_cast<int>(layout.colors.size()); ++t)
+            renderer.ClearColor(t, {0x01020304u, 0x05060708u});
+          ASSERT_TRUE(renderer.RestoreDepthStencil(image).has_value());
+          const FrameOutput out = renderer.EndFrame();
+          const std::string what = std::string(DepthFormatName(format)) + " samples " +
+                                   std::to_string(image.samples) + " colours " +
+                                   std::to_string(layout.colors.size()) + " tiles " +
+                                   std::to_string(layout.edram_tiles) + " threads " + std::to_string(threads);
+          if (layout.edram_tiles < kEdramTileCount) {
+            EXPECT_GT(out.stats.passes, 1u) << what;
+          }
+          ASSERT_TRUE(out.depth) << what;
+          ExpectSameWords(*out.depth, image, what);
+          // The colour surfaces beside it are untouched by the restore.
+          for (const SurfaceImage& color : out.colors)
+            for (size_t i = 0; i < color.words.size(); ++i)
+              ASSERT_EQ(color.words[i], color.words_per_sample == 2 && i % 2 == 1 ? 0x05060708u : 0x01020304u)
+                  << what;
+        }
+      }
+    }
+  }
+}
+
+SurfaceImage Uniform(const TargetSetup& setup, uint32_t word) {
+  SurfaceImage image;
+  image.is_depth = true;
+  image.depth_format = *setup.depth;
+  image.width_px = setup.width_px;
+  image.height_px = setup.height_px;
+  image.samples = SampleCount(setup.msaa);
+  image.words.assign(static_cast<size_t>(image.width_px) * image.height_px * image.samples, word);
+  return image;
+}
+
+TEST(RestoreDepth, RunsInCommandOrderWithClearsAndDraws) {
+  const ConstantColorShader red(kRed);
+  for (uint32_t edram_tiles : {kEdramTileCount, 3u}) {
+    RendererOptions options;
+    options.edram_tiles = edram_tiles;
+    Renderer renderer(options);
+    const TargetSetup setup =
+        Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, DepthFormat::kD24S8);
+    const SurfaceImage x = Uniform(setup, 0x12345678u), y = Uniform(setup, 0x9ABCDEF0u);
+    const uint32_t clear = 0xFFFFFF00u;
+    const auto depth_after = [&](const auto& record) {
+      EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+      renderer.ClearColor(0, {0u, 0u});
+      record();
+      return *renderer.EndFrame().depth;
+    };
+    const std::string what = "tiles " + std::to_string(edram_tiles);
+    ExpectSameWords(depth_after([&] {
+                      ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
+                      renderer.ClearDepthStencil(clear);
+                    }),
+                    Uniform(setup, clear), what + " restore, clear");
+    ExpectSameWords(depth_after([&] {
+                      renderer.ClearDepthStencil(clear);
+                      ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
+                    }),
+                    x, what + " clear, restore");
+    ExpectSameWords(depth_after([&] {
+                      ASSERT_TRUE(renderer.RestoreDepthStencil(y).has_value());
+                      ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
+                    }),
+                    x, what + " restore y, restore x");
+    // A draw writing depth (ALWAYS) over the whole target, before and after the restore.
+    TriangleSoup full;
+    const float w = static_cast<float>(kW) + 1.0f, h = static_cast<float>(kH) + 1.0f;
+    full.vertices = {{-1.0f, -1.0f, 0.25f}, {w, -1.0f, 0.25f}, {-1.0f, h, 0.25f},
+                     {w, -1.0f, 0.25f},     {w, h, 0.25f},     {-1.0f, h, 0.25f}};
+    const PipelineState always = DepthState(CompareFunc::kAlways, true);
+    ExpectSameWords(depth_after([&] {
+                      ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
+                      ASSERT_TRUE(renderer.Draw(MakeDraw(full, kW, kH, &red, always)).has_value());
+                    }),
+                    Uniform(setup, PackDepthStencil(Code(DepthFormat::kD24S8, 0.25f), 0x78u)),
+                    what + " restore, draw");
+    ExpectSameWords(depth_after([&] {
+                      ASSERT_TRUE(renderer.Draw(MakeDraw(full, kW, kH, &red, always)).has_value());
+                      ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
+                    }),
+                    x, what + " draw, restore");
+  }
+}
+
+TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
+  Renderer renderer;
+  const TargetSetup setup = Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, DepthFormat::kD24FS8);
+  const SurfaceImage good = Uniform(setup, 0x11111111u);
+  const uint32_t clear = 0xFFFFFF00u;
+  struct Bad {
+    const char* name;
+    SurfaceImage image;
+  };
+  std::vector<Bad> bad;
+  const auto add = [&](const char* name, auto change) {
+    SurfaceImage image = good;
+    change(image);
+    bad.push_back({name, std::move(image)});
+  };
+  add("wider", [](SurfaceImage& i) {
+    i.width_px += 1;
+    i.words.resize(static_cast<size_t>(i.width_px) * i.height_px * i.samples);
+  });
+  add("shorter", [](SurfaceImage& i) {
+    i.height_px -= 1;
+    i.words.resize(static_cast<size_t>(i.width_px) * i.height_px * i.samples);
+  });
+  add("other depth format", [](SurfaceImage& i) { i.depth_format = DepthFormat::kD24S8; });
+  add("1 sample", [](SurfaceImage& i) {
+    i.samples = 1;
+    i.words.resize(static_cast<size_t>(i.width_px) * i.height_px);
+  });
+  add("4 samples", [](SurfaceImage& i) {
+    i.samples = 4;
+    i.words.resize(static_cast<size_t>(i.width_px) * i.height_px * 4);
+  });
+  // Inconsistent images whose word count happens to fit: the sample count and the layout are checked too.
+  add("1 sample, 2 words a pixel", [](SurfaceImage& i) { i.samples = 1; });
+  add("two words per sample, one word a sample", [](SurfaceImage& i) { i.words_per_sample = 2; });
+  add("a colour surface", [](SurfaceImage& i) { i.is_depth = false; });
+  add("two words per sample", [](SurfaceImage& i) {
+    i.words_per_sample = 2;
+    i.words.resize(i.words.size() * 2);
+  });
+  add("words missing", [](SurfaceImage& i) { i.words.pop_back(); });
+  add("no words", [](SurfaceImage& i) { i.words.clear(); });
+  for (const Bad& b : bad) {
+    ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+    renderer.ClearDepthStencil(clear);
+    EXPECT_FALSE(renderer.RestoreDepthStencil(b.image).has_value()) << b.name;
+    // A refused restore records nothing.
+    const FrameOutput out = renderer.EndFrame();
+    ExpectSameWords(*out.depth, Uniform(setup, clear), b.name);
+  }
+  // The same surface fits; a set without depth refuses any.
+  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.RestoreDepthStencil(good).has_value());
+  renderer.EndFrame();
+  ASSERT_TRUE(
+      renderer.BeginFrame(Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, {})).has_value());
+  EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
+  EXPECT_FALSE(renderer.EndFrame().depth.has_value());
+}
+
+}  // namespace
+}  // namespace xs::raster
