@@ -41,12 +41,19 @@ bool IsSupportedExtension(const std::string& name) {
          kSupportedExtensions.end();
 }
 
-// Joins the lines of a multi-line message with "; ".
+// Joins the lines of a multi-line message with "; " and writes other control characters (a NUL that
+// tinygltf decoded from "%00" in a URI, say) as \xNN, so the message prints whole on one line.
 std::string OneLine(std::string_view text) {
   std::string out;
   for (char c : text) {
     if (c == '\n' || c == '\r') {
       if (!out.empty() && out.back() != ' ') out += "; ";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      const auto code = static_cast<unsigned char>(c);
+      out += "\\x";
+      out += kHex[code >> 4];
+      out += kHex[code & 15];
     } else {
       out += c;
     }
@@ -110,13 +117,32 @@ Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-// tinygltf file-system callbacks: no path expansion, a size limit on everything read, no writing.
-bool FsFileExists(const std::string& abs_filename, void*) {
+// tinygltf file-system callbacks: a size limit on everything read, no writing. tinygltf 2.7 percent-decodes
+// a URI before asking (so Blender's "Base%20Color.png" works) but also turns '+' into a space (form encoding,
+// not RFC 3986, where '+' is a literal plus), and tries the process's working directory after the glTF
+// file's folder. So ExpandFilePath refuses any path outside the folder (returns "", which does not exist),
+// and when the path as given names no file, tries it with every space put back as '+'. A path with a NUL
+// (tinygltf decodes "%zz" as one) names no file.
+struct FsContext {
+  std::string base_prefix;  // the glTF file's folder with a trailing '/', as tinygltf's JoinPath writes it
+};
+
+bool IsRegularFile(const std::string& path) {
   std::error_code ec;
-  return fs::is_regular_file(abs_filename, ec);
+  return !path.empty() && path.find('\0') == std::string::npos && fs::is_regular_file(path, ec);
 }
 
-std::string FsExpandFilePath(const std::string& path, void*) { return path; }
+bool FsFileExists(const std::string& abs_filename, void*) { return IsRegularFile(abs_filename); }
+
+std::string FsExpandFilePath(const std::string& path, void* user_data) {
+  const auto& context = *static_cast<const FsContext*>(user_data);
+  if (path.rfind(context.base_prefix, 0) != 0) return {};  // the working-directory fallback
+  if (path.find('\0') != std::string::npos) return {};
+  if (IsRegularFile(path)) return path;
+  std::string plus = path;
+  std::replace(plus.begin() + static_cast<std::ptrdiff_t>(context.base_prefix.size()), plus.end(), ' ', '+');
+  return IsRegularFile(plus) ? plus : path;
+}
 
 bool FsReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
   Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
@@ -265,6 +291,45 @@ glm::vec3 NormalizeOrZero(const glm::dvec3& v) {
   return glm::vec3(v / length);
 }
 
+// ---- Extensions ---------------------------------------------------------------------------------
+
+// The names of the extensions found on the model and on any of its objects.
+std::set<std::string> ExtensionsOnObjects(const tinygltf::Model& model) {
+  std::set<std::string> names;
+  const auto add = [&](const tinygltf::ExtensionMap& extensions) {
+    for (const auto& entry : extensions) names.insert(entry.first);
+  };
+  const auto add_all = [&](const auto& objects) {
+    for (const auto& object : objects) add(object.extensions);
+  };
+  add(model.extensions);
+  add(model.asset.extensions);
+  add_all(model.accessors);
+  add_all(model.animations);
+  add_all(model.buffers);
+  add_all(model.bufferViews);
+  add_all(model.cameras);
+  add_all(model.images);
+  add_all(model.lights);
+  add_all(model.meshes);
+  add_all(model.nodes);
+  add_all(model.samplers);
+  add_all(model.scenes);
+  add_all(model.skins);
+  add_all(model.textures);
+  for (const tinygltf::Mesh& mesh : model.meshes) add_all(mesh.primitives);
+  for (const tinygltf::Material& material : model.materials) {
+    add(material.extensions);
+    add(material.pbrMetallicRoughness.extensions);
+    add(material.pbrMetallicRoughness.baseColorTexture.extensions);
+    add(material.pbrMetallicRoughness.metallicRoughnessTexture.extensions);
+    add(material.normalTexture.extensions);
+    add(material.occlusionTexture.extensions);
+    add(material.emissiveTexture.extensions);
+  }
+  return names;
+}
+
 // ---- The converter ------------------------------------------------------------------------------
 
 // A primitive converted once in its mesh's local space, then placed by every node that instances it.
@@ -289,6 +354,18 @@ class Converter {
 
  private:
   void Warn(std::string line) { scene_.warnings.push_back(std::move(line)); }
+  // NaN and infinite texture coordinates and colours become 0, with one warning per attribute (NaN and
+  // infinite normals and tangents become zero vectors when placed; positions are errors).
+  void ReplaceNonFinite(std::vector<float>& values, const std::string& what) {
+    std::size_t replaced = 0;
+    for (float& v : values) {
+      if (!std::isfinite(v)) {
+        v = 0.0f;
+        ++replaced;
+      }
+    }
+    if (replaced > 0) Warn(what + ": " + Str(uint64_t{replaced}) + " non-finite value(s) replaced by 0");
+  }
 
   Status CheckExtensions();
   Status ConvertImages();
@@ -313,6 +390,7 @@ class Converter {
   std::vector<bool> image_ok_;
   std::map<std::pair<int, int>, LocalPrimitive> primitives_;
   std::set<std::string> ignored_attributes_;
+  std::set<int> warned_sourceless_;  // textures already warned about for having no core image source
   bool ignored_morph_targets_ = false;
   bool ignored_skins_ = false;
   int default_material_ = -1;
@@ -328,8 +406,12 @@ Status Converter::CheckExtensions() {
   if (!unsupported_required.empty()) {
     return MakeError("requires unsupported extension(s): " + Join(unsupported_required));
   }
+  // extensionsUsed, and every extension an object carries even when the file forgot to declare it.
   std::set<std::string> unsupported_used;
   for (const std::string& name : model_.extensionsUsed) {
+    if (!IsSupportedExtension(name)) unsupported_used.insert(name);
+  }
+  for (const std::string& name : ExtensionsOnObjects(model_)) {
     if (!IsSupportedExtension(name)) unsupported_used.insert(name);
   }
   if (!unsupported_used.empty()) Warn("unsupported extensions ignored: " + Join(unsupported_used));
@@ -464,7 +546,14 @@ Expected<SceneTextureRef> Converter::TextureRef(int texture, int texcoord,
     return MakeError("texture " + Str(texture) + ": image " + Str(tex.source) + " out of range");
   }
   if (tex.source < 0) {
-    Warn(what + ": texture " + Str(texture) + " has no core image source (an extension's?), ignored");
+    // KHR_texture_basisu, EXT_texture_webp, MSFT_texture_dds... without a PNG/JPEG fallback: one warning per
+    // texture, naming the extensions that carry its only source.
+    if (warned_sourceless_.insert(texture).second) {
+      std::set<std::string> carriers;
+      for (const auto& entry : tex.extensions) carriers.insert(entry.first);
+      Warn("texture " + Str(texture) + " has no PNG or JPEG source" +
+           (carriers.empty() ? std::string() : " (only " + Join(carriers) + ")") + ", ignored wherever used");
+    }
     return ref;
   }
   if (!image_ok_[static_cast<std::size_t>(tex.source)]) return ref;  // already warned
@@ -614,6 +703,9 @@ Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
         return MakeError("node " + Str(uint64_t{n}) + " is its own child");
       }
       int& p = parent[static_cast<std::size_t>(child)];
+      if (p == static_cast<int>(n)) {
+        return MakeError("node " + Str(uint64_t{n}) + " lists node " + Str(child) + " as a child twice");
+      }
       if (p >= 0) {
         return MakeError("node " + Str(child) + " has two parents (nodes " + Str(p) + " and " +
                          Str(uint64_t{n}) + ")");
@@ -814,6 +906,7 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
     Expected<std::vector<float>> uv =
         read("TEXCOORD_" + Str(set), AttributeRule{{TINYGLTF_TYPE_VEC2}, true}, n);
     if (!uv) return uv.error();
+    ReplaceNonFinite(uv.value(), what + " TEXCOORD_" + Str(set));
     std::vector<glm::vec2>& target = set == 0 ? out.texcoords0 : out.texcoords1;
     for (std::size_t v = 0; v < uv->size() / 2; ++v) target.emplace_back((*uv)[v * 2], (*uv)[v * 2 + 1]);
   }
@@ -821,6 +914,7 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   Expected<std::vector<float>> colors =
       read("COLOR_0", AttributeRule{{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true}, color_components);
   if (!colors) return colors.error();
+  ReplaceNonFinite(colors.value(), what + " COLOR_0");
   if (colors->empty()) {
     out.colors.assign(vertex_count, glm::vec4(1.0f));
   } else {
@@ -1195,13 +1289,13 @@ Expected<Scene> LoadGltfOrReason(const std::string& path) {
   callbacks.ExpandFilePath = &FsExpandFilePath;
   callbacks.ReadWholeFile = &FsReadWholeFile;
   callbacks.WriteWholeFile = &FsWriteWholeFile;
-  callbacks.user_data = nullptr;
+  std::string base_dir = fs::path(path).parent_path().string();
+  if (base_dir.empty()) base_dir = ".";
+  FsContext context{base_dir.back() == '/' ? base_dir : base_dir + "/"};
+  callbacks.user_data = &context;
   gltf.SetFsCallbacks(callbacks);
   ImageFailures failures;
   gltf.SetImageLoader(&LoadImageCallback, &failures);
-
-  std::string base_dir = fs::path(path).parent_path().string();
-  if (base_dir.empty()) base_dir = ".";
   tinygltf::Model model;
   std::string err;
   std::string warn;
