@@ -94,7 +94,7 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
     SampleQuadChannel(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv, texels);
     for (int i = 0; i < 4; ++i) {
       surfaces[i].albedo_texel = Rgb(texels[i]);
-      albedo_alpha[i] = texels[i][3];
+      if (params.albedo_texture_alpha) albedo_alpha[i] = texels[i][3];
     }
   }
   if (textures.normal && params.normal_texture != nullptr) {

@@ -29,12 +29,12 @@
 // so this is pixel px), and the albedo texture is not sampled; if gbuffer.normal is set, the shading normal
 // is normalize(2 rgb − 1) there (the vertex normal if that is zero) and the normal map is not sampled.
 // Outputs: target 0 = (exposed linear radiance rgb, alpha × albedo texture alpha; just alpha when the albedo
-// comes from the G-buffer). Every lane is computed from its own varyings and its own 2×2 quad (SampleQuad's
-// derivatives, the derived tangent frame), so the output does not depend on which other quads share the block
-// (raster/shader.h's reference-mode contract).
-// Dual HDR hook: ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target
-// HDR scheme (research §1) and target 1 receives the same value as target 0; any rescaling of the second
-// target belongs to whoever sets it up.
+// comes from the G-buffer or MaterialParams::albedo_texture_alpha is false). Every lane is computed from its
+// own varyings and its own 2×2 quad (SampleQuad's derivatives, the derived tangent frame), so the output does
+// not depend on which other quads share the block (raster/shader.h's reference-mode contract). Dual HDR hook:
+// ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target HDR scheme
+// (research §1) and target 1 receives the same value as target 0; any rescaling of the second target belongs
+// to whoever sets it up.
 #pragma once
 #include <optional>
 

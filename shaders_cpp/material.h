@@ -95,6 +95,7 @@ struct MaterialParams {
   const raster::Texture* albedo_texture = nullptr;  // rgb × albedo, a × the shader's alpha
   raster::SamplerState albedo_sampler{};
   MaterialUv albedo_uv{};
+  bool albedo_texture_alpha = true;  // false: the texture's alpha is ignored (glTF OPAQUE: alpha 1)
   // Tangent-space normal map (glTF convention: +x = +u, +y = up in the image, rgb = n·0.5 + 0.5, unsigned):
   // n_t = normalize((2t − 1)·(normal_scale, normal_scale, 1)) (glTF normalTexture.scale).
   const raster::Texture* normal_texture = nullptr;

@@ -384,6 +384,9 @@ TEST(LayeredMaterialShader, AlphaIsAlphaTimesAlbedoTextureAlpha) {
   raster::PixelOutputs out{};
   shader.Shade(in, out);
   for (int lane = 0; lane < raster::kBlockLanes; ++lane) EXPECT_FLOAT_EQ(out.color[0][3][lane], 0.2f);
+  shader.params.albedo_texture_alpha = false;  // glTF OPAQUE: the texture's alpha is ignored
+  shader.Shade(in, out);
+  for (int lane = 0; lane < raster::kBlockLanes; ++lane) EXPECT_EQ(out.color[0][3][lane], 0.5f);
 }
 
 TEST(AlbedoNormalShader, WritesAlbedoTimesTextureAndTheEncodedNormal) {
