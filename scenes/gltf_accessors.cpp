@@ -250,14 +250,24 @@ Expected<std::vector<float>> ReadFloats(const tinygltf::Model& model, int access
                      " components, which glTF does not allow here");
   }
   const int type = accessor.componentType;
-  const bool is_float = type == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  const bool is_normalized_unsigned = accessor.normalized && (type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                                              type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-  if (!is_float && !(rule.normalized_unsigned_ok && is_normalized_unsigned)) {
+  const bool is_unsigned_small =
+      type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  const bool is_signed_small = type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_SHORT;
+  const bool allowed = type == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+                       (accessor.normalized && is_unsigned_small && rule.normalized_unsigned_ok) ||
+                       (accessor.normalized && is_signed_small && rule.normalized_signed_ok) ||
+                       (!accessor.normalized && (is_unsigned_small || is_signed_small) && rule.integer_ok);
+  if (!allowed) {
+    std::string expected = " must be FLOAT";
+    if (rule.normalized_unsigned_ok || rule.normalized_signed_ok) {
+      expected += " or normalized ";
+      if (rule.normalized_unsigned_ok) expected += "UNSIGNED_BYTE/UNSIGNED_SHORT";
+      if (rule.normalized_unsigned_ok && rule.normalized_signed_ok) expected += "/";
+      if (rule.normalized_signed_ok) expected += "BYTE/SHORT";
+    }
+    if (rule.integer_ok) expected += " or BYTE/UNSIGNED_BYTE/SHORT/UNSIGNED_SHORT";
     return MakeError(where + ": componentType " + Str(type) + (accessor.normalized ? " (normalized)" : "") +
-                     (rule.normalized_unsigned_ok
-                          ? " must be FLOAT or normalized UNSIGNED_BYTE/UNSIGNED_SHORT"
-                          : " must be FLOAT"));
+                     expected);
   }
   components = view->components;
   const std::size_t component_bytes = ComponentBytes(type);

@@ -29,10 +29,15 @@ struct AccessorView {
   const uint8_t* base = nullptr;  // nullptr: no bufferView, every element is zero (before sparse)
 };
 
-// What an attribute accessor may hold.
+// What an attribute accessor may hold: FLOAT always, and the integer encodings allowed here. The glTF 2.0
+// core allows normalized UNSIGNED_BYTE/UNSIGNED_SHORT for TEXCOORD_n and COLOR_n; KHR_mesh_quantization adds
+// normalized BYTE/SHORT (POSITION, NORMAL, TANGENT, TEXCOORD_n) and non-normalized BYTE, UNSIGNED_BYTE,
+// SHORT, UNSIGNED_SHORT (POSITION, TEXCOORD_n).
 struct AttributeRule {
-  std::vector<int> types;       // TINYGLTF_TYPE_*
-  bool normalized_unsigned_ok;  // UNSIGNED_BYTE / UNSIGNED_SHORT with normalized: true
+  std::vector<int> types;             // TINYGLTF_TYPE_*
+  bool normalized_unsigned_ok;        // UNSIGNED_BYTE / UNSIGNED_SHORT with normalized: true
+  bool normalized_signed_ok = false;  // BYTE / SHORT with normalized: true
+  bool integer_ok = false;            // BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT with normalized: false
 };
 
 // The bytes of bufferView `view_index`, checked against its buffer.

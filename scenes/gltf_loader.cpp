@@ -33,8 +33,9 @@ using gltf::AttributeRule;
 using gltf::ReadFloats;
 using gltf::ReadIndices;
 
-constexpr std::array<std::string_view, 3> kSupportedExtensions = {
-    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_texture_transform"};
+constexpr std::array<std::string_view, 4> kSupportedExtensions = {
+    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
+    "KHR_texture_transform"};
 
 bool IsSupportedExtension(const std::string& name) {
   return std::find(kSupportedExtensions.begin(), kSupportedExtensions.end(), name) !=
@@ -367,6 +368,7 @@ class Converter {
     if (replaced > 0) Warn(what + ": " + Str(uint64_t{replaced}) + " non-finite value(s) replaced by 0");
   }
 
+  void WarnMissingTexcoords(const LocalPrimitive& primitive, const std::string& what);
   Status CheckExtensions();
   Status ConvertImages();
   void ConvertSamplers();
@@ -391,12 +393,37 @@ class Converter {
   std::map<std::pair<int, int>, LocalPrimitive> primitives_;
   std::set<std::string> ignored_attributes_;
   std::set<int> warned_sourceless_;  // textures already warned about for having no core image source
+  bool quantized_ = false;           // KHR_mesh_quantization declared: integer attribute encodings allowed
   bool ignored_morph_targets_ = false;
   bool ignored_skins_ = false;
   int default_material_ = -1;
   uint64_t total_vertices_ = 0;
   uint64_t total_triangles_ = 0;
 };
+
+// A material's texture that reads a TEXCOORD set the primitive does not have (glTF requires it; exporters
+// sometimes drop the second set of a light-mapped mesh): one warning per missing set, naming the slots.
+void Converter::WarnMissingTexcoords(const LocalPrimitive& primitive, const std::string& what) {
+  if (primitive.material < 0) return;
+  const SceneMaterial& material = scene_.materials[static_cast<std::size_t>(primitive.material)];
+  const std::pair<const SceneTextureRef*, const char*> slots[] = {
+      {&material.base_color_texture, "baseColorTexture"},
+      {&material.metallic_roughness_texture, "metallicRoughnessTexture"},
+      {&material.normal_texture, "normalTexture"},
+      {&material.occlusion_texture, "occlusionTexture"},
+      {&material.emissive_texture, "emissiveTexture"}};
+  for (int set = 0; set < 2; ++set) {
+    if (!(set == 0 ? primitive.texcoords0 : primitive.texcoords1).empty()) continue;
+    std::string users;
+    for (const auto& [ref, name] : slots) {
+      if (ref->present() && ref->texcoord == set) users += std::string(users.empty() ? "" : ", ") + name;
+    }
+    if (!users.empty()) {
+      Warn(what + ": material " + Str(primitive.material) + " samples TEXCOORD_" + Str(set) + " (" + users +
+           "), which the primitive does not have");
+    }
+  }
+}
 
 Status Converter::CheckExtensions() {
   std::set<std::string> unsupported_required;
@@ -406,6 +433,10 @@ Status Converter::CheckExtensions() {
   if (!unsupported_required.empty()) {
     return MakeError("requires unsupported extension(s): " + Join(unsupported_required));
   }
+  const auto declared = [&](const std::vector<std::string>& names) {
+    return std::find(names.begin(), names.end(), "KHR_mesh_quantization") != names.end();
+  };
+  quantized_ = declared(model_.extensionsUsed) || declared(model_.extensionsRequired);
   // extensionsUsed, and every extension an object carries even when the file forgot to declare it.
   std::set<std::string> unsupported_used;
   for (const std::string& name : model_.extensionsUsed) {
@@ -865,8 +896,9 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
                      " vertices exceed the scene limit of " + Str(kMaxSceneVertices));
   }
   std::size_t components = 0;
-  Expected<std::vector<float>> positions = ReadFloats(model_, position_it->second, what + " POSITION",
-                                                      AttributeRule{{TINYGLTF_TYPE_VEC3}, false}, components);
+  Expected<std::vector<float>> positions =
+      ReadFloats(model_, position_it->second, what + " POSITION",
+                 AttributeRule{{TINYGLTF_TYPE_VEC3}, quantized_, quantized_, quantized_}, components);
   if (!positions) return positions.error();
   const std::size_t vertex_count = positions->size() / 3;
   out.positions.resize(vertex_count);
@@ -891,12 +923,14 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
     return ReadFloats(model_, it->second, what + " " + name, rule, n_components);
   };
   std::size_t n = 0;
-  Expected<std::vector<float>> normals = read("NORMAL", AttributeRule{{TINYGLTF_TYPE_VEC3}, false}, n);
+  Expected<std::vector<float>> normals =
+      read("NORMAL", AttributeRule{{TINYGLTF_TYPE_VEC3}, false, quantized_}, n);
   if (!normals) return normals.error();
   for (std::size_t v = 0; v < normals->size() / 3; ++v) {
     out.normals.emplace_back((*normals)[v * 3], (*normals)[v * 3 + 1], (*normals)[v * 3 + 2]);
   }
-  Expected<std::vector<float>> tangents = read("TANGENT", AttributeRule{{TINYGLTF_TYPE_VEC4}, false}, n);
+  Expected<std::vector<float>> tangents =
+      read("TANGENT", AttributeRule{{TINYGLTF_TYPE_VEC4}, false, quantized_}, n);
   if (!tangents) return tangents.error();
   for (std::size_t v = 0; v < tangents->size() / 4; ++v) {
     const float* t = &(*tangents)[v * 4];
@@ -904,12 +938,13 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   }
   for (int set = 0; set < 2; ++set) {
     Expected<std::vector<float>> uv =
-        read("TEXCOORD_" + Str(set), AttributeRule{{TINYGLTF_TYPE_VEC2}, true}, n);
+        read("TEXCOORD_" + Str(set), AttributeRule{{TINYGLTF_TYPE_VEC2}, true, quantized_, quantized_}, n);
     if (!uv) return uv.error();
     ReplaceNonFinite(uv.value(), what + " TEXCOORD_" + Str(set));
     std::vector<glm::vec2>& target = set == 0 ? out.texcoords0 : out.texcoords1;
     for (std::size_t v = 0; v < uv->size() / 2; ++v) target.emplace_back((*uv)[v * 2], (*uv)[v * 2 + 1]);
   }
+  WarnMissingTexcoords(out, what);
   std::size_t color_components = 0;
   Expected<std::vector<float>> colors =
       read("COLOR_0", AttributeRule{{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true}, color_components);
@@ -1180,12 +1215,16 @@ Status Converter::AddLight(int node_index, const glm::dmat4& world) {
   if (out.type == LightType::kSpot) {
     const double inner = light.spot.innerConeAngle;
     const double outer = light.spot.outerConeAngle;
-    if (std::isfinite(inner) && std::isfinite(outer) && inner >= 0.0 && inner < outer &&
-        outer <= 1.5707963267949) {
-      out.inner_cone_rad = static_cast<float>(inner);
-      out.outer_cone_rad = static_cast<float>(outer);
+    // The README asks for 0 <= inner < outer <= pi/2. Blender writes inner == outer for a spot blend of 0,
+    // and outer = float(pi/2) = pi/2 + 4.4e-8 for its widest spot: both are kept (a hard-edged cone; the
+    // cone ramp's max(1e-3, cos inner - cos outer) keeps it finite), outer clamped to pi/2.
+    constexpr double kHalfPi = 1.5707963267948966;
+    if (std::isfinite(inner) && std::isfinite(outer) && inner >= 0.0 && inner <= outer && outer > 0.0 &&
+        outer <= kHalfPi + 1e-6) {
+      out.outer_cone_rad = static_cast<float>(std::min(outer, kHalfPi));
+      out.inner_cone_rad = std::min(static_cast<float>(inner), out.outer_cone_rad);
     } else {
-      Warn(light_what + ": spot cone angles not 0 <= inner < outer <= pi/2, using 0 and pi/4");
+      Warn(light_what + ": spot cone angles not 0 <= inner <= outer <= pi/2, outer > 0; using 0 and pi/4");
     }
   }
   out.position = glm::vec3(world[3]);

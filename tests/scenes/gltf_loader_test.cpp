@@ -1215,5 +1215,87 @@ TEST_F(GltfLoaderTest, DanglingCameraAndLightReferences) {
               "no light index");
 }
 
+// gltfpack / glTF-Transform output: KHR_mesh_quantization (required), integer positions dequantized by the
+// node's transform, normalized BYTE normals, integer texcoords.
+TEST_F(GltfLoaderTest, MeshQuantization) {
+  GltfBuilder b;
+  // SHORT VEC3 positions padded to a 4-byte stride of 8, as the extension requires.
+  const std::vector<int16_t> positions = {0, 0, 0, 0, 1000, 0, 0, 0, 0, -2000, 0, 0};
+  const int position = b.AddAccessor(b.AddView(positions, 8), 5122, 3, "VEC3");
+  const std::vector<int8_t> normals = {0, 0, 127, 0, -128, 0, 0, 0, 0, 127, 127, 0};
+  const int normal = b.AddAccessor(b.AddView(normals, 4), 5120, 3, "VEC3", ",\"normalized\":true");
+  const int uv = b.AddAccessor(b.AddView(std::vector<uint16_t>{0, 0, 2, 0, 0, 4}), kUnsignedShort, 3, "VEC2");
+  const std::string primitive = "{\"attributes\":{\"POSITION\":" + std::to_string(position) +
+                                ",\"NORMAL\":" + std::to_string(normal) +
+                                ",\"TEXCOORD_0\":" + std::to_string(uv) + "}}";
+  const std::string declared =
+      "\"extensionsUsed\":[\"KHR_mesh_quantization\"],\"extensionsRequired\":[\"KHR_mesh_quantization\"]";
+  const Scene scene = Load(
+      Write("quantized.gltf", b.WithDataUri(OneMesh(primitive, ",\"scale\":[0.001,0.001,0.001]", declared))));
+  EXPECT_TRUE(scene.warnings.empty()) << AllWarnings(scene);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const MeshInstance& mesh = scene.meshes[0];
+  ExpectVec3Near(mesh.positions[1], {1, 0, 0}, 1e-6f);
+  ExpectVec3Near(mesh.positions[2], {0, -2, 0}, 1e-6f);
+  EXPECT_EQ(mesh.normals[0], glm::vec3(0, 0, 1));
+  EXPECT_EQ(mesh.normals[1], glm::vec3(-1, 0, 0));  // -128 -> -1
+  ExpectVec3Near(mesh.normals[2], glm::normalize(glm::vec3(0, 1, 1)));
+  EXPECT_EQ(mesh.texcoords0[1], glm::vec2(2, 0));
+  EXPECT_EQ(mesh.texcoords0[2], glm::vec2(0, 4));
+  // Without the extension the same encodings are errors.
+  ExpectError(Write("undeclared.gltf", b.WithDataUri(OneMesh(primitive))),
+              "POSITION (accessor 0): componentType 5122 must be FLOAT");
+}
+
+TEST_F(GltfLoaderTest, SpotConesAsBlenderWritesThem) {
+  const std::string body =
+      "\"extensionsUsed\":[\"KHR_lights_punctual\"],"
+      "\"extensions\":{\"KHR_lights_punctual\":{\"lights\":["
+      "{\"type\":\"spot\",\"spot\":{\"innerConeAngle\":0.5,\"outerConeAngle\":0.5}},"  // spot blend 0
+      "{\"type\":\"spot\",\"spot\":{\"outerConeAngle\":1.5707963705062866}},"          // float(pi/2)
+      "{\"type\":\"spot\",\"spot\":{\"innerConeAngle\":0.7,\"outerConeAngle\":0.6}},"
+      "{\"type\":\"spot\",\"spot\":{}}]}},"
+      "\"nodes\":[{\"extensions\":{\"KHR_lights_punctual\":{\"light\":0}}},"
+      "{\"extensions\":{\"KHR_lights_punctual\":{\"light\":1}}},"
+      "{\"extensions\":{\"KHR_lights_punctual\":{\"light\":2}}},"
+      "{\"extensions\":{\"KHR_lights_punctual\":{\"light\":3}}}],\"scenes\":[{\"nodes\":[0,1,2,3]}]";
+  GltfBuilder b;
+  b.Floats(kTriangle, "VEC3");
+  const Scene scene = Load(Write("spots.gltf", b.WithDataUri(body)));
+  ASSERT_EQ(scene.lights.size(), 4u);
+  EXPECT_EQ(scene.lights[0].inner_cone_rad, 0.5f);
+  EXPECT_EQ(scene.lights[0].outer_cone_rad, 0.5f);
+  EXPECT_EQ(scene.lights[1].inner_cone_rad, 0.0f);
+  EXPECT_EQ(scene.lights[1].outer_cone_rad, static_cast<float>(1.5707963267948966));
+  EXPECT_EQ(scene.lights[2].inner_cone_rad, 0.0f);  // inner > outer: the defaults, warned
+  EXPECT_EQ(scene.lights[2].outer_cone_rad, 0.78539816f);
+  EXPECT_EQ(scene.lights[3].outer_cone_rad, 0.78539816f);  // the spec's defaults
+  ASSERT_EQ(scene.warnings.size(), 1u) << AllWarnings(scene);
+  EXPECT_EQ(scene.warnings[0].rfind("light 2: spot cone angles", 0), 0u) << scene.warnings[0];
+}
+
+TEST_F(GltfLoaderTest, TextureReadingAMissingTexcoordSetIsWarned) {
+  const ImageRgba8 pixel{1, 1, {1, 2, 3, 255}};
+  ASSERT_TRUE(WriteImagePng8((dir_ / "lightmap.png").string(), pixel).has_value());
+  GltfBuilder b;
+  const int position = b.Floats(kTriangle, "VEC3");
+  const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
+  const std::string more =
+      "\"images\":[{\"uri\":\"lightmap.png\"}],\"textures\":[{\"source\":0}],"
+      "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}},"
+      "\"occlusionTexture\":{\"index\":0,\"texCoord\":1},\"emissiveTexture\":{\"index\":0,\"texCoord\":1}}]";
+  const Scene scene =
+      Load(Write("lightmap.gltf",
+                 b.WithDataUri(OneMesh("{\"attributes\":{\"POSITION\":" + std::to_string(position) +
+                                           ",\"TEXCOORD_0\":" + std::to_string(uv) + "},\"material\":0}",
+                                       "", more))));
+  ASSERT_EQ(scene.warnings.size(), 1u) << AllWarnings(scene);
+  EXPECT_EQ(
+      scene.warnings[0],
+      "mesh 0 primitive 0: material 0 samples TEXCOORD_1 (occlusionTexture, emissiveTexture), which the "
+      "primitive does not have");
+  EXPECT_TRUE(scene.materials[0].occlusion_texture.present());  // kept: the reference is the material's
+}
+
 }  // namespace
 }  // namespace xs
