@@ -15,8 +15,12 @@ glm::vec3 SkyBackgroundShader::PixelRadiance(float x_px, float y_px) const {
   if (!orthographic) {
     const double x = 2.0 * static_cast<double>(x_px) / width_px_ - 1.0;
     const double y = 1.0 - 2.0 * static_cast<double>(y_px) / height_px_;
+    // Two points of the pixel's ray, both through the matrix: the ray does not depend on how the matrix
+    // rounded the eye (a binary32 clip_from_world rounds its translation by ~|eye| 2^-24, which eye_ minus a
+    // point 2 znear away turns into a ray error of |eye| 2^-24 / znear: 0.1 px at 1 km).
+    const glm::dvec4 n = world_from_clip_ * glm::dvec4(x, y, 0.0, 1.0);
     const glm::dvec4 p = world_from_clip_ * glm::dvec4(x, y, 0.5, 1.0);
-    direction = glm::dvec3(p) / p.w - eye_;
+    direction = glm::dvec3(p) / p.w - glm::dvec3(n) / n.w;
   }
   const double length = glm::length(direction);
   if (!(length > 0.0)) return glm::vec3(0.0f);

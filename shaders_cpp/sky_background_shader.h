@@ -4,9 +4,10 @@
 // HDR split (hdr_output_shader.h), the draw that covers the screen (frame/).
 //
 // The ray: the pixel centre (x_px, y_px) of a width x height target maps to NDC x = 2 x_px / W - 1,
-// y = 1 - 2 y_px / H (D3D, +y up); the point world_from_clip * (x, y, 1/2, 1), divided by w, minus the eye,
-// normalised, is the direction (perspective cameras; `orthographic` uses the camera's forward for every
-// pixel). Radiance: double precision, rounded to binary32 once, times `exposure` in binary32.
+// y = 1 - 2 y_px / H (D3D, +y up); the point world_from_clip * (x, y, 1/2, 1) minus the point
+// world_from_clip * (x, y, 0, 1), each divided by its w, normalised, is the direction (perspective cameras;
+// `orthographic` uses the camera's forward for every pixel). Both points come from the matrix, so the ray is
+// the matrix's own even when it was rounded to binary32 far from the origin; `eye` is not used for the ray. Radiance: double precision, rounded to binary32 once, times `exposure` in binary32.
 #pragma once
 
 #include <optional>
@@ -38,7 +39,7 @@ class SkyBackgroundShader final : public raster::PixelShader {
  private:
   SkyEvaluator sky_;
   glm::dmat4 world_from_clip_;
-  glm::dvec3 eye_;
+  [[maybe_unused]] glm::dvec3 eye_;
   double width_px_, height_px_;
 };
 
