@@ -1,16 +1,81 @@
-// `xenoscope scenes`: placeholder registration until the command lands (exits 2 with a message).
+// `xenoscope scenes [--json]`: the built-in scenes (scenes/builtin_scenes.h) with their size: triangles,
+// vertices, meshes, punctual lights, materials and images. Text: one table row per scene, the description
+// below it; --json: an array of objects with the same fields. The first scene is the default of `compare`.
+#include <cstdint>
 #include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 
 #include "cli/commands.h"
+#include "scenes/builtin_scenes.h"
 
 namespace xs::cli {
+namespace {
+
+struct ScenesOptions {
+  bool json = false;
+};
+
+struct SceneCounts {
+  uint64_t triangles = 0, vertices = 0;
+  size_t meshes = 0, lights = 0, materials = 0, images = 0;
+};
+
+SceneCounts Count(const Scene& scene) {
+  SceneCounts counts;
+  for (const MeshInstance& mesh : scene.meshes) {
+    counts.triangles += mesh.indices.size() / 3;
+    counts.vertices += mesh.positions.size();
+  }
+  counts.meshes = scene.meshes.size();
+  counts.lights = scene.lights.size();
+  counts.materials = scene.materials.size();
+  counts.images = scene.images.size();
+  return counts;
+}
+
+int RunScenes(const ScenesOptions& options) {
+  nlohmann::json json = nlohmann::json::array();
+  if (!options.json) {
+    std::printf("%-10s %9s %9s %6s %6s %9s %6s\n", "scene", "triangles", "vertices", "meshes", "lights",
+                "materials", "images");
+  }
+  for (const BuiltinSceneInfo& info : BuiltinScenes()) {
+    const std::optional<Scene> scene = MakeBuiltinScene(info.name);
+    if (!scene) {  // the list and the factory disagree: a programmer error, reported rather than hidden
+      std::fprintf(stderr, "xenoscope scenes: built-in scene '%s' cannot be made\n", info.name.c_str());
+      return 1;
+    }
+    const SceneCounts c = Count(*scene);
+    if (options.json) {
+      json.push_back({{"name", info.name},
+                      {"description", info.description},
+                      {"triangles", c.triangles},
+                      {"vertices", c.vertices},
+                      {"meshes", c.meshes},
+                      {"lights", c.lights},
+                      {"materials", c.materials},
+                      {"images", c.images}});
+    } else {
+      std::printf("%-10s %9llu %9llu %6zu %6zu %9zu %6zu\n", info.name.c_str(),
+                  static_cast<unsigned long long>(c.triangles), static_cast<unsigned long long>(c.vertices),
+                  c.meshes, c.lights, c.materials, c.images);
+      std::printf("           %s\n", info.description.c_str());
+    }
+  }
+  if (options.json) std::printf("%s\n", json.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace
 
 void AddScenesCommand(CLI::App& app, int& exit_code) {
-  CLI::App* command = app.add_subcommand("scenes", "(not built yet)");
-  command->callback([&exit_code] {
-    std::fprintf(stderr, "xenoscope scenes: not built yet\n");
-    exit_code = 2;
-  });
+  auto options = std::make_shared<ScenesOptions>();
+  CLI::App* cmd = app.add_subcommand("scenes", "List the built-in scenes and their size");
+  cmd->add_flag("--json", options->json, "Print a JSON array instead of a table");
+  cmd->callback([options, &exit_code] { exit_code = RunScenes(*options); });
 }
 
 }  // namespace xs::cli
