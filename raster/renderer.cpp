@@ -856,6 +856,7 @@ void Renderer::ClearDepthStencil(uint32_t packed_bits) {
 }
 
 Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
+  if (!impl_->in_frame) return MakeError("RestoreDepthStencil outside BeginFrame/EndFrame");
   const TargetSetup& t = impl_->targets;
   if (!t.depth) return MakeError("restore of depth/stencil into a target set without depth");
   if (!image.is_depth || image.depth_format != *t.depth || image.width_px != t.width_px ||

@@ -120,7 +120,8 @@ class Renderer {
   void ClearColor(int target, PackedPixel bits);
   void ClearDepthStencil(uint32_t packed_bits);
   // Writes a depth/stencil surface copied out of an earlier frame (same size, format and sample count) back
-  // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes.
+  // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes. Errors: outside
+  // BeginFrame/EndFrame, a target set without depth, a surface that does not match it.
   Expected<bool> RestoreDepthStencil(SurfaceImage image);
   // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndFrame.
   // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.

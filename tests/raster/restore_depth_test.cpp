@@ -409,6 +409,13 @@ TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
   ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
   EXPECT_TRUE(renderer.RestoreDepthStencil(good).has_value());
   renderer.EndFrame();
+  // Outside a frame there is no target set to restore into (the previous frame's set must not be used: the
+  // command would be dropped by the next BeginFrame), as for Draw.
+  EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
+  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  renderer.ClearDepthStencil(clear);
+  ExpectSameWords(*renderer.EndFrame().depth, Uniform(setup, clear), "restore before BeginFrame");
+  EXPECT_FALSE(Renderer().RestoreDepthStencil(good).has_value()) << "a new renderer";
   ASSERT_TRUE(
       renderer.BeginFrame(Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, {})).has_value());
   EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
