@@ -6,33 +6,35 @@
 // decoding (gltf_loader.h).
 //
 // Mapping (Halo terms from research halo3_math.md §4.1 and §4.3; `base` = baseColorFactor.rgb):
-//  - albedo = base × base colour texture rgb; the texture keeps the file's sRGB codes and decodes them with
-//    the Xenos PWL gamma (TextureSign::kGamma on R, G, B), exactly like unlit_draw.h's UnlitBaseColorTexture.
-//    Its alpha (unsigned) multiplies the shader alpha for MASK and BLEND; OPAQUE ignores it (alpha 1).
-//  - F0 = lerp(0.04, albedo, metallic): fresnel_color = 0.04 (glTF's dielectric, IOR 1.5), albedo_blend =
-//    metallic. Diffuse = (1 − metallic)·albedo through MaterialTextureRule::kMetallicMultiply (diffuse
-//    coefficient 1 × (1 − albedo_blend'), per texel when metallic comes from a texture).
-//  - specular_coefficient = options.specular_coefficient, default 0.25: Halo's Cook–Torrance is in the 1981
-//    normalisation, 4× the modern microfacet BRDF glTF specifies (§4.1, cook_torrance.h), so 0.25 gives
-//    glTF's specular energy; 1 keeps Halo's artists' scale (the brief's suggestion). environment_contribution
-//    = 1.
-//  - Beckmann m = max(roughness², 0.05): glTF's roughness is perceptual and its GGX α = roughness²; Beckmann
-//  m
-//    and GGX α are both RMS microfacet slopes and give lobes of about the same width (Walter et al. 2007,
-//    "Microfacet Models for Refraction", §5.2), and 0.05 is the shipped floor (§4.1, kBeckmannMinRoughness).
+//  - albedo = base × base colour texture rgb; the texture keeps the file's sRGB codes and decodes them
+//    with the Xenos PWL gamma (TextureSign::kGamma on R, G, B), exactly like unlit_draw.h's
+//    UnlitBaseColorTexture. Its alpha (unsigned) multiplies the shader alpha for MASK and BLEND; OPAQUE
+//    ignores it (alpha 1).
+//  - F0 = lerp(0.04, albedo, metallic): fresnel_color = 0.04 (glTF's dielectric, IOR 1.5),
+//    albedo_blend = metallic. Diffuse = (1 − metallic)·albedo through MaterialTextureRule::
+//    kMetallicMultiply (diffuse coefficient 1 × (1 − albedo_blend'), per texel when metallic comes from
+//    a texture).
+//  - specular_coefficient = options.specular_coefficient, default 0.25: Halo's Cook–Torrance is in the
+//    1981 normalisation, 4× the modern microfacet BRDF glTF specifies (§4.1, cook_torrance.h), so 0.25
+//    gives glTF's specular level; 1 keeps Halo's artists' scale. environment_contribution = 1.
+//  - Beckmann m = max(roughness², 0.05): glTF's roughness is perceptual and its GGX α = roughness²;
+//    Beckmann m and GGX α are both the RMS-slope width parameter (Walter et al. 2007, "Microfacet Models
+//    for Refraction", compare the two at equal α), with lobes of about the same width at equal values
+//    (GGX has longer tails), and 0.05 is the shipped floor (§4.1, kBeckmannMinRoughness). Without the
+//    floor a glTF roughness below 0.22 would be raised by the BRDF anyway, but not by the environment LOD.
 //  - metallicRoughnessTexture: baked into a Halo-layout material texture (§4.1 channels), per texel
 //    r = 1, g = metallic_factor × B, b = 1, a = max((roughness_factor × G)², 0.05), 8-bit codes
 //    round(255 x), box-filtered mips; the params' four channels are then 1 (multiply rule). Without it:
 //    albedo_blend = metallic_factor, roughness = max(roughness_factor², 0.05), no material texture.
 //  - normalTexture -> normal_texture (unsigned RGBA8, mips) with normal_scale = its scale.
-//  - occlusionTexture -> occlusion_texture (R read) with occlusion_strength = its strength: indirect light
-//  only.
+//  - occlusionTexture -> occlusion_texture (R read) with occlusion_strength = its strength: indirect
+//    light only.
 //  - emissive: self_illum_color = emissiveFactor × emissive_strength × options.emissive_scale,
-//    self_illum_intensity = 1, × the emissive texture (sRGB codes, PWL-gamma decoded like the base colour).
+//    self_illum_intensity = 1, × the emissive texture (sRGB codes, PWL-gamma decoded like base colour).
 //  - every texture: its glTF sampler (unlit_draw.h UnlitSampler), texCoord set (0 or 1; others: 0 and a
 //    warning) and KHR_texture_transform (UvTransformMatrix), applied per pixel by the shader.
-//  - alpha = baseColorFactor.a for MASK and BLEND, 1 for OPAQUE; alpha_mode, alpha_cutoff and double_sided
-//    are copied for the caller.
+//  - alpha = baseColorFactor.a for MASK and BLEND, 1 for OPAQUE; alpha_mode, alpha_cutoff and
+//    double_sided are copied for the caller.
 // A texture reference to a missing or empty image is treated as absent, with a warning.
 #pragma once
 

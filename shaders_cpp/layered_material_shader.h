@@ -6,35 +6,39 @@
 //
 // Varyings (PixelInputs::varyings[v][c][lane]; kLayeredMaterialVaryingCount = 5, all must be written):
 //   0: world position xyz
-//   1: vertex normal xyz (any length; normalised per pixel; the Cook–Torrance clamp's vertex normal and,
-//   before
-//      the normal map, the shading normal)
-//   2: uv0 (TEXCOORD_0) in xy, uv1 (TEXCOORD_1, the light-map set) in zw, untransformed: each texture picks
-//   its
-//      set and applies its own KHR_texture_transform per pixel (MaterialParams::*_uv)
-//   3: (prt_ratio, specular_occlusion, light_visibility, unused) — §6's per-vertex PRT ratio and specular
-//      occlusion and the per-vertex sun visibility; (1, 1, 1, 0) = unshadowed
+//   1: vertex normal xyz (any length, normalised per pixel): the Cook–Torrance clamp's vertex normal and,
+//      before the normal map, the shading normal
+//   2: uv0 (TEXCOORD_0) in xy, uv1 (TEXCOORD_1, the light-map set) in zw, untransformed: each texture
+//      picks its set and applies its own KHR_texture_transform per pixel (MaterialParams::*_uv)
+//   3: (prt_ratio, specular_occlusion, light_visibility, unused): §6's per-vertex PRT ratio and specular
+//      occlusion, and the per-vertex sun visibility; (1, 1, 1, 0) = unshadowed
 //   4: tangent xyz + handedness w (glTF TANGENT, world space). w == 0 means "no tangent": the frame is
-//   derived
-//      from the 2×2 quad (QuadDerivedTangent); if that is degenerate too, the normal map is skipped (the
-//      unperturbed normal is used).
-// Normal mapping (glTF 2.0 normalTexture): n_t = DecodeNormalTexel(texel, normal_scale); N = normalize(vertex
-// normal), T = normalize(t − N(N·t)), B = sign(w)·cross(N, T), n = normalize(T n_t.x + B n_t.y + N n_t.z)
-// (sign(w), not w: an interpolated w between mirrored halves keeps its side). Two-sided lighting (member
-// `two_sided`): on a back face (PixelInputs::front_facing false) the vertex normal and the final shading
-// normal are negated (the glTF rule for double-sided materials). Uniforms live in the shader object (params,
-// lighting, eye, alpha, gbuffer); they must not change while a draw that uses the shader is pending. G-buffer
-// (member `gbuffer`, gbuffer.h): if gbuffer.albedo is set, each lane's complete albedo is that image's rgb at
-// pixel (floor(x_px), floor(y_px)) clamped to the image (raster puts x_px at the D3D9 pixel centre px + 0.5,
-// so this is pixel px), and the albedo texture is not sampled; if gbuffer.normal is set, the shading normal
-// is normalize(2 rgb − 1) there (the vertex normal if that is zero) and the normal map is not sampled.
-// Outputs: target 0 = (exposed linear radiance rgb, alpha × albedo texture alpha; just alpha when the albedo
-// comes from the G-buffer or MaterialParams::albedo_texture_alpha is false). Every lane is computed from its
-// own varyings and its own 2×2 quad (SampleQuad's derivatives, the derived tangent frame), so the output does
-// not depend on which other quads share the block (raster/shader.h's reference-mode contract). Dual HDR hook:
-// ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target HDR scheme
-// (research §1) and target 1 receives the same value as target 0; any rescaling of the second target belongs
-// to whoever sets it up.
+//      derived from the 2×2 quad (QuadDerivedTangent); if that is degenerate too, the normal map is
+//      skipped (the unperturbed normal is used).
+//
+// Normal mapping (glTF 2.0 normalTexture): n_t = DecodeNormalTexel(texel, normal_scale);
+// N = normalize(vertex normal), T = normalize(t − N(N·t)), B = sign(w)·cross(N, T),
+// n = normalize(T n_t.x + B n_t.y + N n_t.z). sign(w), not w: an interpolated w between mirrored halves
+// keeps its side.
+// Two-sided lighting (member `two_sided`): on a back face (PixelInputs::front_facing false) the vertex
+// normal and the final shading normal are negated (the glTF rule for double-sided materials).
+//
+// G-buffer (member `gbuffer`, gbuffer.h), each image used on its own:
+//  - gbuffer.albedo set: each lane's complete albedo is that image's rgb at pixel (floor(x_px),
+//    floor(y_px)) clamped to the image (raster puts x_px at the D3D9 pixel centre px + 0.5, so this is
+//    pixel px exactly); the albedo texture is not sampled;
+//  - gbuffer.normal set: the shading normal is normalize(2 rgb − 1) there (the vertex normal if that is
+//    zero); the normal map is not sampled.
+// Uniforms live in the shader object (params, lighting, eye, alpha, gbuffer); they must not change while a
+// draw that uses the shader is pending.
+//
+// Outputs: target 0 = (exposed linear radiance rgb, alpha × albedo texture alpha; just alpha when the
+// albedo comes from the G-buffer or MaterialParams::albedo_texture_alpha is false). Every lane is computed
+// from its own varyings and its own 2×2 quad (SampleQuad's derivatives, the derived tangent frame), so the
+// output does not depend on which other quads share the block (raster/shader.h's reference-mode contract).
+// Dual HDR hook: ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target
+// HDR scheme (research §1) and target 1 receives the same value as target 0; any rescaling of the second
+// target belongs to whoever sets it up.
 #pragma once
 #include <optional>
 
