@@ -209,6 +209,60 @@ TEST(RestoreDepth, EqualPassesOnExactlyTheSamplesTheDepthPassCovered) {
   }
 }
 
+// Halo's depth pass and lighting pass use different shaders: an alpha-tested, discarding (late-z) shader
+// writes the depth, a flat early-z one tests it EQUAL, or the other way round, and the reference path may
+// run either. The interpolated z must not depend on any of that.
+class MayDiscardVaryingShader final : public PixelShader {
+ public:
+  void Shade(const PixelInputs& in, PixelOutputs& out) const override {
+    for (int c = 0; c < 4; ++c)
+      for (int lane = 0; lane < kBlockLanes; ++lane) out.color[0][c][lane] = in.varyings[0][c][lane];
+    out.discard_mask = 0;
+  }
+  bool MayDiscard() const override { return true; }
+};
+
+TEST(RestoreDepth, EqualHoldsAcrossShaderPathsAndTheReferencePath) {
+  const TriangleSoup soup = OverlappingScene(kW, kH, 40, 9);
+  const MayDiscardVaryingShader late;
+  const ConstantColorShader flat(kGreen);
+  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k4x}) {
+    for (int variant = 0; variant < 4; ++variant) {
+      const bool late_first = (variant & 1) != 0, reference_second = (variant & 2) != 0;
+      const TargetSetup setup = Targets(kW, kH, msaa, {ColorFormat::k_8_8_8_8}, DepthFormat::kD24FS8);
+      const auto render = [&](bool reference, const PixelShader& shader, const PipelineState& state,
+                              const std::optional<SurfaceImage>& depth) {
+        RendererOptions options;
+        options.reference = reference;
+        Renderer renderer(options);
+        EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+        renderer.ClearColor(0, {0u, 0u});
+        if (depth) {
+          EXPECT_TRUE(renderer.RestoreDepthStencil(*depth).has_value());
+        } else {
+          renderer.ClearDepthStencil(PackDepthStencil(Code(DepthFormat::kD24FS8, 1.0f), 0u));
+        }
+        EXPECT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
+        return renderer.EndFrame();
+      };
+      PipelineState write = DepthState(CompareFunc::kLess, true),
+                    test = DepthState(CompareFunc::kEqual, false);
+      (late_first ? write : test).alpha_test = {true, CompareFunc::kAlways, 0.0f};
+      const FrameOutput a =
+          render(false, late_first ? static_cast<const PixelShader&>(late) : flat, write, {});
+      const FrameOutput b =
+          render(reference_second, late_first ? static_cast<const PixelShader&>(flat) : late, test, a.depth);
+      uint32_t mismatched = 0;
+      for (uint32_t y = 0; y < kH; ++y)
+        for (uint32_t x = 0; x < kW; ++x)
+          for (uint32_t s = 0; s < a.colors[0].samples; ++s)
+            if (Written(a.colors[0], x, y, s) != Written(b.colors[0], x, y, s) && mismatched++ < 5)
+              ADD_FAILURE() << "variant " << variant << " pixel (" << x << "," << y << ") sample " << s;
+      EXPECT_EQ(mismatched, 0u) << "samples " << a.colors[0].samples << " variant " << variant;
+    }
+  }
+}
+
 TEST(RestoreDepth, ShiftedZAndAClearedDepthPassNowhere) {
   for (const RestoreCase& c : kCases) {
     RendererOptions options;
