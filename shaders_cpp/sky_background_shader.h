@@ -7,7 +7,8 @@
 // y = 1 - 2 y_px / H (D3D, +y up); the point world_from_clip * (x, y, 1/2, 1) minus the point
 // world_from_clip * (x, y, 0, 1), each divided by its w, normalised, is the direction (perspective cameras;
 // `orthographic` uses the camera's forward for every pixel). Both points come from the matrix, so the ray is
-// the matrix's own even when it was rounded to binary32 far from the origin; `eye` is not used for the ray. Radiance: double precision, rounded to binary32 once, times `exposure` in binary32.
+// the matrix's own even when it was rounded to binary32 far from the origin; `eye` is not used for the ray.
+// Radiance: double precision, rounded to binary32 once, times `exposure` in binary32.
 #pragma once
 
 #include <optional>
