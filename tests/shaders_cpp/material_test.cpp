@@ -6,6 +6,7 @@
 #include "shaders_cpp/material.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -14,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "raster/renderer.h"
 #include "shaders_cpp/gbuffer.h"
 #include "shaders_cpp/layered_material_shader.h"
 
@@ -435,6 +437,57 @@ TEST(LayeredMaterialShader, TwoSidedNegatesTheNormalOnBackFaces) {
   shader.two_sided = true;
   shader.Shade(in, out);
   for (int lane = 0; lane < raster::kBlockLanes; ++lane) EXPECT_NEAR(out.color[0][0][lane], 1.0f, 1e-6f);
+}
+
+// Through the Renderer: a full-screen draw into k_32_32_FLOAT (r and g stored exactly), lit by one light
+// straight along the normal (diffuse = albedo · π · 1/π), reads at pixel (i, j) the G-buffer albedo of
+// pixel (i, j): the D3D9 centre x_px = i + 1/2 floors to i.
+TEST(LayeredMaterialShader, ThroughTheRendererEachPixelReadsItsOwnGBufferTexel) {
+  constexpr uint32_t kW = 13, kH = 7;
+  ImageRgba32f albedo;
+  albedo.width = static_cast<int>(kW);
+  albedo.height = static_cast<int>(kH);
+  for (uint32_t y = 0; y < kH; ++y)
+    for (uint32_t x = 0; x < kW; ++x)
+      albedo.pixels.insert(albedo.pixels.end(), {0.01f + static_cast<float>(x) / kW,
+                                                 0.01f + static_cast<float>(y) / kH, 0.5f, 1.0f});
+  LayeredMaterialShader shader;
+  shader.gbuffer.albedo = &albedo;
+  PunctualLight light;
+  light.kind = PunctualLightKind::kDirectional;
+  light.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+  light.intensity = static_cast<float>(kPi);
+  shader.lighting.lights.push_back(light);
+  raster::Renderer renderer;
+  raster::TargetSetup setup;
+  setup.width_px = kW;
+  setup.height_px = kH;
+  setup.colors.push_back({ColorFormat::k_32_32_FLOAT, 0});
+  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  const std::vector<raster::Vec4> clip = {
+      {-1.0f, 1.0f, 0.5f, 1.0f}, {3.0f, 1.0f, 0.5f, 1.0f}, {-1.0f, -3.0f, 0.5f, 1.0f}};
+  raster::DrawCall draw;
+  draw.vertex_count = 3;
+  draw.varying_count = kLayeredMaterialVaryingCount;
+  draw.vertex_stage = [&clip](uint32_t i, raster::VertexOutput& out) {
+    out.position = clip[i];
+    out.varyings[kLayeredMaterialPositionVarying] = {0.0f, 0.0f, 0.0f, 1.0f};
+    out.varyings[kLayeredMaterialNormalVarying] = {0.0f, 0.0f, 1.0f, 0.0f};
+    out.varyings[kLayeredMaterialUvVarying] = {0.0f, 0.0f, 0.0f, 0.0f};
+    out.varyings[kLayeredMaterialPrtVarying] = {1.0f, 1.0f, 1.0f, 0.0f};
+    out.varyings[kLayeredMaterialTangentVarying] = {0.0f, 0.0f, 0.0f, 0.0f};
+  };
+  draw.pixel_shader = &shader;
+  ASSERT_TRUE(renderer.Draw(draw).has_value());
+  const raster::FrameOutput frame = renderer.EndFrame();
+  const raster::SurfaceImage& image = frame.colors[0];
+  for (uint32_t y = 0; y < kH; ++y)
+    for (uint32_t x = 0; x < kW; ++x) {
+      const uint32_t w = image.WordIndex(x, y, 0);
+      const float r = std::bit_cast<float>(image.words[w]), g = std::bit_cast<float>(image.words[w + 1]);
+      ASSERT_NEAR(r, 0.01f + static_cast<float>(x) / kW, 1e-6f) << x << "," << y;
+      ASSERT_NEAR(g, 0.01f + static_cast<float>(y) / kH, 1e-6f) << x << "," << y;
+    }
 }
 
 }  // namespace
