@@ -12,6 +12,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <new>
 #include <optional>
@@ -275,6 +276,15 @@ Expected<std::string_view> CheckGlbFraming(std::span<const uint8_t> bytes) {
 
 bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+// Finite and within float's range, so static_cast<float> is defined.
+bool FitsFloat(double v) {
+  return std::isfinite(v) && std::abs(v) <= static_cast<double>(std::numeric_limits<float>::max());
+}
+
+bool AllFitFloat(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), FitsFloat);
 }
 
 glm::dmat3 Upper3x3(const glm::dmat4& m) {
@@ -541,10 +551,11 @@ void Converter::ConvertSamplers() {
 }
 
 // A JSON number from a tinygltf Value, when it is one and finite.
+// (Every such number ends up in a float: one beyond float's range would make the conversion undefined.)
 std::optional<double> Number(const tinygltf::Value& value) {
   if (!value.IsNumber()) return std::nullopt;
   const double v = value.GetNumberAsDouble();
-  if (!std::isfinite(v)) return std::nullopt;
+  if (!FitsFloat(v)) return std::nullopt;
   return v;
 }
 
@@ -594,19 +605,37 @@ Expected<SceneTextureRef> Converter::TextureRef(int texture, int texcoord,
   const auto transform = extensions.find("KHR_texture_transform");
   if (transform != extensions.end() && transform->second.IsObject()) {
     const tinygltf::Value& t = transform->second;
+    const auto invalid = [&](const char* field) {
+      Warn(what + ": KHR_texture_transform " + field + " is not valid (finite floats), ignored");
+    };
     if (t.Has("offset")) {
-      if (const auto offset = Vec2(t.Get("offset"))) ref.transform.offset = *offset;
+      if (const auto offset = Vec2(t.Get("offset"))) {
+        ref.transform.offset = *offset;
+      } else {
+        invalid("offset");
+      }
     }
     if (t.Has("rotation")) {
       if (const auto rotation = Number(t.Get("rotation"))) {
         ref.transform.rotation_rad = static_cast<float>(*rotation);
+      } else {
+        invalid("rotation");
       }
     }
     if (t.Has("scale")) {
-      if (const auto s = Vec2(t.Get("scale"))) ref.transform.scale = *s;
+      if (const auto uv_scale = Vec2(t.Get("scale"))) {
+        ref.transform.scale = *uv_scale;
+      } else {
+        invalid("scale");
+      }
     }
     if (t.Has("texCoord")) {
-      if (const auto set = Number(t.Get("texCoord"))) ref.texcoord = static_cast<int>(*set);
+      const auto set = Number(t.Get("texCoord"));
+      if (set && *set >= 0.0 && *set <= 255.0 && *set == std::floor(*set)) {
+        ref.texcoord = static_cast<int>(*set);
+      } else {
+        invalid("texCoord");
+      }
     }
   }
   if (ref.texcoord != 0 && ref.texcoord != 1) {
@@ -627,11 +656,11 @@ Status Converter::ConvertMaterials() {
     SceneMaterial out;
     out.name = material.name;
     const auto factor = [&](double value, float fallback, const char* name) {
-      if (std::isfinite(value)) return static_cast<float>(value);
-      Warn(what + ": " + name + " is not finite, using the default");
+      if (FitsFloat(value)) return static_cast<float>(value);
+      Warn(what + ": " + name + " is not a finite float, using the default");
       return fallback;
     };
-    if (pbr.baseColorFactor.size() == 4 && AllFinite(pbr.baseColorFactor)) {
+    if (pbr.baseColorFactor.size() == 4 && AllFitFloat(pbr.baseColorFactor)) {
       out.base_color_factor = glm::vec4(glm::dvec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1],
                                                    pbr.baseColorFactor[2], pbr.baseColorFactor[3]));
     } else if (!pbr.baseColorFactor.empty()) {
@@ -639,7 +668,7 @@ Status Converter::ConvertMaterials() {
     }
     out.metallic_factor = factor(pbr.metallicFactor, 1.0f, "metallicFactor");
     out.roughness_factor = factor(pbr.roughnessFactor, 1.0f, "roughnessFactor");
-    if (material.emissiveFactor.size() == 3 && AllFinite(material.emissiveFactor)) {
+    if (material.emissiveFactor.size() == 3 && AllFitFloat(material.emissiveFactor)) {
       out.emissive_factor = glm::vec3(
           glm::dvec3(material.emissiveFactor[0], material.emissiveFactor[1], material.emissiveFactor[2]));
     } else if (!material.emissiveFactor.empty()) {
@@ -1086,12 +1115,11 @@ Status Converter::Instance(int node_index, int mesh_index, int primitive_index, 
   out.positions.reserve(vertex_count);
   for (const glm::vec3& p : local.positions) {
     const glm::dvec4 w = world * glm::dvec4(glm::dvec3(p), 1.0);
-    const glm::vec3 wp(w);
-    if (!std::isfinite(wp.x) || !std::isfinite(wp.y) || !std::isfinite(wp.z)) {
+    if (!FitsFloat(w.x) || !FitsFloat(w.y) || !FitsFloat(w.z)) {
       return MakeError("node " + Str(node_index) + ": a world position of mesh " + Str(mesh_index) +
                        " is not finite (transform overflows)");
     }
-    out.positions.push_back(wp);
+    out.positions.push_back(glm::vec3(w));
   }
   out.normals.reserve(vertex_count);
   for (const glm::vec3& n : local.normals) {
@@ -1126,9 +1154,8 @@ void Converter::AddCamera(int node_index, const glm::dmat4& world) {
   if (camera.type == "perspective") {
     const tinygltf::PerspectiveCamera& p = camera.perspective;
     const bool ok = std::isfinite(p.yfov) && p.yfov > 0.0 && p.yfov < 3.14159265358979 &&
-                    std::isfinite(p.znear) && p.znear > 0.0 && std::isfinite(p.zfar) &&
-                    (p.zfar == 0.0 || p.zfar > p.znear) && std::isfinite(p.aspectRatio) &&
-                    p.aspectRatio >= 0.0;
+                    FitsFloat(p.znear) && p.znear > 0.0 && FitsFloat(p.zfar) &&
+                    (p.zfar == 0.0 || p.zfar > p.znear) && FitsFloat(p.aspectRatio) && p.aspectRatio >= 0.0;
     if (!ok) {
       Warn(what + ": invalid perspective parameters, ignored");
       return;
@@ -1140,8 +1167,8 @@ void Converter::AddCamera(int node_index, const glm::dmat4& world) {
     out.zfar_m = static_cast<float>(p.zfar);
   } else if (camera.type == "orthographic") {
     const tinygltf::OrthographicCamera& o = camera.orthographic;
-    const bool ok = std::isfinite(o.xmag) && o.xmag != 0.0 && std::isfinite(o.ymag) && o.ymag != 0.0 &&
-                    std::isfinite(o.znear) && o.znear >= 0.0 && std::isfinite(o.zfar) && o.zfar > o.znear;
+    const bool ok = FitsFloat(o.xmag) && o.xmag != 0.0 && FitsFloat(o.ymag) && o.ymag != 0.0 &&
+                    FitsFloat(o.znear) && o.znear >= 0.0 && FitsFloat(o.zfar) && o.zfar > o.znear;
     if (!ok) {
       Warn(what + ": invalid orthographic parameters, ignored");
       return;
@@ -1197,17 +1224,17 @@ Status Converter::AddLight(int node_index, const glm::dmat4& world) {
     Warn(light_what + ": unknown type '" + light.type + "', ignored");
     return OkStatus();
   }
-  if (light.color.size() == 3 && AllFinite(light.color)) {
+  if (light.color.size() == 3 && AllFitFloat(light.color)) {
     out.color = glm::vec3(glm::dvec3(light.color[0], light.color[1], light.color[2]));
   } else if (!light.color.empty()) {
     Warn(light_what + ": color is not 3 finite numbers, using white");
   }
-  if (std::isfinite(light.intensity) && light.intensity >= 0.0) {
+  if (FitsFloat(light.intensity) && light.intensity >= 0.0) {
     out.intensity = static_cast<float>(light.intensity);
   } else {
     Warn(light_what + ": intensity is not a finite number >= 0, using 1");
   }
-  if (std::isfinite(light.range) && light.range >= 0.0) {
+  if (FitsFloat(light.range) && light.range >= 0.0) {
     out.range_m = static_cast<float>(light.range);
   } else {
     Warn(light_what + ": range is not a finite number > 0, using infinite");
@@ -1262,6 +1289,11 @@ Status Converter::Run() {
     const int p = parent[static_cast<std::size_t>(n)];
     world[static_cast<std::size_t>(n)] = p >= 0 ? world[static_cast<std::size_t>(p)] * *local : *local;
     const glm::dmat4& m = world[static_cast<std::size_t>(n)];
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        if (!FitsFloat(m[c][r])) return MakeError("node " + Str(n) + ": world transform exceeds float range");
+      }
+    }
 
     if (node.skin >= 0) ignored_skins_ = true;
     if (node.mesh >= 0) {

@@ -1297,5 +1297,45 @@ TEST_F(GltfLoaderTest, TextureReadingAMissingTexcoordSetIsWarned) {
   EXPECT_TRUE(scene.materials[0].occlusion_texture.present());  // kept: the reference is the material's
 }
 
+// Numbers that are finite doubles but beyond float's range: converting them would be undefined behaviour.
+TEST_F(GltfLoaderTest, NumbersBeyondFloatRange) {
+  const ImageRgba8 pixel{1, 1, {1, 2, 3, 255}};
+  ASSERT_TRUE(WriteImagePng8((dir_ / "p.png").string(), pixel).has_value());
+  GltfBuilder b;
+  const int position = b.Floats(kTriangle, "VEC3");
+  const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
+  const std::string primitive = "{\"attributes\":{\"POSITION\":" + std::to_string(position) +
+                                ",\"TEXCOORD_0\":" + std::to_string(uv) + "},\"material\":0}";
+  const std::string more =
+      "\"images\":[{\"uri\":\"p.png\"}],\"textures\":[{\"source\":0}],"
+      "\"cameras\":[{\"type\":\"perspective\",\"perspective\":{\"yfov\":0.8,\"znear\":1e300}}],"
+      "\"materials\":[{\"pbrMetallicRoughness\":{\"metallicFactor\":1e300,\"baseColorFactor\":[1,1,1,1e300],"
+      "\"baseColorTexture\":{\"index\":0,\"extensions\":{\"KHR_texture_transform\":{\"texCoord\":1e300,"
+      "\"rotation\":-1e300}}}}}]";
+  const std::string nodes = "\"meshes\":[{\"primitives\":[" + primitive +
+                            "]}],\"nodes\":[{\"mesh\":0},{\"camera\":0}],\"scenes\":[{\"nodes\":[0,1]}]," +
+                            more;
+  const Scene scene = Load(Write("big.gltf", b.WithDataUri(nodes)));
+  const SceneMaterial& m = scene.materials[0];
+  EXPECT_EQ(m.metallic_factor, 1.0f);
+  EXPECT_EQ(m.base_color_factor, glm::vec4(1.0f));
+  EXPECT_EQ(m.base_color_texture.texcoord, 0);  // the invalid override is ignored
+  EXPECT_EQ(m.base_color_texture.transform.rotation_rad, 0.0f);
+  EXPECT_TRUE(scene.cameras.empty());
+  const std::string all = AllWarnings(scene);
+  EXPECT_NE(all.find("metallicFactor is not a finite float"), std::string::npos) << all;
+  EXPECT_NE(all.find("baseColorFactor is not 4 finite numbers"), std::string::npos) << all;
+  EXPECT_NE(all.find("KHR_texture_transform texCoord is not valid"), std::string::npos) << all;
+  EXPECT_NE(all.find("KHR_texture_transform rotation is not valid"), std::string::npos) << all;
+  EXPECT_NE(all.find("camera 0 (node 1): invalid perspective parameters"), std::string::npos) << all;
+  // A node scale a float cannot hold is an error, even without a mesh.
+  ExpectError(
+      Write("scale.gltf", b.WithDataUri("\"nodes\":[{\"scale\":[1e300,1,1]}],\"scenes\":[{\"nodes\":[0]}]")),
+      "node 0: world transform exceeds float range");
+  ExpectError(Write("product.gltf", b.WithDataUri("\"nodes\":[{\"scale\":[1e30,1,1],\"children\":[1]},"
+                                                  "{\"scale\":[1e30,1,1]}],\"scenes\":[{\"nodes\":[0]}]")),
+              "node 1: world transform exceeds float range");
+}
+
 }  // namespace
 }  // namespace xs
