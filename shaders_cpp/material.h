@@ -33,7 +33,7 @@
 //       lights' diffuse; a dynamic light that lit only the specular would be visibly wrong.
 //   (d) Without area tables the environment map has no SH level to multiply; we use F0 · specular_occlusion
 //       (the "specular reflectance" of §4.4) instead, so that the term still scales with the Fresnel colour.
-//   (e) Self-illumination is colour × intensity added after lighting and before exposure (Halo's
+//   (e) Self-illumination is colour × texel × intensity added after lighting and before exposure (Halo's
 //       self_illum_* options are not in the research); it is not shadowed or occluded.
 //   (f) The view vector is normalize(eye − position); the normals are normalised here (glm::normalize). A
 //       zero-length view (eye on the surface) uses v = n.
