@@ -292,4 +292,25 @@ raster::Texture ChainToTexture(const EnvmapMipChain& chain, bool rgbm) {
 raster::Texture EnvmapChainToTextureF32(const EnvmapMipChain& chain) { return ChainToTexture(chain, false); }
 raster::Texture EnvmapChainToTextureRgbm(const EnvmapMipChain& chain) { return ChainToTexture(chain, true); }
 
+EnvmapMipChain DivideEnvmapBySh(const EnvmapMipChain& chain, const shaders::ShRgb9& radiance_sh,
+                                double floor_fraction) {
+  EnvmapMipChain out = chain;
+  const glm::dvec3 dc = radiance_sh[0] * shaders::kShK0;
+  const glm::dvec3 floor = glm::max(dc * floor_fraction, glm::dvec3(1e-30));
+  for (shaders::SkyCubeRgb32f& level : out.levels) {
+    const uint32_t n = level.face_size_px;
+    for (uint32_t face = 0; face < 6; ++face)
+      for (uint32_t y = 0; y < n; ++y)
+        for (uint32_t x = 0; x < n; ++x) {
+          const glm::dvec3 d = shaders::CubePixelDirection(static_cast<raster::CubeFace>(face), x, y, n);
+          const glm::dvec3 low = glm::max(shaders::ShEvaluate<double>(radiance_sh, d), floor);
+          const size_t i = level.FaceOffset(face) + (static_cast<size_t>(y) * n + x) * 3;
+          for (int c = 0; c < 3; ++c)
+            level.rgb[i + static_cast<size_t>(c)] =
+                static_cast<float>(static_cast<double>(level.rgb[i + static_cast<size_t>(c)]) / low[c]);
+        }
+  }
+  return out;
+}
+
 }  // namespace xs::bake

@@ -54,6 +54,7 @@
 #include <glm/glm.hpp>
 
 #include "raster/texture.h"
+#include "shaders_cpp/sh_basis.h"
 #include "shaders_cpp/sky_map.h"
 
 namespace xs::bake {
@@ -91,6 +92,15 @@ struct EnvmapMipChain {
 // Full chain down to 1 × 1 (or level_count levels if nonzero). Aborts on an empty or inconsistent source.
 EnvmapMipChain PrefilterEnvmap(const shaders::SkyCubeRgb32f& source, EnvmapPrefilterMethod method,
                                uint32_t level_count = 0, double env_roughness_scale = 1.0);
+
+// Halo's `cubemap_divide` (research §4.4: "divides one cube map by another; probably used to normalise a cube
+// map by its own low-frequency version"), our reading: every texel of every level divided, per channel, by
+// the order-2 SH reconstruction of the same lighting along the texel's direction, floored at
+// `floor_fraction` × the SH's DC radiance (c0·Y0) so that ringing near zero cannot blow a texel up. The
+// shader then multiplies by the SH area-specular level (envmap_sample.h), so the cube supplies only the
+// shape: a constant environment becomes exactly 1 everywhere (up to the SH's own rounding).
+EnvmapMipChain DivideEnvmapBySh(const EnvmapMipChain& chain, const shaders::ShRgb9& radiance_sh,
+                                double floor_fraction = 1e-2);
 
 // Solid-angle weighted Σ L·Ω per channel (the "energy" the tests compare).
 glm::dvec3 CubeEnergy(const shaders::SkyCubeRgb32f& cube);

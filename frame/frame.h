@@ -16,8 +16,8 @@
 //                      specular, prefiltered environment, the sun, self-illumination, reading albedo and
 //                      normal from the albedo+normal surfaces; then the sky where depth is still clear.
 //   "dynamic lights"   per punctual light, the lit meshes once more (depth EQUAL), added with ONE/ONE.
-//   "transparents"     alpha-blended meshes back to front, fully shaded, SrcAlpha/InvSrcAlpha, no depth write.
-//   "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
+//   "transparents"     alpha-blended meshes back to front, fully shaded, SrcAlpha/InvSrcAlpha, no depth
+//   write. "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
 //   "postprocess"      bloom (4x4 downsample, curve, blur chain, composite), colour matrix, contrast, tone
 //                      curve, display transfer (PWL gamma or sRGB) to RGBA8.
 // Every lit pixel shader writes exposed radiance c = exposure x L (halo3_math §1.6) through the scheme's
@@ -66,21 +66,24 @@ enum class BlendOutcome : uint8_t {
 const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "refused"
 
 struct PrepareOptions {
-  uint32_t prt_strata = 8;             // strata x strata visibility rays per vertex (bake/prt_bake.h)
-  uint32_t envmap_face_px = 64;        // sky cube face size before prefiltering
-  uint32_t sky_sh_face_px = 32;        // cube face size the SH probe is projected from
-  bool talk_area_tables = false;       // true: the talk's 16x8 area-specular tables; false: 32x32
-  int threads = 0;                     // 0 = TBB default
-  bool progress = false;               // a progress line on stderr (the caller checks for a terminal)
+  uint32_t prt_strata = 8;        // strata x strata visibility rays per vertex (bake/prt_bake.h)
+  uint32_t sun_strata = 3;        // strata x strata rays per vertex over the sun's disk (sun_visibility.h)
+  uint32_t envmap_face_px = 64;   // sky cube face size before prefiltering
+  uint32_t sky_sh_face_px = 32;   // cube face size the SH probe is projected from
+  bool talk_area_tables = false;  // true: the talk's 16x8 area-specular tables; false: 32x32
+  int threads = 0;                // 0 = TBB default
+  bool progress = false;          // a progress line on stderr (the caller checks for a terminal)
 };
 
 struct FrameOptions {
   HdrScheme scheme;
   uint32_t width_px = kDefaultFrameWidthPx, height_px = kDefaultFrameHeightPx;
-  raster::MsaaSamples msaa = raster::MsaaSamples::k1x;
+  MsaaSamples msaa = MsaaSamples::k1x;
   int threads = 0;                      // raster worker threads; 0 = synchronous
   std::optional<float> exposure_stops;  // fixed exposure; nullopt = auto (the "meter" pass)
-  shaders::AutoExposureParams auto_exposure{};
+  // Scene radiance is in cd/m^2: a sunlit floor (~2e4 cd/m^2) needs about -17 stops to reach the 18 % target,
+  // so the clamp is widened from the meter's defaults to [-24, +8] stops.
+  shaders::AutoExposureParams auto_exposure{.min_stops = -24.0f, .max_stops = 8.0f};
   shaders::ExposureMeterParams meter{};
   bool bloom = true;
   shaders::BloomCurve bloom_curve{};
@@ -103,19 +106,19 @@ struct PassStats {
 struct FrameStats {
   std::vector<PassStats> passes;
   double total_seconds = 0.0;
-  float exposure_stops = 0.0f;               // the exposure every lit shader multiplied by (2^stops)
-  std::optional<float> meter_stops;          // the meter's reading when the exposure was automatic
+  float exposure_stops = 0.0f;       // the exposure every lit shader multiplied by (2^stops)
+  std::optional<float> meter_stops;  // the meter's reading when the exposure was automatic
   BlendOutcome blending = BlendOutcome::kNone;
-  uint64_t blended_draws = 0;                // dynamic-light and transparent draws
-  uint32_t bytes_per_pixel = 0;              // of the scheme's colour targets, per sample
-  uint32_t edram_tiles = 0;                  // of the lighting target set (colours + depth)
-  uint32_t predicated_passes = 1;            // of the lighting target set
+  uint64_t blended_draws = 0;      // dynamic-light and transparent draws
+  uint32_t bytes_per_pixel = 0;    // of the scheme's colour targets, per sample
+  uint32_t edram_tiles = 0;        // of the lighting target set (colours + depth)
+  uint32_t predicated_passes = 1;  // of the lighting target set
 };
 
 struct FrameResult {
-  ImageRgba8 display;       // the tone-mapped 8-bit image (alpha 255)
-  ImageRgba32f exposed;     // reconstructed exposed radiance from the targets, before bloom (alpha 1)
-  ImageRgba32f radiance;    // scene-referred: exposed / 2^exposure_stops, cd/m^2 (alpha 1)
+  ImageRgba8 display;     // the tone-mapped 8-bit image (alpha 255)
+  ImageRgba32f exposed;   // reconstructed exposed radiance from the targets, before bloom (alpha 1)
+  ImageRgba32f radiance;  // scene-referred: exposed / 2^exposure_stops, cd/m^2 (alpha 1)
   std::vector<raster::SurfaceImage> targets;  // the scheme's packed colour targets, as copied out
   std::vector<std::string> target_names;      // "rt0 k_8_8_8_8", ...
   FrameStats stats;

@@ -173,6 +173,8 @@ struct SceneEnvironment {
   bool sun_disk = true;   // draw the sun's disk into the sky (background and environment map)
   bool sun_light = true;  // add the sun as a directional light (illuminance from the disk, per-vertex
                           // visibility baked with Embree so objects shadow it)
+  glm::vec3 ground_radiance{0.0f, 0.0f, 0.0f};  // kPreetham: radiance of every direction below the horizon,
+                                                // cd/m^2 (the sky model has none: black by default)
   float radiance_scale = 1.0f;     // multiplies every sky radiance and the sun (an artist's knob)
   bool background_visible = true;  // draw the sky where no geometry covers the screen
 };

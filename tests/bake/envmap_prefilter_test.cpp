@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "shaders_cpp/sh_projection.h"
 #include "shaders_cpp/sky_map.h"
 
 namespace xs::bake {
@@ -202,6 +203,52 @@ TEST(EnvmapPrefilter, ChainConvertsToRasterCube) {
       }
     }
   }
+}
+
+// cubemap_divide (our reading): a constant environment divided by its own SH is 1 at every texel of every
+// level; a linear-gradient environment (exactly representable in order 2) also divides to ~1 at level 0;
+// a texel where the SH is below the floor is divided by the floor, not by the (near-zero) SH.
+TEST(EnvmapPrefilter, DivideByShNormalisesTheLowFrequencies) {
+  SkyCubeRgb32f constant;
+  constant.face_size_px = 8;
+  constant.rgb.assign(6 * 8 * 8 * 3, 750.0f);
+  const shaders::ShRgb9 sh = shaders::ProjectCubeToSh(8, constant.rgb);
+  const EnvmapMipChain divided =
+      DivideEnvmapBySh(PrefilterEnvmap(constant, EnvmapPrefilterMethod::kHaloBinomial), sh);
+  for (const SkyCubeRgb32f& level : divided.levels)
+    for (float v : level.rgb) ASSERT_NEAR(v, 1.0f, 1e-5f);
+
+  // L(d) = 2 + d.y: bands 0 and 1 only, so its order-2 SH reconstruction is exact up to the cube's
+  // quadrature (ProjectCubeToSh sums exact solid angles, not the integral of the texel-varying function).
+  SkyCubeRgb32f gradient;
+  gradient.face_size_px = 16;
+  gradient.rgb.resize(6 * 16 * 16 * 3);
+  for (uint32_t f = 0; f < 6; ++f)
+    for (uint32_t y = 0; y < 16; ++y)
+      for (uint32_t x = 0; x < 16; ++x) {
+        const glm::dvec3 d = shaders::CubePixelDirection(static_cast<raster::CubeFace>(f), x, y, 16);
+        for (uint32_t c = 0; c < 3; ++c)
+          gradient.rgb[gradient.FaceOffset(f) + (y * 16 + x) * 3 + c] = static_cast<float>(2.0 + d.y);
+      }
+  const shaders::ShRgb9 gsh = shaders::ProjectCubeToSh(16, gradient.rgb);
+  EnvmapMipChain one;
+  one.levels.push_back(gradient);
+  const EnvmapMipChain g = DivideEnvmapBySh(one, gsh);
+  for (float v : g.levels[0].rgb) ASSERT_NEAR(v, 1.0f, 2e-2f);
+
+  // Floor: SH of a zero environment except one bright texel; far from it the SH is tiny or negative and
+  // the division uses floor_fraction x DC instead.
+  SkyCubeRgb32f spot;
+  spot.face_size_px = 8;
+  spot.rgb.assign(6 * 8 * 8 * 3, 1.0f);
+  spot.rgb[0] = spot.rgb[1] = spot.rgb[2] = 1.0e6f;
+  const shaders::ShRgb9 ssh = shaders::ProjectCubeToSh(8, spot.rgb);
+  EnvmapMipChain s1;
+  s1.levels.push_back(spot);
+  const EnvmapMipChain d = DivideEnvmapBySh(s1, ssh, 0.5);
+  const double dc = ssh[0].x * shaders::kShK0;
+  for (size_t i = 0; i < d.levels[0].rgb.size(); ++i)
+    ASSERT_LE(d.levels[0].rgb[i], spot.rgb[i] / (0.5 * dc) * 1.0001);
 }
 
 }  // namespace

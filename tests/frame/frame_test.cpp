@@ -1,0 +1,309 @@
+// The frame (frame/frame.h) on small hand-built scenes: what each HDR scheme's targets hold compared with
+// the fp32 reference (exactly the scheme's round trip when no draw blends), blending outcomes, the EDRAM
+// report, exposure, determinism and the display path.
+#include "frame/frame.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "core/image_io.h"
+#include "raster/surface_image.h"
+#include "shaders_cpp/tone_curve.h"
+#include "xenos_formats/hdr_scheme.h"
+
+namespace xs::frame {
+namespace {
+
+// A quad from four corners (counter-clockwise seen from the side `normal` points to).
+void AddQuad(MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+  const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
+  for (const glm::vec3& p : {a, b, c, d}) {
+    mesh.positions.push_back(p);
+    mesh.normals.push_back(n);
+    mesh.texcoords0.push_back(glm::vec2(0.0f));
+    mesh.colors.push_back(glm::vec4(1.0f));
+  }
+  mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+}
+
+// An axis-aligned box, faces outwards.
+MeshInstance Box(glm::vec3 lo, glm::vec3 hi, int material) {
+  MeshInstance mesh;
+  mesh.name = "box";
+  mesh.material = material;
+  const glm::vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
+                          {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  AddQuad(mesh, p[4], p[5], p[6], p[7]);  // +z
+  AddQuad(mesh, p[1], p[0], p[3], p[2]);  // -z
+  AddQuad(mesh, p[5], p[1], p[2], p[6]);  // +x
+  AddQuad(mesh, p[0], p[4], p[7], p[3]);  // -x
+  AddQuad(mesh, p[7], p[6], p[2], p[3]);  // +y
+  AddQuad(mesh, p[0], p[1], p[5], p[4]);  // -y
+  return mesh;
+}
+
+// A floor, a box on it, a Preetham sky; optionally a point light and a blended pane.
+Scene TestScene(bool with_light, bool with_pane) {
+  Scene scene;
+  scene.source = "frame_test";
+  SceneMaterial floor;
+  floor.name = "floor";
+  floor.base_color_factor = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
+  floor.metallic_factor = 0.0f;
+  floor.roughness_factor = 0.8f;
+  SceneMaterial box = floor;
+  box.name = "box";
+  box.base_color_factor = glm::vec4(0.8f, 0.3f, 0.2f, 1.0f);
+  box.roughness_factor = 0.3f;
+  SceneMaterial glass = floor;
+  glass.name = "glass";
+  glass.base_color_factor = glm::vec4(0.5f, 0.7f, 0.9f, 0.4f);
+  glass.alpha_mode = AlphaMode::kBlend;
+  glass.double_sided = true;
+  scene.materials = {floor, box, glass};
+  MeshInstance ground;
+  ground.name = "ground";
+  ground.material = 0;
+  AddQuad(ground, {-6, 0, 6}, {6, 0, 6}, {6, 0, -6}, {-6, 0, -6});
+  scene.meshes.push_back(ground);
+  scene.meshes.push_back(Box({-1, 0, -1}, {1, 1.5f, 1}, 1));
+  if (with_pane) {
+    MeshInstance pane;
+    pane.name = "pane";
+    pane.material = 2;
+    AddQuad(pane, {-2, 0.2f, 2.5f}, {2, 0.2f, 2.5f}, {2, 2.2f, 2.5f}, {-2, 2.2f, 2.5f});
+    scene.meshes.push_back(pane);
+  }
+  if (with_light) {
+    SceneLight light;
+    light.name = "lamp";
+    light.type = LightType::kPoint;
+    light.intensity = 2000.0f;
+    light.position = glm::vec3(2.0f, 2.0f, 2.0f);
+    scene.lights.push_back(light);
+  }
+  scene.bounds = ComputeBounds(scene.meshes);
+  SceneCamera camera;
+  camera.position = glm::vec3(0.0f, 2.0f, 7.0f);
+  camera.forward = glm::normalize(glm::vec3(0.0f, -0.25f, -1.0f));
+  camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  camera.yfov_rad = 0.9f;
+  camera.znear_m = 0.1f;
+  camera.zfar_m = 100.0f;
+  scene.camera = camera;
+  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.sun_direction = glm::normalize(glm::dvec3(0.4, 0.6, 0.5));
+  scene.environment.ground_radiance = glm::vec3(1500.0f, 1400.0f, 1300.0f);
+  return scene;
+}
+
+std::shared_ptr<const PreparedScene> Prepare(const Scene& scene) {
+  PrepareOptions options;
+  options.prt_strata = 4;
+  options.envmap_face_px = 16;
+  options.sky_sh_face_px = 8;
+  options.talk_area_tables = true;
+  Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, options);
+  EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
+  return prepared ? *prepared : nullptr;
+}
+
+FrameOptions Small(const HdrScheme& scheme) {
+  FrameOptions options;
+  options.scheme = scheme;
+  options.width_px = 96;
+  options.height_px = 64;
+  options.exposure_stops = -11.0f;
+  return options;
+}
+
+FrameResult Render(const PreparedScene& prepared, const FrameOptions& options) {
+  Expected<FrameResult> result = RenderFrame(prepared, options);
+  EXPECT_TRUE(result) << (result ? "" : result.error().message);
+  return result ? std::move(*result) : FrameResult{};
+}
+
+uint32_t Bits(float f) {
+  uint32_t b;
+  std::memcpy(&b, &f, 4);
+  return b;
+}
+
+// Without blended draws every scheme's reconstructed radiance is, bit for bit, the scheme's round trip of
+// the fp32 reference's value: the same shader outputs, split, encoded, decoded and recombined.
+TEST(Frame, OpaqueSchemesHoldExactlyTheRoundTripOfTheReference) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
+  ASSERT_TRUE(prepared);
+  const FrameResult reference = Render(*prepared, Small(*ParseHdrScheme("fp32")));
+  ASSERT_EQ(reference.exposed.width, 96);
+  EXPECT_EQ(reference.stats.blending, BlendOutcome::kNone);
+  int lit = 0;
+  for (size_t i = 0; i < 96 * 64; ++i) lit += reference.exposed.pixels[i * 4] > 0.0f;
+  EXPECT_GT(lit, 96 * 64 / 2);  // the floor, the box and the sky cover the image
+  for (const HdrScheme& scheme : AllHdrSchemes()) {
+    if (scheme.kind == HdrSchemeKind::kFp32) continue;
+    const FrameResult frame = Render(*prepared, Small(scheme));
+    int mismatches = 0;
+    for (size_t i = 0; i < 96 * 64; ++i) {
+      const Float3 rgb = {reference.exposed.pixels[i * 4], reference.exposed.pixels[i * 4 + 1],
+                          reference.exposed.pixels[i * 4 + 2]};
+      const Float3 expected = RoundTripRadiance(scheme, rgb);
+      for (size_t c = 0; c < 3; ++c) {
+        if (Bits(expected[c]) != Bits(frame.exposed.pixels[i * 4 + c]) && mismatches < 3)
+          ADD_FAILURE() << scheme.Name() << " pixel " << i << " channel " << c << ": reference " << rgb[c]
+                        << " round trip " << expected[c] << " frame " << frame.exposed.pixels[i * 4 + c];
+        mismatches += Bits(expected[c]) != Bits(frame.exposed.pixels[i * 4 + c]);
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << scheme.Name();
+  }
+}
+
+TEST(Frame, BlendingOutcomePerScheme) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
+  ASSERT_TRUE(prepared);
+  for (const HdrScheme& scheme : AllHdrSchemes()) {
+    const FrameResult frame = Render(*prepared, Small(scheme));
+    const BlendOutcome expected = scheme.kind == HdrSchemeKind::kFp32  ? BlendOutcome::kHost
+                                  : scheme.kind == HdrSchemeKind::k16f ? BlendOutcome::kEmulated
+                                                                       : BlendOutcome::kExact;
+    EXPECT_EQ(frame.stats.blending, expected) << scheme.Name();
+    EXPECT_EQ(frame.stats.blended_draws, 3u) << scheme.Name();  // the light on 2 meshes + the pane
+  }
+  FrameOptions refuse = Small(*ParseHdrScheme("16f"));
+  refuse.float_blend = FloatBlend::kRefuse;
+  const FrameResult refused = Render(*prepared, refuse);
+  EXPECT_EQ(refused.stats.blending, BlendOutcome::kRefused);
+  // Refused: the frame equals the scene without the light and the pane (the pane still occludes nothing:
+  // it is drawn only in the transparent pass).
+  const std::shared_ptr<const PreparedScene> plain = Prepare(TestScene(false, true));
+  ASSERT_TRUE(plain);
+  const FrameResult without = Render(*plain, refuse);
+  EXPECT_EQ(refused.exposed.pixels, without.exposed.pixels);
+  // Emulated blending adds light: some pixels brighter than the refused frame.
+  const FrameResult emulated = Render(*prepared, Small(*ParseHdrScheme("16f")));
+  int brighter = 0;
+  for (size_t i = 0; i < emulated.exposed.pixels.size(); i += 4)
+    brighter += emulated.exposed.pixels[i] > refused.exposed.pixels[i];
+  EXPECT_GT(brighter, 100);
+}
+
+TEST(Frame, EdramReportPerScheme) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
+  ASSERT_TRUE(prepared);
+  struct Case {
+    const char* scheme;
+    uint32_t bytes_per_pixel, tiles, passes;
+  };
+  // 1152x640: 600 tiles per 32-bpp surface (halo3_math §1.5), 1200 at 64 bpp; D24S8 600.
+  for (const Case& c : {Case{"7e3", 4, 1200, 1}, Case{"16f", 8, 1800, 1}, Case{"dual8+8", 8, 1800, 1},
+                        Case{"16bit", 8, 1800, 1}, Case{"fp32", 16, 3000, 2}}) {
+    FrameOptions options = Small(*ParseHdrScheme(c.scheme));
+    options.width_px = 1152;
+    options.height_px = 640;
+    options.bloom = false;
+    const FrameResult frame = Render(*prepared, options);
+    EXPECT_EQ(frame.stats.bytes_per_pixel, c.bytes_per_pixel) << c.scheme;
+    EXPECT_EQ(frame.stats.edram_tiles, c.tiles) << c.scheme;
+    EXPECT_EQ(frame.stats.predicated_passes, c.passes) << c.scheme;
+  }
+}
+
+TEST(Frame, SceneRadianceDoesNotDependOnAPowerOfTwoExposure) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
+  ASSERT_TRUE(prepared);
+  FrameOptions a = Small(*ParseHdrScheme("fp32"));
+  FrameOptions b = a;
+  b.exposure_stops = -9.0f;
+  const FrameResult fa = Render(*prepared, a), fb = Render(*prepared, b);
+  EXPECT_EQ(fa.radiance.pixels, fb.radiance.pixels);
+  for (size_t i = 0; i < fa.exposed.pixels.size(); i += 4)
+    ASSERT_EQ(fa.exposed.pixels[i] * 4.0f, fb.exposed.pixels[i]) << i;
+}
+
+TEST(Frame, AutoExposureBringsTheMeterToItsTarget) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, false));
+  ASSERT_TRUE(prepared);
+  FrameOptions options = Small(*ParseHdrScheme("fp32"));
+  options.exposure_stops.reset();
+  // The log-average alone (s = 0) is invariant under exposure but for the 1e-5 epsilon; the default mix with
+  // the log of the mean follows the sun's specular highlights and is clamped at -16 stops on this scene.
+  options.meter.log_mean_mix = 0.0f;
+  const FrameResult frame = Render(*prepared, options);
+  ASSERT_TRUE(frame.stats.meter_stops.has_value());
+  EXPECT_FLOAT_EQ(frame.stats.exposure_stops,
+                  shaders::TargetExposureStops(*frame.stats.meter_stops, options.auto_exposure));
+  ASSERT_GT(frame.stats.exposure_stops, options.auto_exposure.min_stops);
+  // The meter's reading is the log-average of the fp32 frame at 1/4 size and exposure 0 stops.
+  {
+    FrameOptions quarter = options;
+    quarter.width_px = 24;
+    quarter.height_px = 16;
+    quarter.exposure_stops = 0.0f;
+    const FrameResult q = Render(*prepared, quarter);
+    std::vector<glm::vec3> rgb;
+    for (size_t i = 0; i < q.exposed.pixels.size(); i += 4)
+      rgb.emplace_back(q.exposed.pixels[i], q.exposed.pixels[i + 1], q.exposed.pixels[i + 2]);
+    EXPECT_EQ(shaders::MeterImageStops(rgb, 24, 16, options.meter).stops, *frame.stats.meter_stops);
+  }
+  // Metering the full-size exposed frame lands near the target (the meter ran at 1/4 size).
+  std::vector<glm::vec3> rgb;
+  for (size_t i = 0; i < frame.exposed.pixels.size(); i += 4)
+    rgb.emplace_back(frame.exposed.pixels[i], frame.exposed.pixels[i + 1], frame.exposed.pixels[i + 2]);
+  const shaders::MeterResult after = shaders::MeterImageStops(rgb, 96, 64, options.meter);
+  EXPECT_NEAR(after.stops, shaders::AutoExposureParams{}.brightness_target_stops, 0.25);
+}
+
+TEST(Frame, BytesDoNotDependOnThreadCount) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
+  ASSERT_TRUE(prepared);
+  for (const char* name : {"7e3", "dual8+8", "16f"}) {
+    FrameOptions a = Small(*ParseHdrScheme(name));
+    FrameOptions b = a;
+    b.threads = 3;
+    const FrameResult fa = Render(*prepared, a), fb = Render(*prepared, b);
+    ASSERT_EQ(fa.targets.size(), fb.targets.size());
+    for (size_t t = 0; t < fa.targets.size(); ++t)
+      EXPECT_EQ(fa.targets[t].words, fb.targets[t].words) << name;
+    EXPECT_EQ(fa.display.pixels, fb.display.pixels) << name;
+  }
+}
+
+TEST(Frame, DisplayIsTheToneCurveOfTheExposedImageWithoutBloom) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
+  ASSERT_TRUE(prepared);
+  FrameOptions options = Small(*ParseHdrScheme("7e3"));
+  options.bloom = false;
+  const FrameResult frame = Render(*prepared, options);
+  for (size_t i = 0; i < frame.exposed.pixels.size(); i += 4) {
+    const glm::vec3 c(frame.exposed.pixels[i], frame.exposed.pixels[i + 1], frame.exposed.pixels[i + 2]);
+    const glm::vec3 d = shaders::ApplyCompositeColor(c);
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(frame.display.pixels[i + static_cast<size_t>(k)], shaders::EncodeDisplayCode(d[k])) << i;
+    ASSERT_EQ(frame.display.pixels[i + 3], 255);
+  }
+  // Bloom only adds light.
+  options.bloom = true;
+  const FrameResult bloomed = Render(*prepared, options);
+  for (size_t i = 0; i < frame.display.pixels.size(); ++i)
+    ASSERT_GE(bloomed.display.pixels[i], frame.display.pixels[i]) << i;
+}
+
+TEST(Frame, ErrorsAreValues) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
+  ASSERT_TRUE(prepared);
+  FrameOptions options = Small(*ParseHdrScheme("7e3"));
+  options.width_px = 0;
+  EXPECT_FALSE(RenderFrame(*prepared, options));
+  options.width_px = 9000;
+  EXPECT_FALSE(RenderFrame(*prepared, options));
+  Scene bad = TestScene(false, false);
+  bad.environment.sun_direction = glm::dvec3(0.0);
+  EXPECT_FALSE(PrepareScene(bad));
+}
+
+}  // namespace
+}  // namespace xs::frame
