@@ -1337,5 +1337,73 @@ TEST_F(GltfLoaderTest, NumbersBeyondFloatRange) {
               "node 1: world transform exceeds float range");
 }
 
+// The shape of a .glb from Blender's exporter: generator string, material extensions used but not required,
+// a camera and a light on their own rotated nodes, a child mesh node, uint16 indices, POSITION/NORMAL/
+// TEXCOORD_0 in separate views, a PNG in a bufferView, a sampler with mipmaps.
+TEST_F(GltfLoaderTest, BlenderStyleGlbEndToEnd) {
+  const ImageRgba8 pixel{1, 1, {200, 100, 50, 255}};
+  const std::string png_path = (dir_ / "albedo.png").string();
+  ASSERT_TRUE(WriteImagePng8(png_path, pixel).has_value());
+  GltfBuilder b;
+  const int position = b.Floats({-1, 0, 1, 1, 0, 1, 1, 0, -1, -1, 0, -1}, "VEC3");
+  const int normal = b.Floats({0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0}, "VEC3");
+  const int uv = b.Floats({0, 1, 1, 1, 1, 0, 0, 0}, "VEC2");
+  const int indices = b.Indices16({0, 1, 2, 0, 2, 3});
+  const int image_view = b.AddView(ReadBytes(png_path));
+  const std::string body =
+      "\"extensionsUsed\":[\"KHR_lights_punctual\",\"KHR_materials_specular\",\"KHR_materials_ior\"],"
+      "\"extensions\":{\"KHR_lights_punctual\":{\"lights\":[{\"name\":\"Sun\",\"type\":\"directional\","
+      "\"color\":[1,0.95,0.9],\"intensity\":5}]}},"
+      "\"scene\":0,\"scenes\":[{\"name\":\"Scene\",\"nodes\":[0,1,2]}],"
+      "\"nodes\":[{\"name\":\"Camera\",\"camera\":0,\"rotation\":[-0.3826834,0,0,0.9238795],"
+      "\"translation\":[0,5,5]},"
+      "{\"name\":\"Light\",\"extensions\":{\"KHR_lights_punctual\":{\"light\":0}},"
+      "\"rotation\":[-0.7071068,0,0,0.7071068],\"translation\":[0,10,0]},"
+      "{\"name\":\"Root\",\"children\":[3]},{\"name\":\"Plane\",\"mesh\":0,\"scale\":[2,2,2]}],"
+      "\"cameras\":[{\"name\":\"Camera\",\"type\":\"perspective\",\"perspective\":{\"aspectRatio\":1.7777778,"
+      "\"yfov\":0.39959651,\"zfar\":100,\"znear\":0.1}}],"
+      "\"materials\":[{\"name\":\"Material\",\"doubleSided\":true,\"extensions\":{"
+      "\"KHR_materials_specular\":{\"specularColorFactor\":[1,1,1]},\"KHR_materials_ior\":{\"ior\":1.45}},"
+      "\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0},\"metallicFactor\":0,"
+      "\"roughnessFactor\":0.5}}],"
+      "\"meshes\":[{\"name\":\"Plane\",\"primitives\":[{\"attributes\":{\"POSITION\":" +
+      std::to_string(position) + ",\"NORMAL\":" + std::to_string(normal) +
+      ",\"TEXCOORD_0\":" + std::to_string(uv) + "},\"indices\":" + std::to_string(indices) +
+      ",\"material\":0}]}],"
+      "\"textures\":[{\"sampler\":0,\"source\":0}],"
+      "\"images\":[{\"bufferView\":" +
+      std::to_string(image_view) +
+      ",\"mimeType\":\"image/png\",\"name\":\"albedo\"}],"
+      "\"samplers\":[{\"magFilter\":9729,\"minFilter\":9987}]";
+  const Scene scene = Load(WriteBytes("blender.glb", b.Glb(body)));
+  ASSERT_EQ(scene.warnings.size(), 1u) << AllWarnings(scene);
+  EXPECT_EQ(scene.warnings[0], "unsupported extensions ignored: KHR_materials_ior, KHR_materials_specular");
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const MeshInstance& plane = scene.meshes[0];
+  EXPECT_EQ(plane.name, "Plane/Plane/primitive 0");
+  EXPECT_EQ(plane.indices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(plane.positions[0], glm::vec3(-2, 0, 2));
+  EXPECT_EQ(plane.normals[0], glm::vec3(0, 1, 0));
+  EXPECT_EQ(plane.texcoords0[2], glm::vec2(1, 0));
+  const SceneMaterial& m = scene.materials[static_cast<std::size_t>(plane.material)];
+  EXPECT_EQ(m.name, "Material");
+  EXPECT_TRUE(m.double_sided);
+  EXPECT_EQ(m.roughness_factor, 0.5f);
+  ASSERT_TRUE(m.base_color_texture.present());
+  EXPECT_EQ(scene.images[static_cast<std::size_t>(m.base_color_texture.image)].pixels.pixels, pixel.pixels);
+  EXPECT_EQ(scene.samplers[static_cast<std::size_t>(m.base_color_texture.sampler)].min_filter,
+            GltfFilter::kLinearMipmapLinear);
+  ASSERT_TRUE(scene.camera.from_file);
+  EXPECT_EQ(scene.camera.name, "Camera");
+  EXPECT_NEAR(scene.camera.yfov_rad, 0.39959651f, 1e-7f);
+  ExpectVec3Near(scene.camera.position, {0, 5, 5});
+  ExpectVec3Near(scene.camera.forward, glm::normalize(glm::vec3(0, -1, -1)));  // 45 degrees down
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_EQ(scene.lights[0].name, "Sun");
+  EXPECT_EQ(scene.lights[0].type, LightType::kDirectional);
+  EXPECT_EQ(scene.lights[0].intensity, 5.0f);
+  ExpectVec3Near(scene.lights[0].direction, {0, -1, 0});
+}
+
 }  // namespace
 }  // namespace xs
