@@ -12,6 +12,7 @@
 #include "bake/sun_visibility.h"
 #include "core/terminal_progress.h"
 #include "raster/surface_image.h"
+#include "scenes/material_mapping.h"
 #include "scenes/unlit_draw.h"
 #include "shaders_cpp/bloom_chain.h"
 #include "shaders_cpp/gbuffer.h"
@@ -60,29 +61,6 @@ constexpr bake::AreaSpecularQuadrature kFrameAreaQuadrature{128, 128};
 // D24S8 cleared to depth 1.0 (far), stencil 0.
 constexpr uint32_t kDepthClearBits = PackDepthStencil(0xFFFFFFu, 0u);
 
-// Until scenes/material_mapping.h lands: factors only (no textures).
-struct MappedMaterial {
-  shaders::MaterialParams params;
-  float alpha = 1.0f;
-};
-
-Expected<MappedMaterial> MapSceneMaterial(const Scene& scene, int index) {
-  if (index < 0 || static_cast<size_t>(index) >= scene.materials.size())
-    return MakeError("bad material index");
-  const SceneMaterial& m = scene.materials[static_cast<size_t>(index)];
-  MappedMaterial out;
-  out.params.albedo = glm::vec3(m.base_color_factor);
-  out.params.diffuse_coefficient = 1.0f - m.metallic_factor;
-  out.params.specular_coefficient = 1.0f;
-  out.params.albedo_blend = m.metallic_factor;
-  out.params.environment_contribution = 1.0f;
-  out.params.roughness = std::max(m.roughness_factor * m.roughness_factor, 0.05f);
-  out.params.self_illum_color = m.emissive_factor;
-  out.params.self_illum_intensity = m.emissive_strength;
-  out.alpha = m.base_color_factor.a;
-  return out;
-}
-
 struct MeshPrepared {
   std::vector<float> prt_ratio, specular_occlusion, sun_visibility;
   MappedMaterial material;
@@ -120,10 +98,12 @@ struct PreparedScene {
   std::vector<shaders::PunctualLight> static_lights;   // the sun
   std::vector<shaders::PunctualLight> dynamic_lights;  // the scene's punctual lights
   std::vector<MeshPrepared> meshes;
+  std::vector<std::string> warnings;  // material mapping
   double seconds = 0.0;
 };
 
 double PrepareSeconds(const PreparedScene& prepared) { return prepared.seconds; }
+const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared) { return prepared.warnings; }
 
 Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
                                                             const PrepareOptions& options) {
@@ -204,11 +184,14 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
   // Per-mesh data: materials, PRT (shadowed by every non-blended mesh), sun visibility.
   stage("materials");
   prepared->meshes.resize(scene.meshes.size());
+  std::vector<MappedMaterial> materials = MapSceneMaterials(scene);
+  for (const MappedMaterial& material : materials)
+    for (const std::string& warning : material.warnings) prepared->warnings.push_back(warning);
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     const MeshInstance& mesh = scene.meshes[m];
-    Expected<MappedMaterial> material = MapSceneMaterial(scene, mesh.material);
-    if (!material) return MakeError("scene '" + scene.source + "': " + material.error().message);
-    prepared->meshes[m].material = std::move(*material);
+    if (mesh.material < 0 || static_cast<size_t>(mesh.material) >= materials.size())
+      return MakeError("scene '" + scene.source + "': mesh '" + mesh.name + "' has no valid material");
+    prepared->meshes[m].material = materials[static_cast<size_t>(mesh.material)];
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (const glm::vec3& p : mesh.positions) {
       lo = glm::min(lo, p);
@@ -407,6 +390,8 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
       const SceneMaterial& material = scene.materials[static_cast<size_t>(mesh.material)];
       auto shader = std::make_unique<shaders::AlbedoNormalShader>();
       shader->params = prepared.meshes[m].material.params;
+      shader->alpha = prepared.meshes[m].material.alpha;
+      shader->two_sided = prepared.meshes[m].material.double_sided;
       raster::PipelineState state = MaterialState(material);
       state.depth_stencil.depth_test = true;
       state.depth_stencil.depth_write = true;
@@ -469,6 +454,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
     shader->lighting = lighting;
     shader->eye = eye;
     shader->alpha = prepared.meshes[m].material.alpha;
+    shader->two_sided = prepared.meshes[m].material.double_sided;
     if (use_gbuffer) shader->gbuffer = {&gbuffer_albedo, &gbuffer_normal};
     const raster::PixelShader* inner = store.Add(std::move(shader));
     return store.Add(std::make_unique<shaders::HdrSplitShader>(inner, scheme));

@@ -130,6 +130,8 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
                                                             const PrepareOptions& options = {});
 // Time PrepareScene took, for --stats.
 double PrepareSeconds(const PreparedScene& prepared);
+// Warnings of the material mapping (scenes/material_mapping.h), one line each, for the CLI to print.
+const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared);
 
 // Errors: sizes outside the renderer's limits, a scene the camera cannot project (ClipFromWorld's errors).
 Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options);
