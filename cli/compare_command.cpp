@@ -1,16 +1,200 @@
-// `xenoscope compare`: placeholder registration until the command lands (exits 2 with a message).
+// `xenoscope compare`: one scene rendered under several HDR schemes at fp32's exposure, measured against
+// fp32, written into an output folder (compare/compare_run.h has the files, the metrics and the folder
+// rules). Parsing and printing only.
+//   xenoscope compare [SCENE] [--out DIR] [--schemes a,b,...] [--width W] [--height H] [--msaa 1|2|4]
+//                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--json] [--force]
+// SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file; default: hangar.
+// stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr: one-line
+// errors "xenoscope compare: ...", scene warnings, and a note when an earlier result folder was replaced;
+// progress only when stderr is a terminal. Exit status: 0 on success, 2 for bad input (an option, the scene,
+// a scheme name, a destination that is not ours without --force, a frame the renderer refuses), 1 when
+// writing fails. On any error no output folder is created and an existing one is left as it was.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "cli/commands.h"
+#include "compare/compare_run.h"
+#include "core/parse_number.h"
+#include "scenes/builtin_scenes.h"
+#include "scenes/gltf_loader.h"
+#include "xenos_formats/edram.h"
+#include "xenos_formats/hdr_scheme.h"
 
 namespace xs::cli {
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitWriteFailed = 1;
+constexpr float kMaxExposureMagnitudeStops = 64.0f;
+
+struct CompareCommandOptions {
+  std::string scene = "hangar";
+  std::string out = compare::kDefaultOutputFolder;
+  std::string schemes;  // empty = all
+  uint32_t width = frame::kDefaultFrameWidthPx;
+  uint32_t height = frame::kDefaultFrameHeightPx;
+  uint32_t msaa = 1;
+  std::string exposure = "auto";
+  int threads = -1;  // -1: hardware concurrency
+  std::string float_blend = "emulate";
+  bool json = false;
+  bool force = false;
+};
+
+void PrintError(const std::string& message) {
+  std::fprintf(stderr, "xenoscope compare: %s\n", message.c_str());
+}
+
+std::string SchemeNameList() {
+  std::string list;
+  for (const HdrScheme& scheme : AllHdrSchemes()) list += (list.empty() ? "" : ", ") + scheme.Name();
+  return list + ", dual";
+}
+
+Expected<std::vector<HdrScheme>> ParseSchemes(const std::string& text) {
+  std::vector<HdrScheme> schemes;
+  if (text.empty()) return schemes;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item(
+        TrimBlanks(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
+    const std::optional<HdrScheme> scheme = ParseHdrScheme(item);
+    if (!scheme)
+      return MakeError("unknown scheme '" + item + "' in --schemes (accepted: " + SchemeNameList() + ")");
+    for (const HdrScheme& seen : schemes) {
+      if (seen.Name() == scheme->Name()) return MakeError("--schemes lists '" + scheme->Name() + "' twice");
+    }
+    schemes.push_back(*scheme);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return schemes;
+}
+
+// A built-in name, else a glTF file: a name with a '/' or a .gltf/.glb extension is always a file.
+Expected<Scene> LoadCompareScene(const std::string& argument) {
+  std::string extension = std::filesystem::path(argument).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const bool file_like =
+      argument.find('/') != std::string::npos || extension == ".gltf" || extension == ".glb";
+  if (!file_like) {
+    if (std::optional<Scene> scene = MakeBuiltinScene(argument)) return std::move(*scene);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(argument, ec)) {
+      std::string names;
+      for (const BuiltinSceneInfo& info : BuiltinScenes()) names += (names.empty() ? "" : ", ") + info.name;
+      return MakeError("unknown scene '" + argument + "' (built-in: " + names + "; or a .gltf/.glb file)");
+    }
+  }
+  return LoadGltf(argument);
+}
+
+Expected<std::optional<float>> ParseExposure(const std::string& text) {
+  if (TrimBlanks(text) == "auto") return std::optional<float>{};
+  const Expected<float> stops = ParseFloatInput(text);
+  if (!stops || !std::isfinite(*stops) || std::fabs(*stops) > kMaxExposureMagnitudeStops)
+    return MakeError("--exposure '" + text + "': expected 'auto' or a finite number of stops in [-64, 64]");
+  return std::optional<float>{*stops};
+}
+
+int RunCompareCommand(const CompareCommandOptions& options) {
+  const Expected<std::vector<HdrScheme>> schemes = ParseSchemes(options.schemes);
+  if (!schemes) {
+    PrintError(schemes.error().message);
+    return kExitBadInput;
+  }
+  const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
+  if (!msaa) {
+    PrintError("--msaa must be 1, 2 or 4");
+    return kExitBadInput;
+  }
+  const Expected<std::optional<float>> exposure = ParseExposure(options.exposure);
+  if (!exposure) {
+    PrintError(exposure.error().message);
+    return kExitBadInput;
+  }
+  Expected<Scene> scene = LoadCompareScene(options.scene);
+  if (!scene) {
+    PrintError(scene.error().message);
+    return kExitBadInput;
+  }
+  for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
+
+  compare::CompareOptions run;
+  run.schemes = *schemes;
+  run.width_px = options.width;
+  run.height_px = options.height;
+  run.msaa = *msaa;
+  run.threads = options.threads >= 0 ? options.threads
+                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.exposure_stops = *exposure;
+  run.float_blend =
+      options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
+  run.output_folder = options.out;
+  run.force = options.force;
+  compare::CompareFailure failure = compare::CompareFailure::kInput;
+  const Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
+  if (!report) {
+    PrintError(report.error().message);
+    return failure == compare::CompareFailure::kOutput ? kExitWriteFailed : kExitBadInput;
+  }
+  if (report->replaced_foreign) {
+    PrintError("replaced '" + options.out + "' (not made by xenoscope compare; --force)");
+  } else if (report->replaced_previous) {
+    PrintError("replaced the earlier results in '" + options.out + "'");
+  }
+  const std::string text = options.json ? compare::ReportJson(*report) : compare::ReportTable(*report);
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  return 0;
+}
+
+}  // namespace
 
 void AddCompareCommand(CLI::App& app, int& exit_code) {
-  CLI::App* command = app.add_subcommand("compare", "(not built yet)");
-  command->callback([&exit_code] {
-    std::fprintf(stderr, "xenoscope compare: not built yet\n");
-    exit_code = 2;
-  });
+  auto options = std::make_shared<CompareCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("compare",
+                                     "Render a scene under every HDR scheme at one exposure, measure each "
+                                     "against fp32 and write images and a "
+                                     "report");
+  cmd->add_option("scene", options->scene,
+                  "built-in scene name (see `xenoscope scenes`) or a .gltf/.glb file")
+      ->capture_default_str();
+  cmd->add_option("--out", options->out,
+                  "output folder, replaced whole (only if made by xenoscope compare, unless --force)")
+      ->capture_default_str();
+  cmd->add_option("--schemes", options->schemes,
+                  "comma-separated schemes (default all: " + SchemeNameList() + "); fp32 is always rendered");
+  cmd->add_option("--width", options->width, "frame width in pixels")
+      ->check(CLI::Range(1u, kEdramMaxSurfaceWidthPx))
+      ->capture_default_str();
+  cmd->add_option("--height", options->height, "frame height in pixels")
+      ->check(CLI::Range(1u, kEdramMaxSurfaceHeightPx))
+      ->capture_default_str();
+  cmd->add_option("--msaa", options->msaa, "samples per pixel: 1, 2 or 4")->capture_default_str();
+  cmd->add_option("--exposure", options->exposure,
+                  "exposure in stops for every scheme, or auto (metered on the fp32 frame)")
+      ->capture_default_str();
+  cmd->add_option("--threads", options->threads,
+                  "worker threads (0 = synchronous; default: the hardware concurrency)")
+      ->check(CLI::Range(0, 256));
+  cmd->add_option(
+         "--float-blend", options->float_blend,
+         "blended draws into targets that cannot blend (16f): emulate (resolve + read back) or refuse")
+      ->check(CLI::IsMember({"emulate", "refuse"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", options->json, "print summary.json instead of the table");
+  cmd->add_flag("--force", options->force, "replace an output folder that was not made by xenoscope compare");
+  cmd->callback([options, &exit_code] { exit_code = RunCompareCommand(*options); });
 }
 
 }  // namespace xs::cli

@@ -29,7 +29,9 @@
 //   Non-finite      a pixel with a NaN or infinite channel in t (or r) is counted in nonfinite_px and left
 //   out
 //                   of every statistic above except the pixel total.
-// Means are accumulated in double in pixel order (deterministic).
+// mean_relative_error is over every finite pixel, clipped ones included (clipping is an error of the scheme);
+// mean_relative_error_unclipped leaves the clipped pixels out. Means are accumulated in double in pixel order
+// (deterministic).
 //
 // Heat map (ErrorHeatMap): e on a log2 scale, 2 stops per colour, linear between the stops:
 //   e <= 2^-12 black, 2^-10 blue, 2^-8 cyan, 2^-6 green, 2^-4 yellow, 2^-2 red, >= 2^0 white;
@@ -76,6 +78,7 @@ struct SchemeMetrics {
   uint64_t nonfinite_px = 0;
   double mean_relative_error = 0.0;
   double max_relative_error = 0.0;
+  double mean_relative_error_unclipped = 0.0;  // over the finite pixels that are not clipped
   uint64_t clipped_px = 0;
   double clipped_fraction = 0.0;  // clipped_px / pixels
   uint64_t lit_px = 0;

@@ -132,6 +132,7 @@ TEST(CompareMetrics, ClippingAgainstTheSchemeMaximum) {
   EXPECT_DOUBLE_EQ(m.clipped_fraction, 0.5);
   EXPECT_DOUBLE_EQ(m.max_relative_error, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(m.mean_relative_error, (0.25 / 0.75 + 2.0 / 3.0) / 4.0);
+  EXPECT_DOUBLE_EQ(m.mean_relative_error_unclipped, 0.0);
   EXPECT_TRUE(PixelClipped({0.0f, 0.0f, 1.0000001f}, kUnit));
   EXPECT_FALSE(PixelClipped({1.0f, 1.0f, 1.0f}, kUnit));
 }

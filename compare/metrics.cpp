@@ -128,7 +128,7 @@ SchemeMetrics ComputeMetrics(const ImageRgba32f& reference, const ImageRgba32f& 
 
   std::vector<PixelFacts> facts(count);
   std::vector<std::size_t> lit, lit_unclipped;
-  double error_sum = 0.0;
+  double error_sum = 0.0, unclipped_error_sum = 0.0;
   uint64_t finite_px = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const Rgb r = PixelAt(reference, i), t = PixelAt(test, i);
@@ -145,6 +145,7 @@ SchemeMetrics ComputeMetrics(const ImageRgba32f& reference, const ImageRgba32f& 
 
     const double e = PixelRelativeError(r, t, floor_scene);
     error_sum += e;
+    if (!f.clipped) unclipped_error_sum += e;
     m.max_relative_error = std::max(m.max_relative_error, e);
 
     const double y = f.exposed_luminance;
@@ -167,6 +168,9 @@ SchemeMetrics ComputeMetrics(const ImageRgba32f& reference, const ImageRgba32f& 
     }
   }
   m.mean_relative_error = finite_px > 0 ? error_sum / static_cast<double>(finite_px) : 0.0;
+  const uint64_t unclipped_px = finite_px - m.clipped_px;
+  m.mean_relative_error_unclipped =
+      unclipped_px > 0 ? unclipped_error_sum / static_cast<double>(unclipped_px) : 0.0;
   m.clipped_fraction = count > 0 ? static_cast<double>(m.clipped_px) / static_cast<double>(count) : 0.0;
   m.lit_px = lit.size();
   for (std::size_t b = 0; b < m.stops.size(); ++b) {

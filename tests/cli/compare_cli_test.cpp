@@ -1,0 +1,168 @@
+// `xenoscope compare`: input errors (one line on stderr starting "xenoscope compare: " naming the input, exit
+// status 2, nothing on stdout, no output folder), --json on a small hangar, the table of a glTF file and
+// replacing our own folder (said on stderr), refusing a foreign one unless --force.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "tests/cli/run_cli.h"
+
+namespace xs::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Base64(const std::vector<uint8_t>& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const uint32_t b0 = bytes[i];
+    const uint32_t b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0u;
+    const uint32_t b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0u;
+    const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
+    out += kAlphabet[(triple >> 18) & 63];
+    out += kAlphabet[(triple >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(triple >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kAlphabet[triple & 63] : '=';
+  }
+  return out;
+}
+
+// One quad in the z = 0 plane facing +Z (as tests/cli/render_cli_test.cpp): a scene that prepares fast.
+std::string QuadGltf() {
+  const std::vector<float> positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+  const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
+  std::vector<uint8_t> bin(positions.size() * sizeof(float) + indices.size() * sizeof(uint16_t));
+  std::memcpy(bin.data(), positions.data(), positions.size() * sizeof(float));
+  std::memcpy(bin.data() + positions.size() * sizeof(float), indices.data(),
+              indices.size() * sizeof(uint16_t));
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],
+"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[0.8,0.5,0.2,1.0]}}],
+"buffers":[{"byteLength":)" +
+         std::to_string(bin.size()) + R"(,"uri":"data:application/octet-stream;base64,)" + Base64(bin) +
+         R"("}],
+"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
+{"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]})";
+}
+
+class CompareCli : public testing::Test {
+ protected:
+  void SetUp() override {
+    char dir_template[] = "/tmp/xs_compare_cli_XXXXXX";
+    dir_ = mkdtemp(dir_template);
+    std::ofstream(Path("quad.gltf"), std::ios::binary) << QuadGltf();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
+  std::vector<std::string> Files(const std::string& folder = "") const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(folder.empty() ? dir_ : Path(folder)))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  // A small, quick run into `folder` with fp32 and 8bit, of the hangar or (quicker to prepare) the quad file.
+  std::string Small(const std::string& folder, const std::string& scene = "hangar") const {
+    return "compare " + scene + " --out " + Path(folder) +
+           " --schemes 8bit --width 64 --height 36 --threads 2";
+  }
+  std::string QuadPath() const { return Path("quad.gltf"); }
+  std::string dir_;
+};
+
+bool OneLine(const std::string& text) {
+  return !text.empty() && text.back() == '\n' && text.find('\n') == text.size() - 1;
+}
+
+void ExpectInputError(const CliResult& r, const std::string& part) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(OneLine(r.err)) << r.err;
+  EXPECT_EQ(r.err.rfind("xenoscope compare: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+const std::vector<std::string> kSmallFiles = {".xenoscope-compare", "8bit.exr",    "8bit.png",
+                                              "8bit_error.png",     "fp32.exr",    "fp32.png",
+                                              "fp32_error.png",     "summary.csv", "summary.json"};
+
+TEST_F(CompareCli, InputErrorsAreOneLineExitTwoAndCreateNoFolder) {
+  const std::string out = " --out " + Path("out");
+  ExpectInputError(RunCli("compare hangar --schemes 7e3,bogus" + out), "unknown scheme 'bogus'");
+  ExpectInputError(RunCli("compare hangar --schemes 7e3,7e3" + out), "'7e3' twice");
+  ExpectInputError(RunCli("compare nosuchscene" + out), "unknown scene 'nosuchscene'");
+  ExpectInputError(RunCli("compare " + Path("missing.gltf") + out), "cannot load '" + Path("missing.gltf"));
+  ExpectInputError(RunCli("compare hangar --exposure bright" + out), "--exposure 'bright'");
+  ExpectInputError(RunCli("compare hangar --exposure inf" + out), "--exposure 'inf'");
+  ExpectInputError(RunCli("compare hangar --msaa 3" + out), "--msaa");
+  ExpectInputError(RunCli("compare hangar --out " + Path("no/such/out")), "no folder");
+  EXPECT_EQ(Files(), std::vector<std::string>{"quad.gltf"});
+  for (const char* args : {" --width 0", " --height 9000", " --threads -2", " --float-blend maybe"}) {
+    const CliResult r = RunCli("compare hangar" + out + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_TRUE(OneLine(r.err)) << args << ": " << r.err;
+  }
+  EXPECT_EQ(Files(), std::vector<std::string>{"quad.gltf"});
+}
+
+TEST_F(CompareCli, JsonOnTheHangar) {
+  const CliResult json = RunCli(Small("out") + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_TRUE(json.err.empty()) << json.err;  // piped: no progress
+  const nlohmann::json summary = nlohmann::json::parse(json.out);
+  EXPECT_EQ(summary["scene"], "hangar");
+  EXPECT_EQ(summary["width"], 64);
+  EXPECT_EQ(summary["exposure"], "auto");
+  ASSERT_EQ(summary["schemes"].size(), 2u);
+  EXPECT_EQ(summary["schemes"][0]["name"], "fp32");
+  EXPECT_EQ(summary["schemes"][1]["name"], "8bit");
+  EXPECT_EQ(summary["schemes"][0]["mean_relative_error"].get<double>(), 0.0);
+  EXPECT_EQ(Files("out"), kSmallFiles);
+  EXPECT_EQ(json.out, ReadWhole(Path("out/summary.json")));  // stdout of --json is summary.json
+}
+
+TEST_F(CompareCli, TableThenReplaceOurFolder) {
+  const CliResult first = RunCli(Small("out", QuadPath()));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_TRUE(first.err.empty()) << first.err;
+  EXPECT_NE(first.out.find("mean rel err | max rel err | dark levels | bright levels | clipped % | blending"),
+            std::string::npos)
+      << first.out;
+  EXPECT_NE(first.out.find("\nfp32 "), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("\n8bit "), std::string::npos) << first.out;
+
+  std::ofstream(Path("out/stale.txt")) << "old";
+  const CliResult again = RunCli(Small("out", QuadPath()) + " --exposure -2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(OneLine(again.err)) << again.err;
+  EXPECT_NE(again.err.find("replaced the earlier results in '" + Path("out") + "'"), std::string::npos)
+      << again.err;
+  EXPECT_NE(again.out.find("-2.000 stops (fixed)"), std::string::npos) << again.out;
+  EXPECT_EQ(Files("out"), kSmallFiles);  // stale.txt went with the old folder
+  EXPECT_EQ(Files(), (std::vector<std::string>{"out", "quad.gltf"}));
+}
+
+TEST_F(CompareCli, AForeignFolderNeedsForce) {
+  fs::create_directory(Path("mine"));
+  std::ofstream(Path("mine/notes.txt")) << "keep";
+  ExpectInputError(RunCli(Small("mine", QuadPath())), "not made by xenoscope compare");
+  EXPECT_EQ(Files("mine"), std::vector<std::string>{"notes.txt"});
+  const CliResult forced = RunCli(Small("mine", QuadPath()) + " --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(forced.err.find("--force"), std::string::npos) << forced.err;
+  EXPECT_EQ(Files("mine"), kSmallFiles);
+  EXPECT_EQ(Files(), (std::vector<std::string>{"mine", "quad.gltf"}));
+}
+
+}  // namespace
+}  // namespace xs::test
