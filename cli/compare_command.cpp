@@ -53,11 +53,16 @@ void PrintError(const std::string& message) {
   std::fprintf(stderr, "xenoscope compare: %s\n", message.c_str());
 }
 
-std::string SchemeNameList() {
+std::string AllSchemeNames() {
   std::string list;
-  for (const HdrScheme& scheme : AllHdrSchemes()) list += (list.empty() ? "" : ", ") + scheme.Name();
-  return list + ", dual";
+  for (const HdrScheme& scheme : AllHdrSchemes()) {
+    if (!list.empty()) list.append(", ");
+    list.append(scheme.Name());
+  }
+  return list;
 }
+
+std::string SchemeNameList() { return AllSchemeNames() + ", dual"; }
 
 Expected<std::vector<HdrScheme>> ParseSchemes(const std::string& text) {
   std::vector<HdrScheme> schemes;
@@ -148,6 +153,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(report.error().message);
     return failure == compare::CompareFailure::kOutput ? kExitWriteFailed : kExitBadInput;
   }
+  for (const std::string& warning : report->warnings) PrintError("warning: " + warning);
   if (report->replaced_foreign) {
     PrintError("replaced '" + options.out + "' (not made by xenoscope compare; --force)");
   } else if (report->replaced_previous) {
@@ -173,7 +179,8 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
                   "output folder, replaced whole (only if made by xenoscope compare, unless --force)")
       ->capture_default_str();
   cmd->add_option("--schemes", options->schemes,
-                  "comma-separated schemes (default all: " + SchemeNameList() + "); fp32 is always rendered");
+                  "comma-separated schemes (default: all of " + AllSchemeNames() +
+                      "; 'dual' = dual8+8); fp32, the reference, is always rendered");
   cmd->add_option("--width", options->width, "frame width in pixels")
       ->check(CLI::Range(1u, kEdramMaxSurfaceWidthPx))
       ->capture_default_str();

@@ -236,6 +236,7 @@ std::string ReportJson(const CompareReport& report) {
         {"dark_band_percentiles", {1, 10}},
         {"bright_band_percentiles", {90, 99}},
         {"levels", "distinct RGB triples (binary32) in the band"}}},
+      {"warnings", report.warnings},
       {"prepare_seconds", report.prepare_seconds},
       {"total_seconds", report.total_seconds},
       {"schemes", schemes},
@@ -433,6 +434,7 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   report.exposure_automatic = !options.exposure_stops.has_value();
   report.float_blend = options.float_blend;
   report.prepare_seconds = frame::PrepareSeconds(*prepared);
+  report.warnings = frame::PrepareWarnings(*prepared);
   report.output_folder = options.output_folder;
 
   ImageRgba32f reference;

@@ -75,6 +75,7 @@ struct CompareReport {
   bool replaced_previous = false;     // the destination held an earlier result (ours, or foreign with force)
   bool replaced_foreign = false;      // ... and it was not ours (force)
   std::vector<SchemeReport> schemes;  // fp32 first, then the requested order
+  std::vector<std::string> warnings;  // PrepareScene's (material mapping), one line each
 };
 
 // Why RunCompare failed: bad input (options, scene, a destination that is not ours) or writing the output.
