@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <span>
+#include <utility>
 
 #include "core/atomic_file.h"
 #include "core/image_io.h"
@@ -86,7 +87,9 @@ Expected<fs::path> MakeTemporaryFolder(const fs::path& folder) {
     name.append(std::to_string(counter.fetch_add(1, std::memory_order_relaxed)));
     const fs::path temp = parent / name;
     if (::mkdir(temp.c_str(), 0777) == 0) return temp;
-    if (errno != EEXIST) return MakeError("cannot write '" + temp.string() + "': " + std::strerror(errno));
+    if (errno != EEXIST)
+      return MakeError("cannot write '" + folder.string() + "': creating '" + temp.string() +
+                       "': " + std::strerror(errno));
   }
   return MakeError("cannot write a temporary folder beside '" + folder.string() + "'");
 }
@@ -129,6 +132,22 @@ Status SwapIn(const fs::path& temp, const fs::path& folder, bool replace) {
   RemoveQuietly(old);
   return OkStatus();
 }
+
+// Removes the temporary folder on every way out (errors, exceptions) unless released after the swap.
+class TemporaryFolderGuard {
+ public:
+  explicit TemporaryFolderGuard(fs::path path) : path_(std::move(path)) {}
+  ~TemporaryFolderGuard() {
+    if (!released_) RemoveQuietly(path_);
+  }
+  TemporaryFolderGuard(const TemporaryFolderGuard&) = delete;
+  TemporaryFolderGuard& operator=(const TemporaryFolderGuard&) = delete;
+  void Release() { released_ = true; }
+
+ private:
+  fs::path path_;
+  bool released_ = false;
+};
 
 Status WriteText(const fs::path& path, const std::string& text) {
   return WriteFileAtomically(
@@ -396,6 +415,17 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     if (options.progress) progress.Stage(text);
   };
 
+  // The temporary folder first: a destination we cannot write fails before the expensive work.
+  Expected<fs::path> temp = MakeTemporaryFolder(folder);
+  if (!temp) {
+    progress.Done();
+    return fail(CompareFailure::kOutput, temp.error().message);
+  }
+  TemporaryFolderGuard temp_guard(*temp);
+  const auto fail_and_clean = [&](CompareFailure kind, std::string message) {
+    progress.Done();
+    return fail(kind, std::move(message));  // temp_guard removes the folder
+  };
   std::shared_ptr<const frame::PreparedScene> prepared = options.prepared;
   if (!prepared) {
     stage("preparing " + scene.source);
@@ -403,23 +433,10 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     prepare_options.threads = options.threads;
     prepare_options.progress = false;
     Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(scene, prepare_options);
-    if (!made) {
-      progress.Done();
-      return fail(CompareFailure::kInput, scene.source + ": " + made.error().message);
-    }
+    if (!made) return fail_and_clean(CompareFailure::kInput, scene.source + ": " + made.error().message);
     prepared = *made;
   }
 
-  Expected<fs::path> temp = MakeTemporaryFolder(folder);
-  if (!temp) {
-    progress.Done();
-    return fail(CompareFailure::kOutput, temp.error().message);
-  }
-  const auto fail_and_clean = [&](CompareFailure kind, std::string message) {
-    progress.Done();
-    RemoveQuietly(*temp);
-    return fail(kind, std::move(message));
-  };
   {
     const std::string marker = "xenoscope compare output folder: replaced whole by the next run\n";
     const Status written = WriteText(*temp / kMarkerFileName, marker);
@@ -498,6 +515,7 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   report.replaced_foreign = *now == Destination::kForeign;
   const Status swapped = SwapIn(*temp, folder, report.replaced_previous);
   if (!swapped) return fail_and_clean(CompareFailure::kOutput, swapped.error().message);
+  temp_guard.Release();  // SwapIn moved it into place (and removed what it replaced)
   progress.Done();
   return report;
 }

@@ -164,5 +164,16 @@ TEST_F(CompareCli, AForeignFolderNeedsForce) {
   EXPECT_EQ(Files(), (std::vector<std::string>{"mine", "quad.gltf"}));
 }
 
+// A folder that cannot be created (the parent exists but refuses new entries, even to root): exit status 1.
+TEST_F(CompareCli, AWriteFailureIsExitOne) {
+  if (!fs::is_directory("/proc/self")) GTEST_SKIP() << "no /proc";
+  const CliResult r =
+      RunCli("compare " + QuadPath() + " --schemes 8bit --width 16 --height 16 --out /proc/xs-compare-out");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(OneLine(r.err)) << r.err;
+  EXPECT_EQ(r.err.rfind("xenoscope compare: cannot write '/proc/xs-compare-out': ", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
 }  // namespace
 }  // namespace xs::test
