@@ -1,9 +1,17 @@
-// `xenoscope render`: a glTF scene drawn unlit (scenes/unlit_draw.h) into one colour render target and a
-// D24S8 depth target, then written as an image and/or the raw packed render-target words. Parsing and
-// printing only.
-//   xenoscope render SCENE.gltf|.glb [--width 1152] [--height 640] [--format FMT] [--msaa 1|2|4]
-//                    [--threads N] [--out FILE.png|.exr] [--raw FILE] [--reference] [--float-blend
-//                    refuse|host]
+// `xenoscope render`: a scene (a glTF file or a built-in name, scenes/builtin_scenes.h) rendered either as
+// the full Halo 3 frame under an HDR scheme (frame/frame.h; the default, scheme 7e3) or, with --format, drawn
+// unlit (scenes/unlit_draw.h) into one colour render target of that format and a D24S8 depth target — the
+// format-level form of the rasterizer issue. Parsing and printing only.
+//   xenoscope render SCENE [--scheme S] [--exposure STOPS|auto] [--width 1152] [--height 640] [--msaa 1|2|4]
+//                    [--threads N] [--out FILE.png] [--hdr-out FILE.exr] [--raw FILE] [--stats]
+//                    [--float-blend emulate|refuse] [--display pwl|srgb] [--no-bloom]
+//   xenoscope render SCENE --format FMT [--width ...] [--msaa ...] [--threads N] [--out FILE.png|.exr]
+//                    [--raw FILE] [--reference] [--float-blend refuse|host]
+// Frame form: --out is the tone-mapped display PNG, --hdr-out the reconstructed scene-referred radiance
+//   (cd/m^2, 32-bit float EXR), --raw the scheme's packed colour targets one after the other (target 0
+//   first), each as below; --stats prints the passes with their times, draws, EDRAM tiles and
+//   predicated-tiling passes.
+// Unlit form:
 // --out: every sample decoded with DecodePixel, the samples of a pixel averaged in binary32 (summed in
 //   sample order, times 1/samples: a display average, not the hardware resolve); .png stores the decoded
 //   linear value x 255, clamped to [0, 255] and rounded (not tone-mapped, no sRGB curve: values above 1
@@ -18,6 +26,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -28,9 +37,12 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/scene_source.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/parse_number.h"
 #include "core/terminal_progress.h"
+#include "frame/frame.h"
 #include "raster/renderer.h"
 #include "raster/surface_image.h"
 #include "scenes/gltf_loader.h"
@@ -49,13 +61,20 @@ struct RenderOptions {
   std::string scene;
   uint32_t width = 1152;
   uint32_t height = 640;
-  std::string format = "8_8_8_8";
+  std::string format;  // set: the unlit form
+  std::string scheme;  // the frame form's HDR scheme (default 7e3)
+  std::string exposure = "auto";
+  std::string hdr_out;
+  bool stats = false;
+  bool no_bloom = false;
+  std::string display = "pwl";
+  uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   uint32_t msaa = 1;
   int threads = -1;  // -1: hardware concurrency
   std::string out;
   std::string raw;
   bool reference = false;
-  std::string float_blend = "refuse";
+  std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | refuse
 };
 
 void PrintError(const std::string& message) {
@@ -83,7 +102,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-int RunRender(const RenderOptions& options) {
+int RunUnlitRender(const RenderOptions& options) {
   const std::optional<ColorFormat> format = ParseColorFormat(options.format);
   if (!format) {
     PrintError("unknown colour format '" + options.format + "' (accepted: " + ColorFormatNameList() + ")");
@@ -116,7 +135,7 @@ int RunRender(const RenderOptions& options) {
   TerminalProgress progress("xenoscope render");
   const auto start = std::chrono::steady_clock::now();
   progress.Stage("loading " + options.scene);
-  Expected<Scene> scene = LoadGltf(options.scene);
+  Expected<Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
     progress.Done();
     PrintError(scene.error().message);
@@ -140,6 +159,10 @@ int RunRender(const RenderOptions& options) {
                                  ? options.threads
                                  : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   renderer_options.reference = options.reference;
+  if (!options.float_blend.empty() && options.float_blend != "host" && options.float_blend != "refuse") {
+    PrintError("--float-blend '" + options.float_blend + "': with --format, refuse or host");
+    return kExitBadInput;
+  }
   renderer_options.float_blend =
       options.float_blend == "host" ? raster::FloatBlendPolicy::kHost : raster::FloatBlendPolicy::kRefuse;
   raster::Renderer renderer(renderer_options);
@@ -191,37 +214,221 @@ int RunRender(const RenderOptions& options) {
   return 0;
 }
 
+// The frame form: the full Halo 3 frame under an HDR scheme.
+int RunFrameRender(const RenderOptions& options) {
+  const std::optional<HdrScheme> scheme = ParseHdrScheme(options.scheme.empty() ? "7e3" : options.scheme);
+  if (!scheme) {
+    PrintError("unknown HDR scheme '" + options.scheme +
+               "' (accepted: fp32, 16f, 7e3, 10bit, 8bit, 16bit, dual8+8 (= dual), dual8+10)");
+    return kExitBadInput;
+  }
+  const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
+  if (!msaa) {
+    PrintError("--msaa must be 1, 2 or 4");
+    return kExitBadInput;
+  }
+  std::optional<float> exposure_stops;
+  if (options.exposure != "auto") {
+    const Expected<float> value = ParseFloatInput(options.exposure);
+    if (!value || !std::isfinite(*value) || *value < -64.0f || *value > 64.0f) {
+      PrintError("--exposure '" + options.exposure + "': a number of stops in [-64, 64], or auto");
+      return kExitBadInput;
+    }
+    exposure_stops = *value;
+  }
+  if (!options.float_blend.empty() && options.float_blend != "emulate" && options.float_blend != "refuse") {
+    PrintError("--float-blend '" + options.float_blend + "': with --scheme, emulate or refuse");
+    return kExitBadInput;
+  }
+  if (options.reference) {
+    PrintError("--reference applies to the unlit form (--format) only");
+    return kExitBadInput;
+  }
+  if (!options.out.empty() && LowerExtension(options.out) != ".png") {
+    PrintError("--out '" + options.out + "': the display image is a .png (use --hdr-out for .exr)");
+    return kExitBadInput;
+  }
+  if (!options.hdr_out.empty() && LowerExtension(options.hdr_out) != ".exr") {
+    PrintError("--hdr-out '" + options.hdr_out + "': must be an .exr");
+    return kExitBadInput;
+  }
+  const std::vector<const std::string*> outputs = {&options.out, &options.hdr_out, &options.raw};
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    if (outputs[i]->empty()) continue;
+    for (size_t j = i + 1; j < outputs.size(); ++j)
+      if (*outputs[i] == *outputs[j]) {
+        PrintError("two outputs name the same file '" + *outputs[i] + "'");
+        return kExitBadInput;
+      }
+    if (const std::optional<std::string> missing = MissingFolder(*outputs[i])) {
+      PrintError(*missing);
+      return kExitBadInput;
+    }
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  TerminalProgress progress("xenoscope render");
+  progress.Stage("loading " + options.scene);
+  Expected<Scene> scene = LoadSceneArgument(options.scene);
+  progress.Done();
+  if (!scene) {
+    PrintError(scene.error().message);
+    return kExitBadInput;
+  }
+  for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
+  const int threads = options.threads >= 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool terminal = isatty(STDERR_FILENO) == 1;
+  frame::PrepareOptions prepare_options;
+  prepare_options.progress = terminal;
+  prepare_options.prt_strata = options.prt_strata;
+  Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
+      frame::PrepareScene(*scene, prepare_options);
+  if (!prepared) {
+    PrintError(prepared.error().message);
+    return kExitBadInput;
+  }
+  for (const std::string& warning : frame::PrepareWarnings(**prepared)) PrintError("warning: " + warning);
+  frame::FrameOptions frame_options;
+  frame_options.scheme = *scheme;
+  frame_options.width_px = options.width;
+  frame_options.height_px = options.height;
+  frame_options.msaa = *msaa;
+  frame_options.threads = threads;
+  frame_options.exposure_stops = exposure_stops;
+  frame_options.bloom = !options.no_bloom;
+  frame_options.display =
+      options.display == "srgb" ? shaders::DisplayTransfer::kSrgb : shaders::DisplayTransfer::kPwlGamma;
+  frame_options.float_blend =
+      options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
+  frame_options.progress = terminal;
+  Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
+  if (!result) {
+    PrintError(options.scene + ": " + result.error().message);
+    return kExitBadInput;
+  }
+
+  std::vector<std::string> written;
+  const auto fail_write = [&](const std::string& message) {
+    progress.Done();
+    for (const std::string& path : written) std::remove(path.c_str());
+    PrintError(message);
+    return kExitWriteFailed;
+  };
+  if (!options.raw.empty()) {
+    progress.Stage("writing " + options.raw);
+    std::vector<uint8_t> bytes;
+    for (const raster::SurfaceImage& target : result->targets) {
+      const std::vector<uint8_t> b = raster::SurfaceBytesLittleEndian(target);
+      bytes.insert(bytes.end(), b.begin(), b.end());
+    }
+    const Status status = WriteFileAtomically(options.raw, bytes);
+    if (!status) return fail_write(status.error().message);
+    written.push_back(options.raw);
+  }
+  if (!options.hdr_out.empty()) {
+    progress.Stage("writing " + options.hdr_out);
+    const Status status = WriteImageExr(options.hdr_out, result->radiance, ExrPixelType::kFloat);
+    if (!status) return fail_write(status.error().message);
+    written.push_back(options.hdr_out);
+  }
+  if (!options.out.empty()) {
+    progress.Stage("writing " + options.out);
+    const Status status = WriteImagePng8(options.out, result->display);
+    if (!status) return fail_write(status.error().message);
+    written.push_back(options.out);
+  }
+  progress.Done();
+
+  const frame::FrameStats& stats = result->stats;
+  std::string targets;
+  for (const std::string& name : result->target_names) targets += (targets.empty() ? "" : " + ") + name;
+  std::printf(
+      "%s: %ux%u scheme %s (%s), %s MSAA, exposure %+.3f stops%s, %u bytes/pixel, %u EDRAM tiles, %u "
+      "predicated-tiling pass%s, blending %s (%llu blended draws), %d threads; prepare %.3f s, frame %.3f s, "
+      "total %.3f s\n",
+      options.scene.c_str(), options.width, options.height, scheme->Name().c_str(), targets.c_str(),
+      std::string(MsaaName(*msaa)).c_str(), stats.exposure_stops, exposure_stops ? "" : " (auto)",
+      stats.bytes_per_pixel, stats.edram_tiles, stats.predicated_passes,
+      stats.predicated_passes == 1 ? "" : "es", frame::BlendOutcomeName(stats.blending),
+      static_cast<unsigned long long>(stats.blended_draws), threads, frame::PrepareSeconds(**prepared),
+      stats.total_seconds, Seconds(start));
+  if (options.stats) {
+    std::printf("  %-28s %10s %8s %10s %7s %7s\n", "pass", "ms", "draws", "triangles", "tiles", "bands");
+    std::printf("  %-28s %10.2f\n", "prepare", frame::PrepareSeconds(**prepared) * 1e3);
+    for (const frame::PassStats& p : stats.passes)
+      std::printf("  %-28s %10.2f %8llu %10llu %7u %7u\n", p.name.c_str(), p.seconds * 1e3,
+                  static_cast<unsigned long long>(p.draws), static_cast<unsigned long long>(p.triangles),
+                  p.edram_tiles, p.predicated_passes);
+  }
+  return 0;
+}
+
+int RunRender(const RenderOptions& options) {
+  if (!options.format.empty() && !options.scheme.empty()) {
+    PrintError("--format (unlit, one target) and --scheme (the full frame) exclude each other");
+    return kExitBadInput;
+  }
+  if (!options.format.empty()) {
+    if (!options.hdr_out.empty() || options.stats || options.no_bloom || options.exposure != "auto") {
+      PrintError("--hdr-out, --stats, --no-bloom and --exposure belong to the frame form (--scheme)");
+      return kExitBadInput;
+    }
+    return RunUnlitRender(options);
+  }
+  return RunFrameRender(options);
+}
+
 }  // namespace
 
 void AddRenderCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render",
-      "Draw a glTF scene unlit (base colour x COLOR_0 x texture) into a render target and write it");
-  cmd->add_option("scene", options->scene, "glTF 2.0 file (.gltf or .glb)")->required();
+      "Render a scene: the full Halo 3 frame under an HDR scheme (default), or --format FMT: drawn unlit "
+      "into one render target of that format");
+  cmd->add_option("scene", options->scene,
+                  "a built-in scene (xenoscope scenes) or a glTF 2.0 file (.gltf, .glb)")
+      ->required();
+  cmd->add_option("--scheme", options->scheme,
+                  "HDR scheme of the frame: fp32, 16f, 7e3 (default), 10bit, 8bit, 16bit, dual8+8, dual8+10");
+  cmd->add_option("--exposure", options->exposure, "exposure in stops, or auto (metered)")
+      ->capture_default_str();
+  cmd->add_option("--hdr-out", options->hdr_out, "frame: the reconstructed scene-referred radiance (.exr)");
+  cmd->add_flag("--stats", options->stats, "frame: timings per pass, draws, EDRAM tiles");
+  cmd->add_flag("--no-bloom", options->no_bloom, "frame: no bloom");
+  cmd->add_option("--prt-strata", options->prt_strata,
+                  "frame: PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
+      ->check(CLI::Range(0u, 64u))
+      ->capture_default_str();
+  cmd->add_option("--display", options->display, "frame: display transfer, pwl (the console's) or srgb")
+      ->check(CLI::IsMember({"pwl", "srgb"}))
+      ->capture_default_str();
   cmd->add_option("--width", options->width, "render-target width in pixels")
       ->check(CLI::Range(1u, kEdramMaxSurfaceWidthPx))
       ->capture_default_str();
   cmd->add_option("--height", options->height, "render-target height in pixels")
       ->check(CLI::Range(1u, kEdramMaxSurfaceHeightPx))
       ->capture_default_str();
-  cmd->add_option("--format", options->format, "colour render-target format (any; e.g. 8888, 7e3, 16f)")
-      ->capture_default_str();
+  cmd->add_option("--format", options->format,
+                  "the unlit form: colour render-target format (any; e.g. 8888, 7e3, 16f)");
   cmd->add_option("--msaa", options->msaa, "samples per pixel: 1, 2 or 4")->capture_default_str();
   cmd->add_option("--threads", options->threads,
                   "worker threads (0 = synchronous; default: the hardware concurrency)")
       ->check(CLI::Range(0, 256));
   cmd->add_option(
       "--out", options->out,
-      "image: .png (decoded linear x 255, clamped, not tone-mapped) or .exr (decoded floats); MSAA "
-      "samples averaged");
+      "frame: the display .png; unlit: .png (decoded linear x 255, clamped, not tone-mapped) or .exr "
+      "(decoded floats), MSAA samples averaged");
   cmd->add_option("--raw", options->raw,
-                  "raw packed render-target words, little-endian, row-major, samples of a pixel consecutive");
+                  "raw packed render-target words, little-endian, row-major, samples of a pixel consecutive "
+                  "(frame: every target of the scheme, target 0 first)");
   cmd->add_flag("--reference", options->reference, "every fast path off (same bytes, slower)");
   cmd->add_option("--float-blend", options->float_blend,
-                  "blending into fp16/fp32 targets: refuse (hardware) or host (what-if)")
-      ->check(CLI::IsMember({"refuse", "host"}))
-      ->capture_default_str();
+                  "blending into fp16/fp32 targets; frame: emulate (default) or refuse; unlit: refuse "
+                  "(default, the hardware) or host (what-if)")
+      ->check(CLI::IsMember({"refuse", "host", "emulate"}));
   cmd->callback([options, &exit_code] { exit_code = RunRender(*options); });
 }
 

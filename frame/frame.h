@@ -66,7 +66,7 @@ enum class BlendOutcome : uint8_t {
 const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "refused"
 
 struct PrepareOptions {
-  uint32_t prt_strata = 8;        // strata x strata visibility rays per vertex (bake/prt_bake.h)
+  uint32_t prt_strata = 16;       // strata x strata visibility rays per vertex (bake/prt_bake.h)
   uint32_t sun_strata = 3;        // strata x strata rays per vertex over the sun's disk (sun_visibility.h)
   uint32_t envmap_face_px = 64;   // sky cube face size before prefiltering
   uint32_t sky_sh_face_px = 32;   // cube face size the SH probe is projected from

@@ -89,7 +89,7 @@ bool OneLine(const std::string& text) {
 }
 
 TEST_F(RenderCli, WritesPngExrAndRaw) {
-  const CliResult r = RunCli("render " + Path("quad.gltf") + " --width 64 --height 48 --out " +
+  const CliResult r = RunCli("render " + Path("quad.gltf") + " --format 8888 --width 64 --height 48 --out " +
                              Path("a.png") + " --raw " + Path("a.raw") + " --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // piped: no progress
@@ -113,8 +113,8 @@ TEST_F(RenderCli, WritesPngExrAndRaw) {
   for (int i = 0; i < 4; ++i) corner |= static_cast<uint32_t>(static_cast<uint8_t>(raw[i])) << (8 * i);
   EXPECT_EQ(corner, EncodePixel(ColorFormat::k_8_8_8_8, {0.0f, 0.0f, 0.0f, 1.0f}).lo);
 
-  const CliResult exr =
-      RunCli("render " + Path("quad.gltf") + " --width 32 --height 32 --msaa 4 --out " + Path("b.EXR"));
+  const CliResult exr = RunCli("render " + Path("quad.gltf") +
+                               " --format 8888 --width 32 --height 32 --msaa 4 --out " + Path("b.EXR"));
   ASSERT_EQ(exr.exit_code, 0) << exr.err;
   EXPECT_NE(exr.out.find("averaged"), std::string::npos) << exr.out;
   const std::string exr_bytes = ReadWhole(Path("b.EXR"));
@@ -168,11 +168,12 @@ TEST_F(RenderCli, InputErrorsAreOneLineExitTwoAndWriteNothing) {
   ExpectInputError(RunCli("render " + Path("bad.gltf") + outputs), "cannot load '" + Path("bad.gltf"));
   ExpectInputError(RunCli("render " + Path("quad.gltf") + " --format 9_9_9" + outputs),
                    "unknown colour format '9_9_9' (accepted: 8_8_8_8");
+  ExpectInputError(RunCli("render " + Path("quad.gltf") + " --format 8888 --out " + Path("x.jpg") +
+                          " --raw " + Path("x.raw")),
+                   "unknown image type '.jpg'");
   ExpectInputError(
-      RunCli("render " + Path("quad.gltf") + " --out " + Path("x.jpg") + " --raw " + Path("x.raw")),
-      "unknown image type '.jpg'");
-  ExpectInputError(RunCli("render " + Path("quad.gltf") + " --out " + Path("no/such/dir/x.png")),
-                   "no folder");
+      RunCli("render " + Path("quad.gltf") + " --format 8888 --out " + Path("no/such/dir/x.png")),
+      "no folder");
   ExpectInputError(RunCli("render " + Path("quad.gltf") + " --msaa 3" + outputs), "--msaa");
   // A BLEND material into an fp16 target is refused by default (the hardware cannot blend fp16).
   Write("blend.gltf", QuadGltf("[1.0, 0.0, 0.0, 0.5]", "BLEND"));
