@@ -278,7 +278,15 @@ Expected<ParsedGltf> ParseGltfFile(const std::string& path) {
     return MakeError(reason.empty() ? "tinygltf failed without a message" : "tinygltf: " + reason);
   }
 
-  for (const std::string& line : Lines(warn)) parsed.warnings.push_back("tinygltf: " + line);
+  // tinygltf reports a missing external image with two lines of its own; the loader's one line per image
+  // that was not decoded says it already (and a missing buffer is an error, never a warning).
+  for (const std::string& line : Lines(warn)) {
+    if (line.rfind("File not found : ", 0) == 0 ||
+        line.rfind("Failed to load external 'uri' for image[", 0) == 0) {
+      continue;
+    }
+    parsed.warnings.push_back("tinygltf: " + line);
+  }
 
   // Images stored in bufferViews, now that the views can be checked.
   for (std::size_t i = 0; i < model.images.size(); ++i) {

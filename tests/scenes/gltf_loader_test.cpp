@@ -189,6 +189,23 @@ void ExpectVec3Near(const glm::vec3& actual, const glm::vec3& expected, float to
   EXPECT_NEAR(actual.z, expected.z, tolerance);
 }
 
+std::vector<uint8_t> ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int CountPrefixed(const std::vector<std::string>& lines, const std::string& prefix) {
+  int n = 0;
+  for (const std::string& line : lines) n += line.rfind(prefix, 0) == 0 ? 1 : 0;
+  return n;
+}
+
+std::string AllWarnings(const Scene& scene) {
+  std::string out;
+  for (const std::string& w : scene.warnings) out += w + " | ";
+  return out;
+}
+
 // ---- Well-formed files ------------------------------------------------------------------------------------
 
 TEST_F(GltfLoaderTest, TriangleWithDataUri) {
@@ -467,9 +484,9 @@ TEST_F(GltfLoaderTest, MissingImageIsAWarningAndNoTexture) {
   EXPECT_FALSE(scene.materials[0].base_color_texture.present());
   ASSERT_EQ(scene.images.size(), 1u);
   EXPECT_EQ(scene.images[0].pixels.width, 0);
-  bool warned = false;
-  for (const std::string& w : scene.warnings) warned |= w.find("image 0 ('absent.png') not decoded") == 0;
-  EXPECT_TRUE(warned);
+  ASSERT_EQ(scene.warnings.size(), 1u) << AllWarnings(scene);  // not also tinygltf's two lines
+  EXPECT_EQ(scene.warnings[0],
+            "image 0 ('absent.png') not decoded (not found or unreadable); textures using it are ignored");
 }
 
 TEST_F(GltfLoaderTest, GlbWithEmbeddedPng) {
@@ -826,23 +843,6 @@ TEST_F(GltfLoaderTest, IntegerAttributesMustBeNormalized) {
 }
 
 // ---- Audit: every feature a common exporter writes, and the remaining malformed cases ---------------------
-
-std::vector<uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-int CountPrefixed(const std::vector<std::string>& lines, const std::string& prefix) {
-  int n = 0;
-  for (const std::string& line : lines) n += line.rfind(prefix, 0) == 0 ? 1 : 0;
-  return n;
-}
-
-std::string AllWarnings(const Scene& scene) {
-  std::string out;
-  for (const std::string& w : scene.warnings) out += w + " | ";
-  return out;
-}
 
 TEST_F(GltfLoaderTest, AllFiveTextureSlotsWithSamplersTexcoordsAndTransforms) {
   const ImageRgba8 red{1, 1, {255, 0, 0, 255}};
