@@ -406,7 +406,9 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     if (scheme.kind != HdrSchemeKind::kFp32) schemes.push_back(scheme);
   }
 
-  const fs::path folder(options.output_folder);
+  fs::path folder(options.output_folder);
+  while (!folder.has_filename() && folder.has_relative_path())
+    folder = folder.parent_path();  // "out/" = "out"
   Expected<Destination> destination = CheckDestination(folder, options.force);
   if (!destination) return fail(CompareFailure::kInput, destination.error().message);
 

@@ -217,6 +217,16 @@ TEST_F(CompareRun, OurFolderIsReplacedWhole) {
   EXPECT_EQ(Names(dir_), std::vector<std::string>{"out"});
 }
 
+TEST_F(CompareRun, ATrailingSlashNamesTheSameFolder) {
+  CompareOptions options = Options("out", {"8bit"});
+  options.output_folder += "/";
+  ASSERT_TRUE(RunCompare(Hangar(), options));
+  EXPECT_EQ(Names(dir_ / "out"), ExpectedFiles({"fp32", "8bit"}));
+  EXPECT_EQ(Names(dir_), std::vector<std::string>{"out"});
+  options.output_folder = (dir_ / ".").string();
+  EXPECT_FALSE(RunCompare(Hangar(), options));
+}
+
 TEST_F(CompareRun, AForeignFolderIsRefusedUnlessForced) {
   fs::create_directory(dir_ / "mine");
   std::ofstream(dir_ / "mine" / "notes.txt") << "keep";
