@@ -65,7 +65,32 @@ struct MeshPrepared {
   std::vector<float> prt_ratio, specular_occlusion, sun_visibility;
   MappedMaterial material;
   glm::vec3 bounds_center{0.0f};
+  float bounds_radius = 0.0f;  // of the box's bounding sphere
 };
+
+// The screen rectangle a sphere can touch: the 8 corners of its bounding cube projected; the whole target
+// when a corner lies at or behind the camera plane (w <= 0). Conservative, so a scissor by it drops no pixel
+// the light lights.
+raster::Scissor SphereScissor(const glm::mat4& clip, const glm::vec3& centre, float radius, uint32_t width_px,
+                              uint32_t height_px) {
+  raster::Scissor scissor;
+  double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p = centre + radius * glm::vec3(corner & 1 ? 1.0f : -1.0f, corner & 2 ? 1.0f : -1.0f,
+                                                    corner & 4 ? 1.0f : -1.0f);
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    if (!(c.w > 1e-6f)) return scissor;  // disabled: the whole target
+    const double x = (static_cast<double>(c.x) / c.w * 0.5 + 0.5) * width_px;
+    const double y = (0.5 - static_cast<double>(c.y) / c.w * 0.5) * height_px;
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  scissor.enable = true;
+  scissor.x0 = static_cast<int32_t>(std::clamp(std::floor(x0) - 1.0, 0.0, static_cast<double>(width_px)));
+  scissor.y0 = static_cast<int32_t>(std::clamp(std::floor(y0) - 1.0, 0.0, static_cast<double>(height_px)));
+  scissor.x1 = static_cast<int32_t>(std::clamp(std::ceil(x1) + 1.0, 0.0, static_cast<double>(width_px)));
+  scissor.y1 = static_cast<int32_t>(std::clamp(std::ceil(y1) + 1.0, 0.0, static_cast<double>(height_px)));
+  return scissor;
+}
 
 shaders::PunctualLight ToPunctual(const SceneLight& light) {
   shaders::PunctualLight p;
@@ -198,6 +223,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
       hi = glm::max(hi, p);
     }
     prepared->meshes[m].bounds_center = mesh.positions.empty() ? glm::vec3(0.0f) : (lo + hi) * 0.5f;
+    prepared->meshes[m].bounds_radius = mesh.positions.empty() ? 0.0f : glm::length(hi - lo) * 0.5f;
   }
   std::vector<bake::PrtMeshView> views;
   std::vector<size_t> occluder_of;  // scene mesh -> index in views, or SIZE_MAX
@@ -274,6 +300,7 @@ struct LitSettings {
   float exposure = 1.0f;
   FloatBlend float_blend = FloatBlend::kEmulate;
   XenosUnknowns unknowns;
+  bool light_culling = true;
 };
 
 std::vector<ColorFormat> SchemeTargetFormats(const HdrScheme& scheme) {
@@ -508,33 +535,47 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
   }
   const Clock::time_point static_end = Clock::now();
 
-  // Dynamic lights: additive, depth EQUAL.
+  // Dynamic lights: additive, depth EQUAL. A light with a range (KHR_lights_punctual) lights only the meshes
+  // whose bounding sphere meets its range sphere, inside the screen rectangle of that sphere (scissor); the
+  // range window makes its contribution reach 0 there, so nothing is cut off. Lights without a range light
+  // every mesh on the whole screen.
   raster::PipelineState additive;
-  for (int t = 0; t < targets; ++t) additive.blend[static_cast<size_t>(t)] = raster::AdditiveBlend();
-  if (!drop_blended) {
-    for (const shaders::PunctualLight& light : prepared.dynamic_lights) {
-      shaders::MaterialLighting lighting;
-      lighting.lights = {light};
-      for (size_t m = 0; m < scene.meshes.size(); ++m) {
-        const MeshInstance& mesh = scene.meshes[m];
-        if (IsBlended(scene, mesh) || mesh.indices.empty()) continue;
-        raster::PipelineState state = MaterialState(scene.materials[static_cast<size_t>(mesh.material)]);
-        state.blend = additive.blend;
-        state.depth_stencil.depth_test = true;
-        state.depth_stencil.depth_write = false;
-        state.depth_stencil.depth_func = raster::CompareFunc::kEqual;
-        const raster::PixelShader* s = lighting_shader(m, lighting, true, false);
-        if (Expected<bool> ok = renderer.Draw(MeshDraw(
-                mesh, MeshVertexStage(mesh, prepared.meshes[m], clip, VisibilityVarying::kOne), s, state));
-            !ok)
-          return MakeError("mesh '" + mesh.name + "': " + ok.error().message);
-        ++light_draws;
-      }
+  // Colour only: the lights add no coverage (alpha keeps the opaque pass's value; for fp32, target 1's second
+  // channel is alpha).
+  for (int t = 0; t < targets; ++t) {
+    additive.blend[static_cast<size_t>(t)] = raster::AdditiveBlend();
+    additive.blend[static_cast<size_t>(t)].write_mask = fp32 && t == 1 ? 0x1 : 0x7;
+  }
+  for (const shaders::PunctualLight& light : prepared.dynamic_lights) {
+    const bool bounded = settings.light_culling && light.range_m > 0.0f &&
+                         light.kind != shaders::PunctualLightKind::kDirectional;
+    const raster::Scissor scissor =
+        bounded ? SphereScissor(clip, light.position, light.range_m, settings.width_px, settings.height_px)
+                : raster::Scissor{};
+    if (scissor.enable && (scissor.x0 >= scissor.x1 || scissor.y0 >= scissor.y1)) continue;
+    shaders::MaterialLighting lighting;
+    lighting.lights = {light};
+    lighting.attenuation = shaders::DistanceAttenuation::kInverseSquareRangeWindow;
+    for (size_t m = 0; m < scene.meshes.size(); ++m) {
+      const MeshInstance& mesh = scene.meshes[m];
+      if (IsBlended(scene, mesh) || mesh.indices.empty()) continue;
+      if (bounded && glm::length(prepared.meshes[m].bounds_center - light.position) >=
+                         light.range_m + prepared.meshes[m].bounds_radius)
+        continue;
+      ++light_draws;
+      if (drop_blended) continue;
+      raster::PipelineState state = MaterialState(scene.materials[static_cast<size_t>(mesh.material)]);
+      state.blend = additive.blend;
+      state.scissor = scissor;
+      state.depth_stencil.depth_test = true;
+      state.depth_stencil.depth_write = false;
+      state.depth_stencil.depth_func = raster::CompareFunc::kEqual;
+      const raster::PixelShader* s = lighting_shader(m, lighting, true, false);
+      if (Expected<bool> ok = renderer.Draw(MeshDraw(
+              mesh, MeshVertexStage(mesh, prepared.meshes[m], clip, VisibilityVarying::kOne), s, state));
+          !ok)
+        return MakeError("mesh '" + mesh.name + "': " + ok.error().message);
     }
-  } else {
-    for (size_t l = 0; l < prepared.dynamic_lights.size(); ++l)
-      for (const MeshInstance& mesh : scene.meshes)
-        if (!IsBlended(scene, mesh) && !mesh.indices.empty()) ++light_draws;
   }
   const Clock::time_point lights_end = Clock::now();
 
@@ -548,6 +589,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
            glm::dot(prepared.meshes[b].bounds_center - eye, forward);
   });
   shaders::MaterialLighting full_lighting = static_lighting;
+  full_lighting.attenuation = shaders::DistanceAttenuation::kInverseSquareRangeWindow;
   full_lighting.lights.insert(full_lighting.lights.end(), prepared.dynamic_lights.begin(),
                               prepared.dynamic_lights.end());
   for (size_t m : order) {
@@ -669,6 +711,7 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
   settings.threads = options.threads;
   settings.float_blend = options.float_blend;
   settings.unknowns = options.unknowns;
+  settings.light_culling = options.light_culling;
 
   float exposure_stops = 0.0f;
   if (options.exposure_stops) {

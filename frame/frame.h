@@ -91,6 +91,9 @@ struct FrameOptions {
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
   FloatBlend float_blend = FloatBlend::kEmulate;
   XenosUnknowns unknowns{};
+  // Lights with a range draw only the meshes and the screen rectangle their range sphere can reach; false
+  // draws every light on every mesh over the whole target (the same bytes, slower: the tests' reference).
+  bool light_culling = true;
   bool progress = false;  // a progress line on stderr (the caller checks for a terminal)
 };
 

@@ -292,6 +292,38 @@ TEST(Frame, DisplayIsTheToneCurveOfTheExposedImageWithoutBloom) {
     ASSERT_GE(bloomed.display.pixels[i], frame.display.pixels[i]) << i;
 }
 
+// A light with a range is drawn on fewer meshes inside a scissor rectangle; the bytes equal drawing it on
+// every mesh over the whole target, and pixels out of its reach equal the frame without it.
+TEST(Frame, LightCullingChangesNoByte) {
+  Scene scene = TestScene(true, true);
+  scene.lights[0].range_m = 2.5f;
+  scene.lights[0].position = glm::vec3(2.5f, 0.5f, 2.0f);
+  SceneLight far = scene.lights[0];
+  far.position = glm::vec3(-30.0f, 1.0f, -30.0f);  // reaches no mesh
+  scene.lights.push_back(far);
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(scene);
+  ASSERT_TRUE(prepared);
+  for (const char* name : {"7e3", "fp32", "16f"}) {
+    FrameOptions culled = Small(*ParseHdrScheme(name));
+    FrameOptions all = culled;
+    all.light_culling = false;
+    const FrameResult a = Render(*prepared, culled), b = Render(*prepared, all);
+    for (size_t t = 0; t < a.targets.size(); ++t) EXPECT_EQ(a.targets[t].words, b.targets[t].words) << name;
+    EXPECT_LT(a.stats.blended_draws, b.stats.blended_draws) << name;
+  }
+  Scene unlit = scene;
+  unlit.lights.clear();
+  const std::shared_ptr<const PreparedScene> dark = Prepare(unlit);
+  ASSERT_TRUE(dark);
+  const FrameResult with = Render(*prepared, Small(*ParseHdrScheme("fp32")));
+  const FrameResult without = Render(*dark, Small(*ParseHdrScheme("fp32")));
+  int changed = 0;
+  for (size_t i = 0; i < with.exposed.pixels.size(); ++i)
+    changed += with.exposed.pixels[i] != without.exposed.pixels[i];
+  EXPECT_GT(changed, 0);
+  EXPECT_LT(changed, static_cast<int>(with.exposed.pixels.size()) / 2);
+}
+
 TEST(Frame, ErrorsAreValues) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
   ASSERT_TRUE(prepared);
