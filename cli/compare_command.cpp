@@ -2,18 +2,17 @@
 // fp32, written into an output folder (compare/compare_run.h has the files, the metrics and the folder
 // rules). Parsing and printing only.
 //   xenoscope compare [SCENE] [--out DIR] [--schemes a,b,...] [--width W] [--height H] [--msaa 1|2|4]
-//                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--json] [--force]
-// SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file; default: hangar.
-// stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr: one-line
-// errors "xenoscope compare: ...", scene warnings, and a note when an earlier result folder was replaced;
-// progress only when stderr is a terminal. Exit status: 0 on success, 2 for bad input (an option, the scene,
-// a scheme name, a destination that is not ours without --force, a frame the renderer refuses), 1 when
-// writing fails. On any error no output folder is created and an existing one is left as it was.
+//                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--prt-strata N]
+//                     [--json] [--force]
+// SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file (cli/scene_source.h); default:
+// hangar. stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr:
+// one-line errors "xenoscope compare: ...", scene warnings, and a note when an earlier result folder was
+// replaced; progress only when stderr is a terminal. Exit status: 0 on success, 2 for bad input (an option,
+// the scene, a scheme name, a destination that is not ours without --force, a frame the renderer refuses), 1
+// when writing fails. On any error no output folder is created and an existing one is left as it was.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,10 +20,9 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/scene_source.h"
 #include "compare/compare_run.h"
 #include "core/parse_number.h"
-#include "scenes/builtin_scenes.h"
-#include "scenes/gltf_loader.h"
 #include "xenos_formats/edram.h"
 #include "xenos_formats/hdr_scheme.h"
 
@@ -45,6 +43,7 @@ struct CompareCommandOptions {
   std::string exposure = "auto";
   int threads = -1;  // -1: hardware concurrency
   std::string float_blend = "emulate";
+  uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   bool json = false;
   bool force = false;
 };
@@ -85,25 +84,6 @@ Expected<std::vector<HdrScheme>> ParseSchemes(const std::string& text) {
   return schemes;
 }
 
-// A built-in name, else a glTF file: a name with a '/' or a .gltf/.glb extension is always a file.
-Expected<Scene> LoadCompareScene(const std::string& argument) {
-  std::string extension = std::filesystem::path(argument).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool file_like =
-      argument.find('/') != std::string::npos || extension == ".gltf" || extension == ".glb";
-  if (!file_like) {
-    if (std::optional<Scene> scene = MakeBuiltinScene(argument)) return std::move(*scene);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(argument, ec)) {
-      std::string names;
-      for (const BuiltinSceneInfo& info : BuiltinScenes()) names += (names.empty() ? "" : ", ") + info.name;
-      return MakeError("unknown scene '" + argument + "' (built-in: " + names + "; or a .gltf/.glb file)");
-    }
-  }
-  return LoadGltf(argument);
-}
-
 Expected<std::optional<float>> ParseExposure(const std::string& text) {
   if (TrimBlanks(text) == "auto") return std::optional<float>{};
   const Expected<float> stops = ParseFloatInput(text);
@@ -128,7 +108,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(exposure.error().message);
     return kExitBadInput;
   }
-  Expected<Scene> scene = LoadCompareScene(options.scene);
+  Expected<Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
     PrintError(scene.error().message);
     return kExitBadInput;
@@ -147,6 +127,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
       options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
   run.output_folder = options.out;
   run.force = options.force;
+  run.prepare.prt_strata = options.prt_strata;
   compare::CompareFailure failure = compare::CompareFailure::kInput;
   const Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
   if (!report) {
@@ -198,6 +179,10 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
          "--float-blend", options->float_blend,
          "blended draws into targets that cannot blend (16f): emulate (resolve + read back) or refuse")
       ->check(CLI::IsMember({"emulate", "refuse"}))
+      ->capture_default_str();
+  cmd->add_option("--prt-strata", options->prt_strata,
+                  "PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
+      ->check(CLI::Range(0u, 64u))
       ->capture_default_str();
   cmd->add_flag("--json", options->json, "print summary.json instead of the table");
   cmd->add_flag("--force", options->force, "replace an output folder that was not made by xenoscope compare");

@@ -74,7 +74,7 @@ class CompareCli : public testing::Test {
   // A small, quick run into `folder` with fp32 and 8bit, of the hangar or (quicker to prepare) the quad file.
   std::string Small(const std::string& folder, const std::string& scene = "hangar") const {
     return "compare " + scene + " --out " + Path(folder) +
-           " --schemes 8bit --width 64 --height 36 --threads 2";
+           " --schemes 8bit --width 64 --height 36 --threads 2 --prt-strata 2";
   }
   std::string QuadPath() const { return Path("quad.gltf"); }
   std::string dir_;
@@ -107,7 +107,8 @@ TEST_F(CompareCli, InputErrorsAreOneLineExitTwoAndCreateNoFolder) {
   ExpectInputError(RunCli("compare hangar --msaa 3" + out), "--msaa");
   ExpectInputError(RunCli("compare hangar --out " + Path("no/such/out")), "no folder");
   EXPECT_EQ(Files(), std::vector<std::string>{"quad.gltf"});
-  for (const char* args : {" --width 0", " --height 9000", " --threads -2", " --float-blend maybe"}) {
+  for (const char* args :
+       {" --width 0", " --height 9000", " --threads -2", " --float-blend maybe", " --prt-strata 65"}) {
     const CliResult r = RunCli("compare hangar" + out + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_TRUE(OneLine(r.err)) << args << ": " << r.err;
