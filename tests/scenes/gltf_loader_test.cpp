@@ -1405,5 +1405,27 @@ TEST_F(GltfLoaderTest, BlenderStyleGlbEndToEnd) {
   ExpectVec3Near(scene.lights[0].direction, {0, -1, 0});
 }
 
+// Exporters on Windows may start the JSON with a UTF-8 byte-order mark, and non-ASCII file names arrive
+// percent-encoded as UTF-8.
+TEST_F(GltfLoaderTest, Utf8ByteOrderMarkAndNonAsciiUris) {
+  const ImageRgba8 pixel{1, 1, {9, 8, 7, 255}};
+  ASSERT_TRUE(WriteImagePng8((dir_ / "textur\xE2\x82\xAC.png").string(), pixel).has_value());
+  GltfBuilder b;
+  const int position = b.Floats(kTriangle, "VEC3");
+  const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
+  const std::string more =
+      "\"images\":[{\"uri\":\"textur%E2%82%AC.png\"}],\"textures\":[{\"source\":0}],"
+      "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}]";
+  const Scene scene = Load(Write(
+      "bom.gltf", "\xEF\xBB\xBF" +
+                      b.WithDataUri(OneMesh("{\"attributes\":{\"POSITION\":" + std::to_string(position) +
+                                                ",\"TEXCOORD_0\":" + std::to_string(uv) + "},\"material\":0}",
+                                            "", more))));
+  EXPECT_TRUE(scene.warnings.empty()) << AllWarnings(scene);
+  ASSERT_EQ(scene.images.size(), 1u);
+  EXPECT_EQ(scene.images[0].pixels.pixels, pixel.pixels);
+  EXPECT_TRUE(scene.materials[0].base_color_texture.present());
+}
+
 }  // namespace
 }  // namespace xs
