@@ -12,13 +12,15 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scenes/mesh_builder.h"
+#include "shaders_cpp/sky_preetham.h"
+#include "shaders_cpp/sun_disk.h"
 
 namespace xs {
 namespace {
 
 constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
 
-// --- Deterministic noise for the procedural textures ------------------------------------------------------
+// --- Deterministic noise for the procedural textures -------------------------------------------------------
 
 uint64_t SplitMix64(uint64_t x) {
   x += 0x9E3779B97F4A7C15ull;
@@ -100,7 +102,8 @@ SceneImage ConcreteAlbedo() {
     for (int x = 0; x < kTexturePx; ++x) {
       const float mottle = PeriodicFbm(101u, 8, 5, kTexturePx, x, y);
       const float stain = PeriodicFbm(202u, 2, 2, kTexturePx, x, y);
-      float albedo = 0.34f * (1.0f + 0.7f * (mottle - 0.5f)) * (0.82f + 0.3f * stain);
+      const float grain = Hash01(305u, x, y) - 0.5f;
+      float albedo = 0.34f * (1.0f + 0.45f * (mottle - 0.5f) + 0.12f * grain) * (0.85f + 0.25f * stain);
       if (Hash01(303u, x, y) < 0.025f) albedo *= 0.55f;
       if (Hash01(304u, x, y) < 0.01f) albedo *= 1.35f;
       PutPixel(image, x, y, LinearToSrgbCode(albedo * 1.02f), LinearToSrgbCode(albedo),
@@ -183,23 +186,31 @@ SceneImage PanelNormal() {
 }
 
 // glTF metallic-roughness texture of the panels (linear: G = roughness, B = metallic, R unused = 255):
-// brushed metal of roughness about 0.2 ... 0.35 with vertical streaks, rougher (0.6) in the joints.
+// glossy paint (metallic 0, roughness about 0.2 ... 0.35 with vertical streaks) worn through to bare,
+// polished metal (metallic 1, roughness 0.15) on the bevels, the rivets and in scattered scratches.
 SceneImage PanelMetalRoughness() {
   SceneImage image = MakeImage("metal panel metallic-roughness (procedural)");
   for (int y = 0; y < kTexturePx; ++y) {
     for (int x = 0; x < kTexturePx; ++x) {
       const float blotch = PeriodicFbm(509u, 4, 4, kTexturePx, x, y);
       const float streak = PeriodicValueNoise(510u, 64, kTexturePx, x, y / 16) - 0.5f;
+      const float wear = PeriodicFbm(511u, 16, 3, kTexturePx, x, y);
       float roughness = 0.22f + 0.14f * blotch + 0.05f * streak;
-      if (PanelEdgeDistance(x, y) < 6) roughness = 0.6f;
-      PutPixel(image, x, y, 255, UnormCode(roughness), 255);
+      float metallic = 0.0f;
+      const int d = PanelEdgeDistance(x, y);
+      if ((d >= 2 && d < 6) || PanelHeight(x, y) > 0.05f || wear > 0.74f) {
+        roughness = 0.15f;
+        metallic = 1.0f;
+      } else if (d < 2) {
+        roughness = 0.6f;  // grime in the groove
+      }
+      PutPixel(image, x, y, 255, UnormCode(roughness), UnormCode(metallic));
     }
   }
   return image;
 }
 
-// --- Scene assembly
-// -----------------------------------------------------------------------------------------
+// --- Scene assembly ----------------------------------------------------------------------------------------
 
 enum Image : int { kConcreteImage, kTileImage, kPanelNormalImage, kPanelMrImage };
 
@@ -348,6 +359,45 @@ SceneLight PointLight(std::string name, glm::vec3 position, glm::vec3 color, flo
   return light;
 }
 
+// The mean linear colour of an sRGB-encoded image (IEC 61966-2-1 decode).
+glm::vec3 MeanLinearColor(const SceneImage& image) {
+  glm::dvec3 sum(0.0);
+  const std::vector<uint8_t>& px = image.pixels.pixels;
+  for (size_t i = 0; i < px.size(); i += 4) {
+    for (int c = 0; c < 3; ++c) {
+      const double e = px[i + static_cast<size_t>(c)] / 255.0;
+      sum[c] += e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+    }
+  }
+  return glm::vec3(sum / static_cast<double>(px.size() / 4));
+}
+
+// The radiance (cd/m^2) of flat Lambertian ground of linear albedo `albedo` in the open under the scene's
+// sky and sun: albedo (E_sun + E_sky) / pi, E_sun from the default sun disk (sun_disk.h) at the sun's
+// elevation, E_sky the Preetham sky's irradiance on a horizontal plane (midpoint rule, 32 x 128). Used as
+// SceneEnvironment::ground_radiance, so that the sky probe and the background below the horizon continue
+// the ground plane instead of being black.
+glm::vec3 OpenGroundRadiance(const SceneEnvironment& env, glm::vec3 albedo) {
+  const shaders::PreethamSky sky = shaders::MakePreethamSky(env.turbidity, env.sun_direction);
+  constexpr int kTheta = 32, kPhi = 128;
+  const double d_theta = 0.5 * std::numbers::pi / kTheta, d_phi = 2.0 * std::numbers::pi / kPhi;
+  glm::dvec3 e_sky(0.0);
+  for (int i = 0; i < kTheta; ++i) {
+    const double theta = (i + 0.5) * d_theta;
+    for (int j = 0; j < kPhi; ++j) {
+      const double phi = (j + 0.5) * d_phi;
+      const glm::dvec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      e_sky += shaders::PreethamSkyRgbKcdM2(sky, dir) * (std::cos(theta) * std::sin(theta) * d_theta * d_phi);
+    }
+  }
+  const double e_sun = shaders::kSunNoonLuminanceKcdM2 *
+                       shaders::SunDiskSolidAngleSr(shaders::kSunMeanAngularRadiusRad) *
+                       std::max(0.0, glm::normalize(env.sun_direction).y);
+  const glm::dvec3 e =
+      (e_sky + glm::dvec3(e_sun)) * shaders::kSceneRadiancePerKcdM2 * double{env.radiance_scale};
+  return glm::vec3(glm::dvec3(albedo) * e / std::numbers::pi);
+}
+
 void Finish(Scene& scene, SceneCamera camera) {
   scene.bounds = ComputeBounds(scene.meshes);
   scene.cameras = {camera};
@@ -356,7 +406,7 @@ void Finish(Scene& scene, SceneCamera camera) {
     scene.lights[i].node = static_cast<int>(scene.meshes.size() + i);
 }
 
-// --- hangar -----------------------------------------------------------------------------------------------
+// --- hangar ------------------------------------------------------------------------------------------------
 
 constexpr float kCellM = 0.5f;
 
@@ -435,7 +485,7 @@ Scene MakeHangar() {
   wall_m.base_color_texture = Texture(kConcreteImage);
   SceneMaterial ceiling_m = Material("concrete ceiling", glm::vec3(0.6f), 0.0f, 0.9f);
   ceiling_m.base_color_texture = Texture(kConcreteImage);
-  SceneMaterial panels_m = Material("metal wall panels", glm::vec3(0.56f, 0.57f, 0.6f), 1.0f, 1.0f);
+  SceneMaterial panels_m = Material("painted metal wall panels", glm::vec3(0.2f, 0.25f, 0.3f), 1.0f, 1.0f);
   panels_m.normal_texture = Texture(kPanelNormalImage);
   panels_m.metallic_roughness_texture = Texture(kPanelMrImage);
   SceneMaterial apron_m = Material("sunlit apron", glm::vec3(1.0f, 0.97f, 0.9f), 0.0f, 0.95f);
@@ -543,7 +593,7 @@ Scene MakeHangar() {
   }
   PushMesh(scene, std::move(columns));
 
-  AddFigure(scene, {0.0f, 0.0f, -10.0f}, 12.0f * kDegToRad, paint_mat, suit_mat, gold_mat);
+  AddFigure(scene, {0.0f, 0.0f, -2.0f}, 15.0f * kDegToRad, paint_mat, suit_mat, gold_mat);
 
   // Lights: warm and cool lamps high on the walls, a floor lamp, a small bright one 0.3 m from the right
   // wall (a hotspot of ~2 kcd/m^2 on the concrete), and a ceiling spot; each point light with a small
@@ -589,21 +639,24 @@ Scene MakeHangar() {
   PushMesh(scene, std::move(sign));
 
   // Transparents between the camera and the figure.
-  AddPane(scene, "hangar/clear pane", clear_mat, {-2.6f, 1.4f, 5.0f}, 2.4f, 2.6f, 18.0f * kDegToRad);
-  AddPane(scene, "hangar/teal pane", teal_mat, {2.8f, 1.5f, 0.0f}, 2.4f, 2.8f, -25.0f * kDegToRad);
-  AddPane(scene, "hangar/amber pane", amber_mat, {0.7f, 1.25f, -5.5f}, 1.6f, 2.3f, 0.0f);
+  AddPane(scene, "hangar/clear pane", clear_mat, {-2.4f, 1.4f, 7.0f}, 2.4f, 2.6f, 18.0f * kDegToRad);
+  AddPane(scene, "hangar/teal pane", teal_mat, {3.2f, 1.5f, 5.5f}, 2.4f, 2.8f, -25.0f * kDegToRad);
+  AddPane(scene, "hangar/amber pane", amber_mat, {0.9f, 1.25f, 2.5f}, 1.6f, 2.3f, 0.0f);
 
   scene.environment.kind = EnvironmentKind::kPreetham;
   scene.environment.turbidity = 3.0;
   scene.environment.sun_direction = SunDirection(25.0, 20.0);
   scene.environment.sun_disk = true;
   scene.environment.sun_light = true;
-  Finish(scene, LookAtCamera("hangar camera", {1.0f, 1.75f, 13.0f}, {0.0f, 2.3f, -d}, 45.0f * kDegToRad, 0.1f,
+  scene.environment.ground_radiance =
+      OpenGroundRadiance(scene.environment, MeanLinearColor(scene.images[kConcreteImage]) *
+                                                glm::vec3(apron_m.base_color_factor));
+  Finish(scene, LookAtCamera("hangar camera", {1.0f, 1.75f, 13.0f}, {0.0f, 2.3f, -d}, 40.0f * kDegToRad, 0.1f,
                              250.0f));
   return scene;
 }
 
-// --- outdoor ----------------------------------------------------------------------------------------------
+// --- outdoor -----------------------------------------------------------------------------------------------
 
 Scene MakeOutdoor() {
   Scene scene;
@@ -616,6 +669,18 @@ Scene MakeOutdoor() {
   MeshInstance ground = NewMesh(scene, "outdoor/ground", ground_mat);
   AppendRect(ground, {-30, 0, -30}, {30, 0, 30}, {0, 1, 0}, 1.0f, 2.0f);
   PushMesh(scene, std::move(ground));
+  // A wall around the yard, a little above eye height: it hides the ground plane's edge (beyond it the sky
+  // map's ground_radiance would show as a band below the horizon, flat where the plane has grazing sheen).
+  SceneMaterial yard_wall_m = Material("yard wall", glm::vec3(0.9f), 0.0f, 0.9f);
+  yard_wall_m.base_color_texture = Texture(kConcreteImage);
+  const int yard_wall_mat = AddMaterial(scene, yard_wall_m);
+  MeshInstance yard_wall = NewMesh(scene, "outdoor/yard wall", yard_wall_mat);
+  constexpr float kWallM = 2.2f;
+  AppendRect(yard_wall, {-30, 0, -30}, {30, kWallM, -30}, {0, 0, 1}, 1.0f, 2.0f);
+  AppendRect(yard_wall, {-30, 0, 30}, {30, kWallM, 30}, {0, 0, -1}, 1.0f, 2.0f);
+  AppendRect(yard_wall, {-30, 0, -30}, {-30, kWallM, 30}, {1, 0, 0}, 1.0f, 2.0f);
+  AppendRect(yard_wall, {30, 0, -30}, {30, kWallM, 30}, {-1, 0, 0}, 1.0f, 2.0f);
+  PushMesh(scene, std::move(yard_wall));
 
   // Two rows of spheres: red dielectric in front, gold metal behind, roughness 0.05 ... 1 left to right.
   constexpr std::array<float, 5> kRoughness = {0.05f, 0.25f, 0.5f, 0.75f, 1.0f};
@@ -680,6 +745,9 @@ Scene MakeOutdoor() {
   scene.environment.sun_direction = SunDirection(35.0, -55.0);
   scene.environment.sun_disk = true;
   scene.environment.sun_light = true;
+  scene.environment.ground_radiance =
+      OpenGroundRadiance(scene.environment, MeanLinearColor(scene.images[kConcreteImage]) *
+                                                glm::vec3(ground_m.base_color_factor));
   Finish(scene, LookAtCamera("outdoor camera", {0.6f, 1.7f, 6.5f}, {0.0f, 0.6f, -1.0f}, 45.0f * kDegToRad,
                              0.1f, 200.0f));
   return scene;
@@ -694,7 +762,8 @@ const std::vector<BuiltinSceneInfo>& BuiltinScenes() {
        "silhouetted, dark side bays, polished and metal surfaces, 4 point lights + 1 spot, glass panes, "
        "emissive strips"},
       {"outdoor",
-       "60 m ground under a Preetham sky, sun 35 deg up: spheres of varying roughness (dielectric and gold), "
+       "60 m walled yard under a Preetham sky, sun 35 deg up: spheres of varying roughness (dielectric and "
+       "gold), "
        "boxes, chrome ring, metal post, glass ball and cube; eye-height camera"},
   };
   return kScenes;

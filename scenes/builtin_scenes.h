@@ -6,7 +6,8 @@
 // Every scene is deterministic (no clock, no unseeded randomness: the textures hash fixed seeds), in glTF
 // conventions (+Y up, metres, counter-clockwise front faces), with unit normals, white COLOR_0, TEXCOORD_0
 // on every mesh and tangents on the normal-mapped ones. Units as everywhere in a Scene: point and spot
-// intensity in candela, the sky in cd/m^2 (SceneEnvironment).
+// intensity in candela, the sky in cd/m^2 (SceneEnvironment); emission is chosen so that emissive_factor x
+// emissive_strength is the emitter's radiance in cd/m^2 (material_mapping.h with emissive_scale = 1).
 //
 //   hangar   an interior 24 m wide x 9 m high x 36 m deep (HangarLayout), closed but for a 10 m x 6 m opening
 //            in the far wall onto a sunlit apron and a Preetham sky (turbidity 3, sun 25 degrees up, shining
@@ -15,9 +16,9 @@
 //            metallic-roughness maps), rough concrete, four point lights (warm, cool, a floor lamp and a
 //            bright one 0.3 m from a wall), a ceiling spot, three alpha-blended glass panes and emissive
 //            strips.
-//   outdoor  a 60 m rough ground under a Preetham sky with the sun 35 degrees up: two rows of spheres
-//            (dielectric and gold, roughness 0.05 ... 1), boxes, a chrome ring, a brushed metal post and two
-//            transparent objects; camera at eye height.
+//   outdoor  a 60 m rough ground, walled just above eye height, under a Preetham sky with the sun 35 degrees
+//            up: two rows of spheres (dielectric and gold, roughness 0.05 ... 1), boxes, a chrome ring, a
+//            brushed metal post and two transparent objects; camera at eye height.
 #pragma once
 
 #include <optional>

@@ -2,7 +2,8 @@
 // agreeing with the normals, unit tangents with w = +-1, valid material and texture references, non-empty
 // images), deterministic, and framed by its camera; the hangar is a closed shell whose only way out is its
 // opening, with the sun shining through that opening onto the floor (brute-force ray casting here, no
-// Embree); the outdoor scene has its sky, ground and objects.
+// Embree); the outdoor scene has its sky, ground and objects. Also mesh_builder.h: shared grid vertices and
+// holes, and closed shapes whose signed volume shows they are closed and oriented outwards.
 #include "scenes/builtin_scenes.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +16,9 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "scenes/mesh_builder.h"
 #include "scenes/unlit_draw.h"
 
 namespace xs {
@@ -91,8 +95,68 @@ std::vector<glm::dvec3> SphereDirections(int count) {
   return out;
 }
 
-// --- validity
-// -----------------------------------------------------------------------------------------------
+// --- mesh_builder ----------------------------------------------------------------------------------------
+
+// Signed volume by the divergence theorem: positive when every triangle winds counter-clockwise seen from
+// outside, i.e. the surface is closed and oriented outwards.
+double SignedVolume(const MeshInstance& m) {
+  double volume = 0.0;
+  for (size_t i = 0; i < m.indices.size(); i += 3) {
+    const glm::dvec3 a(m.positions[m.indices[i]]), b(m.positions[m.indices[i + 1]]),
+        c(m.positions[m.indices[i + 2]]);
+    volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+  }
+  return volume;
+}
+
+TEST(MeshBuilder, GridQuadSharesVerticesAndLeavesOutHoles) {
+  MeshInstance m;
+  mesh::GridQuad quad = mesh::MakeGridQuad({0, 0, 0}, {4, 0, 0}, {0, 0, -2}, 0.5f);  // faces +Y
+  EXPECT_EQ(quad.cells_u, 8);
+  EXPECT_EQ(quad.cells_v, 4);
+  quad.holes.push_back({1.0f, 0.5f, 2.0f, 1.5f});  // 2 x 2 cells
+  mesh::AppendGridQuad(m, quad, mesh::PlanarUv{});
+  EXPECT_EQ(m.indices.size() / 3, 2u * (32 - 4));
+  EXPECT_EQ(m.positions.size(), 9u * 5u - 1u);  // the vertex in the middle of the hole is not emitted
+  for (const glm::vec3& n : m.normals) EXPECT_EQ(n, glm::vec3(0, 1, 0));
+  for (const glm::vec4& t : m.tangents) EXPECT_EQ(t, glm::vec4(1, 0, 0, 1));
+}
+
+TEST(MeshBuilder, ClosedShapesAreOrientedOutwardsWithTheRightVolume) {
+  const double pi = 3.14159265358979323846;
+  {
+    MeshInstance m;
+    mesh::AppendSphere(m, {1, 2, 3}, 0.5f, 64, 32);
+    EXPECT_NEAR(SignedVolume(m), 4.0 / 3.0 * pi * 0.125, 0.01 * 4.0 / 3.0 * pi * 0.125);
+  }
+  {
+    MeshInstance m;
+    mesh::AppendCapsule(m, {0, 0, 0}, {1, 1, 0}, 0.25f, 64, 16);
+    const double expected = pi * 0.0625 * std::sqrt(2.0) + 4.0 / 3.0 * pi * 0.015625;
+    EXPECT_NEAR(SignedVolume(m), expected, 0.01 * expected);
+  }
+  {
+    MeshInstance m;
+    mesh::AppendTorus(m, mesh::RigidTransform({0, 1, 0}, {1, 0, 0}, 1.0f), 1.0f, 0.25f, 96, 48);
+    const double expected = 2.0 * pi * pi * 1.0 * 0.0625;
+    EXPECT_NEAR(SignedVolume(m), expected, 0.01 * expected);
+  }
+  {
+    MeshInstance m;
+    mesh::AppendBox(m, mesh::RigidTransform({5, 0, 0}, {0, 1, 0}, 0.3f), {0.5f, 1.0f, 1.5f}, 0.5f, 1.0f);
+    EXPECT_NEAR(SignedVolume(m), 6.0, 1e-4);
+  }
+  {
+    MeshInstance m;
+    const glm::mat4 ellipsoid =
+        glm::scale(mesh::RigidTransform({0, 0, 0}, {0, 0, 1}, 0.4f), glm::vec3(1, 2, 0.5));
+    mesh::AppendEllipsoid(m, ellipsoid, 64, 32);
+    EXPECT_NEAR(SignedVolume(m), 4.0 / 3.0 * pi, 0.01 * 4.0 / 3.0 * pi);
+    for (const glm::vec3& n : m.normals) EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+  }
+}
+
+// --- validity ----------------------------------------------------------------------------------------------
 
 void ExpectValid(const Scene& scene) {
   SCOPED_TRACE(scene.source);
@@ -226,6 +290,12 @@ void ExpectValid(const Scene& scene) {
   EXPECT_GE(env.turbidity, 2.0);
   EXPECT_LE(env.turbidity, 10.0);
   EXPECT_TRUE(env.sun_light);
+  // The ground below the horizon continues a sunlit ground plane: bright, not black, and not brighter
+  // than white paper in full sun (0.8 x 120 klx / pi).
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_GT(env.ground_radiance[c], 500.0f);
+    EXPECT_LT(env.ground_radiance[c], 30000.0f);
+  }
 }
 
 TEST(BuiltinScenes, ListStartsWithTheHangarAndEveryNameBuilds) {
@@ -315,8 +385,7 @@ void ExpectInView(const Scene& scene, const std::vector<std::string>& names) {
   }
 }
 
-// --- hangar
-// -------------------------------------------------------------------------------------------------
+// --- hangar ------------------------------------------------------------------------------------------------
 
 using L = HangarLayout;
 
@@ -461,7 +530,10 @@ TEST(BuiltinHangar, SunlightEntersThroughTheOpeningOntoTheFloor) {
   EXPECT_GT(b.max.y, 1.8f);
   EXPECT_LT(b.max.y, 2.3f);
   EXPECT_LT(b.max.z, scene.camera.position.z - 10.0f);
-  EXPECT_TRUE(CrossesOpening(glm::dvec3((b.min + b.max) * 0.5f), sun));
+  // Silhouetted: seen from the camera, its head is against the opening.
+  const glm::dvec3 eye(scene.camera.position);
+  const glm::dvec3 head(0.5 * (b.min.x + b.max.x), b.max.y - 0.1, 0.5 * (b.min.z + b.max.z));
+  EXPECT_TRUE(CrossesOpening(eye, glm::normalize(head - eye)));
 }
 
 // The shell is tessellated finely enough for per-vertex PRT and sun visibility: no edge of the floor,
@@ -484,8 +556,7 @@ TEST(BuiltinHangar, ShellIsTessellatedIntoHalfMetreCells) {
   }
 }
 
-// --- outdoor
-// ------------------------------------------------------------------------------------------------
+// --- outdoor -----------------------------------------------------------------------------------------------
 
 TEST(BuiltinOutdoor, SkyGroundObjectsAndAnEyeHeightCamera) {
   const Scene scene = *MakeBuiltinScene("outdoor");
@@ -508,7 +579,7 @@ TEST(BuiltinOutdoor, SkyGroundObjectsAndAnEyeHeightCamera) {
   EXPECT_GE(scene.bounds.min.y, 0.0f);
   std::vector<std::string> objects;
   for (const MeshInstance& m : scene.meshes) {
-    if (m.name != "outdoor/ground") objects.push_back(m.name);
+    if (m.name != "outdoor/ground" && m.name != "outdoor/yard wall") objects.push_back(m.name);
   }
   EXPECT_GE(objects.size(), 12u);
   ExpectInView(scene, objects);
