@@ -15,7 +15,8 @@
 // sees old and new results mixed and an error leaves the destination as it was, with no temporary behind. A
 // destination that exists must be a folder holding the marker (one we made: it is replaced, and the report
 // says so) unless `force` is set; anything else (a file, a symlink, a foreign folder) is refused before any
-// rendering. The destination's parent folder must exist.
+// rendering. The destination's parent folder must exist. (A run killed by a signal can leave its temporary
+// folder behind; the destination is untouched.)
 #pragma once
 
 #include <array>

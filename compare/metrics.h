@@ -9,7 +9,8 @@
 //   Relative error  e = max_c |t_c - r_c| / max(max(r), floor / E),   floor = 2^-12 (exposed).
 //                   Normalised by the pixel's brightest reference channel, so a float format with m mantissa
 //                   bits gives e <= 2^-(m+1) (round to nearest) wherever it is in range, and a black
-//                   reference pixel divides by 2^-12 display white rather than by zero.
+//                   reference pixel divides by 2^-12 display white rather than by zero. e = 1 where a value
+//                   is crushed to 0; e > 1 where a tiny one is rounded (or blended, pass by pass) upwards.
 //   Clipped         some channel c has E r_c > S_c (S = the scheme's largest exposed value per channel). This
 //                   includes every pixel where the scheme sits at its maximum while the reference is above it
 //                   (E r_c > E t_c >= S_c implies E r_c > S_c). E r_c is rounded to binary32 before
@@ -19,16 +20,16 @@
 //                   (k = 0 is [1, 2) x display white); each bin has a pixel count and the mean and max e of
 //                   its pixels. Pixels below 2^min_stop (incl. black) and at or above 2^(max_stop+1) are
 //                   counted in below_range_px / above_range_px only.
-//   Banding         two pixel sets chosen from the reference alone: dark = lit pixels with Y(r) in [P1, P10]
-//                   of the lit pixels' Y(r); bright = lit, unclipped pixels with Y(r) in [P90, P99] of those
-//                   pixels' Y(r). P_q is the nearest-rank
-//                   percentile (the ceil(q n / 100)-th smallest of n values). A set's "levels" is the number
-//                   of distinct RGB triples (binary32 bit patterns, -0 counted as +0) among its pixels, for t
-//                   (levels) and for r (reference_levels): a smooth gradient has about one level per pixel
-//                   in fp32, and a scheme that quantises it has fewer.
+//   Banding         two pixel sets chosen from the reference and S: dark = lit pixels with Y(r) in [P1, P10]
+//                   of the lit pixels' Y(r) (the same set for every scheme); bright = lit, unclipped pixels
+//                   with Y(r) in [P90, P99] of those pixels' Y(r) (depends on S, so its reference count
+//                   differs between schemes that clip differently). P_q is the nearest-rank percentile (the
+//                   ceil(q n / 100)-th smallest of n values). A set's "levels" is the number of distinct RGB
+//                   triples (binary32 bit patterns, -0 counted as +0) among its pixels, for t (levels) and
+//                   for r (reference_levels): a smooth gradient has about one level per pixel in fp32, and a
+//                   scheme that quantises it has fewer.
 //   Non-finite      a pixel with a NaN or infinite channel in t (or r) is counted in nonfinite_px and left
-//   out
-//                   of every statistic above except the pixel total.
+//                   out of every statistic above except the pixel total.
 // mean_relative_error is over every finite pixel, clipped ones included (clipping is an error of the scheme);
 // mean_relative_error_unclipped leaves the clipped pixels out. Means are accumulated in double in pixel order
 // (deterministic).
