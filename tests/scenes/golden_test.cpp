@@ -29,6 +29,7 @@
 #include "raster/surface_image.h"
 #include "scenes/scene.h"
 #include "scenes/unlit_draw.h"
+#include "tests/golden/golden_hash.h"
 #include "xenos_formats/pwl_gamma.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
@@ -39,22 +40,6 @@ namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------------------------------------------------
 // Helpers: hash, raw bytes, display image.
-
-// FNV-1a, 64-bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-uint64_t Fnv1a64(const std::vector<uint8_t>& bytes) {
-  uint64_t hash = 0xcbf29ce484222325ull;
-  for (uint8_t b : bytes) {
-    hash ^= b;
-    hash *= 0x100000001b3ull;
-  }
-  return hash;
-}
-
-std::string Hex64(uint64_t v) {
-  char text[19];
-  std::snprintf(text, sizeof(text), "0x%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
 
 // SurfaceImage::words as little-endian bytes: the layout of `xenoscope render --raw`.
 using raster::SampleBits;
