@@ -136,8 +136,13 @@ Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& recei
 }
 
 Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(const Scene& scene, const glm::dvec3& to_sun,
-                                                                 const SunVisibilityOptions& options) {
+                                                                 const SunVisibilityOptions& options,
+                                                                 std::span<const uint8_t> casts_shadow) {
   if (std::string e = ValidateOptions(options); !e.empty()) return MakeError(e);
+  if (!casts_shadow.empty() && casts_shadow.size() != scene.meshes.size()) {
+    return MakeError(std::string(kWhat) + ": " + std::to_string(casts_shadow.size()) +
+                     " casts_shadow flags for " + std::to_string(scene.meshes.size()) + " meshes");
+  }
   auto l = NormalizedLight(to_sun);
   if (!l) return l.error();
   std::vector<PrtMeshView> meshes;
@@ -149,7 +154,11 @@ Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(const Scene& sc
 
   std::vector<std::vector<float>> visibility(scene.meshes.size());
   const double eps = RayEpsilon(options.ray_epsilon_relative, BoundsDiagonal(meshes));
-  auto occlusion = OcclusionScene::Build(meshes, kWhat);
+  std::vector<PrtMeshView> occluders;
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    if (casts_shadow.empty() || casts_shadow[m] != 0) occluders.push_back(meshes[m]);
+  }
+  auto occlusion = OcclusionScene::Build(occluders, kWhat);
   if (!occlusion) return occlusion.error();
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     BakeVertices(meshes[m], *occlusion, eps, *l, options, visibility[m]);

@@ -63,10 +63,13 @@ Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& recei
                                                         const glm::dvec3& to_light,
                                                         const SunVisibilityOptions& options = {});
 
-// Every mesh of `scene` against all meshes of the scene (one Embree scene, one ε from the scene's whole
-// bounding box): result[m][v] is the visibility at vertex v of scene.meshes[m]. Errors name the mesh
-// (MeshInstance::name).
+// Every mesh of `scene` against all meshes of the scene (one Embree scene built once, one ε from the scene's
+// whole bounding box): result[m][v] is the visibility at vertex v of scene.meshes[m]. `casts_shadow`, when
+// not empty, has one entry per mesh and leaves the meshes with 0 out of the occluders (glass, say); they are
+// still receivers, shadowed by the others but not by themselves. Errors name the mesh (MeshInstance::name),
+// or the size of a `casts_shadow` that does not match.
 Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(const Scene& scene, const glm::dvec3& to_sun,
-                                                                 const SunVisibilityOptions& options = {});
+                                                                 const SunVisibilityOptions& options = {},
+                                                                 std::span<const uint8_t> casts_shadow = {});
 
 }  // namespace xs::bake

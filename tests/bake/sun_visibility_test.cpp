@@ -260,6 +260,23 @@ TEST(SunVisibility, SceneConvenienceBakesEveryMeshAgainstAll) {
   ASSERT_TRUE(single.has_value());
   EXPECT_EQ(single->visibility, (*r)[0]);
 
+  // The roof and the top as glass: they cast no shadow, so the floor is lit; the roof (still a receiver)
+  // faces away. With only the top as glass, the roof still shadows the floor's centre.
+  const uint8_t glass_flags[] = {1, 0, 0, 1};
+  auto glass = BakeSceneSunVisibility(scene, glm::dvec3(0, 0, 1), {}, glass_flags);
+  ASSERT_TRUE(glass.has_value()) << glass.error().message;
+  for (float v : (*glass)[0]) EXPECT_EQ(v, 1.0f);
+  for (float v : (*glass)[1]) EXPECT_EQ(v, 0.0f);
+  const uint8_t top_glass[] = {1, 1, 0, 1};
+  auto roofed = BakeSceneSunVisibility(scene, glm::dvec3(0, 0, 1), {}, top_glass);
+  ASSERT_TRUE(roofed.has_value());
+  EXPECT_EQ((*roofed)[0][GridVertex(4, 2, 2)], 0.0f);
+  EXPECT_EQ((*roofed)[0][GridVertex(4, 0, 0)], 1.0f);
+  const uint8_t short_flags[] = {1, 1};
+  auto mismatch = BakeSceneSunVisibility(scene, glm::dvec3(0, 0, 1), {}, short_flags);
+  ASSERT_FALSE(mismatch.has_value());
+  EXPECT_NE(mismatch.error().message.find("2 casts_shadow flags for 4 meshes"), std::string::npos);
+
   scene.meshes[1].indices[4] = 99;
   auto bad = BakeSceneSunVisibility(scene, glm::dvec3(0, 0, 1));
   ASSERT_FALSE(bad.has_value());
