@@ -285,12 +285,15 @@ void PushMesh(Scene& scene, MeshInstance mesh) {
   scene.meshes.push_back(std::move(mesh));
 }
 
-// An axis-aligned rectangle from lo to hi (equal in the normal's axis) facing `normal` (a signed axis),
-// tessellated into cells of about cell_m, with world-space axis-aligned boxes [lo, hi] left out. Textures
-// read unmirrored from the front: on walls the image's up is +Y; on floors and ceilings u runs along +X.
+// A world-space axis-aligned box.
 struct Box3 {
   glm::vec3 lo, hi;
 };
+
+// Appends the axis-aligned rectangle from lo to hi (equal in the normal's axis) facing `normal` (a signed
+// axis), tessellated into cells of about cell_m, leaving out the cells whose centres lie in `holes`. The
+// texture repeats every metres_per_unit and reads unmirrored from the front: on walls the image's up is +Y;
+// on floors and ceilings u runs along +X.
 
 void AppendRect(MeshInstance& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 normal, float cell_m,
                 float metres_per_unit, std::initializer_list<Box3> holes = {}) {

@@ -109,6 +109,47 @@ double SignedVolume(const MeshInstance& m) {
   return volume;
 }
 
+// The tangent frames follow the texture (glTF): per triangle, with dP/du and dP/dv solved from its
+// positions and texture coordinates, every vertex's tangent points along +u and its bitangent
+// cross(n, t) * w along -v (up in the image). Triangles whose UVs are degenerate are skipped.
+void ExpectTangentsFollowTheTexture(const MeshInstance& m) {
+  ASSERT_EQ(m.tangents.size(), m.positions.size()) << m.name;
+  int checked = 0;
+  for (size_t i = 0; i < m.indices.size(); i += 3) {
+    const uint32_t ia = m.indices[i], ib = m.indices[i + 1], ic = m.indices[i + 2];
+    const glm::dvec3 e1 = glm::dvec3(m.positions[ib] - m.positions[ia]);
+    const glm::dvec3 e2 = glm::dvec3(m.positions[ic] - m.positions[ia]);
+    const glm::dvec2 d1 = glm::dvec2(m.texcoords0[ib] - m.texcoords0[ia]);
+    const glm::dvec2 d2 = glm::dvec2(m.texcoords0[ic] - m.texcoords0[ia]);
+    const double det = d1.x * d2.y - d2.x * d1.y;
+    if (std::abs(det) < 1e-12) continue;
+    const glm::dvec3 dp_du = (e1 * d2.y - e2 * d1.y) / det;
+    const glm::dvec3 dp_dv = (e2 * d1.x - e1 * d2.x) / det;
+    for (uint32_t v : {ia, ib, ic}) {
+      const glm::dvec3 n(m.normals[v]), t(m.tangents[v]);
+      const glm::dvec3 bitangent = glm::cross(n, t) * static_cast<double>(m.tangents[v].w);
+      ASSERT_GT(glm::dot(t, dp_du), 0.0) << m.name << " triangle " << i / 3;
+      ASSERT_LT(glm::dot(bitangent, dp_dv), 0.0) << m.name << " triangle " << i / 3;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 0) << m.name;
+}
+
+TEST(MeshBuilder, TangentFramesFollowTheTextureOnEveryShape) {
+  MeshInstance grid, box, sphere, capsule, torus, ellipsoid;
+  mesh::AppendGridQuad(grid, mesh::MakeGridQuad({0, 0, 0}, {0, 0, -3}, {0, 2, 0}, 0.5f),
+                       mesh::PlanarUv{{0, 0, -1}, {0, -1, 0}, 1.0f});
+  mesh::AppendBox(box, mesh::RigidTransform({0, 1, 0}, {0, 1, 0}, 0.7f), {0.5f, 0.6f, 0.7f}, 0.25f, 1.0f);
+  mesh::AppendSphere(sphere, {0, 0, 0}, 1.0f, 24, 12);
+  mesh::AppendCapsule(capsule, {0, 0, 0}, {0.3f, 1.0f, 0.2f}, 0.2f, 24, 6);
+  mesh::AppendTorus(torus, mesh::RigidTransform({0, 0, 0}, {1, 0, 0}, 1.2f), 1.0f, 0.3f, 32, 16);
+  mesh::AppendEllipsoid(ellipsoid, glm::scale(glm::mat4(1.0f), glm::vec3(0.5f, 2.0f, 1.0f)), 24, 12);
+  for (const MeshInstance* m : {&grid, &box, &sphere, &capsule, &torus, &ellipsoid}) {
+    ExpectTangentsFollowTheTexture(*m);
+  }
+}
+
 TEST(MeshBuilder, GridQuadSharesVerticesAndLeavesOutHoles) {
   MeshInstance m;
   mesh::GridQuad quad = mesh::MakeGridQuad({0, 0, 0}, {4, 0, 0}, {0, 0, -2}, 0.5f);  // faces +Y
@@ -217,6 +258,7 @@ void ExpectValid(const Scene& scene) {
     ASSERT_LT(static_cast<size_t>(m.material), scene.materials.size());
     const bool normal_mapped = scene.materials[static_cast<size_t>(m.material)].normal_texture.present();
     ASSERT_EQ(m.tangents.size(), normal_mapped ? n : size_t{0});
+    if (normal_mapped) ExpectTangentsFollowTheTexture(m);
     ASSERT_FALSE(m.indices.empty());
     ASSERT_EQ(m.indices.size() % 3, 0u);
     for (size_t v = 0; v < n; ++v) {
