@@ -102,6 +102,32 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// Writes the outputs one by one; when one fails, the ones already written are removed again, so a failed
+// command leaves no file behind.
+class OutputWriter {
+ public:
+  explicit OutputWriter(TerminalProgress& progress) : progress_(progress) {}
+  // Runs `write` for a non-empty `path`; false (and the error printed, earlier outputs removed) on failure.
+  template <typename WriteFn>
+  bool Write(const std::string& path, const WriteFn& write) {
+    if (path.empty()) return true;
+    progress_.Stage("writing " + path);
+    const Status status = write();
+    if (!status) {
+      progress_.Done();
+      for (const std::string& p : written_) std::remove(p.c_str());
+      PrintError(status.error().message);
+      return false;
+    }
+    written_.push_back(path);
+    return true;
+  }
+
+ private:
+  TerminalProgress& progress_;
+  std::vector<std::string> written_;
+};
+
 int RunUnlitRender(const RenderOptions& options) {
   const std::optional<ColorFormat> format = ParseColorFormat(options.format);
   if (!format) {
@@ -178,27 +204,18 @@ int RunUnlitRender(const RenderOptions& options) {
   const raster::SurfaceImage& color = frame->colors.at(0);
 
   // Outputs: raw first, then the image; if the second fails the first is removed again.
-  std::vector<std::string> written;
-  const auto fail_write = [&](const std::string& message) {
-    progress.Done();
-    for (const std::string& path : written) std::remove(path.c_str());
-    PrintError(message);
+  OutputWriter writer(progress);
+  if (!writer.Write(options.raw, [&] {
+        return WriteFileAtomically(options.raw, raster::SurfaceBytesLittleEndian(color));
+      }))
     return kExitWriteFailed;
-  };
-  if (!options.raw.empty()) {
-    progress.Stage("writing " + options.raw);
-    const Status status = WriteFileAtomically(options.raw, raster::SurfaceBytesLittleEndian(color));
-    if (!status) return fail_write(status.error().message);
-    written.push_back(options.raw);
-  }
-  if (!options.out.empty()) {
-    progress.Stage("writing " + options.out);
-    const ImageRgba32f decoded = raster::DecodeSamplesAveraged(color);
-    const Status status = LowerExtension(options.out) == ".exr"
-                              ? WriteImageExr(options.out, decoded, ExrPixelType::kFloat)
-                              : WriteImagePng8(options.out, raster::ToUnorm8Display(decoded));
-    if (!status) return fail_write(status.error().message);
-  }
+  if (!writer.Write(options.out, [&] {
+        const ImageRgba32f decoded = raster::DecodeSamplesAveraged(color);
+        return LowerExtension(options.out) == ".exr"
+                   ? WriteImageExr(options.out, decoded, ExrPixelType::kFloat)
+                   : WriteImagePng8(options.out, raster::ToUnorm8Display(decoded));
+      }))
+    return kExitWriteFailed;
   progress.Done();
 
   const raster::FrameStats& stats = frame->stats;
@@ -309,36 +326,21 @@ int RunFrameRender(const RenderOptions& options) {
     return kExitBadInput;
   }
 
-  std::vector<std::string> written;
-  const auto fail_write = [&](const std::string& message) {
-    progress.Done();
-    for (const std::string& path : written) std::remove(path.c_str());
-    PrintError(message);
+  OutputWriter writer(progress);
+  if (!writer.Write(options.raw, [&] {
+        std::vector<uint8_t> bytes;
+        for (const raster::SurfaceImage& target : result->targets) {
+          const std::vector<uint8_t> b = raster::SurfaceBytesLittleEndian(target);
+          bytes.insert(bytes.end(), b.begin(), b.end());
+        }
+        return WriteFileAtomically(options.raw, bytes);
+      }))
     return kExitWriteFailed;
-  };
-  if (!options.raw.empty()) {
-    progress.Stage("writing " + options.raw);
-    std::vector<uint8_t> bytes;
-    for (const raster::SurfaceImage& target : result->targets) {
-      const std::vector<uint8_t> b = raster::SurfaceBytesLittleEndian(target);
-      bytes.insert(bytes.end(), b.begin(), b.end());
-    }
-    const Status status = WriteFileAtomically(options.raw, bytes);
-    if (!status) return fail_write(status.error().message);
-    written.push_back(options.raw);
-  }
-  if (!options.hdr_out.empty()) {
-    progress.Stage("writing " + options.hdr_out);
-    const Status status = WriteImageExr(options.hdr_out, result->radiance, ExrPixelType::kFloat);
-    if (!status) return fail_write(status.error().message);
-    written.push_back(options.hdr_out);
-  }
-  if (!options.out.empty()) {
-    progress.Stage("writing " + options.out);
-    const Status status = WriteImagePng8(options.out, result->display);
-    if (!status) return fail_write(status.error().message);
-    written.push_back(options.out);
-  }
+  if (!writer.Write(options.hdr_out,
+                    [&] { return WriteImageExr(options.hdr_out, result->radiance, ExrPixelType::kFloat); }))
+    return kExitWriteFailed;
+  if (!writer.Write(options.out, [&] { return WriteImagePng8(options.out, result->display); }))
+    return kExitWriteFailed;
   progress.Done();
 
   const frame::FrameStats& stats = result->stats;

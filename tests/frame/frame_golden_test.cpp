@@ -22,7 +22,7 @@
 #include "frame/frame.h"
 #include "raster/surface_image.h"
 #include "scenes/builtin_scenes.h"
-#include "tests/golden/golden_hash.h"
+#include "tests/golden/golden_util.h"
 #include "xenos_formats/hdr_scheme.h"
 
 namespace xs {
@@ -30,7 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kUpdateCommand = "XS_UPDATE_GOLDENS=1 ctest --preset release -R Golden";
 const fs::path kGoldenDir = XS_GOLDEN_DIR;
 const fs::path kFailureDir = XS_GOLDEN_FAILURE_DIR;
 
@@ -38,18 +37,6 @@ const fs::path kFailureDir = XS_GOLDEN_FAILURE_DIR;
 constexpr uint32_t kWidthPx = 192, kHeightPx = 108;
 constexpr uint32_t kPrtStrata = 4;
 const std::map<std::string, float> kExposureStops = {{"hangar", -10.0f}, {"outdoor", -13.0f}};
-
-bool Updating() {
-  const char* value = std::getenv("XS_UPDATE_GOLDENS");
-  return value != nullptr && std::string(value) == "1";
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct GoldenFrame {
   std::string name;  // frame_<scene>_<scheme>
@@ -121,13 +108,13 @@ TEST(Golden, FramesMatchTheManifest) {
   const std::vector<GoldenFrame> frames = RenderAll();
   ASSERT_EQ(frames.size(), kExposureStops.size() * AllHdrSchemes().size());
   const fs::path manifest_path = kGoldenDir / "frames.json";
-  if (Updating()) {
+  if (GoldenUpdateMode()) {
     nlohmann::ordered_json manifest;
     manifest["comment"] =
         "Frame goldens of tests/frame/frame_golden_test.cpp: raw packed targets (every target of the scheme, "
         "target 0 first, little-endian words) hashed with FNV-1a-64; PNGs are the display images. Update "
         "with: " +
-        std::string(kUpdateCommand);
+        std::string(kGoldenUpdateCommand);
     manifest["hash"] = "fnv1a64";
     manifest["settings"] = {{"width", kWidthPx},
                             {"height", kHeightPx},
@@ -150,21 +137,22 @@ TEST(Golden, FramesMatchTheManifest) {
     return;
   }
   ASSERT_TRUE(fs::exists(manifest_path))
-      << manifest_path << " is missing; create it with: " << kUpdateCommand;
+      << manifest_path << " is missing; create it with: " << kGoldenUpdateCommand;
   const nlohmann::json manifest = nlohmann::json::parse(ReadText(manifest_path), nullptr, false);
   ASSERT_FALSE(manifest.is_discarded()) << manifest_path << " is not valid JSON";
   ASSERT_EQ(manifest.value("hash", ""), "fnv1a64");
-  ASSERT_EQ(manifest["settings"].value("width", 0u), kWidthPx) << "settings changed: " << kUpdateCommand;
+  ASSERT_EQ(manifest["settings"].value("width", 0u), kWidthPx)
+      << "settings changed: " << kGoldenUpdateCommand;
   ASSERT_EQ(manifest["settings"].value("height", 0u), kHeightPx);
   ASSERT_EQ(manifest["settings"].value("prt_strata", 0u), kPrtStrata);
   std::map<std::string, nlohmann::json> entries;
   for (const nlohmann::json& e : manifest["goldens"]) entries[e.value("name", "")] = e;
-  EXPECT_EQ(entries.size(), frames.size()) << "the manifest lists other frames: " << kUpdateCommand;
+  EXPECT_EQ(entries.size(), frames.size()) << "the manifest lists other frames: " << kGoldenUpdateCommand;
   for (const GoldenFrame& g : frames) {
     SCOPED_TRACE(g.name);
     const auto it = entries.find(g.name);
     if (it == entries.end()) {
-      ADD_FAILURE() << g.name << " is not in " << manifest_path << ": " << kUpdateCommand;
+      ADD_FAILURE() << g.name << " is not in " << manifest_path << ": " << kGoldenUpdateCommand;
       continue;
     }
     EXPECT_EQ(it->second.value("bytes", size_t{0}), g.bytes);
@@ -183,7 +171,7 @@ TEST(Golden, FramesMatchTheManifest) {
                     << " pixels by up to " << d.max_code
                     << " codes (tolerance: 1 code in 0.1 %); actual image "
                     << (kFailureDir / (g.name + "-actual.png"))
-                    << "; if the change is intended: " << kUpdateCommand;
+                    << "; if the change is intended: " << kGoldenUpdateCommand;
     }
   }
 }

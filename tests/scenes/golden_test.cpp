@@ -29,7 +29,7 @@
 #include "raster/surface_image.h"
 #include "scenes/scene.h"
 #include "scenes/unlit_draw.h"
-#include "tests/golden/golden_hash.h"
+#include "tests/golden/golden_util.h"
 #include "xenos_formats/pwl_gamma.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
@@ -591,19 +591,6 @@ INSTANTIATE_TEST_SUITE_P(Scenes, GoldenProperties, testing::Range(0, static_cast
 
 const fs::path kGoldenDir = XS_GOLDEN_DIR;
 const fs::path kFailureDir = XS_GOLDEN_FAILURE_DIR;
-constexpr const char* kUpdateCommand = "XS_UPDATE_GOLDENS=1 ctest --preset release -R Golden";
-
-bool UpdateMode() {
-  const char* value = std::getenv("XS_UPDATE_GOLDENS");
-  return value != nullptr && std::string(value) == "1";
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Actual and expected display images and their difference (|a - e| x 8 per channel, alpha opaque), plus the
 // actual raw bytes, under the build folder.
@@ -644,7 +631,7 @@ void WriteFailureImages(const GoldenCase& c, const raster::SurfaceImage& image,
 TEST(Golden, RawBytesMatchTheManifest) {
   const std::vector<GoldenCase> cases = AllCases();
   const fs::path manifest_path = kGoldenDir / "manifest.json";
-  if (UpdateMode()) {
+  if (GoldenUpdateMode()) {
     nlohmann::ordered_json manifest;
     manifest["comment"] =
         "Raw packed render-target bytes of the scenes in tests/scenes/golden_test.cpp (SurfaceImage::words, "
@@ -685,7 +672,7 @@ TEST(Golden, RawBytesMatchTheManifest) {
   }
 
   ASSERT_TRUE(fs::exists(manifest_path))
-      << manifest_path << " is missing; create it with: " << kUpdateCommand;
+      << manifest_path << " is missing; create it with: " << kGoldenUpdateCommand;
   const nlohmann::json manifest = nlohmann::json::parse(ReadText(manifest_path), nullptr, false);
   ASSERT_FALSE(manifest.is_discarded()) << manifest_path << " is not valid JSON";
   ASSERT_EQ(manifest.value("hash", ""), "fnv1a64");
@@ -694,7 +681,8 @@ TEST(Golden, RawBytesMatchTheManifest) {
   for (const nlohmann::json& entry : manifest["goldens"]) listed.push_back(entry.value("name", ""));
   std::vector<std::string> built;
   for (const GoldenCase& c : cases) built.push_back(c.name);
-  EXPECT_EQ(listed, built) << "the manifest lists other scenes than the test builds; run " << kUpdateCommand;
+  EXPECT_EQ(listed, built) << "the manifest lists other scenes than the test builds; run "
+                           << kGoldenUpdateCommand;
 
   for (const GoldenCase& c : cases) {
     const auto entry = std::find_if(manifest["goldens"].begin(), manifest["goldens"].end(),
@@ -715,7 +703,8 @@ TEST(Golden, RawBytesMatchTheManifest) {
     if (got != expected) {
       WriteFailureImages(c, frame.colors[0], raw);
       ADD_FAILURE() << "golden " << c.name << ": raw bytes hash " << got << ", manifest " << expected
-                    << "; images under " << kFailureDir << "; if the change is intended: " << kUpdateCommand;
+                    << "; images under " << kFailureDir
+                    << "; if the change is intended: " << kGoldenUpdateCommand;
     }
   }
 }
