@@ -1,6 +1,7 @@
 // `xenoscope bench`: the shared workloads of ../shared/bench/WORKLOADS.md, one `case=... value=... unit=...`
 // line per case. Each case: 3 warm-up frames, then `--reps` repetitions of at least `--seconds` each; the
-// median is printed. Timings belong in docs/benchmarks.md, never in tests.
+// median is printed. Then the whole-frame cases of bench_frame.h (frame_hangar_<scheme>, ms/frame), which
+// share one untimed PrepareScene. Timings belong in docs/benchmarks.md, never in tests.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_frame.h"
 #include "cli/bench_workloads.h"
 #include "cli/commands.h"
 
@@ -31,8 +33,10 @@ double Now() {
 
 int RunBench(const BenchOptions& options) {
   const std::vector<BenchCase> cases = AllBenchCases();
+  const std::vector<std::string> frame_cases = FrameBenchCaseNames();
   if (options.list) {
     for (const BenchCase& c : cases) std::printf("%s\n", c.name.c_str());
+    for (const std::string& name : frame_cases) std::printf("%s\n", name.c_str());
     return 0;
   }
   std::vector<std::string> wanted;
@@ -40,7 +44,8 @@ int RunBench(const BenchOptions& options) {
   for (std::string item; std::getline(only, item, ',');)
     if (!item.empty()) wanted.push_back(item);
   for (const std::string& w : wanted) {
-    if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; })) {
+    if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; }) &&
+        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end()) {
       std::fprintf(stderr, "xenoscope bench: unknown case '%s' (see --list)\n", w.c_str());
       return 2;
     }
@@ -84,7 +89,14 @@ int RunBench(const BenchOptions& options) {
                 options.copy_out ? 1 : 0);
     std::fflush(stdout);
   }
-  return 0;
+  std::vector<std::string> frame_wanted;
+  for (const std::string& name : frame_cases)
+    if (wanted.empty() || std::find(wanted.begin(), wanted.end(), name) != wanted.end())
+      frame_wanted.push_back(name);
+  return RunFrameBenchCases(frame_wanted, {.seconds = options.seconds,
+                                           .reps = options.reps,
+                                           .threads = options.threads,
+                                           .frames = options.frames});
 }
 
 }  // namespace
