@@ -684,7 +684,21 @@ Scene MakeOutdoor() {
   ground_m.base_color_texture = Texture(kConcreteImage);
   const int ground_mat = AddMaterial(scene, ground_m);
   MeshInstance ground = NewMesh(scene, "outdoor/ground", ground_mat);
-  AppendRect(ground, {-30, 0, -30}, {30, 0, 30}, {0, 1, 0}, 1.0f, 2.0f);
+  {
+    // 1 m cells, 0.25 m where the objects stand and cast their shadows (per-vertex sun visibility), as one
+    // graded lattice: u runs along +Z, v along +X (cross = +Y).
+    mesh::GridQuad quad;
+    quad.origin = {-30.0f, 0.0f, -30.0f};
+    quad.edge_u = {0.0f, 0.0f, 60.0f};
+    quad.edge_v = {60.0f, 0.0f, 0.0f};
+    const mesh::GridSpan along_z[] = {
+        {25.5f, 1.0f}, {8.5f, 0.25f}, {26.0f, 1.0f}};  // fine for z in [-4.5, 4]
+    const mesh::GridSpan along_x[] = {
+        {24.0f, 1.0f}, {13.5f, 0.25f}, {22.5f, 1.0f}};  // fine for x in [-6, 7.5]
+    quad.u_stops_m = mesh::GradedStops(along_z);
+    quad.v_stops_m = mesh::GradedStops(along_x);
+    mesh::AppendGridQuad(ground, quad, mesh::PlanarUv{{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, 2.0f});
+  }
   PushMesh(scene, std::move(ground));
   // A wall around the yard, a little above eye height: it hides the ground plane's edge (beyond it the sky
   // map's ground_radiance would show as a band below the horizon, flat where the plane has grazing sheen).

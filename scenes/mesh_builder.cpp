@@ -62,6 +62,19 @@ int CellsFor(float length_m, float cell_m) {
   return std::max(1, static_cast<int>(std::lround(length_m / cell_m)));
 }
 
+std::vector<float> GradedStops(std::span<const GridSpan> spans) {
+  std::vector<float> stops = {0.0f};
+  double start = 0.0;
+  for (const GridSpan& span : spans) {
+    const int cells = CellsFor(span.length_m, span.cell_m);
+    for (int i = 1; i <= cells; ++i) {
+      stops.push_back(static_cast<float>(start + double{span.length_m} * i / cells));
+    }
+    start += span.length_m;
+  }
+  return stops;
+}
+
 GridQuad MakeGridQuad(glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v, float cell_m) {
   GridQuad quad;
   quad.origin = origin;
@@ -72,18 +85,37 @@ GridQuad MakeGridQuad(glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v, floa
   return quad;
 }
 
+// Grid lines along an edge: the given stops (checked), else `cells` equal cells.
+std::vector<float> GridLines(const std::vector<float>& stops, int cells, float length) {
+  if (stops.empty()) {
+    Check(cells >= 1, "AppendGridQuad: at least one cell");
+    std::vector<float> lines;
+    for (int i = 0; i <= cells; ++i)
+      lines.push_back(length * static_cast<float>(i) / static_cast<float>(cells));
+    lines.back() = length;
+    return lines;
+  }
+  Check(stops.size() >= 2 && stops.front() == 0.0f, "AppendGridQuad: stops from 0");
+  for (size_t i = 1; i < stops.size(); ++i)
+    Check(stops[i] > stops[i - 1], "AppendGridQuad: increasing stops");
+  Check(std::abs(stops.back() - length) <= 1e-4f * std::max(1.0f, length),
+        "AppendGridQuad: stops end at the edge");
+  return stops;
+}
+
 void AppendGridQuad(MeshInstance& mesh, const GridQuad& quad, const PlanarUv& uv) {
-  Check(quad.cells_u >= 1 && quad.cells_v >= 1, "AppendGridQuad: at least one cell");
   const glm::vec3 cross_uv = glm::cross(quad.edge_u, quad.edge_v);
   Check(glm::length(cross_uv) > kMinDoubledAreaM2, "AppendGridQuad: edges span a plane");
   const glm::vec3 n = glm::normalize(cross_uv);
   const glm::vec4 tangent = TangentFrame(n, uv.u_axis, -uv.v_axis);
   const float length_u = glm::length(quad.edge_u), length_v = glm::length(quad.edge_v);
-  const auto cu = static_cast<size_t>(quad.cells_u), cv = static_cast<size_t>(quad.cells_v);
+  const std::vector<float> lines_u = GridLines(quad.u_stops_m, quad.cells_u, length_u);
+  const std::vector<float> lines_v = GridLines(quad.v_stops_m, quad.cells_v, length_v);
+  const size_t cu = lines_u.size() - 1, cv = lines_v.size() - 1;
 
   const auto in_hole = [&](size_t i, size_t j) {
-    const float su = (static_cast<float>(i) + 0.5f) / static_cast<float>(cu) * length_u;
-    const float sv = (static_cast<float>(j) + 0.5f) / static_cast<float>(cv) * length_v;
+    const float su = 0.5f * (lines_u[i] + lines_u[i + 1]);
+    const float sv = 0.5f * (lines_v[j] + lines_v[j + 1]);
     for (const GridHole& hole : quad.holes) {
       if (su > hole.u0_m && su < hole.u1_m && sv > hole.v0_m && sv < hole.v1_m) return true;
     }
@@ -94,8 +126,8 @@ void AppendGridQuad(MeshInstance& mesh, const GridQuad& quad, const PlanarUv& uv
   const auto vertex_at = [&](size_t i, size_t j) {
     uint32_t& slot = vertex[j * (cu + 1) + i];
     if (slot == kNone) {
-      const glm::vec3 p = quad.origin + quad.edge_u * (static_cast<float>(i) / static_cast<float>(cu)) +
-                          quad.edge_v * (static_cast<float>(j) / static_cast<float>(cv));
+      const glm::vec3 p =
+          quad.origin + quad.edge_u * (lines_u[i] / length_u) + quad.edge_v * (lines_v[j] / length_v);
       const glm::vec2 texcoord(glm::dot(p, uv.u_axis) / uv.metres_per_unit,
                                glm::dot(p, uv.v_axis) / uv.metres_per_unit);
       slot = AddVertex(mesh, p, n, tangent, texcoord);

@@ -40,17 +40,27 @@ struct GridHole {
 };
 
 // A parallelogram origin + s * edge_u + t * edge_v (s, t in [0, 1]) cut into cells_u x cells_v cells of two
-// triangles each. Its front (normal) is normalize(cross(edge_u, edge_v)).
+// triangles each. Its front (normal) is normalize(cross(edge_u, edge_v)). Optionally graded: u_stops_m /
+// v_stops_m list every grid line's distance from the origin along edge_u / edge_v (increasing, from 0 to the
+// edge's length) and then replace cells_u / cells_v; the grid stays one regular lattice (no T-junctions).
 struct GridQuad {
   glm::vec3 origin{0.0f};
   glm::vec3 edge_u{1.0f, 0.0f, 0.0f};
   glm::vec3 edge_v{0.0f, 1.0f, 0.0f};
   int cells_u = 1, cells_v = 1;
   std::vector<GridHole> holes;
+  std::vector<float> u_stops_m, v_stops_m;
 };
 
 // Cells for `length_m` at about `cell_m` each: max(1, round(length_m / cell_m)).
 int CellsFor(float length_m, float cell_m);
+
+// Grid lines for consecutive spans of {length_m, cell_m}: 0, then each span cut into CellsFor(length, cell)
+// equal cells (for GridQuad::u_stops_m / v_stops_m).
+struct GridSpan {
+  float length_m = 1.0f, cell_m = 1.0f;
+};
+std::vector<float> GradedStops(std::span<const GridSpan> spans);
 
 // A grid quad whose cells are about `cell_m` on each side.
 GridQuad MakeGridQuad(glm::vec3 origin, glm::vec3 edge_u, glm::vec3 edge_v, float cell_m);

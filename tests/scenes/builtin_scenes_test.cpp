@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -161,6 +162,21 @@ TEST(MeshBuilder, GridQuadSharesVerticesAndLeavesOutHoles) {
   EXPECT_EQ(m.positions.size(), 9u * 5u - 1u);  // the vertex in the middle of the hole is not emitted
   for (const glm::vec3& n : m.normals) EXPECT_EQ(n, glm::vec3(0, 1, 0));
   for (const glm::vec4& t : m.tangents) EXPECT_EQ(t, glm::vec4(1, 0, 0, 1));
+
+  // Graded: 2 cells of 1 m then 4 of 0.25 m along u; the lattice stays regular.
+  MeshInstance graded;
+  mesh::GridQuad g;
+  g.edge_u = {3, 0, 0};
+  g.edge_v = {0, 0, -1};
+  const mesh::GridSpan spans[] = {{2.0f, 1.0f}, {1.0f, 0.25f}};
+  g.u_stops_m = mesh::GradedStops(spans);
+  EXPECT_EQ(g.u_stops_m, (std::vector<float>{0.0f, 1.0f, 2.0f, 2.25f, 2.5f, 2.75f, 3.0f}));
+  g.cells_v = 2;
+  mesh::AppendGridQuad(graded, g, mesh::PlanarUv{});
+  EXPECT_EQ(graded.positions.size(), 7u * 3u);
+  EXPECT_EQ(graded.indices.size() / 3, 2u * 6u * 2u);
+  EXPECT_NE(std::find(graded.positions.begin(), graded.positions.end(), glm::vec3(2.25f, 0.0f, -0.5f)),
+            graded.positions.end());
 }
 
 TEST(MeshBuilder, ClosedShapesAreOrientedOutwardsWithTheRightVolume) {
