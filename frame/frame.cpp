@@ -233,6 +233,20 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
     occluder_of.push_back(blended ? SIZE_MAX : views.size());
     if (!blended) views.push_back(bake::MakePrtMeshView(scene.meshes[m]));
   }
+  if (!prepared->static_lights.empty() && options.sun_strata > 0) {
+    // One Embree scene for every mesh; blended meshes (glass) receive but cast no shadow.
+    stage("sun visibility");
+    std::vector<uint8_t> casts_shadow;
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+      casts_shadow.push_back(occluder_of[m] != SIZE_MAX ? 1 : 0);
+    bake::SunVisibilityOptions sun_options;
+    sun_options.strata = options.sun_strata;
+    Expected<std::vector<std::vector<float>>> sun =
+        bake::BakeSceneSunVisibility(scene, prepared->sun_direction, sun_options, casts_shadow);
+    if (!sun) return MakeError("scene '" + scene.source + "': " + sun.error().message);
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+      prepared->meshes[m].sun_visibility = std::move((*sun)[m]);
+  }
   const std::array<float, 9> mono = shaders::PrtMonochromeLighting(prepared->sh);
   shaders::ShCoefficients9T<float> mono_lighting{};
   for (size_t i = 0; i < 9; ++i) mono_lighting[i] = mono[i];
@@ -243,7 +257,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
     const size_t n = mesh.positions.size();
     out.prt_ratio.assign(n, 1.0f);
     out.specular_occlusion.assign(n, 1.0f);
-    out.sun_visibility.assign(n, 1.0f);
+    if (out.sun_visibility.size() != n) out.sun_visibility.assign(n, 1.0f);
     if (n == 0 || options.prt_strata == 0) continue;
     std::vector<bake::PrtMeshView> occluders;
     for (size_t k = 0; k < views.size(); ++k)
@@ -251,15 +265,6 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
     bake::PrtBakeOptions prt_options;
     prt_options.strata = options.prt_strata;
     const bake::PrtMeshView receiver = bake::MakePrtMeshView(mesh);
-    if (!prepared->static_lights.empty() && options.sun_strata > 0) {
-      // Blended meshes (glass) neither shadow the sun nor occlude the sky: they are not in `occluders`.
-      bake::SunVisibilityOptions sun_options;
-      sun_options.strata = options.sun_strata;
-      Expected<bake::SunVisibilityResult> sun =
-          bake::BakeDirectionalVisibility(receiver, occluders, prepared->sun_direction, sun_options);
-      if (!sun) return MakeError("scene '" + scene.source + "': " + sun.error().message);
-      out.sun_visibility = std::move(sun->visibility);
-    }
     Expected<bake::PrtBakeResult> prt = bake::BakePrtTransfer(receiver, occluders, prt_options);
     if (!prt) return MakeError("scene '" + scene.source + "': " + prt.error().message);
     for (size_t v = 0; v < n; ++v) {
