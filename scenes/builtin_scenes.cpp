@@ -601,10 +601,10 @@ Scene MakeHangar() {
   // Lights: warm and cool lamps high on the walls, a floor lamp, a small bright one 0.3 m from the right
   // wall (a hotspot of ~2 kcd/m^2 on the concrete), and a ceiling spot; each point light with a small
   // emissive bulb around it (the bulb faces away from its light, so the light does not light it).
-  scene.lights.push_back(PointLight("warm wall lamp", {-10.5f, 7.0f, -3.0f}, {1.0f, 0.72f, 0.42f}, 8000.0f));
+  scene.lights.push_back(PointLight("warm wall lamp", {-10.5f, 7.0f, -5.5f}, {1.0f, 0.72f, 0.42f}, 8000.0f));
   scene.lights.push_back(PointLight("cool wall lamp", {10.0f, 7.5f, -14.0f}, {0.55f, 0.72f, 1.0f}, 8000.0f));
   scene.lights.push_back(PointLight("floor lamp", {-6.0f, 1.2f, 6.0f}, {1.0f, 0.55f, 0.3f}, 2500.0f));
-  scene.lights.push_back(PointLight("hotspot", {11.7f, 4.2f, -5.0f}, {1.0f, 0.93f, 0.85f}, 1500.0f));
+  scene.lights.push_back(PointLight("hotspot", {11.7f, 6.0f, -6.5f}, {1.0f, 0.93f, 0.85f}, 1500.0f));
   SceneLight spot;
   spot.name = "ceiling spot";
   spot.type = LightType::kSpot;

@@ -474,7 +474,8 @@ TEST(BuiltinHangar, CameraAndLightsAreInsideAndTheCameraFacesTheOpening) {
   EXPECT_GE(points, 3);
   EXPECT_LE(points, 4);
   EXPECT_GE(spots, 1);
-  ExpectInView(scene, {"hangar/figure armour", "hangar/figure visor and metal", "hangar/amber pane",
+  ExpectInView(scene, {"hangar/warm wall lamp bulb", "hangar/cool wall lamp bulb", "hangar/hotspot bulb",
+                       "hangar/figure armour", "hangar/figure visor and metal", "hangar/amber pane",
                        "hangar/teal pane", "hangar/emissive strip", "hangar/polished strip"});
 }
 
