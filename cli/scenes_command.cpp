@@ -1,12 +1,14 @@
 // `xenoscope scenes [--json]`: the built-in scenes (scenes/builtin_scenes.h) with their size: triangles,
-// vertices, meshes, punctual lights, materials and images. Text: one table row per scene, the description
-// below it; --json: an array of objects with the same fields. The first scene is the default of `compare`.
+// vertices, meshes, punctual lights, materials and images. Text: one table row per scene, its description
+// below it (indented, wrapped at 100 columns); --json: an array of objects with the same fields. The first
+// scene is the default of `compare`.
 #include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "scenes/builtin_scenes.h"
@@ -36,6 +38,26 @@ SceneCounts Count(const Scene& scene) {
   return counts;
 }
 
+// `text` broken at spaces into lines of at most `width` characters (longer words stay whole).
+std::vector<std::string> WrapWords(const std::string& text, size_t width) {
+  std::vector<std::string> lines;
+  std::string line;
+  size_t start = 0;
+  while (start < text.size()) {
+    size_t end = text.find(' ', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string word = text.substr(start, end - start);
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    if (!word.empty()) line += (line.empty() ? "" : " ") + word;
+    start = end + 1;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 int RunScenes(const ScenesOptions& options) {
   nlohmann::json json = nlohmann::json::array();
   if (!options.json) {
@@ -62,7 +84,7 @@ int RunScenes(const ScenesOptions& options) {
       std::printf("%-10s %9llu %9llu %6zu %6zu %9zu %6zu\n", info.name.c_str(),
                   static_cast<unsigned long long>(c.triangles), static_cast<unsigned long long>(c.vertices),
                   c.meshes, c.lights, c.materials, c.images);
-      std::printf("           %s\n", info.description.c_str());
+      for (const std::string& line : WrapWords(info.description, 96)) std::printf("    %s\n", line.c_str());
     }
   }
   if (options.json) std::printf("%s\n", json.dump(2).c_str());
