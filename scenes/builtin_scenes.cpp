@@ -425,8 +425,7 @@ void AddFigure(Scene& scene, glm::vec3 feet, float yaw_rad, int paint, int suit,
   MeshInstance armour = NewMesh(scene, "hangar/figure armour", paint);
   MeshInstance body = NewMesh(scene, "hangar/figure undersuit", suit);
   MeshInstance trim = NewMesh(scene, "hangar/figure visor and metal", metal);
-  for (float side : {-1.0f, 1.0f}) {
-    const float s = side;
+  for (float s : {-1.0f, 1.0f}) {
     mesh::AppendBox(armour, glm::translate(frame, {s * 0.16f, 0.075f, 0.04f}), {0.09f, 0.075f, 0.16f}, 1.0f,
                     1.0f);
     mesh::AppendCapsule(armour, at({s * 0.16f, 0.2f, 0.0f}), at({s * 0.16f, 0.5f, 0.01f}), 0.085f, kSeg,
