@@ -757,6 +757,7 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
   if (options.bloom) {
     shaders::BloomChainParams bloom_params;
     bloom_params.curve = options.bloom_curve;
+    bloom_params.strength = options.bloom_strength;
     bloom = shaders::BloomChain(hdr, bloom_params);
   }
   const int w = hdr.width, h = hdr.height;

@@ -87,6 +87,9 @@ struct FrameOptions {
   shaders::ExposureMeterParams meter{};
   bool bloom = true;
   shaders::BloomCurve bloom_curve{};
+  // Multiplies the blurred bloom before the composite (Halo's "bloom intensity" camera-FX tag, value not
+  // recovered; our default keeps a figure against the hangar's opening visible at the metered exposure).
+  float bloom_strength = 0.25f;
   shaders::CompositeColorParams composite{};
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
   FloatBlend float_blend = FloatBlend::kEmulate;
