@@ -726,8 +726,8 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
     const Clock::time_point start = Clock::now();
     LitSettings meter = settings;
     meter.scheme = HdrScheme{HdrSchemeKind::kFp32, {}};
-    meter.width_px = std::max(1u, options.width_px / 4);
-    meter.height_px = std::max(1u, options.height_px / 4);
+    meter.width_px = std::max(1u, options.width_px / 8);
+    meter.height_px = std::max(1u, options.height_px / 8);
     meter.msaa = MsaaSamples::k1x;
     meter.exposure = 1.0f;
     Expected<LitFrame> metered = RenderLit(prepared, meter);

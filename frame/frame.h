@@ -7,7 +7,7 @@
 // Passes (each a list of raster draws; names as printed by --stats):
 //   "prepare"          PrepareScene only: PRT transfer and sun visibility per vertex (Embree), the sky's
 //                      SH probe, prefiltered environment cube, area-specular tables, material textures.
-//   "meter"            auto exposure only: the frame at 1/4 size under fp32 with exposure 0, metered
+//   "meter"            auto exposure only: the frame at 1/8 size under fp32 with exposure 0, metered
 //                      (shaders_cpp/exposure.h) to the exposure used by every later pass.
 //   "albedo+normal"    opaque and masked meshes into RT0 = albedo (k_8_8_8_8), RT1 = shading normal
 //                      (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).

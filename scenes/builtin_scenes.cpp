@@ -352,13 +352,18 @@ glm::dvec3 SunDirection(double elevation_deg, double azimuth_deg) {
   return glm::normalize(glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az)));
 }
 
+// A point light with a KHR_lights_punctual range: where its illuminance has fallen to 10 lux (about 1/100 of
+// what the sky gives the hangar's lit floor), so the frame can cull and scissor it; the range window
+// (1 - (d/r)^4) dims it by under 2 % within half the range.
 SceneLight PointLight(std::string name, glm::vec3 position, glm::vec3 color, float candela) {
+  constexpr float kRangeCutoffLux = 10.0f;
   SceneLight light;
   light.name = std::move(name);
   light.type = LightType::kPoint;
   light.position = position;
   light.color = color;
   light.intensity = candela;
+  light.range_m = std::sqrt(candela / kRangeCutoffLux);
   return light;
 }
 

@@ -130,13 +130,13 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
         surfaces[i].has_material_texel = true;
       }
     }
-    if (params.occlusion_texture != nullptr) {
+    if (params.occlusion_texture != nullptr && textures.occlusion) {
       SampleQuadChannel(*params.occlusion_texture, params.occlusion_sampler, in, params.occlusion_uv, quad,
                         uv, texels);
       for (int i = 0; i < 4; ++i)  // glTF: 1 + strength · (R − 1)
         surfaces[i].occlusion = 1.0f + params.occlusion_strength * (texels[i][0] - 1.0f);
     }
-    if (params.emissive_texture != nullptr) {
+    if (params.emissive_texture != nullptr && textures.emissive) {
       SampleQuadChannel(*params.emissive_texture, params.emissive_sampler, in, params.emissive_uv, quad, uv,
                         texels);
       for (int i = 0; i < 4; ++i) surfaces[i].self_illum_texel = Rgb(texels[i]);
@@ -164,6 +164,12 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
   QuadTextureSet set;
   set.albedo = !gb_albedo;
   set.normal = !gb_normal;
+  // Textures whose terms are off give the same result unsampled: occlusion multiplies only the indirect
+  // terms (SH diffuse, area specular, environment), emissive only self-illumination (material.h).
+  bool sh_zero = true;
+  for (const glm::vec3& c : lighting.sh) sh_zero = sh_zero && c == glm::vec3(0.0f);
+  set.occlusion = !sh_zero || lighting.area_tables != nullptr || lighting.environment != nullptr;
+  set.emissive = params.self_illum_intensity != 0.0f;
   for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
     MaterialSurface surfaces[4];
     float albedo_alpha[4];

@@ -77,7 +77,9 @@ std::optional<glm::vec4> QuadDerivedTangent(const glm::vec3& dp_dx, const glm::v
 struct QuadTextureSet {
   bool albedo = true;
   bool normal = true;
-  bool lighting = true;  // material, occlusion and emissive textures
+  bool lighting = true;   // material, occlusion and emissive textures
+  bool occlusion = true;  // with `lighting`: the occlusion texture (it scales only the indirect terms)
+  bool emissive = true;   // with `lighting`: the emissive texture (it scales only self-illumination)
 };
 
 // The MaterialSurface of the four lanes of quad `quad` (lanes 4q .. 4q + 3): varyings unpacked (header

@@ -229,6 +229,8 @@ TEST(Frame, AutoExposureBringsTheMeterToItsTarget) {
   ASSERT_TRUE(prepared);
   FrameOptions options = Small(*ParseHdrScheme("fp32"));
   options.exposure_stops.reset();
+  options.width_px = 192;
+  options.height_px = 128;
   // The log-average alone (s = 0) is invariant under exposure but for the 1e-5 epsilon; the default mix with
   // the log of the mean follows the sun's specular highlights and is clamped at -16 stops on this scene.
   options.meter.log_mean_mix = 0.0f;
@@ -237,7 +239,7 @@ TEST(Frame, AutoExposureBringsTheMeterToItsTarget) {
   EXPECT_FLOAT_EQ(frame.stats.exposure_stops,
                   shaders::TargetExposureStops(*frame.stats.meter_stops, options.auto_exposure));
   ASSERT_GT(frame.stats.exposure_stops, options.auto_exposure.min_stops);
-  // The meter's reading is the log-average of the fp32 frame at 1/4 size and exposure 0 stops.
+  // The meter's reading is the log-average of the fp32 frame at 1/8 size and exposure 0 stops.
   {
     FrameOptions quarter = options;
     quarter.width_px = 24;
@@ -249,11 +251,11 @@ TEST(Frame, AutoExposureBringsTheMeterToItsTarget) {
       rgb.emplace_back(q.exposed.pixels[i], q.exposed.pixels[i + 1], q.exposed.pixels[i + 2]);
     EXPECT_EQ(shaders::MeterImageStops(rgb, 24, 16, options.meter).stops, *frame.stats.meter_stops);
   }
-  // Metering the full-size exposed frame lands near the target (the meter ran at 1/4 size).
+  // Metering the full-size exposed frame lands near the target (the meter ran at 1/8 size).
   std::vector<glm::vec3> rgb;
   for (size_t i = 0; i < frame.exposed.pixels.size(); i += 4)
     rgb.emplace_back(frame.exposed.pixels[i], frame.exposed.pixels[i + 1], frame.exposed.pixels[i + 2]);
-  const shaders::MeterResult after = shaders::MeterImageStops(rgb, 96, 64, options.meter);
+  const shaders::MeterResult after = shaders::MeterImageStops(rgb, 192, 128, options.meter);
   EXPECT_NEAR(after.stops, shaders::AutoExposureParams{}.brightness_target_stops, 0.25);
 }
 
