@@ -36,7 +36,7 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
     std::fprintf(stderr, "xenoscope bench: no built-in scene '%s'\n", kScene);
     return 2;
   }
-  // Shared by every case and not timed; prepare uses TBB's default threads (PrepareOptions::threads = 0).
+  // Shared by every case and not timed; prepare uses TBB's default threads (PrepareOptions::threads = -1).
   Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(*scene);
   if (!prepared) {
     std::fprintf(stderr, "xenoscope bench: %s: %s\n", kScene, prepared.error().message.c_str());

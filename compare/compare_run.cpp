@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -380,6 +381,42 @@ std::string ReportTable(const CompareReport& report) {
       out += rule + "\n";
     }
   }
+  // Error per exposure stop: the mean relative error of the pixels whose reference exposed luminance lies in
+  // [2^k, 2^(k+1)), for every k with pixels (empty stops are left out of the table, '-' where a scheme has
+  // none).
+  if (!report.schemes.empty()) {
+    std::vector<int> stops;
+    for (const StopBin& bin : report.schemes.front().metrics.stops)
+      if (bin.pixels > 0) stops.push_back(bin.stop);
+    if (!stops.empty()) {
+      out +=
+          "mean relative error per exposure stop k (reference exposed luminance in [2^k, 2^(k+1)), white = "
+          "0):\n";
+      std::size_t name_width = 6;
+      for (const SchemeReport& sr : report.schemes) name_width = std::max(name_width, sr.name.size());
+      std::string head = "scheme";
+      head.resize(name_width, ' ');
+      for (int k : stops) {
+        char cell[16];
+        std::snprintf(cell, sizeof cell, " %8d", k);
+        head += cell;
+      }
+      out += head + "\n";
+      for (const SchemeReport& sr : report.schemes) {
+        std::string line = sr.name;
+        line.resize(name_width, ' ');
+        for (int k : stops) {
+          char cell[24];
+          std::snprintf(cell, sizeof cell, " %8s", "-");
+          for (const StopBin& bin : sr.metrics.stops)
+            if (bin.stop == k && bin.pixels > 0)
+              std::snprintf(cell, sizeof cell, " %8.1e", bin.mean_relative_error);
+          line += cell;
+        }
+        out += line + "\n";
+      }
+    }
+  }
   return out;
 }
 
@@ -453,7 +490,8 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   report.exposure_automatic = !options.exposure_stops.has_value();
   report.float_blend = options.float_blend;
   report.prepare_seconds = frame::PrepareSeconds(*prepared);
-  report.warnings = frame::PrepareWarnings(*prepared);
+  report.warnings = scene.warnings;  // the loader's, then the material mapping's
+  for (const std::string& w : frame::PrepareWarnings(*prepared)) report.warnings.push_back(w);
   report.output_folder = options.output_folder;
 
   ImageRgba32f reference;

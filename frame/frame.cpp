@@ -6,6 +6,8 @@
 #include <numeric>
 #include <span>
 
+#include <tbb/task_arena.h>
+
 #include "bake/area_specular_tables.h"
 #include "bake/envmap_prefilter.h"
 #include "bake/prt_bake.h"
@@ -130,8 +132,25 @@ struct PreparedScene {
 double PrepareSeconds(const PreparedScene& prepared) { return prepared.seconds; }
 const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared) { return prepared.warnings; }
 
+namespace {
+Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
+                                                                   const PrepareOptions& options);
+}  // namespace
+
 Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
                                                             const PrepareOptions& options) {
+  if (options.threads < 0) return PrepareSceneOnArena(scene, options);
+  // Every bake runs its TBB loops inside this arena, so `threads` bounds them (the results do not depend on
+  // it: every bake is deterministic per vertex and texel).
+  tbb::task_arena arena(std::max(1, options.threads));
+  Expected<std::shared_ptr<const PreparedScene>> result = MakeError("not run");
+  arena.execute([&] { result = PrepareSceneOnArena(scene, options); });
+  return result;
+}
+
+namespace {
+Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
+                                                                   const PrepareOptions& options) {
   const Clock::time_point start = Clock::now();
   TerminalProgress progress("xenoscope prepare");
   if (!options.progress) progress.Done();
@@ -283,6 +302,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
   prepared->seconds = SecondsSince(start);
   return std::shared_ptr<const PreparedScene>(std::move(prepared));
 }
+}  // namespace
 
 namespace {
 
@@ -518,6 +538,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
       sky->sun_direction = prepared.sun_direction;
       sky->exposure = settings.exposure;
       sky->orthographic = scene.camera.projection == CameraProjection::kOrthographic;
+      sky->pixel_center_offset_px = 0.5;  // the frame's renderers use the default D3D9 pixel centres
       sky->forward = glm::dvec3(scene.camera.forward);
       background = store.Add(std::move(sky));
     } else {
@@ -703,6 +724,13 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
       options.height_px > raster::kMaxTargetSizePx)
     return MakeError("frame size " + std::to_string(options.width_px) + "x" +
                      std::to_string(options.height_px) + " is outside 1..8192");
+  const uint64_t pixel_samples =
+      static_cast<uint64_t>(options.width_px) * options.height_px * SampleCount(options.msaa);
+  if (pixel_samples > kMaxFramePixelSamples)
+    return MakeError("frame " + std::to_string(options.width_px) + "x" + std::to_string(options.height_px) +
+                     " at " + std::string(MsaaName(options.msaa)) + " MSAA is " +
+                     std::to_string(pixel_samples) + " pixel samples, more than the frame's limit of " +
+                     std::to_string(kMaxFramePixelSamples));
   TerminalProgress progress("xenoscope frame " + options.scheme.Name());
   auto stage = [&](const std::string& text) {
     if (options.progress) progress.Stage(text);

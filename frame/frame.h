@@ -139,7 +139,10 @@ double PrepareSeconds(const PreparedScene& prepared);
 // Warnings of the material mapping (scenes/material_mapping.h), one line each, for the CLI to print.
 const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared);
 
-// Errors: sizes outside the renderer's limits, a scene the camera cannot project (ClipFromWorld's errors).
+// Errors: sizes outside the renderer's limits or above kMaxFramePixelSamples (the frame keeps several
+// full-size float images: 8192 x 8192 at 4x would need tens of GiB), a scene the camera cannot project
+// (ClipFromWorld's errors).
+inline constexpr uint64_t kMaxFramePixelSamples = 1ull << 25;  // e.g. 4096 x 4096 at 2x, 8192 x 4096 at 1x
 Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options);
 
 }  // namespace xs::frame

@@ -13,8 +13,8 @@ SkyBackgroundShader::SkyBackgroundShader(const SkyMapParams& sky, const glm::dma
 glm::vec3 SkyBackgroundShader::PixelRadiance(float x_px, float y_px) const {
   glm::dvec3 direction = forward;
   if (!orthographic) {
-    const double x = 2.0 * static_cast<double>(x_px) / width_px_ - 1.0;
-    const double y = 1.0 - 2.0 * static_cast<double>(y_px) / height_px_;
+    const double x = 2.0 * (static_cast<double>(x_px) - pixel_center_offset_px) / width_px_ - 1.0;
+    const double y = 1.0 - 2.0 * (static_cast<double>(y_px) - pixel_center_offset_px) / height_px_;
     // Two points of the pixel's ray, both through the matrix: the ray does not depend on how the matrix
     // rounded the eye (a binary32 clip_from_world rounds its translation by ~|eye| 2^-24, which eye_ minus a
     // point 2 znear away turns into a ray error of |eye| 2^-24 / znear: 0.1 px at 1 km).

@@ -31,6 +31,10 @@ class SkyBackgroundShader final : public raster::PixelShader {
   double radiance_scale = 1.0;              // multiplies sky and sun (scene radiance units per model unit)
   float exposure = 1.0f;
   bool orthographic = false;
+  // Subtracted from x_px / y_px before the NDC mapping. 0.5 under the renderer's default D3D9 pixel centres
+  // (raster/state.h PixelCenter::kD3D9: window = NDC mapping + 0.5, so pixel i's centre is NDC 2i/W - 1),
+  // which lines the sky up with the geometry; 0 under OpenGL centres.
+  double pixel_center_offset_px = 0.0;
   glm::dvec3 forward{0.0, 0.0, -1.0};  // orthographic only
 
   // The (unexposed) radiance along the ray of pixel centre (x_px, y_px).

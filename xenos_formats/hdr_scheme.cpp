@@ -58,6 +58,7 @@ std::string HdrScheme::Name() const {
       if (dual.multiplier_log2 != DualTargetOptions{}.multiplier_log2)
         name += "/M=2^" + std::to_string(dual.multiplier_log2);
       if (dual.rt0_gamma2 || dual.rt1_gamma2) name += "/g2";
+      if (dual.reconstruction == DualReconstruction::kLdrBelowWhite) name += "-ldr";
       return name;
     }
   }
@@ -78,6 +79,14 @@ std::array<HdrScheme, 8> AllHdrSchemes() {
 }
 
 std::optional<HdrScheme> ParseHdrScheme(std::string_view name) {
+  constexpr std::string_view kLdrSuffix = "-ldr";
+  if (name.size() > kLdrSuffix.size() && name.ends_with(kLdrSuffix)) {
+    std::optional<HdrScheme> base = ParseHdrScheme(name.substr(0, name.size() - kLdrSuffix.size()));
+    if (!base || base->kind != HdrSchemeKind::kDual || base->dual.reconstruction != DualReconstruction::kMax)
+      return std::nullopt;
+    base->dual.reconstruction = DualReconstruction::kLdrBelowWhite;
+    return base;
+  }
   if (name == "dual") return HdrScheme{HdrSchemeKind::kDual, {}};
   for (const HdrScheme& scheme : AllHdrSchemes()) {
     if (scheme.Name() == name) return scheme;
@@ -112,6 +121,10 @@ Float3 ReconstructRadiance(const HdrScheme& scheme, const TargetValues& decoded)
   for (int i = 0; i < 3; ++i) {
     const float ldr = scheme.dual.rt0_gamma2 ? decoded[0][i] * decoded[0][i] : decoded[0][i];
     const float dark = (scheme.dual.rt1_gamma2 ? decoded[1][i] * decoded[1][i] : decoded[1][i]) * m;
+    if (scheme.dual.reconstruction == DualReconstruction::kLdrBelowWhite && decoded[0][i] < 1.0f) {
+      out[i] = ldr;
+      continue;
+    }
     out[i] = ldr > dark ? ldr : dark;
   }
   return out;

@@ -25,6 +25,16 @@ namespace xs {
 
 enum class HdrSchemeKind : uint8_t { kFp32, k16f, k7e3, k10bit, k8bit, k16bit, kDual };
 
+// How `dual` combines its two decoded targets.
+enum class DualReconstruction : uint8_t {
+  // max(RT0, RT1 * M): the shipped convert_from_render_targets (halo3_math §1.4). With round-to-nearest
+  // encodes RT1's rounding can win below white (8+8, M = 2^7: 0.3 comes back as 0.502).
+  kMax,
+  // RT0 where it is below 1 (not saturated), else max(RT0, RT1 * M): what the max intends ("values <= 1 come
+  // from the precise LDR target"), our alternative for comparison; scheme names get the suffix "-ldr".
+  kLdrBelowWhite,
+};
+
 struct DualTargetOptions {
   // Default 2^7: the talk's table credits 8+8 with "7 stops" (seeds; halo3_math §1.2). The shipped value of
   // DARK_COLOR_MULTIPLIER is not known; 2006-era comments mention 256 (§1.4).
@@ -33,6 +43,7 @@ struct DualTargetOptions {
   ColorFormat rt1_format = ColorFormat::k_8_8_8_8;  // "dark"/HDR; the shipped game apparently used 2_10_10_10
   bool rt0_gamma2 = false;
   bool rt1_gamma2 = false;
+  DualReconstruction reconstruction = DualReconstruction::kMax;
 };
 
 // One physical target: a Xenos format, or (fp32 reference only) a host RGBA binary32 buffer.
@@ -54,7 +65,8 @@ struct HdrScheme {
 // The scheme names `compare` runs, in order: fp32, 16f, 7e3, 10bit, 8bit, 16bit, dual8+8, dual8+10.
 std::array<HdrScheme, 8> AllHdrSchemes();
 
-// "fp32", "16f", "7e3", "10bit", "8bit", "16bit", "dual" (= "dual8+8"), "dual8+10".
+// "fp32", "16f", "7e3", "10bit", "8bit", "16bit", "dual" (= "dual8+8"), "dual8+10"; a dual name with the
+// suffix "-ldr" ("dual8+8-ldr", "dual-ldr") selects DualReconstruction::kLdrBelowWhite.
 std::optional<HdrScheme> ParseHdrScheme(std::string_view name);
 
 using Float3 = std::array<float, 3>;

@@ -166,12 +166,22 @@ TEST(Golden, FramesMatchTheManifest) {
     if (!within) {
       fs::create_directories(kFailureDir);
       (void)WriteImagePng8((kFailureDir / (g.name + "-actual.png")).string(), g.display);
+      (void)WriteImagePng8((kFailureDir / (g.name + "-expected.png")).string(), *expected);
+      if (expected->width == g.display.width && expected->height == g.display.height) {
+        ImageRgba8 diff = g.display;  // |actual - expected| x 8 per channel, alpha opaque
+        for (size_t i = 0; i < diff.pixels.size(); ++i)
+          diff.pixels[i] =
+              i % 4 == 3
+                  ? uint8_t{255}
+                  : static_cast<uint8_t>(std::min(255, 8 * std::abs(static_cast<int>(g.display.pixels[i]) -
+                                                                    static_cast<int>(expected->pixels[i]))));
+        (void)WriteImagePng8((kFailureDir / (g.name + "-diff.png")).string(), diff);
+      }
       ADD_FAILURE() << g.name << ": raw checksum " << Hex64(g.hash) << " != manifest "
                     << it->second.value("fnv1a64", "") << ", and the display differs in " << d.pixels
                     << " pixels by up to " << d.max_code
-                    << " codes (tolerance: 1 code in 0.1 %); actual image "
-                    << (kFailureDir / (g.name + "-actual.png"))
-                    << "; if the change is intended: " << kGoldenUpdateCommand;
+                    << " codes (tolerance: 1 code in 0.1 %); actual, expected and diff images under "
+                    << kFailureDir << "; if the change is intended: " << kGoldenUpdateCommand;
     }
   }
 }

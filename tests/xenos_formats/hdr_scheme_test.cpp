@@ -101,5 +101,31 @@ TEST(HdrScheme, DualMaxLetsRt1RoundingWinJustBelowWhite) {
   EXPECT_FLOAT_EQ(RoundTripRadiance(dual, {0.9f, 0.76f, 0.75f})[2], 191.0f / 255.0f);
 }
 
+// The "-ldr" reconstruction keeps RT0 wherever it is below white. Below white, every 8-bit code c < 255 comes
+// back as c/255 exactly (the shipped max lets RT1's rounding win: 0.3 -> code 1 of RT1 -> 128/255); at and
+// above white both reconstructions are RT1 * M.
+TEST(HdrScheme, LdrBelowWhiteReconstructionKeepsTheLdrTarget) {
+  const HdrScheme shipped = *ParseHdrScheme("dual8+8");
+  const HdrScheme ldr = *ParseHdrScheme("dual8+8-ldr");
+  EXPECT_EQ(ldr.Name(), "dual8+8-ldr");
+  EXPECT_EQ(ParseHdrScheme("dual-ldr")->Name(), "dual8+8-ldr");
+  EXPECT_EQ(ParseHdrScheme("dual8+10-ldr")->dual.rt1_format, ColorFormat::k_2_10_10_10);
+  EXPECT_FALSE(ParseHdrScheme("7e3-ldr"));
+  EXPECT_FALSE(ParseHdrScheme("dual8+8-ldr-ldr"));
+  EXPECT_FLOAT_EQ(RoundTripRadiance(shipped, {0.3f, 0.0f, 0.0f})[0], 128.0f / 255.0f);
+  EXPECT_EQ(
+      RoundTripRadiance(ldr, {0.3f, 0.0f, 0.0f})[0],
+      DecodePixel(ColorFormat::k_8_8_8_8, EncodePixel(ColorFormat::k_8_8_8_8, {0.3f, 0.0f, 0.0f, 1.0f}))[0]);
+  for (uint32_t c = 0; c < 255; ++c) {
+    const float v = static_cast<float>(c) / 255.0f;
+    const float back = RoundTripRadiance(ldr, {v, v, v})[0];
+    ASSERT_EQ(back,
+              DecodePixel(ColorFormat::k_8_8_8_8, EncodePixel(ColorFormat::k_8_8_8_8, {v, v, v, 1.0f}))[0])
+        << c;
+  }
+  for (float v : {1.0f, 1.5f, 10.0f, 100.0f})
+    EXPECT_EQ(RoundTripRadiance(ldr, {v, v, v})[0], RoundTripRadiance(shipped, {v, v, v})[0]) << v;
+}
+
 }  // namespace
 }  // namespace xs
