@@ -69,6 +69,7 @@ struct RenderOptions {
   bool no_bloom = false;
   std::string display = "pwl";
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
+  bool frame_only_given = false;  // --display or --prt-strata given on the command line
   uint32_t msaa = 1;
   int threads = -1;  // -1: hardware concurrency
   std::string out;
@@ -373,8 +374,11 @@ int RunRender(const RenderOptions& options) {
     return kExitBadInput;
   }
   if (!options.format.empty()) {
-    if (!options.hdr_out.empty() || options.stats || options.no_bloom || options.exposure != "auto") {
-      PrintError("--hdr-out, --stats, --no-bloom and --exposure belong to the frame form (--scheme)");
+    if (!options.hdr_out.empty() || options.stats || options.no_bloom || options.exposure != "auto" ||
+        options.frame_only_given) {
+      PrintError(
+          "--hdr-out, --stats, --no-bloom, --exposure, --display and --prt-strata belong to the frame form "
+          "(--scheme)");
       return kExitBadInput;
     }
     return RunUnlitRender(options);
@@ -431,7 +435,10 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
                   "blending into fp16/fp32 targets; frame: emulate (default) or refuse; unlit: refuse "
                   "(default, the hardware) or host (what-if)")
       ->check(CLI::IsMember({"refuse", "host", "emulate"}));
-  cmd->callback([options, &exit_code] { exit_code = RunRender(*options); });
+  cmd->callback([options, cmd, &exit_code] {
+    options->frame_only_given = cmd->count("--display") > 0 || cmd->count("--prt-strata") > 0;
+    exit_code = RunRender(*options);
+  });
 }
 
 }  // namespace xs::cli

@@ -86,6 +86,8 @@ TEST_F(RenderFrameCli, ErrorsAreOneLineExitTwoAndWriteNothing) {
       {"render hangar --hdr-out " + Path("x.png") + out, "must be an .exr"},
       {"render hangar --float-blend host" + out, "emulate or refuse"},
       {"render hangar --format 8888 --stats" + out, "belong to the frame form"},
+      {"render hangar --format 8888 --display srgb" + out, "belong to the frame form"},
+      {"render hangar --format 8888 --prt-strata 3" + out, "belong to the frame form"},
       {"render hangar --out " + Path("no/dir/x.png"), "no folder"},
   };
   for (const Case& c : cases) {
