@@ -12,6 +12,7 @@
 #include "raster/surface_image.h"
 #include "shaders_cpp/tone_curve.h"
 #include "xenos_formats/hdr_scheme.h"
+#include "xenos_formats/xenos_half.h"
 
 namespace xs::frame {
 namespace {
@@ -324,6 +325,44 @@ TEST(Frame, LightCullingChangesNoByte) {
     changed += with.exposed.pixels[i] != without.exposed.pixels[i];
   EXPECT_GT(changed, 0);
   EXPECT_LT(changed, static_cast<int>(with.exposed.pixels.size()) / 2);
+}
+
+// The transparent pass, checked against arithmetic written here. A pane's shader output does not depend on
+// its alpha, so the frame with the pane at alpha 1 gives its colour s (SrcAlpha/InvSrcAlpha: s·1 + d·0), the
+// frame without it the destination d, and at alpha 1/2 every pane pixel must be s·0.5 + d·0.5: in binary32
+// for the fp32 reference (host blending, exact products by 1/2, one rounding), and for 16f (emulated)
+// the 16f encode of that binary32 blend of s with the decoded 16f destination.
+TEST(Frame, AlphaBlendedPaneIsSrcAlphaOverInvSrcAlpha) {
+  auto with_pane = [](float alpha) {
+    Scene scene = TestScene(false, true);
+    scene.materials[2].base_color_factor.a = alpha;
+    return scene;
+  };
+  const std::shared_ptr<const PreparedScene> opaque_pane = Prepare(with_pane(1.0f));
+  const std::shared_ptr<const PreparedScene> half_pane = Prepare(with_pane(0.5f));
+  const std::shared_ptr<const PreparedScene> no_pane = Prepare(TestScene(false, false));
+  ASSERT_TRUE(opaque_pane && half_pane && no_pane);
+  const FrameOptions fp32 = Small(*ParseHdrScheme("fp32"));
+  const FrameResult s = Render(*opaque_pane, fp32), d = Render(*no_pane, fp32), c = Render(*half_pane, fp32);
+  const FrameOptions half16 = Small(*ParseHdrScheme("16f"));
+  const FrameResult d16 = Render(*no_pane, half16), c16 = Render(*half_pane, half16);
+  int pane_pixels = 0;
+  for (size_t i = 0; i < c.exposed.pixels.size(); i += 4) {
+    bool covered = false;
+    for (size_t k = 0; k < 3; ++k) covered = covered || s.exposed.pixels[i + k] != d.exposed.pixels[i + k];
+    if (!covered) continue;
+    ++pane_pixels;
+    for (size_t k = 0; k < 3; ++k) {
+      const float expected = s.exposed.pixels[i + k] * 0.5f + d.exposed.pixels[i + k] * 0.5f;
+      ASSERT_EQ(Bits(c.exposed.pixels[i + k]), Bits(expected)) << "fp32 pixel " << i / 4 << " channel " << k;
+      const float blended16 = s.exposed.pixels[i + k] * 0.5f + d16.exposed.pixels[i + k] * 0.5f;
+      const float expected16 =
+          XenosHalf::Encode(blended16, Fp16Range::kIeee65504, Fp16Rounding::kNearestEven).ToFloat();
+      ASSERT_EQ(Bits(c16.exposed.pixels[i + k]), Bits(expected16))
+          << "16f pixel " << i / 4 << " channel " << k;
+    }
+  }
+  EXPECT_GT(pane_pixels, 500);  // the pane covers a good part of the 96x64 frame
 }
 
 TEST(Frame, ErrorsAreValues) {
