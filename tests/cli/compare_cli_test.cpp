@@ -13,28 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "tests/base64.h"
 #include "tests/cli/run_cli.h"
 
 namespace xs::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Base64(const std::vector<uint8_t>& bytes) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t b0 = bytes[i];
-    const uint32_t b1 = i + 1 < bytes.size() ? bytes[i + 1] : 0u;
-    const uint32_t b2 = i + 2 < bytes.size() ? bytes[i + 2] : 0u;
-    const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-    out += kAlphabet[(triple >> 18) & 63];
-    out += kAlphabet[(triple >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(triple >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kAlphabet[triple & 63] : '=';
-  }
-  return out;
-}
 
 // One quad in the z = 0 plane facing +Z (as tests/cli/render_cli_test.cpp): a scene that prepares fast.
 std::string QuadGltf() {
