@@ -1,8 +1,9 @@
 // One Halo 3 frame of a Scene under one HDR scheme: the talk's passes (seeds: "Rendering Passes") drawn
 // through raster/ into the scheme's render targets, resolved, reconstructed, bloomed, exposed and tone-mapped
-// to an 8-bit display image. Owns: which passes run, in what order, into which targets, with which states,
-// and the per-frame report. Does not own: any shading (shaders_cpp/), the rasterizer (raster/), the formats
-// and the split/reconstruct rules (xenos_formats/hdr_scheme.h), baking (bake/).
+// to an 8-bit display image (docs/frame.md has the table). Owns: which passes run, in what order, into which
+// targets, with which states, and the per-frame report. Does not own: any shading (shaders_cpp/), the
+// rasterizer (raster/), the formats and the split/reconstruct rules (xenos_formats/hdr_scheme.h), baking
+// (bake/).
 //
 // Passes (each a list of raster draws; names as printed by --stats):
 //   "prepare"          PrepareScene only: PRT transfer and sun visibility per vertex (Embree), the sky's
@@ -15,9 +16,11 @@
 //                      the same meshes again with depth EQUAL, no write: SH diffuse x PRT ratio, area
 //                      specular, prefiltered environment, the sun, self-illumination, reading albedo and
 //                      normal from the albedo+normal surfaces; then the sky where depth is still clear.
-//   "dynamic lights"   per punctual light, the lit meshes once more (depth EQUAL), added with ONE/ONE.
+//   "dynamic lights"   per punctual light, the lit meshes once more (depth EQUAL), added with ONE/ONE
+//                      (colour only); lights with a range cull meshes and scissor to their range sphere.
 //   "transparents"     alpha-blended meshes back to front, fully shaded, SrcAlpha/InvSrcAlpha, no depth
-//   write. "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
+//                      write.
+//   "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
 //   "postprocess"      bloom (4x4 downsample, curve, blur chain, composite), colour matrix, contrast, tone
 //                      curve, display transfer (PWL gamma or sRGB) to RGBA8.
 // Every lit pixel shader writes exposed radiance c = exposure x L (halo3_math §1.6) through the scheme's
