@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -163,9 +164,33 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
       EXPECT_EQ(row["stops"][b]["pixels"].get<uint64_t>(), m.stops[b].pixels);
       EXPECT_EQ(row["stops"][b]["mean_relative_error"].get<double>(), m.stops[b].mean_relative_error);
     }
-    EXPECT_GT(row["bytes_per_pixel"].get<uint32_t>(), 0u);
-    EXPECT_GT(row["edram_tiles"].get<uint32_t>(), 0u);
-    EXPECT_GE(row["predicated_passes"].get<uint32_t>(), 1u);
+    // The mean relative error once more, written out here from the definition in compare/metrics.h
+    // (e = max_c |t - r| / max(max_c r, 2^-12 / E), every pixel finite here), in double in pixel order, so
+    // that the summary is checked against arithmetic that does not come from the code under test.
+    {
+      const double e_scale = std::exp2(static_cast<double>(exposure));
+      double sum = 0.0;
+      const std::size_t n = static_cast<std::size_t>(reference->width) * reference->height;
+      for (std::size_t p = 0; p < n; ++p) {
+        double diff = 0.0, brightest = 0.0;
+        for (std::size_t c = 0; c < 3; ++c) {
+          const double r = reference->pixels[p * 4 + c], t = radiance->pixels[p * 4 + c];
+          diff = std::max(diff, std::abs(t - r));
+          brightest = std::max(brightest, r);
+        }
+        sum += diff / std::max(brightest, std::exp2(-12.0) / e_scale);
+      }
+      EXPECT_NEAR(row["mean_relative_error"].get<double>(), sum / static_cast<double>(n),
+                  1e-9 * (1.0 + sum / static_cast<double>(n)));
+    }
+    // Bytes and EDRAM tiles of the scheme's colour targets + D24S8 at 128x72 (xenos.md §4.1: 80x16-pixel
+    // tiles, 64 bpp taking two): ceil(128/80) * ceil(72/16) = 10 tiles per 32-bpp surface.
+    const uint32_t bytes = name == "fp32"                                         ? 16u
+                           : (name == "7e3" || name == "10bit" || name == "8bit") ? 4u
+                                                                                  : 8u;
+    EXPECT_EQ(row["bytes_per_pixel"].get<uint32_t>(), bytes);
+    EXPECT_EQ(row["edram_tiles"].get<uint32_t>(), 10u * (bytes / 4u) + 10u);
+    EXPECT_EQ(row["predicated_passes"].get<uint32_t>(), 1u);
     // The heat map is ErrorHeatMap of the written EXRs, the display image is the frame's size.
     const Expected<ImageRgba8> heat = ReadImageRgba8((out / (name + "_error.png")).string());
     ASSERT_TRUE(heat) << heat.error().message;
