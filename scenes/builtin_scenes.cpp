@@ -352,11 +352,11 @@ glm::dvec3 SunDirection(double elevation_deg, double azimuth_deg) {
   return glm::normalize(glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az)));
 }
 
-// A point light with a KHR_lights_punctual range: where its illuminance has fallen to 10 lux (about 1/100 of
-// what the sky gives the hangar's lit floor), so the frame can cull and scissor it; the range window
-// (1 - (d/r)^4) dims it by under 2 % within half the range.
+// A point light with a KHR_lights_punctual range: where its illuminance has fallen to 30 lux (a diffuse
+// surface of albedo 0.5 there is ~5 cd/m^2, under one 8-bit code at the hangar's metered exposure), so the
+// frame can cull and scissor it; the range window (1 - (d/r)^4) dims it by 6 % at half the range.
 SceneLight PointLight(std::string name, glm::vec3 position, glm::vec3 color, float candela) {
-  constexpr float kRangeCutoffLux = 10.0f;
+  constexpr float kRangeCutoffLux = 30.0f;
   SceneLight light;
   light.name = std::move(name);
   light.type = LightType::kPoint;
@@ -618,6 +618,7 @@ Scene MakeHangar() {
   spot.intensity = 150000.0f;
   spot.inner_cone_rad = 12.0f * kDegToRad;
   spot.outer_cone_rad = 22.0f * kDegToRad;
+  spot.range_m = 20.0f;  // the floor is 8.6 m below: the range window dims it there by 3 %
   scene.lights.push_back(spot);
   for (size_t i = 0; i + 1 < scene.lights.size(); ++i) {
     const SceneLight& light = scene.lights[i];
@@ -639,6 +640,7 @@ Scene MakeHangar() {
   bounce.intensity = 60000.0f;
   bounce.inner_cone_rad = 40.0f * kDegToRad;
   bounce.outer_cone_rad = 75.0f * kDegToRad;
+  bounce.range_m = 20.0f;  // the ceiling is 8.7 m above: dimmed there by 4 %
   scene.lights.push_back(bounce);
   MeshInstance fixture = NewMesh(scene, "hangar/spot fixture", fixture_mat);
   mesh::AppendBox(fixture, glm::translate(glm::mat4(1.0f), {-2.5f, 8.8f, 2.0f}), {0.25f, 0.1f, 0.25f}, 1.0f,
