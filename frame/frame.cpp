@@ -113,11 +113,9 @@ shaders::PunctualLight ToPunctual(const SceneLight& light) {
 
 struct PreparedScene {
   Scene scene;
-  PrepareOptions options;
   shaders::SkyMapParams sky;  // without the sun's disk (the sun is a light when sun_light is set)
   std::optional<shaders::SunDisk> sun_disk;
   glm::dvec3 sun_direction{0.0, 1.0, 0.0};
-  double radiance_scale = 1.0;
   shaders::ShRgb9f sh{};
   glm::vec3 dominant_light{0.0f, 0.0f, 1.0f};
   shaders::AreaSpecularTables tables;
@@ -159,9 +157,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   };
   auto prepared = std::make_shared<PreparedScene>();
   prepared->scene = scene;
-  prepared->options = options;
   const SceneEnvironment& env = scene.environment;
-  prepared->radiance_scale = env.radiance_scale;
   const double sun_length = glm::length(env.sun_direction);
   if (!(sun_length > 0.0) || !std::isfinite(sun_length))
     return MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
@@ -392,18 +388,24 @@ bool IsBlended(const Scene& scene, const MeshInstance& mesh) {
   return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode == AlphaMode::kBlend;
 }
 
-PassStats MakePass(const std::string& name, Clock::time_point start, const raster::FrameOutput* output,
-                   uint64_t draws) {
+// One line of --stats. `targets`, when given, supplies the target set's EDRAM tiles and predicated-tiling
+// bands, and (with `count_triangles`) its triangle count.
+PassStats MakePass(const std::string& name, double seconds, uint64_t draws,
+                   const raster::FrameOutput* targets = nullptr, bool count_triangles = true) {
   PassStats p;
   p.name = name;
-  p.seconds = SecondsSince(start);
+  p.seconds = seconds;
   p.draws = draws;
-  if (output != nullptr) {
-    p.triangles = output->stats.triangles_in;
-    p.edram_tiles = output->stats.edram_tiles;
-    p.predicated_passes = output->stats.passes;
+  if (targets != nullptr) {
+    if (count_triangles) p.triangles = targets->stats.triangles_in;
+    p.edram_tiles = targets->stats.edram_tiles;
+    p.predicated_passes = targets->stats.passes;
   }
   return p;
+}
+
+double Between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
 }
 
 Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& settings) {
@@ -459,7 +461,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
       ++draws;
     }
     gbuffer = renderer.EndFrame();
-    lit.passes.push_back(MakePass("albedo+normal", start, &gbuffer, draws));
+    lit.passes.push_back(MakePass("albedo+normal", SecondsSince(start), draws, &gbuffer));
   }
   const ImageRgba32f gbuffer_albedo = raster::DecodeSamplesAveraged(gbuffer.colors[0]);
   const ImageRgba32f gbuffer_normal = raster::DecodeSamplesAveraged(gbuffer.colors[1]);
@@ -532,8 +534,8 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
     const raster::PixelShader* background = nullptr;
     if (env.kind == EnvironmentKind::kPreetham) {
       const glm::dmat4 world_from_clip = glm::inverse(glm::dmat4(clip));
-      auto sky = std::make_unique<shaders::SkyBackgroundShader>(
-          prepared.sky, world_from_clip, glm::dvec3(eye), settings.width_px, settings.height_px);
+      auto sky = std::make_unique<shaders::SkyBackgroundShader>(prepared.sky, world_from_clip,
+                                                                settings.width_px, settings.height_px);
       sky->sun_disk = prepared.sun_disk;
       sky->sun_direction = prepared.sun_direction;
       sky->exposure = settings.exposure;
@@ -639,31 +641,18 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
   const Clock::time_point record_end = Clock::now();
   raster::FrameOutput output = renderer.EndFrame();
   const double execute_s = SecondsSince(record_end);
-  // Recording (vertex stage, setup, binning) is timed per pass; execution happens once for the whole target
-  // set, so its time is split over the passes by their draw counts' share of the recorded work... keep it
-  // simple and honest: the execution time is reported as its own line.
-  auto pass = [&](const std::string& name, Clock::time_point a, Clock::time_point b, uint64_t draws) {
-    PassStats p;
-    p.name = name;
-    p.seconds = std::chrono::duration<double>(b - a).count();
-    p.draws = draws;
-    p.edram_tiles = output.stats.edram_tiles;
-    p.predicated_passes = output.stats.passes;
-    return p;
-  };
-  lit.passes.push_back(pass("static lighting (record)", start, static_end, static_draws));
+  // Recording (vertex stage, setup, binning) is timed per pass; the tiles execute once for the whole target
+  // set, which is its own line.
+  const uint64_t drawn_lights = drop_blended ? 0 : light_draws;
+  const uint64_t drawn_transparents = drop_blended ? 0 : transparent_draws;
   lit.passes.push_back(
-      pass("dynamic lights (record)", static_end, lights_end, drop_blended ? 0 : light_draws));
+      MakePass("static lighting (record)", Between(start, static_end), static_draws, &output, false));
   lit.passes.push_back(
-      pass("transparents (record)", lights_end, record_end, drop_blended ? 0 : transparent_draws));
-  PassStats exec;
-  exec.name = "lighting execute (tiles)";
-  exec.seconds = execute_s;
-  exec.draws = static_draws + (drop_blended ? 0 : light_draws + transparent_draws);
-  exec.triangles = output.stats.triangles_in;
-  exec.edram_tiles = output.stats.edram_tiles;
-  exec.predicated_passes = output.stats.passes;
-  lit.passes.push_back(exec);
+      MakePass("dynamic lights (record)", Between(static_end, lights_end), drawn_lights, &output, false));
+  lit.passes.push_back(
+      MakePass("transparents (record)", Between(lights_end, record_end), drawn_transparents, &output, false));
+  lit.passes.push_back(MakePass("lighting execute (tiles)", execute_s,
+                                static_draws + drawn_lights + drawn_transparents, &output));
   lit.blended_draws = light_draws + transparent_draws;
   if (lit.blended_draws == 0) {
     lit.blending = BlendOutcome::kNone;
@@ -702,7 +691,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
     for (size_t c = 0; c < 3; ++c) lit.exposed.pixels[i * 4 + c] = rgb[c];
   }
   lit.targets = std::move(output.colors);
-  lit.passes.push_back(MakePass("resolve", start, nullptr, 0));
+  lit.passes.push_back(MakePass("resolve", SecondsSince(start), 0));
   return lit;
 }
 
@@ -765,7 +754,7 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
         shaders::MeterImageStops(rgb.rgb, rgb.width, rgb.height, options.meter);
     result.stats.meter_stops = reading.stops;
     exposure_stops = shaders::TargetExposureStops(reading.stops, options.auto_exposure);
-    result.stats.passes.push_back(MakePass("meter", start, nullptr, 0));
+    result.stats.passes.push_back(MakePass("meter", SecondsSince(start), 0));
   }
   if (!std::isfinite(exposure_stops)) return MakeError("exposure is not finite");
   settings.exposure = shaders::ExposureScale(exposure_stops);
@@ -804,7 +793,7 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
       result.radiance.pixels[i * 4 + static_cast<size_t>(k)] *= inverse_exposure;
     }
   }
-  result.stats.passes.push_back(MakePass("postprocess", post_start, nullptr, 0));
+  result.stats.passes.push_back(MakePass("postprocess", SecondsSince(post_start), 0));
   result.exposed = std::move(lit->exposed);
   result.targets = std::move(lit->targets);
   result.target_names = std::move(lit->target_names);

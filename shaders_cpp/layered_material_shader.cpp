@@ -69,23 +69,32 @@ std::optional<glm::vec4> QuadDerivedTangent(const glm::vec3& dp_dx, const glm::v
   return glm::vec4(t, w);
 }
 
+namespace {
+
+// The varyings of one lane (header comment) as a MaterialSurface, before any texture.
+MaterialSurface UnpackLaneSurface(const raster::PixelInputs& in, int lane, const glm::vec3& eye,
+                                  bool two_sided) {
+  MaterialSurface s;
+  s.position = Lane3(in, kLayeredMaterialPositionVarying, lane);
+  s.vertex_normal = Lane3(in, kLayeredMaterialNormalVarying, lane);
+  if (two_sided && !in.front_facing) s.vertex_normal = -s.vertex_normal;
+  s.normal = s.vertex_normal;
+  s.eye = eye;
+  const auto& prt = in.varyings[kLayeredMaterialPrtVarying];
+  s.prt_ratio = prt[0][lane];
+  s.specular_occlusion = prt[1][lane];
+  s.light_visibility = prt[2][lane];
+  return s;
+}
+
+}  // namespace
+
 void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::PixelInputs& in, int quad,
                                  const glm::vec3& eye, bool two_sided, QuadTextureSet textures,
                                  MaterialSurface surfaces[4], float albedo_alpha[4]) {
   const bool flip = two_sided && !in.front_facing;
   for (int i = 0; i < 4; ++i) {
-    const int lane = quad * 4 + i;
-    MaterialSurface& s = surfaces[i];
-    s = MaterialSurface{};
-    s.position = Lane3(in, kLayeredMaterialPositionVarying, lane);
-    s.vertex_normal = Lane3(in, kLayeredMaterialNormalVarying, lane);
-    if (flip) s.vertex_normal = -s.vertex_normal;
-    s.normal = s.vertex_normal;
-    s.eye = eye;
-    const auto& prt = in.varyings[kLayeredMaterialPrtVarying];
-    s.prt_ratio = prt[0][lane];
-    s.specular_occlusion = prt[1][lane];
-    s.light_visibility = prt[2][lane];
+    surfaces[i] = UnpackLaneSurface(in, quad * 4 + i, eye, two_sided);
     albedo_alpha[i] = 1.0f;
   }
   glm::vec2 uv[4];
@@ -145,17 +154,7 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
 }
 
 MaterialSurface LayeredMaterialShader::LaneSurface(const raster::PixelInputs& in, int lane) const {
-  MaterialSurface s;
-  s.position = Lane3(in, kLayeredMaterialPositionVarying, lane);
-  s.vertex_normal = Lane3(in, kLayeredMaterialNormalVarying, lane);
-  if (two_sided && !in.front_facing) s.vertex_normal = -s.vertex_normal;
-  s.normal = s.vertex_normal;
-  s.eye = eye;
-  const auto& prt = in.varyings[kLayeredMaterialPrtVarying];
-  s.prt_ratio = prt[0][lane];
-  s.specular_occlusion = prt[1][lane];
-  s.light_visibility = prt[2][lane];
-  return s;
+  return UnpackLaneSurface(in, lane, eye, two_sided);
 }
 
 void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const {

@@ -3,10 +3,9 @@
 namespace xs::shaders {
 
 SkyBackgroundShader::SkyBackgroundShader(const SkyMapParams& sky, const glm::dmat4& world_from_clip,
-                                         const glm::dvec3& eye, uint32_t width_px, uint32_t height_px)
+                                         uint32_t width_px, uint32_t height_px)
     : sky_(sky),
       world_from_clip_(world_from_clip),
-      eye_(eye),
       width_px_(static_cast<double>(width_px)),
       height_px_(static_cast<double>(height_px)) {}
 
@@ -16,8 +15,8 @@ glm::vec3 SkyBackgroundShader::PixelRadiance(float x_px, float y_px) const {
     const double x = 2.0 * (static_cast<double>(x_px) - pixel_center_offset_px) / width_px_ - 1.0;
     const double y = 1.0 - 2.0 * (static_cast<double>(y_px) - pixel_center_offset_px) / height_px_;
     // Two points of the pixel's ray, both through the matrix: the ray does not depend on how the matrix
-    // rounded the eye (a binary32 clip_from_world rounds its translation by ~|eye| 2^-24, which eye_ minus a
-    // point 2 znear away turns into a ray error of |eye| 2^-24 / znear: 0.1 px at 1 km).
+    // rounded the eye (a binary32 clip_from_world rounds its translation by ~|eye| 2^-24, which the eye minus
+    // a point 2 znear away turns into a ray error of |eye| 2^-24 / znear: 0.1 px at 1 km).
     const glm::dvec4 n = world_from_clip_ * glm::dvec4(x, y, 0.0, 1.0);
     const glm::dvec4 p = world_from_clip_ * glm::dvec4(x, y, 0.5, 1.0);
     direction = glm::dvec3(p) / p.w - glm::dvec3(n) / n.w;

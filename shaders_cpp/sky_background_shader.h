@@ -7,7 +7,7 @@
 // y = 1 - 2 y_px / H (D3D, +y up); the point world_from_clip * (x, y, 1/2, 1) minus the point
 // world_from_clip * (x, y, 0, 1), each divided by its w, normalised, is the direction (perspective cameras;
 // `orthographic` uses the camera's forward for every pixel). Both points come from the matrix, so the ray is
-// the matrix's own even when it was rounded to binary32 far from the origin; `eye` is not used for the ray.
+// the matrix's own even when it was rounded to binary32 far from the origin.
 // Radiance: double precision, rounded to binary32 once, times `exposure` in binary32.
 #pragma once
 
@@ -23,8 +23,8 @@ namespace xs::shaders {
 
 class SkyBackgroundShader final : public raster::PixelShader {
  public:
-  SkyBackgroundShader(const SkyMapParams& sky, const glm::dmat4& world_from_clip, const glm::dvec3& eye,
-                      uint32_t width_px, uint32_t height_px);
+  SkyBackgroundShader(const SkyMapParams& sky, const glm::dmat4& world_from_clip, uint32_t width_px,
+                      uint32_t height_px);
 
   std::optional<SunDisk> sun_disk;          // drawn when set, along sun_direction
   glm::dvec3 sun_direction{0.0, 1.0, 0.0};  // unit, towards the sun
@@ -44,7 +44,6 @@ class SkyBackgroundShader final : public raster::PixelShader {
  private:
   SkyEvaluator sky_;
   glm::dmat4 world_from_clip_;
-  [[maybe_unused]] glm::dvec3 eye_;
   double width_px_, height_px_;
 };
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/base64.h"
+#include "tests/cli/cli_fixtures.h"
 #include "tests/cli/run_cli.h"
 
 namespace xs::test {
@@ -21,40 +21,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One quad in the z = 0 plane facing +Z (as tests/cli/render_cli_test.cpp): a scene that prepares fast.
-std::string QuadGltf() {
-  const std::vector<float> positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-  const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
-  std::vector<uint8_t> bin(positions.size() * sizeof(float) + indices.size() * sizeof(uint16_t));
-  std::memcpy(bin.data(), positions.data(), positions.size() * sizeof(float));
-  std::memcpy(bin.data() + positions.size() * sizeof(float), indices.data(),
-              indices.size() * sizeof(uint16_t));
-  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
-"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],
-"materials":[{"pbrMetallicRoughness":{"baseColorFactor":[0.8,0.5,0.2,1.0]}}],
-"buffers":[{"byteLength":)" +
-         std::to_string(bin.size()) + R"(,"uri":"data:application/octet-stream;base64,)" + Base64(bin) +
-         R"("}],
-"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],
-"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
-{"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]})";
-}
-
-class CompareCli : public testing::Test {
+class CompareCli : public TempFolderTest {
  protected:
   void SetUp() override {
-    char dir_template[] = "/tmp/xs_compare_cli_XXXXXX";
-    dir_ = mkdtemp(dir_template);
-    std::ofstream(Path("quad.gltf"), std::ios::binary) << QuadGltf();
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
-  std::vector<std::string> Files(const std::string& folder = "") const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(folder.empty() ? dir_ : Path(folder)))
-      names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
+    TempFolderTest::SetUp();
+    Write("quad.gltf", QuadGltf("[0.8, 0.5, 0.2, 1.0]"));
   }
   // A small, quick run into `folder` with fp32 and 8bit, of the hangar or (quicker to prepare) the quad file.
   std::string Small(const std::string& folder, const std::string& scene = "hangar") const {
@@ -62,7 +33,6 @@ class CompareCli : public testing::Test {
            " --schemes 8bit --width 64 --height 36 --threads 2 --prt-strata 2";
   }
   std::string QuadPath() const { return Path("quad.gltf"); }
-  std::string dir_;
 };
 
 bool OneLine(const std::string& text) {

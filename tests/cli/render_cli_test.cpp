@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tests/base64.h"
+#include "tests/cli/cli_fixtures.h"
 #include "tests/cli/run_cli.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
@@ -21,52 +21,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <typename T>
-void Append(std::vector<uint8_t>& out, const std::vector<T>& values) {
-  const auto* bytes = reinterpret_cast<const uint8_t*>(values.data());
-  out.insert(out.end(), bytes, bytes + values.size() * sizeof(T));
-}
-
-// One quad in the z = 0 plane, [-1, 1]^2, facing +Z (the default camera looks at it along -Z), with the
-// given baseColorFactor and alpha mode.
-std::string QuadGltf(const std::string& factor = "[1.0, 0.0, 0.0, 1.0]",
-                     const std::string& alpha_mode = "OPAQUE") {
-  const std::vector<float> positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-  const std::vector<uint16_t> indices = {0, 1, 2, 0, 2, 3};
-  std::vector<uint8_t> bin;
-  Append(bin, positions);
-  Append(bin, indices);
-  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],
-"meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"material":0}]}],
-"materials":[{"pbrMetallicRoughness":{"baseColorFactor":)" +
-         factor + R"(},"alphaMode":")" + alpha_mode + R"("}],
-"buffers":[{"byteLength":)" +
-         std::to_string(bin.size()) + R"(,"uri":"data:application/octet-stream;base64,)" + Base64(bin) +
-         R"("}],
-"bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":12}],
-"accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},
-{"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"}]})";
-}
-
-class RenderCli : public testing::Test {
+class RenderCli : public TempFolderTest {
  protected:
   void SetUp() override {
-    char dir_template[] = "/tmp/xs_render_cli_XXXXXX";
-    dir_ = mkdtemp(dir_template);
+    TempFolderTest::SetUp();
     Write("quad.gltf", QuadGltf());
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
-  void Write(const std::string& name, const std::string& text) const {
-    std::ofstream(Path(name), std::ios::binary) << text;
-  }
-  std::vector<std::string> Files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  std::string dir_;
 };
 
 bool OneLine(const std::string& text) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/image_io.h"
+#include "tests/cli/cli_fixtures.h"
 #include "tests/cli/run_cli.h"
 
 namespace xs::test {
@@ -17,22 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class RenderFrameCli : public testing::Test {
- protected:
-  void SetUp() override {
-    char dir_template[] = "/tmp/xs_render_frame_cli_XXXXXX";
-    dir_ = mkdtemp(dir_template);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return dir_ + "/" + name; }
-  std::vector<std::string> Files() const {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  std::string dir_;
-};
+using RenderFrameCli = TempFolderTest;
 
 TEST_F(RenderFrameCli, WritesDisplayHdrAndRawForEachScheme) {
   struct Case {

@@ -70,7 +70,7 @@ glm::dvec3 ExpectedRay(const Camera& camera, uint32_t width, uint32_t height, do
 SkyBackgroundShader MakeShader(const SkyMapParams& sky, const Camera& camera, uint32_t width,
                                uint32_t height) {
   const glm::mat4 clip = ClipFromWorld(camera, static_cast<float>(width) / static_cast<float>(height));
-  return SkyBackgroundShader(sky, glm::inverse(glm::dmat4(clip)), glm::dvec3(camera.position), width, height);
+  return SkyBackgroundShader(sky, glm::inverse(glm::dmat4(clip)), width, height);
 }
 
 void ExpectClose(const glm::vec3& got, const glm::dvec3& expected, double relative, const std::string& what) {
