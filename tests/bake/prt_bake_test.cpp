@@ -15,24 +15,12 @@
 #include "shaders_cpp/prt.h"
 #include "shaders_cpp/sh_basis.h"
 
+#include "tests/bake/bake_test_mesh.h"
+
 namespace xs::bake {
 namespace {
 
-struct Mesh {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;
-  std::vector<uint32_t> indices;
-  PrtMeshView View(const char* name) const { return PrtMeshView{name, positions, normals, indices}; }
-  void AddQuad(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-    const glm::vec3 n = glm::normalize(glm::cross(b - a, d - a));
-    const auto base = static_cast<uint32_t>(positions.size());
-    for (const glm::vec3& p : {a, b, c, d}) {
-      positions.push_back(p);
-      normals.push_back(n);
-    }
-    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + i);
-  }
-};
+using test::Mesh;
 
 // Point-to-parallel-rectangle form factor with the rectangle's corner above the point (X = a/c, Y = b/c).
 double CornerFormFactor(double x, double y) {

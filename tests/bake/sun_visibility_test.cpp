@@ -15,24 +15,12 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "tests/bake/bake_test_mesh.h"
+
 namespace xs::bake {
 namespace {
 
-struct Mesh {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;
-  std::vector<uint32_t> indices;
-  PrtMeshView View(const char* name) const { return PrtMeshView{name, positions, normals, indices}; }
-  void AddQuad(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-    const glm::vec3 n = glm::normalize(glm::cross(b - a, d - a));
-    const auto base = static_cast<uint32_t>(positions.size());
-    for (const glm::vec3& p : {a, b, c, d}) {
-      positions.push_back(p);
-      normals.push_back(n);
-    }
-    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + i);
-  }
-};
+using test::Mesh;
 
 // A (cells + 1)² vertex grid over [-half, half]² at z = 0, normal +z; vertex (i, j) is j·(cells + 1) + i.
 Mesh Grid(int cells, float half) {
