@@ -12,6 +12,11 @@ if(XS_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)                   # libgtest-dev: the test suite
 endif()
 find_package(benchmark CONFIG QUIET)                    # libbenchmark-dev: micro-benchmarks (optional)
+# The BC3 encoder's references, for its tests and `xenoscope bench bc3_encode` only (never in a product path):
+# (Debian 12's libsquish.pc has an empty prefix, so its include path is "/include": found by hand instead.)
+find_library(XS_SQUISH_LIBRARY squish REQUIRED)         # libsquish-dev: cluster-fit DXT5 encoder
+find_path(XS_SQUISH_INCLUDE_DIR squish.h REQUIRED)
+find_path(XS_STB_INCLUDE_DIR stb_dxt.h PATH_SUFFIXES stb REQUIRED)  # libstb-dev: stb_dxt.h (header only)
 
 # Debian 12's OpenImageIOConfig.cmake lists /usr/include/opencv4 in the imported target's include directories
 # although libopenimageio-dev does not depend on OpenCV's headers; CMake refuses a non-existent include path.

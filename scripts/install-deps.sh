@@ -7,6 +7,7 @@ packages=(
   cmake g++ make
   libglm-dev libopenexr-dev libopenimageio-dev libembree-dev libtinygltf-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libsquish-dev libstb-dev  # BC3 encoder references (tests, bench)
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
 )
 

@@ -1,5 +1,7 @@
-file(GLOB XS_BAKE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB XS_BAKE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dxt/*_test.cpp)
 if(XS_BAKE_TESTS AND TARGET xs_bake)
   xs_add_gtest(xs_bake_tests SOURCES ${XS_BAKE_TESTS} LINK xs::bake)
   target_include_directories(xs_bake_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  # The BC3 encoder's references (test and benchmark only): libsquish's cluster fit and stb_dxt.
+  target_link_libraries(xs_bake_tests PRIVATE xs::dxt_references OpenImageIO::OpenImageIO)
 endif()
