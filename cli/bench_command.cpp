@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_bc3.h"
 #include "cli/bench_frame.h"
 #include "cli/bench_workloads.h"
 #include "cli/commands.h"
@@ -24,8 +25,11 @@ struct BenchOptions {
   std::string only;
   bool list = false;
   bool copy_out = false;
-  unsigned frames = 0;  // fixed frame count (no calibration), for instruction counting
+  unsigned frames = 0;                  // fixed frame count (no calibration), for instruction counting
+  std::vector<std::string> bc3_images;  // inputs of bc3_encode (none: its built-in image)
 };
+
+constexpr const char* kBc3CaseName = "bc3_encode";
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -37,6 +41,7 @@ int RunBench(const BenchOptions& options) {
   if (options.list) {
     for (const BenchCase& c : cases) std::printf("%s\n", c.name.c_str());
     for (const std::string& name : frame_cases) std::printf("%s\n", name.c_str());
+    std::printf("%s\n", kBc3CaseName);
     return 0;
   }
   std::vector<std::string> wanted;
@@ -45,7 +50,7 @@ int RunBench(const BenchOptions& options) {
     if (!item.empty()) wanted.push_back(item);
   for (const std::string& w : wanted) {
     if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; }) &&
-        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end()) {
+        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end() && w != kBc3CaseName) {
       std::fprintf(stderr, "xenoscope bench: unknown case '%s' (see --list)\n", w.c_str());
       return 2;
     }
@@ -93,10 +98,16 @@ int RunBench(const BenchOptions& options) {
   for (const std::string& name : frame_cases)
     if (wanted.empty() || std::find(wanted.begin(), wanted.end(), name) != wanted.end())
       frame_wanted.push_back(name);
-  return RunFrameBenchCases(frame_wanted, {.seconds = options.seconds,
-                                           .reps = options.reps,
-                                           .threads = options.threads,
-                                           .frames = options.frames});
+  const int frames_status = RunFrameBenchCases(frame_wanted, {.seconds = options.seconds,
+                                                              .reps = options.reps,
+                                                              .threads = options.threads,
+                                                              .frames = options.frames});
+  if (frames_status != 0) return frames_status;
+  if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), kBc3CaseName) == wanted.end()) return 0;
+  return RunBc3BenchCase({.seconds = options.seconds,
+                          .reps = options.reps,
+                          .threads = options.threads,
+                          .image_paths = options.bc3_images});
 }
 
 }  // namespace
@@ -119,6 +130,8 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--frames", options->frames,
                   "Run exactly this many frames and print the time (no warm-up)");
   cmd->add_flag("--copy-out", options->copy_out, "Also copy every frame out of EDRAM (a raw resolve)");
+  cmd->add_option("--bc3-image", options->bc3_images,
+                  "Input image of bc3_encode (repeatable; default: built-in)");
   cmd->callback([options, &exit_code] { exit_code = RunBench(*options); });
 }
 
