@@ -1,4 +1,4 @@
-// Area-specular table bake (research halo3_math.md §4.2). See area_specular_tables.h for the quadrature.
+// Area-specular table bake (docs/evidence/halo3.md §4.2). See area_specular_tables.h for the quadrature.
 #include "bake/area_specular_tables.h"
 
 #include <algorithm>

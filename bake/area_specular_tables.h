@@ -1,11 +1,11 @@
-// Offline bake of Halo 3's area-specular C and D tables (research halo3_math.md §4.2; talk slides "Light
-// Integration in SH" and "Pre-integration", /work/shared/seeds/000_*.txt). Owns: the resolution and
+// Offline bake of Halo 3's area-specular C and D tables (docs/evidence/halo3.md §4.2; talk slides "Light
+// Integration in SH" and "Pre-integration", Chen, GDC 2008). Owns: the resolution and
 // quadrature options, the integral of one table entry at any (m, θ_v), the whole table (TBB-parallel,
 // bit-identical for any thread count), and Halo's three packed images (cc0236, dd0236, c78d78) with an
 // optional float EXR write. Does not own: the table container and the lookup (shaders_cpp/area_specular.h),
 // the BRDF (shaders_cpp/cook_torrance.h), the basis (shaders_cpp/sh_basis.h).
 //
-// What is integrated (CS basis, Halo's 1981 normalisation, Schlick split; research §4.2):
+// What is integrated (CS basis, Halo's 1981 normalisation, Schlick split; docs/evidence/halo3.md §4.2):
 //   C_{m,i}(θ_v) = ∫_{Ω+} D·G/(π N·V) · y_i(L) dω_L,   D_{m,i}(θ_v) = ∫_{Ω+} D·G/(π N·V) · (1 − V·H)⁵ ·
 //   y_i(L) dω_L
 // in the local frame z = N, V = (sin θ_v, 0, cos θ_v); D the Beckmann distribution without 1/π, G the
@@ -23,8 +23,8 @@
 // φ = 0, so the y-odd elements 1, 4, 5 cancel to rounding. Each entry is summed serially in a fixed order
 // (per s-row, then rows in order) in double precision.
 // Convergence (measured in tests/bake/area_specular_test.cpp, m = 0.5, θ_v = 45°): 256² is within 2.3e−5
-// absolute of the 2048² limit, 512² (the default) within 6e−6; the limit agrees with research §9 rows 14–16
-// (5 printed digits) to within 1e−5.
+// absolute of the 2048² limit, 512² (the default) within 6e−6; the limit agrees with docs/evidence/halo3.md
+// §9 rows 14–16 (5 printed digits) to within 1e−5.
 #pragma once
 
 #include <array>
@@ -70,7 +70,7 @@ xs::shaders::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableRe
 
 // Halo's packing as three RGBA images of view_count × roughness_count (x = view, y = roughness, top row j =
 // 0): [0] cc0236 = (C0, C2, C3, C6), [1] dd0236 = (100·D0, 100·D2, 100·D3, 100·D6), [2] c78d78 = (C7, C8,
-// 100·D7, 100·D8) (research §4.2 "Packing").
+// 100·D7, 100·D8) (docs/evidence/halo3.md §4.2 "Packing").
 std::array<ImageRgba32f, 3> AreaSpecularTableImages(const xs::shaders::AreaSpecularTables& tables);
 
 // Writes the three images as float EXRs <prefix>_cc0236.exr, <prefix>_dd0236.exr, <prefix>_c78d78.exr.

@@ -1,4 +1,4 @@
-// Environment-map prefiltering: see envmap_prefilter.h (research halo3_math.md §4.4).
+// Environment-map prefiltering: see envmap_prefilter.h (docs/evidence/halo3.md §4.4).
 #include "bake/envmap_prefilter.h"
 
 #include <algorithm>

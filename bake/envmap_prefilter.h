@@ -1,5 +1,5 @@
 // Offline prefiltering of environment cube maps into a mip chain for Halo 3's mid-frequency glossy term
-// (research halo3_math.md §4.4; [H3SRC] `environment_mapping.fx`, `cubemap_*.hlsl`, used as a reference
+// (docs/evidence/halo3.md §4.4; [H3SRC] `environment_mapping.fx`, `cubemap_*.hlsl`, used as a reference
 // only). Owns: (a) Halo's separable 11-tap binomial blur in (polar, azimuth) and the δ schedule of the chain,
 // (b) a reference prefilter that integrates the Beckmann lobe (cook_torrance.h BeckmannDistributionHalo),
 // the roughness ↔ level map both share with the sampler (LOD = 4·m·scale), an RGBM ×256 encode/decode, and
@@ -21,7 +21,7 @@
 // Σ w_k cos((k − 5)δ) = cos¹⁰(δ/2) per pass for a lobe on the equator (other latitudes differ). Measured
 // (tests, N = 16 delta on the +Z face): energy 0.973, 0.885, 0.745 at levels 1–3 (δ = 0.098, 0.196, 0.393
 // rad); a single blur at δ = 0.06 on N = 32 keeps 0.989 (cos¹⁰(0.03) = 0.9955; tested within 2 %). δ schedule
-// (our choice; the research gives the shape, not the numbers): level 0 is the source; level l ≥ 1 blurs level
+// (our choice; the sources give the shape, not the numbers): level 0 is the source; level l ≥ 1 blurs level
 // l − 1 into face size N_l = max(1, N >> l) with δ_l = π/(4 N_l) = half the angle of a level-l texel at the
 // face centre, i.e. one level-(l − 1) texel per tap. Blur widths add in quadrature, so the cumulative
 // standard deviation per axis is σ_l = √2.5 · √(Σ_{k≤l} δ_k²) ≈ √(2.5·4/3)·δ_l ≈ 1.83 δ_l: the lobe doubles
@@ -31,7 +31,7 @@
 // against 2.5δ², so m ≈ √1.25·δ = 1.118·δ; the rest is bilinear resampling). So level l of the binomial chain
 // is roughly Beckmann m ≈ 1.125·√(Σ_{k≤l} δ_k²); for N = 16 that is m ≈ 0.110, 0.247, 0.506 at levels 1–3,
 // which the shader's linear LOD = 4·m·scale reaches with scale ≈ 2.3, 2.0, 1.5: a geometric δ schedule and a
-// linear LOD agree at one roughness only. Halo's own δ numbers are not known (research §4.4).
+// linear LOD agree at one roughness only. Halo's own δ numbers are not known (docs/evidence/halo3.md §4.4).
 //
 // (b) Beckmann reference. For an output direction R, with the usual N = V = R assumption, L's density when
 // H is drawn from D(N·H)(N·H) dω_H is D(R·H)/4 (dω_L = 4 (V·H) dω_H, V·H = N·H), so
@@ -41,9 +41,9 @@
 // it is narrower than a source texel (m ≲ 1/N). Roughness of level l: m_l = l / (4·scale) (the inverse of the
 // shader's LOD = 4·m·scale); level 0 is the source. D's floor m ≥ 0.05 applies.
 //
-// RGBM ×256: decoded rgb = (r, g, b)·a·256 with 8-bit unorm codes (research §4.4, "rgb·a·256"). Encode:
-// values clamped to [0, 256]; a = max(1, ceil(max(r, g, b)·255/256)) / 255 (the smallest multiplier that
-// holds the largest channel, at least one code so that black is 0 · 1/255); rgb codes = round-half-up
+// RGBM ×256: decoded rgb = (r, g, b)·a·256 with 8-bit unorm codes (docs/evidence/halo3.md §4.4, "rgb·a·256").
+// Encode: values clamped to [0, 256]; a = max(1, ceil(max(r, g, b)·255/256)) / 255 (the smallest multiplier
+// that holds the largest channel, at least one code so that black is 0 · 1/255); rgb codes = round-half-up
 // (c / (a·256)·255), clamped to 255. Error bound per channel: ≤ ½·a·256/255 ≤ (max_c + 256/255)/510.
 #pragma once
 
@@ -93,9 +93,9 @@ struct EnvmapMipChain {
 EnvmapMipChain PrefilterEnvmap(const shaders::SkyCubeRgb32f& source, EnvmapPrefilterMethod method,
                                uint32_t level_count = 0, double env_roughness_scale = 1.0);
 
-// Halo's `cubemap_divide` (research §4.4: "divides one cube map by another; probably used to normalise a cube
-// map by its own low-frequency version"), our reading: every texel of every level divided, per channel, by
-// the order-2 SH reconstruction of the same lighting along the texel's direction, floored at
+// Halo's `cubemap_divide` (docs/evidence/halo3.md §4.4: "divides one cube map by another; probably used to
+// normalise a cube map by its own low-frequency version"), our reading: every texel of every level divided,
+// per channel, by the order-2 SH reconstruction of the same lighting along the texel's direction, floored at
 // `floor_fraction` × the SH's DC radiance (c0·Y0) so that ringing near zero cannot blow a texel up. The
 // shader then multiplies by the SH area-specular level (envmap_sample.h), so the cube supplies only the
 // shape: a constant environment becomes exactly 1 everywhere (up to the SH's own rounding).

@@ -1,4 +1,4 @@
-// Offline bake of Halo 3's per-vertex monochrome PRT transfer vectors (research halo3_math.md §6; SKS02 eq.
+// Offline bake of Halo 3's per-vertex monochrome PRT transfer vectors (docs/evidence/halo3.md §6; SKS02 eq.
 // 5) with Embree 3 visibility: T_i = (ρ/π)∫ y_i(s)·V(s)·max(N·s, 0) ds at each vertex of a triangle mesh,
 // shadowed by the mesh itself and optionally by other meshes. Owns: the direction set, the ray offset, the
 // estimator, input validation. Does not own: the transfer types and the unshadowed transfer

@@ -1,7 +1,8 @@
-// `xenoscope bench`: the shared workloads of ../shared/bench/WORKLOADS.md, one `case=... value=... unit=...`
-// line per case. Each case: 3 warm-up frames, then `--reps` repetitions of at least `--seconds` each; the
-// median is printed. Then the whole-frame cases of bench_frame.h (frame_hangar_<scheme>, ms/frame), which
-// share one untimed PrepareScene. Timings belong in docs/benchmarks.md, never in tests.
+// `xenoscope bench`: the benchmark workloads of bench_workloads.h (docs/benchmarks.md), one `case=...
+// value=... unit=...` line per case. Each case: 3 warm-up frames, then `--reps` repetitions of at least
+// `--seconds` each; the median is printed. Then the whole-frame cases of bench_frame.h
+// (frame_hangar_<scheme>, ms/frame), which share one untimed PrepareScene. Timings belong in
+// docs/benchmarks.md, never in tests.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -103,8 +104,7 @@ int RunBench(const BenchOptions& options) {
 
 void AddBenchCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("bench", "Run the shared benchmark workloads (../shared/bench/WORKLOADS.md)");
+  CLI::App* cmd = app.add_subcommand("bench", "Run the benchmark workloads (docs/benchmarks.md)");
   cmd->add_option("--seconds", options->seconds, "Minimum seconds per repetition")
       ->check(CLI::Range(0.01, 60.0))
       ->capture_default_str();

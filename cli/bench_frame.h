@@ -1,7 +1,7 @@
 // The whole-frame cases of `xenoscope bench`: frame_hangar_<scheme>, one Halo 3 frame (frame/frame.h
 // RenderFrame, auto exposure included) of the built-in hangar at 1152x640 under each HDR scheme of
-// AllHdrSchemes. Not a WORKLOADS.md case (no llvmpipe counterpart). Owns: the case names, the one
-// PrepareScene they share (not timed) and their timing loop. Does not own: the raster cases
+// AllHdrSchemes. Not one of the shared llvmpipe cases (no llvmpipe counterpart). Owns: the case names, the
+// one PrepareScene they share (not timed) and their timing loop. Does not own: the raster cases
 // (bench_workloads.h) or option parsing (bench_command.cpp).
 #pragma once
 

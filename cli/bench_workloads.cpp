@@ -24,7 +24,7 @@ class FlatShader final : public raster::PixelShader {
   }
 };
 
-// colour = interpolated (x/1152, y/640, 0.5) times a uniform (WORKLOADS.md tris10_varying).
+// colour = interpolated (x/1152, y/640, 0.5) times a uniform (the shared case tris10_varying).
 class VaryingShader final : public raster::PixelShader {
  public:
   raster::Vec4 color{};
@@ -37,8 +37,9 @@ class VaryingShader final : public raster::PixelShader {
   }
 };
 
-// The heavy shader of WORKLOADS.md: GGX + Smith-Schlick + Schlick Fresnel with one point light, SH9 ambient
-// with Ramamoorthi-Hanrahan's Grace Cathedral coefficients, Reinhard, sqrt. Varying 0 = position, 1 = normal.
+// The heavy shader of the shared cases: GGX + Smith-Schlick + Schlick Fresnel with one point light, SH9
+// ambient with Ramamoorthi-Hanrahan's Grace Cathedral coefficients, Reinhard, sqrt. Varying 0 = position, 1 =
+// normal.
 class HeavyShader final : public raster::PixelShader {
  public:
   float light_y = 0.5f;
@@ -130,7 +131,8 @@ std::vector<BenchCase> AllBenchCases() {
     cases.push_back({"heavy_" + s, "heavy", t.format, false, pixels, "Mpix/s"});
     if (can_blend) cases.push_back({"heavy_" + s + "_blend", "heavy", t.format, true, pixels, "Mpix/s"});
   }
-  // The layered Halo 3 material (shaders_cpp/material.h) on the heavy case's plane: not a WORKLOADS.md case.
+  // The layered Halo 3 material (shaders_cpp/material.h) on the heavy case's plane: not one of the shared
+  // llvmpipe cases.
   cases.push_back({"material_layered_rgba8", "material", ColorFormat::k_8_8_8_8, false, pixels, "Mpix/s"});
   return cases;
 }

@@ -1,6 +1,7 @@
-// The shared benchmark workloads of ../shared/bench/WORKLOADS.md expressed as raster draws, so that
-// `xenoscope bench` times the same work as the llvmpipe harness. Owns: the geometry, the flat, varying and
-// heavy pixel shaders of those cases and the case list. Does not own: timing or printing (bench_command.cpp).
+// The benchmark workloads shared with the llvmpipe comparison (docs/benchmarks.md) expressed as raster draws,
+// so that `xenoscope bench` times the same work as the llvmpipe harness. Owns: the geometry, the flat,
+// varying and heavy pixel shaders of those cases and the case list. Does not own: timing or printing
+// (bench_command.cpp).
 #pragma once
 
 #include <memory>

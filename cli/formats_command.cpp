@@ -69,7 +69,8 @@ int RunFormats(const FormatsOptions& options) {
 
   nlohmann::json json;
   if (!options.json) {
-    std::printf("Colour render-target formats (RB_COLOR_INFO.format; sources: research xenos.md §1-2)\n");
+    std::printf(
+        "Colour render-target formats (RB_COLOR_INFO.format; sources: docs/evidence/xenos.md §1-2)\n");
     std::printf("%3s  %-32s %4s %4s  %-44s %-16s %-5s %-5s %-15s %s\n", "#", "format", "bpp", "B/px",
                 "channels", "storage", "add", "other", "blend precision", "RGB range");
   }
@@ -100,7 +101,7 @@ int RunFormats(const FormatsOptions& options) {
                   RangeText(t.rgb_min, t.rgb_max).c_str());
     }
   }
-  if (!options.json) std::printf("\nDepth formats (RB_DEPTH_INFO.depth_format; research xenos.md §3)\n");
+  if (!options.json) std::printf("\nDepth formats (RB_DEPTH_INFO.depth_format; docs/evidence/xenos.md §3)\n");
   for (const DepthFormatTraits& d : kDepthFormatTraits) {
     if (options.json) {
       json["depth_formats"].push_back({{"number", static_cast<int>(d.format)},

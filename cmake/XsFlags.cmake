@@ -1,4 +1,4 @@
-# Warnings and floating-point strictness live in INTERFACE targets (DESIGN.md: never global flags).
+# Warnings and floating-point strictness live in INTERFACE targets (docs/architecture.md: never global flags).
 # Bit-exactness is the product: every FP operation must be the IEEE single operation the source says,
 # so contraction into FMA is off and fast-math is never enabled. -fno-math-errno only drops errno writes from
 # sqrt and friends (their results are the same IEEE values) so that they inline and vectorise.

@@ -4,8 +4,8 @@
 // passes it, from RoundTripRadiance of a huge value), files, the report layout (compare_run.h).
 //
 // Notation, per pixel: r = reference RGB, t = scheme RGB (scene radiance, alpha ignored), E =
-// 2^exposure_stops, so E r is exposed radiance with display white = 1 (halo3_math §1.6). Y(c) = 0.2126 R +
-// 0.7152 G + 0.0722 B (Rec. 709 luminance of linear RGB), max(c) = the largest channel.
+// 2^exposure_stops, so E r is exposed radiance with display white = 1 (docs/evidence/halo3.md §1.6). Y(c) =
+// 0.2126 R + 0.7152 G + 0.0722 B (Rec. 709 luminance of linear RGB), max(c) = the largest channel.
 //   Relative error  e = max_c |t_c - r_c| / max(max(r), floor / E),   floor = 2^-12 (exposed).
 //                   Normalised by the pixel's brightest reference channel, so a float format with m mantissa
 //                   bits gives e <= 2^-(m+1) (round to nearest) wherever it is in range, and a black

@@ -1,5 +1,5 @@
 # xs_core: errors as values, text parsing, image I/O over OpenImageIO, atomic file output, progress.
-# Usable by every module but xenos_formats (DESIGN.md).
+# Usable by every module but xenos_formats (docs/architecture.md).
 file(GLOB XS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(xs_core ${XS_CORE_SOURCES})
 add_library(xs::core ALIAS xs_core)

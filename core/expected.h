@@ -1,6 +1,6 @@
-// Input errors as values (DESIGN.md: programmer errors abort, input errors are values carrying a message and
-// where in the input they were found; only cli/ turns them into exit codes). Owns: Error and Expected<T>.
-// A minimal stand-in for C++23 std::expected, which this C++20 toolchain does not ship.
+// Input errors as values (docs/architecture.md: programmer errors abort, input errors are values carrying a
+// message and where in the input they were found; only cli/ turns them into exit codes). Owns: Error and
+// Expected<T>. A minimal stand-in for C++23 std::expected, which this C++20 toolchain does not ship.
 #pragma once
 
 #include <cstdio>

@@ -5,7 +5,7 @@
 // double-sidedness), the lighting (MaterialLighting), the vertex layout (layered_material_shader.h), image
 // decoding (gltf_loader.h).
 //
-// Mapping (Halo terms from research halo3_math.md §4.1 and §4.3; `base` = baseColorFactor.rgb):
+// Mapping (Halo terms from docs/evidence/halo3.md §4.1 and §4.3; `base` = baseColorFactor.rgb):
 //  - albedo = base × base colour texture rgb; the texture keeps the file's sRGB codes and decodes them
 //    with the Xenos PWL gamma (TextureSign::kGamma on R, G, B), exactly like unlit_draw.h's
 //    UnlitBaseColorTexture. Its alpha (unsigned) multiplies the shader alpha for MASK and BLEND; OPAQUE

@@ -12,7 +12,7 @@
 //  - base colour images become k_8_8_8_8 textures with a full box-filtered mip chain (texture.h, on the 8-bit
 //    codes) and TextureSign::kGamma on R, G, B, kUnsigned on A: the file's sRGB codes are linearised by the
 //    Xenos PWL gamma curve, as a console title would sample them (Xenos has no exact sRGB decode; the PWL
-//    curve differs from sRGB by up to a few codes, research xenos.md §2.1);
+//    curve differs from sRGB by up to a few codes, docs/evidence/xenos.md §2.1);
 //  - samplers: UnlitSampler below; textures are sampled by SampleQuad per 2x2 quad (LOD from the quad);
 //  - single-sided materials: CullMode::kCw (culls glTF back faces), front_counter_clockwise = true;
 //    double-sided: no culling;

@@ -1,4 +1,4 @@
-// Area (SH) specular evaluation (research halo3_math.md §4.2, §4.3). See area_specular.h.
+// Area (SH) specular evaluation (docs/evidence/halo3.md §4.2, §4.3). See area_specular.h.
 #include "shaders_cpp/area_specular.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Area (SH) specular as Halo 3 evaluates it: the lookup of the precomputed C and D tables and the
-// per-pixel evaluation (research halo3_math.md §4.2, §4.3; talk slides "Light Integration in SH" and
+// per-pixel evaluation (docs/evidence/halo3.md §4.2, §4.3; talk slides "Light Integration in SH" and
 // "Pre-integration"; Halo `sh_glossy_ct_3` in [H3SRC] sh_glossy.fx, restated there, nothing copied).
 // Owns: the table container (plain float texels + metadata), the texel-centre convention, the bilinear
 // lookup at u = sin θ_v + 1/(2N), v = max(m, 0.05), the local frame, the r·l factor and
@@ -7,8 +7,8 @@
 // (cook_torrance.h), the rotation rule (sh_rotation.h HaloRotateShToLocalFrame), the dominant direction
 // (sh_dominant_light.h DominantLightDirection), AO, masks, the environment map.
 //
-// Definitions (research §4.2). In the local frame z = N, x = normalize(V − (V·N)N), y = z × x, so that
-// V = (sin θ_v, 0, cos θ_v), with R_m = D·G/(π (N·L)(N·V)) (cook_torrance.h, 1981 normalisation):
+// Definitions (docs/evidence/halo3.md §4.2). In the local frame z = N, x = normalize(V − (V·N)N), y = z × x,
+// so that V = (sin θ_v, 0, cos θ_v), with R_m = D·G/(π (N·L)(N·V)) (cook_torrance.h, 1981 normalisation):
 //   C_{m,i}(θ_v) = ∫ R_m · y_i(L) · (N·L) dω_L,   D_{m,i}(θ_v) = ∫ R_m · (1 − V·H)⁵ · y_i(L) · (N·L) dω_L,
 // y_i the CS-phase basis of sh_basis.h. The lobe is mirror-symmetric about the x–z plane, so C and D vanish
 // for i = 1, 4, 5 (odd in y): only i = 0, 2, 3, 6, 7, 8 are stored. D is stored ×100 (Halo's scale; the
@@ -16,9 +16,10 @@
 //
 // Texel layout. view_count N texels along u (view), roughness_count M along v (roughness). Texel (i, j) is
 // centred at u = (i + 0.5)/N, v = (j + 0.5)/M and holds the integrals at sin θ_v = i/N and m = (j + 0.5)/M,
-// so that the shader's u = sin θ_v + 1/(2N) lands on texel i's centre exactly (research §4.2 "Lookup").
-// Bilinear filtering with clamp-to-edge addressing, as a GPU sampler would do. (The bake integrates texels
-// with m_j < 0.05 at m = 0.05, the floor of the shipped BRDF; see bake/area_specular_tables.h.)
+// so that the shader's u = sin θ_v + 1/(2N) lands on texel i's centre exactly (docs/evidence/halo3.md §4.2
+// "Lookup"). Bilinear filtering with clamp-to-edge addressing, as a GPU sampler would do. (The bake
+// integrates texels with m_j < 0.05 at m = 0.05, the floor of the shipped BRDF; see
+// bake/area_specular_tables.h.)
 #pragma once
 
 #include <array>
@@ -36,10 +37,10 @@ inline constexpr std::array<int, 6> kAreaSpecularStoredIndices = {0, 2, 3, 6, 7,
 inline constexpr int kAreaSpecularStoredCount = 6;
 // Floats per texel: C0 C2 C3 C6 C7 C8, then 100·D0 100·D2 100·D3 100·D6 100·D7 100·D8.
 inline constexpr int kAreaSpecularFloatsPerTexel = 12;
-// D is stored ×100 (research §4.2 "Packing"; §9 row 23) and used ×0.01.
+// D is stored ×100 (docs/evidence/halo3.md §4.2 "Packing"; §9 row 23) and used ×0.01.
 inline constexpr float kAreaSpecularDStoredScale = 100.0f;
 inline constexpr float kAreaSpecularDUseScale = 0.01f;
-// r·l = 0.35 + 0.65·max(L_dom·R, 0), range [0.35, 1] (research §4.3 step 2; §9 row 23).
+// r·l = 0.35 + 0.65·max(L_dom·R, 0), range [0.35, 1] (docs/evidence/halo3.md §4.3 step 2; §9 row 23).
 inline constexpr float kAreaSpecularRDotLFloor = 0.35f;
 inline constexpr float kAreaSpecularRDotLSlope = 0.65f;
 
@@ -77,7 +78,8 @@ struct AreaSpecularCoefficients {
 // Bilinear lookup at texture coordinates (u, v) with clamp-to-edge; no offsets added here.
 AreaSpecularCoefficients SampleAreaSpecularTables(const AreaSpecularTables& tables, float u, float v);
 
-// The shader's lookup: u = sin θ_v + 1/(2N), v = max(m, 0.05) (research §4.3; Halo's `power` = 1).
+// The shader's lookup: u = sin θ_v + 1/(2N), v = max(m, 0.05) (docs/evidence/halo3.md §4.3; Halo's `power` =
+// 1).
 AreaSpecularCoefficients LookupAreaSpecular(const AreaSpecularTables& tables, float sin_theta_v, float m);
 
 // Halo's local frame: z = n, x = normalize(v − (v·n)n), y = z × x. When v is (numerically) parallel to n the
@@ -89,7 +91,8 @@ struct AreaSpecularFrame {
 };
 AreaSpecularFrame AreaSpecularLocalFrame(const glm::vec3& n, const glm::vec3& v);
 
-// r·l = 0.35 + 0.65·max(L_dom·R, 0), R = 2(n·v)n − v the reflected view (research §4.3 step 2). In [0.35, 1].
+// r·l = 0.35 + 0.65·max(L_dom·R, 0), R = 2(n·v)n − v the reflected view (docs/evidence/halo3.md §4.3 step 2).
+// In [0.35, 1].
 float AreaSpecularRDotL(const glm::vec3& dominant_light, const glm::vec3& n, const glm::vec3& v);
 
 struct AreaSpecularOptions {
@@ -100,8 +103,9 @@ struct AreaSpecularOptions {
 };
 
 // sh_glossy = F0·Σ C_i λ_i + (1 − F0)·0.01·Σ D_stored,i λ_i with λ the world CS lighting rotated into the
-// local frame by HaloRotateShToLocalFrame (rows x, y, z) and, if enabled, λ1…λ8 scaled by r·l (research
-// §4.3 steps 1–3). Not clamped: Halo applies max(·, 0) when it combines the terms (step 4). n, v unit.
+// local frame by HaloRotateShToLocalFrame (rows x, y, z) and, if enabled, λ1…λ8 scaled by r·l (
+// docs/evidence/halo3.md §4.3 steps 1–3). Not clamped: Halo applies max(·, 0) when it combines the terms
+// (step 4). n, v unit.
 glm::vec3 AreaSpecularRadiance(const AreaSpecularTables& tables, const ShRgb9f& world_lighting_cs,
                                const glm::vec3& n, const glm::vec3& v, float m, const glm::vec3& f0,
                                const AreaSpecularOptions& options = {});

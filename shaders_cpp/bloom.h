@@ -1,5 +1,5 @@
 // Halo 3's bloom curve: which part of the HDR colour feeds the bloom blur, and how the blurred bloom is added
-// back in the final composite (research halo3_math.md §1.4, §1.7; [H3SRC] downsample_4x4_block_bloom.hlsl,
+// back in the final composite (docs/evidence/halo3.md §1.4, §1.7; [H3SRC] downsample_4x4_block_bloom.hlsl,
 // apply_bloom_curve.hlsl, final_composite_base.hlsl). Owns: the intensity measure (the bloom downsample
 // stores it in alpha, where the exposure meter of exposure.h reads it), the curve and the composite's bloom
 // combine. Does not own: the 4x4 box downsample, the 11-tap blurs, images.
@@ -8,21 +8,21 @@
 // "inherent bloom". Every colour blooms at least at fraction k; above T the excess I - T blooms. The two
 // branches meet at I = T / (1 - k) (for 0 <= k < 1), so the curve is continuous with a kink there.
 // I <= 0 or NaN gives no bloom (our choice: the shader would divide by zero).
-// Defaults: T = 1 and k = 0.1 are the values of research §9 row 9, not shipped constants (Halo sets both per
-// scene from camera-FX tags on the CPU; not recovered).
+// Defaults: T = 1 and k = 0.1 are the values of docs/evidence/halo3.md §9 row 9, not shipped constants (Halo
+// sets both per scene from camera-FX tags on the CPU; not recovered).
 #pragma once
 
 #include <glm/glm.hpp>
 
 namespace xs::shaders {
 
-// The default intensity_vector: NTSC / Rec.601 luma weights (research §1.6, an older public copy of the
-// shader says so; ITU-R BT.601).
+// The default intensity_vector: NTSC / Rec.601 luma weights (docs/evidence/halo3.md §1.6, an older public
+// copy of the shader says so; ITU-R BT.601).
 inline constexpr glm::vec3 kNtscIntensityWeights{0.299f, 0.587f, 0.114f};
 
 enum class IntensityMeasure {
   kWeighted,    // dot(rgb, weights): the shipped default
-  kMaxChannel,  // max(r, g, b): some bloom-downsample variants (research §1.7)
+  kMaxChannel,  // max(r, g, b): some bloom-downsample variants (docs/evidence/halo3.md §1.7)
 };
 
 struct IntensityOptions {
@@ -71,7 +71,7 @@ constexpr glm::vec3 ApplyBloomCurve(const glm::vec3& hdr_rgb, const BloomCurve& 
   return hdr_rgb * scale;
 }
 
-// How the composite adds the blurred bloom to the reconstructed HDR colour (research §1.4).
+// How the composite adds the blurred bloom to the reconstructed HDR colour (docs/evidence/halo3.md §1.4).
 enum class BloomCombine {
   kXenon,  // combined * bloom.a + bloom.rgb (the Xbox 360 path; default)
   kPc,     // combined + bloom.rgb

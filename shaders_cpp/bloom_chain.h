@@ -1,9 +1,9 @@
-// The image side of Halo 3's bloom (research halo3_math §1.7): the 4x4 block downsample with the bloom curve,
-// the separable blur chain and the upsampled bloom the composite adds. Owns: image sizes, the kernels, the
-// order of the sums. Does not own: the curve and the combine (bloom.h), the composite colour steps
+// The image side of Halo 3's bloom (docs/evidence/halo3.md §1.7): the 4x4 block downsample with the bloom
+// curve, the separable blur chain and the upsampled bloom the composite adds. Owns: image sizes, the kernels,
+// the order of the sums. Does not own: the curve and the combine (bloom.h), the composite colour steps
 // (tone_curve.h).
 //
-// Choices where the research is silent (documented, ours):
+// Choices where the sources are silent (documented, ours):
 //   - downsample: each 1/4-size pixel is the mean of its 4x4 source block (edge blocks clamp to the image),
 //     summed row by row in binary32, then the curve ApplyBloomCurve is applied to the mean;
 //   - blur chain: `levels` levels; level 0 is the downsample, level k+1 a 2x2 box downsample of level k;

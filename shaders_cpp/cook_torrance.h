@@ -1,4 +1,4 @@
-// Cook-Torrance specular as Halo 3 ships it for point, spot and directional lights (research halo3_math.md
+// Cook-Torrance specular as Halo 3 ships it for point, spot and directional lights (docs/evidence/halo3.md
 // §4.1; talk slide "Cook Torrance BRDF", [CookTorrance81]). Owns: the Beckmann distribution without 1/pi, the
 // Cook-Torrance geometry term, the exact dielectric Fresnel recovered from F0 (and Schlick's approximation),
 // the BRDF in the 1981 normalisation, the specular radiance per unit light with Halo's clamps, one light's
@@ -8,7 +8,7 @@
 // Normalisation. f = F D G / (pi (N.L)(N.V)) with D = exp(-tan^2 a / m^2) / (m^2 cos^4 a). Since the
 // integral of D cos a over the hemisphere is pi (not 1), f is 4x the modern microfacet BRDF
 // F D_n G / (4 (N.L)(N.V)) with D_n = D / pi. Halo's artists' specular_coefficient absorbs the factor; we
-// keep it for fidelity (research §4.1).
+// keep it for fidelity (docs/evidence/halo3.md §4.1).
 //
 // White-furnace bound (F = 1): the directional albedo rho(V) = integral of f (N.L) dw_L is <= 4 for every V
 // and m. Proof: with dw_L = 4 (V.H) dw_H, rho = (4 / N.V) * integral of D_n G (V.H) dw_H. G <= G1(V, H) =
@@ -24,11 +24,14 @@
 
 namespace xs::shaders {
 
-// Smallest roughness the shipped shader lets through (research §4.1: "m is clamped to >= 0.05").
+// Smallest roughness the shipped shader lets through (docs/evidence/halo3.md §4.1: "m is clamped to >=
+// 0.05").
 inline constexpr float kBeckmannMinRoughness = 0.05f;
-// Largest F0 the dielectric inversion accepts (n = (1 + sqrt F0)/(1 - sqrt F0) diverges at 1; research §4.1).
+// Largest F0 the dielectric inversion accepts (n = (1 + sqrt F0)/(1 - sqrt F0) diverges at 1;
+// docs/evidence/halo3.md §4.1).
 inline constexpr float kFresnelMaxF0 = 0.999f;
-// Simple-light Phong lobe p(m) = 0.27291 m^-2.1973 (research §4.1 "Dynamic simple lights", §9 row 18).
+// Simple-light Phong lobe p(m) = 0.27291 m^-2.1973 (docs/evidence/halo3.md §4.1 "Dynamic simple lights", §9
+// row 18).
 inline constexpr float kSimpleLightPowerScale = 0.27291f;
 inline constexpr float kSimpleLightPowerExponent = -2.1973f;
 
@@ -36,7 +39,7 @@ inline constexpr float kSimpleLightPowerExponent = -2.1973f;
 // and evaluates the full unpolarised dielectric Fresnel; the talk's area-specular slides use Schlick
 // [Schlick94].
 enum class FresnelModel {
-  kDielectricFromF0,  // shipped default (research §4.1)
+  kDielectricFromF0,  // shipped default (docs/evidence/halo3.md §4.1)
   kSchlick,           // the talk's "F ~ F0 + (1 - F0)(1 - L.H)^5"
 };
 
@@ -52,7 +55,7 @@ constexpr float ClampBeckmannRoughness(float m) {
 }
 
 // Beckmann distribution without the 1/pi, Halo's form exp((c^2 - 1)/(m^2 c^2)) / (m^2 c^4) with c = N.H
-// [CookTorrance81, research §4.1]. m is clamped as above; c <= 0 gives 0. D(1) = 1/m^2.
+// [CookTorrance81, docs/evidence/halo3.md §4.1]. m is clamped as above; c <= 0 gives 0. D(1) = 1/m^2.
 float BeckmannDistributionHalo(float n_dot_h, float m);
 
 // Cook-Torrance masking-shadowing G = min(1, 2 (N.H) min(N.V, N.L) / (V.H)) [CookTorrance81];
@@ -60,7 +63,7 @@ float BeckmannDistributionHalo(float n_dot_h, float m);
 float CookTorranceGeometry(float n_dot_h, float n_dot_v, float n_dot_l, float v_dot_h);
 
 // Index of refraction n = (1 + sqrt F0) / (1 - sqrt F0) whose normal-incidence reflectance is F0, with F0
-// clamped to [0, 0.999] (research §4.1).
+// clamped to [0, 0.999] (docs/evidence/halo3.md §4.1).
 float IorFromF0(float f0);
 
 // Unpolarised dielectric Fresnel from F0 [CookTorrance81]: g = sqrt(n^2 + c^2 - 1),
@@ -81,7 +84,7 @@ glm::vec3 CookTorranceBrdfHalo(const glm::vec3& n, const glm::vec3& v, const glm
                                const glm::vec3& f0, FresnelModel fresnel = FresnelModel::kDielectricFromF0);
 
 // Specular radiance per unit light (irradiance E_L = 1 at normal incidence): f (N.L) = F D G / (pi N.V),
-// then, if the option is on, min(., vertex_n_dot_l + 1) per channel (research §4.1; §9 row 13).
+// then, if the option is on, min(., vertex_n_dot_l + 1) per channel (docs/evidence/halo3.md §4.1; §9 row 13).
 glm::vec3 CookTorranceSpecularPerUnitLight(const glm::vec3& n, const glm::vec3& v, const glm::vec3& l,
                                            float m, const glm::vec3& f0, float vertex_n_dot_l,
                                            const CookTorranceOptions& options = {});
@@ -92,8 +95,9 @@ glm::vec3 CookTorranceLightRadiance(const glm::vec3& n, const glm::vec3& vertex_
                                     const LightSample& light, float m, const glm::vec3& f0,
                                     const CookTorranceOptions& options = {});
 
-// Phong power of Halo's dynamic "simple lights": p(m) = 0.27291 m^-2.1973 (research §4.1, §9 row 18). The
-// source shows no clamp; we apply the Beckmann floor m >= 0.05 so that p stays finite (p(0.05) ~ 195.9).
+// Phong power of Halo's dynamic "simple lights": p(m) = 0.27291 m^-2.1973 (docs/evidence/halo3.md §4.1, §9
+// row 18). The source shows no clamp; we apply the Beckmann floor m >= 0.05 so that p stays finite (p(0.05) ~
+// 195.9).
 float SimpleLightSpecularPower(float m);
 
 }  // namespace xs::shaders

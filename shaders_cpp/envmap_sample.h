@@ -1,10 +1,10 @@
-// Runtime side of Halo 3's prefiltered environment map (research halo3_math.md §4.4; [H3SRC]
+// Runtime side of Halo 3's prefiltered environment map (docs/evidence/halo3.md §4.4; [H3SRC]
 // `environment_mapping.fx`, reference only). Owns: the explicit LOD = 4·roughness·env_roughness_scale, the
 // reflected view, the RGBM ×256 decode (rgb·a·256), and the optional scaling by the SH area-specular level
-// ("low_frequency_specular_color" = sh_glossy·AO·tint floored at 0.001, research §4.4). Does not own: the
-// prefilter (bake/envmap_prefilter.h), the cube sampler (raster/texture.h SampleCubeLevel), the SH glossy
-// integral (area_specular.h), the blend of Halo's two dynamic cube maps, the PC gradient-LOD max, the
-// specular reflectance and environment tint multipliers (the caller applies them).
+// ("low_frequency_specular_color" = sh_glossy·AO·tint floored at 0.001, docs/evidence/halo3.md §4.4). Does
+// not own: the prefilter (bake/envmap_prefilter.h), the cube sampler (raster/texture.h SampleCubeLevel), the
+// SH glossy integral (area_specular.h), the blend of Halo's two dynamic cube maps, the PC gradient-LOD max,
+// the specular reflectance and environment tint multipliers (the caller applies them).
 #pragma once
 
 #include <optional>
@@ -15,9 +15,9 @@
 
 namespace xs::shaders {
 
-// Floor of the SH glossy level the shipped shader multiplies the cube map by (research §4.4).
+// Floor of the SH glossy level the shipped shader multiplies the cube map by (docs/evidence/halo3.md §4.4).
 inline constexpr float kEnvmapMinLowFrequencySpecular = 0.001f;
-// RGBM range (research §4.4: "decoded as rgb·a·256").
+// RGBM range (docs/evidence/halo3.md §4.4: "decoded as rgb·a·256").
 inline constexpr float kEnvmapRgbmRange = 256.0f;
 
 enum class EnvmapEncoding : uint8_t {
@@ -33,8 +33,8 @@ struct EnvmapSampleOptions {
   std::optional<glm::vec3> sh_glossy_level;
 };
 
-// LOD = 4·roughness·scale (research §4.4). Negative or NaN inputs give 0; monotonic non-decreasing in
-// roughness for scale > 0.
+// LOD = 4·roughness·scale (docs/evidence/halo3.md §4.4). Negative or NaN inputs give 0; monotonic
+// non-decreasing in roughness for scale > 0.
 constexpr float EnvmapLod(float roughness, float env_roughness_scale) {
   const float lod = 4.0f * roughness * env_roughness_scale;
   return lod > 0.0f ? lod : 0.0f;

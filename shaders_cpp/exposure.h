@@ -1,12 +1,12 @@
-// Auto-exposure as Halo 3 measures it, plus the control loop around the measurement (research
-// halo3_math.md §1.6; [H3SRC] exposure_downsample.hlsl, hdr_retrieve.hlsl). Owns: the scene meter (weighted
-// log-average and log of the weighted mean, mixed in stops), our centre-weighting mask, the target exposure
-// with its clamp, the temporal adaptation law, the exposure multiply, and the hdr_retrieve pixel-count
-// encoding that carries the meter from GPU to CPU. Does not own: the bloom downsample that supplies the
-// intensities (bloom.h's ColorIntensity), the 32-tap footprint of the shader (we meter every pixel given),
-// images.
+// Auto-exposure as Halo 3 measures it, plus the control loop around the measurement (
+// docs/evidence/halo3.md §1.6; [H3SRC] exposure_downsample.hlsl, hdr_retrieve.hlsl). Owns: the scene meter
+// (weighted log-average and log of the weighted mean, mixed in stops), our centre-weighting mask, the target
+// exposure with its clamp, the temporal adaptation law, the exposure multiply, and the hdr_retrieve
+// pixel-count encoding that carries the meter from GPU to CPU. Does not own: the bloom downsample that
+// supplies the intensities (bloom.h's ColorIntensity), the 32-tap footprint of the shader (we meter every
+// pixel given), images.
 //
-// Meter (research §1.6), over samples with intensity I_i >= 0 and weight w_i >= 0:
+// Meter (docs/evidence/halo3.md §1.6), over samples with intensity I_i >= 0 and weight w_i >= 0:
 //   A = sum w_i log2(I_i + 1e-5) / sum w_i           (weighted log-average)
 //   B = log2(1e-5 + sum w_i I_i / sum w_i)           (log of the weighted mean)
 //   meter = s B + (1 - s) A                          (stops; s = ps_postprocess_scale.x)
@@ -21,10 +21,10 @@
 // so the centre counts 1, the middle of an edge 0.1 + 0.9 e^-2 = 0.22, a corner 0.1 + 0.9 e^-4 = 0.116.
 //
 // Control (ours, not from a source: the CPU side of Halo's auto-exposure was not found). Exposure is in
-// stops, the frame buffer is multiplied by 2^exposure (g_exposure.r, research §1.6):
-//   target = clamp(brightness_target - meter, min, max)     (camera-FX tag fields in stops, research §1.6)
-//   e(t + dt) = target + (e(t) - target) exp(-dt / tau)      (exponential approach, time constant tau
-//   seconds)
+// stops, the frame buffer is multiplied by 2^exposure (g_exposure.r, docs/evidence/halo3.md §1.6):
+//   target = clamp(brightness_target - meter, min, max)     (camera-FX tag fields in stops,
+//   docs/evidence/halo3.md §1.6) e(t + dt) = target + (e(t) - target) exp(-dt / tau)      (exponential
+//   approach, time constant tau seconds)
 // Defaults: brightness_target = log2(0.18) (the 18 % "key" of Reinhard et al. 2002), [min, max] = [-16, 16]
 // (wide enough not to bind), tau = 1 s. All are settable.
 #pragma once
@@ -38,7 +38,7 @@
 
 namespace xs::shaders {
 
-// The log epsilon of exposure_downsample.hlsl (research §1.6).
+// The log epsilon of exposure_downsample.hlsl (docs/evidence/halo3.md §1.6).
 inline constexpr float kExposureLogEpsilon = 1.0e-5f;
 
 struct MeterSample {
@@ -92,10 +92,10 @@ float AdaptExposureStops(float current_stops, float target_stops, float dt_s, fl
 // The frame-buffer multiplier 2^stops.
 float ExposureScale(float exposure_stops);
 
-// hdr_retrieve (research §1.6, §9 row 23): a value v in [-8, 16] stops is drawn as a 256x256 quad whose
-// pixel i (0..65535) survives iff i < N = (v + 8) / 24 * 65536; the occlusion counter returns the survivors,
-// ceil(N) clamped to [0, 65536] (our reading of "clipping pixels whose index is >= N"), and the CPU decodes
-// v = 24 count / 65536 - 8. The decode is >= v and less than one pixel (24/65536 stop) above it.
+// hdr_retrieve (docs/evidence/halo3.md §1.6, §9 row 23): a value v in [-8, 16] stops is drawn as a 256x256
+// quad whose pixel i (0..65535) survives iff i < N = (v + 8) / 24 * 65536; the occlusion counter returns the
+// survivors, ceil(N) clamped to [0, 65536] (our reading of "clipping pixels whose index is >= N"), and the
+// CPU decodes v = 24 count / 65536 - 8. The decode is >= v and less than one pixel (24/65536 stop) above it.
 inline constexpr float kHdrRetrieveMinStops = -8.0f;
 inline constexpr float kHdrRetrieveSpanStops = 24.0f;
 inline constexpr uint32_t kHdrRetrievePixels = 256u * 256u;

@@ -1,8 +1,8 @@
-// The albedo + normal G-buffer of Halo 3's first pass (the talk's "albedo+normal" pass, DESIGN.md frame
-// flow): a view of the two images the lighting pass reads back, and the pixel shader that writes them. Owns:
-// the G-buffer's encoding (albedo rgb + alpha; normal stored as n·0.5 + 0.5, alpha 1) and GBufferView. Does
-// not own: the render targets or their formats (frame/), the read-back (LayeredMaterialShader, which decodes
-// 2v − 1 and normalises), the material math (material.h).
+// The albedo + normal G-buffer of Halo 3's first pass (the talk's "albedo+normal" pass, docs/architecture.md
+// frame flow): a view of the two images the lighting pass reads back, and the pixel shader that writes them.
+// Owns: the G-buffer's encoding (albedo rgb + alpha; normal stored as n·0.5 + 0.5, alpha 1) and GBufferView.
+// Does not own: the render targets or their formats (frame/), the read-back (LayeredMaterialShader, which
+// decodes 2v − 1 and normalises), the material math (material.h).
 //
 // AlbedoNormalShader uses LayeredMaterialShader's varying layout (layered_material_shader.h) and the same
 // per-quad surface building, so both passes see the same albedo and the same normal-mapped shading normal.

@@ -1,7 +1,7 @@
 // The last step of every lit pixel shader of the frame: exposed radiance split into the render targets of an
-// HDR scheme (xenos_formats/hdr_scheme.h SplitRadiance; halo3_math §1.4 for `dual`, whose two targets are
-// written by the same draw, MRT). Owns: the per-lane split and the layout of the host fp32 reference. Does
-// not own: the shading (the wrapped shader), the split rule, the target formats.
+// HDR scheme (xenos_formats/hdr_scheme.h SplitRadiance; docs/evidence/halo3.md §1.4 for `dual`, whose two
+// targets are written by the same draw, MRT). Owns: the per-lane split and the layout of the host fp32
+// reference. Does not own: the shading (the wrapped shader), the split rule, the target formats.
 //
 // The wrapped shader writes (rgb, alpha) to its target 0. The split clamps negative colours to 0
 // (clamp_positive) for every scheme, fp32 included, so that all schemes see the same input.

@@ -37,8 +37,8 @@
 // from its own varyings and its own 2×2 quad (SampleQuad's derivatives, the derived tangent frame), so the
 // output does not depend on which other quads share the block (raster/shader.h's reference-mode contract).
 // Dual HDR hook: ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target
-// HDR scheme (research §1) and target 1 receives the same value as target 0; any rescaling of the second
-// target belongs to whoever sets it up.
+// HDR scheme (docs/evidence/halo3.md §1) and target 1 receives the same value as target 0; any rescaling of
+// the second target belongs to whoever sets it up.
 #pragma once
 #include <optional>
 

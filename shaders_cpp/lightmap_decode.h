@@ -1,4 +1,4 @@
-// Halo 3's SH light maps (research halo3_math.md §7; Hu, "Lightmap compression in Halo 3", GDC 2008 [HU08]):
+// Halo 3's SH light maps (docs/evidence/halo3.md §7; Hu, "Lightmap compression in Halo 3", GDC 2008 [HU08]):
 // what one texel stores, how it is evaluated, and the "bpp16_luvw" decode of the compressed form.
 // Owns: the two texel layouts — the early full-float 9-coefficient RGB texel (lightmap_sampling_old.fx) and
 // the shipped "linear SH (4 × RGB) + RGB dominant-light intensity" texel, whose dominant direction is not
@@ -58,7 +58,8 @@ ShVec3T<T> LightmapExitRadiance(const LightmapTexelSh9T<T>& texel, const ShVec3T
   return LambertianExitRadiance(IrradianceZonal(texel.coefficients, n));
 }
 
-// The direction of a shipped texel's light, from its linear SH (research §3.1; lightmap_sampling.fx).
+// The direction of a shipped texel's light, from its linear SH (docs/evidence/halo3.md §3.1;
+// lightmap_sampling.fx).
 template <typename T>
 ShVec3T<T> LightmapDominantDirection(const LightmapTexelLinearDominantT<T>& texel) {
   return DominantLightDirection(texel.linear);
@@ -66,7 +67,8 @@ ShVec3T<T> LightmapDominantDirection(const LightmapTexelLinearDominantT<T>& texe
 
 // How the dominant light is added back after it is subtracted from the linear SH.
 enum class DominantLightAddBack : uint8_t {
-  // Halo's ravi_order_2_with_dominant_light: max(n·d, 0)·I·0.281 (research §3.3; exact would be 1/π).
+  // Halo's ravi_order_2_with_dominant_light: max(n·d, 0)·I·0.281 (docs/evidence/halo3.md §3.3; exact would be
+  // 1/π).
   kHalo,
   // The talk's exact clamped cosine, max(n·d, 0)·I/π.
   kClampedCosine,
@@ -113,8 +115,8 @@ LightmapTexelLinearDominantT<T> LightmapTexelLinearDominantFromSh9(const Lightma
 // Texels A and B are the fetched float4s (codes / 255, components r, g, b, a). Luminance L = A.a·B.a·r_k
 // (a 16-bit product of two 8-bit interpolated alphas), chroma u = A.rgb + B.rgb in [0, 2], coefficient
 // (2u − 2)·L in [−2L, 2L] per channel: "luminance × signed normalised chroma". Halo's operation order:
-// (A.a·B.a)·r, then (u·2 − 2)·L. research §9 row 22: A = (0.5, 0.75, 0.25, 0.5), B = (0.5, 0.5, 0.5, 0.8),
-// r = 4 -> L = 1.6, 2u − 2 = (0, 0.5, −0.5), coefficient (0, 0.8, −0.8).
+// (A.a·B.a)·r, then (u·2 − 2)·L. docs/evidence/halo3.md §9 row 22: A = (0.5, 0.75, 0.25, 0.5), B = (0.5, 0.5,
+// 0.5, 0.8), r = 4 -> L = 1.6, 2u − 2 = (0, 0.5, −0.5), coefficient (0, 0.8, −0.8).
 template <typename T>
 T LuvwLuminance(T a_alpha, T b_alpha, T range) {
   return (a_alpha * b_alpha) * range;
@@ -130,7 +132,7 @@ ShVec3T<T> DecodeLuvw(const glm::vec<4, T, glm::defaultp>& a, const glm::vec<4, 
   return LuvwSignedChroma(ShVec3T<T>(a), ShVec3T<T>(b)) * luminance;
 }
 
-// --- Texel-pair encoder (a suggestion: the sources do not give Halo's; research §7 "Encoding")
+// --- Texel-pair encoder (a suggestion: the sources do not give Halo's; docs/evidence/halo3.md §7 "Encoding")
 // ------------------------------------------------------------------------------------------------
 // L = max_c |c_c|/2 (so one channel's chroma reaches ±2 and the chroma range is used in full), both alphas
 // sqrt(L/r) (in [0, 1] while L <= r, i.e. max|c| <= 2r; larger inputs saturate), chroma u = c/(2L) + 1

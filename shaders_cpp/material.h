@@ -1,7 +1,7 @@
-// Halo 3's layered material as one pure function (research halo3_math.md §4, with §2.2 and §6): SH diffuse,
+// Halo 3's layered material as one pure function (docs/evidence/halo3.md §4, with §2.2 and §6): SH diffuse,
 // SH area specular, the prefiltered environment map, analytic punctual lights and self-illumination, summed
 // in linear radiance and multiplied by an exposure. Owns: the material parameters, the per-pixel surface
-// inputs, the way the terms are combined and every choice the research leaves open (listed below). Does not
+// inputs, the way the terms are combined and every choice the sources leave open (listed below). Does not
 // own: any of the terms themselves (sh_irradiance.h, prt.h, area_specular.h, envmap_sample.h,
 // cook_torrance.h, punctual_light.h), texture sampling (the pixel shader samples and passes texels in), the
 // tone curve, the HDR render-target encoding.
@@ -23,7 +23,7 @@
 //   result   = exposure · (((diffuse + specular) + env) + self)
 // occlusion (glTF-style ambient occlusion) darkens the indirect terms only; light_visibility (per-vertex sun
 // shadowing) the punctual ones only; prt_ratio and specular_occlusion are §6's per-vertex PRT terms.
-// Choices where the research is silent:
+// Choices where the sources are silent:
 //   (a) max(E, 0): order-2 SH of real skies can ring negative; a negative diffuse radiance is unphysical, so
 //       the irradiance is floored at 0 per channel before E/π. The white furnace is unaffected.
 //   (b) No diffuse/specular energy trade (no (1 − F) on the diffuse): Halo adds the terms (§4.3 step 4).
@@ -34,7 +34,7 @@
 //   (d) Without area tables the environment map has no SH level to multiply; we use F0 · specular_occlusion
 //       (the "specular reflectance" of §4.4) instead, so that the term still scales with the Fresnel colour.
 //   (e) Self-illumination is colour × texel × intensity added after lighting and before exposure (Halo's
-//       self_illum_* options are not in the research); it is not shadowed or occluded.
+//       self_illum_* options are not in the sources); it is not shadowed or occluded.
 //   (f) The view vector is normalize(eye − position); the normals are normalised here (glm::normalize). A
 //       zero-length view (eye on the surface) uses v = n.
 //   (g) Point-light falloff is punctual_light.h's default law (inverse square), not Halo's (unknown).
@@ -75,7 +75,7 @@ enum class PunctualSpecularModel : uint8_t {
   // Halo's dynamic "simple lights" (§4.1: Phong-like lobe, p = 0.27291·m^−2.1973; §4.3 step 4: their specular
   // is multiplied by F0): F0 · p · Σ E_L · max(L·R, 0)^p, R the reflected view. The factor p (the lobe's
   // normalisation) and R·L follow Halo Online's simple_lights.fx `calc_simple_lights_analytical` (a later
-  // build of the same engine: "specularly_reflected_light *= specular_power"); the research has only p(m).
+  // build of the same engine: "specularly_reflected_light *= specular_power"); the sources have only p(m).
   // That file also floors the diffuse cosine at 0.05 ("ambient 5%"); we do not (unconfirmed for Halo 3).
   kSimpleLightPhong,
 };

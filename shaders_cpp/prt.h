@@ -1,7 +1,7 @@
 // Precomputed radiance transfer for diffuse surfaces (Sloan, Kautz, Snyder, "Precomputed Radiance Transfer
 // for Real-Time Rendering in Dynamic, Low-Frequency Lighting Environments", SIGGRAPH 2002 [SKS02]) as Halo 3
 // uses it: per-vertex monochrome transfer vectors and the "VS: PRT / unshadowed, PS: unshadowed × ratio"
-// trick ([H3SRC] entry_points.fx static_prt_*_vs; research halo3_math.md §6, §9 row 21).
+// trick ([H3SRC] entry_points.fx static_prt_*_vs; docs/evidence/halo3.md §6, §9 row 21).
 // Owns: the three per-vertex transfer types (ambient T0, linear T0..T3, quadratic T0..T8), the unshadowed
 // transfer Â_l·y_i(n)/π, transfer · lighting, the vertex-shader ratio / specular occlusion / dominant-light
 // weight with Halo's clamps, the ambient special case, and the pixel-shader diffuse.
@@ -24,9 +24,10 @@ namespace xs::shaders {
 
 // --- Constants
 // ------------------------------------------------------------------------------------------------
-// Halo's PRT_C0_DEFAULT = 1/(2√π): T0 of an unoccluded vertex, as printed in [H3SRC] (research §6).
+// Halo's PRT_C0_DEFAULT = 1/(2√π): T0 of an unoccluded vertex, as printed in [H3SRC] (docs/evidence/halo3.md
+// §6).
 inline constexpr double kHaloPrtC0 = 0.28209479;
-// The floor both halves of the ratio are clamped to (research §6: max(·, 0.01)).
+// The floor both halves of the ratio are clamped to (docs/evidence/halo3.md §6: max(·, 0.01)).
 inline constexpr double kHaloPrtMinimum = 0.01;
 
 // --- Transfer vectors
@@ -52,7 +53,7 @@ using PrtLinearf = PrtLinearT<float>;
 using PrtQuadraticf = PrtQuadraticT<float>;
 
 // The unshadowed transfer (V ≡ 1) at normal n: T_i = Â_l(i)·y_i(n)/π, the first N of them. At n = ẑ:
-// (0.282095, 0, 0.325735, 0, 0, 0, 0.157696, 0, 0) (research §9 row 21).
+// (0.282095, 0, 0.325735, 0, 0, 0, 0.157696, 0, 0) (docs/evidence/halo3.md §9 row 21).
 template <std::size_t N, typename T>
 PrtTransferT<T, N> UnshadowedTransfer(const ShVec3T<T>& n) {
   const ShCoefficients9T<T> y = ShBasis9(n);
@@ -91,10 +92,10 @@ struct PrtVertexOutputT {
 using PrtVertexOutput = PrtVertexOutputT<double>;
 using PrtVertexOutputf = PrtVertexOutputT<float>;
 
-// Linear and quadratic variants (research §6): prt = max(Σ T_i λ_i, 0.01); unshadowed = max(RAVI(n)/π,
-// 0.01) with RAVI of the same order as the transfer (l <= 1 for linear, l <= 2 for quadratic); ratio =
-// prt/unshadowed. `lighting` is the monochrome object-space SH (PrtMonochromeLighting), `n` the unit vertex
-// normal, `dominant_direction` the unit direction towards the dominant light.
+// Linear and quadratic variants (docs/evidence/halo3.md §6): prt = max(Σ T_i λ_i, 0.01); unshadowed =
+// max(RAVI(n)/π, 0.01) with RAVI of the same order as the transfer (l <= 1 for linear, l <= 2 for quadratic);
+// ratio = prt/unshadowed. `lighting` is the monochrome object-space SH (PrtMonochromeLighting), `n` the unit
+// vertex normal, `dominant_direction` the unit direction towards the dominant light.
 template <typename T, std::size_t N>
 PrtVertexOutputT<T> PrtVertex(const PrtTransferT<T, N>& transfer, const ShCoefficients9T<T>& lighting,
                               const ShVec3T<T>& n, const ShVec3T<T>& dominant_direction) {
@@ -132,7 +133,8 @@ PrtVertexOutputT<T> PrtVertexAmbient(const PrtAmbientT<T>& transfer, const ShCoe
 // ------------------------------------------------------------------------------------------------
 
 // diffuse = RAVI_RGB(bumped n)/π × ratio: full-colour, bump-mapped unshadowed exit radiance, shadowed by the
-// interpolated per-vertex scalar (research §6). Quadratic lighting; the Sh4 overload is the linear RAVI.
+// interpolated per-vertex scalar (docs/evidence/halo3.md §6). Quadratic lighting; the Sh4 overload is the
+// linear RAVI.
 template <typename T>
 ShVec3T<T> PrtPixelDiffuse(const ShRgb9T<T>& lighting, const ShVec3T<T>& bumped_normal, T ratio) {
   return LambertianExitRadiance(IrradianceZonal(lighting, bumped_normal)) * ratio;

@@ -6,7 +6,7 @@
 // Units follow KHR_lights_punctual: point and spot intensity in candela (lm/sr), directional in lux, so
 // E_L = colour * intensity * distance attenuation * cone attenuation is in lux (per colour channel).
 // Distance law. Halo 3's own falloff for dynamic lights is authored per light and evaluated on data we do not
-// have (research halo3_math.md has nothing on it), so the laws here are not Halo's:
+// have (docs/evidence/halo3.md has nothing on it), so the laws here are not Halo's:
 //   kInverseSquare (default)   1 / max(d^2, kMinLightDistanceSquared): a point source's physical falloff;
 //                              the range is ignored.
 //   kInverseSquareRangeWindow  the KHR_lights_punctual README's recommended form,

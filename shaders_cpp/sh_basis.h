@@ -1,7 +1,7 @@
 // Order-2 real spherical harmonics (bands l = 0, 1, 2; 9 coefficients): the one basis xenoscope uses.
 // Owns: the coefficient types, the index rule i = l(l+1)+m, the basis constants, evaluation of the 9 basis
 // functions with the Condon–Shortley (CS) phase — the convention of Halo, D3DX and Sloan — and the explicit
-// converters to and from the Ramamoorthi–Hanrahan (RH) sign convention (research halo3_math.md §2.1).
+// converters to and from the Ramamoorthi–Hanrahan (RH) sign convention (docs/evidence/halo3.md §2.1).
 // Does not own: projection of maps (sh_projection.h), irradiance (sh_irradiance.h), rotation
 // (sh_rotation.h), windowing (sh_windowing.h), directional lights (sh_dominant_light.h).
 //
@@ -67,7 +67,8 @@ constexpr int ShOrder(int i) { return i - ShIndex(ShBand(i), 0); }  // m of elem
 // --- Constants
 // ------------------------------------------------------------------------------------------------
 // Normalisation of the real basis, K_lm = sqrt((2l+1)/(4π) · (l−|m|)!/(l+|m|)!) with the √2 of m ≠ 0 folded
-// in (research §2.1; §9 row 1). 17 significant digits; the tests rebuild them from std::sqrt and π.
+// in (docs/evidence/halo3.md §2.1; §9 row 1). 17 significant digits; the tests rebuild them from std::sqrt
+// and π.
 inline constexpr double kShK0 = 0.28209479177387814;   // 1/(2√π)
 inline constexpr double kShK1 = 0.48860251190291992;   // √3/(2√π)
 inline constexpr double kShK2 = 1.0925484305920792;    // √15/(2√π), for xy, yz, xz
@@ -75,7 +76,7 @@ inline constexpr double kShK20 = 0.31539156525252005;  // √5/(4√π), for 3z�
 inline constexpr double kShK22 = 0.54627421529603959;  // √15/(4√π), for x²−y²
 
 // Rec.709 / sRGB luminance weights, as Halo weights the channels when it reduces RGB SH to one direction
-// ([H3SRC] lightmap_sampling.fx, research §3.1). Their sum is 0.9999996 as printed there.
+// ([H3SRC] lightmap_sampling.fx, docs/evidence/halo3.md §3.1). Their sum is 0.9999996 as printed there.
 inline constexpr double kHaloLuminanceR = 0.212656;
 inline constexpr double kHaloLuminanceG = 0.715158;
 inline constexpr double kHaloLuminanceB = 0.0721856;
@@ -130,9 +131,9 @@ V ShEvaluate(const std::array<V, N>& c, const ShVec3T<T>& d) {
 
 // --- Ramamoorthi–Hanrahan sign convention
 // ------------------------------------------------------------------------------------------------
-// RH01 writes the same functions without the CS phase: y_rh,i = (−1)^i · y_cs,i (research §2.1 table), so a
-// function's RH coefficients are its CS coefficients with elements 1, 3, 5, 7 negated. Each converter is
-// its own inverse; both names exist so that a call says which way it goes.
+// RH01 writes the same functions without the CS phase: y_rh,i = (−1)^i · y_cs,i (docs/evidence/halo3.md §2.1
+// table), so a function's RH coefficients are its CS coefficients with elements 1, 3, 5, 7 negated. Each
+// converter is its own inverse; both names exist so that a call says which way it goes.
 inline constexpr std::array<int, 9> kShCsToRhSign = {+1, -1, +1, -1, +1, -1, +1, -1, +1};
 
 template <typename V, std::size_t N>

@@ -1,10 +1,10 @@
 // Directional lights in order-2 SH: projecting one, and pulling the dominant one out of SH lighting — the
 // talk's "Pull out dominant light. Store SH linear + dominant light." with c = Σλ_iY_i(d)/ΣY_i(d)²
-// (Chen, "Lighting and Material of Halo 3", GDC 2008), after Sloan's "Stupid SH Tricks" [SSHT]; research
-// halo3_math.md §3.1–§3.3. Owns: directional-light projection (raw and D3DX-normalised), the dominant
-// ("optimal linear") direction, the intensity estimates (least squares, cosine-weighted least squares,
-// Halo's 0.7161972 scale), the subtraction of c·y(d), and the two evaluations built on it: the talk's
-// residual + exact clamped cosine, and Halo's `ravi_order_2_with_dominant_light`.
+// (Chen, "Lighting and Material of Halo 3", GDC 2008), after Sloan's "Stupid SH Tricks" [SSHT];
+// docs/evidence/halo3.md §3.1–§3.3. Owns: directional-light projection (raw and D3DX-normalised), the
+// dominant ("optimal linear") direction, the intensity estimates (least squares, cosine-weighted least
+// squares, Halo's 0.7161972 scale), the subtraction of c·y(d), and the two evaluations built on it: the
+// talk's residual + exact clamped cosine, and Halo's `ravi_order_2_with_dominant_light`.
 // Does not own: light-map storage of the split (bake/, frame/), Halo's "anti-shadow" ambientness term and the
 // Geomerics non-linear L1 fit (not implemented).
 // Coefficients are CS-phase (sh_basis.h); templates on V take one channel or RGB.
@@ -22,21 +22,23 @@ namespace xs::shaders {
 // --- Constants
 // ------------------------------------------------------------------------------------------------
 // Σ_i y_i(d)² for a unit d over the first 1, 4, 9 coefficients: (bands)²/(4π) by the addition theorem
-// Σ_m y_lm(d)² = (2l+1)/(4π) (research §3.2, §9 row 6). The quadratic one is 0.7161972.
+// Σ_m y_lm(d)² = (2l+1)/(4π) (docs/evidence/halo3.md §3.2, §9 row 6). The quadratic one is 0.7161972.
 inline constexpr double kShSumY2Band0 = 1.0 / (4.0 * std::numbers::pi);
 inline constexpr double kShSumY2Linear = 1.0 / std::numbers::pi;
 inline constexpr double kShSumY2Quadratic = 9.0 / (4.0 * std::numbers::pi);
-// The same sums weighted by a_l² with a_l = Â_l/π = 1, 2/3, 1/4 (research §3.2): 7/(12π) and 127/(192π).
+// The same sums weighted by a_l² with a_l = Â_l/π = 1, 2/3, 1/4 (docs/evidence/halo3.md §3.2): 7/(12π) and
+// 127/(192π).
 inline constexpr double kShCosineSumY2Linear = 7.0 / (12.0 * std::numbers::pi);
 inline constexpr double kShCosineSumY2Quadratic = 127.0 / (192.0 * std::numbers::pi);
 
-// D3DX `SHEvalDirectionalLight` scales (research §3.2, §9 row 4): a light of colour C projected as
-// s·C·y(d) gives a white Lambertian surface facing it exit radiance E/π = C. 16π/17 for 9 coefficients
+// D3DX `SHEvalDirectionalLight` scales (docs/evidence/halo3.md §3.2, §9 row 4): a light of colour C projected
+// as s·C·y(d) gives a white Lambertian surface facing it exit radiance E/π = C. 16π/17 for 9 coefficients
 // (peak of the raw projection: Σ_l Â_l(2l+1)/(4π) = 17/16), 4π/3 for 4 (peak 3/4).
 inline constexpr double kD3dxDirectionalScaleQuadratic = 16.0 * std::numbers::pi / 17.0;
 inline constexpr double kD3dxDirectionalScaleLinear = 4.0 * std::numbers::pi / 3.0;
 
-// Halo's printed constants ([H3SRC] lightmap_sampling.fx, spherical_harmonics.fx; research §3.2, §3.3).
+// Halo's printed constants ([H3SRC] lightmap_sampling.fx, spherical_harmonics.fx; docs/evidence/halo3.md
+// §3.2, §3.3).
 inline constexpr double kHaloDominantIntensityScale = 0.7161972;  // 2007 light maps: I = 0.7161972·Σ_{0..3}
 inline constexpr double kHaloShK0 = 0.2820948;                    // K0 in the dominant-light subtraction
 inline constexpr double kHaloShK1 = 0.4886025;                    // K1 in the dominant-light subtraction
@@ -73,7 +75,8 @@ Sh4<V> ShProjectDirectionalLightD3dxLinear(const ShVec3T<T>& d, const V& colour)
 // ------------------------------------------------------------------------------------------------
 
 // The band-1 vector (−c3, −c1, c2): band 1 of the function is K1·(this · ω), so it points where band 1 is
-// largest — Sloan's "optimal linear" direction, (L11, L1−1, L10) in RH terms (research §3.1). Unnormalised.
+// largest — Sloan's "optimal linear" direction, (L11, L1−1, L10) in RH terms (docs/evidence/halo3.md §3.1).
+// Unnormalised.
 template <typename T, std::size_t N>
 ShVec3T<T> ShLinearBandVector(const std::array<T, N>& cs) {
   static_assert(N == 4 || N == 9);
@@ -110,7 +113,8 @@ V DominantLightIntensityLeastSquares(const Sh4<V>& cs, const ShVec3T<T>& d) {
 }
 
 // Least squares after convolving both sides with the normalised cosine kernel a_l = 1, 2/3, 1/4, i.e. the
-// light whose diffuse response best matches: c = Σ a_l² λ_i y_i(d) / Σ a_l² y_i(d)² (research §3.2).
+// light whose diffuse response best matches: c = Σ a_l² λ_i y_i(d) / Σ a_l² y_i(d)² (docs/evidence/halo3.md
+// §3.2).
 template <typename T, ShValue<T> V>
 V DominantLightIntensityCosineWeighted(const Sh9<V>& cs, const ShVec3T<T>& d) {
   const ShCoefficients9T<T> y = ShBasis9(d);
@@ -130,7 +134,7 @@ V DominantLightIntensityCosineWeighted(const Sh4<V>& cs, const ShVec3T<T>& d) {
 
 // Halo's 2007 light-map rule: I = 0.7161972·Σ_{i=0..3} λ_i y_i(d). 0.7161972 = 9/(4π) is Σy² for 9
 // coefficients and multiplies where least squares divides, so this is not a least-squares estimate;
-// reproduce it only for Halo's behaviour (research §3.2).
+// reproduce it only for Halo's behaviour (docs/evidence/halo3.md §3.2).
 template <typename T, ShValue<T> V>
 V HaloDominantLightIntensity(const Sh4<V>& cs, const ShVec3T<T>& d) {
   return ShEvaluate(cs, d) * T(kHaloDominantIntensityScale);
@@ -172,9 +176,9 @@ ShVec3T<T> DominantLightSplitExitRadiance(const DominantLightSplitT<T>& split, c
   return LambertianExitRadiance(IrradianceZonal(split.residual, n) + cosine * split.intensity);
 }
 
-// Halo's `ravi_order_2_with_dominant_light` (research §3.3), white Lambertian exit radiance from linear SH
-// and a light (d, I): subtract the light with Halo's constants (L0 −= 0.2820948·I, band 1 −= 0.4886025·I·d
-// with the CS signs), evaluate the remainder's l <= 1 irradiance divided by π, and add back
+// Halo's `ravi_order_2_with_dominant_light` (docs/evidence/halo3.md §3.3), white Lambertian exit radiance
+// from linear SH and a light (d, I): subtract the light with Halo's constants (L0 −= 0.2820948·I, band 1 −=
+// 0.4886025·I·d with the CS signs), evaluate the remainder's l <= 1 irradiance divided by π, and add back
 // max(n·d, 0)·I·0.281 (Halo's scale, where the exact one would be 1/π).
 template <typename T, ShValue<T> V>
 V HaloLinearShWithDominantLightExitRadiance(const Sh4<V>& cs, const ShVec3T<T>& d, const V& intensity,

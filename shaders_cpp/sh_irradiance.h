@@ -18,7 +18,7 @@ namespace xs::shaders {
 // --- Constants
 // ------------------------------------------------------------------------------------------------
 // Â_l = 2π ∫₀¹ P_l(μ) μ dμ, the SH coefficients of the clamped cosine max(μ, 0) up to the factor
-// sqrt(4π/(2l+1)) (RH01 eq. 8; research §2.2). Â_3 = 0 and Â_4 = −π/24 are beyond order 2.
+// sqrt(4π/(2l+1)) (RH01 eq. 8; docs/evidence/halo3.md §2.2). Â_3 = 0 and Â_4 = −π/24 are beyond order 2.
 inline constexpr double kShCosineA0 = std::numbers::pi;              // π
 inline constexpr double kShCosineA1 = 2.0 * std::numbers::pi / 3.0;  // 2π/3
 inline constexpr double kShCosineA2 = std::numbers::pi / 4.0;        // π/4
@@ -26,10 +26,11 @@ constexpr double ShCosineLobe(int band) {
   return band == 0 ? kShCosineA0 : (band == 1 ? kShCosineA1 : kShCosineA2);
 }
 
-// RH01's c1..c5 with the basis constants folded in (research §2.2, §9 row 1), rebuilt here as the exact
-// products. RH01 prints 0.429043, 0.511664, 0.743125, 0.886227, 0.247708; the products are 0.4290428,
-// 0.5116634, 0.7431239, 0.8862269, 0.2477080, so the printed c2 and c3 are 6.5e−7 and 1.1e−6 high (1.3e−6
-// and 1.5e−6 relative) — more than the rounding of their last digit. We use the products (tests pin both).
+// RH01's c1..c5 with the basis constants folded in (docs/evidence/halo3.md §2.2, §9 row 1), rebuilt here as
+// the exact products. RH01 prints 0.429043, 0.511664, 0.743125, 0.886227, 0.247708; the products are
+// 0.4290428, 0.5116634, 0.7431239, 0.8862269, 0.2477080, so the printed c2 and c3 are 6.5e−7 and 1.1e−6 high
+// (1.3e−6 and 1.5e−6 relative) — more than the rounding of their last digit. We use the products (tests pin
+// both).
 inline constexpr double kRhC1 = kShCosineA2 * kShK22;        // Â2·K22 = Â2·K2/2
 inline constexpr double kRhC2 = kShCosineA1 * kShK1 / 2.0;   // Â1·K1/2
 inline constexpr double kRhC3 = 3.0 * kShCosineA2 * kShK20;  // 3·Â2·K20
@@ -37,7 +38,8 @@ inline constexpr double kRhC4 = kShCosineA0 * kShK0;         // Â0·K0 = √π/
 inline constexpr double kRhC5 = kShCosineA2 * kShK20;        // Â2·K20
 
 // Halo's local-frame constants (z = N, so only the zonal terms survive), as printed in [H3SRC]
-// cook_torrance.fx / sh_glossy.fx (research §2.2, §9 row 7): √π/2 = Â0K0, √(π/3) = Â1K1, √(5π)/8 = 2Â2K20.
+// cook_torrance.fx / sh_glossy.fx (docs/evidence/halo3.md §2.2, §9 row 7): √π/2 = Â0K0, √(π/3) = Â1K1,
+// √(5π)/8 = 2Â2K20.
 inline constexpr double kHaloLocalIrradianceL0 = 0.886226925;
 inline constexpr double kHaloLocalIrradianceL2 = 1.023326708;
 inline constexpr double kHaloLocalIrradianceL6 = 0.495415912;
@@ -64,7 +66,8 @@ V IrradianceZonal(const Sh9<V>& cs, const ShVec3T<T>& n) {
   return sum;
 }
 
-// Linear SH only (research §3.6): E(n) = Â0·K0·L0 + Â1·K1·(l·n) with l = (−L3, −L1, L2). Can go negative.
+// Linear SH only (docs/evidence/halo3.md §3.6): E(n) = Â0·K0·L0 + Â1·K1·(l·n) with l = (−L3, −L1, L2). Can go
+// negative.
 template <typename T, ShValue<T> V>
 V IrradianceLinearZonal(const Sh4<V>& cs, const ShVec3T<T>& n) {
   const ShCoefficients4T<T> y = ShBasis4(n);
@@ -74,7 +77,8 @@ V IrradianceLinearZonal(const Sh4<V>& cs, const ShVec3T<T>& n) {
 }
 
 // Halo's shortcut for lighting already rotated into the frame whose z is the normal: E(+z) =
-// 0.886226925·L0 + 1.023326708·L2 + 0.495415912·L6 with Halo's printed constants (research §2.2).
+// 0.886226925·L0 + 1.023326708·L2 + 0.495415912·L6 with Halo's printed constants (docs/evidence/halo3.md
+// §2.2).
 template <typename V>
 V HaloLocalFrameIrradiance(const Sh9<V>& local_cs) {
   using T = ShScalar<V>;
@@ -116,8 +120,8 @@ V IrradianceRhPolynomial(const Sh9<V>& rh, const ShVec3T<T>& n) {
 // --- Exit radiance
 // ------------------------------------------------------------------------------------------------
 // A Lambertian surface of albedo ρ under irradiance E leaves radiance ρ·E/π. Halo's "diffuse radiance"
-// is this with ρ = 1 (`ravi_order_3` divides by π; research §2.2). Evaluated as E · (1/π rounded to the
-// scalar type), one multiplication.
+// is this with ρ = 1 (`ravi_order_3` divides by π; docs/evidence/halo3.md §2.2). Evaluated as E · (1/π
+// rounded to the scalar type), one multiplication.
 template <typename V>
 V LambertianExitRadiance(const V& irradiance) {
   return irradiance * ShScalar<V>(std::numbers::inv_pi);

@@ -1,4 +1,4 @@
-// Rotation of order-2 SH lighting by a 3×3 rotation (research halo3_math.md §3.5), and Halo's local-frame
+// Rotation of order-2 SH lighting by a 3×3 rotation (docs/evidence/halo3.md §3.5), and Halo's local-frame
 // subset. Owns: the direct rotation rule, the full 9×9 rotation matrix, an independent reference (evaluate
 // and solve) that tests compare against, and the 6 local-frame coefficients Halo's pixel shaders compute.
 // Does not own: the basis (sh_basis.h); the talk's ZXZXZ Euler factorisation [Green03] is not used.
@@ -112,10 +112,11 @@ Sh9<V> RotateSh(const ShRotation9T<T>& d, const Sh9<V>& c) {
 
 // --- Halo's local-frame subset
 // ------------------------------------------------------------------------------------------------
-// Halo's pixel shaders (`sh_rotate_0236`, `sh_rotate_78` in [H3SRC] spherical_harmonics.fx; research §3.5)
-// do not rotate the whole set: they take the rows t, b, n of the world→local matrix (tangent, bitangent,
-// normal; local z = n) and compute only the local coefficients 0, 2, 3, 6, 7, 8 — all that the zonal
-// irradiance and the area-specular tables (whose view lies in the local x–z plane) read. Here:
+// Halo's pixel shaders (`sh_rotate_0236`, `sh_rotate_78` in [H3SRC] spherical_harmonics.fx;
+// docs/evidence/halo3.md §3.5) do not rotate the whole set: they take the rows t, b, n of the world→local
+// matrix (tangent, bitangent, normal; local z = n) and compute only the local coefficients 0, 2, 3, 6, 7, 8 —
+// all that the zonal irradiance and the area-specular tables (whose view lies in the local x–z plane) read.
+// Here:
 //   c0' = c0, c2' = n·l, c3' = −t·l (l as above), c6' = 3·K20·s·nᵀPn, c7' = −K2·s·tᵀPn,
 //   c8' = K22·s·(tᵀPt − bᵀPb),
 // the quadratic monomials of the rows contracted with P. Elements 1, 4, 5 are not computed and are zero.

@@ -1,10 +1,11 @@
 // Windowing of order-2 SH to reduce ringing: each band l is multiplied by a factor h_l, applied to the
 // lighting coefficients before the cosine convolution or evaluation (Sloan, "Stupid Spherical Harmonics
-// (SH) Tricks", GDC 2008 [SSHT]; research halo3_math.md §3.4). Owns: the Hanning, Lanczos and Sloan λ
+// (SH) Tricks", GDC 2008 [SSHT]; docs/evidence/halo3.md §3.4). Owns: the Hanning, Lanczos and Sloan λ
 // windows, the windowed squared Laplacian, the search for λ that meets a target, and applying a window.
 // Does not own: deciding whether or how strongly to window (bake/ and the CLI choose).
 // Every window has h_0 = 1, so the mean (L0) is never changed. The window widths are parameters because
-// SSHT's own widths could not be checked (research §3.4, §8); the defaults are our choice, stated below.
+// SSHT's own widths could not be checked (docs/evidence/halo3.md §3.4, §8); the defaults are our choice,
+// stated below.
 #pragma once
 
 #include <array>
@@ -30,7 +31,7 @@ inline ShBandWindow HanningWindow(double width = 3.0) {
 }
 
 // Lanczos (sinc): h_l = sin(π·l/w)/(π·l/w), h_0 = 1. Default w = 3 = order + 1, as Patapom's GodComplex
-// SH.cpp uses (research §3.4): h = 1, 0.8270, 0.4135.
+// SH.cpp uses (docs/evidence/halo3.md §3.4): h = 1, 0.8270, 0.4135.
 inline ShBandWindow LanczosWindow(double width = 3.0) {
   ShBandWindow h{1.0, 0.0, 0.0};
   for (int l = 1; l < 3; ++l) {

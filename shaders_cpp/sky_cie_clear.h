@@ -1,9 +1,9 @@
 // The CIE clear sky: the relative luminance L/L_z of a cloudless sky (Kittler's formula as standardised by
-// the CIE in 1973; CIE S 011/E:2003 sky type 12 in its general form), halo3_math §5.2. Owns: the gradation
-// and indicatrix functions, their ratio and the luminance for a given zenith luminance, for angles and for
-// directions (glTF axes, +Y up). Does not own: a zenith-luminance model (the caller passes L_z; sky_map.h
-// defaults it to Preetham's Y_z), colour (the CIE sky is a luminance distribution only; sky_map.h renders it
-// as D65 grey), or the sun's disk (sun_disk.h).
+// the CIE in 1973; CIE S 011/E:2003 sky type 12 in its general form), docs/evidence/halo3.md §5.2. Owns: the
+// gradation and indicatrix functions, their ratio and the luminance for a given zenith luminance, for angles
+// and for directions (glTF axes, +Y up). Does not own: a zenith-luminance model (the caller passes L_z;
+// sky_map.h defaults it to Preetham's Y_z), colour (the CIE sky is a luminance distribution only; sky_map.h
+// renders it as D65 grey), or the sun's disk (sun_disk.h).
 #pragma once
 
 #include <algorithm>
@@ -19,7 +19,7 @@ namespace xs::shaders {
 
 // Which constant the indicatrix starts with. General CIE form: f(χ) = 1 + c·(e^{dχ} − e^{dπ/2}) + e·cos²χ
 // with c = 10, d = −3, e = 0.45, whose constant term 1 − 10·e^{−3π/2} = 0.910167…; the 1973 formula prints it
-// as 0.91. halo3_math §9 row 20 (0.518854) uses 0.91.
+// as 0.91. docs/evidence/halo3.md §9 row 20 (0.518854) uses 0.91.
 enum class CieClearSkyForm : uint8_t {
   kCie1973,       // 0.91 + 10·e^{−3χ} + 0.45·cos²χ (default)
   kCieS011Type12  // 1 + 10·(e^{−3χ} − e^{−3π/2}) + 0.45·cos²χ

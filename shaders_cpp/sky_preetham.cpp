@@ -19,7 +19,7 @@ struct LinearInT {
 };
 using PerezTable = LinearInT[5];
 
-// [PSS99] appendix, 4 decimals (halo3_math §5.1 table).
+// [PSS99] appendix, 4 decimals (docs/evidence/halo3.md §5.1 table).
 constexpr PerezTable kPaperLuminance = {
     {0.1787, -1.4630}, {-0.3554, 0.4275}, {-0.0227, 5.3251}, {0.1206, -2.5771}, {-0.0670, 0.3703}};
 constexpr PerezTable kPaperX = {
@@ -27,7 +27,7 @@ constexpr PerezTable kPaperX = {
 constexpr PerezTable kPaperY = {
     {-0.0167, -0.2608}, {-0.0950, 0.0092}, {-0.0079, 0.2102}, {-0.0441, -1.6537}, {-0.0109, 0.0529}};
 
-// Preetham's reference code, 5 decimals (halo3_math §5.1; Mitsuba 0.x src/luminaires/sky.cpp).
+// Preetham's reference code, 5 decimals (docs/evidence/halo3.md §5.1; Mitsuba 0.x src/luminaires/sky.cpp).
 constexpr PerezTable kCodeLuminance = {
     {0.17872, -1.46303}, {-0.35540, 0.42749}, {-0.02266, 5.32505}, {0.12064, -2.57705}, {-0.06696, 0.37027}};
 constexpr PerezTable kCodeX = {{-0.01925, -0.25922},

@@ -6,7 +6,7 @@
 // (sky_cie_clear.h), the sun's disk (sun_disk.h), images (sky_map.h), the paper's spectral route
 // (S0 + M1·S1 + M2·S2), aerial perspective, or the sun's position from date, time and place.
 // Axes are glTF's (+Y up; scenes/scene.h); angles in radians. All arithmetic is double: the sky is baked
-// offline, and halo3_math §9 row 19's vectors are double computations.
+// offline, and docs/evidence/halo3.md §9 row 19's vectors are double computations.
 #pragma once
 
 #include <cstdint>
@@ -20,16 +20,17 @@ namespace xs::shaders {
 
 // Scene radiance is linear Rec.709 RGB whose luminance (0.2126 R + 0.7152 G + 0.0722 B) is in cd/m²: the unit
 // that glTF's photometric lights imply (KHR_lights_punctual: directional lights in lux, point and spot lights
-// in candela, so a white Lambertian surface under E lux has luminance E/π cd/m²). Exposure (halo3_math §1.6)
-// later maps it to display white = 1. The sky models speak kcd/m², hence this factor.
+// in candela, so a white Lambertian surface under E lux has luminance E/π cd/m²). Exposure
+// (docs/evidence/halo3.md §1.6) later maps it to display white = 1. The sky models speak kcd/m², hence this
+// factor.
 inline constexpr double kSceneRadiancePerKcdM2 = 1000.0;
 
 // --- Coefficients ----------------------------------------------------------------------------------------
 
 enum class PreethamPrecision : uint8_t {
   // The paper's appendix table: Perez coefficients to 4 decimals, with the paper's zenith-chromaticity
-  // matrices (halo3_math §5.1). Default: it is the published, citable source the Halo 3 talk points to, and
-  // the one halo3_math §9 row 19's test vectors are computed with.
+  // matrices (docs/evidence/halo3.md §5.1). Default: it is the published, citable source the Halo 3 talk
+  // points to, and the one docs/evidence/halo3.md §9 row 19's test vectors are computed with.
   kPaper4Decimals,
   // Preetham's reference code as carried by Mitsuba 0.x `src/luminaires/sky.cpp` (constants only): Perez
   // coefficients to 5 decimals and a zenith-chromaticity copy differing in the 5th decimal of 8 entries
@@ -54,8 +55,8 @@ PreethamCoefficients PreethamPerezCoefficients(
 
 // --- The Perez function ----------------------------------------------------------------------------------
 
-// F(θ, γ) = (1 + A·e^{B/cos θ}) · (1 + C·e^{D·γ} + E·cos²γ) [PSS99] (halo3_math §5.1). θ is the view's
-// zenith angle, γ the angle between view and sun. The pure form: no clamp, so θ must be below π/2.
+// F(θ, γ) = (1 + A·e^{B/cos θ}) · (1 + C·e^{D·γ} + E·cos²γ) [PSS99] (docs/evidence/halo3.md §5.1). θ is the
+// view's zenith angle, γ the angle between view and sun. The pure form: no clamp, so θ must be below π/2.
 double PerezF(const PerezCoefficients& k, double theta_rad, double gamma_rad);
 
 // --- Zenith ----------------------------------------------------------------------------------------------
@@ -89,9 +90,9 @@ Xyy PreethamSkyXyyFromAngles(const PreethamCoefficients& coefficients, const Xyy
 // --- The sky for directions ------------------------------------------------------------------------------
 
 // View zenith angles are clamped to at most π/2 − 0.001 before F is evaluated, as the reference code does
-// (halo3_math §5.1): F has cos θ in a denominator, and for T below about 1.2 the luminance B is positive so
-// e^{B/cos θ} grows without bound at the horizon. γ is taken from the unclamped directions. Below the horizon
-// this extends the horizon's value downwards; sky_map.h puts ground there instead.
+// (docs/evidence/halo3.md §5.1): F has cos θ in a denominator, and for T below about 1.2 the luminance B is
+// positive so e^{B/cos θ} grows without bound at the horizon. γ is taken from the unclamped directions. Below
+// the horizon this extends the horizon's value downwards; sky_map.h puts ground there instead.
 inline constexpr double kPreethamMaxViewZenithRad = std::numbers::pi / 2 - 0.001;
 
 // The sun's zenith angle is clamped to [0, π/2]: the model was fitted for a sun above the horizon, and for
@@ -128,7 +129,7 @@ glm::dvec3 PreethamSkyRgbKcdM2(const PreethamSky& sky, const glm::dvec3& view_di
 glm::dvec3 XyyToXyz(const Xyy& xyy);
 
 // XYZ → linear Rec.709 / sRGB primaries, D65 white (IEC 61966-2-1; the matrix as tabulated by B. Lindbloom,
-// halo3_math §5.1). Not clamped. D65 white of luminance Y maps to (Y, Y, Y) to about 1e−4.
+// docs/evidence/halo3.md §5.1). Not clamped. D65 white of luminance Y maps to (Y, Y, Y) to about 1e−4.
 glm::dvec3 XyzToLinearRec709(const glm::dvec3& xyz);
 
 // Rec.709 luminance weights (the Y row of the inverse matrix, rounded as Rec. ITU-R BT.709 prints them).

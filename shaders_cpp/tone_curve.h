@@ -1,4 +1,4 @@
-// The colour chain of Halo 3's final composite after the bloom add (research halo3_math.md §1.7; [H3SRC]
+// The colour chain of Halo 3's final composite after the bloom add (docs/evidence/halo3.md §1.7; [H3SRC]
 // final_composite_base.hlsl): hue/saturation matrix, contrast, the clamped cubic tone curve, the FXAA luma
 // alpha, and the output transfer to 8-bit display codes. Owns: these per-pixel functions and their
 // parameters. Does not own: the bloom add (bloom.h), exposure (exposure.h), the two 16^3 grading LUTs (left
@@ -7,7 +7,7 @@
 // Tone curve (per channel): x' = min(x, W), f(x) = a x' + q x'^2 + b x'^3, evaluated as
 // x' (a + x' (q + x' b)) (Horner; the shader's operation order is not recorded here). Shipped defaults:
 // W = 1.4938015821857216, a = 1.0041494251232543, q = 0, b = -0.15.
-// Derivation of a and q (research §1.7): require f(W) = 1 and f'(W) = 0, i.e.
+// Derivation of a and q (docs/evidence/halo3.md §1.7): require f(W) = 1 and f'(W) = 0, i.e.
 //   a W + q W^2 + b W^3 = 1   and   a + 2 q W + 3 b W^2 = 0.
 // Eliminating a gives -q W^2 - 2 b W^3 = 1, so
 //   q = -(1 + 2 b W^3) / W^2,   a = -2 q W - 3 b W^2 = (2 + b W^3) / W.
@@ -30,7 +30,7 @@ struct ToneCurve {
   float cubic = 0.0f;        // b
 };
 
-// The shipped defaults ([H3SRC] final_composite_base.hlsl; research §9 row 8).
+// The shipped defaults ([H3SRC] final_composite_base.hlsl; docs/evidence/halo3.md §9 row 8).
 inline constexpr ToneCurve kHaloToneCurve{1.4938015821857216f, 1.0041494251232543f, 0.0f, -0.15f};
 
 // The curve through f(W) = 1 with f'(W) = 0 for a chosen white point W > 0 and cubic b (derivation above).
@@ -66,8 +66,8 @@ inline glm::vec3 ApplyColorMatrix(const glm::vec3& rgb, const glm::mat4x3& matri
 // out = s c + (1 - s) Y. Grey stays grey when the weights sum to 1; s = 1, hue 0 is the identity.
 glm::mat4x3 HueSaturationMatrix(float hue_rad, float saturation, const glm::vec3& luma_weights);
 
-// Contrast: rgb * Y^p / Y with Y = mean(r, g, b) and p = ps_postprocess_contrast.x (research §1.7).
-// Y <= 0 or NaN leaves the colour unchanged (our choice); p = 1 is the identity.
+// Contrast: rgb * Y^p / Y with Y = mean(r, g, b) and p = ps_postprocess_contrast.x (docs/evidence/halo3.md
+// §1.7). Y <= 0 or NaN leaves the colour unchanged (our choice); p = 1 is the identity.
 glm::vec3 ApplyContrast(const glm::vec3& rgb, float power);
 
 struct CompositeColorParams {
@@ -76,11 +76,12 @@ struct CompositeColorParams {
   ToneCurve tone_curve = kHaloToneCurve;
 };
 
-// Steps 2-4 of the composite (research §1.7): matrix, contrast, tone curve. Input: the bloom-combined colour.
+// Steps 2-4 of the composite (docs/evidence/halo3.md §1.7): matrix, contrast, tone curve. Input: the
+// bloom-combined colour.
 glm::vec3 ApplyCompositeColor(const glm::vec3& blended, const CompositeColorParams& params = {});
 
-// The composite's output alpha sqrt(dot(rgb, NTSC weights)) that FXAA reads (research §1.7 step 6);
-// negative dot products give 0.
+// The composite's output alpha sqrt(dot(rgb, NTSC weights)) that FXAA reads (docs/evidence/halo3.md §1.7 step
+// 6); negative dot products give 0.
 float CompositeLumaAlpha(const glm::vec3& rgb);
 
 // Output transfer of a display-referred linear value in [0, 1] to an 8-bit code.

@@ -4,9 +4,9 @@
 // suggested non-overlapping placement and a predicated-tiling plan when the set does not fit.
 // Does not own: what the bytes mean (rt_pixel_codec.h, depth_stencil.h), the storage itself (raster's
 // output merger), or resolve (copy) to textures.
-// Sources: research xenos.md §4.1–4.2 and §7 (Xenia src/xenia/gpu/xenos.h kEdramTileWidthSamples,
+// Sources: docs/evidence/xenos.md §4.1–4.2 and §7 (Xenia src/xenia/gpu/xenos.h kEdramTileWidthSamples,
 // kEdramTileHeightSamples, kEdramTileCount, kEdramSizeBytes, GetSurfacePitchTiles; shaders/edram.xesli
-// XeEdramOffsetBytes), halo3_math.md §1.5 (1152x640 arithmetic), XNA PresentationParameters docs
+// XeEdramOffsetBytes), docs/evidence/halo3.md §1.5 (1152x640 arithmetic), XNA PresentationParameters docs
 // (predicated tiling). The band split of the tiling plan is this model's choice, not a documented D3D rule.
 #pragma once
 
@@ -26,9 +26,9 @@ namespace xs {
 inline constexpr uint32_t kEdramTileWidthSamples = 80;
 inline constexpr uint32_t kEdramTileHeightSamples = 16;
 // 64bpp surfaces: Xenia treats a tile as 40x16 64-bit samples ("actual storage ... not known", edram.xesli
-// StartPixelShader_LoadROVParameters); research xenos.md §4.1. Same 5120 bytes.
+// StartPixelShader_LoadROVParameters); docs/evidence/xenos.md §4.1. Same 5120 bytes.
 inline constexpr uint32_t kEdramTileWidthSamples64bpp = 40;
-// Depth tiles swap their two 40-sample halves relative to colour (research xenos.md §4.1,
+// Depth tiles swap their two 40-sample halves relative to colour (docs/evidence/xenos.md §4.1,
 // XeEdramOffsetBytes).
 inline constexpr uint32_t kEdramDepthHalfTileSamples = 40;
 // Xenia xenos.h kEdramTileCount; the 11-bit color_base/depth_base registers address exactly this many.
@@ -44,7 +44,7 @@ static_assert(kEdramTileSizeBytes == 5120 && kEdramSizeBytes == 10'485'760);
 // tiles and <= 16384/16 = 1024 tile rows, so <= 419,840 tiles and 5 surfaces <= 2.1e6 tiles; all uint32.
 inline constexpr uint32_t kEdramMaxSurfaceWidthPx = 8192;
 inline constexpr uint32_t kEdramMaxSurfaceHeightPx = 8192;
-// Up to 4 colour render targets plus one depth/stencil (research xenos.md §4.2, XDK gpu_overview).
+// Up to 4 colour render targets plus one depth/stencil (docs/evidence/xenos.md §4.2, XDK gpu_overview).
 inline constexpr uint32_t kEdramMaxColorTargets = 4;
 inline constexpr uint32_t kEdramMaxSurfaces = kEdramMaxColorTargets + 1;
 
@@ -58,7 +58,7 @@ inline constexpr std::array<MsaaSamples, 3> kAllMsaaSamples = {MsaaSamples::k1x,
 
 constexpr uint32_t SampleCount(MsaaSamples msaa) { return 1u << static_cast<uint32_t>(msaa); }
 
-// Storage footprint of one pixel in samples: 2x = 1 wide x 2 high, 4x = 2 x 2 (research xenos.md §4.1).
+// Storage footprint of one pixel in samples: 2x = 1 wide x 2 high, 4x = 2 x 2 (docs/evidence/xenos.md §4.1).
 constexpr uint32_t MsaaScaleX(MsaaSamples msaa) { return msaa == MsaaSamples::k4x ? 2u : 1u; }
 constexpr uint32_t MsaaScaleY(MsaaSamples msaa) { return msaa == MsaaSamples::k1x ? 1u : 2u; }
 
@@ -95,7 +95,7 @@ struct SamplePosition {
 };
 
 namespace edram_detail {
-// Prints the failed condition and its operands to stderr and aborts (programmer error, DESIGN.md).
+// Prints the failed condition and its operands to stderr and aborts (programmer error, docs/architecture.md).
 [[noreturn]] void CheckFailed(const char* condition, uint32_t value, uint32_t limit);
 constexpr void Check(bool ok, const char* condition, uint32_t value, uint32_t limit) {
   if (!ok) CheckFailed(condition, value, limit);
@@ -127,7 +127,7 @@ constexpr uint32_t SurfacePitchTiles(uint32_t pitch_px, MsaaSamples msaa, bool i
   return columns_tiles * (is_64bpp ? 2u : 1u);
 }
 
-// Tile rows: ceil(height_px * (>= 2x ? 2 : 1) / 16) (research xenos.md §4.2, XGSurfaceSize order).
+// Tile rows: ceil(height_px * (>= 2x ? 2 : 1) / 16) (docs/evidence/xenos.md §4.2, XGSurfaceSize order).
 constexpr uint32_t SurfaceTileRows(uint32_t height_px, MsaaSamples msaa) {
   const uint32_t height_samples = height_px * MsaaScaleY(msaa);
   return (height_samples + kEdramTileHeightSamples - 1) / kEdramTileHeightSamples;
@@ -151,7 +151,7 @@ struct EdramSurface {
 
 constexpr uint32_t BytesPerSample(const EdramSurface& surface) { return surface.is_64bpp ? 8u : 4u; }
 
-// Dword address of a sample (XeEdramOffsetBytes, research xenos.md §4.1):
+// Dword address of a sample (XeEdramOffsetBytes, docs/evidence/xenos.md §4.1):
 //   tile = base + (sy / 16) * pitch_tiles + sx / tw,   tw = 80 (32bpp) or 40 (64bpp)
 //   (ix, iy) = (sx mod tw, sy mod 16); depth: ix = (ix + 40) mod 80 (the two halves swapped)
 //   dword = (tile mod 2048) * 1280 + (iy * tw + ix) * (32bpp ? 1 : 2)
@@ -237,8 +237,9 @@ struct EdramFootprint {
 };
 
 // The tiles of every surface and a suggested placement: consecutive bases in list order, colour 0..3 then
-// depth, starting at tile 0. This order is a choice; [REXNOTE] in halo3_math.md §1.5 suggests Halo 3 put
-// depth at 0 and its two 600-tile colour targets at 608 and 1216. Requires ValidateRenderTargetSet == kNone.
+// depth, starting at tile 0. This order is a choice; [REXNOTE] in docs/evidence/halo3.md §1.5 suggests Halo 3
+// put depth at 0 and its two 600-tile colour targets at 608 and 1216. Requires ValidateRenderTargetSet ==
+// kNone.
 constexpr EdramFootprint ComputeEdramFootprint(const RenderTargetSet& set) {
   edram_detail::Check(ValidateRenderTargetSet(set) == RenderTargetSetError::kNone,
                       "ValidateRenderTargetSet(set) == kNone",
@@ -271,7 +272,7 @@ constexpr EdramFootprint ComputeEdramFootprint(const RenderTargetSet& set) {
 // rows_per_band). A set that fits is one band. When one tile row of the set alone needs more than 2048
 // tiles the split is impossible: possible = false, passes = 0. The last band may be shorter.
 // Band heights are whole tile rows (16 px at 1x, 8 px at 2x/4x), so always multiples of the 8-px resolve
-// granularity (Xenia kResolveAlignmentPixels, research xenos.md §4.3).
+// granularity (Xenia kResolveAlignmentPixels, docs/evidence/xenos.md §4.3).
 struct PredicatedTilingPlan {
   bool possible = false;
   uint32_t passes = 0;

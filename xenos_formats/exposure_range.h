@@ -1,5 +1,5 @@
 // The exposure-range model: how many stops of scene radiance below display white a render-target scheme
-// holds without visible banding (research halo3_math.md §1.3; the talk's table, seeds "Xbox 360 Render
+// holds without visible banding (docs/evidence/halo3.md §1.3; the talk's slide "Xbox 360 Render
 // Targets"). Owns: the criterion, the value ladder of a scheme or format, and the talk's published values.
 // Does not own: any codec (it reads them through scalar_codec.h) or the scheme rules (hdr_scheme.h).
 //
@@ -72,7 +72,8 @@ class ValueLadder {
 
 ExposureRange ComputeExposureRange(const ValueLadder& ladder, const ExposureCriterion& criterion = {});
 
-// The talk's table ("Xbox 360 Render Targets", seeds/000_*.txt), beside which `formats` prints the model.
+// The talk's table (slide "Xbox 360 Render Targets", Chen, GDC 2008), beside which `formats` prints the
+// model.
 struct TalkExposureEntry {
   std::string_view scheme;      // HdrScheme::Name()
   std::string_view talk_label;  // the column heading in the talk

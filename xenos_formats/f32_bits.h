@@ -20,7 +20,7 @@ constexpr bool F32SignBit(float value) { return (F32Bits(value) & kF32SignBit) !
 
 // Clamp to [lo, hi] with a total contract: NaN -> lo, -0.0 -> +0.0 when lo == 0.
 // Written with `x > lo` rather than std::max so that neither NaN nor -0.0 can slip through
-// (research xenos.md §1.3: std::max(-0.0f, 0.0f) returns -0.0, which 7e3 would encode as 2.0).
+// (docs/evidence/xenos.md §1.3: std::max(-0.0f, 0.0f) returns -0.0, which 7e3 would encode as 2.0).
 constexpr float ClampNanToLow(float value, float lo, float hi) {
   // Written so that it compiles to MAXSS/MINSS (whose NaN rule is exactly "return the second operand").
   const float at_least_lo = value > lo ? value : lo;

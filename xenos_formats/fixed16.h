@@ -1,10 +1,10 @@
 // The Xenos 16-bit signed fixed-point channel of k_16_16 (= 4) and k_16_16_16_16 (= 5): range [-32, 32].
 // Owns: the channel encode/decode. Does not own: the resolve-side "-1 clamp" quirk of Xenia's
-// XeUnpackR16G16Edram (research xenos.md §2.2, a leftover SNORM clamp), which belongs to resolve.
+// XeUnpackR16G16Edram (docs/evidence/xenos.md §2.2, a leftover SNORM clamp), which belongs to resolve.
 //
 //   bit 15..0: two's complement n; value = n * 32 / 32767. 0x7FFF = +32, 0x8001 = -32, 0x0400 = 1.0000305
 //   (1.0 is not exact), 0x8000 = -32.000977 (never produced by the encoder).
-// Source: research xenos.md §2.2; Xenia draw_util.cc GetResolveInfo comment (0x7FFF = 32, 0x8001 = -32),
+// Source: docs/evidence/xenos.md §2.2; Xenia draw_util.cc GetResolveInfo comment (0x7FFF = 32, 0x8001 = -32),
 // dxbc_shader_translator_om.cc ROV_PackPreClampedColor; the range comes from the Inferred Lighting paper
 // quoted in Xenia's pixel_formats.xesli ("fixed point with a range of -32 to 32").
 #pragma once

@@ -4,8 +4,8 @@
 //   bit 23..20 | 19..0        exponent E (bias 15), mantissa M; no sign, denormals, no Inf/NaN; range [0, 2)
 //   E == 0 : M * 2^-34                  (0x000001 = 2^-34; 0x0FFFFF = 2^-14 - 2^-34)
 //   E >= 1 : 2^(E-15) * (1 + M/2^20)    (0x100000 = 2^-14; 0xF00000 = 1.0; 0xFFFFFF = 2 - 2^-20 = max)
-// Source: research xenos.md §3.2; Xenia xenos.cc Float32To20e4 / Float20e4To32 (based on d3dref9 CFloat24
-// and DirectXTex's 6e4 code), shaders/pixel_formats.xesli XeFloat32To20e4.
+// Source: docs/evidence/xenos.md §3.2; Xenia xenos.cc Float32To20e4 / Float20e4To32 (based on d3dref9
+// CFloat24 and DirectXTex's 6e4 code), shaders/pixel_formats.xesli XeFloat32To20e4.
 #pragma once
 
 #include <cstdint>

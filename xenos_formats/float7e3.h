@@ -7,9 +7,10 @@
 //
 //   e == 0 : value = m / 512                 (denormal; 0x000 = 0, 0x001 = 2^-9, 0x07F = 0.248046875)
 //   e >= 1 : value = 2^(e-3) * (1 + m/128)   (0x080 = 0.25, 0x180 = 1.0, 0x3FF = 31.875 = max)
-// Source: research xenos.md §1.1–1.3; Xenia src/xenia/gpu/xenos.h ColorRenderTargetFormat ("7e3 [0, 32) RGB,
-// unorm alpha", citing Doggett, eg05-xenos-doggett.pdf); decode as Xenia's DxbcShaderTranslator::Float7e3To32
-// (mantissa at f32 bit 16; NOT xenos::Float7e3To32, which has a shift bug, research §1.2).
+// Source: docs/evidence/xenos.md §1.1–1.3; Xenia src/xenia/gpu/xenos.h ColorRenderTargetFormat ("7e3 [0, 32)
+// RGB, unorm alpha", citing Doggett, eg05-xenos-doggett.pdf); decode as Xenia's
+// DxbcShaderTranslator::Float7e3To32 (mantissa at f32 bit 16; NOT xenos::Float7e3To32, which has a shift bug,
+// docs/evidence/xenos.md §1.2).
 #pragma once
 
 #include <cstdint>
@@ -42,11 +43,11 @@ class Float7e3 {
   }
 
   // The hardware-model encoder (Xenia's UnclampedFloat32To7e3/PreClampedFloat32To7e3, adapted by Xenia from
-  // DirectXTex; research §1.3). Clamp to [0, 31.875] with NaN, -0.0 and every negative -> 0 and +Inf ->
-  // 0x3FF; then round to nearest even at bit 16 of the re-biased binary32 pattern. Below 0.25 (the 7e3
-  // denormals) the mantissa is shifted right BEFORE rounding, so the bits shifted out do not act as sticky
-  // bits: a value a hair above a tie rounds as the tie (to even). Example: 2^-10 * (1 + 2^-20) -> 0x000,
-  // where exact RNE gives 0x001. Normal range: true round-to-nearest-even.
+  // DirectXTex; docs/evidence/xenos.md §1.3). Clamp to [0, 31.875] with NaN, -0.0 and every negative -> 0 and
+  // +Inf -> 0x3FF; then round to nearest even at bit 16 of the re-biased binary32 pattern. Below 0.25 (the
+  // 7e3 denormals) the mantissa is shifted right BEFORE rounding, so the bits shifted out do not act as
+  // sticky bits: a value a hair above a tie rounds as the tie (to even). Example: 2^-10 * (1 + 2^-20) ->
+  // 0x000, where exact RNE gives 0x001. Normal range: true round-to-nearest-even.
   static constexpr Float7e3 EncodeXeniaShiftThenRne(float value) {
     const uint32_t u = F32Bits(ClampNanToLow(value, 0.0f, kMaxValue));
     uint32_t t;

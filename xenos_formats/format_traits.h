@@ -1,7 +1,7 @@
 // One declarative table of what every render-target format is: size, channels, storage, value range and
 // what the Xenos blender does with it. Owns: the table and its lookups. Does not own: the arithmetic
 // (the codecs) or the EDRAM footprint (edram.h, which reads bytes_per_pixel from here).
-// Sources: research xenos.md §2 table (Xenia pixel_formats.xesli, render_target_cache.cc
+// Sources: docs/evidence/xenos.md §2 table (Xenia pixel_formats.xesli, render_target_cache.cc
 // GetPSIColorFormatInfo clamp ranges, xenos.h IsColorRenderTargetFormat64bpp / GetStorageColorFormat) and the
 // XDK gpu_overview format list quoted on Beyond3D ("32bpp formats full rate; 64bpp half rate"; 7e3 "add-only
 // at full rate, other modes at half-rate"; fp16/fp32 not blendable).
@@ -276,7 +276,7 @@ constexpr std::string_view BlendPrecisionName(BlendPrecisionModifier modifier) {
   return "?";
 }
 
-// Depth formats: 32 bits per sample, (depth24 << 8) | stencil8 (research xenos.md §3).
+// Depth formats: 32 bits per sample, (depth24 << 8) | stencil8 (docs/evidence/xenos.md §3).
 struct DepthFormatTraits {
   DepthFormat format;
   uint8_t bits_per_pixel;

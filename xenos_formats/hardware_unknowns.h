@@ -1,6 +1,6 @@
-// Every behaviour of the Xenos render-target path that no public source pins down (research xenos.md §9,
-// halo3_math.md §8), as one named, documented setting with a stated default. Owns: the settings and their
-// defaults. Does not own: the rules that consume them (the codecs, raster's output merger).
+// Every behaviour of the Xenos render-target path that no public source pins down (docs/evidence/xenos.md §9,
+// docs/evidence/halo3.md §8), as one named, documented setting with a stated default. Owns: the settings and
+// their defaults. Does not own: the rules that consume them (the codecs, raster's output merger).
 // Change a default only with a source; until then each is a parameter to be pinned by console captures.
 #pragma once
 
@@ -9,7 +9,7 @@
 namespace xs {
 
 // f32 -> Xenos fp16 range. Xenos fp16 has no Inf/NaN: exponent 31 is an ordinary binade, so the format can
-// hold up to 131008 (research xenos.md §2.3, Xenia render_target_cache.h "doesn't have special values").
+// hold up to 131008 (docs/evidence/xenos.md §2.3, Xenia render_target_cache.h "doesn't have special values").
 // Default kIeee65504: what Xenia (the only implementation tested against games) does, clamping to the IEEE
 // half maximum; kExtended131008 uses the exponent-31 binade the hardware appears to have.
 enum class Fp16Range : uint8_t { kIeee65504, kExtended131008 };
@@ -19,11 +19,12 @@ enum class Fp16Range : uint8_t { kIeee65504, kExtended131008 };
 enum class Fp16Rounding : uint8_t { kNearestEven, kTowardZero };
 
 // 7e3 encode below 0.25: Xenia's shift-before-round (default; the hardware model Xenia uses in ROV and
-// ownership transfers, research xenos.md §1.3) or exact round-to-nearest-even.
+// ownership transfers, docs/evidence/xenos.md §1.3) or exact round-to-nearest-even.
 enum class Float7e3Rounding : uint8_t { kXeniaShiftThenRne, kExactRne };
 
 // D24FS8 (20e4) rounding: [unknown]. Default kNearestEven (Xenia's ROV path, "the same rounding mode as in
-// the Direct3D 9 reference rasterizer"); kTruncate is Xenia's host-depth default (research xenos.md §3.2).
+// the Direct3D 9 reference rasterizer"); kTruncate is Xenia's host-depth default (docs/evidence/xenos.md
+// §3.2).
 enum class Depth20e4Rounding : uint8_t { kNearestEven, kTruncate };
 
 // What a NaN written to a render target becomes: [unknown]. Default kZero: current Xenia for 7e3, PWL gamma,
@@ -31,8 +32,8 @@ enum class Depth20e4Rounding : uint8_t { kNearestEven, kTruncate };
 // clamp (commit a6304cd9f), which sent +NaN to the maximum code.
 enum class NanPolicy : uint8_t { kZero, kFormatMax };
 
-// Precision the blender works at: [unknown] (research xenos.md §1.4). Default kF32: decode destination to
-// f32, blend in f32, clamp, re-encode (Xenia ROV). Format 12 (7e3 AS_16_16_16_16) is a separate
+// Precision the blender works at: [unknown] (docs/evidence/xenos.md §1.4). Default kF32: decode destination
+// to f32, blend in f32, clamp, re-encode (Xenia ROV). Format 12 (7e3 AS_16_16_16_16) is a separate
 // blend-precision flag in the traits table even while both are blended in f32.
 enum class BlendPrecision : uint8_t { kF32 };
 

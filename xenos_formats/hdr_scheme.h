@@ -1,14 +1,14 @@
 // HDR schemes: which physical render target(s) a frame's exposed scene radiance is written to, how it is
-// split between them and how it is reconstructed (research halo3_math.md §1.2–1.4). Owns: the scheme list,
+// split between them and how it is reconstructed (docs/evidence/halo3.md §1.2–1.4). Owns: the scheme list,
 // its names, the split and reconstruct rules and a round trip through the target codecs. Does not own:
 // exposure (the shader multiplies by it before the split), blending, or the exposure-range model
 // (exposure_range.h).
 //
-// The frame buffer holds exposed radiance with display white = 1 (halo3_math §1.6). `dual` is Halo 3's pair:
-// RT0 = c clamped to [0, 1] by its unorm format, RT1 = c / M with M = 2^multiplier_log2 (on Xenon M is
-// applied as the texture's exponent bias, so it is a power of two and the division is exact), either
-// optionally stored as sqrt(value) ("gamma 2"); reconstruction = max(RT0, RT1 * M), squaring first where
-// gamma 2 was used (H3SRC render_target.fx convert_from_render_targets).
+// The frame buffer holds exposed radiance with display white = 1 (docs/evidence/halo3.md §1.6). `dual` is
+// Halo 3's pair: RT0 = c clamped to [0, 1] by its unorm format, RT1 = c / M with M = 2^multiplier_log2 (on
+// Xenon M is applied as the texture's exponent bias, so it is a power of two and the division is exact),
+// either optionally stored as sqrt(value) ("gamma 2"); reconstruction = max(RT0, RT1 * M), squaring first
+// where gamma 2 was used (H3SRC render_target.fx convert_from_render_targets).
 #pragma once
 
 #include <array>
@@ -27,8 +27,8 @@ enum class HdrSchemeKind : uint8_t { kFp32, k16f, k7e3, k10bit, k8bit, k16bit, k
 
 // How `dual` combines its two decoded targets.
 enum class DualReconstruction : uint8_t {
-  // max(RT0, RT1 * M): the shipped convert_from_render_targets (halo3_math §1.4). With round-to-nearest
-  // encodes RT1's rounding can win below white (8+8, M = 2^7: 0.3 comes back as 0.502).
+  // max(RT0, RT1 * M): the shipped convert_from_render_targets (docs/evidence/halo3.md §1.4). With
+  // round-to-nearest encodes RT1's rounding can win below white (8+8, M = 2^7: 0.3 comes back as 0.502).
   kMax,
   // RT0 where it is below 1 (not saturated), else max(RT0, RT1 * M): what the max intends ("values <= 1 come
   // from the precise LDR target"), our alternative for comparison; scheme names get the suffix "-ldr".
@@ -36,8 +36,9 @@ enum class DualReconstruction : uint8_t {
 };
 
 struct DualTargetOptions {
-  // Default 2^7: the talk's table credits 8+8 with "7 stops" (seeds; halo3_math §1.2). The shipped value of
-  // DARK_COLOR_MULTIPLIER is not known; 2006-era comments mention 256 (§1.4).
+  // Default 2^7: the talk's table credits 8+8 with "7 stops" (slide "Xbox 360 Render Targets";
+  // docs/evidence/halo3.md §1.2). The shipped value of DARK_COLOR_MULTIPLIER is not known; 2006-era comments
+  // mention 256 (§1.4).
   int multiplier_log2 = 7;
   ColorFormat rt0_format = ColorFormat::k_8_8_8_8;  // "LDR"
   ColorFormat rt1_format = ColorFormat::k_8_8_8_8;  // "dark"/HDR; the shipped game apparently used 2_10_10_10

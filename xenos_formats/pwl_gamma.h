@@ -8,7 +8,7 @@
 //   [96, 192)   b = 4G - 256;  b + floor(b/256)  4   (+1 for G >= 128)
 //   [192, 256)  b = 8G - 1024; b + floor(b/128)  8   (adds 4..7; G = 255 -> 1023 exactly)
 // Encode truncates inside each piece (x = linear * 1023): x < 64 -> x; < 128 -> 32 + x/2; < 512 -> 64 + x/4;
-// else 128 + x/8. Sources: research xenos.md §2.1; Valve source-sdk-2013 mathlib/color_conversion.cpp
+// else 128 + x/8. Sources: docs/evidence/xenos.md §2.1; Valve source-sdk-2013 mathlib/color_conversion.cpp
 // X360GammaToLinear / X360LinearToGamma ("the XBox 360's exact piecewise linear algorithm"); Xenia
 // dxbc_shader_translator.cc PreSaturatedLinearToPWLGamma (truncation found in games' D3D9 code).
 #pragma once
@@ -49,8 +49,8 @@ constexpr uint32_t Linear10ToPwlGamma(uint32_t linear_code) {
 
 // Linear float -> gamma code: x = sat(linear) * 1023 as one binary32 multiply (RNE), then the truncating
 // integer rule. NaN and negatives -> 0. Chosen over Xenia's shader form (which multiplies by a rounded
-// 1/1023 and loses a code for e.g. G = 17, research §2.1 "Pitfall"): with a correctly rounded decode
-// (DecodePwlGammaToLinearF32) the round trip is exact for all 256 codes (tested).
+// 1/1023 and loses a code for e.g. G = 17, docs/evidence/xenos.md §2.1 "Pitfall"): with a correctly rounded
+// decode (DecodePwlGammaToLinearF32) the round trip is exact for all 256 codes (tested).
 constexpr uint32_t EncodeLinearToPwlGammaF32(float linear) {
   return PwlGammaFromScaledLinear(SaturateNanToZero(linear) * 1023.0f);
 }

@@ -48,7 +48,7 @@ constexpr uint32_t EncodeChannel(ChannelKind kind, int bits, float value, const 
     case ChannelKind::kXenosHalf:
       return XenosHalf::Encode(value, unknowns.fp16_range, unknowns.fp16_rounding).Bits();
     case ChannelKind::kFloat32:
-      return F32Bits(value);  // raw, no clamp (research xenos.md §2 table)
+      return F32Bits(value);  // raw, no clamp (docs/evidence/xenos.md §2 table)
   }
   return 0;
 }

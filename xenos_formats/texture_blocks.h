@@ -5,10 +5,11 @@
 // the fetch-constant endian swap. Does not own: sign modes, gamma, exp_adjust, filtering or where a block
 // sits in a texture (raster/texture.h). Input is the 8 or 16 bytes of a block as little-endian data AFTER the
 // fetch constant's endian swap: guest memory holds DXT data big-endian in 16-bit units (endianness k8in16),
-// so the caller applies ApplyTextureEndianSwap first (research xenos.md §6 "endianness ... applied first").
-// Sources: research xenos.md §6.1 (Xenia shaders/pixel_formats.xesli XeDXTColorEndpointsToBGR8In10,
-// XeDXTOpaqueRowToRGB8, XeDXT1TransRowToRGBA8, XeDXT3FourBlocksRowToA8, XeDXT58StepRowToA8,
-// XeDXT56StepRowToA8; texture_load_ctx1.cs.xesl), §6.2 (rgbcx.cpp / rgbcx.h bc1_approx_mode, stb_dxt.h).
+// so the caller applies ApplyTextureEndianSwap first (docs/evidence/xenos.md §6 "endianness ... applied
+// first"). Sources: docs/evidence/xenos.md §6.1 (Xenia shaders/pixel_formats.xesli
+// XeDXTColorEndpointsToBGR8In10, XeDXTOpaqueRowToRGB8, XeDXT1TransRowToRGBA8, XeDXT3FourBlocksRowToA8,
+// XeDXT58StepRowToA8, XeDXT56StepRowToA8; texture_load_ctx1.cs.xesl), §6.2 (rgbcx.cpp / rgbcx.h
+// bc1_approx_mode, stb_dxt.h).
 #pragma once
 
 #include <array>
@@ -86,7 +87,7 @@ constexpr Rgba8 Rgb565ToRgba8(uint32_t color565) {
 }
 
 // How palette entries 2 and 3 are interpolated from the expanded 8-bit endpoints, per channel. The Xenos rule
-// is [unknown] (research §6.2: no public measurement; a console capture would settle it).
+// is [unknown] (docs/evidence/xenos.md §6.2: no public measurement; a console capture would settle it).
 //   kXeniaFloorThirds (default): floor((2c0 + c1) / 3); 3-colour midpoint floor((c0 + c1) / 2). Xenia's own
 //     decoder (XeDXTOpaqueRowToRGB8 / XeDXT1TransRowToRGBA8), used for non-4-aligned textures such as many in
 //     4D5307E6. This is also the D3D10 docs' "ideal" rule (rgbcx cBC1Ideal): truncating division and floor
@@ -94,7 +95,8 @@ constexpr Rgba8 Rgb565ToRgba8(uint32_t color565) {
 //   kAmd43Over64: (43c0 + 21c1 + 32) >> 6; 3-colour (c0 + c1 + 1) >> 1 (rgbcx cBC1AMD, measured on AMD GPUs).
 //   kD3D9Round: (2c0 + c1 + 1) / 3 truncating; 3-colour (c0 + c1) / 2 truncating, unrounded (rgbcx
 //     cBC1IdealRound4: "matches the D3D9 docs on DXT1 ... rounds 4-color colors 2,3 (not 3-color color 2)").
-// Not offered: rgbcx cBC1NVidia (interpolates the 5-bit values; research §6.2 does not give the G formula).
+// Not offered: rgbcx cBC1NVidia (interpolates the 5-bit values; docs/evidence/xenos.md §6.2 does not give the
+// G formula).
 enum class Bc1PaletteRounding : uint8_t { kXeniaFloorThirds, kAmd43Over64, kD3D9Round };
 
 // The entry one third of the way from `near` to `far` (palette entry 2 = OneThird(c0, c1), 3 = OneThird(c1,
@@ -199,8 +201,9 @@ constexpr Rgba8 DecodeDxt5Texel(std::span<const uint8_t, 16> block, int texel, B
   return texel_value;
 }
 
-// k_DXN (= 49): two BC4 blocks, bytes 0-7 -> R, bytes 8-15 -> G (research §6.1; Xenia texture_cache.h notes
-// DXN "is read as RG in 4D5307E6, but as RA in 415607E6", which is about the fetch swizzle, not this layout).
+// k_DXN (= 49): two BC4 blocks, bytes 0-7 -> R, bytes 8-15 -> G (docs/evidence/xenos.md §6.1; Xenia
+// texture_cache.h notes DXN "is read as RG in 4D5307E6, but as RA in 415607E6", which is about the fetch
+// swizzle, not this layout).
 constexpr Rg8 DecodeDxnTexel(std::span<const uint8_t, 16> block, int texel) {
   return {DecodeBc4Texel(FirstHalf(block), texel), DecodeBc4Texel(SecondHalf(block), texel)};
 }

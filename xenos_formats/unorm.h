@@ -12,7 +12,7 @@ namespace xs {
 constexpr uint32_t UnormMaxCode(int bits) { return (uint32_t{1} << bits) - 1u; }
 
 // Render-target unorm pack, as Xenia's ROV/FSI output merger (shaders/pixel_formats.xesli XePack*,
-// research xenos.md §2 table and §1.5): n = trunc(sat(x) * (2^n - 1) + 0.5), evaluated as binary32
+// docs/evidence/xenos.md §2 table and §1.5): n = trunc(sat(x) * (2^n - 1) + 0.5), evaluated as binary32
 // operations in that order (multiply rounded to nearest even, then the add rounded to nearest even, then
 // truncation). NaN and x <= 0 (including -0.0) give 0; x >= 1 and +Inf give the max code.
 // Because the product is rounded before the +0.5, a product within half an f32 ulp below k + 0.5 becomes
@@ -30,9 +30,9 @@ constexpr float DecodeUnormF32Div(uint32_t code, int bits) {
   return static_cast<float>(code & UnormMaxCode(bits)) / static_cast<float>(UnormMaxCode(bits));
 }
 
-// D24S8 depth (research xenos.md §3.1, [X-verified]): d = round-half-to-even(z * 16777215) on saturated z,
-// the product formed in binary32 first as Xenia's ROV_DepthTo24Bit does (for z >= 0.5 the f32 product already
-// has an ulp of 1, so its own RNE decides). Halo 3 clear shaders need the ties-to-even rule (0.5 ->
+// D24S8 depth (docs/evidence/xenos.md §3.1, [X-verified]): d = round-half-to-even(z * 16777215) on saturated
+// z, the product formed in binary32 first as Xenia's ROV_DepthTo24Bit does (for z >= 0.5 the f32 product
+// already has an ulp of 1, so its own RNE decides). Halo 3 clear shaders need the ties-to-even rule (0.5 ->
 // 0x800000).
 constexpr uint32_t EncodeUnorm24F32MulRne(float depth) {
   const float product = SaturateNanToZero(depth) * 16777215.0f;

@@ -1,6 +1,6 @@
 // The Xenos 16-bit float of k_16_16_FLOAT (= 6) and k_16_16_16_16_FLOAT (= 7). It is NOT IEEE binary16:
-// there are no Inf or NaN codes, exponent 31 is an ordinary binade (research xenos.md §2.3), so an IEEE half
-// library (Imath::half, _cvtss_sh) would decode 0x7C00.. wrongly. Owns: the value type, decode, and the
+// there are no Inf or NaN codes, exponent 31 is an ordinary binade (docs/evidence/xenos.md §2.3), so an IEEE
+// half library (Imath::half, _cvtss_sh) would decode 0x7C00.. wrongly. Owns: the value type, decode, and the
 // encoder with its range and rounding settings. Does not own: blending (the hardware has none for fp16).
 //
 //   bit 15 | 14..10 | 9..0      sign, exponent e (bias 15), mantissa m

@@ -1,5 +1,5 @@
 // Area-specular tables (bake/area_specular_tables.h) and their shader-side evaluation
-// (shaders_cpp/area_specular.h): research halo3_math.md §9 rows 14, 15, 16, 17, 23; the texel-centre
+// (shaders_cpp/area_specular.h): docs/evidence/halo3.md §9 rows 14, 15, 16, 17, 23; the texel-centre
 // convention of §4.2/§4.3; determinism of the parallel bake; and a brute-force check of the whole path
 // (table bake -> bilinear lookup -> local-frame rotation -> F0·ΣCλ + (1 − F0)·ΣDλ) against a direct
 // integral of Halo's BRDF (cook_torrance.h, Schlick Fresnel) times an SH-reconstructed lighting environment.
@@ -29,8 +29,8 @@ constexpr double kDegree = kPi / 180.0;
 
 // Quadrature for single entries (rows 14-16): the default 512 x 512. Measured convergence at m = 0.5,
 // θ_v = 45° (C0, C7): 256² -> 0.9803602, 0.7784146; 512² -> 0.9803631, 0.7784322; 2048² -> 0.9803642,
-// 0.7784378 (O(h²)), so 512² is within 6e-6 of the limit; research §9 (1500 x 1500 (θ, φ), 5 digits) prints
-// 0.98037, 0.77844. Asserted: half the printed last digit plus 2e-5.
+// 0.7784378 (O(h²)), so 512² is within 6e-6 of the limit; docs/evidence/halo3.md §9 (1500 x 1500 (θ, φ), 5
+// digits) prints 0.98037, 0.77844. Asserted: half the printed last digit plus 2e-5.
 constexpr AreaSpecularQuadrature kEntryQuadrature{512, 512};
 // Tables in the shader tests: 256² (error ≈ 2e-5 absolute per entry), to keep the runtime low.
 constexpr AreaSpecularQuadrature kTestQuadrature{256, 256};
@@ -40,7 +40,8 @@ void ExpectPrinted(double actual, double printed, int decimals, const char* what
   EXPECT_NEAR(actual, printed, tolerance) << what << "[" << i << "]";
 }
 
-// Research §9 prints RH-basis values; the tables are CS: elements 3 and 7 (and 1, 5, which are zero) flip.
+// docs/evidence/halo3.md §9 prints RH-basis values; the tables are CS: elements 3 and 7 (and 1, 5, which are
+// zero) flip.
 void ExpectRowRh(const sh::ShCoefficients9& cs, const std::array<double, 9>& rh, int decimals,
                  const char* what) {
   const sh::ShCoefficients9 as_rh = sh::ShRhFromCs(cs);

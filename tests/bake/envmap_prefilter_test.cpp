@@ -1,4 +1,4 @@
-// Tests for bake/envmap_prefilter.h (research halo3_math.md §4.4): constancy, energy and spread of both
+// Tests for bake/envmap_prefilter.h (docs/evidence/halo3.md §4.4): constancy, energy and spread of both
 // prefilters, the binomial ↔ Beckmann equivalence, RGBM ×256 round trip, and the raster texture conversion.
 #include "bake/envmap_prefilter.h"
 

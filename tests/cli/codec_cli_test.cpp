@@ -13,7 +13,7 @@ namespace {
 TEST(EncodeCli, PrintsInputAsGivenThenTheHexCode) {
   const CliResult r = RunCli("encode --codec 7e3 1.0 0x1.8p+0 -0 nan inf -1 0.1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // research xenos.md §7: 1.0 -> 0x180, 1.5 -> 0x1C0, -0.0/NaN/-1 -> 0, +Inf -> 0x3FF, 0.1 -> 0x033.
+  // docs/evidence/xenos.md §7: 1.0 -> 0x180, 1.5 -> 0x1C0, -0.0/NaN/-1 -> 0, +Inf -> 0x3FF, 0.1 -> 0x033.
   EXPECT_EQ(r.out, "1.0 0x180\n0x1.8p+0 0x1C0\n-0 0x000\nnan 0x000\ninf 0x3FF\n-1 0x000\n0.1 0x033\n");
   EXPECT_TRUE(r.err.empty());
 }

@@ -3,9 +3,10 @@
 // `xenoscope render --raw`) against tests/golden/frames.json, with the display PNG beside each entry for
 // humans. Shaded frames call libm (exp, pow, sin, cos), whose last bit may differ between machines, so when
 // the checksum differs the display image is compared with the checked-in PNG under the documented
-// tolerance (DESIGN.md): at most 1 code per channel in at most 0.1 % of the pixels; anything beyond fails.
-// Independent checks of the frame (the round trip per scheme, blending outcomes, exposure, culling) live in
-// frame_test.cpp; these goldens guard against unintended change. Updating: tests/golden/README.md.
+// tolerance (docs/architecture.md): at most 1 code per channel in at most 0.1 % of the pixels; anything
+// beyond fails. Independent checks of the frame (the round trip per scheme, blending outcomes, exposure,
+// culling) live in frame_test.cpp; these goldens guard against unintended change. Updating:
+// tests/golden/README.md.
 #include <gtest/gtest.h>
 
 #include <cstdlib>

@@ -199,7 +199,7 @@ TEST(Frame, EdramReportPerScheme) {
     const char* scheme;
     uint32_t bytes_per_pixel, tiles, passes;
   };
-  // 1152x640: 600 tiles per 32-bpp surface (halo3_math §1.5), 1200 at 64 bpp; D24S8 600.
+  // 1152x640: 600 tiles per 32-bpp surface (docs/evidence/halo3.md §1.5), 1200 at 64 bpp; D24S8 600.
   for (const Case& c : {Case{"7e3", 4, 1200, 1}, Case{"16f", 8, 1800, 1}, Case{"dual8+8", 8, 1800, 1},
                         Case{"16bit", 8, 1800, 1}, Case{"fp32", 16, 3000, 2}}) {
     FrameOptions options = Small(*ParseHdrScheme(c.scheme));

@@ -1,9 +1,9 @@
 // Blending through the whole Renderer against a reference written here from the codecs: decode the cleared
-// destination with DecodePixel, blend in binary32 with the clamping rules of research xenos.md §1.4 / §2 /
-// §9.3 restated below, encode with EncodePixel, merge the write mask with this file's own channel layouts
-// (research §1.1 and the §2 table). Every pixel of a full-screen quad, every blendable format, many blend
-// states, out-of-range and non-finite shader outputs, color_exp_bias, write masks, MSAA; the fp16/fp32
-// refusal and the host what-if; fast mode against reference mode byte for byte.
+// destination with DecodePixel, blend in binary32 with the clamping rules of docs/evidence/xenos.md §1.4 / §2
+// / §9.3 restated below, encode with EncodePixel, merge the write mask with this file's own channel layouts
+// (docs/evidence/xenos.md §1.1 and the §2 table). Every pixel of a full-screen quad, every blendable format,
+// many blend states, out-of-range and non-finite shader outputs, color_exp_bias, write masks, MSAA; the
+// fp16/fp32 refusal and the host what-if; fast mode against reference mode byte for byte.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -42,7 +42,8 @@ constexpr ColorFormat kBlendableFormats[] = {
     ColorFormat::k_16_16_16_16,
 };
 
-// --- The reference rules (research xenos.md) -------------------------------------------------------------
+// --- The reference rules (docs/evidence/xenos.md)
+// -------------------------------------------------------------
 
 // How the blender treats one channel of a format.
 struct ChannelRule {
@@ -97,7 +98,8 @@ FormatRule RuleFor(ColorFormat format) {
 }
 
 // Clamp as the hardware model's max-then-min (DXBC max/min, SPIR-V NClamp): NaN -> lo. (16_16's lower bound
-// is -32, where research §2.2 says SPIR-V sends NaN to 0; NaN sources are not used with 16_16 for that.)
+// is -32, where docs/evidence/xenos.md §2.2 says SPIR-V sends NaN to 0; NaN sources are not used with 16_16
+// for that.)
 float ClampRef(float v, float lo, float hi) {
   if (std::isnan(v)) return lo;
   return v < lo ? lo : (v > hi ? hi : v);
@@ -171,7 +173,8 @@ PackedPixel ReferenceMerge(ColorFormat format, const BlendState& blend, int exp_
                            PackedPixel old, const Float4& constant) {
   const FormatRule rule = RuleFor(format);
   const float scale = std::exp2(static_cast<float>(exp_bias));  // exact: 2^-32..2^31
-  for (float& v : src) v *= scale;                              // all four outputs (Xenia; research §2)
+  // all four outputs (Xenia; docs/evidence/xenos.md §2)
+  for (float& v : src) v *= scale;
   Float4 result = src;
   if (blend.enable) {
     const Float4 dst_decoded = DecodePixel(format, old);
@@ -538,8 +541,8 @@ std::string Lower(std::string text) {
   return text;
 }
 
-// Xenos cannot blend fp16/fp32 targets (research xenos.md §2 table, §2.3): kRefuse rejects the draw and says
-// which format; without blending the draw is fine.
+// Xenos cannot blend fp16/fp32 targets (docs/evidence/xenos.md §2 table, §2.3): kRefuse rejects the draw and
+// says which format; without blending the draw is fine.
 TEST(FloatBlend, RefusedUnderTheRefusePolicyWithTheFormatNamed) {
   const char* names[] = {"16_16_FLOAT", "16_16_16_16_FLOAT", "32_FLOAT", "32_32_FLOAT"};
   Renderer renderer;  // FloatBlendPolicy::kRefuse is the default

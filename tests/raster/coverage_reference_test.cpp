@@ -1,7 +1,7 @@
 // Per-sample coverage of the Renderer against a slow reference rasteriser written here with exact integer
 // arithmetic: its own snapping of the window coordinate (a binary32) to 1/16 px with round-half-to-even
 // (from the float's exact significand and exponent, not SnapToGrid), its own int64 edge functions with the
-// Direct3D top-left rule (research xenos.md §5; raster/setup.h), tested at the pixel centre + the sample
+// Direct3D top-left rule (docs/evidence/xenos.md §5; raster/setup.h), tested at the pixel centre + the sample
 // offsets of SampleOffsets for 1x/2x/4x. Thousands of random triangles (tiny, slivers, large, odd sub-pixel
 // positions, exact rounding ties, edges through sample points, both windings), fast and reference mode.
 // Triangles that need clipping are compared with analytic coverage computed in double, except within 1 px

@@ -1,8 +1,8 @@
-// Depth and stencil through the Renderer for D24S8 and D24FS8 (research xenos.md §3): compare functions and
-// writes on the packed (depth24 << 8) | stencil words, interpolated z checked against EncodeDepth24 of the
-// exact plane, shader-written depth saturated before conversion, every stencil op with read/write masks and
-// two-sided (front/back) state against a reference written here, and the depth precision of the two formats
-// near 1 and near 0 measured by rendering and compared with the steps of the codecs.
+// Depth and stencil through the Renderer for D24S8 and D24FS8 (docs/evidence/xenos.md §3): compare functions
+// and writes on the packed (depth24 << 8) | stencil words, interpolated z checked against EncodeDepth24 of
+// the exact plane, shader-written depth saturated before conversion, every stencil op with read/write masks
+// and two-sided (front/back) state against a reference written here, and the depth precision of the two
+// formats near 1 and near 0 measured by rendering and compared with the steps of the codecs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -266,8 +266,8 @@ class DepthWritingShader final : public PixelShader {
   std::vector<float> depths_;
 };
 
-// Shader depth is saturated to [0, 1] (NaN -> 0) before conversion (research §3.2), so D24FS8's [1, 2) half
-// is unreachable: 1.5 stores 1.0 = 0xF00000, not 1.5 = 0xF80000.
+// Shader depth is saturated to [0, 1] (NaN -> 0) before conversion (docs/evidence/xenos.md §3.2), so D24FS8's
+// [1, 2) half is unreachable: 1.5 stores 1.0 = 0xF00000, not 1.5 = 0xF80000.
 TEST(Depth, ShaderWrittenDepthIsSaturatedBeforeConversion) {
   constexpr uint32_t kW = 8, kH = 4;
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();

@@ -1,8 +1,8 @@
 // raster/edram_storage.h's table-driven SurfaceAddressing against the rule it is built from,
-// xenos_formats/edram.h EdramSampleDwordAddress (research xenos.md §4.1), for every sample of surfaces with
-// 1x/2x/4x MSAA, 32/64bpp colour and depth (the swapped half tiles), pitches that are and are not multiples
-// of the 80-sample tile, and bases near and past the 2048-tile wrap: DwordAddress one sample at a time and
-// BlockAddresses for 4x4 blocks (aligned and not) in the shader's lane order.
+// xenos_formats/edram.h EdramSampleDwordAddress (docs/evidence/xenos.md §4.1), for every sample of surfaces
+// with 1x/2x/4x MSAA, 32/64bpp colour and depth (the swapped half tiles), pitches that are and are not
+// multiples of the 80-sample tile, and bases near and past the 2048-tile wrap: DwordAddress one sample at a
+// time and BlockAddresses for 4x4 blocks (aligned and not) in the shader's lane order.
 #include "raster/edram_storage.h"
 
 #include <gtest/gtest.h>

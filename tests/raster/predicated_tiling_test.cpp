@@ -1,6 +1,6 @@
-// Predicated tiling (research xenos.md §4.2): a render-target set that does not fit in EDRAM is rendered in
-// bands of whole tile rows, each cleared and copied out, and must give the same bytes as a single-pass render
-// of a frame that clears first. Small targets are forced into several passes with
+// Predicated tiling (docs/evidence/xenos.md §4.2): a render-target set that does not fit in EDRAM is rendered
+// in bands of whole tile rows, each cleared and copied out, and must give the same bytes as a single-pass
+// render of a frame that clears first. Small targets are forced into several passes with
 // RendererOptions.edram_tiles; the real 1280x720 2 x 8_8_8_8 + D24S8 set (2160 tiles > 2048) tiles by itself,
 // with the pass count of xenos_formats/edram.h's PlanPredicatedTiling, and is compared with single-target
 // sets that fit.
@@ -116,9 +116,9 @@ FrameOutput RenderScene(Renderer& renderer, const TargetSetup& setup, const Tria
   return renderer.EndFrame();
 }
 
-// The pass count of research §4.2 written out: surfaces' pitch tiles ceil(W * (4x ? 2 : 1) / 80) * (64bpp ? 2
-// : 1), tile rows ceil(H * (>= 2x ? 2 : 1) / 16); one pass if the sum of tiles fits the budget, else bands of
-// floor(budget / row pitch) tile rows (at least one).
+// The pass count of docs/evidence/xenos.md §4.2 written out: surfaces' pitch tiles ceil(W * (4x ? 2 : 1) /
+// 80) * (64bpp ? 2 : 1), tile rows ceil(H * (>= 2x ? 2 : 1) / 16); one pass if the sum of tiles fits the
+// budget, else bands of floor(budget / row pitch) tile rows (at least one).
 uint32_t ExpectedPasses(const TargetSetup& setup, uint32_t budget_tiles) {
   const uint32_t scale_x = setup.msaa == MsaaSamples::k4x ? 2 : 1,
                  scale_y = setup.msaa == MsaaSamples::k1x ? 1 : 2;
@@ -278,7 +278,8 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
   set.depth_format = DepthFormat::kD24S8;
   const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
   ASSERT_TRUE(plan.possible);
-  EXPECT_EQ(ComputeEdramFootprint(set).total_tiles, 2160u);  // research §4.2: 720 tiles per 1x 32bpp surface
+  // docs/evidence/xenos.md §4.2: 720 tiles per 1x 32bpp surface
+  EXPECT_EQ(ComputeEdramFootprint(set).total_tiles, 2160u);
   EXPECT_EQ(plan.passes, ExpectedPasses(setup, kEdramTileCount));
   EXPECT_GT(plan.passes, 1u);
 

@@ -1,8 +1,9 @@
 // Resolve: sample selection and its sanitizing, 2x/4x averaging in the f32 order of operations, exponent
 // bias, R/B swap, every destination format, endian swaps, the bitwise path, raw-bit clears, depth copies, the
-// exhaustive 7e3 -> fp16 bit-exactness of research xenos.md §1.5, the 16_16 -1 clamp option, the gamma and
-// copy-command settings, the texture hand-over. Expected values are computed here from the research rules
-// (§1.2 7e3 decode, §2 unorm/fixed16 rules, §4.3-4.4) with literal arithmetic, not by calling the pipeline.
+// exhaustive 7e3 -> fp16 bit-exactness of docs/evidence/xenos.md §1.5, the 16_16 -1 clamp option, the gamma
+// and copy-command settings, the texture hand-over. Expected values are computed here from the rules of
+// docs/evidence/xenos.md (§1.2 7e3 decode, §2 unorm/fixed16 rules, §4.3-4.4) with literal arithmetic, not by
+// calling the pipeline.
 #include "raster/resolve.h"
 
 #include <gtest/gtest.h>
@@ -81,14 +82,14 @@ ResolvedImage MustResolve(const SurfaceImage& s, const ResolveParams& p, const R
   return r ? *r : ResolvedImage{};
 }
 
-// Research §2: unorm pack trunc(sat(x) * (2^n - 1) + 0.5) as f32 operations.
+// docs/evidence/xenos.md §2: unorm pack trunc(sat(x) * (2^n - 1) + 0.5) as f32 operations.
 uint32_t Unorm(float x, int bits) {
   const float sat = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
   const auto scale = static_cast<float>((1u << bits) - 1u);
   return static_cast<uint32_t>(sat * scale + 0.5f);
 }
 
-// Research §1.2, literally: e == 0: m / 512; else 2^(e-3) * (1 + m/128).
+// docs/evidence/xenos.md §1.2, literally: e == 0: m / 512; else 2^(e-3) * (1 + m/128).
 double Float7e3Value(uint32_t code) {
   const uint32_t e = (code >> 7) & 7u, m = code & 0x7Fu;
   return e == 0 ? m / 512.0 : std::ldexp(1.0 + m / 128.0, static_cast<int>(e) - 3);
@@ -548,7 +549,7 @@ TEST(ResolveDepth, CopiesOneSampleIgnoringBiasAveragingAndSwap) {
   EXPECT_FALSE(Resolve(d24, p).has_value());
 }
 
-// --- 7e3 -> fp16 (research §1.5)
+// --- 7e3 -> fp16 (docs/evidence/xenos.md §1.5)
 // ----------------------------------------------------------------------------------
 
 TEST(Resolve7e3, SingleSampleBias0ToFp16IsBitExactForEveryCode) {
@@ -567,7 +568,8 @@ TEST(Resolve7e3, SingleSampleBias0ToFp16IsBitExactForEveryCode) {
       options.unknowns.fp16_rounding = rounding;
       const ResolvedImage r =
           MustResolve(s, Params(CopyDestFormat::k_16_16_16_16_FLOAT, {0, 0, 64, 64}), options);
-      const std::array<uint32_t, 4> alpha_rne = {0x0000u, 0x3555u, 0x3955u, 0x3C00u};  // research §1.5
+      // docs/evidence/xenos.md §1.5
+      const std::array<uint32_t, 4> alpha_rne = {0x0000u, 0x3555u, 0x3955u, 0x3C00u};
       for (uint32_t i = 0; i < 4096; ++i) {
         const uint32_t lo = r.words[i * 2], hi = r.words[i * 2 + 1];
         const std::array<uint32_t, 3> codes = {r_code(i), g_code(i), b_code(i)};
@@ -601,7 +603,7 @@ TEST(Resolve16_16, MinusOneClampIsAnOptionDefaultOff) {
   quirk.xenia_16_16_minus_one_clamp = true;
   const ResolvedImage off = MustResolve(s, p), on = MustResolve(s, p, quirk);
   for (uint32_t x = 0; x < 6; ++x) {
-    const float value = static_cast<float>(codes[x] * 32) / 32767.0f;  // research §2.2 decode
+    const float value = static_cast<float>(codes[x] * 32) / 32767.0f;  // docs/evidence/xenos.md §2.2 decode
     EXPECT_EQ(FromBits(off.words[off.WordIndex(x, 0)]), value) << codes[x];
     EXPECT_EQ(FromBits(on.words[on.WordIndex(x, 0)]), value < -1.0f ? -1.0f : value) << codes[x];
   }
@@ -643,7 +645,7 @@ TEST(ResolveGamma, AveragingInGammaSpaceOrLinear) {
   const ResolvedImage g = MustResolve(s, p);
   EXPECT_EQ(g.words[0], 0x80000080u);
   EXPECT_TRUE(g.source_is_gamma);
-  // Linear: (0 + 1) * 0.5 = linear 0.5 -> PWL code 191 (research §7); alpha stays linear (128).
+  // Linear: (0 + 1) * 0.5 = linear 0.5 -> PWL code 191 (docs/evidence/xenos.md §7); alpha stays linear (128).
   ResolveOptions linear;
   linear.gamma_averaging = GammaResolveAveraging::kLinear;
   EXPECT_EQ(MustResolve(s, p, linear).words[0], 0x800000BFu);
@@ -656,7 +658,7 @@ TEST(ResolveGamma, AveragingInGammaSpaceOrLinear) {
   EXPECT_EQ(DecodeResolvedImage(g, false).pixels[0], 128.0f / 255.0f);
 }
 
-// --- copy_command and the 7e3 -> 2_10_10_10 question (research §8)
+// --- copy_command and the 7e3 -> 2_10_10_10 question (docs/evidence/xenos.md §8)
 // ------------------------------------------------
 
 TEST(ResolveCopyCommand, RawAndTheHalo3FrontBufferSettings) {
@@ -759,7 +761,7 @@ TEST(ResolveFrame, ResolvesARendererFrame) {
           .Bits();
   EXPECT_EQ(r->words[0], 0x3800'3C00u);
   EXPECT_EQ(r->words[1], 0x3400u | alpha << 16);
-  EXPECT_EQ(alpha, 0x3955u);  // research §1.5: 2/3 -> 0x3955, and this sum happens to be exact
+  EXPECT_EQ(alpha, 0x3955u);  // docs/evidence/xenos.md §1.5: 2/3 -> 0x3955, and this sum happens to be exact
   p.source = 1;
   EXPECT_FALSE(ResolveFrame(frame, p).has_value());
 }

@@ -1,8 +1,8 @@
 // The texture unit: texel decode per format at texel centres, the filter's weighted sums, addressing outside
 // [0, 1], LOD from quad derivatives and mip selection, cube faces, sign modes and exp_adjust, block formats
 // against xenos_formats/texture_blocks.h, and mip generation. Expected values are written out here from the
-// rules (research xenos.md §6, §7 vectors, hand arithmetic in the comments), not by calling the code under
-// test.
+// rules (docs/evidence/xenos.md §6, §7 vectors, hand arithmetic in the comments), not by calling the code
+// under test.
 #include "raster/texture.h"
 
 #include <gtest/gtest.h>
@@ -104,7 +104,8 @@ TEST(Texture, PointSamplingReturnsExactTexelsForEveryUncompressedFormat) {
     cases.push_back({TextureFormat::k_2_10_10_10, b, {1.0f, 0.0f, 512 / 1023.0f, 2 / 3.0f}});
   }
   {
-    // research §7 7e3 vectors: 0x180 -> 1.0, 0x3FF -> 31.875, 0x001 -> 0.001953125; alpha 1 -> 1/3.
+    // docs/evidence/xenos.md §7 7e3 vectors: 0x180 -> 1.0, 0x3FF -> 31.875, 0x001 -> 0.001953125; alpha 1 ->
+    // 1/3.
     std::vector<uint8_t> b;
     PutLe32(b, 0x180u | (0x3FFu << 10) | (0x001u << 20) | (1u << 30));
     cases.push_back({TextureFormat::k_2_10_10_10_FLOAT, b, {1.0f, 31.875f, 0.001953125f, 1 / 3.0f}});
@@ -525,7 +526,7 @@ TEST(Texture, SignModes) {
   EXPECT_EQ(Sample8888(biased, 0), -1.0f);
   EXPECT_EQ(Sample8888(biased, 255), 1.0f);
   EXPECT_EQ(Sample8888(biased, 128), (128.0f / 255.0f) * 2.0f - 1.0f);
-  // research §7 PWL vectors: G 128 -> Lq 257, 64 -> 64, 255 -> 1023, 192 -> 516.
+  // docs/evidence/xenos.md §7 PWL vectors: G 128 -> Lq 257, 64 -> 64, 255 -> 1023, 192 -> 516.
   const auto gamma = all(TextureSign::kGamma);
   EXPECT_EQ(Sample8888(gamma, 128), 257.0f / 1023.0f);
   EXPECT_EQ(Sample8888(gamma, 64), 64.0f / 1023.0f);
@@ -562,7 +563,8 @@ TEST(Texture, GammaBeforeOrAfterFilter) {
   const float before = SampleLevel(t, s, 0.5f, 0.5f, 0.0f)[0];
   const float lin64 = 64.0f / 1023.0f, lin128 = 257.0f / 1023.0f;
   EXPECT_EQ(before, lin64 + (lin128 - lin64) * 0.5f);
-  // After (Xenia): linearise the filtered gamma value ~96/255 -> Lq 128 (research §7: G 96 -> 128).
+  // After (Xenia): linearise the filtered gamma value ~96/255 -> Lq 128 (docs/evidence/xenos.md §7: G 96 ->
+  // 128).
   s.model.gamma_after_filter = true;
   const float after = SampleLevel(t, s, 0.5f, 0.5f, 0.0f)[0];
   EXPECT_NEAR(after, 128.0f / 1023.0f, 1e-6f);

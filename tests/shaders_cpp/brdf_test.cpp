@@ -1,5 +1,5 @@
 // Cook-Torrance as Halo ships it (shaders_cpp/cook_torrance.h) and punctual lights (punctual_light.h):
-// research halo3_math.md §9 rows 12, 13, 16, 18; Helmholtz reciprocity; the white-furnace bound rho <= 4.
+// docs/evidence/halo3.md §9 rows 12, 13, 16, 18; Helmholtz reciprocity; the white-furnace bound rho <= 4.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,14 +17,15 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// A value printed with `decimals` digits in the research table: half a unit of the last digit, plus the
-// 1e-6 relative tolerance of research §9 for closed forms.
+// A value printed with `decimals` digits in an evidence table: half a unit of the last digit, plus the
+// 1e-6 relative tolerance of docs/evidence/halo3.md §9 for closed forms.
 void ExpectTable(double actual, double printed, int decimals) {
   const double tolerance = 0.5 * std::pow(10.0, -decimals) + 1e-6 * std::fabs(printed);
   EXPECT_NEAR(actual, printed, tolerance);
 }
 
-// The dielectric Fresnel from F0 in double, transcribed from research §4.1 (the float code's reference).
+// The dielectric Fresnel from F0 in double, transcribed from docs/evidence/halo3.md §4.1 (the float code's
+// reference).
 double ReferenceFresnel(double f0, double c) {
   const double s = std::sqrt(f0);
   const double n = (1.0 + s) / (1.0 - s);
@@ -99,7 +100,7 @@ double AlbedoOverH(float m, double theta_v, int n_s, int n_phi) {
   return sum;
 }
 
-// Fresnel: research §9 row 12.
+// Fresnel: docs/evidence/halo3.md §9 row 12.
 TEST(CookTorranceTest, DielectricFresnelFromF0MatchesRow12) {
   const double c[] = {1.0, 0.5, 0.2};
   const double exact[] = {0.040000, 0.089187, 0.338894};
@@ -164,7 +165,7 @@ TEST(CookTorranceTest, GeometryTerm) {
   EXPECT_EQ(CookTorranceGeometry(0.9f, 0.3f, 0.6f, 0.0f), 0.0f);
 }
 
-// Research §9 row 13: F0/(pi m^2) at N = V = L; the mirrored 45-degree pair.
+// docs/evidence/halo3.md §9 row 13: F0/(pi m^2) at N = V = L; the mirrored 45-degree pair.
 TEST(CookTorranceTest, SpecularPerUnitLightMatchesRow13) {
   const glm::vec3 f0(0.04f);
   const glm::vec3 at_normal = CookTorranceSpecularPerUnitLight(kNormal, kNormal, kNormal, 0.5f, f0, 1.0f);
@@ -200,7 +201,8 @@ TEST(CookTorranceTest, ZeroBelowHorizonAndVertexClamp) {
   EXPECT_NEAR(loose.z, 0.9 * 4.0 / kPi, 1e-6);
 }
 
-// Research §9 row 16: directional albedo with F = 1 under constant radiance, m = 0.3, theta_v = 0.
+// docs/evidence/halo3.md §9 row 16: directional albedo with F = 1 under constant radiance, m = 0.3, theta_v =
+// 0.
 TEST(CookTorranceTest, DirectionalAlbedoMatchesRow16) {
   const double over_l = AlbedoOverL(0.3f, 0.0, 3000, 64);
   const double over_h = AlbedoOverH(0.3f, 0.0, 3000, 64);
@@ -292,7 +294,7 @@ TEST(CookTorranceTest, WhiteFurnaceBound) {
   EXPECT_GT(smooth, 3.99);
 }
 
-// Research §9 row 18.
+// docs/evidence/halo3.md §9 row 18.
 TEST(CookTorranceTest, SimpleLightPowerMatchesRow18) {
   ExpectTable(SimpleLightSpecularPower(0.1f), 42.98525, 5);
   ExpectTable(SimpleLightSpecularPower(0.3f), 3.84539, 5);

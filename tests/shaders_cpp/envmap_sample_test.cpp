@@ -1,4 +1,4 @@
-// Tests for shaders_cpp/envmap_sample.h (research halo3_math.md §4.4): LOD = 4·roughness·scale and its
+// Tests for shaders_cpp/envmap_sample.h (docs/evidence/halo3.md §4.4): LOD = 4·roughness·scale and its
 // monotonicity, the reflected view, the RGBM ×256 decode through raster's texture unit, SH-level scaling.
 #include "shaders_cpp/envmap_sample.h"
 

@@ -1,6 +1,6 @@
-// Light-map texel layouts, evaluation and the bpp16_luvw decode (shaders_cpp/lightmap_decode.h): research
-// §9 row 22, the shipped layout against the 9-coefficient one for a directional light, and the compressed
-// path through raster's texture unit (filter the DXT5 texels, then decode).
+// Light-map texel layouts, evaluation and the bpp16_luvw decode (shaders_cpp/lightmap_decode.h):
+// docs/evidence/halo3.md §9 row 22, the shipped layout against the 9-coefficient one for a directional light,
+// and the compressed path through raster's texture unit (filter the DXT5 texels, then decode).
 #include "shaders_cpp/lightmap_decode.h"
 
 #include <cmath>

@@ -499,7 +499,8 @@ TEST(MaterialTextures, EmissiveTextureMultipliesSelfIllumination) {
     ExpectVecNear(glm::vec3(lit[i] - base[i]), expected, 1e-6f, "emissive");
 }
 
-// Halo's simple-light lobe: F0 · p · E · max(L·R, 0)^p with p(0.3) = 3.84539 (research §9 row 18).
+// Halo's simple-light lobe: F0 · p · E · max(L·R, 0)^p with p(0.3) = 3.84539 (docs/evidence/halo3.md §9 row
+// 18).
 TEST(MaterialTextures, SimpleLightPhongLobe) {
   MaterialParams p;
   p.albedo = glm::vec3(0.0f);

@@ -1,5 +1,5 @@
 // Post-processing: tone curve and composite colour chain (tone_curve.h), bloom curve (bloom.h), exposure
-// meter, control and hdr_retrieve (exposure.h): research halo3_math.md §9 rows 8, 9, 23 and the constraints
+// meter, control and hdr_retrieve (exposure.h): docs/evidence/halo3.md §9 rows 8, 9, 23 and the constraints
 // behind them.
 #include <algorithm>
 #include <cmath>
@@ -22,7 +22,7 @@ void ExpectTable(double actual, double printed, int decimals) {
   EXPECT_NEAR(actual, printed, tolerance);
 }
 
-// Research §9 row 8.
+// docs/evidence/halo3.md §9 row 8.
 TEST(ToneCurveTest, ShippedDefaultsMatchRow8) {
   const ToneCurve& curve = kHaloToneCurve;
   ExpectTable(ApplyToneCurve(0.25f), 0.2486936, 7);
@@ -131,7 +131,7 @@ TEST(CompositeColorTest, MatrixContrastAndTransfer) {
   EXPECT_NEAR(EncodeSrgb(0.002f), 0.02584f, 1e-6f);                   // linear segment
 }
 
-// Research §9 row 9.
+// docs/evidence/halo3.md §9 row 9.
 TEST(BloomTest, CurveMatchesRow9) {
   EXPECT_FLOAT_EQ(BloomIntensity(2.0f, 1.0f, 0.1f), 1.0f);
   EXPECT_FLOAT_EQ(BloomScale(2.0f, 1.0f, 0.1f), 0.5f);
@@ -252,7 +252,7 @@ TEST(ExposureTest, TargetClampAndAdaptation) {
   EXPECT_EQ(AdaptExposureStops(1.0f, 2.0f, 0.1f, 0.0f), 2.0f);
 }
 
-// Research §9 row 23 and the round trip.
+// docs/evidence/halo3.md §9 row 23 and the round trip.
 TEST(ExposureTest, HdrRetrieveEncoding) {
   ExpectTable(HdrRetrievePixelThreshold(0.0f), 21845.33, 2);
   ExpectTable(HdrRetrievePixelThreshold(1.0f) - HdrRetrievePixelThreshold(0.0f), 2730.67, 2);

@@ -1,5 +1,6 @@
-// PRT transfer vectors and Halo's ratio trick (shaders_cpp/prt.h): research §9 row 21 against a transfer
-// vector integrated numerically here, the unoccluded ratio, the ambient special case and an occluded vertex.
+// PRT transfer vectors and Halo's ratio trick (shaders_cpp/prt.h): docs/evidence/halo3.md §9 row 21 against a
+// transfer vector integrated numerically here, the unoccluded ratio, the ambient special case and an occluded
+// vertex.
 #include "shaders_cpp/prt.h"
 
 #include <cmath>
@@ -102,7 +103,8 @@ TEST(Prt, ClampsBothHalvesToOneHundredth) {
   EXPECT_EQ(PrtVertex(UnshadowedTransfer<9>(n), dark, n, n).ratio, 1.0);
   // Light only from below: the unshadowed half clamps to 0.01 while a (made-up) transfer sees 0.05.
   ShCoefficients9 below = ShBasis9(glm::dvec3(0, 0, -1));
-  for (double& v : below) v *= 0.1;  // E(+z)/π = 0.1 · 0.0625/π (research §9 row 3), below the floor
+  // E(+z)/π = 0.1 · 0.0625/π (docs/evidence/halo3.md §9 row 3), below the floor
+  for (double& v : below) v *= 0.1;
   PrtQuadratic t{};
   t.t[0] = 0.05 / below[0];
   const PrtVertexOutput out = PrtVertex(t, below, n, n);

@@ -1,4 +1,4 @@
-// The order-2 SH basis (shaders_cpp/sh_basis.h): research halo3_math.md §9 row 1 (constants), the sign of
+// The order-2 SH basis (shaders_cpp/sh_basis.h): docs/evidence/halo3.md §9 row 1 (constants), the sign of
 // every basis function against closed forms written out here, and the CS <-> RH converters (§2.1).
 #include <cmath>
 #include <random>

@@ -1,4 +1,4 @@
-// Directional lights in SH (shaders_cpp/sh_dominant_light.h): research halo3_math.md §9 row 6, the
+// Directional lights in SH (shaders_cpp/sh_dominant_light.h): docs/evidence/halo3.md §9 row 6, the
 // luminance-weighted direction, the intensity estimates, the talk's "subtract c·Y(d)" split and Halo's
 // linear SH + dominant light evaluation (§3.1–§3.3).
 #include <algorithm>

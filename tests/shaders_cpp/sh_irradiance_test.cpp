@@ -1,4 +1,4 @@
-// SH irradiance (shaders_cpp/sh_irradiance.h): research halo3_math.md §9 rows 1–5 and 7; the RH matrix,
+// SH irradiance (shaders_cpp/sh_irradiance.h): docs/evidence/halo3.md §9 rows 1–5 and 7; the RH matrix,
 // the RH polynomial and the zonal sum agree; constant radiance gives π for every normal.
 #include <array>
 #include <cmath>
@@ -101,7 +101,7 @@ TEST(ShIrradiance, Row4D3dxNormalisedLight) {
   ExpectClosedForm(LambertianExitRadiance(IrradianceAllForms(cs, glm::dvec3(0, 0, -1))), 1.0 / 17.0);
   ExpectTable(LambertianExitRadiance(IrradianceZonal(cs, glm::dvec3(1, 0, 0))), 0.088235, 6);
   ExpectTable(LambertianExitRadiance(IrradianceZonal(cs, glm::dvec3(0, 0, -1))), 0.058824, 6);
-  // E/π = (4/17)(0.375 + 2μ + 1.875μ²) for any μ (research §3.2).
+  // E/π = (4/17)(0.375 + 2μ + 1.875μ²) for any μ (docs/evidence/halo3.md §3.2).
   for (double mu = -1.0; mu <= 1.0; mu += 0.125) {
     const glm::dvec3 n(0.0, std::sqrt(1.0 - mu * mu), mu);
     ExpectClosedForm(LambertianExitRadiance(IrradianceZonal(cs, n)),
@@ -112,7 +112,8 @@ TEST(ShIrradiance, Row4D3dxNormalisedLight) {
   ExpectClosedForm(LambertianExitRadiance(IrradianceLinearZonal(linear, glm::dvec3(0, 0, 1))), 1.0);
 }
 
-// RH01's Grace Cathedral coefficients (research §2.3), RH basis, L00 … L22 in RH order i = 0..8.
+// RH01's Grace Cathedral coefficients (docs/evidence/halo3.md §2.3), RH basis, L00 … L22 in RH order i =
+// 0..8.
 ShRgb9 GraceCathedralRh() {
   return {glm::dvec3(.79, .44, .54),    glm::dvec3(.39, .35, .60),    glm::dvec3(-.34, -.18, -.27),
           glm::dvec3(-.29, -.06, .01),  glm::dvec3(-.11, -.05, -.12), glm::dvec3(-.26, -.22, -.47),

@@ -1,6 +1,6 @@
 // SH rotation (shaders_cpp/sh_rotation.h): identity, composition, orthogonality, the independent
 // evaluate-and-solve reference, y(R·v) = D·y(v), rotation invariance of irradiance, and Halo's local-frame
-// subset (research halo3_math.md §3.5).
+// subset (docs/evidence/halo3.md §3.5).
 #include <cmath>
 #include <random>
 

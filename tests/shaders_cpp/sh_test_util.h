@@ -1,5 +1,5 @@
 // Shared helpers of the SH tests: deterministic random directions, coefficients and rotations, and the
-// research-table comparison. Test code only.
+// evidence-table comparison. Test code only.
 #pragma once
 
 #include <cmath>
@@ -15,14 +15,14 @@ namespace xs::shaders::sh_test {
 
 inline constexpr double kPi = std::numbers::pi;
 
-// A value printed with `decimals` digits in a research table: half a unit of its last digit, plus the 1e-6
-// relative tolerance research §9 gives closed forms.
+// A value printed with `decimals` digits in an evidence table: half a unit of its last digit, plus the 1e-6
+// relative tolerance docs/evidence/halo3.md §9 gives closed forms.
 inline void ExpectTable(double actual, double printed, int decimals) {
   const double tolerance = 0.5 * std::pow(10.0, -decimals) + 1e-6 * std::fabs(printed);
   EXPECT_NEAR(actual, printed, tolerance);
 }
 
-// 1e-6 relative (research §9, closed forms), with an absolute floor for values near 0.
+// 1e-6 relative (docs/evidence/halo3.md §9, closed forms), with an absolute floor for values near 0.
 inline void ExpectClosedForm(double actual, double expected) {
   EXPECT_NEAR(actual, expected, 1e-6 * std::fmax(std::fabs(expected), 1e-3)) << "expected " << expected;
 }

@@ -1,5 +1,5 @@
 // SH windowing (shaders_cpp/sh_windowing.h): band 0 is never changed, each band is scaled by its factor,
-// the windows' closed forms (research halo3_math.md §3.4), and the λ search meets its target.
+// the windows' closed forms (docs/evidence/halo3.md §3.4), and the λ search meets its target.
 #include <cmath>
 #include <random>
 

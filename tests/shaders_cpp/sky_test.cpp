@@ -1,4 +1,4 @@
-// Sky models and sky maps: halo3_math §9 rows 19 (Preetham) and 20 (CIE clear sky), symmetry and
+// Sky models and sky maps: docs/evidence/halo3.md §9 rows 19 (Preetham) and 20 (CIE clear sky), symmetry and
 // circumsolar brightening, the equirect and cube layouts, and the sun disk's integrated solid angle.
 #include <cmath>
 #include <cstdio>

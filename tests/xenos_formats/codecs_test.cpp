@@ -1,8 +1,8 @@
 // Proves the xenos_formats codecs against the slow references of reference_codecs.h (default suite):
 // exhaustive decode of every code, encode over a strided sample of all 2^32 float patterns plus every
-// format's boundary points, round trips, monotonicity, the research test vectors (xenos.md §7, halo3_math.md
-// §9 row 10), and the render-target pixel packing. The all-2^32 encode comparisons are in
-// codecs_exhaustive.cpp.
+// format's boundary points, round trips, monotonicity, the test vectors (docs/evidence/xenos.md §7,
+// docs/evidence/halo3.md §9 row 10), and the render-target pixel packing. The all-2^32 encode comparisons are
+// in codecs_exhaustive.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -113,7 +113,7 @@ TEST(References, FormatValuesIncreaseStrictlyWithTheCode) {
 }
 
 TEST(References, Float7e3HasTheResearchCounts) {
-  // research xenos.md §7: 1024 distinct values, 128 of them (incl. 0) denormal; 0x3FF = 31.875.
+  // docs/evidence/xenos.md §7: 1024 distinct values, 128 of them (incl. 0) denormal; 0x3FF = 31.875.
   int denormals = 0;
   for (uint32_t c = 0; c < 1024; ++c) denormals += ref::Float7e3Value(c) < 0.25 ? 1 : 0;
   EXPECT_EQ(denormals, 128);
@@ -180,8 +180,8 @@ TEST(Decode, PwlGammaEveryCode) {
     ASSERT_EQ(kPwlGammaToLinear10[g], ref::PwlGammaToLinear10(g)) << g;
     ASSERT_EQ(Bits(DecodePwlGammaToLinearF32(g)), Bits(ref::DecodePwlGamma(g))) << g;
   }
-  // Structure of the curve (research §2.1): increasing with slopes 1, 2, 4 (+1 once, at 128), 8 (+1 every
-  // 16th code); the 8-slope piece starts at 516 = 512 + 4, so the step into G = 192 is 7.
+  // Structure of the curve (docs/evidence/xenos.md §2.1): increasing with slopes 1, 2, 4 (+1 once, at 128), 8
+  // (+1 every 16th code); the 8-slope piece starts at 516 = 512 + 4, so the step into G = 192 is 7.
   for (uint32_t g = 1; g < 256; ++g) {
     const uint32_t step = ref::PwlGammaToLinear10(g) - ref::PwlGammaToLinear10(g - 1);
     const uint32_t slope = g <= 64 ? 1 : g <= 96 ? 2 : g <= 192 ? 4 : 8;
@@ -201,7 +201,7 @@ TEST(Decode, XenosHalfEveryCode) {
       0x10000, [](uint32_t c) { return Bits(ref::DecodeXenosHalf(c)); },
       [](uint32_t c) { return Bits(XenosHalf::FromBits(c).ToFloat()); });
   EXPECT_TRUE(SweepPassed(report, "fp16 decode", InputKind::kCode));
-  // No special codes: exponent 31 is an ordinary binade (research §2.3).
+  // No special codes: exponent 31 is an ordinary binade (docs/evidence/xenos.md §2.3).
   EXPECT_EQ(XenosHalf::FromBits(0x7C00).ToFloat(), 65536.0f);
   EXPECT_EQ(XenosHalf::FromBits(0x7FFF).ToFloat(), 131008.0f);
   EXPECT_EQ(XenosHalf::FromBits(0xFFFF).ToFloat(), -131008.0f);
@@ -247,9 +247,10 @@ TEST_P(EncodeSweep, MonotoneOverSortedInputs) {
 INSTANTIATE_TEST_SUITE_P(AllEncoders, EncodeSweep, ::testing::ValuesIn(test::kEncodeCases),
                          test::EncodeCaseName);
 
-// Where Xenia's shift-before-round differs from exact RNE (research §1.3 / §3.2: "a value a hair above a tie
-// rounds as a tie"): only in the denormal range, only by one code downward, and only just above an odd tie.
-// Checked on the sampled patterns and the boundary points of both formats (the references on both sides).
+// Where Xenia's shift-before-round differs from exact RNE (docs/evidence/xenos.md §1.3 / §3.2: "a value a
+// hair above a tie rounds as a tie"): only in the denormal range, only by one code downward, and only just
+// above an odd tie. Checked on the sampled patterns and the boundary points of both formats (the references
+// on both sides).
 TEST(XeniaShiftRule, DiffersFromExactRneOnlyJustAboveDenormalTies) {
   struct Rule {
     const char* name;
@@ -351,12 +352,12 @@ TEST(RoundTrip, UnormEveryCode) {
   }
 }
 
-// The D24 pair (encode RNE(f32(z*16777215)), decode (n + (n>>23)) / 2^24, research §3.1) is NOT an identity:
-// decode(n) = n/2^24 for n < 2^23, and encode gives f32(n - n/2^24). For 2^22 < n < 2^23 the exact product
-// lies more than a quarter below n, so binary32 (ulp 0.5 there) rounds it to n - 0.5, and the ties-to-even
-// step then sends odd n to n - 1. The research only claims that "common values (0xC00000) round-trip". This
-// test pins the implementation to the reference composition on all 2^24 codes and pins the failing set to
-// that analysis.
+// The D24 pair (encode RNE(f32(z*16777215)), decode (n + (n>>23)) / 2^24, docs/evidence/xenos.md §3.1) is NOT
+// an identity: decode(n) = n/2^24 for n < 2^23, and encode gives f32(n - n/2^24). For 2^22 < n < 2^23 the
+// exact product lies more than a quarter below n, so binary32 (ulp 0.5 there) rounds it to n - 0.5, and the
+// ties-to-even step then sends odd n to n - 1. docs/evidence/xenos.md §3.1 only claims that "common values
+// (0xC00000) round-trip". This test pins the implementation to the reference composition on all 2^24 codes
+// and pins the failing set to that analysis.
 TEST(RoundTrip, Unorm24EveryCodeMatchesTheReferenceComposition) {
   const auto report = CompareCodes(
       uint64_t{1} << 24, [](uint32_t c) { return ref::EncodeUnorm24(ref::DecodeUnorm24(c)); },
@@ -393,7 +394,7 @@ TEST(RoundTrip, PwlGammaEveryCode) {
 }
 
 // =============================================================================================================
-// 5. Research test vectors: xenos.md §7, checked against the implementation AND the reference.
+// 5. Test vectors: docs/evidence/xenos.md §7, checked against the implementation AND the reference.
 
 TEST(Vectors, Float7e3Decode) {
   const std::array<std::pair<uint32_t, float>, 14> vectors = {{{0x000, 0.0f},
@@ -441,7 +442,7 @@ TEST(Vectors, Float7e3Encode) {
       {kInf, 0x3FF, 0x3FF},
       {-1.0f, 0x000, 0x000},
       {kNan, 0x000, 0x000},
-      {-0.0f, 0x000, 0x000},  // NOT 0x200: the -0.0 hazard of research §1.3
+      {-0.0f, 0x000, 0x000},  // NOT 0x200: the -0.0 hazard of docs/evidence/xenos.md §1.3
       {1e-40f, 0x000, 0x000},
       {-kInf, 0x000, 0x000},
       {-kNan, 0x000, 0x000},
@@ -567,11 +568,11 @@ TEST(Vectors, PwlGamma) {
   EXPECT_EQ(EncodeLinearToPwlGammaF32(kInf), 255u);
 }
 
-// The research (§2.1) states the encode on the real x = sat(L) * 1023; pwl_gamma.h's contract is the binary32
-// product, as a shader computes it. They differ where the f32 product rounds up onto a truncation boundary of
-// x (an integer below 64, an even integer below 128, a multiple of 4 below 512, of 8 above). The reference
-// follows the header contract; this finds the first such input and pins both answers so the choice stays
-// visible.
+// docs/evidence/xenos.md §2.1 states the encode on the real x = sat(L) * 1023; pwl_gamma.h's contract is the
+// binary32 product, as a shader computes it. They differ where the f32 product rounds up onto a truncation
+// boundary of x (an integer below 64, an even integer below 128, a multiple of 4 below 512, of 8 above). The
+// reference follows the header contract; this finds the first such input and pins both answers so the choice
+// stays visible.
 TEST(PwlGamma, F32ProductVersusRealProduct) {
   float found = 0.0f;
   for (uint32_t j = 1; j <= 1023 && found == 0.0f; ++j) {
@@ -588,7 +589,8 @@ TEST(PwlGamma, F32ProductVersusRealProduct) {
   }
   ASSERT_NE(found, 0.0f) << "expected an input whose binary32 product rounds up onto a boundary";
   const double real_x = static_cast<double>(found) * 1023.0;
-  const uint32_t real_answer = ref::PwlGammaFromScaledLinear(real_x);  // real-x reading of research §2.1
+  // real-x reading of docs/evidence/xenos.md §2.1
+  const uint32_t real_answer = ref::PwlGammaFromScaledLinear(real_x);
   EXPECT_EQ(EncodeLinearToPwlGammaF32(found), real_answer + 1) << std::hexfloat << found;  // header contract
   EXPECT_EQ(ref::EncodePwlGamma(found), real_answer + 1) << std::hexfloat << found;
   std::printf("[   info   ] pwl gamma: L = %a, f32 product %.9g gives %u, the real product %.9g gives %u\n",
@@ -643,7 +645,8 @@ TEST(Vectors, XenosHalf) {
       {0x1p-25f * (1.0f + 0x1p-23f), 0x0001, 0x0000, 0x0001, 0x0000},  // sticky bits kept (true RNE)
       {-0x1p-26f, 0x8000, 0x8000, 0x8000, 0x8000},                     // rounds to zero, keeps the sign
       {1.0f / 3.0f, 0x3555, 0x3555, 0x3555, 0x3555},
-      {2.0f / 3.0f, 0x3955, 0x3955, 0x3955, 0x3955},  // research §1.5: alpha 2/3 -> f16 0x3955 under RNE
+      // docs/evidence/xenos.md §1.5: alpha 2/3 -> f16 0x3955 under RNE
+      {2.0f / 3.0f, 0x3955, 0x3955, 0x3955, 0x3955},
       {1.0f + 0x1p-11f, 0x3C00, 0x3C00, 0x3C00, 0x3C00},
       {1.0f + 3 * 0x1p-11f, 0x3C02, 0x3C01, 0x3C02, 0x3C01},
       {0x1p-14f - 0x1p-25f, 0x0400, 0x03FF, 0x0400, 0x03FF},  // carry from the largest denormal
@@ -667,7 +670,8 @@ TEST(Vectors, XenosHalf) {
 
 // The unorm contract evaluates the product in binary32 before the +0.5 (unorm.h): a product that lands within
 // half an ulp below k + 0.5 becomes k + 1 where exact arithmetic gives k. Find such an input for 8 bits and
-// pin the binary32 answer (research §2: "n = trunc(sat(x)*255 + 0.5)", as an f32 shader computes it).
+// pin the binary32 answer (docs/evidence/xenos.md §2: "n = trunc(sat(x)*255 + 0.5)", as an f32 shader
+// computes it).
 TEST(Vectors, UnormBinary32ProductQuirk) {
   float found = 0.0f;
   for (uint32_t k = 0; k < 255 && found == 0.0f; ++k) {
@@ -690,8 +694,9 @@ TEST(Vectors, UnormBinary32ProductQuirk) {
 }
 
 // =============================================================================================================
-// 6. halo3_math.md §9 row 10: the commented-out "old 7e3 decode" of Halo 3's render_target.fx, from its
-// description in halo3_math.md §1.4: b = round(v*1023), e = floor(b/128), m = b - 128e,
+// 6. docs/evidence/halo3.md §9 row 10: the commented-out "old 7e3 decode" of Halo 3's render_target.fx, from
+//    its
+// description in docs/evidence/halo3.md §1.4: b = round(v*1023), e = floor(b/128), m = b - 128e,
 // value = (min(e,1) + m/128) * 2^(max(e,1) - 8), which is the native 7e3 value / 32.
 double HaloOld7e3Decode(double v) {
   const double b = std::round(v * 1023.0);
@@ -722,7 +727,7 @@ TEST(HaloOld7e3, IsTheNative7e3ValueOverThirtyTwoForEveryCode) {
 }
 
 // =============================================================================================================
-// 7. Render-target pixels (rt_pixel_codec.h), against an independent statement of research xenos.md §2's
+// 7. Render-target pixels (rt_pixel_codec.h), against an independent statement of docs/evidence/xenos.md §2's
 // layout.
 
 enum class Kind { kNone, kUnorm, kPwl, k7e3, kFixed16, kHalf, kF32 };
@@ -737,8 +742,9 @@ struct Layout {
   std::array<Field, 4> rgba;
 };
 
-// research xenos.md §2 table: 8888 R0-7 G8-15 B16-23 A24-31; 2_10_10_10 R0-9 G10-19 B20-29 A30-31; 7e3 (§1.1)
-// the same with 7e3 RGB; 16_16 R0-15 G16-31; 64bpp: RG in dword 0, BA in dword 1; fp32 one channel per dword.
+// docs/evidence/xenos.md §2 table: 8888 R0-7 G8-15 B16-23 A24-31; 2_10_10_10 R0-9 G10-19 B20-29 A30-31; 7e3
+// (§1.1) the same with 7e3 RGB; 16_16 R0-15 G16-31; 64bpp: RG in dword 0, BA in dword 1; fp32 one channel per
+// dword.
 const std::array<Layout, 12> kLayouts = {{
     {ColorFormat::k_8_8_8_8,
      {{{Kind::kUnorm, 8, 0}, {Kind::kUnorm, 8, 8}, {Kind::kUnorm, 8, 16}, {Kind::kUnorm, 8, 24}}}},
@@ -872,7 +878,7 @@ TEST(PixelCodec, ChannelBitPositions) {
       EXPECT_EQ(packed.hi, f.word == 1 ? expected : 0u) << ColorFormatName(layout.format) << " channel " << i;
     }
   }
-  // Spelled out for the two layouts the research names explicitly.
+  // Spelled out for the two layouts the evidence names explicitly.
   EXPECT_EQ(EncodePixel(ColorFormat::k_8_8_8_8, {1.0f, 0.0f, 0.0f, 0.0f}).lo, 0x000000FFu);
   EXPECT_EQ(EncodePixel(ColorFormat::k_8_8_8_8, {0.0f, 1.0f, 0.0f, 0.0f}).lo, 0x0000FF00u);
   EXPECT_EQ(EncodePixel(ColorFormat::k_8_8_8_8, {0.0f, 0.0f, 1.0f, 0.0f}).lo, 0x00FF0000u);
@@ -1070,7 +1076,8 @@ TEST(DepthStencil, EncodeSaturatesThenUsesTheFormatRule) {
         return EncodeDepth24(DepthFormat::kD24FS8, FloatOf(bits), Depth20e4Rounding::kTruncate);
       });
   EXPECT_TRUE(SweepPassed(trunc, "D24FS8 depth truncate"));
-  // Depth is saturated to [0, 1] first, so the [1, 2) half of 20e4 is unreachable from depth (research §3.2).
+  // Depth is saturated to [0, 1] first, so the [1, 2) half of 20e4 is unreachable from depth
+  // (docs/evidence/xenos.md §3.2).
   EXPECT_EQ(EncodeDepth24(DepthFormat::kD24FS8, 1.5f, Depth20e4Rounding::kNearestEven), 0xF00000u);
   EXPECT_EQ(EncodeDepth24(DepthFormat::kD24FS8, kNan, Depth20e4Rounding::kNearestEven), 0u);
   EXPECT_EQ(EncodeDepth24(DepthFormat::kD24S8, 0.5f, Depth20e4Rounding::kNearestEven), 0x800000u);

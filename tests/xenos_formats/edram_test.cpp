@@ -1,5 +1,5 @@
-// EDRAM model tests. Expected values come from research xenos.md §7 and halo3_math.md §1.5, from hand
-// calculation (shown in comments), or from independent formulations (byte-size arithmetic in the
+// EDRAM model tests. Expected values come from docs/evidence/xenos.md §7 and docs/evidence/halo3.md §1.5,
+// from hand calculation (shown in comments), or from independent formulations (byte-size arithmetic in the
 // XGSurfaceSize order, brute-force enumeration of every sample), not from re-running edram.h's formulas.
 #include "xenos_formats/edram.h"
 
@@ -24,7 +24,7 @@ RenderTargetSet MakeSet(uint32_t width_px, uint32_t height_px, MsaaSamples msaa,
   return set;
 }
 
-// Surface size the way research xenos.md §4.2 states the XGSurfaceSize order: scale to samples, align
+// Surface size the way docs/evidence/xenos.md §4.2 states the XGSurfaceSize order: scale to samples, align
 // each dimension to the 80x16 tile, multiply by bytes per sample, divide by the tile size.
 uint32_t TilesFromBytes(uint32_t width_px, uint32_t height_px, uint32_t samples, uint32_t bytes_per_sample) {
   const uint32_t width_samples = width_px * (samples == 4 ? 2 : 1);
@@ -56,7 +56,7 @@ TEST(Edram, SampleCountsAndNumbering) {
   for (uint32_t bad : {0u, 3u, 5u, 8u, 16u}) EXPECT_FALSE(MsaaFromSampleCount(bad).has_value()) << bad;
 }
 
-// research xenos.md §7 "EDRAM tiles".
+// docs/evidence/xenos.md §7 "EDRAM tiles".
 TEST(Edram, ResearchTileVectors) {
   EXPECT_EQ(SurfaceTiles(1280, 720, MsaaSamples::k1x, false), 720u);
   EXPECT_EQ(SurfaceTiles(1280, 720, MsaaSamples::k2x, false), 1440u);
@@ -99,7 +99,7 @@ TEST(Edram, SurfaceTilesAgreeWithByteSizeArithmetic) {
   EXPECT_EQ(SurfaceTiles(8192, 8192, MsaaSamples::k4x, true), TilesFromBytes(8192, 8192, 4, 8));
 }
 
-// halo3_math.md §1.5: LDR colour + HDR colour + 32-bit depth at 1152x640 = 3 x 600 tiles.
+// docs/evidence/halo3.md §1.5: LDR colour + HDR colour + 32-bit depth at 1152x640 = 3 x 600 tiles.
 TEST(EdramFootprint, Halo3SetFitsIn1800Tiles) {
   const RenderTargetSet set =
       MakeSet(1152, 640, MsaaSamples::k1x, {ColorFormat::k_8_8_8_8, ColorFormat::k_2_10_10_10_FLOAT},
@@ -127,7 +127,7 @@ TEST(EdramFootprint, Halo3SetFitsIn1800Tiles) {
   EXPECT_EQ(plan.band_height_px, 640u);
 }
 
-// halo3_math.md §1.5: the same three surfaces at 1280x720 = 16 x 45 x 3 = 2160 tiles: two passes.
+// docs/evidence/halo3.md §1.5: the same three surfaces at 1280x720 = 16 x 45 x 3 = 2160 tiles: two passes.
 TEST(EdramFootprint, SameSetAt720pNeedsTwoPasses) {
   const RenderTargetSet set =
       MakeSet(1280, 720, MsaaSamples::k1x, {ColorFormat::k_8_8_8_8, ColorFormat::k_2_10_10_10_FLOAT},

@@ -105,7 +105,8 @@ TEST(ValueLadder, Float32LadderIsAnalytic) {
 }
 
 TEST(TalkExposureTable, EveryRowNamesASchemeAndTheValuesOfTheTalk) {
-  // seeds/000_*.txt "Xbox 360 Render Targets": 16f 30, 7e3 3, 10-bit lin 0, 8-bit 0, 16-bit lin 5, 8+8 7.
+  // The talk's slide "Xbox 360 Render Targets" (Chen, GDC 2008): 16f 30, 7e3 3, 10-bit lin 0, 8-bit 0, 16-bit
+  // lin 5, 8+8 7.
   const std::map<std::string, double> talk = {{"16f", 30}, {"7e3", 3},   {"10bit", 0},
                                               {"8bit", 0}, {"16bit", 5}, {"dual8+8", 7}};
   ASSERT_EQ(TalkExposureTable().size(), talk.size());

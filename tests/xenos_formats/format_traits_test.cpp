@@ -1,4 +1,4 @@
-// The traits table against the research notes' format table (xenos.md §2), written out independently here.
+// The traits table against the format table of docs/evidence/xenos.md §2, written out independently here.
 #include "xenos_formats/format_traits.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
-// Slow, spec-literal reference codecs for the Xenos number formats, transcribed from the research text
-// (research xenos.md §1–§3 and §7; halo3_math.md §1.4) and NOT from the implementation's bit tricks.
-// Owns: exact decoders (each value computed in double from the format's formula), nearest-value encoders
-// (search over the sorted values of every code, ties decided by exact comparison), and literal
-// transcriptions of the binary32 operation sequences the render-target contracts name.
-// Does not own: anything the codecs under test use; nothing here is called by xenos_formats/.
+// Slow, spec-literal reference codecs for the Xenos number formats, transcribed from the rules in
+// docs/evidence/ (docs/evidence/xenos.md §1–§3 and §7; docs/evidence/halo3.md §1.4) and NOT from the
+// implementation's bit tricks. Owns: exact decoders (each value computed in double from the format's
+// formula), nearest-value encoders (search over the sorted values of every code, ties decided by exact
+// comparison), and literal transcriptions of the binary32 operation sequences the render-target contracts
+// name. Does not own: anything the codecs under test use; nothing here is called by xenos_formats/.
 // Every helper is exact or checked: a helper that could lose a bit aborts instead (Fail).
 #pragma once
 
@@ -98,7 +98,8 @@ inline float RoundRationalToF32NearestEven(int64_t num, uint64_t den) {
   return num < 0 ? -magnitude : magnitude;
 }
 
-// sat(x) of research xenos.md §2 / §3: NaN and x <= 0 (including -0.0) -> 0; x >= 1 (including +Inf) -> 1.
+// sat(x) of docs/evidence/xenos.md §2 / §3: NaN and x <= 0 (including -0.0) -> 0; x >= 1 (including +Inf) ->
+// 1.
 inline double Saturate(float x) {
   if (std::isnan(x) || x <= 0.0f) return 0.0;
   if (x >= 1.0f) return 1.0;
@@ -149,7 +150,7 @@ uint32_t CodeOfValue(double value, uint32_t count, ValueOf value_of) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// 7e3 (research xenos.md §1.1–§1.3). 10-bit code: exponent e = bits 7-9, mantissa m = bits 0-6, bias 3.
+// 7e3 (docs/evidence/xenos.md §1.1–§1.3). 10-bit code: exponent e = bits 7-9, mantissa m = bits 0-6, bias 3.
 
 // §1.2: e == 0: m / 512; e >= 1: 2^(e-3) * (1 + m/128). Computed in double (exact).
 inline double Float7e3Value(uint32_t code) {
@@ -182,10 +183,10 @@ inline uint32_t EncodeFloat7e3ExactRne(float x) {
 // Xenia's rule (§1.3 steps 2-3). For clamped x >= 0.25 it is exact round-to-nearest-even (the re-biased
 // pattern keeps every input bit, and "+0x7FFF + lsb, >> 16" is RNE at bit 16). Below 0.25, the spec used here
 // is: truncate x to a multiple of 2^-25, then round to the nearest multiple of 2^-9 with ties to even.
-// Equivalence with the research's description: x = sig * 2^(E-150) with sig = mantissa | 2^23 and E the
-// binary32 biased exponent. With s = 125 - E <= 24, t = sig >> s = floor(sig * 2^(E-150) * 2^25) =
-// floor(x*2^25), i.e. x truncated to a multiple of 2^-25, counted in units of 2^-25. When s is capped at 24
-// (E < 101, so x < 2^-26) and for binary32 denormals and zero (E = 0, where the OR'd "implicit" bit is
+// Equivalence with the description in docs/evidence/xenos.md §1.3: x = sig * 2^(E-150) with sig = mantissa |
+// 2^23 and E the binary32 biased exponent. With s = 125 - E <= 24, t = sig >> s = floor(sig * 2^(E-150) *
+// 2^25) = floor(x*2^25), i.e. x truncated to a multiple of 2^-25, counted in units of 2^-25. When s is capped
+// at 24 (E < 101, so x < 2^-26) and for binary32 denormals and zero (E = 0, where the OR'd "implicit" bit is
 // spurious but sig < 2^24), t = sig >> 24 = 0 = floor(x*2^25) as well. Step 3, t' = t + 0x7FFF + ((t >> 16) &
 // 1) then t' >> 16, adds a carry exactly when t mod 2^16 > 2^15, or == 2^15 with bit 16 set:
 // round-half-to-even of t / 2^16, i.e. of x_truncated / 2^-9. A denormal 7e3 code m has value m * 2^-9, and n
@@ -200,7 +201,8 @@ inline uint32_t EncodeFloat7e3XeniaShiftThenRne(float x) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Xenos fp16 (research xenos.md §2.3): IEEE-like layout, bias 15, NO Inf/NaN: exponent 31 is a normal binade.
+// Xenos fp16 (docs/evidence/xenos.md §2.3): IEEE-like layout, bias 15, NO Inf/NaN: exponent 31 is a normal
+// binade.
 
 // Magnitude of the 15 low bits: e == 0: m * 2^-24; e >= 1: 2^(e-15) * (1 + m/1024). Exact in double.
 inline double XenosHalfMagnitude(uint32_t code15) {
@@ -241,7 +243,7 @@ inline uint32_t EncodeXenosHalf(float x, Fp16Range range, Fp16Rounding rounding)
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// 20e4 (research xenos.md §3.2): 24-bit code, exponent E = bits 20-23, mantissa M = bits 0-19, bias 15.
+// 20e4 (docs/evidence/xenos.md §3.2): 24-bit code, exponent E = bits 20-23, mantissa M = bits 0-19, bias 15.
 
 // E == 0: M * 2^-34; E >= 1: 2^(E-15) * (1 + M/2^20). Exact in double. Used directly as the "table" of the
 // search (2^24 entries would be 128 MiB): the search only needs value_of(code), and the tests check that it
@@ -264,11 +266,11 @@ inline constexpr double kFloat20e4Max = 2.0 - 1.0 / 1048576.0;  // 0xFFFFFF = 2 
 
 // Xenia xenos.cc Float32To20e4, read as: NaN and x <= 0 (incl. -0.0) -> 0; x >= 2 - 2^-20 (incl. +Inf) ->
 // 0xFFFFFF; below 2^-14 truncate x to a multiple of 2^-37, then round to the nearest multiple of 2^-34 with
-// ties to even; at and above 2^-14 exact round-to-nearest-even. Check against research §3.2: for u <
-// 0x38800000, t = sig >> min(113 - E, 24) = floor(sig * 2^(E-150) * 2^37) = floor(x * 2^37) (the capped shift
-// and binary32 denormals give 0, as for 7e3); "t += 3 + ((t >> 3) & 1); t >> 3" is round-half-to-even of t /
-// 8, and a denormal code M has value M * 2^-34 (M = 2^20 is code 0x100000 = 2^-14). Above, t = u - (112 <<
-// 23) keeps every input bit, so the add is exact RNE at bit 3.
+// ties to even; at and above 2^-14 exact round-to-nearest-even. Check against docs/evidence/xenos.md §3.2:
+// for u < 0x38800000, t = sig >> min(113 - E, 24) = floor(sig * 2^(E-150) * 2^37) = floor(x * 2^37) (the
+// capped shift and binary32 denormals give 0, as for 7e3); "t += 3 + ((t >> 3) & 1); t >> 3" is
+// round-half-to-even of t / 8, and a denormal code M has value M * 2^-34 (M = 2^20 is code 0x100000 = 2^-14).
+// Above, t = u - (112 << 23) keeps every input bit, so the add is exact RNE at bit 3.
 inline uint32_t EncodeFloat20e4XeniaRne(float x) {
   if (!(x > 0.0f)) return 0;
   const double v = static_cast<double>(x);
@@ -289,8 +291,9 @@ inline uint32_t EncodeFloat20e4ExactRne(float x) {
   return NearestEvenCode(v, kFloat20e4Count, Float20e4Value);
 }
 
-// The truncating variant (research §3.2 "skip the add"): same saturation, then the largest 20e4 value not
-// above x. The denormal shift needs no special case here: floor(floor(x * 2^37) / 8) = floor(x * 2^34).
+// The truncating variant (docs/evidence/xenos.md §3.2 "skip the add"): same saturation, then the largest 20e4
+// value not above x. The denormal shift needs no special case here: floor(floor(x * 2^37) / 8) = floor(x *
+// 2^34).
 inline uint32_t EncodeFloat20e4XeniaTruncate(float x) {
   if (!(x > 0.0f)) return 0;
   const double v = static_cast<double>(x);
@@ -299,7 +302,7 @@ inline uint32_t EncodeFloat20e4XeniaTruncate(float x) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Unorm channels (research xenos.md §2 table, §1.5, §4.4 "sat·(2^n−1)+0.5 trunc") and D24 (§3.1).
+// Unorm channels (docs/evidence/xenos.md §2 table, §1.5, §4.4 "sat·(2^n−1)+0.5 trunc") and D24 (§3.1).
 
 inline double UnormScale(int bits) { return static_cast<double>((uint64_t{1} << bits) - 1u); }
 
@@ -334,7 +337,7 @@ inline float DecodeUnorm24(uint32_t code) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// PWL gamma of k_8_8_8_8_GAMMA (research xenos.md §2.1), integer model G <-> Lq (linear = Lq / 1023).
+// PWL gamma of k_8_8_8_8_GAMMA (docs/evidence/xenos.md §2.1), integer model G <-> Lq (linear = Lq / 1023).
 
 // Decode: G < 64: G; 64 <= G < 96: 2G - 64; 96 <= G < 192: b = 4G - 256, b + floor(b/256);
 // G >= 192: b = 8G - 1024, b + floor(b/128).
@@ -363,14 +366,14 @@ inline uint32_t PwlGammaFromScaledLinear(double x) {
 inline uint32_t Linear10ToPwlGamma(uint32_t lq) { return PwlGammaFromScaledLinear(static_cast<double>(lq)); }
 
 // Float entry point under the pwl_gamma.h contract: x = sat(L) * 1023 as one binary32 multiply, then the
-// integer rule. (Research §2.1 writes x as the real product; the two differ where the f32 product rounds up
-// onto a piece boundary, see the test PwlGamma.F32ProductVersusRealProduct.)
+// integer rule. (docs/evidence/xenos.md §2.1 writes x as the real product; the two differ where the f32
+// product rounds up onto a piece boundary, see the test PwlGamma.F32ProductVersusRealProduct.)
 inline uint32_t EncodePwlGamma(float linear) {
   return PwlGammaFromScaledLinear(RoundToF32NearestEven(Saturate(linear) * 1023.0));
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// 16-bit fixed point of k_16_16 / k_16_16_16_16 (research xenos.md §2.2): value = n * 32 / 32767.
+// 16-bit fixed point of k_16_16 / k_16_16_16_16 (docs/evidence/xenos.md §2.2): value = n * 32 / 32767.
 
 inline float DecodeFixed16(uint32_t code) {
   const int32_t n = static_cast<int16_t>(static_cast<uint16_t>(code));

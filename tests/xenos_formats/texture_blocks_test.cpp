@@ -22,7 +22,8 @@ uint32_t ReplicateBits(uint32_t v, int n) {
   return out;
 }
 
-// Palette entry 2 (one third from c0 towards c1) for each rule, written as the formula in research §6.2.
+// Palette entry 2 (one third from c0 towards c1) for each rule, written as the formula in
+// docs/evidence/xenos.md §6.2.
 uint32_t SlowOneThird(uint32_t c0, uint32_t c1, Bc1PaletteRounding rule) {
   switch (rule) {
     case Bc1PaletteRounding::kXeniaFloorThirds:
