@@ -2,8 +2,9 @@
 // Integration in SH" and "Pre-integration", /work/shared/seeds/000_*.txt). Owns: the resolution and
 // quadrature options, the integral of one table entry at any (m, θ_v), the whole table (TBB-parallel,
 // bit-identical for any thread count), and Halo's three packed images (cc0236, dd0236, c78d78) with an
-// optional float EXR write. Does not own: the table container and the lookup (shaders_cpp/area_specular.h),
-// the BRDF (shaders_cpp/cook_torrance.h), the basis (shaders_cpp/sh_basis.h).
+// optional float EXR write. Does not own: the table container and the lookup
+// (shaders_cpp/math/area_specular.h), the BRDF (shaders_cpp/math/cook_torrance.h), the basis
+// (shaders_cpp/math/sh_basis.h).
 //
 // What is integrated (CS basis, Halo's 1981 normalisation, Schlick split; research §4.2):
 //   C_{m,i}(θ_v) = ∫_{Ω+} D·G/(π N·V) · y_i(L) dω_L,   D_{m,i}(θ_v) = ∫_{Ω+} D·G/(π N·V) · (1 − V·H)⁵ ·
@@ -32,8 +33,8 @@
 
 #include "core/image_io.h"
 #include "core/status.h"
-#include "shaders_cpp/area_specular.h"
-#include "shaders_cpp/sh_basis.h"
+#include "shaders_cpp/math/area_specular.h"
+#include "shaders_cpp/math/sh_basis.h"
 
 namespace xs::bake {
 
@@ -60,9 +61,9 @@ struct AreaSpecularEntry {
 AreaSpecularEntry IntegrateAreaSpecularEntry(double m, double sin_theta_v,
                                              const AreaSpecularQuadrature& quadrature = {});
 
-// The tables at the sample points of `resolution` (see shaders_cpp/area_specular.h for the texel convention).
-// Decision: texel j is integrated at max(m_j, 0.05), the roughness the shipped BRDF actually uses
-// (cook_torrance.h ClampBeckmannRoughness), so that bilinear blends near the lookup's floor v = 0.05 see
+// The tables at the sample points of `resolution` (see shaders_cpp/math/area_specular.h for the texel
+// convention). Decision: texel j is integrated at max(m_j, 0.05), the roughness the shipped BRDF actually
+// uses (cook_torrance.h ClampBeckmannRoughness), so that bilinear blends near the lookup's floor v = 0.05 see
 // Halo's BRDF. Stored: C for i = 0, 2, 3, 6, 7, 8 and 100·D for the same i (float). Parallel over texels
 // (TBB); the result does not depend on the thread count. Aborts on non-positive counts.
 xs::shaders::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableResolution& resolution = {},

@@ -9,7 +9,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "shaders_cpp/cook_torrance.h"
+#include "shaders_cpp/math/cook_torrance.h"
 
 namespace xs::bake {
 namespace {

@@ -3,8 +3,8 @@
 // only). Owns: (a) Halo's separable 11-tap binomial blur in (polar, azimuth) and the δ schedule of the chain,
 // (b) a reference prefilter that integrates the Beckmann lobe (cook_torrance.h BeckmannDistributionHalo),
 // the roughness ↔ level map both share with the sampler (LOD = 4·m·scale), an RGBM ×256 encode/decode, and
-// the conversion to a raster::Texture cube. Does not own: the sampling (shaders_cpp/envmap_sample.h), the
-// cube layout and texel solid angles (shaders_cpp/sky_map.h), files.
+// the conversion to a raster::Texture cube. Does not own: the sampling (shaders_cpp/math/envmap_sample.h),
+// the cube layout and texel solid angles (shaders_cpp/math/sky_map.h), files.
 //
 // Layout: shaders::SkyCubeRgb32f (six N × N float RGB faces, D3D face order, per-texel directions from
 // CubePixelDirection). Level l of a chain has face size max(1, N >> l).
@@ -54,8 +54,8 @@
 #include <glm/glm.hpp>
 
 #include "raster/texture.h"
-#include "shaders_cpp/sh_basis.h"
-#include "shaders_cpp/sky_map.h"
+#include "shaders_cpp/math/sh_basis.h"
+#include "shaders_cpp/math/sky_map.h"
 
 namespace xs::bake {
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "bake/embree_occlusion.h"
-#include "shaders_cpp/sh_basis.h"
+#include "shaders_cpp/math/sh_basis.h"
 
 namespace xs::bake {
 

@@ -2,7 +2,7 @@
 // 5) with Embree 3 visibility: T_i = (ρ/π)∫ y_i(s)·V(s)·max(N·s, 0) ds at each vertex of a triangle mesh,
 // shadowed by the mesh itself and optionally by other meshes. Owns: the direction set, the ray offset, the
 // estimator, input validation. Does not own: the transfer types and the unshadowed transfer
-// (shaders_cpp/prt.h), the SH basis (shaders_cpp/sh_basis.h), interreflection (not computed: direct
+// (shaders_cpp/math/prt.h), the SH basis (shaders_cpp/math/sh_basis.h), interreflection (not computed: direct
 // visibility only), vertex packing.
 //
 // Frame: the transfer is expressed in the frame of the given positions/normals (world space for a
@@ -45,7 +45,7 @@
 
 #include "core/expected.h"
 #include "scenes/scene.h"
-#include "shaders_cpp/prt.h"
+#include "shaders_cpp/math/prt.h"
 
 namespace xs::bake {
 

@@ -2,7 +2,7 @@
 // Embree 3: V = the fraction of the light's cone, by solid angle, that a vertex sees unblocked. The frame's
 // sun term is then E_sun · max(N·L, 0) · V with L the cone's axis. Owns: the sample set over the cone, the
 // estimator, input validation, the whole-scene convenience. Does not own: the sun's position or illuminance
-// (scene.h SceneEnvironment, shaders_cpp/sun_disk.h), the Embree scene and ray offset
+// (scene.h SceneEnvironment, shaders_cpp/math/sun_disk.h), the Embree scene and ray offset
 // (embree_occlusion.h, shared with prt_bake.h), any soft-shadow filtering in screen space.
 //
 // Samples: strata × strata cells over the unit square (u1, u2), one sample per cell at (i + ξ1, j +
@@ -37,7 +37,7 @@
 #include "bake/prt_bake.h"
 #include "core/expected.h"
 #include "scenes/scene.h"
-#include "shaders_cpp/sun_disk.h"
+#include "shaders_cpp/math/sun_disk.h"
 
 namespace xs::bake {
 

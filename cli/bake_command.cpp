@@ -1,6 +1,7 @@
 // `xenoscope bake tables` and `xenoscope bake sky`: offline bakes written as float EXRs. Parsing and printing
-// only; the maths is bake/area_specular_tables.h (Halo 3's area-specular C/D tables), shaders_cpp/sky_map.h
-// (Preetham / CIE clear sky, sun disk, equirect layout) and shaders_cpp/sh_projection.h (SH of the sky).
+// only; the maths is bake/area_specular_tables.h (Halo 3's area-specular C/D tables),
+// shaders_cpp/math/sky_map.h (Preetham / CIE clear sky, sun disk, equirect layout) and
+// shaders_cpp/math/sh_projection.h (SH of the sky).
 //   xenoscope bake tables [--out DIR] [--resolution talk|default|RxV] [--quadrature N]
 //     RxV: R roughness samples (image height) by V view samples (image width); talk = 16x8, default = 32x32.
 //     N: midpoints per axis of the (u, φ) quadrature (u_count = phi_count = N; default 512).
@@ -35,10 +36,10 @@
 #include "cli/commands.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
-#include "shaders_cpp/sh_basis.h"
-#include "shaders_cpp/sh_projection.h"
-#include "shaders_cpp/sky_map.h"
-#include "shaders_cpp/sun_disk.h"
+#include "shaders_cpp/math/sh_basis.h"
+#include "shaders_cpp/math/sh_projection.h"
+#include "shaders_cpp/math/sky_map.h"
+#include "shaders_cpp/math/sun_disk.h"
 
 namespace xs::cli {
 namespace {

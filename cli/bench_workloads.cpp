@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "bake/area_specular_tables.h"
-#include "shaders_cpp/layered_material_shader.h"
+#include "shaders_cpp/pixel/layered_material_shader.h"
 
 namespace xs::cli {
 namespace {
@@ -130,7 +130,8 @@ std::vector<BenchCase> AllBenchCases() {
     cases.push_back({"heavy_" + s, "heavy", t.format, false, pixels, "Mpix/s"});
     if (can_blend) cases.push_back({"heavy_" + s + "_blend", "heavy", t.format, true, pixels, "Mpix/s"});
   }
-  // The layered Halo 3 material (shaders_cpp/material.h) on the heavy case's plane: not a WORKLOADS.md case.
+  // The layered Halo 3 material (shaders_cpp/math/material.h) on the heavy case's plane: not a WORKLOADS.md
+  // case.
   cases.push_back({"material_layered_rgba8", "material", ColorFormat::k_8_8_8_8, false, pixels, "Mpix/s"});
   return cases;
 }

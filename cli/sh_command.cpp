@@ -1,6 +1,6 @@
 // `xenoscope sh`: the order-2 SH projection of an environment map and the diffuse (Lambertian) radiance it
-// gives along the six axes. Parsing and printing only; the maths is shaders_cpp/sh_projection.h and
-// shaders_cpp/sh_irradiance.h, the file reading core/image_io.h.
+// gives along the six axes. Parsing and printing only; the maths is shaders_cpp/math/sh_projection.h and
+// shaders_cpp/math/sh_irradiance.h, the file reading core/image_io.h.
 //   xenoscope sh ENVMAP [--json] [--layout auto|equirect|cube-cross|cube-strip]
 // Layouts (R, G, B are used; alpha is ignored):
 //   equirect    W = 2H, OpenEXR latitude-longitude axes (+Y up, centre of the image along +Z, a quarter of
@@ -43,9 +43,9 @@
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
 #include "raster/sampler.h"
-#include "shaders_cpp/sh_basis.h"
-#include "shaders_cpp/sh_irradiance.h"
-#include "shaders_cpp/sh_projection.h"
+#include "shaders_cpp/math/sh_basis.h"
+#include "shaders_cpp/math/sh_irradiance.h"
+#include "shaders_cpp/math/sh_projection.h"
 
 namespace xs::cli {
 namespace {

@@ -41,9 +41,9 @@
 #include "core/image_io.h"
 #include "raster/renderer.h"
 #include "scenes/scene.h"
-#include "shaders_cpp/bloom.h"
-#include "shaders_cpp/exposure.h"
-#include "shaders_cpp/tone_curve.h"
+#include "shaders_cpp/post/bloom.h"
+#include "shaders_cpp/post/exposure.h"
+#include "shaders_cpp/post/tone_curve.h"
 #include "xenos_formats/hardware_unknowns.h"
 #include "xenos_formats/hdr_scheme.h"
 

@@ -12,8 +12,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scenes/mesh_builder.h"
-#include "shaders_cpp/sky_preetham.h"
-#include "shaders_cpp/sun_disk.h"
+#include "shaders_cpp/math/sky_preetham.h"
+#include "shaders_cpp/math/sun_disk.h"
 
 namespace xs {
 namespace {

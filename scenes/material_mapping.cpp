@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "scenes/unlit_draw.h"
-#include "shaders_cpp/cook_torrance.h"
+#include "shaders_cpp/math/cook_torrance.h"
 
 namespace xs {
 namespace {

@@ -1,7 +1,7 @@
 // glTF 2.0 metallic-roughness materials (SceneMaterial as stored) -> Halo 3 layered-material parameters
-// (shaders_cpp/material.h MaterialParams), with the textures that mapping needs. Owns: the documented mapping
-// below and the raster::Texture objects it creates (kept alive by MappedMaterial). Does not own: render
-// states (the caller picks culling, blending and alpha test from the reported alpha mode and
+// (shaders_cpp/math/material.h MaterialParams), with the textures that mapping needs. Owns: the documented
+// mapping below and the raster::Texture objects it creates (kept alive by MappedMaterial). Does not own:
+// render states (the caller picks culling, blending and alpha test from the reported alpha mode and
 // double-sidedness), the lighting (MaterialLighting), the vertex layout (layered_material_shader.h), image
 // decoding (gltf_loader.h).
 //
@@ -44,7 +44,7 @@
 
 #include "raster/texture.h"
 #include "scenes/scene.h"
-#include "shaders_cpp/material.h"
+#include "shaders_cpp/math/material.h"
 
 namespace xs {
 

@@ -162,13 +162,13 @@ struct SceneBounds {
 // Scene. glTF files carry no environment; the loader leaves the default (a Preetham sky, sun 45 degrees up).
 enum class EnvironmentKind {
   kUniform,   // constant radiance `uniform_radiance` from every direction
-  kPreetham,  // Preetham sky (shaders_cpp/sky_preetham.h) + optional sun disk, Rec.709 linear
+  kPreetham,  // Preetham sky (shaders_cpp/math/sky_preetham.h) + optional sun disk, Rec.709 linear
 };
 
 struct SceneEnvironment {
   EnvironmentKind kind = EnvironmentKind::kPreetham;
-  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};  // kUniform only, cd/m^2
-  double turbidity = 3.0;                                 // kPreetham: 2..10
+  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};                    // kUniform only, cd/m^2
+  double turbidity = 3.0;                                                   // kPreetham: 2..10
   glm::dvec3 sun_direction{0.0, 0.70710678118654752, 0.70710678118654752};  // unit, towards the sun
   bool sun_disk = true;   // draw the sun's disk into the sky (background and environment map)
   bool sun_light = true;  // add the sun as a directional light (illuminance from the disk, per-vertex

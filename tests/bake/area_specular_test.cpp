@@ -1,5 +1,5 @@
 // Area-specular tables (bake/area_specular_tables.h) and their shader-side evaluation
-// (shaders_cpp/area_specular.h): research halo3_math.md §9 rows 14, 15, 16, 17, 23; the texel-centre
+// (shaders_cpp/math/area_specular.h): research halo3_math.md §9 rows 14, 15, 16, 17, 23; the texel-centre
 // convention of §4.2/§4.3; determinism of the parallel bake; and a brute-force check of the whole path
 // (table bake -> bilinear lookup -> local-frame rotation -> F0·ΣCλ + (1 − F0)·ΣDλ) against a direct
 // integral of Halo's BRDF (cook_torrance.h, Schlick Fresnel) times an SH-reconstructed lighting environment.
@@ -16,9 +16,9 @@
 
 #include "bake/area_specular_tables.h"
 #include "core/image_io.h"
-#include "shaders_cpp/area_specular.h"
-#include "shaders_cpp/cook_torrance.h"
-#include "shaders_cpp/sh_basis.h"
+#include "shaders_cpp/math/area_specular.h"
+#include "shaders_cpp/math/cook_torrance.h"
+#include "shaders_cpp/math/sh_basis.h"
 
 namespace xs::bake {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "shaders_cpp/sh_projection.h"
-#include "shaders_cpp/sky_map.h"
+#include "shaders_cpp/math/sh_projection.h"
+#include "shaders_cpp/math/sky_map.h"
 
 namespace xs::bake {
 namespace {

@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "shaders_cpp/prt.h"
-#include "shaders_cpp/sh_basis.h"
+#include "shaders_cpp/math/prt.h"
+#include "shaders_cpp/math/sh_basis.h"
 
 #include "tests/bake/bake_test_mesh.h"
 

@@ -1,7 +1,7 @@
 // `xenoscope bake tables` and `xenoscope bake sky`: the files they write, read back with core/image_io.h, and
-// their one-line errors. The sky's expected values come from shaders_cpp/sky_preetham.h; its pixel directions
-// are transcribed here from sky_map.h's comments (OpenEXR lat-long, cell centres), not taken from the
-// library.
+// their one-line errors. The sky's expected values come from shaders_cpp/math/sky_preetham.h; its pixel
+// directions are transcribed here from sky_map.h's comments (OpenEXR lat-long, cell centres), not taken from
+// the library.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/image_io.h"
-#include "shaders_cpp/sky_preetham.h"
+#include "shaders_cpp/math/sky_preetham.h"
 #include "tests/cli/run_cli.h"
 
 namespace xs {

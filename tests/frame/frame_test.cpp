@@ -10,7 +10,7 @@
 
 #include "core/image_io.h"
 #include "raster/surface_image.h"
-#include "shaders_cpp/tone_curve.h"
+#include "shaders_cpp/post/tone_curve.h"
 #include "xenos_formats/hdr_scheme.h"
 #include "xenos_formats/xenos_half.h"
 

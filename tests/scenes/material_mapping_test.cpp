@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "shaders_cpp/layered_material_shader.h"
+#include "shaders_cpp/pixel/layered_material_shader.h"
 
 namespace xs {
 namespace {
