@@ -138,39 +138,6 @@ raster::Texture UnlitBaseColorTexture(const SceneImage& image) {
   return texture;
 }
 
-UnlitShader::UnlitShader(glm::vec4 base_color_factor, const raster::Texture* texture,
-                         raster::SamplerState sampler, bool force_opaque_alpha)
-    : factor_(base_color_factor),
-      texture_(texture),
-      sampler_(sampler),
-      force_opaque_alpha_(force_opaque_alpha) {}
-
-void UnlitShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const {
-  for (int quad = 0; quad < 4; ++quad) {
-    Float4 texel[4] = {{1.0f, 1.0f, 1.0f, 1.0f},
-                       {1.0f, 1.0f, 1.0f, 1.0f},
-                       {1.0f, 1.0f, 1.0f, 1.0f},
-                       {1.0f, 1.0f, 1.0f, 1.0f}};
-    if (texture_ != nullptr) {
-      float u[4], v[4];
-      for (int i = 0; i < 4; ++i) {
-        u[i] = in.varyings[1][0][quad * 4 + i];
-        v[i] = in.varyings[1][1][quad * 4 + i];
-      }
-      raster::SampleQuad(*texture_, sampler_, u, v, 0.0f, texel);
-    }
-    for (int i = 0; i < 4; ++i) {
-      const int lane = quad * 4 + i;
-      for (int c = 0; c < 4; ++c) {
-        float value = factor_[c] * in.varyings[0][c][lane];
-        if (texture_ != nullptr) value *= texel[i][static_cast<std::size_t>(c)];
-        out.color[0][c][lane] = value;
-      }
-      if (force_opaque_alpha_) out.color[0][3][lane] = 1.0f;
-    }
-  }
-}
-
 Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& camera, float viewport_aspect) {
   Expected<glm::mat4> clip_from_world = ClipFromWorld(camera, viewport_aspect);
   if (!clip_from_world) return clip_from_world.error();
@@ -191,7 +158,7 @@ Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& came
     }
     return out.textures[static_cast<std::size_t>(slot)].get();
   };
-  const auto shader_for = [&](int material_index) -> const UnlitShader* {
+  const auto shader_for = [&](int material_index) -> const shaders::UnlitShader* {
     int& slot = shader_of_material[static_cast<std::size_t>(material_index)];
     if (slot < 0) {
       const SceneMaterial& material = scene.materials[static_cast<std::size_t>(material_index)];
@@ -201,9 +168,9 @@ Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& came
           ref.sampler >= 0 && static_cast<std::size_t>(ref.sampler) < scene.samplers.size()
               ? &scene.samplers[static_cast<std::size_t>(ref.sampler)]
               : nullptr;
-      out.shaders.push_back(std::make_unique<UnlitShader>(material.base_color_factor, texture,
-                                                          UnlitSampler(sampler),
-                                                          material.alpha_mode == AlphaMode::kOpaque));
+      out.shaders.push_back(
+          std::make_unique<shaders::UnlitShader>(material.base_color_factor, texture, UnlitSampler(sampler),
+                                                 material.alpha_mode == AlphaMode::kOpaque));
       slot = static_cast<int>(out.shaders.size()) - 1;
     }
     return out.shaders[static_cast<std::size_t>(slot)].get();

@@ -1,6 +1,7 @@
 // A Scene drawn unlit: glTF meshes -> raster DrawCalls whose pixel colour is baseColorFactor x COLOR_0 x
 // baseColorTexture, with the material's culling and alpha mode. Owns: the camera matrices (D3D clip space),
-// the mapping of glTF images and samplers to the texture unit, the unlit pixel shader and the draw order.
+// the mapping of glTF images and samplers to the texture unit and the draw order (the pixel shader is
+// shaders_cpp/pixel/unlit_shader.h).
 // Does not own: lighting or PBR (MaterialParams), the renderer, decoding the frame for display.
 //
 // Mapping (glTF 2.0 -> Xenos terms):
@@ -36,6 +37,7 @@
 #include "raster/shader.h"
 #include "raster/texture.h"
 #include "scenes/scene.h"
+#include "shaders_cpp/pixel/unlit_shader.h"
 
 namespace xs {
 
@@ -65,30 +67,15 @@ raster::SamplerState UnlitSampler(const SceneSampler* sampler);
 // The base colour image as a texture (see the header comment). The image must be non-empty.
 raster::Texture UnlitBaseColorTexture(const SceneImage& image);
 
-// The unlit pixel shader of one material. Inputs: varying 0 = colour, varying 1 = texture coordinates.
-class UnlitShader final : public raster::PixelShader {
- public:
-  // `texture` may be null (no base colour texture); it must outlive the shader.
-  UnlitShader(glm::vec4 base_color_factor, const raster::Texture* texture, raster::SamplerState sampler,
-              bool force_opaque_alpha);
-  void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override;
-
- private:
-  glm::vec4 factor_;
-  const raster::Texture* texture_;
-  raster::SamplerState sampler_;
-  bool force_opaque_alpha_;
-};
-
 // Every draw of one frame, with the objects they point at. The renderer executes at EndFrame, so keep this
 // alive (and the Scene it was built from: the vertex stages read its meshes) until EndFrame returns.
 // Moving it keeps every pointer valid.
 struct UnlitDraws {
-  std::vector<std::unique_ptr<raster::Texture>> textures;  // one per image a drawn material uses
-  std::vector<std::unique_ptr<UnlitShader>> shaders;       // one per material a drawn mesh uses
-  std::vector<raster::DrawCall> draws;                     // in submission order
-  std::vector<int> draw_meshes;                            // Scene::meshes index of each draw
-  uint64_t triangles = 0;                                  // submitted (before clipping and culling)
+  std::vector<std::unique_ptr<raster::Texture>> textures;      // one per image a drawn material uses
+  std::vector<std::unique_ptr<shaders::UnlitShader>> shaders;  // one per material a drawn mesh uses
+  std::vector<raster::DrawCall> draws;                         // in submission order
+  std::vector<int> draw_meshes;                                // Scene::meshes index of each draw
+  uint64_t triangles = 0;                                      // submitted (before clipping and culling)
 };
 
 // Builds the draws. Meshes without triangles are skipped. Errors: ClipFromWorld's, and a mesh whose

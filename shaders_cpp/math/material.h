@@ -153,7 +153,7 @@ struct MaterialSurface {
   glm::vec3 vertex_normal{0.0f, 0.0f, 1.0f};  // for the Cook–Torrance clamp (normalised here)
   glm::vec3 eye{0.0f, 0.0f, 1.0f};            // world camera position
   glm::vec3 albedo_texel{1.0f, 1.0f, 1.0f};   // the albedo texture's sample (1 without a texture)
-  // If set, the complete diffuse albedo (a G-buffer's, albedo_normal_shader.h): replaces params.albedo ×
+  // If set, the complete diffuse albedo (a G-buffer's, gbuffer_view.h): replaces params.albedo ×
   // albedo_texel.
   std::optional<glm::vec3> complete_albedo;
   glm::vec4 material_texel{1.0f, 1.0f, 1.0f, 1.0f};  // §4.1 channels; used only with a material texture

@@ -1,7 +1,7 @@
 // The layered material (material.h) as a raster::PixelShader, and the per-quad surface building it shares
 // with the G-buffer shader (albedo_normal_shader.h). Owns: the varying layout, the per-lane unpacking into
 // MaterialSurface, the quad sampling of the material's textures, the tangent frames of normal mapping and the
-// output layout. Does not own the material math (material.h), the G-buffer layout (albedo_normal_shader.h) or
+// output layout. Does not own the material math (material.h), the G-buffer layout (gbuffer_view.h) or
 // any rasterisation (raster/).
 //
 // Varyings (PixelInputs::varyings[v][c][lane]; kLayeredMaterialVaryingCount = 5, all must be written):
@@ -23,7 +23,7 @@
 // Two-sided lighting (member `two_sided`): on a back face (PixelInputs::front_facing false) the vertex
 // normal and the final shading normal are negated (the glTF rule for double-sided materials).
 //
-// G-buffer (member `gbuffer`, albedo_normal_shader.h), each image used on its own:
+// G-buffer (member `gbuffer`, gbuffer_view.h), each image used on its own:
 //  - gbuffer.albedo set: each lane's complete albedo is that image's rgb at pixel (floor(x_px),
 //    floor(y_px)) clamped to the image (raster puts x_px at the D3D9 pixel centre px + 0.5, so this is
 //    pixel px exactly); the albedo texture is not sampled;
@@ -46,7 +46,7 @@
 
 #include "raster/shader.h"
 #include "shaders_cpp/math/material.h"
-#include "shaders_cpp/pixel/albedo_normal_shader.h"
+#include "shaders_cpp/pixel/gbuffer_view.h"
 
 namespace xs::shaders {
 

@@ -269,7 +269,7 @@ TEST(UnlitShader, MultipliesFactorColourAndTexelAndForcesOpaqueAlpha) {
     in.varyings[1][1][lane] = 0.5f;
   }
   raster::PixelOutputs out{};
-  const UnlitShader blend({0.5f, 1.0f, 0.25f, 0.5f}, nullptr, {}, false);
+  const shaders::UnlitShader blend({0.5f, 1.0f, 0.25f, 0.5f}, nullptr, {}, false);
   blend.Shade(in, out);
   for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
     EXPECT_EQ(out.color[0][0][lane], 0.5f * in.varyings[0][0][lane]);
@@ -282,7 +282,7 @@ TEST(UnlitShader, MultipliesFactorColourAndTexelAndForcesOpaqueAlpha) {
   image.pixels.width = image.pixels.height = 1;
   image.pixels.pixels = {255, 0, 255, 128};
   const raster::Texture texture = UnlitBaseColorTexture(image);
-  const UnlitShader opaque({1.0f, 1.0f, 0.5f, 1.0f}, &texture, UnlitSampler(nullptr), true);
+  const shaders::UnlitShader opaque({1.0f, 1.0f, 0.5f, 1.0f}, &texture, UnlitSampler(nullptr), true);
   opaque.Shade(in, out);
   for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
     EXPECT_EQ(out.color[0][0][lane], in.varyings[0][0][lane]);
@@ -290,7 +290,7 @@ TEST(UnlitShader, MultipliesFactorColourAndTexelAndForcesOpaqueAlpha) {
     EXPECT_EQ(out.color[0][2][lane], 0.5f);
     EXPECT_EQ(out.color[0][3][lane], 1.0f);
   }
-  const UnlitShader textured_blend({1.0f, 1.0f, 1.0f, 1.0f}, &texture, UnlitSampler(nullptr), false);
+  const shaders::UnlitShader textured_blend({1.0f, 1.0f, 1.0f, 1.0f}, &texture, UnlitSampler(nullptr), false);
   textured_blend.Shade(in, out);
   EXPECT_EQ(out.color[0][3][0], 0.5f * (128.0f / 255.0f));
 }

@@ -17,6 +17,7 @@
 
 #include "raster/renderer.h"
 #include "shaders_cpp/pixel/albedo_normal_shader.h"
+#include "shaders_cpp/pixel/gbuffer_view.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 
 namespace xs::shaders {
