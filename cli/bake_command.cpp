@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "bake/area_specular_tables.h"
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
@@ -43,9 +44,6 @@
 
 namespace xs::cli {
 namespace {
-
-constexpr int kExitBadInput = 2;
-constexpr int kExitWriteFailed = 1;
 
 // Limits of the options (choices, not hardware: they keep a typo from starting an hour-long bake).
 constexpr int kMaxTableSamples = 1024;  // per axis of the tables
@@ -71,14 +69,6 @@ struct BakeSkyOptions {
   bool sun_disk = false;
   bool sh = false;
 };
-
-void PrintError(const char* command, const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';  // one line, whatever a library said
-  }
-  std::fprintf(stderr, "xenoscope bake %s: %s\n", command, line.c_str());
-}
 
 std::string Trim(const std::string& text) {
   const auto blank = [](unsigned char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
@@ -153,7 +143,7 @@ std::optional<bake::AreaSpecularTableResolution> ParseResolution(const std::stri
 }
 
 int RunBakeTables(const BakeTablesOptions& options) {
-  constexpr const char* kCommand = "tables";
+  constexpr const char* kCommand = "bake tables";
   std::string why;
   const std::optional<bake::AreaSpecularTableResolution> resolution =
       ParseResolution(options.resolution, why);
@@ -202,7 +192,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
       progress.Done();
       remove_partials();
       PrintError(kCommand, status.error().message);
-      return kExitWriteFailed;
+      return kExitRuntimeFailure;
     }
   }
   for (size_t p = 0; p < images.size(); ++p) {
@@ -211,7 +201,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
       progress.Done();
       remove_partials();
       PrintError(kCommand, "cannot write '" + finals[p] + "': " + error.message());
-      return kExitWriteFailed;
+      return kExitRuntimeFailure;
     }
   }
   const double write_seconds = SecondsSince(write_start);
@@ -230,7 +220,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
 // --- bake sky ------------------------------------------------------------------------------------------
 
 int RunBakeSky(const BakeSkyOptions& options) {
-  constexpr const char* kCommand = "sky";
+  constexpr const char* kCommand = "bake sky";
   const auto bad = [&](const std::string& message) {
     PrintError(kCommand, message);
     return kExitBadInput;
@@ -295,7 +285,7 @@ int RunBakeSky(const BakeSkyOptions& options) {
   if (!status) {
     progress.Done();
     PrintError(kCommand, status.error().message);
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   }
   std::optional<shaders::ShRgb9> sh;
   if (options.sh) {

@@ -12,6 +12,7 @@
 
 #include "cli/bench_frame.h"
 #include "cli/bench_workloads.h"
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 
 namespace xs::cli {
@@ -46,8 +47,8 @@ int RunBench(const BenchOptions& options) {
   for (const std::string& w : wanted) {
     if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; }) &&
         std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end()) {
-      std::fprintf(stderr, "xenoscope bench: unknown case '%s' (see --list)\n", w.c_str());
-      return 2;
+      PrintError("bench", "unknown case '" + w + "' (see --list)");
+      return kExitBadInput;
     }
   }
   raster::RendererOptions renderer_options;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/cli_common.h"
 #include "frame/frame.h"
 #include "scenes/builtin_scenes.h"
 #include "xenos_formats/hdr_scheme.h"
@@ -33,17 +34,16 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
   if (names.empty()) return 0;
   const std::optional<Scene> scene = MakeBuiltinScene(kScene);
   if (!scene) {
-    std::fprintf(stderr, "xenoscope bench: no built-in scene '%s'\n", kScene);
-    return 2;
+    PrintError("bench", std::string("no built-in scene '") + kScene + "'");
+    return kExitBadInput;
   }
   // Shared by every case and not timed; prepare uses TBB's default threads (PrepareOptions::threads = -1).
   Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(*scene);
   if (!prepared) {
-    std::fprintf(stderr, "xenoscope bench: %s: %s\n", kScene, prepared.error().message.c_str());
-    return 2;
+    PrintError("bench", std::string(kScene) + ": " + prepared.error().message);
+    return kExitBadInput;
   }
-  for (const std::string& warning : frame::PrepareWarnings(**prepared))
-    std::fprintf(stderr, "xenoscope bench: warning: %s\n", warning.c_str());
+  for (const std::string& warning : frame::PrepareWarnings(**prepared)) PrintWarning("bench", warning);
   std::printf("prepare=%s seconds=%.3f\n", kScene, frame::PrepareSeconds(**prepared));
   std::fflush(stdout);
 
@@ -67,8 +67,8 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
       return Now() - t0;
     };
     const auto fail = [&] {
-      std::fprintf(stderr, "xenoscope bench: %s: %s\n", name.c_str(), error.c_str());
-      return 2;
+      PrintError("bench", name + ": " + error);
+      return kExitBadInput;
     };
     if (options.frames > 0) {
       const double elapsed = run(options.frames);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "core/parse_number.h"
 #include "xenos_formats/f32_bits.h"
@@ -65,9 +66,8 @@ int RunCodec(const CodecOptions& options, bool encode) {
   const char* command = encode ? "encode" : "decode";
   const auto codec = ParseScalarCodec(options.codec_name);
   if (!codec) {
-    std::fprintf(stderr, "xenoscope %s: unknown codec '%s' (known: %s)\n", command,
-                 options.codec_name.c_str(), CodecNameList().c_str());
-    return 2;
+    PrintError(command, "unknown codec '" + options.codec_name + "' (known: " + CodecNameList() + ")");
+    return kExitBadInput;
   }
   XenosUnknowns unknowns;
   unknowns.fp16_range = options.fp16_range == "extended" ? Fp16Range::kExtended131008 : Fp16Range::kIeee65504;
@@ -81,9 +81,8 @@ int RunCodec(const CodecOptions& options, bool encode) {
     if (encode) {
       const Expected<float> value = ParseFloatInput(input.text);
       if (!value) {
-        std::fprintf(stderr, "xenoscope encode: %s: %s\n", input.where.c_str(),
-                     value.error().message.c_str());
-        return 2;
+        PrintError(command, input.where + ": " + value.error().message);
+        return kExitBadInput;
       }
       output += input.text;
       output += ' ';
@@ -92,9 +91,9 @@ int RunCodec(const CodecOptions& options, bool encode) {
     } else {
       const Expected<uint32_t> code = ParseCodeInput(input.text, info.code_bits);
       if (!code) {
-        std::fprintf(stderr, "xenoscope decode: %s: %s for codec %s\n", input.where.c_str(),
-                     code.error().message.c_str(), std::string(info.name).c_str());
-        return 2;
+        PrintError(command,
+                   input.where + ": " + code.error().message + " for codec " + std::string(info.name));
+        return kExitBadInput;
       }
       const float value = DecodeScalar(*codec, *code);
       char buffer[96];

@@ -1,6 +1,7 @@
 // The xenoscope subcommands. Each Add...Command registers one CLI11 subcommand with its options struct and
 // stores the command's exit status in `exit_code` when it runs. Commands print results to stdout and a
-// one-line error ("xenoscope CMD: ...") to stderr; they never write partial output files.
+// one-line error ("xenoscope CMD: ...") to stderr; they never write partial output files. The exit codes,
+// the error line and the default thread count are cli/cli_common.h's.
 #pragma once
 
 #include <CLI/CLI.hpp>

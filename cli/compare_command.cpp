@@ -16,9 +16,9 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/scene_source.h"
 #include "compare/compare_run.h"
@@ -29,8 +29,8 @@
 namespace xs::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitWriteFailed = 1;
+constexpr const char* kCommand = "compare";  // as in "xenoscope compare: ..."
+
 constexpr float kMaxExposureMagnitudeStops = 64.0f;
 
 struct CompareCommandOptions {
@@ -41,16 +41,12 @@ struct CompareCommandOptions {
   uint32_t height = frame::kDefaultFrameHeightPx;
   uint32_t msaa = 1;
   std::string exposure = "auto";
-  int threads = -1;  // -1: hardware concurrency
+  int threads = kDefaultThreads;  // the hardware concurrency
   std::string float_blend = "emulate";
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   bool json = false;
   bool force = false;
 };
-
-void PrintError(const std::string& message) {
-  std::fprintf(stderr, "xenoscope compare: %s\n", message.c_str());
-}
 
 std::string AllSchemeNames() {
   std::string list;
@@ -95,33 +91,32 @@ Expected<std::optional<float>> ParseExposure(const std::string& text) {
 int RunCompareCommand(const CompareCommandOptions& options) {
   const Expected<std::vector<HdrScheme>> schemes = ParseSchemes(options.schemes);
   if (!schemes) {
-    PrintError(schemes.error().message);
+    PrintError(kCommand, schemes.error().message);
     return kExitBadInput;
   }
   const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
   if (!msaa) {
-    PrintError("--msaa must be 1, 2 or 4");
+    PrintError(kCommand, "--msaa must be 1, 2 or 4");
     return kExitBadInput;
   }
   const Expected<std::optional<float>> exposure = ParseExposure(options.exposure);
   if (!exposure) {
-    PrintError(exposure.error().message);
+    PrintError(kCommand, exposure.error().message);
     return kExitBadInput;
   }
   Expected<Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
-    PrintError(scene.error().message);
+    PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
+  for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);
 
   compare::CompareOptions run;
   run.schemes = *schemes;
   run.width_px = options.width;
   run.height_px = options.height;
   run.msaa = *msaa;
-  run.threads = options.threads >= 0 ? options.threads
-                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.threads = ResolveThreads(options.threads);
   run.exposure_stops = *exposure;
   run.float_blend =
       options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
@@ -131,14 +126,14 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   compare::CompareFailure failure = compare::CompareFailure::kInput;
   const Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
   if (!report) {
-    PrintError(report.error().message);
-    return failure == compare::CompareFailure::kOutput ? kExitWriteFailed : kExitBadInput;
+    PrintError(kCommand, report.error().message);
+    return failure == compare::CompareFailure::kOutput ? kExitRuntimeFailure : kExitBadInput;
   }
-  for (const std::string& warning : report->warnings) PrintError("warning: " + warning);
+  for (const std::string& warning : report->warnings) PrintWarning(kCommand, warning);
   if (report->replaced_foreign) {
-    PrintError("replaced '" + options.out + "' (not made by xenoscope compare; --force)");
+    PrintError(kCommand, "replaced '" + options.out + "' (not made by xenoscope compare; --force)");
   } else if (report->replaced_previous) {
-    PrintError("replaced the earlier results in '" + options.out + "'");
+    PrintError(kCommand, "replaced the earlier results in '" + options.out + "'");
   }
   const std::string text = options.json ? compare::ReportJson(*report) : compare::ReportTable(*report);
   std::fwrite(text.data(), 1, text.size(), stdout);

@@ -10,12 +10,15 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "xenos_formats/color_format.h"
 #include "xenos_formats/edram.h"
 
 namespace xs::cli {
 namespace {
+
+constexpr const char* kCommand = "edram";  // as in "xenoscope edram: ..."
 
 struct EdramOptions {
   std::string width;
@@ -25,13 +28,6 @@ struct EdramOptions {
   std::string depth;
   bool json = false;
 };
-
-// Exit status for bad input (matches CLI11 parse errors in main.cpp).
-constexpr int kExitBadInput = 2;
-
-void PrintError(const std::string& message) {
-  std::fprintf(stderr, "xenoscope edram: %s\n", message.c_str());
-}
 
 // A decimal integer in [1, max]; anything else (sign, blanks, hex, overflow) is rejected.
 std::optional<uint32_t> ParseSize(std::string_view text, uint32_t max) {
@@ -56,31 +52,31 @@ std::optional<RenderTargetSet> ParseSet(const EdramOptions& options) {
   RenderTargetSet set;
   const std::optional<uint32_t> width = ParseSize(options.width, kEdramMaxSurfaceWidthPx);
   if (!width) {
-    PrintError("--width must be an integer in 1.." + std::to_string(kEdramMaxSurfaceWidthPx) + ", got '" +
-               options.width + "'");
+    PrintError(kCommand, "--width must be an integer in 1.." + std::to_string(kEdramMaxSurfaceWidthPx) +
+                             ", got '" + options.width + "'");
     return std::nullopt;
   }
   const std::optional<uint32_t> height = ParseSize(options.height, kEdramMaxSurfaceHeightPx);
   if (!height) {
-    PrintError("--height must be an integer in 1.." + std::to_string(kEdramMaxSurfaceHeightPx) + ", got '" +
-               options.height + "'");
+    PrintError(kCommand, "--height must be an integer in 1.." + std::to_string(kEdramMaxSurfaceHeightPx) +
+                             ", got '" + options.height + "'");
     return std::nullopt;
   }
   const std::optional<uint32_t> sample_count = ParseSize(options.msaa, 4);
   const std::optional<MsaaSamples> msaa = sample_count ? MsaaFromSampleCount(*sample_count) : std::nullopt;
   if (!msaa) {
-    PrintError("--msaa must be 1, 2 or 4, got '" + options.msaa + "'");
+    PrintError(kCommand, "--msaa must be 1, 2 or 4, got '" + options.msaa + "'");
     return std::nullopt;
   }
   if (options.colors.size() > kEdramMaxColorTargets) {
-    PrintError("--color lists " + std::to_string(options.colors.size()) + " formats; at most " +
-               std::to_string(kEdramMaxColorTargets) + " colour render targets");
+    PrintError(kCommand, "--color lists " + std::to_string(options.colors.size()) + " formats; at most " +
+                             std::to_string(kEdramMaxColorTargets) + " colour render targets");
     return std::nullopt;
   }
   for (const std::string& name : options.colors) {
     const std::optional<ColorFormat> format = ParseColorFormat(name);
     if (!format) {
-      PrintError("unknown colour format '" + name + "' (accepted: " + ColorFormatNameList() + ")");
+      PrintError(kCommand, "unknown colour format '" + name + "' (accepted: " + ColorFormatNameList() + ")");
       return std::nullopt;
     }
     set.color_formats[set.color_count++] = *format;
@@ -88,8 +84,8 @@ std::optional<RenderTargetSet> ParseSet(const EdramOptions& options) {
   if (!options.depth.empty()) {
     set.depth_format = ParseDepthFormat(options.depth);
     if (!set.depth_format) {
-      PrintError("unknown depth format '" + options.depth + "' (accepted: " + AcceptedDepthFormatNames() +
-                 ")");
+      PrintError(kCommand, "unknown depth format '" + options.depth +
+                               "' (accepted: " + AcceptedDepthFormatNames() + ")");
       return std::nullopt;
     }
   }
@@ -97,7 +93,7 @@ std::optional<RenderTargetSet> ParseSet(const EdramOptions& options) {
   set.height_px = *height;
   set.msaa = *msaa;
   if (ValidateRenderTargetSet(set) != RenderTargetSetError::kNone) {
-    PrintError("invalid render-target set");  // unreachable after the checks above
+    PrintError(kCommand, "invalid render-target set");  // unreachable after the checks above
     return std::nullopt;
   }
   return set;

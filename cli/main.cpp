@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
@@ -28,13 +29,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "xenoscope: %s\n", e.what());
-    return 2;
+    xs::cli::PrintError("", e.what());
+    return xs::cli::kExitBadInput;
   }
   std::fflush(stdout);
   if (std::ferror(stdout)) {
-    std::fprintf(stderr, "xenoscope: could not write to standard output\n");
-    return 1;
+    xs::cli::PrintError("", "could not write to standard output");
+    return xs::cli::kExitRuntimeFailure;
   }
   return exit_code;
 }

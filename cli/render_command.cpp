@@ -33,9 +33,9 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/scene_source.h"
 #include "core/atomic_file.h"
@@ -54,8 +54,7 @@
 namespace xs::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitWriteFailed = 1;
+constexpr const char* kCommand = "render";  // as in "xenoscope render: ..."
 
 struct RenderOptions {
   std::string scene;
@@ -71,16 +70,12 @@ struct RenderOptions {
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   bool frame_only_given = false;  // --display or --prt-strata given on the command line
   uint32_t msaa = 1;
-  int threads = -1;  // -1: hardware concurrency
+  int threads = kDefaultThreads;  // the hardware concurrency
   std::string out;
   std::string raw;
   bool reference = false;
   std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | refuse
 };
-
-void PrintError(const std::string& message) {
-  std::fprintf(stderr, "xenoscope render: %s\n", message.c_str());
-}
 
 std::string LowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -117,7 +112,7 @@ class OutputWriter {
     if (!status) {
       progress_.Done();
       for (const std::string& p : written_) std::remove(p.c_str());
-      PrintError(status.error().message);
+      PrintError(kCommand, status.error().message);
       return false;
     }
     written_.push_back(path);
@@ -132,29 +127,31 @@ class OutputWriter {
 int RunUnlitRender(const RenderOptions& options) {
   const std::optional<ColorFormat> format = ParseColorFormat(options.format);
   if (!format) {
-    PrintError("unknown colour format '" + options.format + "' (accepted: " + ColorFormatNameList() + ")");
+    PrintError(kCommand,
+               "unknown colour format '" + options.format + "' (accepted: " + ColorFormatNameList() + ")");
     return kExitBadInput;
   }
   const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
   if (!msaa) {
-    PrintError("--msaa must be 1, 2 or 4");
+    PrintError(kCommand, "--msaa must be 1, 2 or 4");
     return kExitBadInput;
   }
   if (!options.out.empty()) {
     const std::string ext = LowerExtension(options.out);
     if (ext != ".png" && ext != ".exr") {
-      PrintError("--out '" + options.out + "': unknown image type '" + ext + "' (accepted: .png, .exr)");
+      PrintError(kCommand,
+                 "--out '" + options.out + "': unknown image type '" + ext + "' (accepted: .png, .exr)");
       return kExitBadInput;
     }
   }
   if (!options.out.empty() && options.out == options.raw) {
-    PrintError("--out and --raw name the same file '" + options.out + "'");
+    PrintError(kCommand, "--out and --raw name the same file '" + options.out + "'");
     return kExitBadInput;
   }
   for (const std::string* path : {&options.out, &options.raw}) {
     if (path->empty()) continue;
     if (const std::optional<std::string> missing = MissingFolder(*path)) {
-      PrintError(*missing);
+      PrintError(kCommand, *missing);
       return kExitBadInput;
     }
   }
@@ -165,12 +162,12 @@ int RunUnlitRender(const RenderOptions& options) {
   Expected<Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
     progress.Done();
-    PrintError(scene.error().message);
+    PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
   const double load_s = Seconds(start);
   progress.Done();
-  for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
+  for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);
 
   const auto render_start = std::chrono::steady_clock::now();
   progress.Stage("drawing");
@@ -178,16 +175,14 @@ int RunUnlitRender(const RenderOptions& options) {
   Expected<UnlitDraws> draws = BuildUnlitDraws(*scene, scene->camera, aspect);
   if (!draws) {
     progress.Done();
-    PrintError(options.scene + ": " + draws.error().message);
+    PrintError(kCommand, options.scene + ": " + draws.error().message);
     return kExitBadInput;
   }
   raster::RendererOptions renderer_options;
-  renderer_options.threads = options.threads >= 0
-                                 ? options.threads
-                                 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  renderer_options.threads = ResolveThreads(options.threads);
   renderer_options.reference = options.reference;
   if (!options.float_blend.empty() && options.float_blend != "host" && options.float_blend != "refuse") {
-    PrintError("--float-blend '" + options.float_blend + "': with --format, refuse or host");
+    PrintError(kCommand, "--float-blend '" + options.float_blend + "': with --format, refuse or host");
     return kExitBadInput;
   }
   renderer_options.float_blend =
@@ -198,7 +193,7 @@ int RunUnlitRender(const RenderOptions& options) {
       RenderUnlit(renderer, targets, *scene, *draws, {0.0f, 0.0f, 0.0f, 1.0f});
   progress.Done();
   if (!frame) {
-    PrintError(options.scene + ": " + frame.error().message);
+    PrintError(kCommand, options.scene + ": " + frame.error().message);
     return kExitBadInput;
   }
   const double render_s = Seconds(render_start);
@@ -209,14 +204,14 @@ int RunUnlitRender(const RenderOptions& options) {
   if (!writer.Write(options.raw, [&] {
         return WriteFileAtomically(options.raw, raster::SurfaceBytesLittleEndian(color));
       }))
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   if (!writer.Write(options.out, [&] {
         const ImageRgba32f decoded = raster::DecodeSamplesAveraged(color);
         return LowerExtension(options.out) == ".exr"
                    ? WriteImageExr(options.out, decoded, ExrPixelType::kFloat)
                    : WriteImagePng8(options.out, raster::ToUnorm8Display(decoded));
       }))
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   progress.Done();
 
   const raster::FrameStats& stats = frame->stats;
@@ -236,38 +231,38 @@ int RunUnlitRender(const RenderOptions& options) {
 int RunFrameRender(const RenderOptions& options) {
   const std::optional<HdrScheme> scheme = ParseHdrScheme(options.scheme.empty() ? "7e3" : options.scheme);
   if (!scheme) {
-    PrintError("unknown HDR scheme '" + options.scheme +
-               "' (accepted: fp32, 16f, 7e3, 10bit, 8bit, 16bit, dual8+8 (= dual), dual8+10)");
+    PrintError(kCommand, "unknown HDR scheme '" + options.scheme +
+                             "' (accepted: fp32, 16f, 7e3, 10bit, 8bit, 16bit, dual8+8 (= dual), dual8+10)");
     return kExitBadInput;
   }
   const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
   if (!msaa) {
-    PrintError("--msaa must be 1, 2 or 4");
+    PrintError(kCommand, "--msaa must be 1, 2 or 4");
     return kExitBadInput;
   }
   std::optional<float> exposure_stops;
   if (options.exposure != "auto") {
     const Expected<float> value = ParseFloatInput(options.exposure);
     if (!value || !std::isfinite(*value) || *value < -64.0f || *value > 64.0f) {
-      PrintError("--exposure '" + options.exposure + "': a number of stops in [-64, 64], or auto");
+      PrintError(kCommand, "--exposure '" + options.exposure + "': a number of stops in [-64, 64], or auto");
       return kExitBadInput;
     }
     exposure_stops = *value;
   }
   if (!options.float_blend.empty() && options.float_blend != "emulate" && options.float_blend != "refuse") {
-    PrintError("--float-blend '" + options.float_blend + "': with --scheme, emulate or refuse");
+    PrintError(kCommand, "--float-blend '" + options.float_blend + "': with --scheme, emulate or refuse");
     return kExitBadInput;
   }
   if (options.reference) {
-    PrintError("--reference applies to the unlit form (--format) only");
+    PrintError(kCommand, "--reference applies to the unlit form (--format) only");
     return kExitBadInput;
   }
   if (!options.out.empty() && LowerExtension(options.out) != ".png") {
-    PrintError("--out '" + options.out + "': the display image is a .png (use --hdr-out for .exr)");
+    PrintError(kCommand, "--out '" + options.out + "': the display image is a .png (use --hdr-out for .exr)");
     return kExitBadInput;
   }
   if (!options.hdr_out.empty() && LowerExtension(options.hdr_out) != ".exr") {
-    PrintError("--hdr-out '" + options.hdr_out + "': must be an .exr");
+    PrintError(kCommand, "--hdr-out '" + options.hdr_out + "': must be an .exr");
     return kExitBadInput;
   }
   const std::vector<const std::string*> outputs = {&options.out, &options.hdr_out, &options.raw};
@@ -275,11 +270,11 @@ int RunFrameRender(const RenderOptions& options) {
     if (outputs[i]->empty()) continue;
     for (size_t j = i + 1; j < outputs.size(); ++j)
       if (*outputs[i] == *outputs[j]) {
-        PrintError("two outputs name the same file '" + *outputs[i] + "'");
+        PrintError(kCommand, "two outputs name the same file '" + *outputs[i] + "'");
         return kExitBadInput;
       }
     if (const std::optional<std::string> missing = MissingFolder(*outputs[i])) {
-      PrintError(*missing);
+      PrintError(kCommand, *missing);
       return kExitBadInput;
     }
   }
@@ -290,13 +285,11 @@ int RunFrameRender(const RenderOptions& options) {
   Expected<Scene> scene = LoadSceneArgument(options.scene);
   progress.Done();
   if (!scene) {
-    PrintError(scene.error().message);
+    PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
-  const int threads = options.threads >= 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);
+  const int threads = ResolveThreads(options.threads);
   const bool terminal = isatty(STDERR_FILENO) == 1;
   frame::PrepareOptions prepare_options;
   prepare_options.progress = terminal;
@@ -304,10 +297,10 @@ int RunFrameRender(const RenderOptions& options) {
   Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
       frame::PrepareScene(*scene, prepare_options);
   if (!prepared) {
-    PrintError(prepared.error().message);
+    PrintError(kCommand, prepared.error().message);
     return kExitBadInput;
   }
-  for (const std::string& warning : frame::PrepareWarnings(**prepared)) PrintError("warning: " + warning);
+  for (const std::string& warning : frame::PrepareWarnings(**prepared)) PrintWarning(kCommand, warning);
   frame::FrameOptions frame_options;
   frame_options.scheme = *scheme;
   frame_options.width_px = options.width;
@@ -323,7 +316,7 @@ int RunFrameRender(const RenderOptions& options) {
   frame_options.progress = terminal;
   Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
   if (!result) {
-    PrintError(options.scene + ": " + result.error().message);
+    PrintError(kCommand, options.scene + ": " + result.error().message);
     return kExitBadInput;
   }
 
@@ -336,12 +329,12 @@ int RunFrameRender(const RenderOptions& options) {
         }
         return WriteFileAtomically(options.raw, bytes);
       }))
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   if (!writer.Write(options.hdr_out,
                     [&] { return WriteImageExr(options.hdr_out, result->radiance, ExrPixelType::kFloat); }))
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   if (!writer.Write(options.out, [&] { return WriteImagePng8(options.out, result->display); }))
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   progress.Done();
 
   const frame::FrameStats& stats = result->stats;
@@ -370,13 +363,14 @@ int RunFrameRender(const RenderOptions& options) {
 
 int RunRender(const RenderOptions& options) {
   if (!options.format.empty() && !options.scheme.empty()) {
-    PrintError("--format (unlit, one target) and --scheme (the full frame) exclude each other");
+    PrintError(kCommand, "--format (unlit, one target) and --scheme (the full frame) exclude each other");
     return kExitBadInput;
   }
   if (!options.format.empty()) {
     if (!options.hdr_out.empty() || options.stats || options.no_bloom || options.exposure != "auto" ||
         options.frame_only_given) {
       PrintError(
+          kCommand,
           "--hdr-out, --stats, --no-bloom, --exposure, --display and --prt-strata belong to the frame form "
           "(--scheme)");
       return kExitBadInput;

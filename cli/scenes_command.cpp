@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "scenes/builtin_scenes.h"
 
@@ -67,8 +68,8 @@ int RunScenes(const ScenesOptions& options) {
   for (const BuiltinSceneInfo& info : BuiltinScenes()) {
     const std::optional<Scene> scene = MakeBuiltinScene(info.name);
     if (!scene) {  // the list and the factory disagree: a programmer error, reported rather than hidden
-      std::fprintf(stderr, "xenoscope scenes: built-in scene '%s' cannot be made\n", info.name.c_str());
-      return 1;
+      PrintError("scenes", "built-in scene '" + info.name + "' cannot be made");
+      return kExitRuntimeFailure;
     }
     const SceneCounts c = Count(*scene);
     if (options.json) {

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
@@ -50,7 +51,8 @@
 namespace xs::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
+constexpr const char* kCommand = "sh";  // as in "xenoscope sh: ..."
+
 constexpr int64_t kProgressMinPixels = int64_t{1} << 20;
 constexpr std::uintmax_t kProgressMinFileBytes = std::uintmax_t{1} << 22;
 
@@ -76,14 +78,6 @@ const char* LayoutName(EnvLayout layout) {
 
 // Cell (column, row) of each face in the cross, in D3D face order +X, −X, +Y, −Y, +Z, −Z.
 constexpr std::array<std::array<int, 2>, 6> kCrossCell = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}};
-
-void PrintError(const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';  // one line, whatever the image library said
-  }
-  std::fprintf(stderr, "xenoscope sh: %s\n", line.c_str());
-}
 
 std::string SizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height) + " px";
@@ -242,19 +236,19 @@ int RunSh(const ShOptions& options) {
   Expected<ImageRgba32f> image = ReadImage(options.envmap);
   progress.Done();
   if (!image) {
-    PrintError(image.error().message);
+    PrintError(kCommand, image.error().message);
     return kExitBadInput;
   }
   const int width = image->width, height = image->height;
   std::string why;
   const std::optional<EnvLayout> layout = ChooseLayout(options.layout, width, height, why);
   if (!layout) {
-    PrintError("'" + options.envmap + "': " + why);
+    PrintError(kCommand, "'" + options.envmap + "': " + why);
     return kExitBadInput;
   }
   const int face_size = *layout == EnvLayout::kCubeCross ? width / 4 : height;
   if (const std::optional<std::string> bad = FindNonFinite(*image, *layout, face_size)) {
-    PrintError("'" + options.envmap + "': " + *bad);
+    PrintError(kCommand, "'" + options.envmap + "': " + *bad);
     return kExitBadInput;
   }
   const bool large = int64_t{width} * height >= kProgressMinPixels;
