@@ -5,7 +5,7 @@
 //                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--prt-strata N]
 //                     [--json] [--force]
 // SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file (cli/scene_source.h); default:
-// hangar. stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr:
+// hangar. stdout: the table (compare_output.h ReportTable), or with --json the summary.json text. stderr:
 // one-line errors "xenoscope compare: ...", scene warnings, and a note when an earlier result folder was
 // replaced; progress only when stderr is a terminal. Exit status: 0 on success, 2 for bad input (an option,
 // the scene, a scheme name, a destination that is not ours without --force, a frame the renderer refuses), 1
@@ -21,6 +21,7 @@
 #include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/scene_source.h"
+#include "compare/compare_output.h"
 #include "compare/compare_run.h"
 #include "core/parse_number.h"
 #include "xenos_formats/edram.h"

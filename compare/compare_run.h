@@ -1,8 +1,9 @@
 // `xenoscope compare`'s work: one scene prepared once and rendered under several HDR schemes at one exposure,
 // measured against the fp32 reference (compare/metrics.h), written as images and a report into an output
-// folder that is replaced whole or not at all. Owns: the order of the renders, the output folder's contents
-// and its replacement rules, the report (table, JSON, CSV). Does not own: the frame (frame/frame.h), the
-// metric definitions (metrics.h), argument parsing and exit codes (cli/compare_command.cpp).
+// folder that is replaced whole or not at all. Owns: the order of the renders, what the folder holds and the
+// rules for its destination. Does not own: the frame (frame/frame.h), the metric definitions (metrics.h), the
+// report's texts and file writes (compare_output.h), the temporary folder and its swap
+// (core/atomic_folder.h), argument parsing and exit codes (cli/compare_command.cpp).
 //
 // Order: fp32 first (always rendered, written and reported, listed or not: it is the reference), with the
 // automatic exposure unless one is given; every other scheme then gets the exposure fp32 used, so all frames
@@ -10,13 +11,13 @@
 // (scene-referred radiance, binary32 RGBA, alpha 1), S_error.png (metrics.h's heat map against fp32), and
 // once: summary.json, summary.csv and the marker file `.xenoscope-compare`.
 //
-// Output folder: built in a sibling temporary folder ".<name>.tmp-<pid>-<n>" (every file in it written
-// atomically), and swapped in at the end (renameat2 RENAME_EXCHANGE, else two renames), so a reader never
-// sees old and new results mixed and an error leaves the destination as it was, with no temporary behind. A
-// destination that exists must be a folder holding the marker (one we made: it is replaced, and the report
-// says so) unless `force` is set; anything else (a file, a symlink, a foreign folder) is refused before any
-// rendering. The destination's parent folder must exist. (A run killed by a signal can leave its temporary
-// folder behind; the destination is untouched.)
+// Output folder (core/atomic_folder.h): built in a sibling temporary folder ".<name>.tmp-<pid>-<n>" (every
+// file in it written atomically), and swapped in at the end (renameat2 RENAME_EXCHANGE, else two renames), so
+// a reader never sees old and new results mixed and an error leaves the destination as it was, with no
+// temporary behind. A destination that exists must be a folder holding the marker (one we made: it is
+// replaced, and the report says so) unless `force` is set; anything else (a file, a symlink, a foreign
+// folder) is refused before any rendering. The destination's parent folder must exist. (A run killed by a
+// signal can leave its temporary folder behind; the destination is untouched.)
 #pragma once
 
 #include <array>
@@ -86,15 +87,5 @@ enum class CompareFailure { kInput, kOutput };
 // disk; `failure` (if given) says which kind of error it was.
 Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& options,
                                    CompareFailure* failure = nullptr);
-
-// The report as written: summary.json (pretty-printed, ends with a newline) and summary.csv (a header row and
-// one row per scheme; comma-separated, no quoting needed: no field holds a comma).
-std::string ReportJson(const CompareReport& report);
-std::string ReportCsv(const CompareReport& report);
-
-// The table printed by the CLI: a heading line, then scheme | mean rel err | max rel err | dark levels |
-// bright levels | clipped % | blending | bytes/px | EDRAM tiles | passes | ms. Levels print as
-// "scheme/reference"; ms is the scheme's RenderFrame time.
-std::string ReportTable(const CompareReport& report);
 
 }  // namespace xs::compare

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "compare/compare_output.h"
 #include "compare/metrics.h"
 #include "core/image_io.h"
 #include "scenes/builtin_scenes.h"
