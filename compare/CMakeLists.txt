@@ -1,9 +1,6 @@
 # xs_compare: one scene under several HDR schemes -> images, error and banding metrics, the report.
 # Depends on frame (and below) and core.
 file(GLOB XS_COMPARE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT XS_COMPARE_SOURCES OR NOT TARGET xs_frame)
-  return()  # no sources yet, or no frame to build on
-endif()
 add_library(xs_compare ${XS_COMPARE_SOURCES})
 add_library(xs::compare ALIAS xs_compare)
 target_include_directories(xs_compare PUBLIC ${PROJECT_SOURCE_DIR})

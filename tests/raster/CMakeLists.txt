@@ -1,5 +1,3 @@
 file(GLOB XS_RASTER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-if(XS_RASTER_TESTS)
-  xs_add_gtest(xs_raster_tests SOURCES ${XS_RASTER_TESTS} LINK xs::raster)
-  target_include_directories(xs_raster_tests PRIVATE ${PROJECT_SOURCE_DIR})
-endif()
+xs_add_gtest(xs_raster_tests SOURCES ${XS_RASTER_TESTS} LINK xs::raster)
+target_include_directories(xs_raster_tests PRIVATE ${PROJECT_SOURCE_DIR})

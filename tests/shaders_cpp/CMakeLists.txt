@@ -1,7 +1,5 @@
 # The tests mirror shaders_cpp/'s folders (math/, pixel/, post/).
 file(GLOB XS_SHADERS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/math/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/pixel/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/post/*_test.cpp)
-if(XS_SHADERS_TESTS AND TARGET xs_shaders)
-  xs_add_gtest(xs_shaders_tests SOURCES ${XS_SHADERS_TESTS} LINK xs::shaders)
-  target_include_directories(xs_shaders_tests PRIVATE ${PROJECT_SOURCE_DIR})
-endif()
+xs_add_gtest(xs_shaders_tests SOURCES ${XS_SHADERS_TESTS} LINK xs::shaders)
+target_include_directories(xs_shaders_tests PRIVATE ${PROJECT_SOURCE_DIR})
