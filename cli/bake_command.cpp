@@ -1,6 +1,7 @@
 // `xenoscope bake tables` and `xenoscope bake sky`: offline bakes written as float EXRs. Parsing and printing
-// only; the maths is bake/area_specular_tables.h (Halo 3's area-specular C/D tables), shaders_cpp/sky_map.h
-// (Preetham / CIE clear sky, sun disk, equirect layout) and shaders_cpp/sh_projection.h (SH of the sky).
+// only; the maths is bake/area_specular_tables.h (Halo 3's area-specular C/D tables),
+// shaders_cpp/math/sky_map.h (Preetham / CIE clear sky, sun disk, equirect layout) and
+// shaders_cpp/math/sh_projection.h (SH of the sky).
 //   xenoscope bake tables [--out DIR] [--resolution talk|default|RxV] [--quadrature N]
 //     RxV: R roughness samples (image height) by V view samples (image width); talk = 16x8, default = 32x32.
 //     N: midpoints per axis of the (u, φ) quadrature (u_count = phi_count = N; default 512).
@@ -32,19 +33,17 @@
 #include <vector>
 
 #include "bake/area_specular_tables.h"
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
-#include "shaders_cpp/sh_basis.h"
-#include "shaders_cpp/sh_projection.h"
-#include "shaders_cpp/sky_map.h"
-#include "shaders_cpp/sun_disk.h"
+#include "shaders_cpp/math/sh_basis.h"
+#include "shaders_cpp/math/sh_projection.h"
+#include "shaders_cpp/math/sky_map.h"
+#include "shaders_cpp/math/sun_disk.h"
 
 namespace xs::cli {
 namespace {
-
-constexpr int kExitBadInput = 2;
-constexpr int kExitWriteFailed = 1;
 
 // Limits of the options (choices, not hardware: they keep a typo from starting an hour-long bake).
 constexpr int kMaxTableSamples = 1024;  // per axis of the tables
@@ -70,14 +69,6 @@ struct BakeSkyOptions {
   bool sun_disk = false;
   bool sh = false;
 };
-
-void PrintError(const char* command, const std::string& message) {
-  std::string line = message;
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';  // one line, whatever a library said
-  }
-  std::fprintf(stderr, "xenoscope bake %s: %s\n", command, line.c_str());
-}
 
 std::string Trim(const std::string& text) {
   const auto blank = [](unsigned char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
@@ -152,7 +143,7 @@ std::optional<bake::AreaSpecularTableResolution> ParseResolution(const std::stri
 }
 
 int RunBakeTables(const BakeTablesOptions& options) {
-  constexpr const char* kCommand = "tables";
+  constexpr const char* kCommand = "bake tables";
   std::string why;
   const std::optional<bake::AreaSpecularTableResolution> resolution =
       ParseResolution(options.resolution, why);
@@ -201,7 +192,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
       progress.Done();
       remove_partials();
       PrintError(kCommand, status.error().message);
-      return kExitWriteFailed;
+      return kExitRuntimeFailure;
     }
   }
   for (size_t p = 0; p < images.size(); ++p) {
@@ -210,7 +201,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
       progress.Done();
       remove_partials();
       PrintError(kCommand, "cannot write '" + finals[p] + "': " + error.message());
-      return kExitWriteFailed;
+      return kExitRuntimeFailure;
     }
   }
   const double write_seconds = SecondsSince(write_start);
@@ -229,7 +220,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
 // --- bake sky ------------------------------------------------------------------------------------------
 
 int RunBakeSky(const BakeSkyOptions& options) {
-  constexpr const char* kCommand = "sky";
+  constexpr const char* kCommand = "bake sky";
   const auto bad = [&](const std::string& message) {
     PrintError(kCommand, message);
     return kExitBadInput;
@@ -294,7 +285,7 @@ int RunBakeSky(const BakeSkyOptions& options) {
   if (!status) {
     progress.Done();
     PrintError(kCommand, status.error().message);
-    return kExitWriteFailed;
+    return kExitRuntimeFailure;
   }
   std::optional<shaders::ShRgb9> sh;
   if (options.sh) {

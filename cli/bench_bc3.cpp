@@ -11,6 +11,7 @@
 
 #include "bake/dxt/bc3_encoder.h"
 #include "bake/dxt/references/reference_encoders.h"
+#include "cli/cli_common.h"
 #include "core/image_io.h"
 
 namespace xs::cli {
@@ -67,8 +68,8 @@ int RunBc3BenchCase(const Bc3BenchOptions& options) {
   for (const std::string& path : options.image_paths) {
     const auto read = ReadImageRgba8(path);
     if (!read) {
-      std::fprintf(stderr, "xenoscope bench: %s\n", read.error().message.c_str());
-      return 2;
+      PrintError("bench", read.error().message);
+      return kExitBadInput;
     }
     BenchImage image{std::filesystem::path(path).filename().string(), read->width, read->height, {}};
     image.texels.resize(static_cast<std::size_t>(read->width) * read->height);

@@ -1,7 +1,7 @@
 // The `bc3_encode` case of `xenoscope bench`: the project's DXT5 encoder (bake/dxt/bc3_encoder.h) beside
 // libsquish's cluster fit and stb_dxt's high-quality mode on the same images, in the same run. Owns: the
 // inputs (a built-in light-map-like image, or files given with --bc3-image), the timing loop and the line
-// format. Not a WORKLOADS.md case (llvmpipe has no encoder). Does not own: the encoders.
+// format. Not one of the shared llvmpipe workloads (llvmpipe has no encoder). Does not own: the encoders.
 #pragma once
 
 #include <string>

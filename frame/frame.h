@@ -9,7 +9,7 @@
 //   "prepare"          PrepareScene only: PRT transfer and sun visibility per vertex (Embree), the sky's
 //                      SH probe, prefiltered environment cube, area-specular tables, material textures.
 //   "meter"            auto exposure only: the frame at 1/8 size under fp32 with exposure 0, metered
-//                      (shaders_cpp/exposure.h) to the exposure used by every later pass.
+//                      (shaders_cpp/post/exposure.h) to the exposure used by every later pass.
 //   "albedo+normal"    opaque and masked meshes into RT0 = albedo (k_8_8_8_8), RT1 = shading normal
 //                      (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).
 //   "static lighting"  the depth of the previous pass restored into EDRAM (as Halo's restore shaders do);
@@ -41,9 +41,9 @@
 #include "core/image_io.h"
 #include "raster/renderer.h"
 #include "scenes/scene.h"
-#include "shaders_cpp/bloom.h"
-#include "shaders_cpp/exposure.h"
-#include "shaders_cpp/tone_curve.h"
+#include "shaders_cpp/post/bloom.h"
+#include "shaders_cpp/post/exposure.h"
+#include "shaders_cpp/post/tone_curve.h"
 #include "xenos_formats/hardware_unknowns.h"
 #include "xenos_formats/hdr_scheme.h"
 
