@@ -34,6 +34,7 @@
 #include "bake/area_specular_tables.h"
 #include "cli/commands.h"
 #include "core/image_io.h"
+#include "core/stopwatch.h"
 #include "core/terminal_progress.h"
 #include "shaders_cpp/sh_basis.h"
 #include "shaders_cpp/sh_projection.h"
@@ -120,10 +121,6 @@ std::string FormatG(double value) {
   std::array<char, 64> text{};
   std::snprintf(text.data(), text.size(), "%g", value);
   return text.data();
-}
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::string FileBytesText(const std::string& path) {

@@ -41,6 +41,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/parse_number.h"
+#include "core/stopwatch.h"
 #include "core/terminal_progress.h"
 #include "frame/frame.h"
 #include "raster/renderer.h"
@@ -97,10 +98,6 @@ std::optional<std::string> MissingFolder(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(folder, ec)) return std::nullopt;
   return "cannot write '" + path + "': no folder '" + folder.string() + "'";
-}
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
 // Writes the outputs one by one; when one fails, the ones already written are removed again, so a failed
@@ -168,7 +165,7 @@ int RunUnlitRender(const RenderOptions& options) {
     PrintError(scene.error().message);
     return kExitBadInput;
   }
-  const double load_s = Seconds(start);
+  const double load_s = SecondsSince(start);
   progress.Done();
   for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
 
@@ -201,7 +198,7 @@ int RunUnlitRender(const RenderOptions& options) {
     PrintError(options.scene + ": " + frame.error().message);
     return kExitBadInput;
   }
-  const double render_s = Seconds(render_start);
+  const double render_s = SecondsSince(render_start);
   const raster::SurfaceImage& color = frame->colors.at(0);
 
   // Outputs: raw first, then the image; if the second fails the first is removed again.
@@ -356,7 +353,7 @@ int RunFrameRender(const RenderOptions& options) {
       stats.bytes_per_pixel, stats.edram_tiles, stats.predicated_passes,
       stats.predicated_passes == 1 ? "" : "es", frame::BlendOutcomeName(stats.blending),
       static_cast<unsigned long long>(stats.blended_draws), threads, frame::PrepareSeconds(**prepared),
-      stats.total_seconds, Seconds(start));
+      stats.total_seconds, SecondsSince(start));
   if (options.stats) {
     std::printf("  %-28s %10s %8s %10s %7s %7s\n", "pass", "ms", "draws", "triangles", "tiles", "bands");
     std::printf("  %-28s %10.2f\n", "prepare", frame::PrepareSeconds(**prepared) * 1e3);

@@ -19,16 +19,13 @@
 
 #include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/stopwatch.h"
 #include "core/terminal_progress.h"
 
 namespace xs::compare {
 namespace {
 
 namespace fs = std::filesystem;
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string FileStem(const std::string& name) {
   std::string stem = name;

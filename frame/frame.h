@@ -5,24 +5,34 @@
 // rasterizer (raster/), the formats and the split/reconstruct rules (xenos_formats/hdr_scheme.h), baking
 // (bake/).
 //
-// Passes (each a list of raster draws; names as printed by --stats):
-//   "prepare"          PrepareScene only: PRT transfer and sun visibility per vertex (Embree), the sky's
-//                      SH probe, prefiltered environment cube, area-specular tables, material textures.
-//   "meter"            auto exposure only: the frame at 1/8 size under fp32 with exposure 0, metered
-//                      (shaders_cpp/exposure.h) to the exposure used by every later pass.
-//   "albedo+normal"    opaque and masked meshes into RT0 = albedo (k_8_8_8_8), RT1 = shading normal
-//                      (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).
-//   "static lighting"  the depth of the previous pass restored into EDRAM (as Halo's restore shaders do);
-//                      the same meshes again with depth EQUAL, no write: SH diffuse x PRT ratio, area
-//                      specular, prefiltered environment, the sun, self-illumination, reading albedo and
-//                      normal from the albedo+normal surfaces; then the sky where depth is still clear.
-//   "dynamic lights"   per punctual light, the lit meshes once more (depth EQUAL), added with ONE/ONE
-//                      (colour only); lights with a range cull meshes and scissor to their range sphere.
-//   "transparents"     alpha-blended meshes back to front, fully shaded, SrcAlpha/InvSrcAlpha, no depth
-//                      write.
-//   "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
-//   "postprocess"      bloom (4x4 downsample, curve, blur chain, composite), colour matrix, contrast, tone
-//                      curve, display transfer (PWL gamma or sRGB) to RGBA8.
+// Passes (each a list of raster draws; names exactly as printed by --stats, in this order; one file each,
+// frame.cpp runs them):
+//   "prepare"          PrepareScene only (prepare.cpp): PRT transfer and sun visibility per vertex (Embree),
+//                      the sky's SH probe, prefiltered environment cube, area-specular tables, materials.
+//   "meter"            auto exposure only (meter_pass.cpp): the frame at 1/8 size under fp32 with exposure 0,
+//                      metered (shaders_cpp/exposure.h) to the exposure used by every later pass.
+//   "albedo+normal"    (albedo_normal_pass.cpp) opaque and masked meshes into RT0 = albedo (k_8_8_8_8),
+//                      RT1 = shading normal (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).
+//   (depth restore)    (depth_restore_pass.cpp) the depth of the previous pass restored into the lighting
+//                      target set's EDRAM (as Halo's restore shaders do); no line of its own: it runs with
+//                      the lighting target set's tiles.
+//   "static lighting"  (static_lighting_pass.cpp) the same meshes again with depth EQUAL, no write: SH
+//   diffuse
+//                      x PRT ratio, area specular, prefiltered environment, the sun, self-illumination,
+//                      reading albedo and normal from the albedo+normal surfaces.
+//   "sky"              (sky_pass.cpp) the sky (or the uniform background) where depth is still clear.
+//   "dynamic lights"   (dynamic_lights_pass.cpp) per punctual light, the lit meshes once more (depth EQUAL),
+//                      added with ONE/ONE (colour only); lights with a range cull meshes and scissor to their
+//                      range sphere.
+//   "transparents"     (transparents_pass.cpp) alpha-blended meshes back to front, fully shaded,
+//                      SrcAlpha/InvSrcAlpha, no depth write.
+//   "lighting tiles"   the tiles of the lighting target set executed (restore, static lighting, sky, dynamic
+//                      lights, transparents): the four lines above time only their draws' recording (vertex
+//                      stage, setup, binning).
+//   "resolve"          (resolve_pass.cpp) the targets decoded (samples averaged) and reconstructed to exposed
+//                      radiance.
+//   "postprocess"      (postprocess_pass.cpp) bloom (4x4 downsample, curve, blur chain, composite), colour
+//                      matrix, contrast, tone curve, display transfer (PWL gamma or sRGB) to RGBA8.
 // Every lit pixel shader writes exposed radiance c = exposure x L (halo3_math §1.6) through the scheme's
 // split (hdr_scheme.h SplitRadiance): `dual` writes both targets in the same draws (MRT). `fp32` is the host
 // reference: its RGBA binary32 value is stored as two k_32_32_FLOAT targets (RG, BA) blended in binary32.

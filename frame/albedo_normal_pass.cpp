@@ -1,0 +1,52 @@
+// "albedo+normal": the talk's first pass. Opaque and masked meshes into RT0 = albedo (k_8_8_8_8) and
+// RT1 = shading normal (k_2_10_10_10, n/2 + 1/2) with D24S8 depth (LESS, write; MASK: alpha test).
+#include "core/stopwatch.h"
+#include "frame/passes.h"
+#include "raster/surface_image.h"
+#include "shaders_cpp/gbuffer.h"
+
+namespace xs::frame {
+
+Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context, const raster::RendererOptions& options,
+                                          std::vector<PassStats>& passes) {
+  const SteadyClock::time_point start = SteadyClock::now();
+  const Scene& scene = context.scene();
+  raster::Renderer renderer(options);
+  raster::TargetSetup setup;
+  setup.width_px = context.options.width_px;
+  setup.height_px = context.options.height_px;
+  setup.msaa = context.options.msaa;
+  setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_2_10_10_10, 0}};
+  setup.depth = DepthFormat::kD24S8;
+  if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
+  renderer.ClearColor(0, {0u, 0u});
+  renderer.ClearColor(1, {0u, 0u});
+  renderer.ClearDepthStencil(kDepthClearBits);
+  DrawStore store;
+  uint64_t draws = 0;
+  for (size_t m : OpaqueMeshes(scene)) {
+    const SceneMaterial& material = scene.materials[static_cast<size_t>(scene.meshes[m].material)];
+    const MeshPrepared& prepared = context.prepared.meshes[m];
+    auto shader = std::make_unique<shaders::AlbedoNormalShader>();
+    shader->params = prepared.material.params;
+    shader->alpha = prepared.material.alpha;
+    shader->two_sided = prepared.material.double_sided;
+    raster::PipelineState state = MaterialState(material);
+    state.depth_stencil = DepthState(raster::CompareFunc::kLess, true);
+    if (material.alpha_mode == AlphaMode::kMask)
+      state.alpha_test = {true, raster::CompareFunc::kGreaterEqual, material.alpha_cutoff};
+    if (Expected<bool> ok =
+            DrawMesh(renderer, context, m, VisibilityVarying::kSun, store.Add(std::move(shader)), state);
+        !ok)
+      return MakeError(ok.error().message);
+    ++draws;
+  }
+  AlbedoNormal out;
+  out.output = renderer.EndFrame();
+  passes.push_back(MakePass("albedo+normal", SecondsSince(start), draws, &out.output));
+  out.images.albedo = raster::DecodeSamplesAveraged(out.output.colors[0]);
+  out.images.normal = raster::DecodeSamplesAveraged(out.output.colors[1]);
+  return out;
+}
+
+}  // namespace xs::frame

@@ -1,0 +1,221 @@
+// PrepareScene: the per-scene bakes every frame of a scene shares (frame.h "prepare"): the sky's SH probe and
+// dominant direction, the prefiltered and SH-divided environment cube, the area-specular tables, the lights,
+// the mapped materials and bounds, per-vertex sun visibility and PRT (Embree). Deterministic per vertex and
+// texel, so the thread count of the arena does not change a bit.
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/task_arena.h>
+
+#include "bake/area_specular_tables.h"
+#include "bake/envmap_prefilter.h"
+#include "bake/prt_bake.h"
+#include "bake/sun_visibility.h"
+#include "core/stopwatch.h"
+#include "core/terminal_progress.h"
+#include "frame/frame.h"
+#include "frame/prepared_scene.h"
+#include "scenes/material_mapping.h"
+#include "shaders_cpp/prt.h"
+#include "shaders_cpp/sh_dominant_light.h"
+#include "shaders_cpp/sh_projection.h"
+#include "shaders_cpp/sky_map.h"
+
+namespace xs::frame {
+
+namespace {
+
+// Area-specular quadrature for the frame's tables: 128 x 128 midpoints (the bake default is 512; 128 keeps
+// PrepareScene near 0.2 s and moves table texels by ~1e-3 relative, far below the table's own
+// interpolation error, bake/area_specular_tables.h).
+constexpr bake::AreaSpecularQuadrature kFrameAreaQuadrature{128, 128};
+
+shaders::PunctualLight ToPunctual(const SceneLight& light) {
+  shaders::PunctualLight p;
+  p.kind = light.type == LightType::kDirectional ? shaders::PunctualLightKind::kDirectional
+           : light.type == LightType::kSpot      ? shaders::PunctualLightKind::kSpot
+                                                 : shaders::PunctualLightKind::kPoint;
+  p.color = light.color;
+  p.intensity = light.intensity;
+  p.position = light.position;
+  p.direction = light.direction;
+  p.range_m = light.range_m;
+  p.inner_cone_rad = light.inner_cone_rad;
+  p.outer_cone_rad = light.outer_cone_rad;
+  return p;
+}
+
+Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
+                                                                   const PrepareOptions& options);
+
+}  // namespace
+
+double PrepareSeconds(const PreparedScene& prepared) { return prepared.seconds; }
+const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared) { return prepared.warnings; }
+
+Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
+                                                            const PrepareOptions& options) {
+  if (options.threads < 0) return PrepareSceneOnArena(scene, options);
+  // Every bake runs its TBB loops inside this arena, so `threads` bounds them (the results do not depend on
+  // it: every bake is deterministic per vertex and texel).
+  tbb::task_arena arena(std::max(1, options.threads));
+  Expected<std::shared_ptr<const PreparedScene>> result = MakeError("not run");
+  arena.execute([&] { result = PrepareSceneOnArena(scene, options); });
+  return result;
+}
+
+namespace {
+Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
+                                                                   const PrepareOptions& options) {
+  const SteadyClock::time_point start = SteadyClock::now();
+  TerminalProgress progress("xenoscope prepare");
+  if (!options.progress) progress.Done();
+  auto stage = [&](const std::string& text) {
+    if (options.progress) progress.Stage(text);
+  };
+  auto prepared = std::make_shared<PreparedScene>();
+  prepared->scene = scene;
+  const SceneEnvironment& env = scene.environment;
+  const double sun_length = glm::length(env.sun_direction);
+  if (!(sun_length > 0.0) || !std::isfinite(sun_length))
+    return MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
+  prepared->sun_direction = env.sun_direction / sun_length;
+  if (env.kind == EnvironmentKind::kPreetham && (env.turbidity < 1.0 || env.turbidity > 30.0))
+    return MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
+
+  // The sky and its SH probe. kUniform is rendered as a constant cube (ground included).
+  stage("sky probe");
+  prepared->sky.sun_direction = prepared->sun_direction;
+  prepared->sky.turbidity = env.turbidity;
+  prepared->sky.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
+  prepared->sky.ground_rgb_kcd_m2 = glm::dvec3(env.ground_radiance) / shaders::kSceneRadiancePerKcdM2;
+  if (env.sun_disk) prepared->sun_disk = shaders::SunDisk{};
+  auto render_cube = [&](uint32_t face_px) {
+    shaders::SkyCubeRgb32f cube;
+    if (env.kind == EnvironmentKind::kUniform) {
+      cube.face_size_px = face_px;
+      cube.rgb.resize(static_cast<size_t>(6) * face_px * face_px * 3);
+      for (size_t i = 0; i < cube.rgb.size(); ++i)
+        cube.rgb[i] = env.uniform_radiance[static_cast<int>(i % 3)] * env.radiance_scale;
+      return cube;
+    }
+    cube = shaders::RenderSkyCube(prepared->sky, face_px);
+    if (prepared->sun_disk && !env.sun_light)
+      shaders::AddSunDiskCube(cube, prepared->sun_direction, *prepared->sun_disk,
+                              prepared->sky.scene_radiance_per_kcd_m2);
+    return cube;
+  };
+  shaders::ShRgb9 sh{};
+  {
+    const shaders::SkyCubeRgb32f probe = render_cube(std::max(1u, options.sky_sh_face_px));
+    sh = shaders::ProjectCubeToSh(static_cast<int>(probe.face_size_px), probe.rgb);
+    for (size_t i = 0; i < 9; ++i) prepared->sh[i] = glm::vec3(sh[i]);
+    prepared->dominant_light = glm::vec3(shaders::DominantLightDirection(sh));
+  }
+  stage("environment map");
+  {
+    const shaders::SkyCubeRgb32f source = render_cube(std::max(4u, options.envmap_face_px));
+    // Prefiltered, then divided by its own low-frequency (SH) version (cubemap_divide): the material
+    // multiplies the cube by the SH area-specular level, so the cube must carry the shape only (§4.4).
+    const bake::EnvmapMipChain chain =
+        bake::DivideEnvmapBySh(bake::PrefilterEnvmap(source, bake::EnvmapPrefilterMethod::kHaloBinomial), sh);
+    prepared->environment = bake::EnvmapChainToTextureF32(chain);
+  }
+  stage("area-specular tables");
+  prepared->tables = bake::BakeAreaSpecularTables(
+      options.talk_area_tables ? bake::kAreaSpecularTalkResolution : bake::kAreaSpecularDefaultResolution,
+      kFrameAreaQuadrature);
+
+  // Lights.
+  if (env.kind == EnvironmentKind::kPreetham && env.sun_light && prepared->sun_direction.y > 0.0) {
+    const shaders::SunDisk disk = prepared->sun_disk.value_or(shaders::SunDisk{});
+    shaders::PunctualLight sun;
+    sun.kind = shaders::PunctualLightKind::kDirectional;
+    sun.direction = glm::vec3(-prepared->sun_direction);
+    sun.color = glm::vec3(disk.rgb_tint);
+    sun.intensity = static_cast<float>(disk.luminance_kcd_m2 * prepared->sky.scene_radiance_per_kcd_m2 *
+                                       shaders::SunDiskSolidAngleSr(disk.angular_radius_rad));
+    prepared->static_lights.push_back(sun);
+  }
+  for (const SceneLight& light : scene.lights) prepared->dynamic_lights.push_back(ToPunctual(light));
+
+  // Per-mesh data: materials, PRT (shadowed by every non-blended mesh), sun visibility.
+  stage("materials");
+  prepared->meshes.resize(scene.meshes.size());
+  std::vector<MappedMaterial> materials = MapSceneMaterials(scene);
+  for (const MappedMaterial& material : materials)
+    for (const std::string& warning : material.warnings) prepared->warnings.push_back(warning);
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    const MeshInstance& mesh = scene.meshes[m];
+    if (mesh.material < 0 || static_cast<size_t>(mesh.material) >= materials.size())
+      return MakeError("scene '" + scene.source + "': mesh '" + mesh.name + "' has no valid material");
+    prepared->meshes[m].material = materials[static_cast<size_t>(mesh.material)];
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& p : mesh.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    prepared->meshes[m].bounds_center = mesh.positions.empty() ? glm::vec3(0.0f) : (lo + hi) * 0.5f;
+    prepared->meshes[m].bounds_radius = mesh.positions.empty() ? 0.0f : glm::length(hi - lo) * 0.5f;
+  }
+  std::vector<bake::PrtMeshView> views;
+  std::vector<size_t> occluder_of;  // scene mesh -> index in views, or SIZE_MAX
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    const bool blended =
+        scene.materials[static_cast<size_t>(scene.meshes[m].material)].alpha_mode == AlphaMode::kBlend;
+    occluder_of.push_back(blended ? SIZE_MAX : views.size());
+    if (!blended) views.push_back(bake::MakePrtMeshView(scene.meshes[m]));
+  }
+  if (!prepared->static_lights.empty() && options.sun_strata > 0) {
+    // One Embree scene for every mesh; blended meshes (glass) receive but cast no shadow.
+    stage("sun visibility");
+    std::vector<uint8_t> casts_shadow;
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+      casts_shadow.push_back(occluder_of[m] != SIZE_MAX ? 1 : 0);
+    bake::SunVisibilityOptions sun_options;
+    sun_options.strata = options.sun_strata;
+    Expected<std::vector<std::vector<float>>> sun =
+        bake::BakeSceneSunVisibility(scene, prepared->sun_direction, sun_options, casts_shadow);
+    if (!sun) return MakeError("scene '" + scene.source + "': " + sun.error().message);
+    for (size_t m = 0; m < scene.meshes.size(); ++m)
+      prepared->meshes[m].sun_visibility = std::move((*sun)[m]);
+  }
+  const std::array<float, 9> mono = shaders::PrtMonochromeLighting(prepared->sh);
+  shaders::ShCoefficients9T<float> mono_lighting{};
+  for (size_t i = 0; i < 9; ++i) mono_lighting[i] = mono[i];
+  for (size_t m = 0; m < scene.meshes.size(); ++m) {
+    stage("PRT " + std::to_string(m + 1) + "/" + std::to_string(scene.meshes.size()));
+    const MeshInstance& mesh = scene.meshes[m];
+    MeshPrepared& out = prepared->meshes[m];
+    const size_t n = mesh.positions.size();
+    out.prt_ratio.assign(n, 1.0f);
+    out.specular_occlusion.assign(n, 1.0f);
+    if (out.sun_visibility.size() != n) out.sun_visibility.assign(n, 1.0f);
+    if (n == 0 || options.prt_strata == 0) continue;
+    std::vector<bake::PrtMeshView> occluders;
+    for (size_t k = 0; k < views.size(); ++k)
+      if (occluder_of[m] != k) occluders.push_back(views[k]);
+    bake::PrtBakeOptions prt_options;
+    prt_options.strata = options.prt_strata;
+    const bake::PrtMeshView receiver = bake::MakePrtMeshView(mesh);
+    Expected<bake::PrtBakeResult> prt = bake::BakePrtTransfer(receiver, occluders, prt_options);
+    if (!prt) return MakeError("scene '" + scene.source + "': " + prt.error().message);
+    for (size_t v = 0; v < n; ++v) {
+      shaders::PrtQuadraticf t{};
+      for (size_t i = 0; i < 9; ++i) t.t[i] = static_cast<float>(prt->transfer[v].t[i]);
+      const glm::vec3 normal = mesh.normals.empty() ? glm::vec3(0.0f, 1.0f, 0.0f) : mesh.normals[v];
+      if (!(glm::dot(normal, normal) > 0.0f)) continue;
+      const shaders::PrtVertexOutputf o =
+          shaders::PrtVertex(t, mono_lighting, glm::normalize(normal), prepared->dominant_light);
+      out.prt_ratio[v] = std::isfinite(o.ratio) ? std::clamp(o.ratio, 0.0f, 1.0f) : 1.0f;
+      out.specular_occlusion[v] =
+          std::isfinite(o.specular_occlusion) ? std::clamp(o.specular_occlusion, 0.0f, 1.0f) : 1.0f;
+    }
+  }
+  progress.Done();
+  prepared->seconds = SecondsSince(start);
+  return std::shared_ptr<const PreparedScene>(std::move(prepared));
+}
+}  // namespace
+
+}  // namespace xs::frame
