@@ -2,7 +2,7 @@
 // fp32, written into an output folder (compare/compare_run.h has the files, the metrics and the folder
 // rules). Parsing and printing only.
 //   xenoscope compare [SCENE] [--out DIR] [--schemes a,b,...] [--width W] [--height H] [--msaa 1|2|4]
-//                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--prt-strata N]
+//                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|skip] [--prt-strata N]
 //                     [--json] [--force]
 // SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file (cli/scene_source.h); default:
 // hangar. stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr:
@@ -124,7 +124,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
                                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.exposure_stops = *exposure;
   run.float_blend =
-      options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
+      options.float_blend == "skip" ? frame::FloatBlend::kSkipBlendedDraws : frame::FloatBlend::kEmulate;
   run.output_folder = options.out;
   run.force = options.force;
   run.prepare.prt_strata = options.prt_strata;
@@ -175,10 +175,10 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", options->threads,
                   "worker threads (0 = synchronous; default: the hardware concurrency)")
       ->check(CLI::Range(0, 256));
-  cmd->add_option(
-         "--float-blend", options->float_blend,
-         "blended draws into targets that cannot blend (16f): emulate (resolve + read back) or refuse")
-      ->check(CLI::IsMember({"emulate", "refuse"}))
+  cmd->add_option("--float-blend", options->float_blend,
+                  "blended draws into targets that cannot blend (16f): emulate (resolve + read back) or skip "
+                  "(drop them)")
+      ->check(CLI::IsMember({"emulate", "skip"}))
       ->capture_default_str();
   cmd->add_option("--prt-strata", options->prt_strata,
                   "PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")

@@ -4,7 +4,7 @@
 // format-level form of the rasterizer issue. Parsing and printing only.
 //   xenoscope render SCENE [--scheme S] [--exposure STOPS|auto] [--width 1152] [--height 640] [--msaa 1|2|4]
 //                    [--threads N] [--out FILE.png] [--hdr-out FILE.exr] [--raw FILE] [--stats]
-//                    [--float-blend emulate|refuse] [--display pwl|srgb] [--no-bloom]
+//                    [--float-blend emulate|skip] [--display pwl|srgb] [--no-bloom]
 //   xenoscope render SCENE --format FMT [--width ...] [--msaa ...] [--threads N] [--out FILE.png|.exr]
 //                    [--raw FILE] [--reference] [--float-blend refuse|host]
 // Frame form: --out is the tone-mapped display PNG, --hdr-out the reconstructed scene-referred radiance
@@ -76,7 +76,7 @@ struct RenderOptions {
   std::string out;
   std::string raw;
   bool reference = false;
-  std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | refuse
+  std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | skip
 };
 
 void PrintError(const std::string& message) {
@@ -251,8 +251,8 @@ int RunFrameRender(const RenderOptions& options) {
     }
     exposure_stops = *value;
   }
-  if (!options.float_blend.empty() && options.float_blend != "emulate" && options.float_blend != "refuse") {
-    PrintError("--float-blend '" + options.float_blend + "': with --scheme, emulate or refuse");
+  if (!options.float_blend.empty() && options.float_blend != "emulate" && options.float_blend != "skip") {
+    PrintError("--float-blend '" + options.float_blend + "': with --scheme, emulate or skip");
     return kExitBadInput;
   }
   if (options.reference) {
@@ -316,7 +316,7 @@ int RunFrameRender(const RenderOptions& options) {
   frame_options.display =
       options.display == "srgb" ? shaders::DisplayTransfer::kSrgb : shaders::DisplayTransfer::kPwlGamma;
   frame_options.float_blend =
-      options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
+      options.float_blend == "skip" ? frame::FloatBlend::kSkipBlendedDraws : frame::FloatBlend::kEmulate;
   frame_options.progress = terminal;
   Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
   if (!result) {
@@ -429,9 +429,10 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
                   "(frame: every target of the scheme, target 0 first)");
   cmd->add_flag("--reference", options->reference, "every fast path off (same bytes, slower)");
   cmd->add_option("--float-blend", options->float_blend,
-                  "blending into fp16/fp32 targets; frame: emulate (default) or refuse; unlit: refuse "
-                  "(default, the hardware) or host (what-if)")
-      ->check(CLI::IsMember({"refuse", "host", "emulate"}));
+                  "blending into fp16/fp32 targets, one word per meaning: frame: emulate (default, the "
+                  "console's resolve + read-back) or skip (drop the blended draws); unlit: refuse (default, "
+                  "the hardware: an error) or host (binary32 blend, what-if)")
+      ->check(CLI::IsMember({"refuse", "host", "emulate", "skip"}));
   cmd->callback([options, cmd, &exit_code] {
     options->frame_only_given = cmd->count("--display") > 0 || cmd->count("--prt-strata") > 0;
     exit_code = RunRender(*options);

@@ -36,7 +36,7 @@ std::string FileStem(const std::string& name) {
 }
 
 const char* FloatBlendName(frame::FloatBlend policy) {
-  return policy == frame::FloatBlend::kRefuse ? "refuse" : "emulate";
+  return policy == frame::FloatBlend::kSkipBlendedDraws ? "skip" : "emulate";
 }
 
 // --- the destination folder -------------------------------------------------------------------------------

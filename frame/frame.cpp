@@ -22,8 +22,8 @@ const char* BlendOutcomeName(BlendOutcome outcome) {
       return "host";
     case BlendOutcome::kEmulated:
       return "emulated";
-    case BlendOutcome::kRefused:
-      return "refused";
+    case BlendOutcome::kSkipped:
+      return "skipped";
   }
   return "?";
 }
@@ -53,7 +53,8 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   renderer_options.float_blend = raster::FloatBlendPolicy::kRefuse;
   if (context.fp32() || (!can_blend && options.float_blend == FloatBlend::kEmulate))
     renderer_options.float_blend = raster::FloatBlendPolicy::kHost;
-  context.skip_blended = !context.fp32() && !can_blend && options.float_blend == FloatBlend::kRefuse;
+  context.skip_blended =
+      !context.fp32() && !can_blend && options.float_blend == FloatBlend::kSkipBlendedDraws;
 
   raster::Renderer renderer(renderer_options);
   if (Expected<bool> ok = BeginLightingTargets(renderer, context, *gbuffer->output.depth); !ok)
@@ -98,7 +99,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   } else if (can_blend) {
     stats.blending = BlendOutcome::kExact;
   } else {
-    stats.blending = context.skip_blended ? BlendOutcome::kRefused : BlendOutcome::kEmulated;
+    stats.blending = context.skip_blended ? BlendOutcome::kSkipped : BlendOutcome::kEmulated;
   }
   stats.edram_tiles = output.stats.edram_tiles;
   stats.predicated_passes = output.stats.passes;

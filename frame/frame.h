@@ -33,12 +33,12 @@
 //                      radiance.
 //   "postprocess"      (postprocess_pass.cpp) bloom (4x4 downsample, curve, blur chain, composite), colour
 //                      matrix, contrast, tone curve, display transfer (PWL gamma or sRGB) to RGBA8.
-// Every lit pixel shader writes exposed radiance c = exposure x L (halo3_math §1.6) through the scheme's
-// split (hdr_scheme.h SplitRadiance): `dual` writes both targets in the same draws (MRT). `fp32` is the host
-// reference: its RGBA binary32 value is stored as two k_32_32_FLOAT targets (RG, BA) blended in binary32.
-// Blending into 16f is refused by the hardware (xenos.md §2.3); FloatBlend::kEmulate then stands for the
-// console workaround (resolve the target, read it back in the shader, write src + dst unblended), whose
-// result equals a binary32 blend followed by the target's encode, and is computed that way.
+// Every lit pixel shader writes exposed radiance c = exposure x L (docs/evidence/halo3.md §1.6) through the
+// scheme's split (hdr_scheme.h SplitRadiance): `dual` writes both targets in the same draws (MRT). `fp32` is
+// the host reference: its RGBA binary32 value is stored as two k_32_32_FLOAT targets (RG, BA) blended in
+// binary32. Blending into 16f is refused by the hardware (docs/evidence/xenos.md §2.3); FloatBlend::kEmulate
+// then stands for the console workaround (resolve the target, read it back in the shader, write src + dst
+// unblended), whose result equals a binary32 blend followed by the target's encode, and is computed that way.
 #pragma once
 
 #include <cstdint>
@@ -59,13 +59,14 @@
 
 namespace xs::frame {
 
-inline constexpr uint32_t kDefaultFrameWidthPx = 1152;  // Halo 3's frame (halo3_math §1.5)
+inline constexpr uint32_t kDefaultFrameWidthPx = 1152;  // Halo 3's frame (docs/evidence/halo3.md §1.5)
 inline constexpr uint32_t kDefaultFrameHeightPx = 640;
 
-// What a blended draw into a target that cannot blend does.
+// What a blended draw into a target that cannot blend does (CLI --float-blend emulate|skip). Not
+// raster::FloatBlendPolicy, whose kRefuse makes such a draw an error and kHost blends in binary32.
 enum class FloatBlend : uint8_t {
-  kEmulate,  // default: resolve + read-back workaround (see the header comment)
-  kRefuse,   // drop the blended draws (dynamic lights and transparents vanish), and say so
+  kEmulate,           // default: resolve + read-back workaround (see the header comment)
+  kSkipBlendedDraws,  // drop the blended draws (dynamic lights and transparents vanish), and say so
 };
 
 // How the blended draws of one frame came out, for the report.
@@ -74,9 +75,9 @@ enum class BlendOutcome : uint8_t {
   kExact,     // the hardware blends this scheme's targets (at their precision)
   kHost,      // fp32 reference: binary32 blending on the host
   kEmulated,  // FloatBlend::kEmulate on a target that cannot blend
-  kRefused,   // FloatBlend::kRefuse on a target that cannot blend: the draws were dropped
+  kSkipped,   // FloatBlend::kSkipBlendedDraws on a target that cannot blend: the draws were dropped
 };
-const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "refused"
+const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "skipped"
 
 struct PrepareOptions {
   uint32_t prt_strata = 16;       // strata x strata visibility rays per vertex (bake/prt_bake.h)

@@ -116,7 +116,8 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   {
     const shaders::SkyCubeRgb32f source = render_cube(std::max(4u, options.envmap_face_px));
     // Prefiltered, then divided by its own low-frequency (SH) version (cubemap_divide): the material
-    // multiplies the cube by the SH area-specular level, so the cube must carry the shape only (§4.4).
+    // multiplies the cube by the SH area-specular level, so the cube must carry the shape only
+    // (docs/evidence/halo3.md §4.4).
     const bake::EnvmapMipChain chain =
         bake::DivideEnvmapBySh(bake::PrefilterEnvmap(source, bake::EnvmapPrefilterMethod::kHaloBinomial), sh);
     prepared->environment = bake::EnvmapChainToTextureF32(chain);

@@ -70,7 +70,7 @@ TEST_F(RenderFrameCli, ErrorsAreOneLineExitTwoAndWriteNothing) {
       {"render hangarr" + out, "unknown scene 'hangarr' (built-in: hangar"},
       {"render " + Path("missing.glb") + out, "cannot load '" + Path("missing.glb")},
       {"render hangar --hdr-out " + Path("x.png") + out, "must be an .exr"},
-      {"render hangar --float-blend host" + out, "emulate or refuse"},
+      {"render hangar --float-blend host" + out, "emulate or skip"},
       {"render hangar --format 8888 --stats" + out, "belong to the frame form"},
       {"render hangar --format 8888 --display srgb" + out, "belong to the frame form"},
       {"render hangar --format 8888 --prt-strata 3" + out, "belong to the frame form"},

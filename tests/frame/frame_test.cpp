@@ -174,21 +174,21 @@ TEST(Frame, BlendingOutcomePerScheme) {
     EXPECT_EQ(frame.stats.blending, expected) << scheme.Name();
     EXPECT_EQ(frame.stats.blended_draws, 3u) << scheme.Name();  // the light on 2 meshes + the pane
   }
-  FrameOptions refuse = Small(*ParseHdrScheme("16f"));
-  refuse.float_blend = FloatBlend::kRefuse;
-  const FrameResult refused = Render(*prepared, refuse);
-  EXPECT_EQ(refused.stats.blending, BlendOutcome::kRefused);
-  // Refused: the frame equals the scene without the light and the pane (the pane still occludes nothing:
+  FrameOptions skip = Small(*ParseHdrScheme("16f"));
+  skip.float_blend = FloatBlend::kSkipBlendedDraws;
+  const FrameResult skipped = Render(*prepared, skip);
+  EXPECT_EQ(skipped.stats.blending, BlendOutcome::kSkipped);
+  // Skipped: the frame equals the scene without the light and the pane (the pane still occludes nothing:
   // it is drawn only in the transparent pass).
   const std::shared_ptr<const PreparedScene> plain = Prepare(TestScene(false, true));
   ASSERT_TRUE(plain);
-  const FrameResult without = Render(*plain, refuse);
-  EXPECT_EQ(refused.exposed.pixels, without.exposed.pixels);
-  // Emulated blending adds light: some pixels brighter than the refused frame.
+  const FrameResult without = Render(*plain, skip);
+  EXPECT_EQ(skipped.exposed.pixels, without.exposed.pixels);
+  // Emulated blending adds light: some pixels brighter than the skipped frame.
   const FrameResult emulated = Render(*prepared, Small(*ParseHdrScheme("16f")));
   int brighter = 0;
   for (size_t i = 0; i < emulated.exposed.pixels.size(); i += 4)
-    brighter += emulated.exposed.pixels[i] > refused.exposed.pixels[i];
+    brighter += emulated.exposed.pixels[i] > skipped.exposed.pixels[i];
   EXPECT_GT(brighter, 100);
 }
 
