@@ -29,8 +29,10 @@
 //   "lighting tiles"   the tiles of the lighting target set executed (restore, static lighting, sky, dynamic
 //                      lights, transparents): the four lines above time only their draws' recording (vertex
 //                      stage, setup, binning).
-//   "resolve"          (resolve_pass.cpp) the targets decoded (samples averaged) and reconstructed to exposed
-//                      radiance.
+//   "resolve"          (resolve_pass.cpp) each target through the hardware's resolve (raster/resolve.h:
+//   sample
+//                      average, exponent bias, destination format; docs/frame.md lists the formats), read
+//                      back and reconstructed to exposed radiance.
 //   "postprocess"      (postprocess_pass.cpp) bloom (4x4 downsample, curve, blur chain, composite), colour
 //                      matrix, contrast, tone curve, display transfer (PWL gamma or sRGB) to RGBA8.
 // Every lit pixel shader writes exposed radiance c = exposure x L (docs/evidence/halo3.md §1.6) through the

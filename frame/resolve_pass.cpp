@@ -1,23 +1,86 @@
-// "resolve": the scheme's targets decoded (samples averaged) and reconstructed to exposed radiance
-// (hdr_scheme.h ReconstructRadiance; fp32: RG of target 0 and R of target 1).
+// "resolve": each of the scheme's colour targets copied out of EDRAM by the hardware's resolve
+// (raster/resolve.h Resolve: sample selection and MSAA average, exponent bias, destination format), read as
+// the postprocess's texture fetch would (DecodeResolvedImage, the resolve's exponent bias undone as the
+// fetch constant's would), and reconstructed to exposed radiance (hdr_scheme.h ReconstructRadiance; fp32:
+// RG of target 0 and R of target 1). docs/frame.md ("Resolve destinations") lists each target's texture
+// format and why.
+#include <cmath>
+
 #include "frame/passes.h"
-#include "raster/surface_image.h"
+#include "raster/resolve.h"
 
 namespace xs::frame {
 
+namespace {
+
+struct ResolveDestination {
+  raster::CopyDestFormat format;
+  int32_t exp_bias = 0;  // RB_COPY_DEST_INFO.copy_dest_exp_bias
+};
+
+// The texture a target resolves to (docs/frame.md): its own format where Xenos has that texture format (a
+// bitwise copy at 1x); 7e3 into k_16_16_16_16_FLOAT, where every 7e3 value is exact (docs/evidence/xenos.md
+// §1.5); the fixed-point -32..32 target into UNORM16 with exponent bias -5, so 0..32 spans the unorm range.
+Expected<ResolveDestination> DestinationOf(ColorFormat format) {
+  using D = raster::CopyDestFormat;
+  switch (format) {
+    case ColorFormat::k_8_8_8_8:
+      return ResolveDestination{D::k_8_8_8_8};
+    case ColorFormat::k_2_10_10_10:
+      return ResolveDestination{D::k_2_10_10_10};
+    case ColorFormat::k_2_10_10_10_FLOAT:
+    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+      return ResolveDestination{D::k_16_16_16_16_FLOAT};
+    case ColorFormat::k_16_16_16_16_FLOAT:
+      return ResolveDestination{D::k_16_16_16_16_FLOAT};
+    case ColorFormat::k_16_16_16_16:
+      return ResolveDestination{D::k_16_16_16_16, -5};
+    case ColorFormat::k_32_32_FLOAT:
+      return ResolveDestination{D::k_32_32_FLOAT};
+    default:
+      return MakeError("the frame has no resolve destination for " + std::string(ColorFormatName(format)));
+  }
+}
+
+raster::CopySampleSelect AllSamples(MsaaSamples msaa) {
+  if (msaa == MsaaSamples::k4x) return raster::CopySampleSelect::k0123;
+  if (msaa == MsaaSamples::k2x) return raster::CopySampleSelect::k01;
+  return raster::CopySampleSelect::k0;
+}
+
+}  // namespace
+
 Expected<ResolvedFrame> ResolveTargets(const LitContext& context, const raster::FrameOutput& output) {
   ResolvedFrame out;
+  const uint32_t width_px = context.options.width_px, height_px = context.options.height_px;
+  raster::ResolveOptions resolve_options;
+  resolve_options.unknowns = context.options.unknowns;
   std::vector<ImageRgba32f> decoded;
   for (size_t t = 0; t < output.colors.size(); ++t) {
-    decoded.push_back(raster::DecodeSamplesAveraged(output.colors[t]));
+    Expected<ResolveDestination> dest = DestinationOf(context.formats[t]);
+    if (!dest) return MakeError(dest.error().message);
+    raster::ResolveParams params;
+    params.source = static_cast<uint32_t>(t);
+    params.rect = {0, 0, width_px, height_px};
+    params.sample_select = AllSamples(context.options.msaa);
+    params.exp_bias = dest->exp_bias;
+    params.dest_format = dest->format;
+    Expected<raster::ResolvedImage> resolved = raster::Resolve(output.colors[t], params, resolve_options);
+    if (!resolved)
+      return MakeError("resolve of target " + std::to_string(t) + ": " + resolved.error().message);
+    ImageRgba32f image = raster::DecodeResolvedImage(*resolved);
+    const float unbias = std::ldexp(1.0f, -dest->exp_bias);  // exact: a power of two
+    if (dest->exp_bias != 0)
+      for (float& v : image.pixels) v *= unbias;
+    decoded.push_back(std::move(image));
     out.target_names.push_back("rt" + std::to_string(t) + " " +
                                std::string(ColorFormatName(context.formats[t])));
   }
-  const int w = static_cast<int>(context.options.width_px), h = static_cast<int>(context.options.height_px);
-  out.exposed.width = w;
-  out.exposed.height = h;
-  out.exposed.pixels.assign(static_cast<size_t>(w) * static_cast<size_t>(h) * 4, 1.0f);
-  for (size_t i = 0; i < static_cast<size_t>(w) * static_cast<size_t>(h); ++i) {
+  const size_t pixels = size_t{width_px} * height_px;
+  out.exposed.width = static_cast<int>(width_px);
+  out.exposed.height = static_cast<int>(height_px);
+  out.exposed.pixels.assign(pixels * 4, 1.0f);
+  for (size_t i = 0; i < pixels; ++i) {
     Float3 rgb;
     if (context.fp32()) {
       rgb = {decoded[0].pixels[i * 4], decoded[0].pixels[i * 4 + 1], decoded[1].pixels[i * 4]};

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -12,6 +13,7 @@
 #include "raster/surface_image.h"
 #include "shaders_cpp/tone_curve.h"
 #include "xenos_formats/hdr_scheme.h"
+#include "xenos_formats/rt_pixel_codec.h"
 #include "xenos_formats/xenos_half.h"
 
 namespace xs::frame {
@@ -133,8 +135,18 @@ uint32_t Bits(float f) {
   return b;
 }
 
+// The frame's resolve of the 16bit target (docs/frame.md, "Resolve destinations"), spelled out from the
+// resolve rule (docs/evidence/xenos.md §4.4): x 2^-5 (exponent bias -5), saturate, x 65535 + 0.5, truncate
+// (binary32), then the texture read: code / 65535 (one correctly rounded division) x 2^5.
+float ResolvedFixed16(float v) {
+  const float x = std::clamp(v * 0.03125f, 0.0f, 1.0f);
+  const auto code = static_cast<uint32_t>(x * 65535.0f + 0.5f);
+  return static_cast<float>(code) / 65535.0f * 32.0f;
+}
+
 // Without blended draws every scheme's reconstructed radiance is, bit for bit, the scheme's round trip of
-// the fp32 reference's value: the same shader outputs, split, encoded, decoded and recombined.
+// the fp32 reference's value: the same shader outputs, split, encoded, decoded and recombined; at 1x the
+// resolve copies every target's bits except the 16bit one, whose UNORM16 conversion is applied on top.
 TEST(Frame, OpaqueSchemesHoldExactlyTheRoundTripOfTheReference) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
   ASSERT_TRUE(prepared);
@@ -151,7 +163,9 @@ TEST(Frame, OpaqueSchemesHoldExactlyTheRoundTripOfTheReference) {
     for (size_t i = 0; i < 96 * 64; ++i) {
       const Float3 rgb = {reference.exposed.pixels[i * 4], reference.exposed.pixels[i * 4 + 1],
                           reference.exposed.pixels[i * 4 + 2]};
-      const Float3 expected = RoundTripRadiance(scheme, rgb);
+      Float3 expected = RoundTripRadiance(scheme, rgb);
+      if (scheme.kind == HdrSchemeKind::k16bit)
+        for (float& v : expected) v = ResolvedFixed16(v);
       for (size_t c = 0; c < 3; ++c) {
         if (Bits(expected[c]) != Bits(frame.exposed.pixels[i * 4 + c]) && mismatches < 3)
           ADD_FAILURE() << scheme.Name() << " pixel " << i << " channel " << c << ": reference " << rgb[c]
@@ -161,6 +175,41 @@ TEST(Frame, OpaqueSchemesHoldExactlyTheRoundTripOfTheReference) {
     }
     EXPECT_EQ(mismatches, 0) << scheme.Name();
   }
+}
+
+// With MSAA the resolve sums a pixel's samples in binary32 in sample order, scales once by 2^bias / 4 and
+// packs the average into the destination: for 8bit that is k_8_8_8_8 again (docs/frame.md), so the exposed
+// value is an 8-bit code / 255. Recomputed here from the target's samples by that rule
+// (docs/evidence/xenos.md §4.4: saturate, x 255 + 0.5, truncate).
+TEST(Frame, MsaaResolveQuantisesTheSampleAverageToTheDestination) {
+  const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
+  ASSERT_TRUE(prepared);
+  FrameOptions options = Small(*ParseHdrScheme("8bit"));
+  options.msaa = MsaaSamples::k4x;
+  const FrameResult frame = Render(*prepared, options);
+  ASSERT_EQ(frame.targets.size(), 1u);
+  const raster::SurfaceImage& target = frame.targets[0];
+  int edges = 0;  // pixels whose samples differ, where the average is not one sample's value
+  for (uint32_t y = 0; y < 64; ++y) {
+    for (uint32_t x = 0; x < 96; ++x) {
+      float sum[3] = {0.0f, 0.0f, 0.0f};
+      bool differ = false;
+      for (uint32_t s = 0; s < 4; ++s) {
+        const PackedPixel bits = raster::SampleBits(target, x, y, s);
+        differ = differ || bits.lo != raster::SampleBits(target, x, y, 0).lo;
+        const Float4 v = DecodePixel(ColorFormat::k_8_8_8_8, bits);
+        for (size_t c = 0; c < 3; ++c) sum[c] += v[c];
+      }
+      edges += differ;
+      for (size_t c = 0; c < 3; ++c) {
+        const float average = std::clamp(sum[c] * 0.25f, 0.0f, 1.0f);
+        const float expected = static_cast<float>(static_cast<uint32_t>(average * 255.0f + 0.5f)) / 255.0f;
+        const float got = frame.exposed.pixels[(size_t{y} * 96 + x) * 4 + c];
+        ASSERT_EQ(Bits(expected), Bits(got)) << "pixel " << x << "," << y << " channel " << c;
+      }
+    }
+  }
+  EXPECT_GT(edges, 10);
 }
 
 TEST(Frame, BlendingOutcomePerScheme) {
