@@ -4,7 +4,7 @@
 // format-level form of the rasterizer issue. Parsing and printing only.
 //   xenoscope render SCENE [--scheme S] [--exposure STOPS|auto] [--width 1152] [--height 640] [--msaa 1|2|4]
 //                    [--threads N] [--out FILE.png] [--hdr-out FILE.exr] [--raw FILE] [--stats]
-//                    [--float-blend emulate|refuse] [--display pwl|srgb] [--no-bloom]
+//                    [--float-blend emulate|skip] [--display pwl|srgb] [--no-bloom]
 //   xenoscope render SCENE --format FMT [--width ...] [--msaa ...] [--threads N] [--out FILE.png|.exr]
 //                    [--raw FILE] [--reference] [--float-blend refuse|host]
 // Frame form: --out is the tone-mapped display PNG, --hdr-out the reconstructed scene-referred radiance
@@ -41,6 +41,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/parse_number.h"
+#include "core/stopwatch.h"
 #include "core/terminal_progress.h"
 #include "frame/frame.h"
 #include "raster/renderer.h"
@@ -74,7 +75,7 @@ struct RenderOptions {
   std::string out;
   std::string raw;
   bool reference = false;
-  std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | refuse
+  std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | skip
 };
 
 std::string LowerExtension(const std::string& path) {
@@ -92,10 +93,6 @@ std::optional<std::string> MissingFolder(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(folder, ec)) return std::nullopt;
   return "cannot write '" + path + "': no folder '" + folder.string() + "'";
-}
-
-double Seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
 // Writes the outputs one by one; when one fails, the ones already written are removed again, so a failed
@@ -165,7 +162,7 @@ int RunUnlitRender(const RenderOptions& options) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  const double load_s = Seconds(start);
+  const double load_s = SecondsSince(start);
   progress.Done();
   for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);
 
@@ -196,7 +193,7 @@ int RunUnlitRender(const RenderOptions& options) {
     PrintError(kCommand, options.scene + ": " + frame.error().message);
     return kExitBadInput;
   }
-  const double render_s = Seconds(render_start);
+  const double render_s = SecondsSince(render_start);
   const raster::SurfaceImage& color = frame->colors.at(0);
 
   // Outputs: raw first, then the image; if the second fails the first is removed again.
@@ -249,8 +246,8 @@ int RunFrameRender(const RenderOptions& options) {
     }
     exposure_stops = *value;
   }
-  if (!options.float_blend.empty() && options.float_blend != "emulate" && options.float_blend != "refuse") {
-    PrintError(kCommand, "--float-blend '" + options.float_blend + "': with --scheme, emulate or refuse");
+  if (!options.float_blend.empty() && options.float_blend != "emulate" && options.float_blend != "skip") {
+    PrintError(kCommand, "--float-blend '" + options.float_blend + "': with --scheme, emulate or skip");
     return kExitBadInput;
   }
   if (options.reference) {
@@ -312,7 +309,7 @@ int RunFrameRender(const RenderOptions& options) {
   frame_options.display =
       options.display == "srgb" ? shaders::DisplayTransfer::kSrgb : shaders::DisplayTransfer::kPwlGamma;
   frame_options.float_blend =
-      options.float_blend == "refuse" ? frame::FloatBlend::kRefuse : frame::FloatBlend::kEmulate;
+      options.float_blend == "skip" ? frame::FloatBlend::kSkipBlendedDraws : frame::FloatBlend::kEmulate;
   frame_options.progress = terminal;
   Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
   if (!result) {
@@ -349,7 +346,7 @@ int RunFrameRender(const RenderOptions& options) {
       stats.bytes_per_pixel, stats.edram_tiles, stats.predicated_passes,
       stats.predicated_passes == 1 ? "" : "es", frame::BlendOutcomeName(stats.blending),
       static_cast<unsigned long long>(stats.blended_draws), threads, frame::PrepareSeconds(**prepared),
-      stats.total_seconds, Seconds(start));
+      stats.total_seconds, SecondsSince(start));
   if (options.stats) {
     std::printf("  %-28s %10s %8s %10s %7s %7s\n", "pass", "ms", "draws", "triangles", "tiles", "bands");
     std::printf("  %-28s %10.2f\n", "prepare", frame::PrepareSeconds(**prepared) * 1e3);
@@ -426,9 +423,10 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
                   "(frame: every target of the scheme, target 0 first)");
   cmd->add_flag("--reference", options->reference, "every fast path off (same bytes, slower)");
   cmd->add_option("--float-blend", options->float_blend,
-                  "blending into fp16/fp32 targets; frame: emulate (default) or refuse; unlit: refuse "
-                  "(default, the hardware) or host (what-if)")
-      ->check(CLI::IsMember({"refuse", "host", "emulate"}));
+                  "blending into fp16/fp32 targets, one word per meaning: frame: emulate (default, the "
+                  "console's resolve + read-back) or skip (drop the blended draws); unlit: refuse (default, "
+                  "the hardware: an error) or host (binary32 blend, what-if)")
+      ->check(CLI::IsMember({"refuse", "host", "emulate", "skip"}));
   cmd->callback([options, cmd, &exit_code] {
     options->frame_only_given = cmd->count("--display") > 0 || cmd->count("--prt-strata") > 0;
     exit_code = RunRender(*options);

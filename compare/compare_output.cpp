@@ -15,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* FloatBlendName(frame::FloatBlend policy) {
-  return policy == frame::FloatBlend::kRefuse ? "refuse" : "emulate";
+  return policy == frame::FloatBlend::kSkipBlendedDraws ? "skip" : "emulate";
 }
 
 Status WriteText(const fs::path& path, const std::string& text) {

@@ -5,30 +5,40 @@
 // rasterizer (raster/), the formats and the split/reconstruct rules (xenos_formats/hdr_scheme.h), baking
 // (bake/).
 //
-// Passes (each a list of raster draws; names as printed by --stats):
-//   "prepare"          PrepareScene only: PRT transfer and sun visibility per vertex (Embree), the sky's
-//                      SH probe, prefiltered environment cube, area-specular tables, material textures.
-//   "meter"            auto exposure only: the frame at 1/8 size under fp32 with exposure 0, metered
-//                      (shaders_cpp/post/exposure.h) to the exposure used by every later pass.
-//   "albedo+normal"    opaque and masked meshes into RT0 = albedo (k_8_8_8_8), RT1 = shading normal
-//                      (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).
-//   "static lighting"  the depth of the previous pass restored into EDRAM (as Halo's restore shaders do);
-//                      the same meshes again with depth EQUAL, no write: SH diffuse x PRT ratio, area
-//                      specular, prefiltered environment, the sun, self-illumination, reading albedo and
-//                      normal from the albedo+normal surfaces; then the sky where depth is still clear.
-//   "dynamic lights"   per punctual light, the lit meshes once more (depth EQUAL), added with ONE/ONE
-//                      (colour only); lights with a range cull meshes and scissor to their range sphere.
-//   "transparents"     alpha-blended meshes back to front, fully shaded, SrcAlpha/InvSrcAlpha, no depth
-//                      write.
-//   "resolve"          the targets decoded (samples averaged) and reconstructed to exposed radiance.
-//   "postprocess"      bloom (4x4 downsample, curve, blur chain, composite), colour matrix, contrast, tone
-//                      curve, display transfer (PWL gamma or sRGB) to RGBA8.
-// Every lit pixel shader writes exposed radiance c = exposure x L (halo3_math §1.6) through the scheme's
-// split (hdr_scheme.h SplitRadiance): `dual` writes both targets in the same draws (MRT). `fp32` is the host
-// reference: its RGBA binary32 value is stored as two k_32_32_FLOAT targets (RG, BA) blended in binary32.
-// Blending into 16f is refused by the hardware (xenos.md §2.3); FloatBlend::kEmulate then stands for the
-// console workaround (resolve the target, read it back in the shader, write src + dst unblended), whose
-// result equals a binary32 blend followed by the target's encode, and is computed that way.
+// Passes (each a list of raster draws; names exactly as printed by --stats, in this order; one file each,
+// frame.cpp runs them):
+//   "prepare"          PrepareScene only (prepare.cpp): PRT transfer and sun visibility per vertex (Embree),
+//                      the sky's SH probe, prefiltered environment cube, area-specular tables, materials.
+//   "meter"            auto exposure only (meter_pass.cpp): the frame at 1/8 size under fp32 with exposure 0,
+//                      metered (shaders_cpp/post/exposure.h) to the exposure used by every later pass.
+//   "albedo+normal"    (albedo_normal_pass.cpp) opaque and masked meshes into RT0 = albedo (k_8_8_8_8),
+//                      RT1 = shading normal (k_2_10_10_10, n/2 + 1/2) and D24S8 depth (LESS, write).
+//   (depth restore)    (depth_restore_pass.cpp) the depth of the previous pass restored into the lighting
+//                      target set's EDRAM (as Halo's restore shaders do); no line of its own: it runs with
+//                      the lighting target set's tiles.
+//   "static lighting"  (static_lighting_pass.cpp) the same meshes again with depth EQUAL, no write:
+//                      SH diffuse x PRT ratio, area specular, prefiltered environment, the sun,
+//                      self-illumination, reading albedo and normal from the albedo+normal surfaces.
+//   "sky"              (sky_pass.cpp) the sky (or the uniform background) where depth is still clear.
+//   "dynamic lights"   (dynamic_lights_pass.cpp) per punctual light, the lit meshes once more (depth EQUAL),
+//                      added with ONE/ONE (colour only); lights with a range cull meshes and scissor to their
+//                      range sphere.
+//   "transparents"     (transparents_pass.cpp) alpha-blended meshes back to front, fully shaded,
+//                      SrcAlpha/InvSrcAlpha, no depth write.
+//   "lighting tiles"   the tiles of the lighting target set executed (restore, static lighting, sky, dynamic
+//                      lights, transparents): the four lines above time only their draws' recording (vertex
+//                      stage, setup, binning).
+//   "resolve"          (resolve_pass.cpp) each target through the hardware's resolve (raster/resolve.h:
+//                      sample average, exponent bias, destination format; docs/frame.md lists the
+//                      formats), read back and reconstructed to exposed radiance.
+//   "postprocess"      (postprocess_pass.cpp) bloom (4x4 downsample, curve, blur chain, composite), colour
+//                      matrix, contrast, tone curve, display transfer (PWL gamma or sRGB) to RGBA8.
+// Every lit pixel shader writes exposed radiance c = exposure x L (docs/evidence/halo3.md §1.6) through the
+// scheme's split (hdr_scheme.h SplitRadiance): `dual` writes both targets in the same draws (MRT). `fp32` is
+// the host reference: its RGBA binary32 value is stored as two k_32_32_FLOAT targets (RG, BA) blended in
+// binary32. Blending into 16f is refused by the hardware (docs/evidence/xenos.md §2.3); FloatBlend::kEmulate
+// then stands for the console workaround (resolve the target, read it back in the shader, write src + dst
+// unblended), whose result equals a binary32 blend followed by the target's encode, and is computed that way.
 #pragma once
 
 #include <cstdint>
@@ -49,13 +59,14 @@
 
 namespace xs::frame {
 
-inline constexpr uint32_t kDefaultFrameWidthPx = 1152;  // Halo 3's frame (halo3_math §1.5)
+inline constexpr uint32_t kDefaultFrameWidthPx = 1152;  // Halo 3's frame (docs/evidence/halo3.md §1.5)
 inline constexpr uint32_t kDefaultFrameHeightPx = 640;
 
-// What a blended draw into a target that cannot blend does.
+// What a blended draw into a target that cannot blend does (CLI --float-blend emulate|skip). Not
+// raster::FloatBlendPolicy, whose kRefuse makes such a draw an error and kHost blends in binary32.
 enum class FloatBlend : uint8_t {
-  kEmulate,  // default: resolve + read-back workaround (see the header comment)
-  kRefuse,   // drop the blended draws (dynamic lights and transparents vanish), and say so
+  kEmulate,           // default: resolve + read-back workaround (see the header comment)
+  kSkipBlendedDraws,  // drop the blended draws (dynamic lights and transparents vanish), and say so
 };
 
 // How the blended draws of one frame came out, for the report.
@@ -64,9 +75,9 @@ enum class BlendOutcome : uint8_t {
   kExact,     // the hardware blends this scheme's targets (at their precision)
   kHost,      // fp32 reference: binary32 blending on the host
   kEmulated,  // FloatBlend::kEmulate on a target that cannot blend
-  kRefused,   // FloatBlend::kRefuse on a target that cannot blend: the draws were dropped
+  kSkipped,   // FloatBlend::kSkipBlendedDraws on a target that cannot blend: the draws were dropped
 };
-const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "refused"
+const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "skipped"
 
 struct PrepareOptions {
   uint32_t prt_strata = 16;       // strata x strata visibility rays per vertex (bake/prt_bake.h)
