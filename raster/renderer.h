@@ -1,7 +1,9 @@
 // The frame-level pipeline: bind a render-target set, record clears and draws, then execute them tile by tile
-// into EDRAM and copy the surfaces out. Owns: binning, per-tile execution, depth/stencil, predicated tiling
-// and the raw copy-out. Does not own: triangle setup (setup.h), blend arithmetic (output_merger.h), resolve
-// with conversion (resolve.h), shading (PixelShader).
+// into EDRAM and copy the surfaces out. The work is split as llvmpipe splits lp_setup from lp_rast:
+// recording and binning (pass_recording.cpp), bands and bins (predicated_tiling.cpp), the fast block path
+// (block_execute.h) and its independent reference twin (block_reference.h), depth/stencil
+// (depth_stencil_test.h) and the block merge into EDRAM (edram_merge.h). Does not own: triangle setup
+// (setup.h), blend arithmetic (output_merger.h), resolve with conversion (resolve.h), shading (PixelShader).
 //
 // Invariants (DESIGN.md, llvmpipe's model):
 //  - one bin tile is owned by one thread while the frame executes; bins never share a pixel;
@@ -12,8 +14,7 @@
 //    frame rendered by predicated tiling equals the single-pass frame when it clears its targets first (as
 //    every predicated-tiling frame does: each band is cleared and resolved);
 //  - the reference mode (every fast path off: one quad at a time, late depth, generic per-sample merge)
-//  produces
-//    the same bytes as the fast path; tests compare them.
+//    produces the same bytes as the fast path; tests compare them.
 #pragma once
 
 #include <cstdint>
