@@ -433,9 +433,10 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
     setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_2_10_10_10, 0}};
     setup.depth = DepthFormat::kD24S8;
     if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
-    renderer.ClearColor(0, {0u, 0u});
-    renderer.ClearColor(1, {0u, 0u});
-    renderer.ClearDepthStencil(kDepthClearBits);
+    if (Expected<bool> ok = renderer.ClearColor(0, {0u, 0u}); !ok) return MakeError(ok.error().message);
+    if (Expected<bool> ok = renderer.ClearColor(1, {0u, 0u}); !ok) return MakeError(ok.error().message);
+    if (Expected<bool> ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
+      return MakeError(ok.error().message);
     DrawStore store;
     uint64_t draws = 0;
     for (size_t m = 0; m < scene.meshes.size(); ++m) {
@@ -487,7 +488,9 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
   if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
   if (Expected<bool> ok = renderer.RestoreDepthStencil(*gbuffer.depth); !ok)
     return MakeError(ok.error().message);
-  for (size_t t = 0; t < formats.size(); ++t) renderer.ClearColor(static_cast<int>(t), {0u, 0u});
+  for (size_t t = 0; t < formats.size(); ++t)
+    if (Expected<bool> ok = renderer.ClearColor(static_cast<int>(t), {0u, 0u}); !ok)
+      return MakeError(ok.error().message);
   DrawStore store;
   start = Clock::now();
   uint64_t static_draws = 0, light_draws = 0, transparent_draws = 0;

@@ -10,11 +10,16 @@
 
 namespace xs::raster {
 
-void Renderer::ClearColor(int target, PackedPixel bits) {
+Expected<bool> Renderer::ClearColor(int target, PackedPixel bits) {
+  if (!impl_->in_frame) return MakeError("ClearColor outside BeginFrame/EndFrame");
   impl_->commands.emplace_back(ClearCommand{target, bits});
+  return true;
 }
-void Renderer::ClearDepthStencil(uint32_t packed_bits) {
+
+Expected<bool> Renderer::ClearDepthStencil(uint32_t packed_bits) {
+  if (!impl_->in_frame) return MakeError("ClearDepthStencil outside BeginFrame/EndFrame");
   impl_->commands.emplace_back(ClearCommand{-1, {packed_bits, 0}});
+  return true;
 }
 
 Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {

@@ -117,9 +117,11 @@ class Renderer {
 
   // Starts a frame on a target set. Errors: sizes out of range, more than 4 colour targets.
   Expected<bool> BeginFrame(const TargetSetup& targets);
-  // Clears write raw bit patterns (research xenos.md §4.4), like the resolve-clear of the hardware.
-  void ClearColor(int target, PackedPixel bits);
-  void ClearDepthStencil(uint32_t packed_bits);
+  // Clears write raw bit patterns (research xenos.md §4.4), like the resolve-clear of the hardware. A clear
+  // of a target the set lacks does nothing. Errors: outside BeginFrame/EndFrame (as for Draw: the command
+  // would be dropped by the next BeginFrame).
+  Expected<bool> ClearColor(int target, PackedPixel bits);
+  Expected<bool> ClearDepthStencil(uint32_t packed_bits);
   // Writes a depth/stencil surface copied out of an earlier frame (same size, format and sample count) back
   // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes. Errors: outside
   // BeginFrame/EndFrame, a target set without depth, a surface that does not match it.

@@ -297,10 +297,15 @@ Expected<raster::FrameOutput> RenderUnlit(raster::Renderer& renderer, const rast
   const Expected<bool> begin = renderer.BeginFrame(targets);
   if (!begin) return begin.error();
   for (int t = 0; t < static_cast<int>(targets.colors.size()); ++t) {
-    renderer.ClearColor(t, EncodePixel(targets.colors[static_cast<std::size_t>(t)].format, clear_rgba,
-                                       renderer.Options().unknowns));
+    const Expected<bool> cleared =
+        renderer.ClearColor(t, EncodePixel(targets.colors[static_cast<std::size_t>(t)].format, clear_rgba,
+                                           renderer.Options().unknowns));
+    if (!cleared) return cleared.error();
   }
-  if (targets.depth) renderer.ClearDepthStencil(kUnlitDepthClearBits);
+  if (targets.depth) {
+    const Expected<bool> cleared = renderer.ClearDepthStencil(kUnlitDepthClearBits);
+    if (!cleared) return cleared.error();
+  }
   for (std::size_t d = 0; d < draws.draws.size(); ++d) {
     const Expected<bool> drawn = renderer.Draw(draws.draws[d]);
     if (!drawn) {

@@ -324,7 +324,7 @@ FrameOutput RenderFrame(Renderer& renderer, const FrameSpec& spec, std::string* 
   setup.msaa = spec.msaa;
   setup.colors.push_back({spec.format, spec.exp_bias});
   EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-  renderer.ClearColor(0, spec.background);
+  EXPECT_TRUE(renderer.ClearColor(0, spec.background).has_value());
   const PixelTableShader shader(kW, kH, {spec.source});
   PipelineState state;
   state.blend[0] = spec.blend;

@@ -263,7 +263,7 @@ uint32_t CompareTriangles(const CoverageConfig& config, const std::vector<std::a
     const ConstantColorShader shader(TriangleColor(i));
     const uint32_t color_bits = EncodePixel(ColorFormat::k_8_8_8_8, TriangleColor(i)).lo;
     EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-    renderer.ClearColor(0, {0u, 0u});
+    EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
     const auto drawn = renderer.Draw(MakeClipDraw(positions, &shader));
     EXPECT_TRUE(drawn.has_value());
     const FrameOutput frame = renderer.EndFrame();
@@ -463,7 +463,7 @@ ClipCheck CheckClippedCoverage(const std::vector<std::array<Vec4, 3>>& triangles
   options.reference = reference;
   Renderer renderer(options);
   EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8, msaa)).has_value());
-  renderer.ClearColor(0, {0u, 0u});
+  EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   const ConstantColorShader shader({1.0f / 255.0f, 0.0f, 0.0f, 1.0f});
   PipelineState state;
   state.blend[0] = AdditiveBlend();
@@ -608,7 +608,7 @@ TEST(ClippedCoverage, NearPlaneCrossingTrianglesClipToZNonNegative) {
       const std::vector<Vec4> positions(triangles[i].begin(), triangles[i].end());
       EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_32_FLOAT)).has_value());
       constexpr uint32_t kSentinel = 0x7FC0DEADu;  // a NaN no shader output here produces
-      renderer.ClearColor(0, {kSentinel, 0u});
+      EXPECT_TRUE(renderer.ClearColor(0, {kSentinel, 0u}).has_value());
       EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader)).has_value());
       const FrameOutput frame = renderer.EndFrame();
       const SurfaceImage& image = frame.colors[0];
@@ -682,7 +682,7 @@ TEST(ClippedCoverage, TrianglesOutsideNearOrFarDrawNothing) {
         }
       }
       EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
-      renderer.ClearColor(0, {0u, 0u});
+      EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
       const ConstantColorShader shader({1.0f, 1.0f, 1.0f, 1.0f});
       EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader)).has_value());
       const FrameOutput frame = renderer.EndFrame();
@@ -698,7 +698,7 @@ TEST(ClippedCoverage, TrianglesOutsideNearOrFarDrawNothing) {
       {-0.5f, -0.5f, 0.5f, 1.0f}, {0.5f, -0.5f, 0.5f, 1.0f}, {0.0f, 0.5f, 0.5f, 1.0f}};
   Renderer renderer;
   EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
-  renderer.ClearColor(0, {0u, 0u});
+  EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   const ConstantColorShader shader({1.0f, 1.0f, 1.0f, 1.0f});
   EXPECT_TRUE(renderer.Draw(MakeClipDraw(visible, &shader)).has_value());
   for (Vec4& p : visible)

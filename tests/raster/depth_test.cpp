@@ -106,8 +106,8 @@ TEST(Depth, CompareFunctionsAndWritesOnPackedWords) {
             TriangleSoup soup;
             AddQuad(soup, -1.0f, -1.0f, kW + 1.0f, kH + 1.0f, z);
             ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kW, kH, format)).has_value());
-            renderer.ClearColor(0, {kBackground, 0u});
-            renderer.ClearDepthStencil(clear);
+            EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
+            EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
             ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
             const FrameOutput frame = renderer.EndFrame();
             // Depth disabled: every pixel passes and nothing is written (D3D ZENABLE = FALSE).
@@ -163,7 +163,7 @@ TEST(Depth, InterpolatedDepthOfEverySampleIsTheEncodedPlane) {
           state.depth_stencil.depth_write = true;
           state.depth_stencil.depth_func = CompareFunc::kAlways;
           ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kSize, kSize, format, msaa)).has_value());
-          renderer.ClearDepthStencil(PackDepthStencil(0u, 0x3Cu));
+          EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(0u, 0x3Cu)).has_value());
           ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kSize, kSize, &shader, state)).has_value());
           const FrameOutput frame = renderer.EndFrame();
           const SurfaceImage& depth = *frame.depth;
@@ -210,8 +210,8 @@ TEST(Depth, InterpolatedDepthOfRandomTrianglesIsWithinTwoCodes) {
       state.depth_stencil.depth_write = true;
       state.depth_stencil.depth_func = CompareFunc::kAlways;
       ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kSize, kSize, format)).has_value());
-      renderer.ClearColor(0, {kBackground, 0u});
-      renderer.ClearDepthStencil(0u);
+      EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
+      EXPECT_TRUE(renderer.ClearDepthStencil(0u).has_value());
       ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kSize, kSize, &shader, state)).has_value());
       const FrameOutput frame = renderer.EndFrame();
       // The plane through the snapped vertices (1/16 px, ties to even) carrying the vertices' z, in double;
@@ -288,7 +288,7 @@ TEST(Depth, ShaderWrittenDepthIsSaturatedBeforeConversion) {
       TriangleSoup soup;
       AddQuad(soup, -1.0f, -1.0f, kW + 1.0f, kH + 1.0f, 0.5f);
       ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kW, kH, format)).has_value());
-      renderer.ClearDepthStencil(0x000000FFu);
+      EXPECT_TRUE(renderer.ClearDepthStencil(0x000000FFu).has_value());
       ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
       const FrameOutput frame = renderer.EndFrame();
       for (uint32_t i = 0; i < kW * kH; ++i) {
@@ -376,8 +376,8 @@ TEST(Stencil, EveryOpWithMasksAndTwoSidedStateMatchesTheReference) {
       AddQuad(soup, kW / 2.0f, -1.0f, kW + 1.0f, kH + 1.0f, c.z, true);  // back
       const uint32_t clear = PackDepthStencil(Code(format, c.stored_z), c.clear_stencil);
       ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kW, kH, format)).has_value());
-      renderer.ClearColor(0, {kBackground, 0u});
-      renderer.ClearDepthStencil(clear);
+      EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
+      EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
       ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
       const FrameOutput frame = renderer.EndFrame();
       for (int side = 0; side < 2; ++side) {
@@ -452,8 +452,8 @@ Sweep MeasureResolution(DepthFormat format, float z_far, int count) {
   Renderer renderer;
   const ConstantColorShader red(kRed), green(kGreen);
   EXPECT_TRUE(renderer.BeginFrame(ColorAndDepth(width, 4, format)).has_value());
-  renderer.ClearColor(0, {0u, 0u});
-  renderer.ClearDepthStencil(PackDepthStencil(0xFFFFFFu, 0u));
+  EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
+  EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(0xFFFFFFu, 0u)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(far_quads, width, 4, &red, state)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(near_quads, width, 4, &green, state)).has_value());
   const FrameOutput frame = renderer.EndFrame();

@@ -101,9 +101,11 @@ FrameOutput RenderScene(Renderer& renderer, const TargetSetup& setup, const Tria
                         const std::vector<int>& functions, const PipelineState& blended) {
   EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t) {
-    renderer.ClearColor(t, {0x40302010u, 0x01020304u});
+    EXPECT_TRUE(renderer.ClearColor(t, {0x40302010u, 0x01020304u}).has_value());
   }
-  if (setup.depth) renderer.ClearDepthStencil(0xFFFFFF80u);
+  if (setup.depth) {
+    EXPECT_TRUE(renderer.ClearDepthStencil(0xFFFFFF80u).has_value());
+  }
   const MrtShader shader(functions);
   TriangleSoup first, second;
   const std::size_t half = soup.vertices.size() / 6 * 3;

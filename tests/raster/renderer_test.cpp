@@ -21,8 +21,11 @@ FrameOutput RenderSoup(const RendererOptions& options, const TargetSetup& setup,
                        const PixelShader& shader, const PipelineState& state = {}, PackedPixel clear = {}) {
   Renderer renderer(options);
   EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t) renderer.ClearColor(t, clear);
-  if (setup.depth) renderer.ClearDepthStencil(0xFFFFFF00u);
+  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
+    EXPECT_TRUE(renderer.ClearColor(t, clear).has_value());
+  if (setup.depth) {
+    EXPECT_TRUE(renderer.ClearDepthStencil(0xFFFFFF00u).has_value());
+  }
   const auto result = renderer.Draw(MakeDraw(soup, setup.width_px, setup.height_px, &shader, state));
   EXPECT_TRUE(result.has_value()) << (result ? "" : result.error().message);
   return renderer.EndFrame();
@@ -154,6 +157,34 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
       }
     }
   }
+}
+
+// Clears are commands of a pass, as draws and restores are: outside BeginFrame/EndFrame they are errors and
+// record nothing (the next BeginFrame would drop them), so EDRAM keeps what the last pass left.
+TEST(Renderer, ClearsOutsideAPassAreErrors) {
+  const TargetSetup setup = SingleTarget(8, 8, ColorFormat::k_8_8_8_8, MsaaSamples::k1x, DepthFormat::kD24S8);
+  Renderer renderer;
+  EXPECT_FALSE(renderer.ClearColor(0, {0x11223344u, 0u}).has_value()) << "a new renderer";
+  EXPECT_FALSE(renderer.ClearDepthStencil(0x55667788u).has_value()) << "a new renderer";
+  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.ClearColor(0, {0x01020304u, 0u}).has_value());
+  EXPECT_TRUE(renderer.ClearDepthStencil(0xFFFFFF00u).has_value());
+  const auto expect_words = [](const FrameOutput& out, const char* when) {
+    ASSERT_EQ(out.colors.size(), 1u) << when;
+    ASSERT_TRUE(out.depth.has_value()) << when;
+    ASSERT_EQ(out.colors[0].words.size(), 64u) << when;
+    ASSERT_EQ(out.depth->words.size(), 64u) << when;
+    for (uint32_t w : out.colors[0].words) EXPECT_EQ(w, 0x01020304u) << when;
+    for (uint32_t w : out.depth->words) EXPECT_EQ(w, 0xFFFFFF00u) << when;
+  };
+  expect_words(renderer.EndFrame(), "the cleared pass");
+  const Expected<bool> late_color = renderer.ClearColor(0, {0xAABBCCDDu, 0u});
+  ASSERT_FALSE(late_color.has_value()) << "after EndFrame";
+  EXPECT_NE(late_color.error().message.find("outside"), std::string::npos) << late_color.error().message;
+  EXPECT_FALSE(renderer.ClearDepthStencil(0u).has_value()) << "after EndFrame";
+  // A pass without clears copies out what EDRAM holds: the refused clears left no trace.
+  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  expect_words(renderer.EndFrame(), "the next pass");
 }
 
 }  // namespace

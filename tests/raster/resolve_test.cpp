@@ -747,7 +747,7 @@ TEST(ResolveFrame, ResolvesARendererFrame) {
   setup.colors.push_back({ColorFormat::k_2_10_10_10_FLOAT, 0});
   ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
   const uint32_t px = 0x180u | 0x100u << 10 | 0x080u << 20 | 2u << 30;  // (1, 0.5, 0.25, 2/3)
-  renderer.ClearColor(0, {px, 0});
+  EXPECT_TRUE(renderer.ClearColor(0, {px, 0}).has_value());
   FrameOutput frame = renderer.EndFrame();
   ResolveParams p = Params(CopyDestFormat::k_16_16_16_16_FLOAT, {0, 0, 16, 16}, CopySampleSelect::k0123);
   const Expected<ResolvedImage> r = ResolveFrame(frame, p);

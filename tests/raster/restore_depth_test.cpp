@@ -93,8 +93,8 @@ PipelineState DepthState(CompareFunc func, bool write) {
 FrameOutput RenderDepthPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup) {
   const ConstantColorShader red(kRed);
   EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-  renderer.ClearColor(0, {0u, 0u});
-  renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0x5Au));
+  EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
+  EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0x5Au)).has_value());
   EXPECT_TRUE(
       renderer
           .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &red, DepthState(CompareFunc::kLess, true)))
@@ -108,12 +108,13 @@ FrameOutput RenderEqualPass(Renderer& renderer, const TargetSetup& setup, const 
                             const std::optional<SurfaceImage>& depth) {
   const ConstantColorShader green(kGreen, static_cast<int>(setup.colors.size()));
   EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t) renderer.ClearColor(t, {0u, 0u});
+  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
+    EXPECT_TRUE(renderer.ClearColor(t, {0u, 0u}).has_value());
   if (depth) {
     const auto restored = renderer.RestoreDepthStencil(*depth);
     EXPECT_TRUE(restored.has_value()) << (restored ? "" : restored.error().message);
   } else {
-    renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0u));
+    EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0u)).has_value());
   }
   EXPECT_TRUE(renderer
                   .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &green,
@@ -236,11 +237,12 @@ TEST(RestoreDepth, EqualHoldsAcrossShaderPathsAndTheReferencePath) {
         options.reference = reference;
         Renderer renderer(options);
         EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-        renderer.ClearColor(0, {0u, 0u});
+        EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
         if (depth) {
           EXPECT_TRUE(renderer.RestoreDepthStencil(*depth).has_value());
         } else {
-          renderer.ClearDepthStencil(PackDepthStencil(Code(DepthFormat::kD24FS8, 1.0f), 0u));
+          EXPECT_TRUE(
+              renderer.ClearDepthStencil(PackDepthStencil(Code(DepthFormat::kD24FS8, 1.0f), 0u)).has_value());
         }
         EXPECT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
         return renderer.EndFrame();
@@ -323,7 +325,7 @@ TEST(RestoreDepth, ArbitraryWordsRoundTripThroughEdram) {
           const TargetSetup setup = Targets(kW, kH, msaa, layout.colors, format);
           ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
           for (int t = 0; t < static_cast<int>(layout.colors.size()); ++t)
-            renderer.ClearColor(t, {0x01020304u, 0x05060708u});
+            EXPECT_TRUE(renderer.ClearColor(t, {0x01020304u, 0x05060708u}).has_value());
           ASSERT_TRUE(renderer.RestoreDepthStencil(image).has_value());
           const FrameOutput out = renderer.EndFrame();
           const std::string what = std::string(DepthFormatName(format)) + " samples " +
@@ -369,18 +371,18 @@ TEST(RestoreDepth, RunsInCommandOrderWithClearsAndDraws) {
     const uint32_t clear = 0xFFFFFF00u;
     const auto depth_after = [&](const auto& record) {
       EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-      renderer.ClearColor(0, {0u, 0u});
+      EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
       record();
       return *renderer.EndFrame().depth;
     };
     const std::string what = "tiles " + std::to_string(edram_tiles);
     ExpectSameWords(depth_after([&] {
                       ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
-                      renderer.ClearDepthStencil(clear);
+                      EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
                     }),
                     Uniform(setup, clear), what + " restore, clear");
     ExpectSameWords(depth_after([&] {
-                      renderer.ClearDepthStencil(clear);
+                      EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
                       ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
                     }),
                     x, what + " clear, restore");
@@ -453,7 +455,7 @@ TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
   add("no words", [](SurfaceImage& i) { i.words.clear(); });
   for (const Bad& b : bad) {
     ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
-    renderer.ClearDepthStencil(clear);
+    EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
     EXPECT_FALSE(renderer.RestoreDepthStencil(b.image).has_value()) << b.name;
     // A refused restore records nothing.
     const FrameOutput out = renderer.EndFrame();
@@ -467,7 +469,7 @@ TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
   // command would be dropped by the next BeginFrame), as for Draw.
   EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
   ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
-  renderer.ClearDepthStencil(clear);
+  EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
   ExpectSameWords(*renderer.EndFrame().depth, Uniform(setup, clear), "restore before BeginFrame");
   EXPECT_FALSE(Renderer().RestoreDepthStencil(good).has_value()) << "a new renderer";
   ASSERT_TRUE(

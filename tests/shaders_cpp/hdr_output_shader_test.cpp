@@ -183,7 +183,8 @@ raster::FrameOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelS
   setup.height_px = kH;
   for (ColorFormat f : TargetFormats(scheme)) setup.colors.push_back({f, 0});
   EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
-  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t) renderer.ClearColor(t, clear);
+  for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
+    EXPECT_TRUE(renderer.ClearColor(t, clear).has_value());
   const std::vector<raster::Vec4> clip = {
       {-1.0f, 1.0f, 0.5f, 1.0f}, {3.0f, 1.0f, 0.5f, 1.0f}, {-1.0f, -3.0f, 0.5f, 1.0f}};
   raster::DrawCall draw;
