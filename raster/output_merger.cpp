@@ -1,50 +1,9 @@
 #include "raster/output_merger.h"
 
 #include "raster/block_codec_sse2.h"
+#include "raster/color_format_dispatch.h"
 
 namespace xs::raster {
-
-Float4 BlendPixel(ColorFormat format, const BlendState& blend, const Float4& src_in, const Float4& dst_in,
-                  const Float4& constant_in) {
-  const ColorFormatTraits& traits = Traits(format);
-  Float4 out{};
-  for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& channel = traits.channels[c];
-    const BlendClamp clamp =
-        BlendClampFor(channel.kind == ChannelKind::kNone ? traits.channels[0].kind : channel.kind);
-    // The alpha channel's clamp also governs factors that read alpha (SRC_ALPHA etc.).
-    const BlendClamp alpha_clamp = BlendClampFor(
-        traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
-    Float4 src = src_in, dst = dst_in, constant = constant_in;
-    if (clamp.clamp_inputs) {
-      for (int i = 0; i < 3; ++i) {
-        src[i] = Clamp(src[i], clamp.input_min, clamp.input_max);
-        dst[i] = Clamp(dst[i], clamp.input_min, clamp.input_max);
-        constant[i] = Clamp(constant[i], clamp.input_min, clamp.input_max);
-      }
-    }
-    if (alpha_clamp.clamp_inputs) {
-      src[3] = Clamp(src[3], alpha_clamp.input_min, alpha_clamp.input_max);
-      dst[3] = Clamp(dst[3], alpha_clamp.input_min, alpha_clamp.input_max);
-      constant[3] = Clamp(constant[3], alpha_clamp.input_min, alpha_clamp.input_max);
-    }
-    const bool is_alpha = c == 3;
-    const BlendFactor sf_kind = is_alpha ? blend.src_alpha : blend.src_color;
-    const BlendFactor df_kind = is_alpha ? blend.dst_alpha : blend.dst_color;
-    const BlendOp op = is_alpha ? blend.alpha_op : blend.color_op;
-    float sf = BlendFactorValue(sf_kind, c, src, dst, constant);
-    float df = BlendFactorValue(df_kind, c, src, dst, constant);
-    const BlendClamp& own = is_alpha ? alpha_clamp : clamp;
-    if (own.clamp_inputs) {
-      sf = Clamp(sf, own.input_min, own.input_max);
-      df = Clamp(df, own.input_min, own.input_max);
-    }
-    float result = BlendEquation(op, src[c], sf, dst[c], df);
-    if (own.clamp_result) result = Clamp(result, own.result_min, own.result_max);
-    out[c] = result;
-  }
-  return out;
-}
 
 PackedPixel MergeWriteMask(ColorFormat format, uint8_t write_mask, PackedPixel new_bits,
                            PackedPixel old_bits) {
@@ -160,24 +119,7 @@ void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBl
     }
     color = &nan_fixed;
   }
-  switch (format) {
-#define XS_ENCODE_CASE(F) \
-  case ColorFormat::F:    \
-    return EncodeBlockFor<ColorFormat::F>(*color, lo, hi, unknowns);
-    XS_ENCODE_CASE(k_8_8_8_8)
-    XS_ENCODE_CASE(k_8_8_8_8_GAMMA)
-    XS_ENCODE_CASE(k_2_10_10_10)
-    XS_ENCODE_CASE(k_2_10_10_10_FLOAT)
-    XS_ENCODE_CASE(k_16_16)
-    XS_ENCODE_CASE(k_16_16_16_16)
-    XS_ENCODE_CASE(k_16_16_FLOAT)
-    XS_ENCODE_CASE(k_16_16_16_16_FLOAT)
-    XS_ENCODE_CASE(k_2_10_10_10_AS_10_10_10_10)
-    XS_ENCODE_CASE(k_2_10_10_10_FLOAT_AS_16_16_16_16)
-    XS_ENCODE_CASE(k_32_FLOAT)
-    XS_ENCODE_CASE(k_32_32_FLOAT)
-#undef XS_ENCODE_CASE
-  }
+  DispatchColorFormat(format, [&](auto f) { EncodeBlockFor<decltype(f)::value>(*color, lo, hi, unknowns); });
 }
 
 void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
@@ -373,24 +315,7 @@ void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& d
 
 void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
                 const Float4& constant) {
-  switch (format) {
-#define XS_BLEND_CASE(F) \
-  case ColorFormat::F:   \
-    return BlendBlockFor<ColorFormat::F>(blend, src, dst, constant);
-    XS_BLEND_CASE(k_8_8_8_8)
-    XS_BLEND_CASE(k_8_8_8_8_GAMMA)
-    XS_BLEND_CASE(k_2_10_10_10)
-    XS_BLEND_CASE(k_2_10_10_10_FLOAT)
-    XS_BLEND_CASE(k_16_16)
-    XS_BLEND_CASE(k_16_16_16_16)
-    XS_BLEND_CASE(k_16_16_FLOAT)
-    XS_BLEND_CASE(k_16_16_16_16_FLOAT)
-    XS_BLEND_CASE(k_2_10_10_10_AS_10_10_10_10)
-    XS_BLEND_CASE(k_2_10_10_10_FLOAT_AS_16_16_16_16)
-    XS_BLEND_CASE(k_32_FLOAT)
-    XS_BLEND_CASE(k_32_32_FLOAT)
-#undef XS_BLEND_CASE
-  }
+  DispatchColorFormat(format, [&](auto f) { BlendBlockFor<decltype(f)::value>(blend, src, dst, constant); });
 }
 
 }  // namespace xs::raster
@@ -580,29 +505,14 @@ bool BlendMergeBlockFused(ColorFormat format, const BlendState& blend, const Blo
                               blend.dst_color == BlendFactor::kInvSrcAlpha &&
                               blend.color_op == BlendOp::kAdd && blend.src_alpha == BlendFactor::kSrcAlpha &&
                               blend.dst_alpha == BlendFactor::kInvSrcAlpha && blend.alpha_op == BlendOp::kAdd;
-  switch (format) {
-#define XS_FUSED_CASE(F)                                                                            \
-  case ColorFormat::F:                                                                              \
-    if (standard_alpha)                                                                             \
-      BlendMergeFor<ColorFormat::F, true>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi);  \
-    else                                                                                            \
-      BlendMergeFor<ColorFormat::F, false>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi); \
-    return true;
-    XS_FUSED_CASE(k_8_8_8_8)
-    XS_FUSED_CASE(k_8_8_8_8_GAMMA)
-    XS_FUSED_CASE(k_2_10_10_10)
-    XS_FUSED_CASE(k_2_10_10_10_FLOAT)
-    XS_FUSED_CASE(k_16_16)
-    XS_FUSED_CASE(k_16_16_16_16)
-    XS_FUSED_CASE(k_16_16_FLOAT)
-    XS_FUSED_CASE(k_16_16_16_16_FLOAT)
-    XS_FUSED_CASE(k_2_10_10_10_AS_10_10_10_10)
-    XS_FUSED_CASE(k_2_10_10_10_FLOAT_AS_16_16_16_16)
-    XS_FUSED_CASE(k_32_FLOAT)
-    XS_FUSED_CASE(k_32_32_FLOAT)
-#undef XS_FUSED_CASE
-  }
-  return false;
+  return DispatchColorFormat(format, [&](auto f) {
+    constexpr ColorFormat kFormat = decltype(f)::value;
+    if (standard_alpha) {
+      BlendMergeFor<kFormat, true>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi);
+    } else {
+      BlendMergeFor<kFormat, false>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi);
+    }
+  });
 #else
   (void)format, (void)blend, (void)src, (void)old_lo, (void)old_hi, (void)constant, (void)unknowns, (void)lo,
       (void)hi;

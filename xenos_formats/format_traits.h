@@ -1,7 +1,7 @@
 // One declarative table of what every render-target format is: size, channels, storage, value range and
 // what the Xenos blender does with it. Owns: the table and its lookups. Does not own: the arithmetic
 // (the codecs) or the EDRAM footprint (edram.h, which reads bytes_per_pixel from here).
-// Sources: research xenos.md §2 table (Xenia pixel_formats.xesli, render_target_cache.cc
+// Sources: docs/evidence/xenos.md §2 table (Xenia pixel_formats.xesli, render_target_cache.cc
 // GetPSIColorFormatInfo clamp ranges, xenos.h IsColorRenderTargetFormat64bpp / GetStorageColorFormat) and the
 // XDK gpu_overview format list quoted on Beyond3D ("32bpp formats full rate; 64bpp half rate"; 7e3 "add-only
 // at full rate, other modes at half-rate"; fp16/fp32 not blendable).
@@ -42,8 +42,7 @@ struct ColorFormatTraits {
   BlendRate blend_rate_add;               // additive blending (ONE/ONE, SRC_ALPHA/INV_SRC_ALPHA with add)
   BlendRate blend_rate_other;             // subtract, min, max
   BlendPrecisionModifier blend_precision;
-  float
-      rgb_min;  // representable range of the colour channels (fp16: the IEEE range policy, see xenos_half.h)
+  float rgb_min;  // representable range of the colour channels (fp16: the IEEE range policy, xenos_half.h)
   float rgb_max;
   std::string_view summary;
 
@@ -68,139 +67,21 @@ constexpr float kF32Max = 3.40282347e38f;
 inline constexpr std::array<ColorFormatTraits, kAllColorFormats.size()> kColorFormatTraits = [] {
   using namespace traits_detail;  // NOLINT: local shorthand for the table only
   return std::array<ColorFormatTraits, kAllColorFormats.size()>{{
-      {F::k_8_8_8_8,
-       32,
-       4,
-       {C(K::kUnorm, 8, 0), C(K::kUnorm, 8, 8), C(K::kUnorm, 8, 16), C(K::kUnorm, 8, 24)},
-       F::k_8_8_8_8,
-       R::kFull,
-       R::kFull,
-       P::kNone,
-       0.0f,
-       1.0f,
-       "8-bit unorm RGBA"},
-      {F::k_8_8_8_8_GAMMA,
-       32,
-       4,
-       {C(K::kPwlGamma8, 8, 0), C(K::kPwlGamma8, 8, 8), C(K::kPwlGamma8, 8, 16), C(K::kUnorm, 8, 24)},
-       F::k_8_8_8_8_GAMMA,
-       R::kFull,
-       R::kFull,
-       P::kNone,
-       0.0f,
-       1.0f,
-       "8-bit PWL gamma RGB, linear alpha; blends in linear"},
-      {F::k_2_10_10_10,
-       32,
-       4,
-       {C(K::kUnorm, 10, 0), C(K::kUnorm, 10, 10), C(K::kUnorm, 10, 20), C(K::kUnorm, 2, 30)},
-       F::k_2_10_10_10,
-       R::kFull,
-       R::kFull,
-       P::kNone,
-       0.0f,
-       1.0f,
-       "10-bit unorm RGB, 2-bit alpha"},
-      {F::k_2_10_10_10_FLOAT,
-       32,
-       4,
-       {C(K::kFloat7e3, 10, 0), C(K::kFloat7e3, 10, 10), C(K::kFloat7e3, 10, 20), C(K::kUnorm, 2, 30)},
-       F::k_2_10_10_10_FLOAT,
-       R::kFull,
-       R::kHalf,
-       P::kNone,
-       0.0f,
-       31.875f,
-       "7e3 float RGB, 2-bit alpha"},
-      {F::k_16_16,
-       32,
-       2,
-       {C(K::kFixed16, 16, 0), C(K::kFixed16, 16, 16), None(), None()},
-       F::k_16_16,
-       R::kFull,
-       R::kFull,
-       P::kNone,
-       -32.0f,
-       32.0f,
-       "16-bit signed fixed RG, [-32, 32]"},
-      {F::k_16_16_16_16,
-       64,
-       4,
-       {C(K::kFixed16, 16, 0), C(K::kFixed16, 16, 16), C(K::kFixed16, 16, 0, 1), C(K::kFixed16, 16, 16, 1)},
-       F::k_16_16_16_16,
-       R::kHalf,
-       R::kHalf,
-       P::kNone,
-       -32.0f,
-       32.0f,
-       "16-bit signed fixed RGBA, [-32, 32]"},
-      {F::k_16_16_FLOAT,
-       32,
-       2,
-       {C(K::kXenosHalf, 16, 0), C(K::kXenosHalf, 16, 16), None(), None()},
-       F::k_16_16_FLOAT,
-       R::kNotBlendable,
-       R::kNotBlendable,
-       P::kNone,
-       -65504.0f,
-       65504.0f,
-       "Xenos fp16 RG (no Inf/NaN); not blendable"},
-      {F::k_16_16_16_16_FLOAT,
-       64,
-       4,
-       {C(K::kXenosHalf, 16, 0), C(K::kXenosHalf, 16, 16), C(K::kXenosHalf, 16, 0, 1),
-        C(K::kXenosHalf, 16, 16, 1)},
-       F::k_16_16_16_16_FLOAT,
-       R::kNotBlendable,
-       R::kNotBlendable,
-       P::kNone,
-       -65504.0f,
-       65504.0f,
-       "Xenos fp16 RGBA (no Inf/NaN); not blendable, half fill rate"},
-      {F::k_2_10_10_10_AS_10_10_10_10,
-       32,
-       4,
-       {C(K::kUnorm, 10, 0), C(K::kUnorm, 10, 10), C(K::kUnorm, 10, 20), C(K::kUnorm, 2, 30)},
-       F::k_2_10_10_10,
-       R::kFull,
-       R::kFull,
-       P::kAs10_10_10_10,
-       0.0f,
-       1.0f,
-       "storage of 2_10_10_10 with a blend-precision modifier (semantics unknown)"},
-      {F::k_2_10_10_10_FLOAT_AS_16_16_16_16,
-       32,
-       4,
-       {C(K::kFloat7e3, 10, 0), C(K::kFloat7e3, 10, 10), C(K::kFloat7e3, 10, 20), C(K::kUnorm, 2, 30)},
-       F::k_2_10_10_10_FLOAT,
-       R::kHalf,
-       R::kHalf,
-       P::kAs16_16_16_16,
-       0.0f,
-       31.875f,
-       "storage of 7e3; 16-bit blend precision at half rate"},
-      {F::k_32_FLOAT,
-       32,
-       1,
-       {C(K::kFloat32, 32, 0), None(), None(), None()},
-       F::k_32_FLOAT,
-       R::kNotBlendable,
-       R::kNotBlendable,
-       P::kNone,
-       -kF32Max,
-       kF32Max,
-       "fp32 R; not blendable"},
-      {F::k_32_32_FLOAT,
-       64,
-       2,
-       {C(K::kFloat32, 32, 0), C(K::kFloat32, 32, 0, 1), None(), None()},
-       F::k_32_32_FLOAT,
-       R::kNotBlendable,
-       R::kNotBlendable,
-       P::kNone,
-       -kF32Max,
-       kF32Max,
-       "fp32 RG; not blendable, half fill rate"},
+      // clang-format off
+      // format, bpp, channels, {R, G, B, A} layout, storage, blend rate add, other, precision, rgb min, max, summary
+      {F::k_8_8_8_8,                         32, 4, {C(K::kUnorm, 8, 0), C(K::kUnorm, 8, 8), C(K::kUnorm, 8, 16), C(K::kUnorm, 8, 24)},                           F::k_8_8_8_8,           R::kFull,         R::kFull,         P::kNone,          0.0f,      1.0f,     "8-bit unorm RGBA"},
+      {F::k_8_8_8_8_GAMMA,                   32, 4, {C(K::kPwlGamma8, 8, 0), C(K::kPwlGamma8, 8, 8), C(K::kPwlGamma8, 8, 16), C(K::kUnorm, 8, 24)},               F::k_8_8_8_8_GAMMA,     R::kFull,         R::kFull,         P::kNone,          0.0f,      1.0f,     "8-bit PWL gamma RGB, linear alpha; blends in linear"},
+      {F::k_2_10_10_10,                      32, 4, {C(K::kUnorm, 10, 0), C(K::kUnorm, 10, 10), C(K::kUnorm, 10, 20), C(K::kUnorm, 2, 30)},                       F::k_2_10_10_10,        R::kFull,         R::kFull,         P::kNone,          0.0f,      1.0f,     "10-bit unorm RGB, 2-bit alpha"},
+      {F::k_2_10_10_10_FLOAT,                32, 4, {C(K::kFloat7e3, 10, 0), C(K::kFloat7e3, 10, 10), C(K::kFloat7e3, 10, 20), C(K::kUnorm, 2, 30)},              F::k_2_10_10_10_FLOAT,  R::kFull,         R::kHalf,         P::kNone,          0.0f,      31.875f,  "7e3 float RGB, 2-bit alpha"},
+      {F::k_16_16,                           32, 2, {C(K::kFixed16, 16, 0), C(K::kFixed16, 16, 16), None(), None()},                                              F::k_16_16,             R::kFull,         R::kFull,         P::kNone,          -32.0f,    32.0f,    "16-bit signed fixed RG, [-32, 32]"},
+      {F::k_16_16_16_16,                     64, 4, {C(K::kFixed16, 16, 0), C(K::kFixed16, 16, 16), C(K::kFixed16, 16, 0, 1), C(K::kFixed16, 16, 16, 1)},         F::k_16_16_16_16,       R::kHalf,         R::kHalf,         P::kNone,          -32.0f,    32.0f,    "16-bit signed fixed RGBA, [-32, 32]"},
+      {F::k_16_16_FLOAT,                     32, 2, {C(K::kXenosHalf, 16, 0), C(K::kXenosHalf, 16, 16), None(), None()},                                          F::k_16_16_FLOAT,       R::kNotBlendable, R::kNotBlendable, P::kNone,          -65504.0f, 65504.0f, "Xenos fp16 RG (no Inf/NaN); not blendable"},
+      {F::k_16_16_16_16_FLOAT,               64, 4, {C(K::kXenosHalf, 16, 0), C(K::kXenosHalf, 16, 16), C(K::kXenosHalf, 16, 0, 1), C(K::kXenosHalf, 16, 16, 1)}, F::k_16_16_16_16_FLOAT, R::kNotBlendable, R::kNotBlendable, P::kNone,          -65504.0f, 65504.0f, "Xenos fp16 RGBA (no Inf/NaN); not blendable, half fill rate"},
+      {F::k_2_10_10_10_AS_10_10_10_10,       32, 4, {C(K::kUnorm, 10, 0), C(K::kUnorm, 10, 10), C(K::kUnorm, 10, 20), C(K::kUnorm, 2, 30)},                       F::k_2_10_10_10,        R::kFull,         R::kFull,         P::kAs10_10_10_10, 0.0f,      1.0f,     "storage of 2_10_10_10 with a blend-precision modifier (semantics unknown)"},
+      {F::k_2_10_10_10_FLOAT_AS_16_16_16_16, 32, 4, {C(K::kFloat7e3, 10, 0), C(K::kFloat7e3, 10, 10), C(K::kFloat7e3, 10, 20), C(K::kUnorm, 2, 30)},              F::k_2_10_10_10_FLOAT,  R::kHalf,         R::kHalf,         P::kAs16_16_16_16, 0.0f,      31.875f,  "storage of 7e3; 16-bit blend precision at half rate"},
+      {F::k_32_FLOAT,                        32, 1, {C(K::kFloat32, 32, 0), None(), None(), None()},                                                              F::k_32_FLOAT,          R::kNotBlendable, R::kNotBlendable, P::kNone,          -kF32Max,  kF32Max,  "fp32 R; not blendable"},
+      {F::k_32_32_FLOAT,                     64, 2, {C(K::kFloat32, 32, 0), C(K::kFloat32, 32, 0, 1), None(), None()},                                            F::k_32_32_FLOAT,       R::kNotBlendable, R::kNotBlendable, P::kNone,          -kF32Max,  kF32Max,  "fp32 RG; not blendable, half fill rate"},
+      // clang-format on
   }};
 }();
 
@@ -276,7 +157,7 @@ constexpr std::string_view BlendPrecisionName(BlendPrecisionModifier modifier) {
   return "?";
 }
 
-// Depth formats: 32 bits per sample, (depth24 << 8) | stencil8 (research xenos.md §3).
+// Depth formats: 32 bits per sample, (depth24 << 8) | stencil8 (docs/evidence/xenos.md §3).
 struct DepthFormatTraits {
   DepthFormat format;
   uint8_t bits_per_pixel;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "raster/blend_rule.h"
 #include "raster/renderer.h"
 #include "tests/raster/raster_test_util.h"
 #include "xenos_formats/rt_pixel_codec.h"
@@ -386,6 +387,30 @@ uint32_t CheckFrame(const FrameOutput& frame, const FrameSpec& spec, const char*
     }
   return wrong;
 }
+
+// The blend rule is constexpr: a few cases checked at compile time against hand arithmetic (every value
+// below is exact in binary32). Unorm clamps sources and result to [0, 1]; 7e3 RGB clamps the result only, to
+// [0, 31.875], its 2-bit alpha as unorm; Xenos fp16 does not clamp.
+constexpr BlendState kCopy{true,
+                           BlendFactor::kOne,
+                           BlendFactor::kZero,
+                           BlendOp::kAdd,
+                           BlendFactor::kOne,
+                           BlendFactor::kZero,
+                           BlendOp::kAdd,
+                           0xF};
+constexpr Float4 kZero4 = {0.0f, 0.0f, 0.0f, 0.0f};
+static_assert(BlendPixel(ColorFormat::k_8_8_8_8, AlphaBlend(), {1.0f, 0.0f, 0.0f, 0.25f},
+                         {0.0f, 0.0f, 1.0f, 1.0f}, kZero4) == Float4{0.25f, 0.0f, 0.75f, 0.8125f});
+static_assert(BlendPixel(ColorFormat::k_8_8_8_8, kCopy, {2.0f, -1.0f, 0.5f, 3.0f}, kZero4, kZero4) ==
+              Float4{1.0f, 0.0f, 0.5f, 1.0f});
+static_assert(BlendPixel(ColorFormat::k_2_10_10_10_FLOAT, kCopy, {40.0f, -1.0f, 2.0f, 2.0f}, kZero4,
+                         kZero4) == Float4{31.875f, 0.0f, 2.0f, 1.0f});
+static_assert(BlendPixel(ColorFormat::k_16_16_16_16_FLOAT, kCopy, {40.0f, -1.0f, 2.0f, 2.0f}, kZero4,
+                         kZero4) == Float4{40.0f, -1.0f, 2.0f, 2.0f});
+static_assert(BlendEquation(BlendOp::kReverseSubtract, 0.5f, 0.5f, 1.0f, 1.0f) == 0.75f);
+static_assert(BlendFactorValue(BlendFactor::kSrcAlphaSaturate, 0, {0, 0, 0, 0.75f}, {0, 0, 0, 0.5f},
+                               kZero4) == 0.5f);
 
 TEST(Blend, EveryBlendableFormatAndStateMatchesTheCodecReference) {
   RendererOptions fast_options, reference_options;
