@@ -1,9 +1,7 @@
 # xs_raster: the tile-based pipeline (setup -> bins -> execute -> output merger into EDRAM -> resolve) and the
-# texture unit. Depends on xenos_formats and core (DESIGN.md), GLM for vector math, TBB for workers.
+# texture unit. Depends on xenos_formats and core (docs/architecture.md), GLM for vector math, TBB for
+# workers.
 file(GLOB XS_RASTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT XS_RASTER_SOURCES)
-  return()  # no sources yet
-endif()
 add_library(xs_raster ${XS_RASTER_SOURCES})
 add_library(xs::raster ALIAS xs_raster)
 target_include_directories(xs_raster PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,7 +5,7 @@
 // (depth_stencil_test.h) and the block merge into EDRAM (edram_merge.h). Does not own: triangle setup
 // (setup.h), blend arithmetic (output_merger.h), resolve with conversion (resolve.h), shading (PixelShader).
 //
-// Invariants (DESIGN.md, llvmpipe's model):
+// Invariants (docs/architecture.md, llvmpipe's model):
 //  - one bin tile is owned by one thread while the frame executes; bins never share a pixel;
 //  - commands in a bin run in submission order;
 //  - `threads = 0` executes synchronously on the calling thread;
@@ -36,7 +36,7 @@
 
 namespace xs::raster {
 
-// MSAA sample positions: [unknown] on Xenos (research xenos.md §5). Default: the Direct3D 10 standard
+// MSAA sample positions: [unknown] on Xenos (docs/evidence/xenos.md §5). Default: the Direct3D 10 standard
 // positions Xenia substitutes, mapped to the storage order of EDRAM samples (0 = top-left, 1 = bottom-left, 2
 // = top-right, 3 = bottom-right at 4x; 0 = top, 1 = bottom at 2x).
 enum class SamplePattern : uint8_t { kD3D10Standard, kCentered };
@@ -117,9 +117,9 @@ class Renderer {
 
   // Starts a frame on a target set. Errors: sizes out of range, more than 4 colour targets.
   Expected<bool> BeginFrame(const TargetSetup& targets);
-  // Clears write raw bit patterns (research xenos.md §4.4), like the resolve-clear of the hardware. A clear
-  // of a target the set lacks does nothing. Errors: outside BeginFrame/EndFrame (as for Draw: the command
-  // would be dropped by the next BeginFrame).
+  // Clears write raw bit patterns (docs/evidence/xenos.md §4.4), like the resolve-clear of the hardware. A
+  // clear of a target the set lacks does nothing. Errors: outside BeginFrame/EndFrame (as for Draw: the
+  // command would be dropped by the next BeginFrame).
   Expected<bool> ClearColor(int target, PackedPixel bits);
   Expected<bool> ClearDepthStencil(uint32_t packed_bits);
   // Writes a depth/stencil surface copied out of an earlier frame (same size, format and sample count) back

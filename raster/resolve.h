@@ -5,8 +5,9 @@
 // Does not own: the EDRAM copy-out (renderer.h SurfaceImage is the input), the RT codecs (rt_pixel_codec.h),
 // the tiled destination addressing (XGAddress2DTiledOffset: not modelled, the result is a linear rectangle).
 //
-// Pipeline per destination texel (research xenos.md §4.4; Xenia shaders/resolve.xesli XeResolveLoad*Colors,
-// pixel_formats.xesli XePack*, draw_util.cc GetResolveInfo / ResolveInfo::GetCopyShader):
+// Pipeline per destination texel (docs/evidence/xenos.md §4.4; Xenia shaders/resolve.xesli
+// XeResolveLoad*Colors, pixel_formats.xesli XePack*, draw_util.cc GetResolveInfo /
+// ResolveInfo::GetCopyShader):
 //  1. fetch the samples the sanitized selection names and decode each from the RT format to f32;
 //  2. sum them in f32 in sample order, ((s0 + s1) + s2) + s3;
 //  3. multiply once by factor = 2^exp_bias * 0.5 (two samples) or * 0.5 * 0.5 (four): the 1/2 or 1/4 is
@@ -166,9 +167,10 @@ enum class GammaResolveAveraging : uint8_t { kGammaSpace, kLinear };
 // same bits per pixel.
 enum class CopyCommandPolicy : uint8_t { kXeniaRawIsConvert, kRawCopiesBits };
 
-// A 7e3 target resolved to k_2_10_10_10 (the Halo 3 front buffer, research xenos.md §8): Xenia converts to
-// UNORM10 (kConvertToUnorm, default); kRawBits treats the pair as bitwise equivalent, so the 7e3 bits reach
-// the texture unconverted as the game's display LUT seems to expect. Open question; verify with a trace.
+// A 7e3 target resolved to k_2_10_10_10 (the Halo 3 front buffer, docs/evidence/xenos.md §8): Xenia converts
+// to UNORM10 (kConvertToUnorm, default); kRawBits treats the pair as bitwise equivalent, so the 7e3 bits
+// reach the texture unconverted as the game's display LUT seems to expect. Open question; verify with a
+// trace.
 enum class Float7e3To2_10_10_10 : uint8_t { kConvertToUnorm, kRawBits };
 
 // Channels the RT format lacks (16_16, 16_16_FLOAT, 32_FLOAT, 32_32_FLOAT): [unknown]. kZero (default):
@@ -189,10 +191,10 @@ struct ResolveOptions {
   MissingChannelFill missing_channels = MissingChannelFill::kZero;
   ResolveDecodeArithmetic decode_arithmetic = ResolveDecodeArithmetic::kCodec;
   // Xenia's XeUnpackR16G16Edram / XeUnpackR16G16B16A16Edram / XeUnpackR16EdramX4 clamp 16_16 and
-  // 16_16_16_16 samples to >= -1 (research xenos.md §2.2): a leftover SNORM clamp, inconsistent with Xenia's
-  // own ROV decode and with the [-32, 32] range of the format. Default off: it only changes negative values
-  // below -1 reaching a float destination (unorm destinations saturate them to 0 anyway), and nothing says
-  // the hardware does it.
+  // 16_16_16_16 samples to >= -1 (docs/evidence/xenos.md §2.2): a leftover SNORM clamp, inconsistent with
+  // Xenia's own ROV decode and with the [-32, 32] range of the format. Default off: it only changes negative
+  // values below -1 reaching a float destination (unorm destinations saturate them to 0 anyway), and nothing
+  // says the hardware does it.
   bool xenia_16_16_minus_one_clamp = false;
   // Xenia's GetCopyShader: use the bitwise path whenever it applies (default). False converts every texel;
   // the results differ only where a decode/encode round trip is not the identity (fp16 exponent-31 codes

@@ -44,12 +44,12 @@ enum class QuadDerivatives : uint8_t {
   kCoarse,  // every lane uses lane 0's: ddx = lane 1 - lane 0, ddy = lane 2 - lane 0 (one LOD per quad)
 };
 
-// What the texture unit's precision is on the console is [unknown] (research xenos.md §6.2: filtering
+// What the texture unit's precision is on the console is [unknown] (docs/evidence/xenos.md §6.2: filtering
 // precision and sub-texel bits unknown; Xenia relies on host filtering). Each setting is a named choice.
 struct TextureUnitModel {
   // Default false: PWL gamma is applied to each texel before filtering (what a linearising sampler must do).
   // true: filter the gamma codes and linearise the result, as Xenia does ("likely should be before",
-  // dxbc_shader_translator_fetch.cc; research §2.1 last bullet).
+  // dxbc_shader_translator_fetch.cc; docs/evidence/xenos.md §2.1 last bullet).
   bool gamma_after_filter = false;
   // 0 (default): bilinear/trilinear weights are the full binary32 fraction. n > 0: weights are truncated to
   // multiples of 2^-n (a fixed-point filter with n fraction bits).

@@ -8,7 +8,7 @@
 //   E_i(X, Y) = A_i * X + B_i * Y + C_i   (int64, X and Y in 1/16 px),  E_0 + E_1 + E_2 = twice the area > 0,
 // so E_i / (2 area) is vertex i's screen-space barycentric weight. A sample is covered when every
 // E_i + bias_i >= 0, with bias_i = 0 on top and left edges and -1 elsewhere (Direct3D's top-left rule, which
-// Xenia assumes for Xenos, research xenos.md §5).
+// Xenia assumes for Xenos, docs/evidence/xenos.md §5).
 #pragma once
 
 #include <array>

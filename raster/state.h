@@ -15,7 +15,7 @@ namespace xs::raster {
 enum class CullMode : uint8_t { kNone, kCw, kCcw };
 
 // PA_SU_VTX_CNTL.pix_center: 0 = D3D9 integer pixel centres (default; Xenia adds +0.5 to window coordinates),
-// 1 = OpenGL half-integer centres (research xenos.md §5, xenos.h PixelCenter).
+// 1 = OpenGL half-integer centres (docs/evidence/xenos.md §5, xenos.h PixelCenter).
 enum class PixelCenter : uint8_t { kD3D9 = 0, kOpenGL = 1 };
 
 // PA_SU_VTX_CNTL.quant_mode: snapping grid (xenos.h VertexQuantization); games normally use 1/16.
@@ -136,8 +136,8 @@ struct PipelineState {
   Viewport viewport;
   Scissor scissor;
   DepthStencilState depth_stencil;
-  AlphaTest
-      alpha_test;  // applies to RT0's alpha only (research xenos.md §4.2: "alpha test applies only to RT 0")
+  AlphaTest alpha_test;  // applies to RT0's alpha only (docs/evidence/xenos.md §4.2: "alpha test applies only
+                         // to RT 0")
   std::array<BlendState, kMaxColorTargets> blend{};
   std::array<float, 4> blend_constant = {0.0f, 0.0f, 0.0f, 0.0f};
   uint32_t centroid_mask = 0;  // bit v: varying v is interpolated at the centroid (SQ_INTERPOLATOR_CNTL)

@@ -4,7 +4,7 @@
 // conversions. Does not own: block layouts (xenos_formats/texture_blocks.h), number formats (xenos_formats/),
 // addressing, filtering or mips (sampler.h, texture.h).
 // Sources: Xenia src/xenia/gpu/xenos.h `enum class TextureFormat` (a2xx_sq_surfaceformat) and `TextureSign`;
-// research xenos.md §6 (sign modes, exp_adjust, last-component replication) and §2.1 (PWL gamma).
+// docs/evidence/xenos.md §6 (sign modes, exp_adjust, last-component replication) and §2.1 (PWL gamma).
 #pragma once
 
 #include <array>
