@@ -1,7 +1,7 @@
 // What the execution of one predicated-tiling band's bins reads and writes: the target set, the EDRAM words
-// and where each surface of the band lies in them. Owns: BandContext and PixelRect. Does not own: the
-// placement itself (predicated_tiling.cpp) or the storage (edram_storage.h). Several threads share one
-// BandContext; each writes only the pixels of its own bin (renderer.h invariants).
+// and where each surface of the band lies in them. Owns: BandContext and BinRect (not resolve.h's PixelRect).
+// Does not own: the placement itself (predicated_tiling.cpp) or the storage (edram_storage.h). Several
+// threads share one BandContext; each writes only the pixels of its own bin (renderer.h invariants).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +12,7 @@
 namespace xs::raster {
 
 // Half-open pixel rectangle [x0, x1) x [y0, y1) in target coordinates.
-struct PixelRect {
+struct BinRect {
   int32_t x0, y0, x1, y1;
 };
 

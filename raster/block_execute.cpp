@@ -19,8 +19,8 @@ struct EdgeLanes {
 // One 4x4 block: block-level trivial accept/reject, incremental edge stepping, inputs only as the draw needs
 // them, and the structure-of-arrays encode/blend of output_merger.h.
 void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
-                   const float* attributes, const EdgeLanes& lanes, const PixelRect& r, int32_t bx,
-                   int32_t by, bool known_full, PixelInputs& in, PixelOutputs& out) {
+                   const float* attributes, const EdgeLanes& lanes, const BinRect& r, int32_t bx, int32_t by,
+                   bool known_full, PixelInputs& in, PixelOutputs& out) {
   const uint32_t samples = band.samples;
   const SampleOffset* sample_offsets = band.sample_offsets;
   // Samples of the block lie in [16 bx, 16 bx + 63] x [16 by, 16 by + 63] (offsets within [-8, 7]).
@@ -198,7 +198,7 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
 }  // namespace
 
 void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
-                      const float* attributes, const PixelRect& rect, PixelInputs& in, PixelOutputs& out) {
+                      const float* attributes, const BinRect& rect, PixelInputs& in, PixelOutputs& out) {
   const int32_t x0 = std::max(tri.x0_px, rect.x0), y0 = std::max(tri.y0_px, rect.y0);
   const int32_t x1 = std::min(tri.x1_px, rect.x1), y1 = std::min(tri.y1_px, rect.y1);
   if (x0 >= x1 || y0 >= y1) return;
@@ -233,8 +233,7 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
   }
   for (int32_t by = y0 & ~(kBlockSizePx - 1); by < y1; by += kBlockSizePx)
     for (int32_t bx = x0 & ~(kBlockSizePx - 1); bx < x1; bx += kBlockSizePx)
-      DrawBlockFast(band, draw, tri, attributes, lanes, PixelRect{x0, y0, x1, y1}, bx, by, rect_full, in,
-                    out);
+      DrawBlockFast(band, draw, tri, attributes, lanes, BinRect{x0, y0, x1, y1}, bx, by, rect_full, in, out);
 }
 
 }  // namespace xs::raster

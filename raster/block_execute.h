@@ -16,6 +16,6 @@ namespace xs::raster {
 // Rasterise, shade and merge `tri` of `draw` over the pixels of `rect` (one bin of the band), one 4x4 block
 // at a time. `attributes` is the chunk's attribute planes; `in`/`out` are this thread's shader blocks.
 void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
-                      const float* attributes, const PixelRect& rect, PixelInputs& in, PixelOutputs& out);
+                      const float* attributes, const BinRect& rect, PixelInputs& in, PixelOutputs& out);
 
 }  // namespace xs::raster

@@ -11,7 +11,7 @@ namespace {
 
 // The 2x2 quad at (bx, by), bx and by even: the shader's lanes 0..3 (shader.h LaneX/LaneY).
 void DrawQuad(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
-              const float* attributes, const PixelRect& r, int32_t bx, int32_t by, PixelInputs& in,
+              const float* attributes, const BinRect& r, int32_t bx, int32_t by, PixelInputs& in,
               PixelOutputs& out) {
   const uint32_t samples = band.samples;
   const SampleOffset* sample_offsets = band.sample_offsets;
@@ -145,14 +145,13 @@ void DrawQuad(const BandContext& band, const DrawRecord& draw, const TriangleSet
 }  // namespace
 
 void DrawTriangleReference(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
-                           const float* attributes, const PixelRect& rect, PixelInputs& in,
-                           PixelOutputs& out) {
+                           const float* attributes, const BinRect& rect, PixelInputs& in, PixelOutputs& out) {
   const int32_t x0 = std::max(tri.x0_px, rect.x0), y0 = std::max(tri.y0_px, rect.y0);
   const int32_t x1 = std::min(tri.x1_px, rect.x1), y1 = std::min(tri.y1_px, rect.y1);
   if (x0 >= x1 || y0 >= y1) return;
   for (int32_t by = y0 & ~1; by < y1; by += 2)
     for (int32_t bx = x0 & ~1; bx < x1; bx += 2)
-      DrawQuad(band, draw, tri, attributes, PixelRect{x0, y0, x1, y1}, bx, by, in, out);
+      DrawQuad(band, draw, tri, attributes, BinRect{x0, y0, x1, y1}, bx, by, in, out);
 }
 
 }  // namespace xs::raster

@@ -15,7 +15,6 @@ namespace xs::raster {
 // Rasterise, shade and merge `tri` of `draw` over the pixels of `rect` (one bin of the band), one 2x2 quad
 // at a time. `attributes` is the chunk's attribute planes; `in`/`out` are this thread's shader blocks.
 void DrawTriangleReference(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
-                           const float* attributes, const PixelRect& rect, PixelInputs& in,
-                           PixelOutputs& out);
+                           const float* attributes, const BinRect& rect, PixelInputs& in, PixelOutputs& out);
 
 }  // namespace xs::raster

@@ -17,7 +17,7 @@
 namespace xs::raster {
 namespace {
 
-void ClearRect(const BandContext& band, const ClearCommand& clear, const PixelRect& rect) {
+void ClearRect(const BandContext& band, const ClearCommand& clear, const BinRect& rect) {
   const bool depth = clear.target < 0;
   if (depth && !band.targets->depth) return;
   if (!depth && clear.target >= static_cast<int>(band.targets->colors.size())) return;
@@ -35,7 +35,7 @@ void ClearRect(const BandContext& band, const ClearCommand& clear, const PixelRe
   }
 }
 
-void RestoreDepthRect(const BandContext& band, const SurfaceImage& image, const PixelRect& rect) {
+void RestoreDepthRect(const BandContext& band, const SurfaceImage& image, const BinRect& rect) {
   if (!band.targets->depth) return;
   uint32_t* data = band.edram;
   for (int32_t y = rect.y0; y < rect.y1; ++y)
@@ -51,9 +51,9 @@ void ExecuteBin(const std::vector<Command>& commands, const BandContext& band, i
                 int32_t band_begin, int32_t band_end) {
   const int bin_px = band.options->bin_tile_px;
   const int bxi = bin % bins_x, byi = bin / bins_x;
-  PixelRect rect{bxi * bin_px, byi * bin_px,
-                 std::min<int32_t>((bxi + 1) * bin_px, static_cast<int32_t>(band.targets->width_px)),
-                 std::min<int32_t>((byi + 1) * bin_px, static_cast<int32_t>(band.targets->height_px))};
+  BinRect rect{bxi * bin_px, byi * bin_px,
+               std::min<int32_t>((bxi + 1) * bin_px, static_cast<int32_t>(band.targets->width_px)),
+               std::min<int32_t>((byi + 1) * bin_px, static_cast<int32_t>(band.targets->height_px))};
   rect.y0 = std::max(rect.y0, band_begin);
   rect.y1 = std::min(rect.y1, band_end);
   if (rect.y0 >= rect.y1) return;
