@@ -61,9 +61,9 @@ int RunBench(const BenchOptions& options) {
     const auto run = [&](unsigned n) {
       const double t0 = Now();
       for (unsigned i = 0; i < n; ++i) {
-        (void)renderer.BeginFrame(scene.Targets());
+        (void)renderer.BeginPass(scene.Targets());
         scene.DrawFrame(renderer, frame++);
-        (void)renderer.EndFrame(options.copy_out);
+        (void)renderer.EndPass(options.copy_out);
       }
       return Now() - t0;
     };

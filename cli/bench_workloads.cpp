@@ -140,7 +140,7 @@ struct BenchScene::Impl {
   std::vector<std::array<float, 2>> positions;  // window px, GL orientation (y up), as the harness
   std::vector<uint32_t> indices;
   FlatShader flat;
-  std::array<FlatShader, 8> layer_shaders;  // draws execute at EndFrame: one shader object per layer
+  std::array<FlatShader, 8> layer_shaders;  // draws execute at EndPass: one shader object per layer
   VaryingShader varying;
   HeavyShader heavy;
   // Scene "material": the layered material with a coarse area table baked once here.

@@ -27,7 +27,7 @@ class BenchScene {
  public:
   explicit BenchScene(const BenchCase& bench_case);
   ~BenchScene();
-  // Records the draws of frame f into `renderer` (between BeginFrame and EndFrame).
+  // Records the draws of frame f into `renderer` (between BeginPass and EndPass).
   void DrawFrame(raster::Renderer& renderer, unsigned f);
   raster::TargetSetup Targets() const;
 

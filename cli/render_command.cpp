@@ -44,7 +44,7 @@
 #include "core/terminal_progress.h"
 #include "frame/frame.h"
 #include "raster/renderer.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/unlit_draw.h"
 #include "xenos_formats/color_format.h"
@@ -194,7 +194,7 @@ int RunUnlitRender(const RenderOptions& options) {
       options.float_blend == "host" ? raster::FloatBlendPolicy::kHost : raster::FloatBlendPolicy::kRefuse;
   raster::Renderer renderer(renderer_options);
   const raster::TargetSetup targets = UnlitTargets(options.width, options.height, *format, *msaa);
-  Expected<raster::FrameOutput> frame =
+  Expected<raster::PassOutput> frame =
       RenderUnlit(renderer, targets, *scene, *draws, {0.0f, 0.0f, 0.0f, 1.0f});
   progress.Done();
   if (!frame) {
@@ -219,7 +219,7 @@ int RunUnlitRender(const RenderOptions& options) {
     return kExitWriteFailed;
   progress.Done();
 
-  const raster::FrameStats& stats = frame->stats;
+  const raster::PassStats& stats = frame->stats;
   std::printf(
       "%s: %ux%u %s %s MSAA, %llu triangles (%llu after clipping and culling) in %llu draws, %u EDRAM tiles, "
       "%u predicated-tiling pass%s, %d threads%s; load %.3f s, render %.3f s%s\n",

@@ -13,7 +13,7 @@
 #include "bake/prt_bake.h"
 #include "bake/sun_visibility.h"
 #include "core/terminal_progress.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "scenes/material_mapping.h"
 #include "scenes/unlit_draw.h"
 #include "shaders_cpp/bloom_chain.h"
@@ -338,7 +338,7 @@ raster::PipelineState MaterialState(const SceneMaterial& material) {
   return state;
 }
 
-// Everything a pass's draws refer to; it must outlive EndFrame.
+// Everything a pass's draws refer to; it must outlive EndPass.
 struct DrawStore {
   std::vector<std::unique_ptr<raster::PixelShader>> shaders;
   template <typename T>
@@ -391,7 +391,7 @@ bool IsBlended(const Scene& scene, const MeshInstance& mesh) {
 // One line of --stats. `targets`, when given, supplies the target set's EDRAM tiles and predicated-tiling
 // bands, and (with `count_triangles`) its triangle count.
 PassStats MakePass(const std::string& name, double seconds, uint64_t draws,
-                   const raster::FrameOutput* targets = nullptr, bool count_triangles = true) {
+                   const raster::PassOutput* targets = nullptr, bool count_triangles = true) {
   PassStats p;
   p.name = name;
   p.seconds = seconds;
@@ -423,7 +423,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
 
   // --- albedo+normal -------------------------------------------------------------------------------------
   Clock::time_point start = Clock::now();
-  raster::FrameOutput gbuffer;
+  raster::PassOutput gbuffer;
   {
     raster::Renderer renderer(renderer_options);
     raster::TargetSetup setup;
@@ -432,7 +432,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
     setup.msaa = settings.msaa;
     setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_2_10_10_10, 0}};
     setup.depth = DepthFormat::kD24S8;
-    if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
+    if (Expected<bool> ok = renderer.BeginPass(setup); !ok) return MakeError(ok.error().message);
     if (Expected<bool> ok = renderer.ClearColor(0, {0u, 0u}); !ok) return MakeError(ok.error().message);
     if (Expected<bool> ok = renderer.ClearColor(1, {0u, 0u}); !ok) return MakeError(ok.error().message);
     if (Expected<bool> ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
@@ -461,7 +461,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
         return MakeError("mesh '" + mesh.name + "': " + ok.error().message);
       ++draws;
     }
-    gbuffer = renderer.EndFrame();
+    gbuffer = renderer.EndPass();
     lit.passes.push_back(MakePass("albedo+normal", SecondsSince(start), draws, &gbuffer));
   }
   const ImageRgba32f gbuffer_albedo = raster::DecodeSamplesAveraged(gbuffer.colors[0]);
@@ -485,7 +485,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
   setup.msaa = settings.msaa;
   for (ColorFormat f : formats) setup.colors.push_back({f, 0});
   setup.depth = DepthFormat::kD24S8;
-  if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
+  if (Expected<bool> ok = renderer.BeginPass(setup); !ok) return MakeError(ok.error().message);
   if (Expected<bool> ok = renderer.RestoreDepthStencil(*gbuffer.depth); !ok)
     return MakeError(ok.error().message);
   for (size_t t = 0; t < formats.size(); ++t)
@@ -642,7 +642,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const LitSettings& s
     ++transparent_draws;
   }
   const Clock::time_point record_end = Clock::now();
-  raster::FrameOutput output = renderer.EndFrame();
+  raster::PassOutput output = renderer.EndPass();
   const double execute_s = SecondsSince(record_end);
   // Recording (vertex stage, setup, binning) is timed per pass; the tiles execute once for the whole target
   // set, which is its own line.

@@ -11,19 +11,19 @@
 namespace xs::raster {
 
 Expected<bool> Renderer::ClearColor(int target, PackedPixel bits) {
-  if (!impl_->in_frame) return MakeError("ClearColor outside BeginFrame/EndFrame");
+  if (!impl_->in_pass) return MakeError("ClearColor outside BeginPass/EndPass");
   impl_->commands.emplace_back(ClearCommand{target, bits});
   return true;
 }
 
 Expected<bool> Renderer::ClearDepthStencil(uint32_t packed_bits) {
-  if (!impl_->in_frame) return MakeError("ClearDepthStencil outside BeginFrame/EndFrame");
+  if (!impl_->in_pass) return MakeError("ClearDepthStencil outside BeginPass/EndPass");
   impl_->commands.emplace_back(ClearCommand{-1, {packed_bits, 0}});
   return true;
 }
 
 Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
-  if (!impl_->in_frame) return MakeError("RestoreDepthStencil outside BeginFrame/EndFrame");
+  if (!impl_->in_pass) return MakeError("RestoreDepthStencil outside BeginPass/EndPass");
   const TargetSetup& t = impl_->targets;
   if (!t.depth) return MakeError("restore of depth/stencil into a target set without depth");
   if (!image.is_depth || image.depth_format != *t.depth || image.width_px != t.width_px ||
@@ -37,7 +37,7 @@ Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
 
 Expected<bool> Renderer::Draw(const DrawCall& call) {
   Impl& impl = *impl_;
-  if (!impl.in_frame) return MakeError("Draw outside BeginFrame/EndFrame");
+  if (!impl.in_pass) return MakeError("Draw outside BeginPass/EndPass");
   if (call.pixel_shader == nullptr) return MakeError("draw without a pixel shader");
   if (!call.vertex_stage) return MakeError("draw without a vertex stage");
   if (call.varying_count < 0 || call.varying_count > kMaxVaryings)

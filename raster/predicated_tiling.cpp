@@ -57,7 +57,7 @@ void ExecuteBin(const std::vector<Command>& commands, const BandContext& band, i
   rect.y0 = std::max(rect.y0, band_begin);
   rect.y1 = std::min(rect.y1, band_end);
   if (rect.y0 >= rect.y1) return;
-  // Per-thread shader I/O blocks, reused across bins and frames (their contents are rewritten per block).
+  // Per-thread shader I/O blocks, reused across bins and passes (their contents are rewritten per block).
   thread_local std::unique_ptr<PixelInputs> in = std::make_unique<PixelInputs>();
   thread_local std::unique_ptr<PixelOutputs> out = std::make_unique<PixelOutputs>();
   const auto draw_triangle = band.options->reference ? DrawTriangleReference : DrawTriangleFast;
@@ -81,10 +81,10 @@ void ExecuteBin(const std::vector<Command>& commands, const BandContext& band, i
 
 }  // namespace
 
-FrameOutput Renderer::EndFrame(bool copy_out) {
+PassOutput Renderer::EndPass(bool copy_out) {
   Impl& impl = *impl_;
   const TargetSetup& targets = impl.targets;
-  FrameOutput output;
+  PassOutput output;
   // EDRAM placement: the set's footprint; predicated tiling in horizontal bands when it exceeds the budget.
   RenderTargetSet set;
   set.width_px = targets.width_px;
@@ -184,7 +184,7 @@ FrameOutput Renderer::EndFrame(bool copy_out) {
   }
   output.stats = impl.stats;
   impl.commands.clear();
-  impl.in_frame = false;
+  impl.in_pass = false;
   return output;
 }
 

@@ -25,14 +25,14 @@ Renderer::~Renderer() = default;
 
 const EdramStorage& Renderer::Edram() const { return impl_->edram; }
 
-Expected<bool> Renderer::BeginFrame(const TargetSetup& targets) {
+Expected<bool> Renderer::BeginPass(const TargetSetup& targets) {
   if (targets.width_px == 0 || targets.height_px == 0 || targets.width_px > kMaxTargetSizePx ||
       targets.height_px > kMaxTargetSizePx) {
     return MakeError("render target size " + std::to_string(targets.width_px) + "x" +
                      std::to_string(targets.height_px) + " is outside 1..8192");
   }
   if (targets.colors.size() > kMaxColorTargets) return MakeError("more than 4 colour targets");
-  if (targets.colors.empty() && !targets.depth) return MakeError("a frame needs a colour or depth target");
+  if (targets.colors.empty() && !targets.depth) return MakeError("a pass needs a colour or depth target");
   for (const ColorTargetSetup& c : targets.colors) {
     if (c.exp_bias < -32 || c.exp_bias > 31) return MakeError("color_exp_bias outside -32..31");
   }
@@ -43,7 +43,7 @@ Expected<bool> Renderer::BeginFrame(const TargetSetup& targets) {
   Impl& impl = *impl_;
   impl.targets = targets;
   impl.commands.clear();
-  impl.in_frame = true;
+  impl.in_pass = true;
   impl.sample_offsets = SampleOffsets(targets.msaa, options_.sample_pattern);
   impl.samples = SampleCount(targets.msaa);
   impl.bins_x = static_cast<int>((targets.width_px + options_.bin_tile_px - 1) / options_.bin_tile_px);

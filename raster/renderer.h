@@ -1,18 +1,19 @@
-// The frame-level pipeline: bind a render-target set, record clears and draws, then execute them tile by tile
-// into EDRAM and copy the surfaces out. The work is split as llvmpipe splits lp_setup from lp_rast:
-// recording and binning (pass_recording.cpp), bands and bins (predicated_tiling.cpp), the fast block path
-// (block_execute.h) and its independent reference twin (block_reference.h), depth/stencil
-// (depth_stencil_test.h) and the block merge into EDRAM (edram_merge.h). Does not own: triangle setup
-// (setup.h), blend arithmetic (output_merger.h), resolve with conversion (resolve.h), shading (PixelShader).
+// One pass of the pipeline (a Halo 3 frame runs two to four): bind a render-target set, record clears and
+// draws, then execute them tile by tile into EDRAM and copy the surfaces out. The work is split as llvmpipe
+// splits lp_setup from lp_rast: recording and binning (pass_recording.cpp), bands and bins
+// (predicated_tiling.cpp), the fast block path (block_execute.h) and its independent reference twin
+// (block_reference.h), depth/stencil (depth_stencil_test.h) and the block merge into EDRAM (edram_merge.h).
+// Does not own: triangle setup (setup.h), blend arithmetic (output_merger.h), resolve with conversion
+// (resolve.h), shading (PixelShader).
 //
 // Invariants (docs/architecture.md, llvmpipe's model):
-//  - one bin tile is owned by one thread while the frame executes; bins never share a pixel;
+//  - one bin tile is owned by one thread while the pass executes; bins never share a pixel;
 //  - commands in a bin run in submission order;
 //  - `threads = 0` executes synchronously on the calling thread;
 //  - the bytes produced do not depend on the thread count, the bin size or the execution order of bins;
-//  - EDRAM is zero when a Renderer is made and keeps its contents between frames, as the console's does; so a
-//    frame rendered by predicated tiling equals the single-pass frame when it clears its targets first (as
-//    every predicated-tiling frame does: each band is cleared and resolved);
+//  - EDRAM is zero when a Renderer is made and keeps its contents between passes, as the console's does; so a
+//    pass rendered by predicated tiling equals the single-band pass when it clears its targets first (as
+//    every predicated-tiling pass does: each band is cleared and resolved);
 //  - the reference mode (every fast path off: one quad at a time, late depth, generic per-sample merge)
 //    produces the same bytes as the fast path; tests compare them.
 #pragma once
@@ -30,6 +31,7 @@
 #include "raster/setup.h"
 #include "raster/shader.h"
 #include "raster/state.h"
+#include "raster/surface_image.h"
 #include "xenos_formats/color_format.h"
 #include "xenos_formats/edram.h"
 #include "xenos_formats/hardware_unknowns.h"
@@ -79,33 +81,20 @@ struct DrawCall {
   std::span<const uint32_t> indices32;  // at most one index span is set
   VertexStage vertex_stage;
   int varying_count = 0;
-  const PixelShader* pixel_shader = nullptr;  // must outlive EndFrame
+  const PixelShader* pixel_shader = nullptr;  // must outlive EndPass
   PipelineState state;
 };
 
-// A surface copied out of EDRAM: row-major, top row first, the samples of a pixel consecutive; one word per
-// sample for 32bpp formats and two (low dword first) for 64bpp.
-struct SurfaceImage {
-  bool is_depth = false;
-  ColorFormat color_format = ColorFormat::k_8_8_8_8;
-  DepthFormat depth_format = DepthFormat::kD24S8;
-  uint32_t width_px = 0, height_px = 0, samples = 1, words_per_sample = 1;
-  std::vector<uint32_t> words;
-  uint32_t WordIndex(uint32_t x, uint32_t y, uint32_t s) const {
-    return ((y * width_px + x) * samples + s) * words_per_sample;
-  }
-};
-
-struct FrameStats {
+struct PassStats {
   uint32_t passes = 1;  // predicated-tiling passes
   uint32_t edram_tiles = 0;
   uint64_t triangles_in = 0, triangles_setup = 0, draws = 0;
 };
 
-struct FrameOutput {
+struct PassOutput {
   std::vector<SurfaceImage> colors;
   std::optional<SurfaceImage> depth;
-  FrameStats stats;
+  PassStats stats;
 };
 
 class Renderer {
@@ -115,24 +104,24 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Starts a frame on a target set. Errors: sizes out of range, more than 4 colour targets.
-  Expected<bool> BeginFrame(const TargetSetup& targets);
+  // Starts a pass on a target set. Errors: sizes out of range, more than 4 colour targets.
+  Expected<bool> BeginPass(const TargetSetup& targets);
   // Clears write raw bit patterns (docs/evidence/xenos.md §4.4), like the resolve-clear of the hardware. A
-  // clear of a target the set lacks does nothing. Errors: outside BeginFrame/EndFrame (as for Draw: the
-  // command would be dropped by the next BeginFrame).
+  // clear of a target the set lacks does nothing. Errors: outside BeginPass/EndPass (as for Draw: the
+  // command would be dropped by the next BeginPass).
   Expected<bool> ClearColor(int target, PackedPixel bits);
   Expected<bool> ClearDepthStencil(uint32_t packed_bits);
-  // Writes a depth/stencil surface copied out of an earlier frame (same size, format and sample count) back
+  // Writes a depth/stencil surface copied out of an earlier pass (same size, format and sample count) back
   // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes. Errors: outside
-  // BeginFrame/EndFrame, a target set without depth, a surface that does not match it.
+  // BeginPass/EndPass, a target set without depth, a surface that does not match it.
   Expected<bool> RestoreDepthStencil(SurfaceImage image);
-  // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndFrame.
+  // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndPass.
   // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.
   Expected<bool> Draw(const DrawCall& draw);
   // Executes every recorded command (in predicated-tiling bands when the set exceeds EDRAM) and, unless
-  // `copy_out` is false, copies the surfaces out of EDRAM. Without copy-out a single-pass frame's pixels stay
+  // `copy_out` is false, copies the surfaces out of EDRAM. Without copy-out a single-band pass's pixels stay
   // in EDRAM (Edram()), as on the console before a resolve; predicated tiling always copies each band out.
-  FrameOutput EndFrame(bool copy_out = true);
+  PassOutput EndPass(bool copy_out = true);
 
   const RendererOptions& Options() const { return options_; }
   const EdramStorage& Edram() const;

@@ -22,13 +22,13 @@ namespace xs::raster {
 struct Renderer::Impl {
   RendererOptions options;
   TargetSetup targets;
-  bool in_frame = false;
+  bool in_pass = false;
   std::vector<Command> commands;
   EdramStorage edram;
   std::vector<SampleOffset> sample_offsets;
   uint32_t samples = 1;
   int bins_x = 0, bins_y = 0;
-  FrameStats stats;
+  PassStats stats;
   std::unique_ptr<tbb::task_arena> arena;
   std::vector<VertexOutput> vertex_scratch;
 

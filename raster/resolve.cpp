@@ -401,26 +401,26 @@ void ClearSurfaceRect(SurfaceImage& surface, const PixelRect& rect, PackedPixel 
   }
 }
 
-Expected<ResolvedImage> ResolveFrame(FrameOutput& frame, const ResolveParams& params,
-                                     const ResolveOptions& options) {
+Expected<ResolvedImage> ResolvePass(PassOutput& pass, const ResolveParams& params,
+                                    const ResolveOptions& options) {
   SurfaceImage* source = nullptr;
   if (params.source == kDepthCopySource) {
-    if (!frame.depth) return MakeError("resolve of depth, but the frame has no depth surface");
-    source = &*frame.depth;
+    if (!pass.depth) return MakeError("resolve of depth, but the pass has no depth surface");
+    source = &*pass.depth;
   } else {
-    if (params.source >= frame.colors.size()) {
-      return MakeError("resolve of colour target " + std::to_string(params.source) + ", but the frame has " +
-                       std::to_string(frame.colors.size()));
+    if (params.source >= pass.colors.size()) {
+      return MakeError("resolve of colour target " + std::to_string(params.source) + ", but the pass has " +
+                       std::to_string(pass.colors.size()));
     }
-    source = &frame.colors[params.source];
+    source = &pass.colors[params.source];
   }
-  if (params.clear.depth && !frame.depth) return MakeError("resolve depth clear, but the frame has no depth");
+  if (params.clear.depth && !pass.depth) return MakeError("resolve depth clear, but the pass has no depth");
   Expected<ResolvedImage> image = Resolve(*source, params, options);
   if (!image) return image;
   const PixelRect& rect = image->source_rect;
   if (params.clear.color && params.source != kDepthCopySource)
     ClearSurfaceRect(*source, rect, params.clear.color_bits);
-  if (params.clear.depth) ClearSurfaceRect(*frame.depth, rect, PackedPixel{params.clear.depth_bits, 0u});
+  if (params.clear.depth) ClearSurfaceRect(*pass.depth, rect, PackedPixel{params.clear.depth_bits, 0u});
   return image;
 }
 

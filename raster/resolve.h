@@ -236,7 +236,7 @@ struct ResolvedImage {
 };
 
 // Copies `params.rect` of `source` (a colour surface unless params.source == kDepthCopySource, which must
-// match source.is_depth). Does not clear: see ResolveFrame and ClearSurfaceRect. Errors: exp_bias outside
+// match source.is_depth). Does not clear: see ResolvePass and ClearSurfaceRect. Errors: exp_bias outside
 // -32..31, copy_command kConstantOne / kNull (Xenia rejects them too), a depth destination format for a
 // colour source, kRawCopiesBits with different bits per pixel, a bad rectangle.
 Expected<ResolvedImage> Resolve(const SurfaceImage& source, const ResolveParams& params,
@@ -246,12 +246,12 @@ Expected<ResolvedImage> Resolve(const SurfaceImage& source, const ResolveParams&
 // 64bpp surfaces. Raw patterns, no format conversion.
 void ClearSurfaceRect(SurfaceImage& surface, const PixelRect& rect, PackedPixel bits);
 
-// The resolve as the command processor runs it on a frame: pick the source (colour target params.source or
-// the depth surface), copy, then clear the same aligned rectangle (colour: the source target, only for a
-// colour copy, as Xenia's IsClearingColor; depth: the depth surface). Errors: Resolve's, a missing source or
-// depth surface.
-Expected<ResolvedImage> ResolveFrame(FrameOutput& frame, const ResolveParams& params,
-                                     const ResolveOptions& options = {});
+// The resolve as the command processor runs it on a pass's output: pick the source (colour target
+// params.source or the depth surface), copy, then clear the same aligned rectangle (colour: the source
+// target, only for a colour copy, as Xenia's IsClearingColor; depth: the depth surface). Errors: Resolve's, a
+// missing source or depth surface.
+Expected<ResolvedImage> ResolvePass(PassOutput& pass, const ResolveParams& params,
+                                    const ResolveOptions& options = {});
 
 // Level 0 of a linear 2D texture for the texture unit: the endian swap undone (texture_blocks.h
 // ApplyTextureEndianSwap, as the fetch constant would), little-endian texels. With `signs` left empty, a

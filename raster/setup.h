@@ -1,7 +1,7 @@
 // Triangle setup: clip in homogeneous space (near z = 0, far z = w, the guard band), perspective divide,
 // viewport with the Xenos pixel-centre rule, snap to the sub-pixel grid, cull, and the integer edge equations
 // with the top-left fill rule. Owns: those steps and the per-triangle data execution reads. Does not own:
-// binning or pixels (renderer.cpp).
+// binning (pass_recording.cpp) or pixels (block_execute.h, block_reference.h).
 //
 // Conventions: window coordinates in px with y down; pixel (i, j) covers [i, i+1) x [j, j+1) and its centre
 // is (i + 0.5, j + 0.5). Fixed-point coordinates are in 1/16 px. Edge i is opposite vertex i and

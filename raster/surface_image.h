@@ -1,28 +1,27 @@
-// Reading a SurfaceImage (the raw packed samples a frame copies out of EDRAM, renderer.h) for tools and
-// tests: one sample's bits, the bytes `--raw` writes, and a display decode. Owns: those views. Does not own:
-// resolve (resolve.h, the hardware's copy with its own averaging rules) or tone mapping.
+// A surface copied out of EDRAM by the end of a pass (renderer.h PassOutput) or written back by a depth
+// restore: the raw packed samples in target order. Owns: SurfaceImage and its layout. Does not own: reading
+// or decoding it (surface_readout.h), the hardware's resolve (resolve.h) or the EDRAM layout
+// (edram_storage.h).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
-#include "core/image_io.h"
-#include "raster/renderer.h"
+#include "xenos_formats/color_format.h"
 
 namespace xs::raster {
 
-// The packed bits of sample s of pixel (x, y); the high dword is 0 for 32bpp formats.
-PackedPixel SampleBits(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s);
-
-// SurfaceImage::words as little-endian bytes: row-major, top row first, the samples of a pixel consecutive,
-// one dword per sample for 32bpp formats and two (low first) for 64bpp — the layout of `render --raw`.
-std::vector<uint8_t> SurfaceBytesLittleEndian(const SurfaceImage& image);
-
-// Every sample decoded (DecodePixel), the samples of a pixel summed in sample order and multiplied by
-// 1/samples in binary32. For display only: not the hardware's resolve average and not tone-mapped.
-ImageRgba32f DecodeSamplesAveraged(const SurfaceImage& image);
-
-// x255 of each channel after clamping to [0, 1] (NaN -> 0), rounded half up: the PNG rule of `render --out`.
-ImageRgba8 ToUnorm8Display(const ImageRgba32f& image);
+// A surface copied out of EDRAM: row-major, top row first, the samples of a pixel consecutive; one word per
+// sample for 32bpp formats and two (low dword first) for 64bpp.
+struct SurfaceImage {
+  bool is_depth = false;
+  ColorFormat color_format = ColorFormat::k_8_8_8_8;
+  DepthFormat depth_format = DepthFormat::kD24S8;
+  uint32_t width_px = 0, height_px = 0, samples = 1, words_per_sample = 1;
+  std::vector<uint32_t> words;
+  uint32_t WordIndex(uint32_t x, uint32_t y, uint32_t s) const {
+    return ((y * width_px + x) * samples + s) * words_per_sample;
+  }
+};
 
 }  // namespace xs::raster

@@ -291,10 +291,10 @@ raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, ColorFor
   return targets;
 }
 
-Expected<raster::FrameOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
-                                          const Scene& scene, const UnlitDraws& draws,
-                                          const Float4& clear_rgba) {
-  const Expected<bool> begin = renderer.BeginFrame(targets);
+Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
+                                         const Scene& scene, const UnlitDraws& draws,
+                                         const Float4& clear_rgba) {
+  const Expected<bool> begin = renderer.BeginPass(targets);
   if (!begin) return begin.error();
   for (int t = 0; t < static_cast<int>(targets.colors.size()); ++t) {
     const Expected<bool> cleared =
@@ -309,7 +309,7 @@ Expected<raster::FrameOutput> RenderUnlit(raster::Renderer& renderer, const rast
   for (std::size_t d = 0; d < draws.draws.size(); ++d) {
     const Expected<bool> drawn = renderer.Draw(draws.draws[d]);
     if (!drawn) {
-      (void)renderer.EndFrame(false);
+      (void)renderer.EndPass(false);
       const int m = draws.draw_meshes[d];
       const std::string name = m >= 0 && static_cast<std::size_t>(m) < scene.meshes.size()
                                    ? scene.meshes[static_cast<std::size_t>(m)].name
@@ -317,7 +317,7 @@ Expected<raster::FrameOutput> RenderUnlit(raster::Renderer& renderer, const rast
       return MakeError("mesh '" + name + "': " + drawn.error().message);
     }
   }
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 }  // namespace xs

@@ -80,8 +80,8 @@ class UnlitShader final : public raster::PixelShader {
   bool force_opaque_alpha_;
 };
 
-// Every draw of one frame, with the objects they point at. The renderer executes at EndFrame, so keep this
-// alive (and the Scene it was built from: the vertex stages read its meshes) until EndFrame returns.
+// Every draw of one frame, with the objects they point at. The renderer executes at EndPass, so keep this
+// alive (and the Scene it was built from: the vertex stages read its meshes) until EndPass returns.
 // Moving it keeps every pointer valid.
 struct UnlitDraws {
   std::vector<std::unique_ptr<raster::Texture>> textures;  // one per image a drawn material uses
@@ -101,11 +101,11 @@ raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, ColorFor
 // Depth/stencil clear value: depth 1.0, stencil 0.
 inline constexpr uint32_t kUnlitDepthClearBits = 0xFFFFFF00u;
 
-// One whole frame: BeginFrame, clear colour to EncodePixel(format, clear_rgba) and depth to
-// kUnlitDepthClearBits, every draw, EndFrame. Errors: BeginFrame's and Draw's (e.g. a BLEND material on an
+// One whole frame: BeginPass, clear colour to EncodePixel(format, clear_rgba) and depth to
+// kUnlitDepthClearBits, every draw, EndPass. Errors: BeginPass's and Draw's (e.g. a BLEND material on an
 // fp16/fp32 target under FloatBlendPolicy::kRefuse), prefixed by the mesh name for draws.
-Expected<raster::FrameOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
-                                          const Scene& scene, const UnlitDraws& draws,
-                                          const Float4& clear_rgba);
+Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
+                                         const Scene& scene, const UnlitDraws& draws,
+                                         const Float4& clear_rgba);
 
 }  // namespace xs

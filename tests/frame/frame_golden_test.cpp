@@ -20,7 +20,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "frame/frame.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "scenes/builtin_scenes.h"
 #include "tests/golden/golden_util.h"
 #include "xenos_formats/hdr_scheme.h"

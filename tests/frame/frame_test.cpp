@@ -9,7 +9,7 @@
 #include <cstring>
 
 #include "core/image_io.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "shaders_cpp/tone_curve.h"
 #include "xenos_formats/hdr_scheme.h"
 #include "xenos_formats/xenos_half.h"

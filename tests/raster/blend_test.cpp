@@ -318,13 +318,13 @@ struct FrameSpec {
   std::vector<Vec4> source;
 };
 
-FrameOutput RenderFrame(Renderer& renderer, const FrameSpec& spec, std::string* error = nullptr) {
+PassOutput RenderFrame(Renderer& renderer, const FrameSpec& spec, std::string* error = nullptr) {
   TargetSetup setup;
   setup.width_px = kW;
   setup.height_px = kH;
   setup.msaa = spec.msaa;
   setup.colors.push_back({spec.format, spec.exp_bias});
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, spec.background).has_value());
   const PixelTableShader shader(kW, kH, {spec.source});
   PipelineState state;
@@ -334,7 +334,7 @@ FrameOutput RenderFrame(Renderer& renderer, const FrameSpec& spec, std::string* 
   const auto drawn = renderer.Draw(MakeDraw(quad, kW, kH, &shader, state));
   if (error != nullptr) *error = drawn ? "" : drawn.error().message;
   EXPECT_TRUE(drawn.has_value() || error != nullptr) << (drawn ? "" : drawn.error().message);
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 std::string Hex(PackedPixel p) {
@@ -357,7 +357,7 @@ void ExpectSameWords(const SurfaceImage& fast, const SurfaceImage& reference, co
 }
 
 // Compares every sample with the reference; returns the number of mismatching pixels.
-uint32_t CheckFrame(const FrameOutput& frame, const FrameSpec& spec, const char* what,
+uint32_t CheckFrame(const PassOutput& frame, const FrameSpec& spec, const char* what,
                     uint32_t* unpredictable) {
   const SurfaceImage& image = frame.colors[0];
   uint32_t wrong = 0;
@@ -424,8 +424,8 @@ TEST(Blend, EveryBlendableFormatAndStateMatchesTheCodecReference) {
         for (PackedPixel background : Backgrounds(format)) {
           FrameSpec spec{format,      MsaaSamples::k1x, exp_bias,
                          blend.state, background,       SourceTable(format, seed++)};
-          const FrameOutput a = RenderFrame(fast, spec);
-          const FrameOutput b = RenderFrame(reference, spec);
+          const PassOutput a = RenderFrame(fast, spec);
+          const PassOutput b = RenderFrame(reference, spec);
           EXPECT_EQ(CheckFrame(a, spec, blend.name, &unpredictable), 0u);
           ExpectSameWords(
               a.colors[0], b.colors[0],
@@ -459,7 +459,7 @@ TEST(Blend, ExponentBiasScalesAllFourOutputsBeforeBlending) {
                  BlendState{},
                  {},
                  std::vector<Vec4>(kW * kH, Vec4{1.0f, 1.0f, 1.0f, 1.0f})};
-  const FrameOutput frame = RenderFrame(renderer, spec);
+  const PassOutput frame = RenderFrame(renderer, spec);
   EXPECT_EQ(frame.colors[0].words[0], 0x80808080u);
 }
 
@@ -475,8 +475,8 @@ TEST(Blend, WriteMaskKeepsTheExactOldBitsOfMaskedChannels) {
         blend.write_mask = mask;
         FrameSpec spec{format, MsaaSamples::k1x,       0,
                        blend,  Backgrounds(format)[3], SourceTable(format, 7u + mask)};
-        const FrameOutput a = RenderFrame(fast, spec);
-        const FrameOutput b = RenderFrame(reference, spec);
+        const PassOutput a = RenderFrame(fast, spec);
+        const PassOutput b = RenderFrame(reference, spec);
         EXPECT_EQ(CheckFrame(a, spec, "write mask", nullptr), 0u) << "mask " << int{mask};
         EXPECT_EQ(a.colors[0].words, b.colors[0].words) << ColorFormatName(format) << " mask " << int{mask};
         // Directly: the masked channels' bits equal the background's in every pixel.
@@ -506,7 +506,7 @@ TEST(Blend, MultisampledTargetsBlendEverySample) {
        {ColorFormat::k_8_8_8_8_GAMMA, ColorFormat::k_2_10_10_10_FLOAT, ColorFormat::k_16_16_16_16}) {
     for (MsaaSamples msaa : {MsaaSamples::k2x, MsaaSamples::k4x}) {
       FrameSpec spec{format, msaa, 1, AlphaBlend(), Backgrounds(format)[0], SourceTable(format, 55)};
-      const FrameOutput a = RenderFrame(fast, spec);
+      const PassOutput a = RenderFrame(fast, spec);
       EXPECT_EQ(CheckFrame(a, spec, "msaa alpha blend", nullptr), 0u);
       EXPECT_EQ(a.colors[0].words, RenderFrame(reference, spec).colors[0].words);
     }
@@ -580,7 +580,7 @@ TEST(FloatBlend, RefusedUnderTheRefusePolicyWithTheFormatNamed) {
     // Opaque writes are accepted and store the codec's encoding.
     FrameSpec spec{kFloatFormats[i], MsaaSamples::k1x, 0, BlendState{}, {}, SourceTable(kFloatFormats[i], 4)};
     std::string error;
-    const FrameOutput frame = RenderFrame(renderer, spec, &error);
+    const PassOutput frame = RenderFrame(renderer, spec, &error);
     EXPECT_TRUE(error.empty()) << error;
     EXPECT_EQ(CheckFrame(frame, spec, "opaque", nullptr), 0u);
   }
@@ -589,7 +589,7 @@ TEST(FloatBlend, RefusedUnderTheRefusePolicyWithTheFormatNamed) {
   setup.width_px = kW;
   setup.height_px = kH;
   setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_16_16_16_16_FLOAT, 0}};
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   const std::vector<Vec4> table(kW * kH, Vec4{0.5f, 0.5f, 0.5f, 0.5f});
   const PixelTableShader shader(kW, kH, {table, table});
   PipelineState state;
@@ -599,7 +599,7 @@ TEST(FloatBlend, RefusedUnderTheRefusePolicyWithTheFormatNamed) {
   ASSERT_FALSE(drawn.has_value());
   EXPECT_NE(Lower(drawn.error().message).find("16_16_16_16_float"), std::string::npos)
       << drawn.error().message;
-  renderer.EndFrame();
+  renderer.EndPass();
 }
 
 // kHost: blended in binary32 with no clamps (a PC GPU's float blend), then the codec's encode. A NaN result
@@ -618,9 +618,9 @@ TEST(FloatBlend, HostPolicyBlendsInBinary32) {
         FrameSpec spec{format,      MsaaSamples::k1x, exp_bias,
                        blend.state, background,       SourceTable(format, seed++)};
         std::string error;
-        const FrameOutput a = RenderFrame(fast, spec, &error);
+        const PassOutput a = RenderFrame(fast, spec, &error);
         ASSERT_TRUE(error.empty()) << error;
-        const FrameOutput b = RenderFrame(reference, spec, &error);
+        const PassOutput b = RenderFrame(reference, spec, &error);
         const SurfaceImage& image = a.colors[0];
         uint32_t wrong = 0;
         for (uint32_t p = 0; p < kW * kH; ++p) {

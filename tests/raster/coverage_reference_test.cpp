@@ -262,11 +262,11 @@ uint32_t CompareTriangles(const CoverageConfig& config, const std::vector<std::a
 
     const ConstantColorShader shader(TriangleColor(i));
     const uint32_t color_bits = EncodePixel(ColorFormat::k_8_8_8_8, TriangleColor(i)).lo;
-    EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+    EXPECT_TRUE(renderer.BeginPass(setup).has_value());
     EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
     const auto drawn = renderer.Draw(MakeClipDraw(positions, &shader));
     EXPECT_TRUE(drawn.has_value());
-    const FrameOutput frame = renderer.EndFrame();
+    const PassOutput frame = renderer.EndPass();
     const SurfaceImage& image = frame.colors[0];
     uint32_t wrong = 0;
     std::string first;
@@ -462,13 +462,13 @@ ClipCheck CheckClippedCoverage(const std::vector<std::array<Vec4, 3>>& triangles
   RendererOptions options;
   options.reference = reference;
   Renderer renderer(options);
-  EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8, msaa)).has_value());
+  EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8, msaa)).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   const ConstantColorShader shader({1.0f / 255.0f, 0.0f, 0.0f, 1.0f});
   PipelineState state;
   state.blend[0] = AdditiveBlend();
   EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader, state)).has_value());
-  const FrameOutput frame = renderer.EndFrame();
+  const PassOutput frame = renderer.EndPass();
   const SurfaceImage& image = frame.colors[0];
   const std::vector<SampleOffset> offsets = SampleOffsets(msaa, SamplePattern::kD3D10Standard);
   ClipCheck check;
@@ -606,11 +606,11 @@ TEST(ClippedCoverage, NearPlaneCrossingTrianglesClipToZNonNegative) {
     float min_z = 1.0f;
     for (std::size_t i = 0; i < triangles.size(); ++i) {
       const std::vector<Vec4> positions(triangles[i].begin(), triangles[i].end());
-      EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_32_FLOAT)).has_value());
+      EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_32_FLOAT)).has_value());
       constexpr uint32_t kSentinel = 0x7FC0DEADu;  // a NaN no shader output here produces
       EXPECT_TRUE(renderer.ClearColor(0, {kSentinel, 0u}).has_value());
       EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader)).has_value());
-      const FrameOutput frame = renderer.EndFrame();
+      const PassOutput frame = renderer.EndPass();
       const SurfaceImage& image = frame.colors[0];
       const std::vector<Point2> polygon = AnalyticVisiblePolygon(triangles[i], kSize, kSize);
       uint32_t wrong = 0;
@@ -681,11 +681,11 @@ TEST(ClippedCoverage, TrianglesOutsideNearOrFarDrawNothing) {
           }
         }
       }
-      EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
+      EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
       EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
       const ConstantColorShader shader({1.0f, 1.0f, 1.0f, 1.0f});
       EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader)).has_value());
-      const FrameOutput frame = renderer.EndFrame();
+      const PassOutput frame = renderer.EndPass();
       uint32_t written = 0;
       for (uint32_t word : frame.colors[0].words) written += word != 0u ? 1u : 0u;
       EXPECT_EQ(written, 0u) << "kind " << kind << (reference ? " reference" : " fast");
@@ -697,14 +697,14 @@ TEST(ClippedCoverage, TrianglesOutsideNearOrFarDrawNothing) {
   std::vector<Vec4> visible = {
       {-0.5f, -0.5f, 0.5f, 1.0f}, {0.5f, -0.5f, 0.5f, 1.0f}, {0.0f, 0.5f, 0.5f, 1.0f}};
   Renderer renderer;
-  EXPECT_TRUE(renderer.BeginFrame(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
+  EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   const ConstantColorShader shader({1.0f, 1.0f, 1.0f, 1.0f});
   EXPECT_TRUE(renderer.Draw(MakeClipDraw(visible, &shader)).has_value());
   for (Vec4& p : visible)
     for (float& c : p) c = -c;
   EXPECT_TRUE(renderer.Draw(MakeClipDraw(visible, &shader)).has_value());
-  const FrameOutput frame = renderer.EndFrame();
+  const PassOutput frame = renderer.EndPass();
   uint32_t written = 0;
   for (uint32_t word : frame.colors[0].words) written += word != 0u ? 1u : 0u;
   EXPECT_GT(written, 400u);

@@ -105,11 +105,11 @@ TEST(Depth, CompareFunctionsAndWritesOnPackedWords) {
             state.depth_stencil.depth_func = func;
             TriangleSoup soup;
             AddQuad(soup, -1.0f, -1.0f, kW + 1.0f, kH + 1.0f, z);
-            ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kW, kH, format)).has_value());
+            ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kW, kH, format)).has_value());
             EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
             EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
             ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
-            const FrameOutput frame = renderer.EndFrame();
+            const PassOutput frame = renderer.EndPass();
             // Depth disabled: every pixel passes and nothing is written (D3D ZENABLE = FALSE).
             const bool pass = !state.depth_stencil.depth_test ||
                               ReferenceCompare(func, Code(format, z), Code(format, stored_z));
@@ -162,10 +162,10 @@ TEST(Depth, InterpolatedDepthOfEverySampleIsTheEncodedPlane) {
           state.depth_stencil.depth_test = true;
           state.depth_stencil.depth_write = true;
           state.depth_stencil.depth_func = CompareFunc::kAlways;
-          ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kSize, kSize, format, msaa)).has_value());
+          ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kSize, kSize, format, msaa)).has_value());
           EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(0u, 0x3Cu)).has_value());
           ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kSize, kSize, &shader, state)).has_value());
-          const FrameOutput frame = renderer.EndFrame();
+          const PassOutput frame = renderer.EndPass();
           const SurfaceImage& depth = *frame.depth;
           const std::vector<SampleOffset> offsets = SampleOffsets(msaa, SamplePattern::kD3D10Standard);
           uint32_t wrong = 0;
@@ -209,11 +209,11 @@ TEST(Depth, InterpolatedDepthOfRandomTrianglesIsWithinTwoCodes) {
       state.depth_stencil.depth_test = true;
       state.depth_stencil.depth_write = true;
       state.depth_stencil.depth_func = CompareFunc::kAlways;
-      ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kSize, kSize, format)).has_value());
+      ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kSize, kSize, format)).has_value());
       EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
       EXPECT_TRUE(renderer.ClearDepthStencil(0u).has_value());
       ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kSize, kSize, &shader, state)).has_value());
-      const FrameOutput frame = renderer.EndFrame();
+      const PassOutput frame = renderer.EndPass();
       // The plane through the snapped vertices (1/16 px, ties to even) carrying the vertices' z, in double;
       // slivers, where the float barycentrics are least accurate, are skipped.
       const auto& p = soup.vertices;
@@ -287,10 +287,10 @@ TEST(Depth, ShaderWrittenDepthIsSaturatedBeforeConversion) {
       state.depth_stencil.depth_func = CompareFunc::kAlways;
       TriangleSoup soup;
       AddQuad(soup, -1.0f, -1.0f, kW + 1.0f, kH + 1.0f, 0.5f);
-      ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kW, kH, format)).has_value());
+      ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kW, kH, format)).has_value());
       EXPECT_TRUE(renderer.ClearDepthStencil(0x000000FFu).has_value());
       ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
-      const FrameOutput frame = renderer.EndFrame();
+      const PassOutput frame = renderer.EndPass();
       for (uint32_t i = 0; i < kW * kH; ++i) {
         const float v = table[i];
         const float saturated = std::isnan(v) || v <= 0.0f ? 0.0f : (v >= 1.0f ? 1.0f : v);
@@ -375,11 +375,11 @@ TEST(Stencil, EveryOpWithMasksAndTwoSidedStateMatchesTheReference) {
       AddQuad(soup, -1.0f, -1.0f, kW / 2.0f, kH + 1.0f, c.z, false);     // front (clockwise)
       AddQuad(soup, kW / 2.0f, -1.0f, kW + 1.0f, kH + 1.0f, c.z, true);  // back
       const uint32_t clear = PackDepthStencil(Code(format, c.stored_z), c.clear_stencil);
-      ASSERT_TRUE(renderer.BeginFrame(ColorAndDepth(kW, kH, format)).has_value());
+      ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kW, kH, format)).has_value());
       EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
       EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
       ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
-      const FrameOutput frame = renderer.EndFrame();
+      const PassOutput frame = renderer.EndPass();
       for (int side = 0; side < 2; ++side) {
         const StencilFace& face = side == 0 ? c.ds.front : c.ds.back;
         const uint32_t stored = c.clear_stencil;
@@ -451,12 +451,12 @@ Sweep MeasureResolution(DepthFormat format, float z_far, int count) {
   state.depth_stencil.depth_func = CompareFunc::kLess;
   Renderer renderer;
   const ConstantColorShader red(kRed), green(kGreen);
-  EXPECT_TRUE(renderer.BeginFrame(ColorAndDepth(width, 4, format)).has_value());
+  EXPECT_TRUE(renderer.BeginPass(ColorAndDepth(width, 4, format)).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(0xFFFFFFu, 0u)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(far_quads, width, 4, &red, state)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(near_quads, width, 4, &green, state)).has_value());
-  const FrameOutput frame = renderer.EndFrame();
+  const PassOutput frame = renderer.EndPass();
   for (int j = 0; j < count; ++j) {
     const uint32_t word =
         frame.colors[0].words[static_cast<std::size_t>(width) + 4 * j + 1];  // pixel (4j+1, 1)

@@ -97,9 +97,9 @@ PipelineState SceneState(int targets) {
 }
 
 // Two draws: an opaque half (no blending) and a blended half, after clearing every surface.
-FrameOutput RenderScene(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup,
-                        const std::vector<int>& functions, const PipelineState& blended) {
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+PassOutput RenderScene(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup,
+                       const std::vector<int>& functions, const PipelineState& blended) {
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t) {
     EXPECT_TRUE(renderer.ClearColor(t, {0x40302010u, 0x01020304u}).has_value());
   }
@@ -115,7 +115,7 @@ FrameOutput RenderScene(Renderer& renderer, const TargetSetup& setup, const Tria
   for (BlendState& b : opaque.blend) b = BlendState{};
   EXPECT_TRUE(renderer.Draw(MakeDraw(first, setup.width_px, setup.height_px, &shader, opaque)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(second, setup.width_px, setup.height_px, &shader, blended)).has_value());
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 // The pass count of research §4.2 written out: surfaces' pitch tiles ceil(W * (4x ? 2 : 1) / 80) * (64bpp ? 2
@@ -232,7 +232,7 @@ TEST(PredicatedTiling, ForcedBandsGiveTheSinglePassBytes) {
       single_options.reference = reference;
       single_options.bin_tile_px = 32;
       Renderer single(single_options);
-      const FrameOutput expected = RenderScene(single, setup, soup, Functions(c.colors.size()), state);
+      const PassOutput expected = RenderScene(single, setup, soup, Functions(c.colors.size()), state);
       EXPECT_EQ(expected.stats.passes, 1u) << c.name;
 
       RendererOptions tiled_options = single_options;
@@ -241,7 +241,7 @@ TEST(PredicatedTiling, ForcedBandsGiveTheSinglePassBytes) {
       Renderer tiled(tiled_options);
       // Leave garbage in EDRAM first: every band must clear before it draws.
       RenderScene(tiled, setup, RandomScene(c.width, c.height, 50, 999), Functions(c.colors.size()), state);
-      const FrameOutput got = RenderScene(tiled, setup, soup, Functions(c.colors.size()), state);
+      const PassOutput got = RenderScene(tiled, setup, soup, Functions(c.colors.size()), state);
       const uint32_t passes = ExpectedPasses(setup, c.edram_tiles);
       EXPECT_GT(passes, 1u) << c.name;
       EXPECT_EQ(got.stats.passes, passes) << c.name;
@@ -289,7 +289,7 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
   RendererOptions options;
   options.threads = 2;
   Renderer renderer(options);
-  const FrameOutput tiled = RenderScene(renderer, setup, soup, {0, 1}, state);
+  const PassOutput tiled = RenderScene(renderer, setup, soup, {0, 1}, state);
   EXPECT_EQ(tiled.stats.passes, plan.passes);
   EXPECT_EQ(tiled.stats.edram_tiles, 2160u);
 
@@ -298,7 +298,7 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
     single.colors = {{ColorFormat::k_8_8_8_8, 0}};
     PipelineState single_state = state;
     single_state.blend[0] = state.blend[t];
-    const FrameOutput expected = RenderScene(renderer, single, soup, {t}, single_state);
+    const PassOutput expected = RenderScene(renderer, single, soup, {t}, single_state);
     EXPECT_EQ(expected.stats.passes, 1u);
     ExpectSameSurface(tiled.colors[t], expected.colors[0], "720p colour " + std::to_string(t));
     ExpectSameSurface(*tiled.depth, *expected.depth, "720p depth vs single-target set " + std::to_string(t));

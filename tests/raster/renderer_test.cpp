@@ -17,10 +17,10 @@ using test::ScreenVertex;
 using test::SingleTarget;
 using test::TriangleSoup;
 
-FrameOutput RenderSoup(const RendererOptions& options, const TargetSetup& setup, const TriangleSoup& soup,
-                       const PixelShader& shader, const PipelineState& state = {}, PackedPixel clear = {}) {
+PassOutput RenderSoup(const RendererOptions& options, const TargetSetup& setup, const TriangleSoup& soup,
+                      const PixelShader& shader, const PipelineState& state = {}, PackedPixel clear = {}) {
   Renderer renderer(options);
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
     EXPECT_TRUE(renderer.ClearColor(t, clear).has_value());
   if (setup.depth) {
@@ -28,7 +28,7 @@ FrameOutput RenderSoup(const RendererOptions& options, const TargetSetup& setup,
   }
   const auto result = renderer.Draw(MakeDraw(soup, setup.width_px, setup.height_px, &shader, state));
   EXPECT_TRUE(result.has_value()) << (result ? "" : result.error().message);
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 // A jittered grid of shared vertices triangulated into two triangles per cell: every pixel is covered once.
@@ -97,7 +97,7 @@ PipelineState Additive() {
 }
 
 // Count how often each sample was covered: additive blending of 1/255 into 8_8_8_8 adds one code per draw.
-void ExpectEverySampleCoveredOnce(const FrameOutput& frame) {
+void ExpectEverySampleCoveredOnce(const PassOutput& frame) {
   const SurfaceImage& image = frame.colors[0];
   uint32_t wrong = 0;
   for (uint32_t y = 0; y < image.height_px; ++y)
@@ -140,7 +140,7 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
     for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k4x}) {
       const TargetSetup setup = SingleTarget(203, 117, format, msaa);
       RendererOptions base;
-      const FrameOutput expected = RenderSoup(base, setup, soup, shader, state, {0x40404040u, 0});
+      const PassOutput expected = RenderSoup(base, setup, soup, shader, state, {0x40404040u, 0});
       for (int threads : {1, 2, 8}) {
         for (int bin : {32, 64}) {
           for (bool reference : {false, true}) {
@@ -148,7 +148,7 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
             options.threads = threads;
             options.bin_tile_px = bin;
             options.reference = reference;
-            const FrameOutput got = RenderSoup(options, setup, soup, shader, state, {0x40404040u, 0});
+            const PassOutput got = RenderSoup(options, setup, soup, shader, state, {0x40404040u, 0});
             EXPECT_EQ(got.colors[0].words, expected.colors[0].words)
                 << ColorFormatName(format) << " threads " << threads << " bin " << bin << " ref "
                 << reference;
@@ -159,17 +159,17 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
   }
 }
 
-// Clears are commands of a pass, as draws and restores are: outside BeginFrame/EndFrame they are errors and
-// record nothing (the next BeginFrame would drop them), so EDRAM keeps what the last pass left.
+// Clears are commands of a pass, as draws and restores are: outside BeginPass/EndPass they are errors and
+// record nothing (the next BeginPass would drop them), so EDRAM keeps what the last pass left.
 TEST(Renderer, ClearsOutsideAPassAreErrors) {
   const TargetSetup setup = SingleTarget(8, 8, ColorFormat::k_8_8_8_8, MsaaSamples::k1x, DepthFormat::kD24S8);
   Renderer renderer;
   EXPECT_FALSE(renderer.ClearColor(0, {0x11223344u, 0u}).has_value()) << "a new renderer";
   EXPECT_FALSE(renderer.ClearDepthStencil(0x55667788u).has_value()) << "a new renderer";
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0x01020304u, 0u}).has_value());
   EXPECT_TRUE(renderer.ClearDepthStencil(0xFFFFFF00u).has_value());
-  const auto expect_words = [](const FrameOutput& out, const char* when) {
+  const auto expect_words = [](const PassOutput& out, const char* when) {
     ASSERT_EQ(out.colors.size(), 1u) << when;
     ASSERT_TRUE(out.depth.has_value()) << when;
     ASSERT_EQ(out.colors[0].words.size(), 64u) << when;
@@ -177,14 +177,14 @@ TEST(Renderer, ClearsOutsideAPassAreErrors) {
     for (uint32_t w : out.colors[0].words) EXPECT_EQ(w, 0x01020304u) << when;
     for (uint32_t w : out.depth->words) EXPECT_EQ(w, 0xFFFFFF00u) << when;
   };
-  expect_words(renderer.EndFrame(), "the cleared pass");
+  expect_words(renderer.EndPass(), "the cleared pass");
   const Expected<bool> late_color = renderer.ClearColor(0, {0xAABBCCDDu, 0u});
-  ASSERT_FALSE(late_color.has_value()) << "after EndFrame";
+  ASSERT_FALSE(late_color.has_value()) << "after EndPass";
   EXPECT_NE(late_color.error().message.find("outside"), std::string::npos) << late_color.error().message;
-  EXPECT_FALSE(renderer.ClearDepthStencil(0u).has_value()) << "after EndFrame";
+  EXPECT_FALSE(renderer.ClearDepthStencil(0u).has_value()) << "after EndPass";
   // A pass without clears copies out what EDRAM holds: the refused clears left no trace.
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
-  expect_words(renderer.EndFrame(), "the next pass");
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
+  expect_words(renderer.EndPass(), "the next pass");
 }
 
 }  // namespace

@@ -460,7 +460,7 @@ TEST(ResolveBitwise, ConvertingInsteadAgreesWhereTheRoundTripIsExact) {
 // -----------------------------------------------------------------------------------------------------
 
 TEST(ResolveClear, WritesRawBitsAfterTheCopy) {
-  FrameOutput frame;
+  PassOutput frame;
   frame.colors.push_back(
       MakeSurface(ColorFormat::k_2_10_10_10_FLOAT, 20, 20, 2,
                   [](uint32_t x, uint32_t y, uint32_t k, uint32_t) { return x + 100 * y + 10000 * k; }));
@@ -475,7 +475,7 @@ TEST(ResolveClear, WritesRawBitsAfterTheCopy) {
   p.clear.color_bits = {0xDEADBEEFu, 0x01234567u};
   p.clear.depth = true;
   p.clear.depth_bits = 0xFFFFFF00u;
-  const Expected<ResolvedImage> r = ResolveFrame(frame, p);
+  const Expected<ResolvedImage> r = ResolvePass(frame, p);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_EQ(r->source_rect, (PixelRect{0, 0, 8, 8}));
   // The copy saw the old contents: 7e3 code x + 100 y (+ the G field) of sample 0.
@@ -506,7 +506,7 @@ TEST(ResolveClear, WritesRawBitsAfterTheCopy) {
   d.source = kDepthCopySource;
   d.clear.depth = false;
   d.clear.color_bits = {1u, 2u};
-  ASSERT_TRUE(ResolveFrame(frame, d).has_value());
+  ASSERT_TRUE(ResolvePass(frame, d).has_value());
   EXPECT_EQ(frame.colors[0].words[0], 0xDEADBEEFu);
 }
 
@@ -738,19 +738,19 @@ TEST(ResolveTexture, FormatsTheTextureUnitReads) {
   }
 }
 
-TEST(ResolveFrame, ResolvesARendererFrame) {
+TEST(ResolvePass, ResolvesARendererFrame) {
   Renderer renderer;
   TargetSetup setup;
   setup.width_px = 16;
   setup.height_px = 16;
   setup.msaa = MsaaSamples::k4x;
   setup.colors.push_back({ColorFormat::k_2_10_10_10_FLOAT, 0});
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   const uint32_t px = 0x180u | 0x100u << 10 | 0x080u << 20 | 2u << 30;  // (1, 0.5, 0.25, 2/3)
   EXPECT_TRUE(renderer.ClearColor(0, {px, 0}).has_value());
-  FrameOutput frame = renderer.EndFrame();
+  PassOutput frame = renderer.EndPass();
   ResolveParams p = Params(CopyDestFormat::k_16_16_16_16_FLOAT, {0, 0, 16, 16}, CopySampleSelect::k0123);
-  const Expected<ResolvedImage> r = ResolveFrame(frame, p);
+  const Expected<ResolvedImage> r = ResolvePass(frame, p);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   // Four equal samples average to themselves exactly.
   const float a = 2.0f / 3.0f;
@@ -761,7 +761,7 @@ TEST(ResolveFrame, ResolvesARendererFrame) {
   EXPECT_EQ(r->words[1], 0x3400u | alpha << 16);
   EXPECT_EQ(alpha, 0x3955u);  // research §1.5: 2/3 -> 0x3955, and this sum happens to be exact
   p.source = 1;
-  EXPECT_FALSE(ResolveFrame(frame, p).has_value());
+  EXPECT_FALSE(ResolvePass(frame, p).has_value());
 }
 
 }  // namespace

@@ -90,24 +90,24 @@ PipelineState DepthState(CompareFunc func, bool write) {
 }
 
 // Frame A: colour k_8_8_8_8 + depth, cleared (depth 1.0, stencil 0x5A), the soup drawn red with depth LESS.
-FrameOutput RenderDepthPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup) {
+PassOutput RenderDepthPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup) {
   const ConstantColorShader red(kRed);
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0x5Au)).has_value());
   EXPECT_TRUE(
       renderer
           .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &red, DepthState(CompareFunc::kLess, true)))
           .has_value());
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 // Frame B: colour targets cleared to 0, `depth` restored (or depth cleared to 1.0 when absent), the soup
 // drawn green into every colour target with depth EQUAL and no depth write.
-FrameOutput RenderEqualPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup,
-                            const std::optional<SurfaceImage>& depth) {
+PassOutput RenderEqualPass(Renderer& renderer, const TargetSetup& setup, const TriangleSoup& soup,
+                           const std::optional<SurfaceImage>& depth) {
   const ConstantColorShader green(kGreen, static_cast<int>(setup.colors.size()));
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
     EXPECT_TRUE(renderer.ClearColor(t, {0u, 0u}).has_value());
   if (depth) {
@@ -120,7 +120,7 @@ FrameOutput RenderEqualPass(Renderer& renderer, const TargetSetup& setup, const 
                   .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &green,
                                  DepthState(CompareFunc::kEqual, false)))
                   .has_value());
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 bool Written(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s) {
@@ -173,11 +173,11 @@ TEST(RestoreDepth, EqualPassesOnExactlyTheSamplesTheDepthPassCovered) {
       options.bin_tile_px = 16;
       Renderer renderer(options);
       const TargetSetup setup_a = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8}, c.depth);
-      const FrameOutput a = RenderDepthPass(renderer, setup_a, soup);
+      const PassOutput a = RenderDepthPass(renderer, setup_a, soup);
       // A second target set: other formats, another EDRAM placement of the depth surface.
       const TargetSetup setup_b =
           Targets(kW, kH, c.msaa, {ColorFormat::k_16_16_16_16, ColorFormat::k_2_10_10_10}, c.depth);
-      const FrameOutput b = RenderEqualPass(renderer, setup_b, soup, a.depth);
+      const PassOutput b = RenderEqualPass(renderer, setup_b, soup, a.depth);
       const std::string what = std::string(c.name) + (reference ? " reference" : " fast");
       ASSERT_TRUE(a.depth && b.depth) << what;
       if (c.edram_tiles < kEdramTileCount) {
@@ -236,7 +236,7 @@ TEST(RestoreDepth, EqualHoldsAcrossShaderPathsAndTheReferencePath) {
         RendererOptions options;
         options.reference = reference;
         Renderer renderer(options);
-        EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+        EXPECT_TRUE(renderer.BeginPass(setup).has_value());
         EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
         if (depth) {
           EXPECT_TRUE(renderer.RestoreDepthStencil(*depth).has_value());
@@ -245,14 +245,14 @@ TEST(RestoreDepth, EqualHoldsAcrossShaderPathsAndTheReferencePath) {
               renderer.ClearDepthStencil(PackDepthStencil(Code(DepthFormat::kD24FS8, 1.0f), 0u)).has_value());
         }
         EXPECT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
-        return renderer.EndFrame();
+        return renderer.EndPass();
       };
       PipelineState write = DepthState(CompareFunc::kLess, true),
                     test = DepthState(CompareFunc::kEqual, false);
       (late_first ? write : test).alpha_test = {true, CompareFunc::kAlways, 0.0f};
-      const FrameOutput a =
+      const PassOutput a =
           render(false, late_first ? static_cast<const PixelShader&>(late) : flat, write, {});
-      const FrameOutput b =
+      const PassOutput b =
           render(reference_second, late_first ? static_cast<const PixelShader&>(flat) : late, test, a.depth);
       uint32_t mismatched = 0;
       for (uint32_t y = 0; y < kH; ++y)
@@ -275,7 +275,7 @@ TEST(RestoreDepth, ShiftedZAndAClearedDepthPassNowhere) {
     const TriangleSoup shifted = TilingMesh(kW, kH, 7, 5, 3, 1.0f / 1024.0f);
     const TargetSetup setup_a = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8}, c.depth);
     const TargetSetup setup_b = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8_GAMMA}, c.depth);
-    const FrameOutput a = RenderDepthPass(renderer, setup_a, mesh);
+    const PassOutput a = RenderDepthPass(renderer, setup_a, mesh);
     ASSERT_TRUE(a.depth) << c.name;
     const auto count_written = [](const SurfaceImage& image) {
       uint32_t n = 0;
@@ -323,11 +323,11 @@ TEST(RestoreDepth, ArbitraryWordsRoundTripThroughEdram) {
           options.bin_tile_px = threads == 0 ? 64 : 8;
           Renderer renderer(options);
           const TargetSetup setup = Targets(kW, kH, msaa, layout.colors, format);
-          ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+          ASSERT_TRUE(renderer.BeginPass(setup).has_value());
           for (int t = 0; t < static_cast<int>(layout.colors.size()); ++t)
             EXPECT_TRUE(renderer.ClearColor(t, {0x01020304u, 0x05060708u}).has_value());
           ASSERT_TRUE(renderer.RestoreDepthStencil(image).has_value());
-          const FrameOutput out = renderer.EndFrame();
+          const PassOutput out = renderer.EndPass();
           const std::string what = std::string(DepthFormatName(format)) + " samples " +
                                    std::to_string(image.samples) + " colours " +
                                    std::to_string(layout.colors.size()) + " tiles " +
@@ -370,10 +370,10 @@ TEST(RestoreDepth, RunsInCommandOrderWithClearsAndDraws) {
     const SurfaceImage x = Uniform(setup, 0x12345678u), y = Uniform(setup, 0x9ABCDEF0u);
     const uint32_t clear = 0xFFFFFF00u;
     const auto depth_after = [&](const auto& record) {
-      EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+      EXPECT_TRUE(renderer.BeginPass(setup).has_value());
       EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
       record();
-      return *renderer.EndFrame().depth;
+      return *renderer.EndPass().depth;
     };
     const std::string what = "tiles " + std::to_string(edram_tiles);
     ExpectSameWords(depth_after([&] {
@@ -454,28 +454,28 @@ TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
   add("words missing", [](SurfaceImage& i) { i.words.pop_back(); });
   add("no words", [](SurfaceImage& i) { i.words.clear(); });
   for (const Bad& b : bad) {
-    ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+    ASSERT_TRUE(renderer.BeginPass(setup).has_value());
     EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
     EXPECT_FALSE(renderer.RestoreDepthStencil(b.image).has_value()) << b.name;
     // A refused restore records nothing.
-    const FrameOutput out = renderer.EndFrame();
+    const PassOutput out = renderer.EndPass();
     ExpectSameWords(*out.depth, Uniform(setup, clear), b.name);
   }
   // The same surface fits; a set without depth refuses any.
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.RestoreDepthStencil(good).has_value());
-  renderer.EndFrame();
+  renderer.EndPass();
   // Outside a frame there is no target set to restore into (the previous frame's set must not be used: the
-  // command would be dropped by the next BeginFrame), as for Draw.
+  // command would be dropped by the next BeginPass), as for Draw.
   EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
-  ExpectSameWords(*renderer.EndFrame().depth, Uniform(setup, clear), "restore before BeginFrame");
+  ExpectSameWords(*renderer.EndPass().depth, Uniform(setup, clear), "restore before BeginPass");
   EXPECT_FALSE(Renderer().RestoreDepthStencil(good).has_value()) << "a new renderer";
   ASSERT_TRUE(
-      renderer.BeginFrame(Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, {})).has_value());
+      renderer.BeginPass(Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, {})).has_value());
   EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
-  EXPECT_FALSE(renderer.EndFrame().depth.has_value());
+  EXPECT_FALSE(renderer.EndPass().depth.has_value());
 }
 
 }  // namespace

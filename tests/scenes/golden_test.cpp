@@ -26,7 +26,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "raster/renderer.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "scenes/scene.h"
 #include "scenes/unlit_draw.h"
 #include "tests/golden/golden_util.h"
@@ -44,7 +44,7 @@ namespace fs = std::filesystem;
 // SurfaceImage::words as little-endian bytes: the layout of `xenoscope render --raw`.
 using raster::SampleBits;
 
-// `xenoscope render --out x.png`'s rule (raster/surface_image.h): decoded, samples averaged, x255. Not
+// `xenoscope render --out x.png`'s rule (raster/surface_readout.h): decoded, samples averaged, x255. Not
 // tone-mapped.
 ImageRgba8 DisplayImage(const raster::SurfaceImage& image) {
   return raster::ToUnorm8Display(raster::DecodeSamplesAveraged(image));
@@ -540,14 +540,14 @@ std::vector<GoldenCase> AllCases() {
   return cases;
 }
 
-raster::FrameOutput Render(const GoldenCase& c, GoldenScene& g, raster::RendererOptions options = {}) {
+raster::PassOutput Render(const GoldenCase& c, GoldenScene& g, raster::RendererOptions options = {}) {
   Scene& scene = g.scene();
   scene.bounds = ComputeBounds(scene.meshes);
   Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
   EXPECT_TRUE(draws.has_value()) << (draws ? "" : draws.error().message);
   if (!draws) return {};
   raster::Renderer renderer(options);
-  Expected<raster::FrameOutput> frame =
+  Expected<raster::PassOutput> frame =
       RenderUnlit(renderer, UnlitTargets(kSizePx, kSizePx, c.format, c.msaa), scene, *draws, kClear);
   EXPECT_TRUE(frame.has_value()) << (frame ? "" : frame.error().message);
   if (!frame) return {};
@@ -564,7 +564,7 @@ TEST_P(GoldenProperties, Hold) {
   const GoldenCase c = AllCases()[static_cast<std::size_t>(GetParam())];
   GoldenScene g;
   c.build(g);
-  const raster::FrameOutput frame = Render(c, g);
+  const raster::PassOutput frame = Render(c, g);
   ASSERT_EQ(frame.colors.size(), 1u);
   c.check(c, g, frame.colors[0]);
   // The fast path's bytes do not depend on threads, and equal the reference path's.
@@ -574,7 +574,7 @@ TEST_P(GoldenProperties, Hold) {
     options.reference = reference;
     GoldenScene again;
     c.build(again);
-    const raster::FrameOutput other = Render(c, again, options);
+    const raster::PassOutput other = Render(c, again, options);
     ASSERT_EQ(other.colors.size(), 1u);
     EXPECT_EQ(other.colors[0].words, frame.colors[0].words)
         << "threads " << threads << " reference " << reference;
@@ -643,7 +643,7 @@ TEST(Golden, RawBytesMatchTheManifest) {
     for (const GoldenCase& c : cases) {
       GoldenScene g;
       c.build(g);
-      const raster::FrameOutput frame = Render(c, g);
+      const raster::PassOutput frame = Render(c, g);
       ASSERT_EQ(frame.colors.size(), 1u);
       c.check(c, g, frame.colors[0]);  // never record a frame that fails its independent checks
       ASSERT_FALSE(HasFailure()) << "golden " << c.name << " fails its checks; nothing was updated";
@@ -694,7 +694,7 @@ TEST(Golden, RawBytesMatchTheManifest) {
     EXPECT_EQ(entry->value("height", 0u), kSizePx) << c.name;
     GoldenScene g;
     c.build(g);
-    const raster::FrameOutput frame = Render(c, g);
+    const raster::PassOutput frame = Render(c, g);
     ASSERT_EQ(frame.colors.size(), 1u);
     const std::vector<uint8_t> raw = RawBytes(frame.colors[0]);
     EXPECT_EQ(entry->value("raw_bytes", uint64_t{0}), raw.size()) << c.name;

@@ -302,19 +302,19 @@ TEST(RenderUnlit, BlendingIntoFp16IsRefusedUnlessHostPolicy) {
   const raster::TargetSetup targets =
       UnlitTargets(32, 32, ColorFormat::k_16_16_16_16_FLOAT, MsaaSamples::k1x);
   raster::Renderer refusing;
-  const Expected<raster::FrameOutput> refused = RenderUnlit(refusing, targets, scene, *draws, {0, 0, 0, 1});
+  const Expected<raster::PassOutput> refused = RenderUnlit(refusing, targets, scene, *draws, {0, 0, 0, 1});
   ASSERT_FALSE(refused.has_value());
   EXPECT_NE(refused.error().message.find("mesh 'blend far'"), std::string::npos) << refused.error().message;
   raster::RendererOptions host;
   host.float_blend = raster::FloatBlendPolicy::kHost;
   raster::Renderer blending(host);
-  const Expected<raster::FrameOutput> frame = RenderUnlit(blending, targets, scene, *draws, {0, 0, 0, 1});
+  const Expected<raster::PassOutput> frame = RenderUnlit(blending, targets, scene, *draws, {0, 0, 0, 1});
   ASSERT_TRUE(frame.has_value()) << frame.error().message;
   EXPECT_EQ(frame->colors.size(), 1u);
   ASSERT_TRUE(frame->depth.has_value());
   EXPECT_EQ(frame->stats.draws, 4u);
   // The renderer is usable again after a refused frame.
-  const Expected<raster::FrameOutput> again = RenderUnlit(
+  const Expected<raster::PassOutput> again = RenderUnlit(
       refusing, UnlitTargets(32, 32, ColorFormat::k_8_8_8_8, MsaaSamples::k1x), scene, *draws, {0, 0, 0, 1});
   EXPECT_TRUE(again.has_value());
 }

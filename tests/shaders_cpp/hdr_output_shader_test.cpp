@@ -171,9 +171,9 @@ std::vector<ColorFormat> TargetFormats(const HdrScheme& scheme) {
   return formats;
 }
 
-raster::FrameOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelShader& shader,
-                                   const raster::PipelineState& state, PackedPixel clear,
-                                   raster::FloatBlendPolicy policy = raster::FloatBlendPolicy::kRefuse) {
+raster::PassOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelShader& shader,
+                                  const raster::PipelineState& state, PackedPixel clear,
+                                  raster::FloatBlendPolicy policy = raster::FloatBlendPolicy::kRefuse) {
   constexpr uint32_t kW = 12, kH = 9;
   raster::RendererOptions options;
   options.float_blend = policy;
@@ -182,7 +182,7 @@ raster::FrameOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelS
   setup.width_px = kW;
   setup.height_px = kH;
   for (ColorFormat f : TargetFormats(scheme)) setup.colors.push_back({f, 0});
-  EXPECT_TRUE(renderer.BeginFrame(setup).has_value());
+  EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
     EXPECT_TRUE(renderer.ClearColor(t, clear).has_value());
   const std::vector<raster::Vec4> clip = {
@@ -194,7 +194,7 @@ raster::FrameOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelS
   draw.state = state;
   const auto result = renderer.Draw(draw);
   EXPECT_TRUE(result.has_value()) << (result ? "" : result.error().message);
-  return renderer.EndFrame();
+  return renderer.EndPass();
 }
 
 TEST(HdrSplitShader, ThroughTheRendererTheTargetsHoldTheEncodedSplit) {
@@ -204,7 +204,7 @@ TEST(HdrSplitShader, ThroughTheRendererTheTargetsHoldTheEncodedSplit) {
     for (const raster::Vec4& colour : colours) {
       const raster::ConstantColorShader inner(colour);
       const HdrSplitShader shader(&inner, scheme);
-      const raster::FrameOutput frame = DrawFullScreen(scheme, shader, {}, {0xDEADBEEFu, 0xDEADBEEFu});
+      const raster::PassOutput frame = DrawFullScreen(scheme, shader, {}, {0xDEADBEEFu, 0xDEADBEEFu});
       const TargetValues split = SplitRadiance(scheme, {colour[0], colour[1], colour[2]}, colour[3]);
       const std::vector<ColorFormat> formats = TargetFormats(scheme);
       ASSERT_EQ(frame.colors.size(), formats.size()) << scheme.Name();
@@ -252,8 +252,8 @@ TEST(HdrSplitShader, Fp32PairBlendsLikeOneRgbaTarget) {
   const auto blended = [&](float lo, float hi) {
     return DrawFullScreen(fp32, shader, state, {Bits(lo), Bits(hi)}, raster::FloatBlendPolicy::kHost);
   };
-  const raster::FrameOutput rg = blended(dst[0], dst[1]);
-  const raster::FrameOutput ba = blended(dst[2], dst[3]);
+  const raster::PassOutput rg = blended(dst[0], dst[1]);
+  const raster::PassOutput ba = blended(dst[2], dst[3]);
   const float a = src[3];
   float expected[4];
   for (int c = 0; c < 4; ++c) expected[c] = src[static_cast<size_t>(c)] * a + dst[c] * (1.0f - a);
@@ -268,14 +268,14 @@ TEST(HdrSplitShader, Fp32PairBlendsLikeOneRgbaTarget) {
   setup.width_px = 4;
   setup.height_px = 4;
   setup.colors = {{ColorFormat::k_32_32_FLOAT, 0}, {ColorFormat::k_32_32_FLOAT, 0}};
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   raster::DrawCall draw;
   draw.vertex_count = 3;
   draw.vertex_stage = [](uint32_t, raster::VertexOutput& out) { out.position = {0.0f, 0.0f, 0.5f, 1.0f}; };
   draw.pixel_shader = &shader;
   draw.state = state;
   EXPECT_FALSE(renderer.Draw(draw).has_value());
-  renderer.EndFrame();
+  renderer.EndPass();
 }
 
 }  // namespace

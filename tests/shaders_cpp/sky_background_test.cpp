@@ -267,7 +267,7 @@ TEST(SkyBackground, ThroughTheRendererEachPixelHoldsItsCentreRay) {
   setup.width_px = kW;
   setup.height_px = kH;
   setup.colors.push_back({ColorFormat::k_32_32_FLOAT, 0});
-  ASSERT_TRUE(renderer.BeginFrame(setup).has_value());
+  ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   const std::vector<raster::Vec4> clip = {
       {-1.0f, 1.0f, 0.5f, 1.0f}, {3.0f, 1.0f, 0.5f, 1.0f}, {-1.0f, -3.0f, 0.5f, 1.0f}};
   raster::DrawCall draw;
@@ -275,7 +275,7 @@ TEST(SkyBackground, ThroughTheRendererEachPixelHoldsItsCentreRay) {
   draw.vertex_stage = [&clip](uint32_t i, raster::VertexOutput& out) { out.position = clip[i]; };
   draw.pixel_shader = &shader;
   ASSERT_TRUE(renderer.Draw(draw).has_value());
-  const raster::FrameOutput frame = renderer.EndFrame();
+  const raster::PassOutput frame = renderer.EndPass();
   const raster::SurfaceImage& image = frame.colors[0];
   for (uint32_t y = 0; y < kH; ++y)
     for (uint32_t x = 0; x < kW; ++x) {

@@ -1,4 +1,4 @@
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 
 namespace xs::raster {
 
