@@ -2,7 +2,7 @@
 // RT1 = shading normal (k_2_10_10_10, n/2 + 1/2) with D24S8 depth (LESS, write; MASK: alpha test).
 #include "core/stopwatch.h"
 #include "frame/passes.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "shaders_cpp/pixel/albedo_normal_shader.h"
 
 namespace xs::frame {
@@ -18,10 +18,11 @@ Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context, const raste
   setup.msaa = context.options.msaa;
   setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_2_10_10_10, 0}};
   setup.depth = DepthFormat::kD24S8;
-  if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
-  renderer.ClearColor(0, {0u, 0u});
-  renderer.ClearColor(1, {0u, 0u});
-  renderer.ClearDepthStencil(kDepthClearBits);
+  if (Expected<bool> ok = renderer.BeginPass(setup); !ok) return MakeError(ok.error().message);
+  if (Expected<bool> ok = renderer.ClearColor(0, {0u, 0u}); !ok) return MakeError(ok.error().message);
+  if (Expected<bool> ok = renderer.ClearColor(1, {0u, 0u}); !ok) return MakeError(ok.error().message);
+  if (Expected<bool> ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
+    return MakeError(ok.error().message);
   DrawStore store;
   uint64_t draws = 0;
   for (size_t m : OpaqueMeshes(scene)) {
@@ -42,7 +43,7 @@ Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context, const raste
     ++draws;
   }
   AlbedoNormal out;
-  out.output = renderer.EndFrame();
+  out.output = renderer.EndPass();
   passes.push_back(MakePass("albedo+normal", SecondsSince(start), draws, &out.output));
   out.images.albedo = raster::DecodeSamplesAveraged(out.output.colors[0]);
   out.images.normal = raster::DecodeSamplesAveraged(out.output.colors[1]);

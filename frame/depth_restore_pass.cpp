@@ -13,9 +13,11 @@ Expected<bool> BeginLightingTargets(raster::Renderer& renderer, const LitContext
   setup.msaa = context.options.msaa;
   for (ColorFormat f : context.formats) setup.colors.push_back({f, 0});
   setup.depth = DepthFormat::kD24S8;
-  if (Expected<bool> ok = renderer.BeginFrame(setup); !ok) return MakeError(ok.error().message);
+  if (Expected<bool> ok = renderer.BeginPass(setup); !ok) return MakeError(ok.error().message);
   if (Expected<bool> ok = renderer.RestoreDepthStencil(depth); !ok) return MakeError(ok.error().message);
-  for (size_t t = 0; t < context.formats.size(); ++t) renderer.ClearColor(static_cast<int>(t), {0u, 0u});
+  for (size_t t = 0; t < context.formats.size(); ++t)
+    if (Expected<bool> ok = renderer.ClearColor(static_cast<int>(t), {0u, 0u}); !ok)
+      return MakeError(ok.error().message);
   return true;
 }
 

@@ -47,7 +47,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   Expected<AlbedoNormal> gbuffer = RenderAlbedoNormal(context, renderer_options, lit.stats.passes);
   if (!gbuffer) return MakeError(gbuffer.error().message);
 
-  // Static lighting, sky, dynamic lights and transparents: one target set, executed once at EndFrame.
+  // Static lighting, sky, dynamic lights and transparents: one target set, executed once at EndPass.
   bool can_blend = true;
   for (ColorFormat f : context.formats) can_blend = can_blend && Traits(f).Blendable();
   renderer_options.float_blend = raster::FloatBlendPolicy::kRefuse;
@@ -73,7 +73,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   Expected<uint64_t> transparent_draws = DrawTransparents(renderer, store, context);
   if (!transparent_draws) return MakeError(transparent_draws.error().message);
   const SteadyClock::time_point record_end = SteadyClock::now();
-  raster::FrameOutput output = renderer.EndFrame();
+  raster::PassOutput output = renderer.EndPass();
   const double execute_s = SecondsSince(record_end);
 
   // Recording (vertex stage, setup, binning) is timed per pass; the tiles execute once for the whole target

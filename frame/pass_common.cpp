@@ -106,8 +106,8 @@ const raster::PixelShader* AddLitShader(DrawStore& store, const LitContext& cont
   return store.Add(std::make_unique<shaders::HdrSplitShader>(inner, context.options.scheme));
 }
 
-PassStats MakePass(const std::string& name, double seconds, uint64_t draws,
-                   const raster::FrameOutput* targets, bool count_triangles) {
+PassStats MakePass(const std::string& name, double seconds, uint64_t draws, const raster::PassOutput* targets,
+                   bool count_triangles) {
   PassStats p;
   p.name = name;
   p.seconds = seconds;

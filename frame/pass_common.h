@@ -42,7 +42,7 @@ struct LitContext {
 // The scheme's colour targets: fp32 is two k_32_32_FLOAT (RG, BA); the others as hdr_scheme.h lists them.
 std::vector<ColorFormat> SchemeTargetFormats(const HdrScheme& scheme);
 
-// Everything a pass's draws refer to; it must outlive EndFrame.
+// Everything a pass's draws refer to; it must outlive EndPass.
 struct DrawStore {
   std::vector<std::unique_ptr<raster::PixelShader>> shaders;
   template <typename T>
@@ -92,6 +92,6 @@ const raster::PixelShader* AddLitShader(DrawStore& store, const LitContext& cont
 // One line of --stats. `targets`, when given, supplies the target set's EDRAM tiles and predicated-tiling
 // bands, and (with `count_triangles`) its triangle count.
 PassStats MakePass(const std::string& name, double seconds, uint64_t draws,
-                   const raster::FrameOutput* targets = nullptr, bool count_triangles = true);
+                   const raster::PassOutput* targets = nullptr, bool count_triangles = true);
 
 }  // namespace xs::frame

@@ -1,6 +1,6 @@
 // Internal to frame/: the passes of one frame, one file each, in the order frame.cpp runs them (the --stats
 // names are frame.h's). Owns: their signatures. Each pass records its draws into the renderer it is given;
-// the lighting passes share one target set, whose tiles execute once at EndFrame.
+// the lighting passes share one target set, whose tiles execute once at EndPass.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +33,7 @@ Expected<float> MeterExposure(const PreparedScene& prepared, const FrameOptions&
 // "albedo+normal" (albedo_normal_pass.cpp): opaque and masked meshes into RT0 = albedo, RT1 = normal and
 // D24S8, in a target set of its own; returns its output (the depth for the restore) and its decoded images.
 struct AlbedoNormal {
-  raster::FrameOutput output;
+  raster::PassOutput output;
   GBufferImages images;
 };
 Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context, const raster::RendererOptions& options,
@@ -66,7 +66,7 @@ struct ResolvedFrame {
   ImageRgba32f exposed;
   std::vector<std::string> target_names;  // "rt0 k_8_8_8_8", ...
 };
-Expected<ResolvedFrame> ResolveTargets(const LitContext& context, const raster::FrameOutput& output);
+Expected<ResolvedFrame> ResolveTargets(const LitContext& context, const raster::PassOutput& output);
 
 // "postprocess" (postprocess_pass.cpp): bloom, colour matrix, contrast, tone curve and display transfer of
 // `exposed` into result.display; result.radiance = exposed / exposure.

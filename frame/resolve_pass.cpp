@@ -50,7 +50,7 @@ raster::CopySampleSelect AllSamples(MsaaSamples msaa) {
 
 }  // namespace
 
-Expected<ResolvedFrame> ResolveTargets(const LitContext& context, const raster::FrameOutput& output) {
+Expected<ResolvedFrame> ResolveTargets(const LitContext& context, const raster::PassOutput& output) {
   ResolvedFrame out;
   const uint32_t width_px = context.options.width_px, height_px = context.options.height_px;
   raster::ResolveOptions resolve_options;

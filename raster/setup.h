@@ -1,14 +1,14 @@
 // Triangle setup: clip in homogeneous space (near z = 0, far z = w, the guard band), perspective divide,
 // viewport with the Xenos pixel-centre rule, snap to the sub-pixel grid, cull, and the integer edge equations
 // with the top-left fill rule. Owns: those steps and the per-triangle data execution reads. Does not own:
-// binning or pixels (renderer.cpp).
+// binning (pass_recording.cpp) or pixels (block_execute.h, block_reference.h).
 //
 // Conventions: window coordinates in px with y down; pixel (i, j) covers [i, i+1) x [j, j+1) and its centre
 // is (i + 0.5, j + 0.5). Fixed-point coordinates are in 1/16 px. Edge i is opposite vertex i and
 //   E_i(X, Y) = A_i * X + B_i * Y + C_i   (int64, X and Y in 1/16 px),  E_0 + E_1 + E_2 = twice the area > 0,
 // so E_i / (2 area) is vertex i's screen-space barycentric weight. A sample is covered when every
 // E_i + bias_i >= 0, with bias_i = 0 on top and left edges and -1 elsewhere (Direct3D's top-left rule, which
-// Xenia assumes for Xenos, research xenos.md §5).
+// Xenia assumes for Xenos, docs/evidence/xenos.md §5).
 #pragma once
 
 #include <array>

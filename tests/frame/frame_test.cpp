@@ -10,7 +10,7 @@
 #include <cstring>
 
 #include "core/image_io.h"
-#include "raster/surface_image.h"
+#include "raster/surface_readout.h"
 #include "shaders_cpp/post/tone_curve.h"
 #include "xenos_formats/hdr_scheme.h"
 #include "xenos_formats/rt_pixel_codec.h"
