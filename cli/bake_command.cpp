@@ -326,7 +326,7 @@ int RunBakeSky(const BakeSkyOptions& options) {
 }  // namespace
 
 void AddBakeCommand(CLI::App& app, int& exit_code) {
-  auto* bake = app.add_subcommand("bake", "offline bakes: area-specular tables, sky maps");
+  auto* bake = app.add_subcommand("bake", "offline bakes: area-specular tables, sky maps, light maps");
   bake->require_subcommand(1, 1);
 
   auto tables_options = std::make_shared<BakeTablesOptions>();
@@ -362,6 +362,8 @@ void AddBakeCommand(CLI::App& app, int& exit_code) {
   sky->add_flag("--sun-disk", sky_options->sun_disk, "add the sun's disk (area-integrated per pixel)");
   sky->add_flag("--sh", sky_options->sh, "print the map's 9 SH coefficients");
   sky->callback([sky_options, &exit_code] { exit_code = RunBakeSky(*sky_options); });
+
+  AddBakeLightmapCommands(*bake, exit_code);  // cli/bake_lightmap_command.cpp
 }
 
 }  // namespace xs::cli

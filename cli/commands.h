@@ -14,6 +14,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code);
 void AddRenderCommand(CLI::App& app, int& exit_code);
 void AddShCommand(CLI::App& app, int& exit_code);
 void AddBakeCommand(CLI::App& app, int& exit_code);
+void AddBakeLightmapCommands(CLI::App& bake, int& exit_code);  // under `bake`
 void AddScenesCommand(CLI::App& app, int& exit_code);
 void AddCompareCommand(CLI::App& app, int& exit_code);
 

@@ -454,6 +454,7 @@ void AddFigure(Scene& scene, glm::vec3 feet, float yaw_rad, int paint, int suit,
   mesh::AppendCapsule(body, at({0.0f, 1.64f, 0.0f}), at({0.0f, 1.72f, 0.0f}), 0.07f, kSeg, kCap);  // neck
   ellipsoid(armour, {0.0f, 1.86f, 0.0f}, {0.14f, 0.16f, 0.15f});                                   // helmet
   ellipsoid(trim, {0.0f, 1.87f, 0.105f}, {0.11f, 0.06f, 0.06f});                                   // visor
+  for (MeshInstance* figure : {&armour, &body, &trim}) figure->is_static = false;  // not in the light map
   PushMesh(scene, std::move(armour));
   PushMesh(scene, std::move(body));
   PushMesh(scene, std::move(trim));

@@ -114,6 +114,8 @@ struct MeshInstance {
   std::vector<uint32_t> indices;      // 3 per triangle, counter-clockwise front faces in world space (the
                                       // order is flipped under a mirroring world matrix)
   int material = 0;                   // always a valid index into Scene::materials
+  bool is_static = true;              // false for movable objects (the hangar's figure): left out of the
+                                      // light-map bake (bake/lightmap/), lit by PRT x probe
 };
 
 enum class CameraProjection { kPerspective, kOrthographic };
@@ -167,8 +169,8 @@ enum class EnvironmentKind {
 
 struct SceneEnvironment {
   EnvironmentKind kind = EnvironmentKind::kPreetham;
-  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};  // kUniform only, cd/m^2
-  double turbidity = 3.0;                                 // kPreetham: 2..10
+  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};                    // kUniform only, cd/m^2
+  double turbidity = 3.0;                                                   // kPreetham: 2..10
   glm::dvec3 sun_direction{0.0, 0.70710678118654752, 0.70710678118654752};  // unit, towards the sun
   bool sun_disk = true;   // draw the sun's disk into the sky (background and environment map)
   bool sun_light = true;  // add the sun as a directional light (illuminance from the disk, per-vertex

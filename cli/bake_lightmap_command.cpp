@@ -1,0 +1,335 @@
+// `xenoscope bake lightmap` and `xenoscope bake merge`: the SH light-map bake (bake/lightmap/) from the
+// command line. Parsing and printing only.
+//   xenoscope bake lightmap SCENE [--out DIR] [--quality draft|low|medium|high] [--samples N] [--bounces B]
+//       [--texels-per-meter T] [--page-size N] [--seed S] [--punctual dynamic|static] [--threads N]
+//       [--shard i/N | --shard auto [--shard-count N]]
+//     SCENE is a built-in name or a glTF file. DIR (default lightmap_<scene>) is created if missing; the bake
+//     writes DIR/lightmap.json, DIR/lightmap_page<P>.exr, DIR/lightmap_page<P>_shipped.exr and
+//     DIR/lightmap_run.json (bake/lightmap/lightmap_files.h). With --shard it writes only
+//     DIR/lightmap_shard_<i>_of_<N>.xslm, the raw sums of its share of the texels. --shard auto takes i from
+//     JOB_COMPLETION_INDEX (Kubernetes Indexed Job; N from --shard-count, required) or from
+//     SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN with N = SLURM_ARRAY_TASK_COUNT (Slurm job array).
+//   xenoscope bake merge SHARD... --out DIR
+//     Combines every shard of one bake and writes exactly the files the unsharded bake writes (but for the
+//     timing in lightmap_run.json).
+// Exit status: 0; 2 with one line for bad input (nothing is written); 1 when the bake or a file fails.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bake/lightmap/lightmap_bake.h"
+#include "bake/lightmap/lightmap_files.h"
+#include "cli/commands.h"
+#include "cli/scene_source.h"
+#include "core/terminal_progress.h"
+
+namespace xs::cli {
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailed = 1;
+
+struct BakeLightmapArgs {
+  std::string scene;
+  std::string out;
+  std::string quality;
+  std::string samples;
+  std::string bounces = "3";
+  std::string texels_per_meter = "4";
+  std::string page_size = "1024";
+  std::string seed = "1";
+  std::string punctual = "dynamic";
+  std::string threads = "0";
+  std::string shard;
+  std::string shard_count;
+};
+
+struct MergeArgs {
+  std::vector<std::string> shards;
+  std::string out;
+};
+
+void PrintError(const char* command, std::string message) {
+  for (char& c : message) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::fprintf(stderr, "xenoscope bake %s: %s\n", command, message.c_str());
+}
+
+std::optional<uint64_t> ParseUnsigned(const std::string& text, uint64_t lo, uint64_t hi) {
+  if (text.empty() || text.size() > 20) return std::nullopt;
+  uint64_t v = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    if (v > (UINT64_MAX - 9) / 10) return std::nullopt;
+    v = v * 10 + static_cast<uint64_t>(c - '0');
+  }
+  if (v < lo || v > hi) return std::nullopt;
+  return v;
+}
+
+std::optional<double> ParsePositive(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0) || v > 1e4) return std::nullopt;
+  return v;
+}
+
+const char* Env(const char* name) {
+  const char* v = std::getenv(name);
+  return v != nullptr && *v != '\0' ? v : nullptr;
+}
+
+// "i/N", or "auto" through the environment; error text in `why`.
+bool ParseShard(const BakeLightmapArgs& args, uint32_t& index, uint32_t& count, std::string& why) {
+  if (args.shard == "auto") {
+    if (const char* k8s = Env("JOB_COMPLETION_INDEX")) {
+      const auto n = ParseUnsigned(args.shard_count, 1, 1u << 20);
+      if (!n) {
+        why = "--shard auto with JOB_COMPLETION_INDEX needs --shard-count N (the Job's completions)";
+        return false;
+      }
+      const auto i = ParseUnsigned(k8s, 0, *n - 1);
+      if (!i) {
+        why = std::string("JOB_COMPLETION_INDEX '") + k8s + "' is not an index below --shard-count";
+        return false;
+      }
+      index = static_cast<uint32_t>(*i);
+      count = static_cast<uint32_t>(*n);
+      return true;
+    }
+    const char* id = Env("SLURM_ARRAY_TASK_ID");
+    const char* n_text = Env("SLURM_ARRAY_TASK_COUNT");
+    if (id != nullptr && n_text != nullptr) {
+      const char* min_text = Env("SLURM_ARRAY_TASK_MIN");
+      const auto n = ParseUnsigned(n_text, 1, 1u << 20);
+      const auto lo = ParseUnsigned(min_text != nullptr ? min_text : "0", 0, UINT32_MAX);
+      const auto i = ParseUnsigned(id, 0, UINT32_MAX);
+      if (!n || !lo || !i || *i < *lo || *i - *lo >= *n) {
+        why = std::string("SLURM_ARRAY_TASK_ID '") + id + "' (min " + (min_text ? min_text : "0") +
+              ") is not an index below SLURM_ARRAY_TASK_COUNT '" + n_text + "'";
+        return false;
+      }
+      index = static_cast<uint32_t>(*i - *lo);
+      count = static_cast<uint32_t>(*n);
+      return true;
+    }
+    why =
+        "--shard auto needs JOB_COMPLETION_INDEX (with --shard-count) or SLURM_ARRAY_TASK_ID and "
+        "SLURM_ARRAY_TASK_COUNT in the environment";
+    return false;
+  }
+  const size_t slash = args.shard.find('/');
+  const auto n =
+      slash == std::string::npos ? std::nullopt : ParseUnsigned(args.shard.substr(slash + 1), 1, 1u << 20);
+  const auto i = n ? ParseUnsigned(args.shard.substr(0, slash), 0, *n - 1) : std::nullopt;
+  if (!n || !i) {
+    why = "--shard '" + args.shard + "' is not i/N with 0 <= i < N, or auto";
+    return false;
+  }
+  index = static_cast<uint32_t>(*i);
+  count = static_cast<uint32_t>(*n);
+  return true;
+}
+
+bool EnsureFolder(const std::string& dir, std::string& why) {
+  std::error_code error;
+  if (std::filesystem::is_directory(dir, error)) return true;
+  const std::filesystem::path parent = std::filesystem::path(dir).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, error)) {
+    why = "the folder of --out '" + dir + "' does not exist";
+    return false;
+  }
+  std::filesystem::create_directory(dir, error);
+  if (error) {
+    why = "cannot create --out '" + dir + "': " + error.message();
+    return false;
+  }
+  return true;
+}
+
+uint32_t ThreadsUsed(uint32_t threads) {
+  return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+}
+
+void PrintSummary(const bake::LightmapPlan& plan, const bake::LightmapResult& result, double seconds,
+                  const std::string& dir) {
+  uint32_t valid = 0, invalid = 0;
+  for (const bake::LightmapPageImage& p : result.pages) {
+    valid += p.count_valid;
+    invalid += p.count_invalid;
+  }
+  std::printf("light map of %s: %zu page(s), %u texels baked, %u invalid; %u samples, %u bounces; %llu rays",
+              plan.scene_source.c_str(), result.pages.size(), valid, invalid, plan.options.samples,
+              plan.options.bounces, static_cast<unsigned long long>(result.rays));
+  if (seconds > 0.0)
+    std::printf(" in %.2f s (%.2f Mrays/s)", seconds, static_cast<double>(result.rays) / seconds / 1e6);
+  std::printf("\nwrote %s/lightmap.json\n", dir.c_str());
+}
+
+int RunBakeLightmap(const BakeLightmapArgs& args) {
+  constexpr const char* kCommand = "lightmap";
+  const auto bad = [&](const std::string& message) {
+    PrintError(kCommand, message);
+    return kExitBadInput;
+  };
+  bake::LightmapOptions options;
+  if (!args.quality.empty()) {
+    const std::optional<uint32_t> samples = bake::LightmapQualitySamples(args.quality);
+    if (!samples) return bad("--quality '" + args.quality + "' is not draft, low, medium or high");
+    options.samples = *samples;
+    options.quality = args.quality;
+  }
+  if (!args.samples.empty()) {
+    const auto samples = ParseUnsigned(args.samples, 1, 1u << 20);
+    if (!samples) return bad("--samples '" + args.samples + "' is not an integer in 1..1048576");
+    options.samples = static_cast<uint32_t>(*samples);
+    options.quality = "custom";
+  }
+  const auto bounces = ParseUnsigned(args.bounces, 0, 16);
+  if (!bounces) return bad("--bounces '" + args.bounces + "' is not an integer in 0..16");
+  options.bounces = static_cast<uint32_t>(*bounces);
+  const auto tpm = ParsePositive(args.texels_per_meter);
+  if (!tpm) return bad("--texels-per-meter '" + args.texels_per_meter + "' is not a number in (0, 10000]");
+  options.texels_per_meter = *tpm;
+  const auto page = ParseUnsigned(args.page_size, 8, 16384);
+  if (!page) return bad("--page-size '" + args.page_size + "' is not an integer in 8..16384");
+  options.page_size_cap_px = static_cast<uint32_t>(*page);
+  const auto seed = ParseUnsigned(args.seed, 0, UINT64_MAX);
+  if (!seed) return bad("--seed '" + args.seed + "' is not an unsigned integer");
+  options.seed = *seed;
+  if (args.punctual != "dynamic" && args.punctual != "static")
+    return bad("--punctual '" + args.punctual + "' is not dynamic or static");
+  options.punctual =
+      args.punctual == "static" ? bake::LightmapPunctual::kStatic : bake::LightmapPunctual::kDynamic;
+  const auto threads = ParseUnsigned(args.threads, 0, 1024);
+  if (!threads) return bad("--threads '" + args.threads + "' is not an integer in 0..1024");
+  options.threads = static_cast<uint32_t>(*threads);
+  uint32_t shard = 0, shard_count = 1;
+  std::string why;
+  const bool sharded = !args.shard.empty();
+  if (sharded && !ParseShard(args, shard, shard_count, why)) return bad(why);
+  if (!sharded && !args.shard_count.empty()) return bad("--shard-count needs --shard auto");
+
+  Expected<Scene> scene = LoadSceneArgument(args.scene);
+  if (!scene) return bad(scene.error().message);
+  std::string name = std::filesystem::path(args.scene).stem().string();
+  const std::string dir = args.out.empty() ? "lightmap_" + name : args.out;
+  if (!EnsureFolder(dir, why)) return bad(why);
+
+  TerminalProgress progress("xenoscope bake lightmap");
+  progress.Stage("charts, texels and rays for " + scene->source);
+  const auto start = std::chrono::steady_clock::now();
+  Expected<std::unique_ptr<bake::LightmapSession>> session = bake::LightmapSession::Prepare(*scene, options);
+  if (!session) {
+    progress.Done();
+    PrintError(kCommand, session.error().message);
+    return kExitFailed;
+  }
+  const bake::LightmapSession& s = *session.value();
+  const std::vector<bake::LightmapTexelSum> sums = s.BakeShard(shard, shard_count, [&](double f) {
+    progress.Stage("baking " + std::to_string(static_cast<int>(f * 100.0)) + " % of " +
+                   std::to_string(s.Plan().texels.size()) + " texels");
+  });
+  if (sharded) {
+    progress.Stage("writing the shard");
+    const std::string path = (std::filesystem::path(dir) / ("lightmap_shard_" + std::to_string(shard) +
+                                                            "_of_" + std::to_string(shard_count) + ".xslm"))
+                                 .string();
+    const Status status = bake::WriteLightmapShard(path, s.Plan(), shard, shard_count, sums);
+    progress.Done();
+    if (!status) {
+      PrintError(kCommand, status.error().message);
+      return kExitFailed;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("shard %u/%u of %s: %zu of %zu texels in %.2f s; wrote %s\n", shard, shard_count,
+                s.Plan().scene_source.c_str(), sums.size(), s.Plan().texels.size(), seconds, path.c_str());
+    return 0;
+  }
+  progress.Stage("dilating and writing");
+  const bake::LightmapResult result = bake::FinishLightmap(s.Plan(), sums);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Status status =
+      bake::WriteLightmapFolder(dir, s.Plan(), result, seconds, ThreadsUsed(options.threads));
+  progress.Done();
+  if (!status) {
+    PrintError(kCommand, status.error().message);
+    return kExitFailed;
+  }
+  PrintSummary(s.Plan(), result, seconds, dir);
+  return 0;
+}
+
+int RunBakeMerge(const MergeArgs& args) {
+  constexpr const char* kCommand = "merge";
+  if (args.out.empty()) {
+    PrintError(kCommand, "--out DIR is required");
+    return kExitBadInput;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  Expected<bake::LightmapMerged> merged = bake::MergeLightmapShards(args.shards);
+  if (!merged) {
+    PrintError(kCommand, merged.error().message);
+    return kExitBadInput;
+  }
+  std::string why;
+  if (!EnsureFolder(args.out, why)) {
+    PrintError(kCommand, why);
+    return kExitBadInput;
+  }
+  const bake::LightmapResult result = bake::FinishLightmap(merged->plan, merged->sums);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Status status = bake::WriteLightmapFolder(args.out, merged->plan, result, seconds, 1);
+  if (!status) {
+    PrintError(kCommand, status.error().message);
+    return kExitFailed;
+  }
+  std::printf("merged %zu shard(s)\n", args.shards.size());
+  PrintSummary(merged->plan, result, 0.0, args.out);
+  return 0;
+}
+
+}  // namespace
+
+void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
+  auto a = std::make_shared<BakeLightmapArgs>();
+  auto* lm = bake.add_subcommand("lightmap", "bake a scene's SH light map with Embree (global illumination)");
+  lm->add_option("scene", a->scene, "built-in scene name or glTF file")->required()->type_name("SCENE");
+  lm->add_option("--out", a->out, "output folder, created if missing (default lightmap_<scene>)")
+      ->type_name("DIR");
+  lm->add_option("--quality", a->quality,
+                 "draft 16, low 64 (default), medium 256, high 1024 samples per texel")
+      ->type_name("draft|low|medium|high");
+  lm->add_option("--samples", a->samples, "hemisphere samples per texel (overrides --quality)")
+      ->type_name("N");
+  lm->add_option("--bounces", a->bounces, "diffuse reflections between emitter and texel, 0..16 (default 3)")
+      ->type_name("B");
+  lm->add_option("--texels-per-meter", a->texels_per_meter, "light-map texel density (default 4)")
+      ->type_name("T");
+  lm->add_option("--page-size", a->page_size, "page size cap in texels, 8..16384 (default 1024)")
+      ->type_name("N");
+  lm->add_option("--seed", a->seed, "random seed (default 1)")->type_name("S");
+  lm->add_option("--punctual", a->punctual, "dynamic (default: frame-time lights) or static (baked)")
+      ->type_name("dynamic|static");
+  lm->add_option("--threads", a->threads, "worker threads, 0 = all (never changes the result)")
+      ->type_name("N");
+  lm->add_option("--shard", a->shard, "bake shard i of N only (raw sums), or auto from Kubernetes/Slurm")
+      ->type_name("i/N|auto");
+  lm->add_option("--shard-count", a->shard_count, "N for --shard auto under Kubernetes")->type_name("N");
+  lm->callback([a, &exit_code] { exit_code = RunBakeLightmap(*a); });
+
+  auto m = std::make_shared<MergeArgs>();
+  auto* merge = bake.add_subcommand("merge", "merge light-map shards into the unsharded bake's files");
+  merge->add_option("shards", m->shards, "every shard file of one bake")->required()->type_name("SHARD...");
+  merge->add_option("--out", m->out, "output folder, created if missing")->type_name("DIR");
+  merge->callback([m, &exit_code] { exit_code = RunBakeMerge(*m); });
+}
+
+}  // namespace xs::cli
