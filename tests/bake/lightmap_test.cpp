@@ -11,11 +11,14 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include "bake/lightmap/lightmap_bake.h"
 #include "bake/lightmap/lightmap_files.h"
+
 #include "scenes/mesh_builder.h"
 #include "shaders_cpp/lightmap_decode.h"
 #include "shaders_cpp/sh_basis.h"
+#include "shaders_cpp/sun_disk.h"
 
 namespace xs::bake {
 namespace {
@@ -249,6 +252,78 @@ TEST(LightmapGutters, BilinearFetchesInsideChartsReadOnlyBakedTexels) {
     }
   }
   EXPECT_GT(fetches, 1000u);
+}
+
+// A sun-lit floor with a unit box on it, the sun 45° up towards +z, no bounces: the box's shadow on the floor
+// is the band z in [-1.5, 0.5] behind it (|x| < 0.5) by geometry; texels a texel or more inside it get no
+// sun, texels as far outside it in front of the box get it all. The sun's direct normal illuminance (about
+// 109 klx at the default disk) dwarfs the sky's, so "in shadow" is < 10 % of the lit level.
+TEST(LightmapSun, BoxShadowFallsWhereGeometryPutsIt) {
+  Scene scene;
+  scene.source = "sun test";
+  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.sun_direction = glm::dvec3(0.0, std::sqrt(0.5), std::sqrt(0.5));
+  MeshInstance floor, box;
+  AddQuad(floor, glm::vec3(-2, 0, -2), {0, 0, 4}, {4, 0, 0});
+  mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), glm::vec3(0.5f), 0.5f,
+                  1.0f);
+  const int grey = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));
+  Push(scene, std::move(floor), grey, "floor");
+  Push(scene, std::move(box), grey, "box");
+  LightmapOptions options;
+  options.texels_per_meter = 8.0;
+  options.samples = 8;
+  options.bounces = 0;
+  const Baked b = Bake(scene, options);
+  double lit_min = 1e300, shadow_max = 0.0;
+  size_t lit = 0, shadowed = 0;
+  constexpr double kMargin = 0.125;  // one texel
+  for (const LightmapPlanTexel& t : b.session->Plan().texels) {
+    if (t.state != LightmapTexelState::kValid || std::abs(t.normal.y - 1.0f) > 1e-6f || t.position.y > 1e-4f)
+      continue;
+    const double x = t.position.x, z = t.position.z;
+    if (std::abs(x) > 0.5 - kMargin) continue;
+    const LightmapPageImage& page = b.result.pages[t.page];
+    const double dc = page.sh[1][static_cast<size_t>(t.y) * page.width + t.x];  // sh0.G
+    if (z < -0.5 - kMargin && z > -1.5 + kMargin) {
+      shadow_max = std::max(shadow_max, dc);
+      ++shadowed;
+    } else if (z > 0.5 + kMargin || z < -1.5 - kMargin) {
+      lit_min = std::min(lit_min, dc);
+      ++lit;
+    }
+  }
+  ASSERT_GT(shadowed, 20u);
+  ASSERT_GT(lit, 20u);
+  const shaders::SunDisk disk;
+  const double sun_dc = disk.luminance_kcd_m2 * shaders::kSceneRadiancePerKcdM2 *
+                        shaders::SunDiskSolidAngleSr(disk.angular_radius_rad) * shaders::kShK0;
+  EXPECT_GT(lit_min - shadow_max, 0.5 * sun_dc);
+}
+
+// A mesh with TEXCOORD_1 keeps the file's UVs, scaled to the density: a 2 m floor mapped onto [0, 1]² at 4
+// texels per metre is one 8 × 8 chart (8 texels per UV unit) inside a 2-texel gutter.
+TEST(LightmapLayoutTest, Texcoord1IsUsedWhenPresent) {
+  Scene scene = UniformSkyScene(1000.0f);
+  MeshInstance floor;
+  AddQuad(floor, glm::vec3(-1, 0, -1), {0, 0, 2}, {2, 0, 0}, 2.0f);
+  for (const glm::vec3& p : floor.positions) floor.texcoords1.emplace_back(p.x / 2 + 0.5f, p.z / 2 + 0.5f);
+  Push(scene, std::move(floor), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "floor");
+  LightmapOptions options;
+  Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
+  ASSERT_TRUE(layout);
+  const LightmapMeshLayout& ml = layout->meshes[0];
+  EXPECT_TRUE(ml.from_texcoord1);
+  ASSERT_EQ(ml.charts.size(), 1u);
+  EXPECT_EQ(ml.charts[0].x1 - ml.charts[0].x0, 12u);
+  EXPECT_EQ(ml.charts[0].y1 - ml.charts[0].y0, 12u);
+  const MeshInstance& mesh = scene.meshes[0];
+  for (size_t c = 0; c < mesh.indices.size(); ++c) {
+    const glm::dvec2 uv(mesh.texcoords1[mesh.indices[c]]);
+    const glm::dvec2 expected = uv * 8.0 + glm::dvec2(ml.charts[0].x0 + 2.0, ml.charts[0].y0 + 2.0);
+    EXPECT_NEAR(ml.corner_px[c].x, expected.x, 1e-9);
+    EXPECT_NEAR(ml.corner_px[c].y, expected.y, 1e-9);
+  }
 }
 
 // --- Determinism and shards ---------------------------------------------------------------------------
