@@ -67,7 +67,8 @@ struct LightmapPlan {
   uint64_t setup_rays = 0;  // unocclude rays
 };
 
-// The scene's layout, texels, tracer and transport, ready to bake any share of the texels.
+// The scene's layout, texels, tracer and transport, ready to bake any share of the texels. Keeps a reference
+// to the Scene, which must outlive it.
 class LightmapSession {
  public:
   static Expected<std::unique_ptr<LightmapSession>> Prepare(const Scene& scene,
