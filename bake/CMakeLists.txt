@@ -1,11 +1,12 @@
 # xs_bake: offline precomputation — area-specular tables, prefiltered environment maps, SH light maps and
 # probes, PRT transfer with Embree visibility. Deterministic for a seed. Depends on scenes (and below) and core.
-file(GLOB XS_BAKE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dxt/*.cpp)
+file(GLOB XS_BAKE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dxt/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/lightmap/*.cpp)
 add_library(xs_bake ${XS_BAKE_SOURCES})
 add_library(xs::bake ALIAS xs_bake)
 target_include_directories(xs_bake PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xs_bake PUBLIC xs::scenes xs::core glm::glm TBB::tbb xs::strict_fp
-                              PRIVATE embree xs::warnings xs::sanitize)
+                              PRIVATE embree OpenEXR::OpenEXR nlohmann_json::nlohmann_json xs::warnings xs::sanitize)
 
 # The BC3 encoder's references (libsquish, stb_dxt) for tests and the benchmark only.
 add_library(xs_dxt_references STATIC ${CMAKE_CURRENT_SOURCE_DIR}/dxt/references/reference_encoders.cpp)

@@ -114,6 +114,8 @@ struct MeshInstance {
   std::vector<uint32_t> indices;      // 3 per triangle, counter-clockwise front faces in world space (the
                                       // order is flipped under a mirroring world matrix)
   int material = 0;                   // always a valid index into Scene::materials
+  bool is_static = true;              // false for movable objects (the hangar's figure): left out of the
+                                      // light-map bake (bake/lightmap/), lit by PRT x probe
 };
 
 enum class CameraProjection { kPerspective, kOrthographic };
