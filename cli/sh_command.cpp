@@ -1,8 +1,13 @@
 // `xenoscope sh`: the order-2 SH projection of an environment map and the diffuse (Lambertian) radiance it
 // gives along the six axes. Parsing and printing only; the maths is shaders_cpp/sh_projection.h and
 // shaders_cpp/sh_irradiance.h, the file reading core/image_io.h.
-//   xenoscope sh ENVMAP [--json] [--layout auto|equirect|cube-cross|cube-strip]
+//   xenoscope sh ENVMAP [--json] [--layout auto|equirect|cube-cross|cube-strip|exr-cube|exr-latlong]
 // Layouts (R, G, B are used; alpha is ignored):
+//   exr-cube    W = N, H = 6N: OpenEXR's cube map (ImfEnvmap.h CubeMap), six N×N faces stacked top to
+//               bottom +X, −X, +Y, −Y, +Z, −Z, face orientation and texel positions (2i/(N−1) − 1, edge
+//               texels on the cube's edges) as shaders_cpp/sh_projection_openexr.h transcribes them.
+//   exr-latlong any W×H: OpenEXR's latitude-longitude map (ImfEnvmap.h LatLongMap), the equirect axes
+//               but texels at points (first/last row on the poles, first/last column on the ±π seam).
 //   equirect    W = 2H, OpenEXR latitude-longitude axes (+Y up, centre of the image along +Z, a quarter of
 //               the way across along +X), exactly as sh_projection.h's ProjectEquirectToSh.
 //   cube-strip  W = 6N, H = N: six N×N faces side by side in D3D order +X, −X, +Y, −Y, +Z, −Z.
@@ -16,8 +21,11 @@
 //   direction listed there. With that table the cross above is seamless — every shared edge of two cells
 //   is the same cube edge. Note that the D3D table views the cube from inside in a left-handed frame: a
 //   cross looks like the mirror image of an equirect of the same directions (in the equirect +X is left of
-//   +Z, in the cross right of it). auto        equirect when W = 2H, cube-strip when W = 6H, cube-cross when
-//   3W = 4H; otherwise an error.
+//   +Z, in the cross right of it).
+//   auto        an OpenEXR file's `envmap` header attribute first: cube -> exr-cube (an error unless
+//               H = 6W), latlong -> exr-latlong. Without the attribute: equirect when W = 2H, cube-strip
+//               when W = 6H, cube-cross when 3W = 4H, exr-cube when H = 6W; otherwise an error. An explicit
+//               --layout overrides the attribute.
 // Output: the 9 RGB coefficients L_i = ∮ L y_i dω of the CS-phase basis (sh_basis.h, i = l(l+1)+m) and
 // E(n)/π (IrradianceZonal, LambertianExitRadiance) at ±X, ±Y, ±Z; text with %.9g, or JSON whose numbers
 // are the same doubles printed to round-trip precision.
@@ -40,12 +48,14 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/image_header.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
 #include "raster/sampler.h"
 #include "shaders_cpp/sh_basis.h"
 #include "shaders_cpp/sh_irradiance.h"
 #include "shaders_cpp/sh_projection.h"
+#include "shaders_cpp/sh_projection_openexr.h"
 
 namespace xs::cli {
 namespace {
@@ -60,7 +70,7 @@ struct ShOptions {
   bool json = false;
 };
 
-enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross };
+enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross, kExrCube, kExrLatLong };
 
 const char* LayoutName(EnvLayout layout) {
   switch (layout) {
@@ -70,6 +80,10 @@ const char* LayoutName(EnvLayout layout) {
       return "cube-strip";
     case EnvLayout::kCubeCross:
       return "cube-cross";
+    case EnvLayout::kExrCube:
+      return "exr-cube";
+    case EnvLayout::kExrLatLong:
+      return "exr-latlong";
   }
   return "?";
 }
@@ -90,7 +104,8 @@ std::string SizeText(int width, int height) {
 }
 
 // The layout of a W×H map, or an error message (without the file name) when the shape does not fit.
-std::optional<EnvLayout> ChooseLayout(const std::string& requested, int width, int height, std::string& why) {
+std::optional<EnvLayout> ChooseLayout(const std::string& requested, EnvmapAttribute envmap, int width,
+                                      int height, std::string& why) {
   const int64_t w = width, h = height;
   if (requested == "equirect") {
     if (w == 2 * h) return EnvLayout::kEquirect;
@@ -101,15 +116,30 @@ std::optional<EnvLayout> ChooseLayout(const std::string& requested, int width, i
   } else if (requested == "cube-cross") {
     if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
     why = SizeText(width, height) + " is not 4:3 (cube-cross needs width = 4N and height = 3N)";
+  } else if (requested == "exr-cube") {
+    if (h == 6 * w) return EnvLayout::kExrCube;
+    why = SizeText(width, height) + " is not 1:6 (exr-cube needs height = 6 x width)";
+  } else if (requested == "exr-latlong") {
+    return EnvLayout::kExrLatLong;
+  } else if (envmap == EnvmapAttribute::kCube) {
+    if (h == 6 * w) return EnvLayout::kExrCube;
+    why = "the envmap attribute says cube but " + SizeText(width, height) +
+          " is not 1:6 (OpenEXR cube maps are width N, height 6N)";
+  } else if (envmap == EnvmapAttribute::kLatLong) {
+    return EnvLayout::kExrLatLong;
   } else {
     if (w == 2 * h) return EnvLayout::kEquirect;
     if (w == 6 * h) return EnvLayout::kCubeStrip;
     if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
+    if (h == 6 * w) return EnvLayout::kExrCube;
     why = SizeText(width, height) +
-          " matches no layout (equirect 2:1, cube-strip 6:1, cube-cross 4:3); pick one with --layout";
+          " matches no layout (equirect 2:1, cube-strip 6:1, cube-cross 4:3, exr-cube 1:6); pick one with "
+          "--layout";
   }
   return std::nullopt;
 }
+
+bool HasFaces(EnvLayout layout) { return layout != EnvLayout::kEquirect && layout != EnvLayout::kExrLatLong; }
 
 // Whether pixel (x, y) of the image is read by the layout.
 bool PixelUsed(EnvLayout layout, int face_size, int x, int y) {
@@ -156,7 +186,7 @@ std::vector<float> GatherRgb(const ImageRgba32f& image, EnvLayout layout, int fa
     rgb.insert(rgb.end(), image.pixels.begin() + static_cast<std::ptrdiff_t>(base),
                image.pixels.begin() + static_cast<std::ptrdiff_t>(base + 3));
   };
-  if (layout == EnvLayout::kEquirect) {
+  if (layout == EnvLayout::kEquirect || layout == EnvLayout::kExrCube || layout == EnvLayout::kExrLatLong) {
     for (int y = 0; y < image.height; ++y) {
       for (int x = 0; x < image.width; ++x) append(x, y);
     }
@@ -200,7 +230,7 @@ void PrintJson(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
   out["layout"] = LayoutName(layout);
   out["width_px"] = image.width;
   out["height_px"] = image.height;
-  if (layout != EnvLayout::kEquirect) out["face_size_px"] = face_size;
+  if (HasFaces(layout)) out["face_size_px"] = face_size;
   out["basis"] = "real SH, Condon-Shortley phase, index = l(l+1)+m";
   out["coefficients"] = nlohmann::ordered_json::array();
   for (int i = 0; i < 9; ++i) {
@@ -219,7 +249,7 @@ void PrintText(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
                const shaders::ShRgb9& sh) {
   std::printf("%s: %s, %s", options.envmap.c_str(), LayoutName(layout),
               SizeText(image.width, image.height).c_str());
-  if (layout != EnvLayout::kEquirect) std::printf(", faces %dx%d px", face_size, face_size);
+  if (HasFaces(layout)) std::printf(", faces %dx%d px", face_size, face_size);
   std::printf("\nSH coefficients L_i = integral of L y_i (real SH, Condon-Shortley phase, i = l(l+1)+m):\n");
   std::printf("%5s %2s %3s %16s %16s %16s\n", "index", "l", "m", "R", "G", "B");
   for (int i = 0; i < 9; ++i) {
@@ -246,13 +276,24 @@ int RunSh(const ShOptions& options) {
     return kExitBadInput;
   }
   const int width = image->width, height = image->height;
+  EnvmapAttribute envmap = EnvmapAttribute::kNone;
+  if (options.layout == "auto") {
+    Expected<ImageHeader> header = ReadImageHeader(options.envmap);
+    if (!header) {
+      PrintError(header.error().message);
+      return kExitBadInput;
+    }
+    envmap = header->envmap;
+  }
   std::string why;
-  const std::optional<EnvLayout> layout = ChooseLayout(options.layout, width, height, why);
+  const std::optional<EnvLayout> layout = ChooseLayout(options.layout, envmap, width, height, why);
   if (!layout) {
     PrintError("'" + options.envmap + "': " + why);
     return kExitBadInput;
   }
-  const int face_size = *layout == EnvLayout::kCubeCross ? width / 4 : height;
+  const int face_size = *layout == EnvLayout::kCubeCross ? width / 4
+                        : *layout == EnvLayout::kExrCube ? width
+                                                         : height;
   if (const std::optional<std::string> bad = FindNonFinite(*image, *layout, face_size)) {
     PrintError("'" + options.envmap + "': " + *bad);
     return kExitBadInput;
@@ -260,9 +301,22 @@ int RunSh(const ShOptions& options) {
   const bool large = int64_t{width} * height >= kProgressMinPixels;
   if (large) progress.Stage("projecting " + SizeText(width, height) + " (" + LayoutName(*layout) + ")");
   const std::vector<float> rgb = GatherRgb(*image, *layout, face_size);
-  const shaders::ShRgb9 sh = *layout == EnvLayout::kEquirect
-                                 ? shaders::ProjectEquirectToSh(width, height, rgb)
-                                 : shaders::ProjectCubeToSh(face_size, rgb);
+  shaders::ShRgb9 sh{};
+  switch (*layout) {
+    case EnvLayout::kEquirect:
+      sh = shaders::ProjectEquirectToSh(width, height, rgb);
+      break;
+    case EnvLayout::kExrLatLong:
+      sh = shaders::ProjectOpenExrLatLongToSh(width, height, rgb);
+      break;
+    case EnvLayout::kExrCube:
+      sh = shaders::ProjectOpenExrCubeToSh(face_size, rgb);
+      break;
+    case EnvLayout::kCubeStrip:
+    case EnvLayout::kCubeCross:
+      sh = shaders::ProjectCubeToSh(face_size, rgb);
+      break;
+  }
   progress.Done();
   if (options.json) {
     PrintJson(options, *image, *layout, face_size, sh);
@@ -280,9 +334,11 @@ void AddShCommand(CLI::App& app, int& exit_code) {
       app.add_subcommand("sh", "order-2 SH projection of an environment map and its diffuse radiance");
   cmd->add_option("ENVMAP", options->envmap, "environment map (EXR, HDR, PNG, ... anything OIIO reads)")
       ->required();
-  cmd->add_option("--layout", options->layout,
-                  "auto (default), equirect (2:1), cube-strip (6:1, +X -X +Y -Y +Z -Z) or cube-cross (4:3)")
-      ->check(CLI::IsMember({"auto", "equirect", "cube-cross", "cube-strip"}));
+  cmd->add_option(
+         "--layout", options->layout,
+         "auto (default: the EXR envmap attribute, else the aspect), equirect (2:1), cube-strip (6:1, +X -X "
+         "+Y -Y +Z -Z), cube-cross (4:3), exr-cube (1:6, OpenEXR) or exr-latlong (OpenEXR)")
+      ->check(CLI::IsMember({"auto", "equirect", "cube-cross", "cube-strip", "exr-cube", "exr-latlong"}));
   cmd->add_flag("--json", options->json, "print JSON instead of a table");
   cmd->callback([options, &exit_code] { exit_code = RunSh(*options); });
 }
