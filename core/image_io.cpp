@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/atomic_file.h"
+#include "core/image_header.h"
 
 namespace xs {
 
@@ -56,9 +57,8 @@ Expected<StoredPixels> ReadPixels(OIIO::ImageInput& input, const std::string& na
   }
   if (spec.depth > 1) return ReadError(name, "volume images are not supported");
   const int64_t pixel_count = int64_t{spec.width} * int64_t{spec.height};
-  if (pixel_count > kMaxImagePixels) {
-    return ReadError(name, std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                               " exceeds the limit of " + std::to_string(kMaxImagePixels) + " pixels");
+  if (const std::string problem = ImageSizeLimitProblem(spec.width, spec.height); !problem.empty()) {
+    return ReadError(name, problem);
   }
   StoredPixels stored;
   stored.width = spec.width;

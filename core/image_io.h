@@ -15,8 +15,9 @@
 
 namespace xs {
 
-// Largest image accepted on read, checked from the header before any pixel is allocated:
-// 2^26 pixels (8192 x 8192) = 1 GiB as float RGBA.
+// Largest image accepted on read by default, checked from the header before any pixel is allocated:
+// 2^26 pixels (8192 x 8192) = 1 GiB as float RGBA. The limit in force is MaxImagePixels()
+// (core/image_header.h), which XENOSCOPE_MAX_IMAGE_PIXELS can raise.
 inline constexpr int64_t kMaxImagePixels = int64_t{1} << 26;
 
 // RGBA, 4 floats per pixel, row-major, top row first: pixel (x, y) channel c is

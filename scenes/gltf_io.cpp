@@ -9,6 +9,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/image_header.h"
 #include "core/status.h"
 #include "scenes/scene_limits.h"
 
@@ -130,6 +131,17 @@ void DecodeImage(tinygltf::Image* image, int image_index, int req_width, int req
   if (size == 0 || size > static_cast<std::size_t>(INT_MAX)) {
     failures.reasons[image_index] = size == 0 ? "no bytes" : "too large";
     return;
+  }
+  // The size from the header before stb allocates width x height x 4 (x 2 for 16 bits) bytes. The name only
+  // picks OIIO's first reader; glTF allows PNG and JPEG.
+  const bool png = size >= 4 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' && bytes[3] == 'G';
+  Expected<ImageHeader> header =
+      ReadImageHeaderFromMemory(std::span<const uint8_t>(bytes, size), png ? "image.png" : "image.jpg");
+  if (header) {
+    if (std::string problem = ImageSizeLimitProblem(header->width, header->height); !problem.empty()) {
+      failures.refused[image_index] = std::move(problem);
+      return;
+    }
   }
   if (!tinygltf::LoadImageData(image, image_index, &err, &warn, req_width, req_height, bytes,
                                static_cast<int>(size), nullptr)) {

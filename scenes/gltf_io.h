@@ -21,9 +21,11 @@ namespace xs::gltf {
 // tinygltf decoded from "%00" in a URI, say) as \xNN, so the message prints whole on one line.
 std::string OneLine(std::string_view text);
 
-// Images stb could not decode, by image index, with the reason.
+// Images stb could not decode, by image index, with the reason (a warning: textures using them are ignored),
+// and images refused before decoding because their header claims more than MaxImagePixels() (an error).
 struct ImageFailures {
   std::map<int, std::string> reasons;
+  std::map<int, std::string> refused;
 };
 
 struct ParsedGltf {

@@ -255,6 +255,10 @@ Status Converter::ConvertImages() {
                        : (!image.uri.empty() && image.uri.rfind("data:", 0) != 0)
                            ? image.uri
                            : "image " + Str(uint64_t{i});
+    if (const auto refused = failures_.refused.find(static_cast<int>(i));
+        refused != failures_.refused.end()) {
+      return MakeError("image " + Str(uint64_t{i}) + " ('" + scene_image.name + "'): " + refused->second);
+    }
     const std::size_t bytes_per_channel = image.bits == 16 ? 2 : 1;
     const bool decoded = !image.image.empty() && image.width > 0 && image.height > 0 &&
                          image.component == 4 && (image.bits == 8 || image.bits == 16) &&

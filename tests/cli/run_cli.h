@@ -25,14 +25,16 @@ inline std::string ReadWhole(const std::string& path) {
   return s.str();
 }
 
-// `args` is appended to the binary path verbatim (shell syntax); `stdin_text` is fed on standard input.
-inline CliResult RunCli(const std::string& args, const std::string& stdin_text = "") {
+// `args` is appended to the binary path verbatim (shell syntax); `stdin_text` is fed on standard input;
+// `prefix` (shell syntax, e.g. "ulimit -v N; VAR=value ") goes before the binary.
+inline CliResult RunCli(const std::string& args, const std::string& stdin_text = "",
+                        const std::string& prefix = "") {
   char dir_template[] = "/tmp/xs_cli_XXXXXX";
   const std::string dir = mkdtemp(dir_template);
   const std::string in_path = dir + "/in", out_path = dir + "/out", err_path = dir + "/err";
   std::ofstream(in_path, std::ios::binary) << stdin_text;
   const std::string command =
-      std::string(XS_CLI_PATH) + " " + args + " <" + in_path + " >" + out_path + " 2>" + err_path;
+      prefix + std::string(XS_CLI_PATH) + " " + args + " <" + in_path + " >" + out_path + " 2>" + err_path;
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
