@@ -14,7 +14,9 @@
 //     longitude), so sun = (sin az cos el, sin el, cos az cos el). Default file: sky_T<T>_e<DEG>.exr.
 // Exit status: 0; 2 with one line "xenoscope bake …: …" for an invalid option (nothing is written); 1 when a
 // file cannot be written. Progress stage lines go to stderr only when it is a terminal.
+#include <unistd.h>
 #include <algorithm>
+
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -33,7 +35,9 @@
 
 #include "bake/area_specular_tables.h"
 #include "cli/commands.h"
+#include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/signal_cleanup.h"
 #include "core/terminal_progress.h"
 #include "shaders_cpp/sh_basis.h"
 #include "shaders_cpp/sh_projection.h"
@@ -189,9 +193,22 @@ int RunBakeTables(const BakeTablesOptions& options) {
   std::array<std::string, 3> finals, partials;
   for (size_t p = 0; p < kNames.size(); ++p) {
     finals[p] = (std::filesystem::path(options.out_dir) / kNames[p]).string();
+    // ".<name>.tmp-<pid>-partial.exr": the temporary-name rule of core/atomic_file.h, so an interrupt removes
+    // it (registered below) and the next bake removes one a SIGKILLed bake left (core/signal_cleanup.h).
+    const std::string prefix = AtomicTemporaryPrefix(kNames[p]);  // "." + name + ".tmp-"
+    RemoveStaleTemporaries(options.out_dir, prefix);
     partials[p] =
-        (std::filesystem::path(options.out_dir) / ("." + std::string(kNames[p]) + ".partial.exr")).string();
+        (std::filesystem::path(options.out_dir) / (prefix + std::to_string(::getpid()) + "-partial.exr"))
+            .string();
   }
+  std::array<int, 3> slots{};
+  for (size_t p = 0; p < partials.size(); ++p) slots[p] = RegisterTemporary(partials[p]);
+  struct Unregister {
+    std::array<int, 3>& slots;
+    ~Unregister() {
+      for (int slot : slots) UnregisterTemporary(slot);
+    }
+  } unregister{slots};
   const auto remove_partials = [&] {
     for (const std::string& partial : partials) std::filesystem::remove(partial, error);
   };

@@ -3,8 +3,10 @@
 #include <cstdio>
 
 #include "cli/commands.h"
+#include "core/signal_cleanup.h"
 
 int main(int argc, char** argv) {
+  xs::InstallSignalCleanup();  // an interrupted run removes its temporaries (README "Interrupted runs")
   CLI::App app{
       "xenoscope — a bit-exact CPU model of the Xbox 360 GPU render-target path (Xenos 7e3, fp16, EDRAM "
       "...)"};

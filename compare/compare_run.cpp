@@ -19,6 +19,8 @@
 
 #include "core/atomic_file.h"
 #include "core/image_io.h"
+#include "core/lock_file.h"
+#include "core/signal_cleanup.h"
 #include "core/terminal_progress.h"
 
 namespace xs::compare {
@@ -77,6 +79,8 @@ Expected<fs::path> MakeTemporaryFolder(const fs::path& folder) {
   static std::atomic<unsigned> counter{0};
   fs::path parent = folder.parent_path();
   if (parent.empty()) parent = ".";
+  // Leftovers of a compare killed by SIGKILL (their pid is gone): core/signal_cleanup.h.
+  RemoveStaleTemporaries(parent.string(), AtomicTemporaryPrefix(folder.string()));  // "." + name + ".tmp-"
   for (int attempt = 0; attempt < 100; ++attempt) {
     // Built by append: GCC 12 warns falsely (-Wrestrict) on "." + std::string + "..." (as
     // core/atomic_file.cpp).
@@ -137,9 +141,11 @@ Status SwapIn(const fs::path& temp, const fs::path& folder, bool replace) {
 // Removes the temporary folder on every way out (errors, exceptions) unless released after the swap.
 class TemporaryFolderGuard {
  public:
-  explicit TemporaryFolderGuard(fs::path path) : path_(std::move(path)) {}
+  explicit TemporaryFolderGuard(fs::path path)
+      : path_(std::move(path)), slot_(RegisterTemporary(path_.string())) {}
   ~TemporaryFolderGuard() {
     if (!released_) RemoveQuietly(path_);
+    UnregisterTemporary(slot_);
   }
   TemporaryFolderGuard(const TemporaryFolderGuard&) = delete;
   TemporaryFolderGuard& operator=(const TemporaryFolderGuard&) = delete;
@@ -147,6 +153,7 @@ class TemporaryFolderGuard {
 
  private:
   fs::path path_;
+  int slot_ = -1;  // removed by the signal handler on SIGINT / SIGTERM
   bool released_ = false;
 };
 
@@ -446,6 +453,15 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   fs::path folder(options.output_folder);
   while (!folder.has_filename() && folder.has_relative_path())
     folder = folder.parent_path();  // "out/" = "out"
+  // One compare per output folder at a time: the lock ".<name>.lock" beside it (core/lock_file.h).
+  fs::path lock_parent = folder.parent_path();
+  if (lock_parent.empty()) lock_parent = ".";
+  Expected<LockFile> lock = LockFile::Acquire(
+      (lock_parent / (std::string(".").append(folder.filename().string()).append(".lock"))).string());
+  if (!lock) {
+    return fail(CompareFailure::kOutput,
+                "output folder '" + folder.string() + "' is in use: " + lock.error().message);
+  }
   Expected<Destination> destination = CheckDestination(folder, options.force);
   if (!destination) return fail(CompareFailure::kInput, destination.error().message);
 

@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "core/signal_cleanup.h"
+
 namespace xs {
 
 namespace {
@@ -44,8 +46,15 @@ Status WriteFileAtomically(const std::string& path, std::span<const uint8_t> byt
   temp_name.append(std::to_string(counter.fetch_add(1, std::memory_order_relaxed)));
   const std::string temp_path = (target.parent_path() / temp_name).string();
 
+  // Leftovers of a run killed by SIGKILL (their pid is gone) go first; an interrupt (SIGINT, SIGTERM)
+  // removes this temporary through the registry (core/signal_cleanup.h).
+  RemoveStaleTemporaries(target.parent_path().string(), AtomicTemporaryPrefix(path));
   const int fd = ::open(temp_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) return WriteError(path, ErrnoText(errno));
+  struct Registered {
+    int slot;
+    ~Registered() { UnregisterTemporary(slot); }
+  } registered{RegisterTemporary(temp_path)};
 
   const auto fail = [&](int error_number) -> Status {
     ::close(fd);
