@@ -16,6 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(XS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(XS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(XS_WERROR "Treat warnings as errors" ON)
+option(XS_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; the fuzz preset)" OFF)
 
 include(cmake/XsFlags.cmake)
 include(cmake/XsDependencies.cmake)
@@ -30,7 +31,9 @@ add_subdirectory(frame)
 add_subdirectory(compare)
 add_subdirectory(cli)
 
-if(XS_BUILD_TESTS)
+if(XS_FUZZ)
+  add_subdirectory(tests/fuzz)  # the fuzzers only; their corpora are replayed by the normal test suite
+elseif(XS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/envmap_layout.h"
 #include "core/image_header.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
@@ -70,26 +71,9 @@ struct ShOptions {
   bool json = false;
 };
 
-enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross, kExrCube, kExrLatLong };
-
-const char* LayoutName(EnvLayout layout) {
-  switch (layout) {
-    case EnvLayout::kEquirect:
-      return "equirect";
-    case EnvLayout::kCubeStrip:
-      return "cube-strip";
-    case EnvLayout::kCubeCross:
-      return "cube-cross";
-    case EnvLayout::kExrCube:
-      return "exr-cube";
-    case EnvLayout::kExrLatLong:
-      return "exr-latlong";
-  }
-  return "?";
+std::string SizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height) + " px";
 }
-
-// Cell (column, row) of each face in the cross, in D3D face order +X, −X, +Y, −Y, +Z, −Z.
-constexpr std::array<std::array<int, 2>, 6> kCrossCell = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}};
 
 void PrintError(const std::string& message) {
   std::string line = message;
@@ -97,58 +81,6 @@ void PrintError(const std::string& message) {
     if (c == '\n' || c == '\r') c = ' ';  // one line, whatever the image library said
   }
   std::fprintf(stderr, "xenoscope sh: %s\n", line.c_str());
-}
-
-std::string SizeText(int width, int height) {
-  return std::to_string(width) + "x" + std::to_string(height) + " px";
-}
-
-// The layout of a W×H map, or an error message (without the file name) when the shape does not fit.
-std::optional<EnvLayout> ChooseLayout(const std::string& requested, EnvmapAttribute envmap, int width,
-                                      int height, std::string& why) {
-  const int64_t w = width, h = height;
-  if (requested == "equirect") {
-    if (w == 2 * h) return EnvLayout::kEquirect;
-    why = SizeText(width, height) + " is not 2:1 (equirect needs width = 2 x height)";
-  } else if (requested == "cube-strip") {
-    if (w == 6 * h) return EnvLayout::kCubeStrip;
-    why = SizeText(width, height) + " is not 6:1 (cube-strip needs width = 6 x height)";
-  } else if (requested == "cube-cross") {
-    if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
-    why = SizeText(width, height) + " is not 4:3 (cube-cross needs width = 4N and height = 3N)";
-  } else if (requested == "exr-cube") {
-    if (h == 6 * w) return EnvLayout::kExrCube;
-    why = SizeText(width, height) + " is not 1:6 (exr-cube needs height = 6 x width)";
-  } else if (requested == "exr-latlong") {
-    return EnvLayout::kExrLatLong;
-  } else if (envmap == EnvmapAttribute::kCube) {
-    if (h == 6 * w) return EnvLayout::kExrCube;
-    why = "the envmap attribute says cube but " + SizeText(width, height) +
-          " is not 1:6 (OpenEXR cube maps are width N, height 6N)";
-  } else if (envmap == EnvmapAttribute::kLatLong) {
-    return EnvLayout::kExrLatLong;
-  } else {
-    if (w == 2 * h) return EnvLayout::kEquirect;
-    if (w == 6 * h) return EnvLayout::kCubeStrip;
-    if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
-    if (h == 6 * w) return EnvLayout::kExrCube;
-    why = SizeText(width, height) +
-          " matches no layout (equirect 2:1, cube-strip 6:1, cube-cross 4:3, exr-cube 1:6); pick one with "
-          "--layout";
-  }
-  return std::nullopt;
-}
-
-bool HasFaces(EnvLayout layout) { return layout != EnvLayout::kEquirect && layout != EnvLayout::kExrLatLong; }
-
-// Whether pixel (x, y) of the image is read by the layout.
-bool PixelUsed(EnvLayout layout, int face_size, int x, int y) {
-  if (layout != EnvLayout::kCubeCross) return true;
-  const int cx = x / face_size, cy = y / face_size;
-  for (const auto& cell : kCrossCell) {
-    if (cell[0] == cx && cell[1] == cy) return true;
-  }
-  return false;
 }
 
 // "N pixels ... first at (x, y)" when a used pixel has NaN or Inf in R, G or B.
@@ -161,7 +93,7 @@ std::optional<std::string> FindNonFinite(const ImageRgba32f& image, EnvLayout la
           (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
       const bool finite = std::isfinite(image.pixels[base]) && std::isfinite(image.pixels[base + 1]) &&
                           std::isfinite(image.pixels[base + 2]);
-      if (finite || !PixelUsed(layout, face_size, x, y)) continue;
+      if (finite || !EnvPixelUsed(layout, face_size, x, y)) continue;
       if (count == 0) {
         first_x = x;
         first_y = y;
@@ -173,33 +105,6 @@ std::optional<std::string> FindNonFinite(const ImageRgba32f& image, EnvLayout la
   return std::to_string(count) + (count == 1 ? " pixel has" : " pixels have") +
          " NaN or Inf in R, G or B; the first at (x, y) = (" + std::to_string(first_x) + ", " +
          std::to_string(first_y) + ")";
-}
-
-// RGB of the whole image (equirect) or of the six faces one after another (cube layouts), as
-// sh_projection.h takes them.
-std::vector<float> GatherRgb(const ImageRgba32f& image, EnvLayout layout, int face_size) {
-  std::vector<float> rgb;
-  rgb.reserve(static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 3);
-  auto append = [&](int x, int y) {
-    const size_t base =
-        (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
-    rgb.insert(rgb.end(), image.pixels.begin() + static_cast<std::ptrdiff_t>(base),
-               image.pixels.begin() + static_cast<std::ptrdiff_t>(base + 3));
-  };
-  if (layout == EnvLayout::kEquirect || layout == EnvLayout::kExrCube || layout == EnvLayout::kExrLatLong) {
-    for (int y = 0; y < image.height; ++y) {
-      for (int x = 0; x < image.width; ++x) append(x, y);
-    }
-    return rgb;
-  }
-  for (int face = 0; face < 6; ++face) {
-    const int x0 = layout == EnvLayout::kCubeStrip ? face * face_size : kCrossCell[face][0] * face_size;
-    const int y0 = layout == EnvLayout::kCubeStrip ? 0 : kCrossCell[face][1] * face_size;
-    for (int y = 0; y < face_size; ++y) {
-      for (int x = 0; x < face_size; ++x) append(x0 + x, y0 + y);
-    }
-  }
-  return rgb;
 }
 
 struct AxisRadiance {
@@ -227,10 +132,10 @@ void PrintJson(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
                const shaders::ShRgb9& sh) {
   nlohmann::ordered_json out;
   out["file"] = options.envmap;
-  out["layout"] = LayoutName(layout);
+  out["layout"] = EnvLayoutName(layout);
   out["width_px"] = image.width;
   out["height_px"] = image.height;
-  if (HasFaces(layout)) out["face_size_px"] = face_size;
+  if (EnvLayoutHasFaces(layout)) out["face_size_px"] = face_size;
   out["basis"] = "real SH, Condon-Shortley phase, index = l(l+1)+m";
   out["coefficients"] = nlohmann::ordered_json::array();
   for (int i = 0; i < 9; ++i) {
@@ -247,9 +152,9 @@ void PrintJson(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
 
 void PrintText(const ShOptions& options, const ImageRgba32f& image, EnvLayout layout, int face_size,
                const shaders::ShRgb9& sh) {
-  std::printf("%s: %s, %s", options.envmap.c_str(), LayoutName(layout),
+  std::printf("%s: %s, %s", options.envmap.c_str(), EnvLayoutName(layout),
               SizeText(image.width, image.height).c_str());
-  if (HasFaces(layout)) std::printf(", faces %dx%d px", face_size, face_size);
+  if (EnvLayoutHasFaces(layout)) std::printf(", faces %dx%d px", face_size, face_size);
   std::printf("\nSH coefficients L_i = integral of L y_i (real SH, Condon-Shortley phase, i = l(l+1)+m):\n");
   std::printf("%5s %2s %3s %16s %16s %16s\n", "index", "l", "m", "R", "G", "B");
   for (int i = 0; i < 9; ++i) {
@@ -286,21 +191,19 @@ int RunSh(const ShOptions& options) {
     envmap = header->envmap;
   }
   std::string why;
-  const std::optional<EnvLayout> layout = ChooseLayout(options.layout, envmap, width, height, why);
+  const std::optional<EnvLayout> layout = ChooseEnvLayout(options.layout, envmap, width, height, why);
   if (!layout) {
     PrintError("'" + options.envmap + "': " + why);
     return kExitBadInput;
   }
-  const int face_size = *layout == EnvLayout::kCubeCross ? width / 4
-                        : *layout == EnvLayout::kExrCube ? width
-                                                         : height;
+  const int face_size = EnvLayoutFaceSize(*layout, width, height);
   if (const std::optional<std::string> bad = FindNonFinite(*image, *layout, face_size)) {
     PrintError("'" + options.envmap + "': " + *bad);
     return kExitBadInput;
   }
   const bool large = int64_t{width} * height >= kProgressMinPixels;
-  if (large) progress.Stage("projecting " + SizeText(width, height) + " (" + LayoutName(*layout) + ")");
-  const std::vector<float> rgb = GatherRgb(*image, *layout, face_size);
+  if (large) progress.Stage("projecting " + SizeText(width, height) + " (" + EnvLayoutName(*layout) + ")");
+  const std::vector<float> rgb = GatherEnvRgb(*image, *layout, face_size);
   shaders::ShRgb9 sh{};
   switch (*layout) {
     case EnvLayout::kEquirect:

@@ -22,6 +22,12 @@ if(XS_SANITIZE)
     -fno-sanitize-recover=undefined)
   target_link_options(xs_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
+# ThreadSanitizer (the tsan preset): every target of the project; TBB itself is not instrumented (README).
+option(XS_TSAN "Build with ThreadSanitizer" OFF)
+if(XS_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 
 # Every project target links this one bundle.
 add_library(xs_build INTERFACE)

@@ -18,3 +18,4 @@ add_subdirectory(bake)
 add_subdirectory(frame)
 add_subdirectory(compare)
 add_subdirectory(cli)
+add_subdirectory(fuzz)  # corpus replay of the fuzz harnesses

@@ -1,0 +1,26 @@
+# libFuzzer harnesses (README "Fuzzing"). With XS_FUZZ=ON (the `fuzz` preset: clang-14, ASan + UBSan) each
+# harness is a fuzzer, xs_fuzz_<name>; otherwise each is linked with replay_main.cpp into
+# xs_fuzz_replay_<name>, and the default test suite replays its corpus folder tests/fuzz/<name>/ (seeds and
+# every crasher found) once — no libFuzzer needed.
+set(XS_FUZZ_HARNESSES gltf envmap codec texture_blocks)
+set(XS_FUZZ_LINK_gltf xs::scenes)
+set(XS_FUZZ_LINK_envmap xs::core xs::shaders)
+set(XS_FUZZ_EXTRA_envmap ${PROJECT_SOURCE_DIR}/cli/envmap_layout.cpp)
+set(XS_FUZZ_LINK_codec xs::core xs::formats)
+set(XS_FUZZ_LINK_texture_blocks xs::formats)
+
+foreach(harness ${XS_FUZZ_HARNESSES})
+  if(XS_FUZZ)
+    set(target xs_fuzz_${harness})
+    add_executable(${target} ${harness}_fuzz.cpp ${XS_FUZZ_EXTRA_${harness}})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  else()
+    set(target xs_fuzz_replay_${harness})
+    add_executable(${target} ${harness}_fuzz.cpp replay_main.cpp ${XS_FUZZ_EXTRA_${harness}})
+    add_test(NAME fuzz_replay_${harness} COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/${harness})
+    set_tests_properties(fuzz_replay_${harness} PROPERTIES LABELS fuzz)
+  endif()
+  target_link_libraries(${target} PRIVATE ${XS_FUZZ_LINK_${harness}} xs::build xs::sanitize)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+endforeach()
