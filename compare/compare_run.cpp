@@ -453,17 +453,20 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   fs::path folder(options.output_folder);
   while (!folder.has_filename() && folder.has_relative_path())
     folder = folder.parent_path();  // "out/" = "out"
+  Expected<Destination> destination = CheckDestination(folder, options.force);
+  if (!destination) return fail(CompareFailure::kInput, destination.error().message);
   // One compare per output folder at a time: the lock ".<name>.lock" beside it (core/lock_file.h).
   fs::path lock_parent = folder.parent_path();
   if (lock_parent.empty()) lock_parent = ".";
+  bool held_elsewhere = false;
   Expected<LockFile> lock = LockFile::Acquire(
-      (lock_parent / (std::string(".").append(folder.filename().string()).append(".lock"))).string());
+      (lock_parent / (std::string(".").append(folder.filename().string()).append(".lock"))).string(),
+      &held_elsewhere);
   if (!lock) {
     return fail(CompareFailure::kOutput,
-                "output folder '" + folder.string() + "' is in use: " + lock.error().message);
+                held_elsewhere ? "output folder '" + folder.string() + "' is in use: " + lock.error().message
+                               : "cannot write '" + folder.string() + "': " + lock.error().message);
   }
-  Expected<Destination> destination = CheckDestination(folder, options.force);
-  if (!destination) return fail(CompareFailure::kInput, destination.error().message);
 
   TerminalProgress progress("xenoscope compare");
   const auto stage = [&](const std::string& text) {

@@ -25,16 +25,18 @@ LockFile::~LockFile() {
   ::close(fd_);
 }
 
-Expected<LockFile> LockFile::Acquire(const std::string& path) {
+Expected<LockFile> LockFile::Acquire(const std::string& path, bool* held_elsewhere) {
+  if (held_elsewhere != nullptr) *held_elsewhere = false;
   for (int attempt = 0; attempt < 16; ++attempt) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd < 0) return MakeError("cannot lock '" + path + "': " + std::strerror(errno));
+    if (fd < 0) return MakeError(std::strerror(errno));
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       char text[32] = {};
       const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
       ::close(fd);
-      if (error != EWOULDBLOCK) return MakeError("cannot lock '" + path + "': " + std::strerror(error));
+      if (error != EWOULDBLOCK) return MakeError(std::strerror(error));
+      if (held_elsewhere != nullptr) *held_elsewhere = true;
       std::string holder = n > 0 ? std::string(text, static_cast<size_t>(n)) : std::string("unknown");
       while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
       return MakeError("'" + path + "' is held by another run (pid " + holder + ")");
@@ -54,7 +56,7 @@ Expected<LockFile> LockFile::Acquire(const std::string& path) {
     const int slot = RegisterTemporary(path);
     return LockFile(path, fd, slot);
   }
-  return MakeError("cannot lock '" + path + "': it keeps being replaced");
+  return MakeError("the lock file '" + path + "' keeps being replaced");
 }
 
 }  // namespace xs

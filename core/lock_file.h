@@ -22,8 +22,8 @@ class LockFile {
   ~LockFile();  // unlocks and unlinks
 
   // Takes the lock at `path`. Errors, one line: "'<path>' is held by another run (pid N)" when another
-  // process has it, "cannot lock '<path>': <reason>" otherwise.
-  static Expected<LockFile> Acquire(const std::string& path);
+  // process has it (then *held_elsewhere is set, if given), otherwise the reason alone (strerror).
+  static Expected<LockFile> Acquire(const std::string& path, bool* held_elsewhere = nullptr);
 
  private:
   LockFile(std::string path, int fd, int slot) : path_(std::move(path)), fd_(fd), slot_(slot) {}
