@@ -8,6 +8,7 @@
 #include "core/atomic_folder.h"
 #include "core/image_io.h"
 #include "core/stopwatch.h"
+#include "core/lock_file.h"
 #include "core/terminal_progress.h"
 
 namespace xs::compare {
@@ -56,6 +57,18 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   folder_options.force = options.force;
   Expected<FolderDestination> destination = CheckFolderDestination(folder, folder_options);
   if (!destination) return fail(CompareFailure::kInput, destination.error().message);
+  // One compare per output folder at a time: the lock ".<name>.lock" beside it (core/lock_file.h).
+  fs::path lock_parent = folder.parent_path();
+  if (lock_parent.empty()) lock_parent = ".";
+  bool held_elsewhere = false;
+  Expected<LockFile> lock = LockFile::Acquire(
+      (lock_parent / (std::string(".").append(folder.filename().string()).append(".lock"))).string(),
+      &held_elsewhere);
+  if (!lock) {
+    return fail(CompareFailure::kOutput,
+                held_elsewhere ? "output folder '" + folder.string() + "' is in use: " + lock.error().message
+                               : "cannot write '" + folder.string() + "': " + lock.error().message);
+  }
 
   TerminalProgress progress("xenoscope compare");
   const auto stage = [&](const std::string& text) {

@@ -1,5 +1,7 @@
 #include "core/atomic_folder.h"
 
+#include "core/signal_cleanup.h"
+
 #include <fcntl.h>
 #include <stdio.h>
 #include <sys/stat.h>
@@ -63,6 +65,8 @@ Expected<FolderDestination> CheckFolderDestination(const fs::path& folder,
 Expected<AtomicFolder> AtomicFolder::Create(const fs::path& destination, const AtomicFolderOptions& options) {
   static std::atomic<unsigned> counter{0};
   const fs::path parent = ParentOrDot(destination);
+  // Leftovers of a run killed by SIGKILL (their pid is gone): core/signal_cleanup.h.
+  RemoveStaleTemporaries(parent.string(), std::string(".").append(destination.filename().string()).append(".tmp-"));
   for (int attempt = 0; attempt < 100; ++attempt) {
     // Built by append: GCC 12 warns falsely (-Wrestrict) on "." + std::string + "..." (as
     // core/atomic_file.cpp).
@@ -83,16 +87,21 @@ Expected<AtomicFolder> AtomicFolder::Create(const fs::path& destination, const A
 }
 
 AtomicFolder::AtomicFolder(fs::path destination, fs::path temporary, AtomicFolderOptions options)
-    : destination_(std::move(destination)), temporary_(std::move(temporary)), options_(std::move(options)) {}
+    : destination_(std::move(destination)),
+      temporary_(std::move(temporary)),
+      options_(std::move(options)),
+      signal_slot_(RegisterTemporary(temporary_.string())) {}
 
 AtomicFolder::AtomicFolder(AtomicFolder&& other) noexcept
     : destination_(std::move(other.destination_)),
       temporary_(std::move(other.temporary_)),
       options_(std::move(other.options_)),
-      live_(std::exchange(other.live_, false)) {}
+      live_(std::exchange(other.live_, false)),
+      signal_slot_(std::exchange(other.signal_slot_, -1)) {}
 
 AtomicFolder::~AtomicFolder() {
   if (live_) RemoveQuietly(temporary_);
+  if (signal_slot_ >= 0) UnregisterTemporary(signal_slot_);
 }
 
 Status AtomicFolder::Commit(bool replace) {

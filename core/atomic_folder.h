@@ -76,6 +76,7 @@ class AtomicFolder {
   std::filesystem::path temporary_;
   AtomicFolderOptions options_;
   bool live_ = true;  // the temporary is ours to remove (false once committed or moved from)
+  int signal_slot_ = -1;  // the temporary's entry in core/signal_cleanup.h (removed on SIGINT / SIGTERM)
 };
 
 }  // namespace xs
