@@ -5,11 +5,12 @@
 //                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--prt-strata N]
 //                     [--json] [--force]
 // SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file (cli/scene_source.h); default:
-// hangar. stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr:
-// one-line errors "xenoscope compare: ...", scene warnings, and a note when an earlier result folder was
-// replaced; progress only when stderr is a terminal. Exit status: 0 on success, 2 for bad input (an option,
-// the scene, a scheme name, a destination that is not ours without --force, a frame the renderer refuses), 1
-// when writing fails. On any error no output folder is created and an existing one is left as it was.
+// hangar. The folder also gets report.html (report/report.h). stdout: the table (compare_run.h ReportTable),
+// or with --json the summary.json text. stderr: one-line errors "xenoscope compare: ...", scene warnings, and
+// a note when an earlier result folder was replaced; progress only when stderr is a terminal. Exit status: 0
+// on success, 2 for bad input (an option, the scene, a scheme name, a destination that is not ours without
+// --force, a frame the renderer refuses), 1 when writing fails. On any error no output folder is created and
+// an existing one is left as it was.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@
 #include "cli/scene_source.h"
 #include "compare/compare_run.h"
 #include "core/parse_number.h"
+#include "report/report.h"
 #include "xenos_formats/edram.h"
 #include "xenos_formats/hdr_scheme.h"
 
@@ -128,6 +130,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   run.output_folder = options.out;
   run.force = options.force;
   run.prepare.prt_strata = options.prt_strata;
+  run.finish_folder = [](const std::filesystem::path& folder) { return report::WriteReport(folder); };
   compare::CompareFailure failure = compare::CompareFailure::kInput;
   const Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
   if (!report) {

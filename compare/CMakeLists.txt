@@ -8,4 +8,4 @@ add_library(xs_compare ${XS_COMPARE_SOURCES})
 add_library(xs::compare ALIAS xs_compare)
 target_include_directories(xs_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xs_compare PUBLIC xs::frame xs::core glm::glm xs::strict_fp
-                                 PRIVATE nlohmann_json::nlohmann_json xs::warnings xs::sanitize)
+                                 PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB xs::warnings xs::sanitize)

@@ -17,9 +17,11 @@
 #include <span>
 #include <utility>
 
+#include "compare/raw_dump.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
+#include "shaders_cpp/exposure.h"
 
 namespace xs::compare {
 namespace {
@@ -496,6 +498,7 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
 
   ImageRgba32f reference;
   std::optional<float> exposure = options.exposure_stops;
+  RawDump raw{options.width_px, options.height_px, 0.0f, 1.0f, {}};
   for (std::size_t index = 0; index < schemes.size(); ++index) {
     const HdrScheme& scheme = schemes[index];
     const std::string name = scheme.Name();
@@ -518,6 +521,8 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
       report.exposure_stops = result->stats.exposure_stops;
       report.meter_stops = result->stats.meter_stops;
       reference = result->radiance;
+      raw.exposure_stops = report.exposure_stops;
+      raw.inverse_exposure = 1.0f / shaders::ExposureScale(report.exposure_stops);  // as RenderFrame's
     }
 
     SchemeReport entry;
@@ -539,6 +544,9 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
       written =
           WriteImagePng8(base.string() + "_error.png", ErrorHeatMap(reference, result->radiance, params));
     if (!written) return fail_and_clean(CompareFailure::kOutput, written.error().message);
+    Expected<std::vector<RawTarget>> dumped = WriteRawTargets(*temp, entry.file_stem, result->targets);
+    if (!dumped) return fail_and_clean(CompareFailure::kOutput, dumped.error().message);
+    raw.schemes.push_back({name, scheme, std::move(*dumped)});
     report.schemes.push_back(std::move(entry));
   }
 
@@ -546,6 +554,8 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   report.total_seconds = SecondsSince(start);
   Status written = WriteText(*temp / "summary.json", ReportJson(report));
   if (written) written = WriteText(*temp / "summary.csv", ReportCsv(report));
+  if (written) written = WriteRawIndex(*temp, raw);
+  if (written && options.finish_folder) written = options.finish_folder(*temp);
   if (!written) return fail_and_clean(CompareFailure::kOutput, written.error().message);
 
   // The destination may have changed while we rendered: check it again before swapping.

@@ -8,7 +8,8 @@
 // automatic exposure unless one is given; every other scheme then gets the exposure fp32 used, so all frames
 // differ only in their targets. Per scheme S the folder holds S.png (the display image, RGBA8), S.exr
 // (scene-referred radiance, binary32 RGBA, alpha 1), S_error.png (metrics.h's heat map against fp32), and
-// once: summary.json, summary.csv and the marker file `.xenoscope-compare`.
+// once: summary.json, summary.csv, the marker file `.xenoscope-compare`, the raw target words under raw/
+// (raw_dump.h) and whatever `finish_folder` adds (the CLI: report.html, report/report.h).
 //
 // Output folder: built in a sibling temporary folder ".<name>.tmp-<pid>-<n>" (every file in it written
 // atomically), and swapped in at the end (renameat2 RENAME_EXCHANGE, else two renames), so a reader never
@@ -20,6 +21,8 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +54,9 @@ struct CompareOptions {
   // PrepareScene(scene) done by the caller, reused (tests and callers comparing one scene repeatedly);
   // null = prepare here with `prepare`.
   std::shared_ptr<const frame::PreparedScene> prepared;
+  // Called on the finished temporary folder before it is swapped in (compare cannot depend on report/,
+  // which reads the folder); an error fails the run like any write error. Empty = nothing more.
+  std::function<Status(const std::filesystem::path& folder)> finish_folder;
 };
 
 struct SchemeReport {

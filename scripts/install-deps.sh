@@ -8,6 +8,8 @@ packages=(
   libglm-dev libopenexr-dev libopenimageio-dev libembree-dev libtinygltf-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
+  zlib1g-dev         # report data deflate, raw-dump crc32
+  chromium           # the report's browser tests (headless)
 )
 
 missing=()
