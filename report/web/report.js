@@ -120,7 +120,16 @@
   const kFalseStops = [-12, 4];    // false colour: log2 of exposed luminance relative to white
 
   // --- state and rendering ------------------------------------------------------------------------------------------
-  const view = { a: 1, b: 0, mode: "wipe", wipe: 0.5, stops: 0, display: "halo", zebra: false, zoom: 1, flipped: false };
+  const firstOf = (kinds) => {  // the first scheme of the first kind present
+    for (const kind of kinds) { const i = schemes.findIndex((s) => s.kind === kind); if (i >= 0) return i; }
+    return 0;
+  };
+  const view = { a: firstOf(["8bit", "7e3", "dual", "10bit", "16bit", "16f"]), b: 0, mode: "wipe", wipe: 0.5, stops: 0, display: "halo", zebra: false, zoom: 1, flipped: false };
+  // The largest whole zoom at which the frame fits the viewer's width (1 for frames wider than it).
+  const fitZoom = () => {
+    const fit = Math.floor(($("xs-scroll").clientWidth - 2) / W);
+    return [...$("xs-zoom").options].map((o) => +o.value).filter((z) => z <= fit).reduce((a, z) => Math.max(a, z), 1);
+  };
   const canvas = $("xs-canvas");
   const ctx = canvas.getContext("2d");
   const frame = new ImageData(W, H);
@@ -202,8 +211,9 @@
       map = lumRamp; title = "log₂ exposed luminance (0 = white)";
       for (let k = kFalseStops[0]; k <= kFalseStops[1]; k += 4) ticks.push([(k - kFalseStops[0]) / (kFalseStops[1] - kFalseStops[0]), String(k)]);
     } else {
-      c.fillText(view.display === "halo" ? "display: Halo 3 tone curve (W = 1.4938) + PWL gamma, no bloom" : "display: sRGB of the clipped linear value", 4, 14);
-      if (view.zebra) c.fillText("zebra: magenta = clipped (code 255), blue = crushed (code 0)", 4, 32);
+      c.fillText(view.display === "halo" ? "Halo 3 tone curve (W = 1.4938) + PWL gamma;" : "sRGB of the clipped linear value", 4, 14);
+      c.fillText(view.display === "halo" ? "bloom is not applied here" : "(display white = 1)", 4, 28);
+      if (view.zebra) c.fillText("zebra: magenta = clipped, blue = crushed", 4, 42);
       return;
     }
     c.fillText(title, 4, 11);
@@ -248,6 +258,7 @@
     $("xs-table").append(table);
   }
   const palette = ["#e4e6eb", "#f0b429", "#4ec9b0", "#c586c0", "#569cd6", "#ce9178", "#9cdcfe", "#f44747", "#b5cea8", "#d7ba7d"];
+  const colourOf = (name) => palette[Math.max(0, schemes.findIndex((s) => s.name === name)) % palette.length];
   function plot(canvasId, series, yLabel, logY) {
     const c = $(canvasId), g = c.getContext("2d"), w = c.width, h = c.height, L = 56, R = 110, T = 12, B = 36;
     g.clearRect(0, 0, w, h);
@@ -262,13 +273,12 @@
     for (let k = y0; k <= y1; ++k) { const y = h - B - ((k - y0) / (y1 - y0)) * (h - T - B); g.beginPath(); g.moveTo(L, y); g.lineTo(w - R, y); g.stroke(); g.fillText(logY ? "1e" + k : String(k), 6, y + 4); }
     for (let x = Math.ceil(x0); x <= x1; x += 2) { g.fillText(String(x), px(x) - 6, h - B + 14); }
     g.fillText("exposure stop k (reference exposed luminance in [2^k, 2^(k+1)))", L, h - 6);
-    g.save(); g.translate(12, T + 60); g.restore();
     series.forEach((s, i) => {
-      g.strokeStyle = palette[i % palette.length]; g.lineWidth = 1.6; g.beginPath();
+      g.strokeStyle = colourOf(s.name); g.lineWidth = 1.6; g.beginPath();
       let started = false;
       for (const [x, y] of s.points) { if (logY && !(y > 0)) { started = false; continue; } if (!started) { g.moveTo(px(x), py(y)); started = true; } else g.lineTo(px(x), py(y)); }
       g.stroke();
-      g.fillStyle = palette[i % palette.length]; g.fillText(s.name, w - R + 8, T + 12 + 15 * i);
+      g.fillStyle = colourOf(s.name); g.fillText(s.name, w - R + 8, T + 12 + 15 * i);
     });
     g.lineWidth = 1;
     g.fillStyle = "#9aa0ad"; g.fillText(yLabel, L + 4, T + 10);
@@ -422,10 +432,14 @@
     document.body.dataset.loadMs = loaded.toFixed(0);
     $("xs-status").textContent = `Decoded ${meta.blobs.length} render targets in ${(loaded / 1000).toFixed(2)} s. Keys: + − change exposure by ¼ stop, 0 resets, F flips A/B. Click the image to move the wipe.`;
     wire();
+    view.zoom = fitZoom();
+    $("xs-zoom").value = String(view.zoom);
     buildTable();
     render();
+    document.body.dataset.readyMs = performance.now().toFixed(0);  // since navigation start: parse + decode + first frame
     errorPlot();
     levelsPlot();
+    document.body.dataset.doneMs = performance.now().toFixed(0);
     const hash = location.hash;
     if (hash.startsWith("#selftest=")) selftest(JSON.parse(atob(decodeURIComponent(hash.slice(10)))));
     else if (!document.title.startsWith("xs-")) document.title = `xenoscope report: ${summary.scene}`;

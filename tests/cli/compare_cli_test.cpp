@@ -47,9 +47,9 @@ void ExpectInputError(const CliResult& r, const std::string& part) {
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
-const std::vector<std::string> kSmallFiles = {".xenoscope-compare", "8bit.exr",    "8bit.png",
-                                              "8bit_error.png",     "fp32.exr",    "fp32.png",
-                                              "fp32_error.png",     "summary.csv", "summary.json"};
+const std::vector<std::string> kSmallFiles = {
+    ".xenoscope-compare", "8bit.exr", "8bit.png",    "8bit_error.png", "fp32.exr",    "fp32.png",
+    "fp32_error.png",     "raw",      "report.html", "summary.csv",    "summary.json"};
 
 TEST_F(CompareCli, InputErrorsAreOneLineExitTwoAndCreateNoFolder) {
   const std::string out = " --out " + Path("out");

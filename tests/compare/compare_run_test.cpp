@@ -97,7 +97,8 @@ class CompareRun : public testing::Test {
 };
 
 std::vector<std::string> ExpectedFiles(const std::vector<std::string>& schemes) {
-  std::vector<std::string> names = {kMarkerFileName, "summary.csv", "summary.json"};
+  std::vector<std::string> names = {kMarkerFileName, "raw", "summary.csv",
+                                    "summary.json"};  // raw: raw_dump.h
   for (const std::string& s : schemes) {
     names.push_back(s + ".exr");
     names.push_back(s + ".png");
