@@ -433,6 +433,20 @@
     $("xs-status").textContent = `Decoded ${meta.blobs.length} render targets in ${(loaded / 1000).toFixed(2)} s. Keys: + − change exposure by ¼ stop, 0 resets, F flips A/B. Click the image to move the wipe.`;
     wire();
     view.zoom = fitZoom();
+    // A view can be named in the hash: #a=8bit&b=fp32&mode=wipe&stops=6&display=error&zebra=1&zoom=4.
+    if (!location.hash.startsWith("#selftest=")) {
+      const q = new URLSearchParams(location.hash.slice(1));
+      const pick = (name) => schemes.findIndex((s) => s.name === name);
+      if (pick(q.get("a")) >= 0) view.a = pick(q.get("a"));
+      if (pick(q.get("b")) >= 0) view.b = pick(q.get("b"));
+      if (["single", "wipe", "flip"].includes(q.get("mode"))) view.mode = q.get("mode");
+      if (["halo", "srgb", "falsecolor", "error"].includes(q.get("display"))) view.display = q.get("display");
+      if (q.has("stops") && Number.isFinite(+q.get("stops"))) view.stops = Math.max(-20, Math.min(20, Math.round(+q.get("stops") * 4) / 4));
+      if (q.get("zebra") === "1") view.zebra = true;
+      if ([1, 2, 3, 4, 5, 6, 8, 10, 12, 16, 32].includes(+q.get("zoom"))) view.zoom = +q.get("zoom");
+    }
+    $("xs-a").value = String(view.a); $("xs-b").value = String(view.b); $("xs-mode").value = view.mode;
+    $("xs-display").value = view.display; $("xs-stops").value = String(view.stops); $("xs-zebra").checked = view.zebra;
     $("xs-zoom").value = String(view.zoom);
     buildTable();
     render();

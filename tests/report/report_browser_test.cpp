@@ -31,10 +31,13 @@ namespace fs = std::filesystem;
 
 fs::path Artifacts() { return fs::path(XS_REPORT_ARTIFACTS); }
 
-// One compare folder for the whole binary: hangar at 96x64 with light bake settings.
+// A compare folder of the hangar at 96x64 with light bake settings, one per test (ctest runs the tests of
+// this binary as parallel processes, so they must not share it).
 const fs::path& CompareFolder() {
   static const fs::path folder = [] {
-    const fs::path out = Artifacts() / "compare-96x64";
+    const fs::path out =
+        Artifacts() /
+        ("compare-96x64-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(Artifacts());
     std::optional<Scene> scene = MakeBuiltinScene("hangar");
     if (!scene) {
