@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "cli/commands.h"
+#include "core/atomic_file.h"
 #include "report/report.h"
 
 namespace xs::cli {
@@ -23,12 +25,13 @@ int RunReportCommand(const std::string& folder) {
     std::fprintf(stderr, "xenoscope report: %s\n", html.error().message.c_str());
     return kExitBadInput;
   }
-  const Status written = report::WriteReport(folder);
+  const std::filesystem::path path = std::filesystem::path(folder) / report::kReportFileName;
+  const Status written = WriteFileAtomically(
+      path.string(), std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(html->data()), html->size()));
   if (!written) {
     std::fprintf(stderr, "xenoscope report: %s\n", written.error().message.c_str());
     return kExitWriteFailed;
   }
-  const std::filesystem::path path = std::filesystem::path(folder) / report::kReportFileName;
   std::printf("%s (%.1f MB)\n", path.string().c_str(), static_cast<double>(html->size()) / 1.0e6);
   return 0;
 }
