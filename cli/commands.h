@@ -18,5 +18,6 @@ void AddBakeCommand(CLI::App& app, int& exit_code);
 void AddBakeLightmapCommands(CLI::App& bake, int& exit_code);  // under `bake`
 void AddScenesCommand(CLI::App& app, int& exit_code);
 void AddCompareCommand(CLI::App& app, int& exit_code);
+void AddReportCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

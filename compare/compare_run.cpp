@@ -6,10 +6,12 @@
 
 #include "compare/compare_output.h"
 #include "core/atomic_folder.h"
+#include "compare/raw_dump.h"
 #include "core/image_io.h"
 #include "core/stopwatch.h"
 #include "core/lock_file.h"
 #include "core/terminal_progress.h"
+#include "shaders_cpp/post/exposure.h"
 
 namespace xs::compare {
 namespace {
@@ -115,6 +117,7 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
 
   ImageRgba32f reference;
   std::optional<float> exposure = options.exposure_stops;
+  RawDump raw{options.width_px, options.height_px, 0.0f, 1.0f, {}};
   for (std::size_t index = 0; index < schemes.size(); ++index) {
     const HdrScheme& scheme = schemes[index];
     const std::string name = scheme.Name();
@@ -137,6 +140,8 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
       report.exposure_stops = result->stats.exposure_stops;
       report.meter_stops = result->stats.meter_stops;
       reference = result->radiance;
+      raw.exposure_stops = report.exposure_stops;
+      raw.inverse_exposure = 1.0f / shaders::ExposureScale(report.exposure_stops);  // as RenderFrame's
     }
 
     SchemeReport entry;
@@ -154,13 +159,18 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     const Status written = WriteSchemeImages(temp, entry.file_stem, result->display, result->radiance,
                                              ErrorHeatMap(reference, result->radiance, params));
     if (!written) return fail_and_clean(CompareFailure::kOutput, written.error().message);
+    Expected<std::vector<RawTarget>> dumped = WriteRawTargets(temp, entry.file_stem, result->targets);
+    if (!dumped) return fail_and_clean(CompareFailure::kOutput, dumped.error().message);
+    raw.schemes.push_back({name, scheme, std::move(*dumped)});
     report.schemes.push_back(std::move(entry));
   }
 
   stage("writing " + options.output_folder);
   report.total_seconds = SecondsSince(start);
-  if (const Status written = WriteSummaries(temp, report); !written)
-    return fail_and_clean(CompareFailure::kOutput, written.error().message);
+  Status written = WriteSummaries(temp, report);
+  if (written) written = WriteRawIndex(temp, raw);
+  if (written && options.finish_folder) written = options.finish_folder(temp);
+  if (!written) return fail_and_clean(CompareFailure::kOutput, written.error().message);
 
   // The destination may have changed while we rendered: check it again before swapping.
   Expected<FolderDestination> now = CheckFolderDestination(folder, folder_options);

@@ -9,6 +9,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   libsquish-dev libstb-dev  # BC3 encoder references (tests, bench)
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
+  zlib1g-dev         # report data deflate, raw-dump crc32
+  chromium           # the report's browser tests (headless)
 )
 
 missing=()
