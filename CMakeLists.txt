@@ -1,5 +1,5 @@
 # xenoscope — a bit-exact CPU model of the Xbox 360 (Xenos) render-target path.
-# Module graph (DESIGN.md): xenos_formats <- raster <- shaders_cpp <- scenes <- bake <- frame <- compare <- cli,
+# Module graph (DESIGN.md): xenos_formats <- raster <- shaders_cpp <- scenes <- bake <- frame <- compare <- golden <- cli,
 # with core/ usable by all but xenos_formats. Each module is one library whose links state exactly its edges.
 cmake_minimum_required(VERSION 3.25)
 project(xenoscope VERSION 0.1.0 LANGUAGES CXX)
@@ -28,6 +28,7 @@ add_subdirectory(scenes)
 add_subdirectory(bake)
 add_subdirectory(frame)
 add_subdirectory(compare)
+add_subdirectory(golden)
 add_subdirectory(cli)
 
 if(XS_BUILD_TESTS)

@@ -16,5 +16,6 @@ void AddShCommand(CLI::App& app, int& exit_code);
 void AddBakeCommand(CLI::App& app, int& exit_code);
 void AddScenesCommand(CLI::App& app, int& exit_code);
 void AddCompareCommand(CLI::App& app, int& exit_code);
+void AddGoldenCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

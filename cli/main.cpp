@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   xs::cli::AddBakeCommand(app, exit_code);
   xs::cli::AddScenesCommand(app, exit_code);
   xs::cli::AddCompareCommand(app, exit_code);
+  xs::cli::AddGoldenCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

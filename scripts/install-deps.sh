@@ -8,6 +8,7 @@ packages=(
   libglm-dev libopenexr-dev libopenimageio-dev libembree-dev libtinygltf-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
+  libxml2-utils  # xmllint: the golden tests check the JUnit XML with a strict parser
 )
 
 missing=()

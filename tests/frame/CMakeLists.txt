@@ -2,6 +2,4 @@ file(GLOB XS_FRAME_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cp
 if(XS_FRAME_TESTS AND TARGET xs_frame)
   xs_add_gtest(xs_frame_tests SOURCES ${XS_FRAME_TESTS} LINK xs::frame nlohmann_json::nlohmann_json)
   target_include_directories(xs_frame_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(xs_frame_tests PRIVATE XS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
-                                                   XS_GOLDEN_FAILURE_DIR="${CMAKE_BINARY_DIR}/golden-failures")
 endif()

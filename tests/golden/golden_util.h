@@ -1,6 +1,6 @@
-// What the unlit and frame golden tests share: the checksum every manifest uses (FNV-1a, 64-bit, offset
-// basis 0xcbf29ce484222325, prime 0x100000001b3, printed as 0x-prefixed 16 hex digits), the update switch
-// (XS_UPDATE_GOLDENS=1, never automatic) and reading a manifest's text.
+// What the unlit golden test uses (the frame goldens run through golden/ instead): the checksum every
+// manifest uses (FNV-1a, 64-bit, offset basis 0xcbf29ce484222325, prime 0x100000001b3, printed as 0x-prefixed
+// 16 hex digits), the update switch (XS_UPDATE_GOLDENS=1, never automatic) and reading a manifest's text.
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,61 @@
+// The project's frame goldens (tests/golden/frames.json): both built-in scenes under every HDR scheme through
+// the whole frame, verified by the golden library exactly as `xenoscope golden verify
+// tests/golden/frames.json` does: the raw packed targets' FNV-1a-64 first, else the display image against the
+// checked-in PNG under the manifest's tolerance (at most 1 code in at most 0.1 % of the pixels: shaded frames
+// call libm, whose last bit may differ between machines). Failure images go to
+// build/release/golden-failures/. The frame's behaviour is checked without goldens in
+// tests/frame/frame_test.cpp; these guard against unintended change. Updating: tests/golden/README.md
+// (`xenoscope golden update tests/golden/frames.json`).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "golden/golden_run.h"
+#include "golden/manifest.h"
+#include "xenos_formats/hdr_scheme.h"
+
+namespace xs {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(Golden, FramesMatchTheManifest) {
+  const fs::path manifest = fs::path(XS_GOLDEN_DIR) / "frames.json";
+  // Every scheme of both built-in scenes is covered (the manifest is regenerable but must not shrink).
+  const Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  ASSERT_EQ(loaded->cases.size(), 2u * AllHdrSchemes().size());
+  for (const char* scene : {"hangar", "outdoor"}) {
+    for (const HdrScheme& scheme : AllHdrSchemes()) {
+      const std::string name = std::string("frame_") + scene + "_" + scheme.Name();
+      bool found = false;
+      for (const golden::CaseSpec& c : loaded->cases) {
+        if (c.name != name) continue;
+        found = true;
+        EXPECT_EQ(c.scene, scene);
+        ASSERT_TRUE(c.scheme);
+        EXPECT_EQ(c.scheme->Name(), scheme.Name());
+        EXPECT_TRUE(c.exposure_stops.has_value()) << name << ": a fixed exposure (no meter, no libm on it)";
+        EXPECT_FALSE(c.expected_failure) << name;
+      }
+      EXPECT_TRUE(found) << name;
+    }
+  }
+  golden::RunOptions options;
+  options.out_folder = XS_GOLDEN_FAILURE_DIR;
+  options.threads = 2;
+  options.progress = false;
+  std::string error;
+  const golden::RunReport report = golden::Verify(manifest, options, &error);
+  ASSERT_TRUE(error.empty()) << error;
+  for (const golden::CaseResult& r : report.cases) {
+    EXPECT_TRUE(r.outcome == golden::Outcome::kPass) << golden::CaseLine(r);
+    if (r.outcome == golden::Outcome::kPass) std::printf("%s\n", golden::CaseLine(r).c_str());
+  }
+  EXPECT_EQ(report.exit_code, golden::kExitPass)
+      << "if the change is intended: xenoscope golden update tests/golden/frames.json";
+}
+
+}  // namespace
+}  // namespace xs
