@@ -5,7 +5,8 @@
 //                     [--exposure STOPS|auto] [--threads N] [--float-blend emulate|refuse] [--prt-strata N]
 //                     [--json] [--force]
 // SCENE: a built-in scene name (`xenoscope scenes`) or a .gltf/.glb file (cli/scene_source.h); default:
-// hangar. stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr:
+// hangar; for `stops` (the exposure wedge) the exposure defaults to 0 stops so that white is 1 cd/m^2 and the
+// measured exposure range is printed too (compare/stops_wedge_measure.h). stdout: the table (compare_run.h ReportTable), or with --json the summary.json text. stderr:
 // one-line errors "xenoscope compare: ...", scene warnings, and a note when an earlier result folder was
 // replaced; progress only when stderr is a terminal. Exit status: 0 on success, 2 for bad input (an option,
 // the scene, a scheme name, a destination that is not ours without --force, a frame the renderer refuses), 1
@@ -40,8 +41,8 @@ struct CompareCommandOptions {
   uint32_t width = frame::kDefaultFrameWidthPx;
   uint32_t height = frame::kDefaultFrameHeightPx;
   uint32_t msaa = 1;
-  std::string exposure = "auto";
-  int threads = -1;  // -1: hardware concurrency
+  std::string exposure;  // empty: auto, except 0 for the stops wedge (white = 1 cd/m^2, scenes/stops_wedge.h)
+  int threads = -1;      // -1: hardware concurrency
   std::string float_blend = "emulate";
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   bool json = false;
@@ -103,7 +104,9 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError("--msaa must be 1, 2 or 4");
     return kExitBadInput;
   }
-  const Expected<std::optional<float>> exposure = ParseExposure(options.exposure);
+  const Expected<std::optional<float>> exposure = ParseExposure(!options.exposure.empty()  ? options.exposure
+                                                                : options.scene == "stops" ? "0"
+                                                                                           : "auto");
   if (!exposure) {
     PrintError(exposure.error().message);
     return kExitBadInput;
@@ -170,8 +173,8 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--msaa", options->msaa, "samples per pixel: 1, 2 or 4")->capture_default_str();
   cmd->add_option("--exposure", options->exposure,
-                  "exposure in stops for every scheme, or auto (metered on the fp32 frame)")
-      ->capture_default_str();
+                  "exposure in stops for every scheme, or auto (metered on the fp32 frame); default auto, "
+                  "but 0 for the stops wedge (its white is 1 cd/m^2)");
   cmd->add_option("--threads", options->threads,
                   "worker threads (0 = synchronous; default: the hardware concurrency)")
       ->check(CLI::Range(0, 256));

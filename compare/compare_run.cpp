@@ -165,6 +165,16 @@ nlohmann::ordered_json BandJson(const BandLevels& band) {
           {"high_exposed_luminance", band.high_luminance}};
 }
 
+nlohmann::ordered_json BandingJson(const std::vector<BandingBin>& bins) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const BandingBin& b : bins)
+    out.push_back({{"stop", b.stop},
+                   {"smooth_px", b.smooth_px},
+                   {"levels", b.levels},
+                   {"reference_levels", b.reference_levels}});
+  return out;
+}
+
 std::string Fixed(double value, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
@@ -221,8 +231,9 @@ std::string ReportJson(const CompareReport& report) {
         {"clipped_px", m.clipped_px},
         {"clipped_fraction", m.clipped_fraction},
         {"lit_px", m.lit_px},
-        {"dark", BandJson(m.dark)},
-        {"bright", BandJson(m.bright)},
+        {"distinct_rgb_dark", BandJson(m.dark)},
+        {"distinct_rgb_bright", BandJson(m.bright)},
+        {"banding", BandingJson(m.banding)},
         {"stops", stops},
         {"below_range_px", m.below_range_px},
         {"above_range_px", m.above_range_px},
@@ -234,6 +245,16 @@ std::string ReportJson(const CompareReport& report) {
         {"render_seconds", s.stats.total_seconds},
         {"passes", passes},
     });
+    if (s.wedge) {
+      nlohmann::ordered_json& j = schemes.back();
+      j["usable_stops_measured"] = s.wedge->usable_stops_measured;
+      j["usable_stops_model"] = s.wedge->usable_stops_model;
+      j["usable_stops_model_in_wedge"] = s.wedge->usable_stops_model_in_wedge;
+      j["usable_stops_talk"] = s.wedge->usable_stops_talk
+                                   ? nlohmann::ordered_json(*s.wedge->usable_stops_talk)
+                                   : nlohmann::ordered_json();
+      j["usable_stops_note"] = s.wedge->note;
+    }
   }
   const MetricParams defaults;
   nlohmann::ordered_json root = {
@@ -255,7 +276,10 @@ std::string ReportJson(const CompareReport& report) {
         {"stop_bins", {defaults.min_stop, defaults.max_stop}},
         {"dark_band_percentiles", {1, 10}},
         {"bright_band_percentiles", {90, 99}},
-        {"levels", "distinct RGB triples (binary32) in the band"}}},
+        {"distinct_rgb", "distinct RGB triples (binary32) in the band; texture and noise dominate it"},
+        {"banding",
+         "per stop: distinct RGB triples on smooth pixels (the 4 neighbours' reference luminance within 2 % "
+         "of the pixel's; compare/banding.h)"}}},
       {"warnings", report.warnings},
       {"prepare_seconds", report.prepare_seconds},
       {"total_seconds", report.total_seconds},
@@ -270,12 +294,12 @@ std::string ReportCsv(const CompareReport& report) {
                                       "mean_relative_error",
                                       "max_relative_error",
                                       "mean_relative_error_unclipped",
-                                      "dark_levels",
-                                      "dark_reference_levels",
-                                      "dark_px",
-                                      "bright_levels",
-                                      "bright_reference_levels",
-                                      "bright_px",
+                                      "distinct_rgb_dark",
+                                      "distinct_rgb_dark_reference",
+                                      "distinct_rgb_dark_px",
+                                      "distinct_rgb_bright",
+                                      "distinct_rgb_bright_reference",
+                                      "distinct_rgb_bright_px",
                                       "clipped_px",
                                       "clipped_fraction",
                                       "nonfinite_px",
@@ -293,6 +317,12 @@ std::string ReportCsv(const CompareReport& report) {
       const std::string stop = "stop" + std::to_string(bin.stop);
       heading.push_back(stop + "_px");
       heading.push_back(stop + "_mean_relative_error");
+    }
+    for (const BandingBin& bin : report.schemes.front().metrics.banding) {
+      const std::string stop = "stop" + std::to_string(bin.stop);
+      heading.push_back(stop + "_smooth_px");
+      heading.push_back(stop + "_levels");
+      heading.push_back(stop + "_reference_levels");
     }
   }
   std::string out;
@@ -332,15 +362,57 @@ std::string ReportCsv(const CompareReport& report) {
       cells.push_back(std::to_string(bin.pixels));
       cells.push_back(RoundTrip(bin.mean_relative_error));
     }
+    for (const BandingBin& bin : m.banding) {
+      cells.push_back(std::to_string(bin.smooth_px));
+      cells.push_back(std::to_string(bin.levels));
+      cells.push_back(std::to_string(bin.reference_levels));
+    }
     line(cells);
   }
   return out;
 }
 
+// Distinct levels per exposure stop on smooth pixels (banding.h), "scheme/reference", for the stops where
+// any smooth pixel lies.
+static std::string BandingTable(const CompareReport& report) {
+  if (report.schemes.empty()) return "";
+  std::vector<std::size_t> used;
+  const std::vector<BandingBin>& first = report.schemes.front().metrics.banding;
+  for (std::size_t b = 0; b < first.size(); ++b)
+    if (first[b].smooth_px > 0) used.push_back(b);
+  if (used.empty()) return "";
+  std::string out =
+      "distinct levels per exposure stop k on smooth pixels (4 neighbours within 2 % in fp32), "
+      "scheme/reference:\n";
+  std::size_t name_width = 6;
+  for (const SchemeReport& sr : report.schemes) name_width = std::max(name_width, sr.name.size());
+  std::string head = "scheme";
+  head.resize(name_width, ' ');
+  for (std::size_t b : used) {
+    char cell[24];
+    std::snprintf(cell, sizeof cell, " %11d", first[b].stop);
+    head += cell;
+  }
+  out += head + "\n";
+  for (const SchemeReport& sr : report.schemes) {
+    std::string line = sr.name;
+    line.resize(name_width, ' ');
+    for (std::size_t b : used) {
+      char cell[48];
+      const BandingBin& bin = sr.metrics.banding[b];
+      std::snprintf(cell, sizeof cell, " %11s",
+                    (std::to_string(bin.levels) + "/" + std::to_string(bin.reference_levels)).c_str());
+      line += cell;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
 std::string ReportTable(const CompareReport& report) {
-  const std::vector<std::string> heading = {"scheme",        "mean rel err", "max rel err", "dark levels",
-                                            "bright levels", "clipped %",    "blending",    "bytes/px",
-                                            "EDRAM tiles",   "passes",       "ms"};
+  const std::vector<std::string> heading = {"scheme",      "mean rel err", "max rel err", "RGB dark",
+                                            "RGB bright",  "clipped %",    "blending",    "bytes/px",
+                                            "EDRAM tiles", "passes",       "ms"};
   std::vector<std::vector<std::string>> rows = {heading};
   for (const SchemeReport& s : report.schemes) {
     const SchemeMetrics& m = s.metrics;
@@ -417,6 +489,11 @@ std::string ReportTable(const CompareReport& report) {
       }
     }
   }
+  out += BandingTable(report);
+  std::vector<std::pair<std::string, WedgeRange>> wedge;
+  for (const SchemeReport& sr : report.schemes)
+    if (sr.wedge) wedge.emplace_back(sr.name, *sr.wedge);
+  if (!wedge.empty()) out += WedgeRangeTable(wedge);
   return out;
 }
 
@@ -529,6 +606,11 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     params.exposure_stops = report.exposure_stops;
     params.scheme_max_exposed = entry.max_exposed;
     entry.metrics = ComputeMetrics(reference, result->radiance, params);
+    if (scene.source == "stops") {
+      Expected<WedgeRange> wedge = MeasureStopsWedge(result->radiance, report.exposure_stops, scheme);
+      if (!wedge) return fail_and_clean(CompareFailure::kInput, scene.source + ": " + wedge.error().message);
+      entry.wedge = *wedge;
+    }
     entry.stats = result->stats;
     entry.target_names = result->target_names;
 

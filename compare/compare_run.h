@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "compare/metrics.h"
+#include "compare/stops_wedge_measure.h"
 #include "core/expected.h"
 #include "frame/frame.h"
 #include "scenes/scene.h"
@@ -60,6 +61,7 @@ struct SchemeReport {
   SchemeMetrics metrics;
   frame::FrameStats stats;
   std::vector<std::string> target_names;
+  std::optional<WedgeRange> wedge;  // the `stops` scene only: the range measured from the wedge
 };
 
 struct CompareReport {
@@ -92,9 +94,11 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
 std::string ReportJson(const CompareReport& report);
 std::string ReportCsv(const CompareReport& report);
 
-// The table printed by the CLI: a heading line, then scheme | mean rel err | max rel err | dark levels |
-// bright levels | clipped % | blending | bytes/px | EDRAM tiles | passes | ms. Levels print as
-// "scheme/reference"; ms is the scheme's RenderFrame time.
+// The table printed by the CLI: a heading line, then scheme | mean rel err | max rel err | RGB dark |
+// RGB bright (distinct RGB triples, metrics.h) | clipped % | blending | bytes/px | EDRAM tiles | passes | ms.
+// Levels print as "scheme/reference"; ms is the scheme's RenderFrame time. Then the error per stop, the
+// banding per stop (compare/banding.h) and, for the stops scene, the measured exposure range
+// (stops_wedge_measure.h).
 std::string ReportTable(const CompareReport& report);
 
 }  // namespace xs::compare

@@ -179,6 +179,7 @@ SchemeMetrics ComputeMetrics(const ImageRgba32f& reference, const ImageRgba32f& 
   }
   m.dark = Band(reference, test, facts, lit, 1.0, 10.0);
   m.bright = Band(reference, test, facts, lit_unclipped, 90.0, 99.0);
+  m.banding = SmoothLevelsPerStop(reference, test, params.exposure_stops, params.min_stop, params.max_stop);
   return m;
 }
 

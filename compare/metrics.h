@@ -20,14 +20,16 @@
 //                   (k = 0 is [1, 2) x display white); each bin has a pixel count and the mean and max e of
 //                   its pixels. Pixels below 2^min_stop (incl. black) and at or above 2^(max_stop+1) are
 //                   counted in below_range_px / above_range_px only.
-//   Banding         two pixel sets chosen from the reference and S: dark = lit pixels with Y(r) in [P1, P10]
-//                   of the lit pixels' Y(r) (the same set for every scheme); bright = lit, unclipped pixels
-//                   with Y(r) in [P90, P99] of those pixels' Y(r) (depends on S, so its reference count
-//                   differs between schemes that clip differently). P_q is the nearest-rank percentile (the
-//                   ceil(q n / 100)-th smallest of n values). A set's "levels" is the number of distinct RGB
-//                   triples (binary32 bit patterns, -0 counted as +0) among its pixels, for t (levels) and
-//                   for r (reference_levels): a smooth gradient has about one level per pixel in fp32, and a
-//                   scheme that quantises it has fewer.
+//   Banding         per stop on smooth pixels: compare/banding.h (SchemeMetrics::banding).
+//   Distinct RGB    (the older count, kept as distinct_rgb_dark / distinct_rgb_bright: on textured scenes
+//                   texture and noise dominate it) two pixel sets chosen from the reference and S: dark = lit
+//                   pixels with Y(r) in [P1, P10] of the lit pixels' Y(r) (the same set for every scheme);
+//                   bright = lit, unclipped pixels with Y(r) in [P90, P99] of those pixels' Y(r) (depends on
+//                   S, so its reference count differs between schemes that clip differently). P_q is the
+//                   nearest-rank percentile (the ceil(q n / 100)-th smallest of n values). A set's "levels"
+//                   is the number of distinct RGB triples (binary32 bit patterns, -0 counted as +0) among its
+//                   pixels, for t (levels) and for r (reference_levels): a smooth gradient has about one
+//                   level per pixel in fp32, and a scheme that quantises it has fewer.
 //   Non-finite      a pixel with a NaN or infinite channel in t (or r) is counted in nonfinite_px and left
 //                   out of every statistic above except the pixel total.
 // mean_relative_error is over every finite pixel, clipped ones included (clipping is an error of the scheme);
@@ -45,6 +47,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "compare/banding.h"
 #include "core/image_io.h"
 
 namespace xs::compare {
@@ -86,8 +89,9 @@ struct SchemeMetrics {
   std::vector<StopBin> stops;  // min_stop .. max_stop
   uint64_t below_range_px = 0;
   uint64_t above_range_px = 0;
-  BandLevels dark;
-  BandLevels bright;
+  BandLevels dark;                  // reported as distinct_rgb_dark
+  BandLevels bright;                // reported as distinct_rgb_bright
+  std::vector<BandingBin> banding;  // min_stop .. max_stop, smooth pixels only (banding.h)
 };
 
 // Rec. 709 luminance of linear RGB, in double.

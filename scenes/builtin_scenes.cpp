@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scenes/mesh_builder.h"
+#include "scenes/stops_wedge.h"
 #include "shaders_cpp/sky_preetham.h"
 #include "shaders_cpp/sun_disk.h"
 
@@ -802,6 +803,9 @@ const std::vector<BuiltinSceneInfo>& BuiltinScenes() {
        "60 m walled yard under a Preetham sky, sun 35 deg up: spheres of varying roughness (dielectric and "
        "gold), "
        "boxes, chrome ring, metal post, glass ball and cube; eye-height camera"},
+      {"stops",
+       "exposure wedge: emissive gradient bands, one per stop from -24 to +8 relative to white (1 cd/m^2 "
+       "at exposure 0), and red, green and blue ramps; orthographic (scenes/stops_wedge.h)"},
   };
   return kScenes;
 }
@@ -809,6 +813,7 @@ const std::vector<BuiltinSceneInfo>& BuiltinScenes() {
 std::optional<Scene> MakeBuiltinScene(std::string_view name) {
   if (name == "hangar") return MakeHangar();
   if (name == "outdoor") return MakeOutdoor();
+  if (name == "stops") return MakeStopsWedgeScene();
   return std::nullopt;
 }
 

@@ -20,6 +20,8 @@
 //   outdoor  a 60 m rough ground, walled just above eye height, under a Preetham sky with the sun 35 degrees
 //            up: two rows of spheres (dielectric and gold, roughness 0.05 ... 1), boxes, a chrome ring, a
 //            brushed metal post and two transparent objects; camera at eye height.
+//   stops    an exposure wedge, one emissive gradient band per stop from -24 to +8 relative to white, and
+//            three saturated ramps (scenes/stops_wedge.h has its layout).
 #pragma once
 
 #include <optional>

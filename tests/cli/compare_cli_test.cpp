@@ -91,7 +91,7 @@ TEST_F(CompareCli, TableThenReplaceOurFolder) {
   const CliResult first = RunCli(Small("out", QuadPath()));
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_TRUE(first.err.empty()) << first.err;
-  EXPECT_NE(first.out.find("mean rel err | max rel err | dark levels | bright levels | clipped % | blending"),
+  EXPECT_NE(first.out.find("mean rel err | max rel err | RGB dark | RGB bright | clipped % | blending"),
             std::string::npos)
       << first.out;
   EXPECT_NE(first.out.find("\nfp32 "), std::string::npos) << first.out;

@@ -153,11 +153,11 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
     EXPECT_EQ(row["clipped_fraction"].get<double>(), m.clipped_fraction);
     EXPECT_EQ(row["nonfinite_px"].get<uint64_t>(), m.nonfinite_px);
     EXPECT_EQ(row["lit_px"].get<uint64_t>(), m.lit_px);
-    EXPECT_EQ(row["dark"]["levels"].get<uint64_t>(), m.dark.levels);
-    EXPECT_EQ(row["dark"]["reference_levels"].get<uint64_t>(), m.dark.reference_levels);
-    EXPECT_EQ(row["dark"]["pixels"].get<uint64_t>(), m.dark.pixels);
-    EXPECT_EQ(row["bright"]["levels"].get<uint64_t>(), m.bright.levels);
-    EXPECT_EQ(row["bright"]["reference_levels"].get<uint64_t>(), m.bright.reference_levels);
+    EXPECT_EQ(row["distinct_rgb_dark"]["levels"].get<uint64_t>(), m.dark.levels);
+    EXPECT_EQ(row["distinct_rgb_dark"]["reference_levels"].get<uint64_t>(), m.dark.reference_levels);
+    EXPECT_EQ(row["distinct_rgb_dark"]["pixels"].get<uint64_t>(), m.dark.pixels);
+    EXPECT_EQ(row["distinct_rgb_bright"]["levels"].get<uint64_t>(), m.bright.levels);
+    EXPECT_EQ(row["distinct_rgb_bright"]["reference_levels"].get<uint64_t>(), m.bright.reference_levels);
     ASSERT_EQ(row["stops"].size(), m.stops.size());
     for (std::size_t b = 0; b < m.stops.size(); ++b) {
       EXPECT_EQ(row["stops"][b]["stop"].get<int>(), m.stops[b].stop);
