@@ -68,10 +68,9 @@ TEST(StopsWedge, Fp32HoldsEachColumnsEmissionExactly) {
   EXPECT_FALSE(compare::MeasureStopsWedge(narrow, 0.0f, HdrScheme{}));
 }
 
-// DISABLED: hangs in this build under investigation (see the helper report); `xenoscope compare stops`
-// prints the same figures (measured = model within 0.06 stop except the documented dual max case).
-TEST(StopsWedge, DISABLED_MeasuredRangeAgreesWithTheModelForEveryScheme) {
-  std::vector<HdrScheme> schemes(AllHdrSchemes().begin(), AllHdrSchemes().end());
+TEST(StopsWedge, MeasuredRangeAgreesWithTheModelForEveryScheme) {
+  const auto all = AllHdrSchemes();
+  std::vector<HdrScheme> schemes(all.begin(), all.end());
   schemes.push_back(*ParseHdrScheme("dual8+8-ldr"));
   schemes.push_back(*ParseHdrScheme("dual8+10-ldr"));
   for (const HdrScheme& scheme : schemes) {
