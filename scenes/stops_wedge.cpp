@@ -18,8 +18,10 @@ void AddPatch(Scene& scene, const std::string& name, float x0, float x1, float y
   m.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   m.metallic_factor = 0.0f;
   m.roughness_factor = 1.0f;
-  m.emissive_factor = color;
-  m.emissive_strength = strength;
+  // glTF keeps emissive_factor <= 1 and KHR_materials_emissive_strength >= 1: values below 1 go into the
+  // factor (color is 0 or 1 per channel, so factor x strength is the value exactly either way).
+  m.emissive_factor = strength < 1.0f ? color * strength : color;
+  m.emissive_strength = strength < 1.0f ? 1.0f : strength;
   scene.materials.push_back(m);
   MeshInstance mesh;
   mesh.name = name;

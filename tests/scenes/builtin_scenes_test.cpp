@@ -311,11 +311,15 @@ void ExpectValid(const Scene& scene) {
 
   const SceneCamera& cam = scene.camera;
   EXPECT_FALSE(cam.name.empty());
-  EXPECT_EQ(cam.projection, CameraProjection::kPerspective);
-  EXPECT_GT(cam.yfov_rad, 0.3f);
-  EXPECT_LT(cam.yfov_rad, 1.6f);
+  if (cam.projection == CameraProjection::kPerspective) {
+    EXPECT_GT(cam.yfov_rad, 0.3f);
+    EXPECT_LT(cam.yfov_rad, 1.6f);
+    EXPECT_TRUE(cam.zfar_m == 0.0f || cam.zfar_m > 100.0f * cam.znear_m);
+  } else {  // the stops wedge: orthographic onto a flat wall
+    EXPECT_GT(cam.ymag, 0.0f);
+    EXPECT_GT(cam.zfar_m, cam.znear_m);
+  }
   EXPECT_GT(cam.znear_m, 0.0f);
-  EXPECT_TRUE(cam.zfar_m == 0.0f || cam.zfar_m > 100.0f * cam.znear_m);
   EXPECT_NEAR(glm::length(cam.forward), 1.0f, 1e-5f);
   EXPECT_NEAR(glm::length(cam.up), 1.0f, 1e-5f);
   EXPECT_NEAR(glm::dot(cam.forward, cam.up), 0.0f, 1e-5f);
@@ -342,6 +346,12 @@ void ExpectValid(const Scene& scene) {
     }
   }
   const SceneEnvironment& env = scene.environment;
+  if (scene.source == "stops") {  // the wedge: black uniform surround, no sun, no sky
+    EXPECT_EQ(env.kind, EnvironmentKind::kUniform);
+    EXPECT_EQ(env.uniform_radiance, glm::vec3(0.0f));
+    EXPECT_FALSE(env.sun_light);
+    return;
+  }
   EXPECT_EQ(env.kind, EnvironmentKind::kPreetham);
   EXPECT_NEAR(glm::length(env.sun_direction), 1.0, 1e-12);
   EXPECT_GT(env.sun_direction.y, 0.0);
