@@ -30,6 +30,7 @@ add_subdirectory(bake)
 add_subdirectory(frame)
 add_subdirectory(compare)
 add_subdirectory(report)
+add_subdirectory(golden)
 add_subdirectory(cli)
 
 if(XS_FUZZ)

@@ -19,5 +19,6 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code);  // under `bake`
 void AddScenesCommand(CLI::App& app, int& exit_code);
 void AddCompareCommand(CLI::App& app, int& exit_code);
 void AddReportCommand(CLI::App& app, int& exit_code);
+void AddGoldenCommand(CLI::App& app, int& exit_code);
 
 }  // namespace xs::cli

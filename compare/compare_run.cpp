@@ -153,6 +153,11 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     params.exposure_stops = report.exposure_stops;
     params.scheme_max_exposed = entry.max_exposed;
     entry.metrics = ComputeMetrics(reference, result->radiance, params);
+    if (scene.source == "stops") {
+      Expected<WedgeRange> wedge = MeasureStopsWedge(result->radiance, report.exposure_stops, scheme);
+      if (!wedge) return fail_and_clean(CompareFailure::kInput, scene.source + ": " + wedge.error().message);
+      entry.wedge = *wedge;
+    }
     entry.stats = result->stats;
     entry.target_names = result->target_names;
 

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "compare/metrics.h"
+#include "compare/stops_wedge_measure.h"
 #include "core/expected.h"
 #include "frame/frame.h"
 #include "scenes/scene.h"
@@ -67,6 +68,7 @@ struct SchemeReport {
   SchemeMetrics metrics;
   frame::FrameStats stats;
   std::vector<std::string> target_names;
+  std::optional<WedgeRange> wedge;  // the `stops` scene only: the range measured from the wedge
 };
 
 struct CompareReport {

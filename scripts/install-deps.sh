@@ -11,6 +11,7 @@ packages=(
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
   zlib1g-dev         # report data deflate, raw-dump crc32
   chromium           # the report's browser tests (headless)
+  libxml2-utils  # xmllint: the golden tests check the JUnit XML with a strict parser
 )
 
 missing=()

@@ -18,5 +18,6 @@ add_subdirectory(bake)
 add_subdirectory(frame)
 add_subdirectory(compare)
 add_subdirectory(report)
+add_subdirectory(golden)
 add_subdirectory(cli)
 add_subdirectory(fuzz)  # corpus replay of the fuzz harnesses
