@@ -1,7 +1,8 @@
-// `xenoscope bench`: the shared workloads of ../shared/bench/WORKLOADS.md, one `case=... value=... unit=...`
-// line per case. Each case: 3 warm-up frames, then `--reps` repetitions of at least `--seconds` each; the
-// median is printed. Then the whole-frame cases of bench_frame.h (frame_hangar_<scheme>, ms/frame), which
-// share one untimed PrepareScene. Timings belong in docs/benchmarks.md, never in tests.
+// `xenoscope bench`: the benchmark workloads of bench_workloads.h (docs/benchmarks.md), one `case=...
+// value=... unit=...` line per case. Each case: 3 warm-up frames, then `--reps` repetitions of at least
+// `--seconds` each; the median is printed. Then the whole-frame cases of bench_frame.h
+// (frame_hangar_<scheme>, ms/frame), which share one untimed PrepareScene. Timings belong in
+// docs/benchmarks.md, never in tests.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_bc3.h"
 #include "cli/bench_frame.h"
 #include "cli/bench_workloads.h"
 #include "cli/commands.h"
@@ -24,8 +26,11 @@ struct BenchOptions {
   std::string only;
   bool list = false;
   bool copy_out = false;
-  unsigned frames = 0;  // fixed frame count (no calibration), for instruction counting
+  unsigned frames = 0;                  // fixed frame count (no calibration), for instruction counting
+  std::vector<std::string> bc3_images;  // inputs of bc3_encode (none: its built-in image)
 };
+
+constexpr const char* kBc3CaseName = "bc3_encode";
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -37,6 +42,7 @@ int RunBench(const BenchOptions& options) {
   if (options.list) {
     for (const BenchCase& c : cases) std::printf("%s\n", c.name.c_str());
     for (const std::string& name : frame_cases) std::printf("%s\n", name.c_str());
+    std::printf("%s\n", kBc3CaseName);
     return 0;
   }
   std::vector<std::string> wanted;
@@ -45,7 +51,7 @@ int RunBench(const BenchOptions& options) {
     if (!item.empty()) wanted.push_back(item);
   for (const std::string& w : wanted) {
     if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; }) &&
-        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end()) {
+        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end() && w != kBc3CaseName) {
       std::fprintf(stderr, "xenoscope bench: unknown case '%s' (see --list)\n", w.c_str());
       return 2;
     }
@@ -93,18 +99,23 @@ int RunBench(const BenchOptions& options) {
   for (const std::string& name : frame_cases)
     if (wanted.empty() || std::find(wanted.begin(), wanted.end(), name) != wanted.end())
       frame_wanted.push_back(name);
-  return RunFrameBenchCases(frame_wanted, {.seconds = options.seconds,
-                                           .reps = options.reps,
-                                           .threads = options.threads,
-                                           .frames = options.frames});
+  const int frames_status = RunFrameBenchCases(frame_wanted, {.seconds = options.seconds,
+                                                              .reps = options.reps,
+                                                              .threads = options.threads,
+                                                              .frames = options.frames});
+  if (frames_status != 0) return frames_status;
+  if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), kBc3CaseName) == wanted.end()) return 0;
+  return RunBc3BenchCase({.seconds = options.seconds,
+                          .reps = options.reps,
+                          .threads = options.threads,
+                          .image_paths = options.bc3_images});
 }
 
 }  // namespace
 
 void AddBenchCommand(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<BenchOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("bench", "Run the shared benchmark workloads (../shared/bench/WORKLOADS.md)");
+  CLI::App* cmd = app.add_subcommand("bench", "Run the benchmark workloads (docs/benchmarks.md)");
   cmd->add_option("--seconds", options->seconds, "Minimum seconds per repetition")
       ->check(CLI::Range(0.01, 60.0))
       ->capture_default_str();
@@ -119,6 +130,8 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--frames", options->frames,
                   "Run exactly this many frames and print the time (no warm-up)");
   cmd->add_flag("--copy-out", options->copy_out, "Also copy every frame out of EDRAM (a raw resolve)");
+  cmd->add_option("--bc3-image", options->bc3_images,
+                  "Input image of bc3_encode (repeatable; default: built-in)");
   cmd->callback([options, &exit_code] { exit_code = RunBench(*options); });
 }
 
