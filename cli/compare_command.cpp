@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/scene_options.h"
 #include "cli/scene_source.h"
 #include "compare/compare_run.h"
 #include "core/parse_number.h"
@@ -46,6 +47,7 @@ struct CompareCommandOptions {
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   bool json = false;
   bool force = false;
+  SceneLightingOptions lighting;  // --envmap, --sky, --background, ... (cli/scene_options.h)
 };
 
 void PrintError(const std::string& message) {
@@ -111,6 +113,10 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   Expected<Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
     PrintError(scene.error().message);
+    return kExitBadInput;
+  }
+  if (Expected<bool> lit = ApplySceneLightingOptions(options.lighting, scene.value()); !lit) {
+    PrintError(lit.error().message);
     return kExitBadInput;
   }
   for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
@@ -180,6 +186,7 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
                   "(drop them)")
       ->check(CLI::IsMember({"emulate", "skip"}))
       ->capture_default_str();
+  AddSceneLightingOptions(*cmd, options->lighting);
   cmd->add_option("--prt-strata", options->prt_strata,
                   "PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
       ->check(CLI::Range(0u, 64u))

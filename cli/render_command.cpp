@@ -5,6 +5,9 @@
 //   xenoscope render SCENE [--scheme S] [--exposure STOPS|auto] [--width 1152] [--height 640] [--msaa 1|2|4]
 //                    [--threads N] [--out FILE.png] [--hdr-out FILE.exr] [--raw FILE] [--stats]
 //                    [--float-blend emulate|skip] [--display pwl|srgb] [--no-bloom]
+//                    [--envmap FILE [--envmap-rotation DEG] [--envmap-scale STOPS]] [--sky preetham|cie|none]
+//                    [--turbidity T] [--sun-elevation DEG] [--sun-azimuth DEG] [--sun on|off]
+//                    [--ground-albedo A] [--background environment|none|R,G,B]   (cli/scene_options.h)
 //   xenoscope render SCENE --format FMT [--width ...] [--msaa ...] [--threads N] [--out FILE.png|.exr]
 //                    [--raw FILE] [--reference] [--float-blend refuse|host]
 // Frame form: --out is the tone-mapped display PNG, --hdr-out the reconstructed scene-referred radiance
@@ -37,6 +40,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/scene_options.h"
 #include "cli/scene_source.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
@@ -76,7 +80,8 @@ struct RenderOptions {
   std::string out;
   std::string raw;
   bool reference = false;
-  std::string float_blend;  // unlit: refuse (default) | host; frame: emulate (default) | skip
+  std::string float_blend;        // unlit: refuse (default) | host; frame: emulate (default) | skip
+  SceneLightingOptions lighting;  // frame: --envmap, --sky, --background, ... (cli/scene_options.h)
 };
 
 void PrintError(const std::string& message) {
@@ -290,6 +295,10 @@ int RunFrameRender(const RenderOptions& options) {
     PrintError(scene.error().message);
     return kExitBadInput;
   }
+  if (Expected<bool> lit = ApplySceneLightingOptions(options.lighting, scene.value()); !lit) {
+    PrintError(lit.error().message);
+    return kExitBadInput;
+  }
   for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
   const int threads = options.threads >= 0
                           ? options.threads
@@ -401,6 +410,7 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--hdr-out", options->hdr_out, "frame: the reconstructed scene-referred radiance (.exr)");
   cmd->add_flag("--stats", options->stats, "frame: timings per pass, draws, EDRAM tiles");
   cmd->add_flag("--no-bloom", options->no_bloom, "frame: no bloom");
+  AddSceneLightingOptions(*cmd, options->lighting);
   cmd->add_option("--prt-strata", options->prt_strata,
                   "frame: PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
       ->check(CLI::Range(0u, 64u))

@@ -13,6 +13,7 @@
 #include "bake/sun_visibility.h"
 #include "core/stopwatch.h"
 #include "core/terminal_progress.h"
+#include "frame/environment.h"
 #include "frame/frame.h"
 #include "frame/prepared_scene.h"
 #include "scenes/material_mapping.h"
@@ -80,16 +81,20 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   if (!(sun_length > 0.0) || !std::isfinite(sun_length))
     return MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
   prepared->sun_direction = env.sun_direction / sun_length;
-  if (env.kind == EnvironmentKind::kPreetham && (env.turbidity < 1.0 || env.turbidity > 30.0))
+  const bool sky_model = env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear;
+  if (sky_model && (env.turbidity < 1.0 || env.turbidity > 30.0))
     return MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
+  if (env.kind == EnvironmentKind::kMap && !env.map)
+    return MakeError("scene '" + scene.source + "': environment map missing");
 
   // The sky and its SH probe. kUniform is rendered as a constant cube (ground included).
   stage("sky probe");
   prepared->sky.sun_direction = prepared->sun_direction;
   prepared->sky.turbidity = env.turbidity;
+  if (env.kind == EnvironmentKind::kCieClear) prepared->sky.model = shaders::SkyModel::kCieClear;
   prepared->sky.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
   prepared->sky.ground_rgb_kcd_m2 = glm::dvec3(env.ground_radiance) / shaders::kSceneRadiancePerKcdM2;
-  if (env.sun_disk) prepared->sun_disk = shaders::SunDisk{};
+  if (env.sun_disk && env.kind != EnvironmentKind::kMap) prepared->sun_disk = shaders::SunDisk{};
   auto render_cube = [&](uint32_t face_px) {
     shaders::SkyCubeRgb32f cube;
     if (env.kind == EnvironmentKind::kUniform) {
@@ -99,6 +104,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
         cube.rgb[i] = env.uniform_radiance[static_cast<int>(i % 3)] * env.radiance_scale;
       return cube;
     }
+    if (env.kind == EnvironmentKind::kMap) return RenderEnvironmentMapCube(env, face_px);
     cube = shaders::RenderSkyCube(prepared->sky, face_px);
     if (prepared->sun_disk && !env.sun_light)
       shaders::AddSunDiskCube(cube, prepared->sun_direction, *prepared->sun_disk,
@@ -128,7 +134,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
       kFrameAreaQuadrature);
 
   // Lights.
-  if (env.kind == EnvironmentKind::kPreetham && env.sun_light && prepared->sun_direction.y > 0.0) {
+  if (sky_model && env.sun_light && prepared->sun_direction.y > 0.0) {
     const shaders::SunDisk disk = prepared->sun_disk.value_or(shaders::SunDisk{});
     shaders::PunctualLight sun;
     sun.kind = shaders::PunctualLightKind::kDirectional;

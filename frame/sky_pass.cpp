@@ -1,6 +1,8 @@
 // "sky": the background, one triangle covering the screen at the far plane (clip z = w) drawn LESS_EQUAL, so
 // it lands only where depth is still clear: the Preetham sky with the sun's disk, or the uniform
-// environment's constant radiance; times the exposure, through the scheme's split.
+// environment's constant radiance, the environment map (environment.h), or --background's colour; times the
+// exposure, through the scheme's split.
+#include "frame/environment.h"
 #include "frame/passes.h"
 #include "shaders_cpp/hdr_output_shader.h"
 #include "shaders_cpp/sky_background_shader.h"
@@ -13,7 +15,17 @@ Expected<uint64_t> DrawSky(raster::Renderer& renderer, DrawStore& store, const L
   const SceneEnvironment& env = scene.environment;
   if (!env.background_visible) return uint64_t{0};
   const raster::PixelShader* background = nullptr;
-  if (env.kind == EnvironmentKind::kPreetham) {
+  if (env.background_radiance) {
+    const glm::vec3 c = *env.background_radiance * context.exposure;
+    background = store.Add(std::make_unique<raster::ConstantColorShader>(raster::Vec4{c.r, c.g, c.b, 1.0f}));
+  } else if (env.kind == EnvironmentKind::kMap) {
+    auto map = std::make_unique<EnvironmentMapBackgroundShader>(
+        env, glm::inverse(glm::dmat4(context.clip)), context.options.width_px, context.options.height_px);
+    map->exposure = context.exposure;
+    map->orthographic = scene.camera.projection == CameraProjection::kOrthographic;
+    map->forward = glm::dvec3(scene.camera.forward);
+    background = store.Add(std::move(map));
+  } else if (env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear) {
     const glm::dmat4 world_from_clip = glm::inverse(glm::dmat4(context.clip));
     auto sky = std::make_unique<shaders::SkyBackgroundShader>(
         prepared.sky, world_from_clip, context.options.width_px, context.options.height_px);

@@ -12,12 +12,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/image_io.h"
+#include "scenes/environment_map.h"
 
 namespace xs {
 
@@ -160,23 +163,32 @@ struct SceneBounds {
 // The light the scene sits in, used for the static-lighting SH probe, the prefiltered environment map and the
 // visible background (frame/). Scene radiance is in cd/m^2 (nits), illuminance in lux, as everywhere in a
 // Scene. glTF files carry no environment; the loader leaves the default (a Preetham sky, sun 45 degrees up).
+// kPreetham and kCieClear share turbidity, the sun and the ground.
 enum class EnvironmentKind {
   kUniform,   // constant radiance `uniform_radiance` from every direction
   kPreetham,  // Preetham sky (shaders_cpp/sky_preetham.h) + optional sun disk, Rec.709 linear
+  kCieClear,  // CIE clear sky (shaders_cpp/sky_cie_clear.h, grey, zenith luminance Preetham's) + sun as above
+  kMap,       // an environment map (`map`), turned by map_rotation_rad about +Y; no sun
 };
 
 struct SceneEnvironment {
   EnvironmentKind kind = EnvironmentKind::kPreetham;
-  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};  // kUniform only, cd/m^2
-  double turbidity = 3.0;                                 // kPreetham: 2..10
+  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};                    // kUniform only, cd/m^2
+  double turbidity = 3.0;                                                   // kPreetham: 2..10
   glm::dvec3 sun_direction{0.0, 0.70710678118654752, 0.70710678118654752};  // unit, towards the sun
   bool sun_disk = true;   // draw the sun's disk into the sky (background and environment map)
   bool sun_light = true;  // add the sun as a directional light (illuminance from the disk, per-vertex
                           // visibility baked with Embree so objects shadow it)
   glm::vec3 ground_radiance{0.0f, 0.0f, 0.0f};  // kPreetham: radiance of every direction below the horizon,
                                                 // cd/m^2 (the sky model has none: black by default)
-  float radiance_scale = 1.0f;     // multiplies every sky radiance and the sun (an artist's knob)
+  float radiance_scale = 1.0f;  // multiplies every sky radiance and the sun (an artist's knob); kMap: the
+                                // file's values times this are cd/m^2
+  std::shared_ptr<const EnvironmentMapImage> map;  // kMap only
+  double map_rotation_rad = 0.0;   // kMap: the map turned about +Y, right-handed (+Z towards +X)
   bool background_visible = true;  // draw the sky where no geometry covers the screen
+  // Set: the background is this constant radiance (cd/m^2, linear Rec.709) instead of the sky; the lighting
+  // still comes from the environment.
+  std::optional<glm::vec3> background_radiance;
 };
 
 struct Scene {

@@ -1,0 +1,167 @@
+#include "cli/scene_options.h"
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "core/parse_number.h"
+#include "scenes/environment_map.h"
+#include "shaders_cpp/sky_map.h"
+#include "shaders_cpp/sun_disk.h"
+
+namespace xs::cli {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// Horizontal illuminance (lux) of the environment's sky model above the horizon plus the sun (when it is a
+// light or a disk): the sky by a 256 x 64 midpoint sum over the upper hemisphere's equirect rows (the sky is
+// smooth), the sun as its disk's normal illuminance times sin(elevation).
+double HorizontalIlluminanceLux(const SceneEnvironment& env) {
+  shaders::SkyMapParams params;
+  params.model =
+      env.kind == EnvironmentKind::kCieClear ? shaders::SkyModel::kCieClear : shaders::SkyModel::kPreetham;
+  params.sun_direction = env.sun_direction;
+  params.turbidity = env.turbidity;
+  params.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
+  double e = 0.0;
+  if (env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear) {
+    const shaders::SkyEvaluator sky(params);
+    constexpr uint32_t kW = 256, kH = 128;  // rows 0 .. 63 are the upper hemisphere
+    for (uint32_t y = 0; y < kH / 2; ++y) {
+      const double solid_angle = shaders::EquirectPixelSolidAngleSr(y, kW, kH);
+      for (uint32_t x = 0; x < kW; ++x) {
+        const glm::dvec3 d = shaders::EquirectPixelDirection(x, y, kW, kH);
+        const glm::dvec3 l = sky.RadianceRgb(d);
+        e += (0.2126 * l.r + 0.7152 * l.g + 0.0722 * l.b) * d.y * solid_angle;
+      }
+    }
+  }
+  if ((env.sun_light || env.sun_disk) && env.sun_direction.y > 0.0) {
+    const shaders::SunDisk disk;
+    e += disk.luminance_kcd_m2 * params.scene_radiance_per_kcd_m2 *
+         shaders::SunDiskSolidAngleSr(disk.angular_radius_rad) * env.sun_direction.y /
+         glm::length(env.sun_direction);
+  }
+  return e;
+}
+
+Expected<glm::vec3> ParseRgb(const std::string& text) {
+  glm::vec3 rgb(0.0f);
+  size_t begin = 0;
+  for (int c = 0; c < 3; ++c) {
+    const size_t comma = text.find(',', begin);
+    if ((c < 2) == (comma == std::string::npos)) break;
+    const Expected<float> v =
+        ParseFloatInput(text.substr(begin, comma == std::string::npos ? comma : comma - begin));
+    if (!v || !std::isfinite(*v) || *v < 0.0f) break;
+    rgb[c] = *v;
+    if (c == 2) return rgb;
+    begin = comma + 1;
+  }
+  return MakeError("--background '" + text +
+                   "': expected environment, none or three linear values R,G,B >= 0 (cd/m^2), e.g. 0,0,0");
+}
+
+}  // namespace
+
+void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options) {
+  command.add_option(
+      "--envmap", options.envmap,
+      "HDR environment map (.exr/.hdr; equirect 2:1, cube strip 6:1 or cross 4:3): background, "
+      "SH probe and reflections; values x 2^scale are cd/m^2");
+  command.add_option("--envmap-rotation", options.envmap_rotation_deg,
+                     "degrees the map turns about +Y (+Z towards +X)");
+  command.add_option("--envmap-scale", options.envmap_scale_stops,
+                     "stops: the map's values x 2^STOPS = cd/m^2");
+  command.add_option("--sky", options.sky, "built-in sky: preetham, cie or none (black, no sun)")
+      ->check(CLI::IsMember({"preetham", "cie", "none"}));
+  command.add_option("--turbidity", options.turbidity, "sky turbidity, 1 to 30 (default 3)");
+  command.add_option("--sun-elevation", options.sun_elevation_deg, "sun elevation in degrees, -90 to 90");
+  command.add_option("--sun-azimuth", options.sun_azimuth_deg,
+                     "sun azimuth in degrees seen from above, 0 towards -Z, 90 towards +X (default 180)");
+  command.add_option("--sun", options.sun, "on or off (off: no sun disk, no sun light)")
+      ->check(CLI::IsMember({"on", "off"}));
+  command.add_option("--ground-albedo", options.ground_albedo,
+                     "ground below the horizon: Lambertian albedo 0 to 1 under the sky and sun");
+  command.add_option("--background", options.background,
+                     "behind the geometry: environment (default), none (black) or R,G,B linear cd/m^2");
+}
+
+Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Scene& scene) {
+  SceneEnvironment& env = scene.environment;
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (!finite(options.envmap_rotation_deg))
+    return MakeError("--envmap-rotation: expected a finite number of degrees");
+  if (!finite(options.envmap_scale_stops) || std::fabs(options.envmap_scale_stops) > 64.0)
+    return MakeError("--envmap-scale: expected a finite number of stops in [-64, 64]");
+  if (!options.envmap.empty() && !options.sky.empty())
+    return MakeError("--envmap and --sky exclude each other");
+  if (options.turbidity && !(*options.turbidity >= 1.0 && *options.turbidity <= 30.0))
+    return MakeError("--turbidity: expected a value in [1, 30]");
+  if (options.sun_elevation_deg && !(std::fabs(*options.sun_elevation_deg) <= 90.0))
+    return MakeError("--sun-elevation: expected degrees in [-90, 90]");
+  if (options.sun_azimuth_deg && !finite(*options.sun_azimuth_deg))
+    return MakeError("--sun-azimuth: expected a finite number of degrees");
+  if (options.ground_albedo && !(*options.ground_albedo >= 0.0 && *options.ground_albedo <= 1.0))
+    return MakeError("--ground-albedo: expected a value in [0, 1]");
+  std::optional<glm::vec3> background;
+  bool background_none = false;
+  if (options.background == "none") {
+    background_none = true;
+  } else if (!options.background.empty() && options.background != "environment") {
+    Expected<glm::vec3> rgb = ParseRgb(options.background);
+    if (!rgb) return rgb.error();
+    background = *rgb;
+  }
+
+  if (!options.envmap.empty()) {
+    Expected<EnvironmentMapImage> map = ReadEnvironmentMap(options.envmap);
+    if (!map) return map.error();
+    env.kind = EnvironmentKind::kMap;
+    env.map = std::make_shared<const EnvironmentMapImage>(std::move(*map));
+    env.map_rotation_rad = options.envmap_rotation_deg * kDegToRad;
+    env.radiance_scale = static_cast<float>(std::exp2(options.envmap_scale_stops));
+    env.sun_disk = false;
+    env.sun_light = false;
+  } else if (options.envmap_rotation_deg != 0.0 || options.envmap_scale_stops != 0.0) {
+    return MakeError("--envmap-rotation and --envmap-scale need --envmap");
+  }
+  if (options.sky == "preetham" || options.sky == "cie") {
+    env.kind = options.sky == "cie" ? EnvironmentKind::kCieClear : EnvironmentKind::kPreetham;
+    env.map.reset();
+  } else if (options.sky == "none") {
+    // Black all round, no sun: only the file's own lights.
+    env.kind = EnvironmentKind::kUniform;
+    env.uniform_radiance = glm::vec3(0.0f);
+    env.map.reset();
+    env.sun_disk = env.sun_light = false;
+  }
+  const bool has_sky = env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear;
+  const bool sky_options = options.turbidity || options.sun_elevation_deg || options.sun_azimuth_deg ||
+                           !options.sun.empty() || options.ground_albedo;
+  if (sky_options && !has_sky)
+    return MakeError(
+        "--turbidity, --sun*, --ground-albedo need a built-in sky (this scene's environment is " +
+        std::string(env.kind == EnvironmentKind::kMap ? "an environment map" : "uniform") + ")");
+  if (options.turbidity) env.turbidity = *options.turbidity;
+  if (options.sun_elevation_deg || options.sun_azimuth_deg) {
+    const glm::dvec3 d = glm::normalize(env.sun_direction);
+    const double el = options.sun_elevation_deg ? *options.sun_elevation_deg * kDegToRad : std::asin(d.y);
+    const double az = options.sun_azimuth_deg ? *options.sun_azimuth_deg * kDegToRad : std::atan2(d.x, -d.z);
+    env.sun_direction = glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az));
+  }
+  if (options.sun == "off") env.sun_disk = env.sun_light = false;
+  if (options.sun == "on") env.sun_disk = env.sun_light = true;
+  if (options.ground_albedo) {
+    const double radiance = *options.ground_albedo * HorizontalIlluminanceLux(env) / std::numbers::pi;
+    env.ground_radiance = glm::vec3(static_cast<float>(radiance / env.radiance_scale));
+  }
+  if (background_none) env.background_visible = false;
+  if (background) env.background_radiance = background;
+  return true;
+}
+
+}  // namespace xs::cli

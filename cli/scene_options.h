@@ -1,0 +1,49 @@
+// The options that change the light a scene sits in, shared by `render` and `compare` (and meant for golden
+// cases: a case fills SceneLightingOptions and calls ApplySceneLightingOptions). Owns: their names, parsing,
+// ranges, units and how they rewrite Scene::environment. Does not own: the environment's rendering
+// (frame/environment.h, frame/prepare.cpp) or the map reader (scenes/environment_map.h).
+//   --envmap FILE            HDR environment map (.exr/.hdr; equirect 2:1, cube strip 6:1, cube cross 4:3):
+//                            background, SH probe and reflections. Its values x 2^(--envmap-scale) are
+//                            taken as radiance in cd/m^2 (nits). Replaces the sky and the sun.
+//   --envmap-rotation DEG    turns the map about +Y (right-handed: +Z towards +X), default 0
+//   --envmap-scale STOPS     multiplies the map by 2^STOPS, default 0
+//   --sky preetham|cie|none  the built-in sky model (none: black all round and no sun: the file's lights)
+//   --turbidity T            Preetham turbidity (also the CIE sky's zenith luminance), [1, 30]
+//   --sun-elevation DEG      the sun above the horizon, [-90, 90]
+//   --sun-azimuth DEG        clockwise seen from above, 0 = towards -Z, 90 = towards +X
+//   --sun on|off             off: no sun disk and no sun light
+//   --ground-albedo A        [0, 1]: the ground below the horizon is a Lambertian plane of albedo A under
+//                            the sky and sun (radiance A E / pi, E the horizontal illuminance)
+//   --background environment|none|R,G,B   what is drawn behind the geometry: the environment (default),
+//                            nothing (black), or constant linear Rec.709 radiance R,G,B in cd/m^2
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "core/expected.h"
+#include "scenes/scene.h"
+
+namespace xs::cli {
+
+struct SceneLightingOptions {
+  std::string envmap;
+  double envmap_rotation_deg = 0.0;
+  double envmap_scale_stops = 0.0;
+  std::string sky;  // empty: the scene's
+  std::optional<double> turbidity;
+  std::optional<double> sun_elevation_deg;
+  std::optional<double> sun_azimuth_deg;
+  std::string sun;  // empty, "on" or "off"
+  std::optional<double> ground_albedo;
+  std::string background;  // empty or "environment": the environment
+};
+
+void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options);
+
+// Rewrites scene.environment; errors name the option (and the file).
+Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Scene& scene);
+
+}  // namespace xs::cli

@@ -1,0 +1,54 @@
+// The environment-map environment (SceneEnvironment kind kMap): its radiance along a world direction, the
+// cube the prepare step bakes from it (SH probe and prefiltered reflections) and the background shader that
+// draws it behind the geometry. Owns: the sampling rule, the rotation and scale, the cube resampling. Does
+// not own: reading the file (scenes/environment_map.h), the directions of the layouts
+// (shaders_cpp/sky_map.h), prefiltering (bake/envmap_prefilter.h).
+//
+// Radiance (cd/m^2) along world direction d: the map direction m = Ry(-rotation) d (the map turned by
+// +rotation about +Y, right-handed, so +Z moves towards +X), sampled bilinearly between texel centres
+// (equirect: wrapping across the longitude seam, clamped at the pole rows; cube: within the face m hits,
+// clamped at its edges), in double, times radiance_scale (the file's values x 2^(--envmap-scale)).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "raster/shader.h"
+#include "scenes/scene.h"
+#include "shaders_cpp/sky_map.h"
+
+namespace xs::frame {
+
+// The map's own value along map direction m (unscaled, unrotated). m need not be unit; zero gives texel 0.
+glm::dvec3 SampleEnvironmentMap(const EnvironmentMapImage& map, const glm::dvec3& m);
+
+// Scene radiance along world direction d for a kMap environment (see the header comment).
+glm::dvec3 EnvironmentMapRadiance(const SceneEnvironment& env, const glm::dvec3& d);
+
+// A face_px cube of the environment: each texel the mean of s x s EnvironmentMapRadiance samples at stratum
+// centres, s = ceil(source face size / face_px) clamped to [1, 8] (source face size: N, or W/4 for an
+// equirect), so a large map is averaged rather than point-sampled.
+shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uint32_t face_px);
+
+// The background: per pixel the ray of shaders_cpp/sky_background_shader.h (same reconstruction) and
+// EnvironmentMapRadiance along it, rounded to binary32, times exposure.
+class EnvironmentMapBackgroundShader final : public raster::PixelShader {
+ public:
+  EnvironmentMapBackgroundShader(const SceneEnvironment& env, const glm::dmat4& world_from_clip,
+                                 uint32_t width_px, uint32_t height_px);
+  float exposure = 1.0f;
+  bool orthographic = false;
+  double pixel_center_offset_px = 0.5;  // as SkyBackgroundShader's (D3D9 centres)
+  glm::dvec3 forward{0.0, 0.0, -1.0};   // orthographic only
+
+  glm::vec3 PixelRadiance(float x_px, float y_px) const;
+  void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override;
+
+ private:
+  const SceneEnvironment& env_;
+  glm::dmat4 world_from_clip_;
+  double width_px_, height_px_;
+};
+
+}  // namespace xs::frame
