@@ -130,8 +130,10 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
     return MakeError("--envmap-rotation and --envmap-scale need --envmap");
   }
   if (options.sky == "preetham" || options.sky == "cie") {
+    if (env.kind == EnvironmentKind::kMap || env.kind == EnvironmentKind::kUniform) {
+      env = SceneEnvironment{};  // the sky and sun a glTF file got before the studio default
+    }
     env.kind = options.sky == "cie" ? EnvironmentKind::kCieClear : EnvironmentKind::kPreetham;
-    env.map.reset();
   } else if (options.sky == "none") {
     // Black all round, no sun: only the file's own lights.
     env.kind = EnvironmentKind::kUniform;

@@ -5,6 +5,7 @@
 
 #include "scenes/builtin_scenes.h"
 #include "scenes/gltf_loader.h"
+#include "scenes/studio_environment.h"
 
 namespace xs::cli {
 
@@ -20,7 +21,11 @@ Expected<Scene> LoadSceneArgument(const std::string& scene) {
       return MakeError("unknown scene '" + scene + "' (built-in: " + names + "; or a .gltf/.glb file)");
     }
   }
-  return LoadGltf(scene);
+  Expected<Scene> loaded = LoadGltf(scene);
+  // A file with no lights of its own gets the neutral studio (scenes/studio_environment.h); the lighting
+  // options (cli/scene_options.h) may replace it.
+  if (loaded && loaded->lights.empty()) loaded.value().environment = StudioEnvironment();
+  return loaded;
 }
 
 }  // namespace xs::cli

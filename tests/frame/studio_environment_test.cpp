@@ -1,0 +1,106 @@
+// The studio default (scenes/studio_environment.h): its stated luminance distribution, and a white
+// Lambertian sphere under it at the metered exposure neither clipped nor crushed on the display.
+#include "scenes/studio_environment.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "frame/environment.h"
+#include "frame/frame.h"
+#include "xenos_formats/hdr_scheme.h"
+
+namespace xs {
+namespace {
+
+TEST(StudioEnvironment, LuminanceIsTheStatedGradientAndKey) {
+  EXPECT_DOUBLE_EQ(StudioRelativeLuminance(0.0, -1.0, 0.0), 0.35);  // straight down: no key (d.k < 0)
+  EXPECT_DOUBLE_EQ(StudioRelativeLuminance(1.0, 0.0, 0.0), 0.6);    // the horizon at +X: d.k < 0
+  const double kn = std::sqrt(1.0 + 4.0 + 2.25);
+  EXPECT_NEAR(StudioRelativeLuminance(-1.0 / kn, 2.0 / kn, 1.5 / kn), 0.35 + 0.25 * (2.0 / kn + 1.0) + 6.0,
+              1e-12);
+  // The map holds L at its texel centres: straight up (the top row's centre, sampled bilinearly) is
+  // 0.85 L0 up to the top row's distance from the pole and the key's tail there.
+  const SceneEnvironment env = StudioEnvironment();
+  EXPECT_EQ(env.kind, EnvironmentKind::kMap);
+  EXPECT_FALSE(env.sun_light);
+  const glm::dvec3 down = frame::EnvironmentMapRadiance(env, glm::dvec3(0.0, -1.0, 0.0));
+  EXPECT_NEAR(down.g, 0.35 * kStudioLuminance, 1e-3 * kStudioLuminance);
+  EXPECT_EQ(down.r, down.g);
+  EXPECT_EQ(down.b, down.g);
+}
+
+MeshInstance UvSphere(float radius, int material) {
+  MeshInstance mesh;
+  mesh.name = "sphere";
+  mesh.material = material;
+  constexpr int kRings = 24, kSegments = 48;
+  for (int r = 0; r <= kRings; ++r)
+    for (int s = 0; s <= kSegments; ++s) {
+      const double phi = std::numbers::pi * r / kRings, theta = 2.0 * std::numbers::pi * s / kSegments;
+      const glm::vec3 n(static_cast<float>(std::sin(phi) * std::cos(theta)),
+                        static_cast<float>(std::cos(phi)),
+                        static_cast<float>(-std::sin(phi) * std::sin(theta)));
+      mesh.positions.push_back(n * radius);
+      mesh.normals.push_back(n);
+      mesh.texcoords0.push_back(glm::vec2(0.0f));
+      mesh.colors.push_back(glm::vec4(1.0f));
+    }
+  for (int r = 0; r < kRings; ++r)
+    for (int s = 0; s < kSegments; ++s) {
+      const uint32_t a = static_cast<uint32_t>(r * (kSegments + 1) + s), b = a + kSegments + 1;
+      mesh.indices.insert(mesh.indices.end(), {a, b, a + 1, a + 1, b, b + 1});
+    }
+  return mesh;
+}
+
+TEST(StudioEnvironment, WhiteLambertianSphereIsNeitherClippedNorCrushed) {
+  Scene scene;
+  scene.source = "studio_test";
+  SceneMaterial white;
+  white.name = "white";
+  white.metallic_factor = 0.0f;
+  white.roughness_factor = 1.0f;
+  scene.materials = {white};
+  scene.meshes.push_back(UvSphere(1.0f, 0));
+  scene.bounds = ComputeBounds(scene.meshes);
+  scene.camera = DefaultCamera(scene.bounds);
+  scene.environment = StudioEnvironment();
+  frame::PrepareOptions prepare;
+  prepare.prt_strata = 4;
+  prepare.envmap_face_px = 16;
+  prepare.sky_sh_face_px = 16;
+  prepare.talk_area_tables = true;
+  Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(scene, prepare);
+  ASSERT_TRUE(prepared) << prepared.error().message;
+  frame::FrameOptions options;
+  options.scheme = *ParseHdrScheme("7e3");
+  options.width_px = 64;
+  options.height_px = 64;
+  options.bloom = false;
+  Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
+  ASSERT_TRUE(result) << result.error().message;
+  // The default camera fits the bounding sphere (radius sqrt(3)) to the 45 degree field of view, so the
+  // unit sphere's silhouette has a radius of about 32 / sqrt(3) = 18.5 px around the centre; pixels within
+  // 15 px are on the sphere.
+  int lo = 255, hi = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double dx = x + 0.5 - 32.0, dy = y + 0.5 - 32.0;
+      if (dx * dx + dy * dy > 15.0 * 15.0) continue;
+      const size_t i = (static_cast<size_t>(y) * 64 + static_cast<size_t>(x)) * 4;
+      for (int c = 0; c < 3; ++c) {
+        lo = std::min<int>(lo, result->display.pixels[i + static_cast<size_t>(c)]);
+        hi = std::max<int>(hi, result->display.pixels[i + static_cast<size_t>(c)]);
+      }
+    }
+  EXPECT_LT(hi, 250) << "the lit side clips";
+  EXPECT_GT(lo, 40) << "the dark side is crushed";
+  EXPECT_GT(hi - lo, 30) << "no shape";
+  std::printf("white sphere display codes %d..%d\n", lo, hi);
+}
+
+}  // namespace
+}  // namespace xs
