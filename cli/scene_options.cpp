@@ -81,7 +81,7 @@ void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options) {
   command.add_option("--turbidity", options.turbidity, "sky turbidity, 1 to 30 (default 3)");
   command.add_option("--sun-elevation", options.sun_elevation_deg, "sun elevation in degrees, -90 to 90");
   command.add_option("--sun-azimuth", options.sun_azimuth_deg,
-                     "sun azimuth in degrees seen from above, 0 towards -Z, 90 towards +X (default 180)");
+                     "sun azimuth in degrees from +Z towards +X (as bake sky; the glTF default sun is at 0)");
   command.add_option("--sun", options.sun, "on or off (off: no sun disk, no sun light)")
       ->check(CLI::IsMember({"on", "off"}));
   command.add_option("--ground-albedo", options.ground_albedo,
@@ -152,8 +152,8 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
   if (options.sun_elevation_deg || options.sun_azimuth_deg) {
     const glm::dvec3 d = glm::normalize(env.sun_direction);
     const double el = options.sun_elevation_deg ? *options.sun_elevation_deg * kDegToRad : std::asin(d.y);
-    const double az = options.sun_azimuth_deg ? *options.sun_azimuth_deg * kDegToRad : std::atan2(d.x, -d.z);
-    env.sun_direction = glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az));
+    const double az = options.sun_azimuth_deg ? *options.sun_azimuth_deg * kDegToRad : std::atan2(d.x, d.z);
+    env.sun_direction = glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
   }
   if (options.sun == "off") env.sun_disk = env.sun_light = false;
   if (options.sun == "on") env.sun_disk = env.sun_light = true;

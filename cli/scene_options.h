@@ -10,7 +10,7 @@
 //   --sky preetham|cie|none  the built-in sky model (none: black all round and no sun: the file's lights)
 //   --turbidity T            Preetham turbidity (also the CIE sky's zenith luminance), [1, 30]
 //   --sun-elevation DEG      the sun above the horizon, [-90, 90]
-//   --sun-azimuth DEG        clockwise seen from above, 0 = towards -Z, 90 = towards +X
+//   --sun-azimuth DEG        from +Z towards +X, as `bake sky` (0 = +Z, the glTF default sun's azimuth)
 //   --sun on|off             off: no sun disk and no sun light
 //   --ground-albedo A        [0, 1]: the ground below the horizon is a Lambertian plane of albedo A under
 //                            the sky and sun (radiance A E / pi, E the horizontal illuminance)
