@@ -119,6 +119,13 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(lit.error().message);
     return kExitBadInput;
   }
+  if (Expected<bool> view = ApplySceneCameraOptions(
+          options.lighting, static_cast<double>(options.width) / static_cast<double>(options.height),
+          scene.value());
+      !view) {
+    PrintError(view.error().message);
+    return kExitBadInput;
+  }
   for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
 
   compare::CompareOptions run;

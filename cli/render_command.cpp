@@ -299,6 +299,13 @@ int RunFrameRender(const RenderOptions& options) {
     PrintError(lit.error().message);
     return kExitBadInput;
   }
+  if (Expected<bool> view = ApplySceneCameraOptions(
+          options.lighting, static_cast<double>(options.width) / static_cast<double>(options.height),
+          scene.value());
+      !view) {
+    PrintError(view.error().message);
+    return kExitBadInput;
+  }
   for (const std::string& warning : scene->warnings) PrintError("warning: " + warning);
   const int threads = options.threads >= 0
                           ? options.threads

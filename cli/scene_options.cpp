@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/parse_number.h"
+#include "scenes/default_camera.h"
 #include "scenes/environment_map.h"
 #include "shaders_cpp/sky_map.h"
 #include "shaders_cpp/sun_disk.h"
@@ -88,6 +89,11 @@ void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options) {
                      "ground below the horizon: Lambertian albedo 0 to 1 under the sky and sun");
   command.add_option("--background", options.background,
                      "behind the geometry: environment (default), none (black) or R,G,B linear cd/m^2");
+  command.add_option("--camera", options.camera, "one of the file's cameras, by index or name");
+  command.add_option(
+      "--camera-orbit", options.camera_orbit,
+      "YAW,PITCH degrees: the default framing camera turned around the model (yaw from +Z towards "
+      "+X, pitch up)");
 }
 
 Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Scene& scene) {
@@ -163,6 +169,32 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
   }
   if (background_none) env.background_visible = false;
   if (background) env.background_radiance = background;
+  return true;
+}
+
+Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect, Scene& scene) {
+  if (!options.camera.empty() && !options.camera_orbit.empty())
+    return MakeError("--camera and --camera-orbit exclude each other");
+  if (!options.camera.empty()) {
+    Expected<SceneCamera> camera = SelectSceneCamera(scene, options.camera);
+    if (!camera) return camera.error();
+    scene.camera = *camera;
+    return true;
+  }
+  if (!options.camera_orbit.empty()) {
+    const size_t comma = options.camera_orbit.find(',');
+    const Expected<float> yaw = ParseFloatInput(options.camera_orbit.substr(0, comma));
+    const Expected<float> pitch = comma == std::string::npos
+                                      ? Expected<float>(MakeError(""))
+                                      : ParseFloatInput(options.camera_orbit.substr(comma + 1));
+    if (!yaw || !pitch || !std::isfinite(*yaw) || !(std::fabs(*pitch) <= 89.0f))
+      return MakeError("--camera-orbit '" + options.camera_orbit +
+                       "': expected YAW,PITCH in degrees, pitch in [-89, 89], e.g. 30,20");
+    scene.camera = OrbitCamera(scene.bounds, *yaw, *pitch, aspect);
+    return true;
+  }
+  if (scene.cameras.empty() && !scene.camera.from_file && scene.camera.name == "default" && aspect < 1.0)
+    scene.camera = OrbitCamera(scene.bounds, 0.0, 0.0, aspect);
   return true;
 }
 

@@ -16,6 +16,9 @@
 //                            the sky and sun (radiance A E / pi, E the horizontal illuminance)
 //   --background environment|none|R,G,B   what is drawn behind the geometry: the environment (default),
 //                            nothing (black), or constant linear Rec.709 radiance R,G,B in cd/m^2
+//   --camera N|NAME          one of the file's cameras, by index (node order) or name
+//   --camera-orbit YAW,PITCH the default camera (scenes/default_camera.h OrbitCamera) turned around the
+//                            model: degrees, yaw about +Y from +Z towards +X, pitch upwards
 #pragma once
 
 #include <optional>
@@ -38,12 +41,18 @@ struct SceneLightingOptions {
   std::optional<double> sun_azimuth_deg;
   std::string sun;  // empty, "on" or "off"
   std::optional<double> ground_albedo;
-  std::string background;  // empty or "environment": the environment
+  std::string background;    // empty or "environment": the environment
+  std::string camera;        // empty: the scene's
+  std::string camera_orbit;  // "YAW,PITCH" degrees; empty: none
 };
 
 void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options);
 
 // Rewrites scene.environment; errors name the option (and the file).
 Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Scene& scene);
+
+// Rewrites scene.camera for --camera / --camera-orbit, and for a scene on the default camera (no camera of
+// its own) refits it to the viewport's aspect (width / height) so a portrait frame holds the whole model.
+Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect, Scene& scene);
 
 }  // namespace xs::cli
