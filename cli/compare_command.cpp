@@ -147,7 +147,9 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(report.error().message);
     return failure == compare::CompareFailure::kOutput ? kExitWriteFailed : kExitBadInput;
   }
-  for (const std::string& warning : report->warnings) PrintError("warning: " + warning);
+  // report->warnings starts with the loader's, printed above already (they printed twice before).
+  for (size_t i = scene->warnings.size(); i < report->warnings.size(); ++i)
+    PrintError("warning: " + report->warnings[i]);
   if (report->replaced_foreign) {
     PrintError("replaced '" + options.out + "' (not made by xenoscope compare; --force)");
   } else if (report->replaced_previous) {

@@ -153,7 +153,8 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
   if (sky_options && !has_sky)
     return MakeError(
         "--turbidity, --sun*, --ground-albedo need a built-in sky (this scene's environment is " +
-        std::string(env.kind == EnvironmentKind::kMap ? "an environment map" : "uniform") + ")");
+        std::string(env.kind == EnvironmentKind::kMap ? "an environment map" : "uniform") +
+        "; add --sky preetham or --sky cie)");
   if (options.turbidity) env.turbidity = *options.turbidity;
   if (options.sun_elevation_deg || options.sun_azimuth_deg) {
     const glm::dvec3 d = glm::normalize(env.sun_direction);
