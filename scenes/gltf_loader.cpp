@@ -32,8 +32,8 @@ using gltf::OneLine;
 using gltf::ReadFloats;
 using gltf::ReadIndices;
 
-constexpr std::array<std::string_view, 4> kSupportedExtensions = {
-    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_mesh_quantization",
+constexpr std::array<std::string_view, 5> kSupportedExtensions = {
+    "KHR_lights_punctual", "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_mesh_quantization",
     "KHR_texture_transform"};
 
 bool IsSupportedExtension(const std::string& name) {
@@ -471,6 +471,7 @@ Status Converter::ConvertMaterials() {
         Warn(what + ": emissiveStrength is not a finite number >= 0, using 1");
       }
     }
+    out.unlit = material.extensions.count("KHR_materials_unlit") > 0;
     if (material.alphaMode == "OPAQUE") {
       out.alpha_mode = AlphaMode::kOpaque;
     } else if (material.alphaMode == "MASK") {

@@ -147,6 +147,18 @@ MappedMaterial MapSceneMaterial(const Scene& scene, int index, const MaterialMap
                            .get();
   p.self_illum_color = m.emissive_factor * (m.emissive_strength * options.emissive_scale);
   p.self_illum_intensity = 1.0f;
+  if (m.unlit) {
+    // KHR_materials_unlit: the base colour (factor x texture) as emitted radiance, nothing reflected.
+    p.emissive_texture = p.albedo_texture;
+    p.emissive_sampler = p.albedo_sampler;
+    p.emissive_uv = p.albedo_uv;
+    p.self_illum_color = glm::vec3(m.base_color_factor) * kUnlitLuminanceCdM2;
+    p.albedo = glm::vec3(0.0f);
+    p.diffuse_coefficient = 0.0f;
+    p.specular_coefficient = 0.0f;
+    p.environment_contribution = 0.0f;
+    p.material_texture = nullptr;  // its texel would bring the specular coefficients back
+  }
   return out;
 }
 

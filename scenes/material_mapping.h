@@ -35,6 +35,11 @@
 //    warning) and KHR_texture_transform (UvTransformMatrix), applied per pixel by the shader.
 //  - alpha = baseColorFactor.a for MASK and BLEND, 1 for OPAQUE; alpha_mode, alpha_cutoff and
 //    double_sided are copied for the caller.
+//  - KHR_materials_unlit: self_illum_color = baseColorFactor.rgb × kUnlitLuminanceCdM2 × the base colour
+//    texture (as the emissive texture, same sampler and uv), albedo 0, diffuse, specular and environment
+//    coefficients 0, no material texture:
+//    the base colour is drawn as emitted radiance, a white base colour at kUnlitLuminanceCdM2 (the studio
+//    default's level, scenes/studio_environment.h), lit by nothing.
 // A texture reference to a missing or empty image is treated as absent, with a warning.
 #pragma once
 
@@ -47,6 +52,8 @@
 #include "shaders_cpp/material.h"
 
 namespace xs {
+
+inline constexpr float kUnlitLuminanceCdM2 = 1000.0f;  // white KHR_materials_unlit base colour, cd/m^2
 
 struct MaterialMappingOptions {
   float specular_coefficient = 0.25f;  // see the header comment

@@ -95,6 +95,7 @@ struct SceneMaterial {
   AlphaMode alpha_mode = AlphaMode::kOpaque;
   float alpha_cutoff = 0.5f;  // used by kMask only
   bool double_sided = false;
+  bool unlit = false;  // KHR_materials_unlit: drawn as emission (material_mapping.h)
 };
 
 // One glTF primitive instanced by one node, as a triangle list in world space. Every per-vertex vector

@@ -61,6 +61,20 @@ TEST(MaterialMapping, DielectricFactors) {
   EXPECT_EQ(MapSceneMaterial(OneMaterial(m), 0, halo_scale).params.specular_coefficient, 1.0f);
 }
 
+TEST(MaterialMapping, UnlitIsTheBaseColourAsEmissionAtTheStatedLuminance) {
+  SceneMaterial m;
+  m.base_color_factor = {0.5f, 0.25f, 1.0f, 1.0f};
+  m.metallic_factor = 0.0f;
+  m.unlit = true;
+  const shaders::MaterialParams p = MapSceneMaterial(OneMaterial(m), 0).params;
+  EXPECT_EQ(p.self_illum_color, glm::vec3(500.0f, 250.0f, 1000.0f));  // x 1000 cd/m^2
+  EXPECT_EQ(p.self_illum_intensity, 1.0f);
+  EXPECT_EQ(p.albedo, glm::vec3(0.0f));
+  EXPECT_EQ(p.specular_coefficient, 0.0f);
+  EXPECT_EQ(p.environment_contribution, 0.0f);
+  EXPECT_EQ(shaders::ApplyMaterialTexture(p, shaders::MaterialSurface{}).diffuse_coefficient, 0.0f);
+}
+
 TEST(MaterialMapping, MetalHasNoDiffuseAndF0IsTheAlbedo) {
   SceneMaterial m;
   m.base_color_factor = {0.9f, 0.7f, 0.3f, 1.0f};
