@@ -23,6 +23,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/scene_options.h"
 #include "cli/scene_source.h"
 #include "compare/compare_output.h"
 #include "compare/compare_run.h"
@@ -51,6 +52,7 @@ struct CompareCommandOptions {
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
   bool json = false;
   bool force = false;
+  SceneLightingOptions lighting;  // --envmap, --sky, --background, ... (cli/scene_options.h)
 };
 
 std::string AllSchemeNames() {
@@ -116,6 +118,17 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
+  if (Expected<bool> lit = ApplySceneLightingOptions(options.lighting, scene.value()); !lit) {
+    PrintError(kCommand, lit.error().message);
+    return kExitBadInput;
+  }
+  if (Expected<bool> view = ApplySceneCameraOptions(
+          options.lighting, static_cast<double>(options.width) / static_cast<double>(options.height),
+          scene.value());
+      !view) {
+    PrintError(kCommand, view.error().message);
+    return kExitBadInput;
+  }
   for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);
 
   compare::CompareOptions run;
@@ -137,7 +150,9 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(kCommand, report.error().message);
     return failure == compare::CompareFailure::kOutput ? kExitRuntimeFailure : kExitBadInput;
   }
-  for (const std::string& warning : report->warnings) PrintWarning(kCommand, warning);
+  // report->warnings starts with the loader's, printed above already (they printed twice before).
+  for (size_t i = scene->warnings.size(); i < report->warnings.size(); ++i)
+    PrintWarning(kCommand, report->warnings[i]);
   if (report->replaced_foreign) {
     PrintError(kCommand, "replaced '" + options.out + "' (not made by xenoscope compare; --force)");
   } else if (report->replaced_previous) {
@@ -183,6 +198,7 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
                   "(drop them)")
       ->check(CLI::IsMember({"emulate", "skip"}))
       ->capture_default_str();
+  AddSceneLightingOptions(*cmd, options->lighting);
   cmd->add_option("--prt-strata", options->prt_strata,
                   "PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
       ->check(CLI::Range(0u, 64u))

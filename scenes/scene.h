@@ -12,12 +12,15 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/image_io.h"
+#include "scenes/environment_map.h"
 
 namespace xs {
 
@@ -92,6 +95,7 @@ struct SceneMaterial {
   AlphaMode alpha_mode = AlphaMode::kOpaque;
   float alpha_cutoff = 0.5f;  // used by kMask only
   bool double_sided = false;
+  bool unlit = false;  // KHR_materials_unlit: drawn as emission (material_mapping.h)
 };
 
 // One glTF primitive instanced by one node, as a triangle list in world space. Every per-vertex vector
@@ -162,9 +166,12 @@ struct SceneBounds {
 // The light the scene sits in, used for the static-lighting SH probe, the prefiltered environment map and the
 // visible background (frame/). Scene radiance is in cd/m^2 (nits), illuminance in lux, as everywhere in a
 // Scene. glTF files carry no environment; the loader leaves the default (a Preetham sky, sun 45 degrees up).
+// kPreetham and kCieClear share turbidity, the sun and the ground.
 enum class EnvironmentKind {
   kUniform,   // constant radiance `uniform_radiance` from every direction
   kPreetham,  // Preetham sky (shaders_cpp/math/sky_preetham.h) + optional sun disk, Rec.709 linear
+  kCieClear,  // CIE clear sky (shaders_cpp/math/sky_cie_clear.h, grey, zenith luminance Preetham's) + sun as above
+  kMap,       // an environment map (`map`), turned by map_rotation_rad about +Y; no sun
 };
 
 struct SceneEnvironment {
@@ -177,8 +184,14 @@ struct SceneEnvironment {
                           // visibility baked with Embree so objects shadow it)
   glm::vec3 ground_radiance{0.0f, 0.0f, 0.0f};  // kPreetham: radiance of every direction below the horizon,
                                                 // cd/m^2 (the sky model has none: black by default)
-  float radiance_scale = 1.0f;     // multiplies every sky radiance and the sun (an artist's knob)
+  float radiance_scale = 1.0f;  // multiplies every sky radiance and the sun (an artist's knob); kMap: the
+                                // file's values times this are cd/m^2
+  std::shared_ptr<const EnvironmentMapImage> map;  // kMap only
+  double map_rotation_rad = 0.0;   // kMap: the map turned about +Y, right-handed (+Z towards +X)
   bool background_visible = true;  // draw the sky where no geometry covers the screen
+  // Set: the background is this constant radiance (cd/m^2, linear Rec.709) instead of the sky; the lighting
+  // still comes from the environment.
+  std::optional<glm::vec3> background_radiance;
 };
 
 struct Scene {
