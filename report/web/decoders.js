@@ -71,6 +71,21 @@ const XsDecode = (() => {
     out[0] = fr(r * weight); out[1] = fr(g * weight); out[2] = fr(b * weight); out[3] = fr(a * weight);
     return out;
   };
+  // frame/resolve_pass.cpp: the frame resolves the 16bit scheme's k_16_16_16_16 (fixed16, −32..32) target to
+  // the UNORM16 k_16_16_16_16 texture with exponent bias −5 and reads it back ×32 (docs/frame.md "Resolve
+  // destinations"): raster/resolve.cpp scales by 2^−5 (exact), xenos_formats/unorm.h EncodeUnormF32MulAddTrunc
+  // (saturate, NaN → 0, × 65535 then + 0.5 in binary32, truncate) and DecodeUnormF32Div (code / 65535). Every
+  // other scheme's destination holds its values exactly at one sample per pixel, so this is the only step.
+  const resolveForFrame = (target, out) => {
+    if (target.format !== "16_16_16_16") return out;
+    for (let i = 0; i < 4; ++i) {
+      const biased = fr(out[i] * fr(1 / 32));
+      const sat = biased > 0 ? Math.min(biased, 1) : 0;
+      const code = Math.trunc(fr(fr(sat * 65535) + 0.5));
+      out[i] = fr(fr(fr(code) / 65535) * 32);
+    }
+    return out;
+  };
   // xenos_formats/hdr_scheme.cpp ReconstructRadiance (dual: max(RT0, RT1 * M), H3SRC render_target.fx
   // convert_from_render_targets; "ldr_below_white" takes RT0 where it is below 1), and the fp32 reference's
   // two k_32_32_FLOAT targets (frame/frame.cpp: R, G in rt0, B in rt1).
@@ -135,6 +150,6 @@ const XsDecode = (() => {
   };
   return {
     fromBits, bitsOf, unorm, pwlToLinear10, pwlGamma8, float7e3, xenosHalf, fixed16, float32, decodeChannel,
-    decodePixel, decodeAveraged, reconstruct, toneCurve, compositeColor, encodePwlGamma, haloDisplay, srgbCode,
+    decodePixel, decodeAveraged, resolveForFrame, reconstruct, toneCurve, compositeColor, encodePwlGamma, haloDisplay, srgbCode,
   };
 })();

@@ -50,8 +50,8 @@
     const d0 = [0, 0, 0, 0], d1 = [0, 0, 0, 0], rgb = [0, 0, 0];
     const t0 = s.targets[0], t1 = s.targets[1];
     for (let p = 0; p < N; ++p) {
-      XsDecode.decodeAveraged(t0, s.words[0], p, d0);
-      if (t1) XsDecode.decodeAveraged(t1, s.words[1], p, d1);
+      XsDecode.resolveForFrame(t0, XsDecode.decodeAveraged(t0, s.words[0], p, d0));
+      if (t1) XsDecode.resolveForFrame(t1, XsDecode.decodeAveraged(t1, s.words[1], p, d1));
       XsDecode.reconstruct(s, d0, d1, rgb);
       out[3 * p] = rgb[0]; out[3 * p + 1] = rgb[1]; out[3 * p + 2] = rgb[2];
     }
