@@ -242,10 +242,18 @@
     const columns = [
       ["scheme", (m) => m.name], ["mean rel err", (m) => m.mean_relative_error.toExponential(3)],
       ["max rel err", (m) => m.max_relative_error.toExponential(3)],
-      ["dark levels", (m) => `${m.dark.levels}/${m.dark.reference_levels}`],
-      ["bright levels", (m) => `${m.bright.levels}/${m.bright.reference_levels}`],
+      // Distinct RGB triples in the darkest / brightest luminance bands (compare/metrics.h; texture and noise
+      // dominate them — the per-stop banding on smooth pixels is compare/banding.h, in summary.json).
+      ["RGB dark", (m) => `${m.distinct_rgb_dark.levels}/${m.distinct_rgb_dark.reference_levels}`],
+      ["RGB bright", (m) => `${m.distinct_rgb_bright.levels}/${m.distinct_rgb_bright.reference_levels}`],
       ["clipped %", (m) => (100 * m.clipped_fraction).toFixed(2)], ["blending", (m) => m.blending],
       ["bytes/px", (m) => m.bytes_per_pixel], ["EDRAM tiles", (m) => m.edram_tiles], ["ms", (m) => (1000 * m.render_seconds).toFixed(1)],
+      // The stops wedge only (compare stops): the usable exposure range measured from the rendered wedge
+      // beside the model's (compare/stops_wedge_measure.h).
+      ["usable stops measured / model", (m) => {
+        if (m.usable_stops_measured === undefined) throw new Error("not the stops scene");
+        return `${m.usable_stops_measured.toFixed(2)} / ${m.usable_stops_model.toFixed(2)}`;
+      }],
     ];
     const table = document.createElement("table");
     const head = table.insertRow();
