@@ -46,7 +46,7 @@ struct CompareCommandOptions {
   uint32_t width = frame::kDefaultFrameWidthPx;
   uint32_t height = frame::kDefaultFrameHeightPx;
   uint32_t msaa = 1;
-  std::string exposure;            // empty: auto, except 0 for the stops wedge (white = 1 cd/m^2, scenes/stops_wedge.h)
+  std::string exposure;  // empty: auto, except 0 for the stops wedge (white = 1 cd/m^2, scenes/stops_wedge.h)
   int threads = kDefaultThreads;  // the hardware concurrency
   std::string float_blend = "emulate";
   uint32_t prt_strata = frame::PrepareOptions{}.prt_strata;
@@ -118,15 +118,10 @@ int RunCompareCommand(const CompareCommandOptions& options) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  if (Expected<bool> lit = ApplySceneLightingOptions(options.lighting, scene.value()); !lit) {
-    PrintError(kCommand, lit.error().message);
-    return kExitBadInput;
-  }
-  if (Expected<bool> view = ApplySceneCameraOptions(
-          options.lighting, static_cast<double>(options.width) / static_cast<double>(options.height),
-          scene.value());
-      !view) {
-    PrintError(kCommand, view.error().message);
+  if (Expected<bool> applied =
+          ApplySceneOptions(options.lighting, options.width, options.height, scene.value());
+      !applied) {
+    PrintError(kCommand, applied.error().message);
     return kExitBadInput;
   }
   for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);

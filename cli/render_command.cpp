@@ -290,15 +290,10 @@ int RunFrameRender(const RenderOptions& options) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  if (Expected<bool> lit = ApplySceneLightingOptions(options.lighting, scene.value()); !lit) {
-    PrintError(kCommand, lit.error().message);
-    return kExitBadInput;
-  }
-  if (Expected<bool> view = ApplySceneCameraOptions(
-          options.lighting, static_cast<double>(options.width) / static_cast<double>(options.height),
-          scene.value());
-      !view) {
-    PrintError(kCommand, view.error().message);
+  if (Expected<bool> applied =
+          ApplySceneOptions(options.lighting, options.width, options.height, scene.value());
+      !applied) {
+    PrintError(kCommand, applied.error().message);
     return kExitBadInput;
   }
   for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);

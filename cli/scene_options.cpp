@@ -199,4 +199,11 @@ Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, doub
   return true;
 }
 
+Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px, uint32_t height_px,
+                                 Scene& scene) {
+  if (Expected<bool> lit = ApplySceneLightingOptions(options, scene); !lit) return lit;
+  return ApplySceneCameraOptions(options, static_cast<double>(width_px) / static_cast<double>(height_px),
+                                 scene);
+}
+
 }  // namespace xs::cli

@@ -55,4 +55,8 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
 // its own) refits it to the viewport's aspect (width / height) so a portrait frame holds the whole model.
 Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect, Scene& scene);
 
+// Both of the above, lighting first, for a width_px x height_px frame (what render and compare run).
+Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px, uint32_t height_px,
+                                 Scene& scene);
+
 }  // namespace xs::cli

@@ -1,5 +1,7 @@
 #include "frame/environment.h"
 
+#include "shaders_cpp/pixel/sky_background_shader.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -106,17 +108,10 @@ EnvironmentMapBackgroundShader::EnvironmentMapBackgroundShader(const SceneEnviro
       height_px_(static_cast<double>(height_px)) {}
 
 glm::vec3 EnvironmentMapBackgroundShader::PixelRadiance(float x_px, float y_px) const {
-  glm::dvec3 direction = forward;
-  if (!orthographic) {
-    const double x = 2.0 * (static_cast<double>(x_px) - pixel_center_offset_px) / width_px_ - 1.0;
-    const double y = 1.0 - 2.0 * (static_cast<double>(y_px) - pixel_center_offset_px) / height_px_;
-    const glm::dvec4 n = world_from_clip_ * glm::dvec4(x, y, 0.0, 1.0);
-    const glm::dvec4 p = world_from_clip_ * glm::dvec4(x, y, 0.5, 1.0);
-    direction = glm::dvec3(p) / p.w - glm::dvec3(n) / n.w;
-  }
-  const double length = glm::length(direction);
-  if (!(length > 0.0)) return glm::vec3(0.0f);
-  return glm::vec3(EnvironmentMapRadiance(env_, direction / length));
+  const glm::dvec3 direction = shaders::BackgroundPixelRay(
+      {world_from_clip_, width_px_, height_px_, pixel_center_offset_px, orthographic, forward}, x_px, y_px);
+  if (direction == glm::dvec3(0.0)) return glm::vec3(0.0f);
+  return glm::vec3(EnvironmentMapRadiance(env_, direction));
 }
 
 void EnvironmentMapBackgroundShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const {

@@ -16,6 +16,7 @@
 #include "frame/environment.h"
 #include "frame/frame.h"
 #include "frame/prepared_scene.h"
+#include "scenes/light_mapping.h"
 #include "scenes/material_mapping.h"
 #include "shaders_cpp/math/prt.h"
 #include "shaders_cpp/math/sh_dominant_light.h"
@@ -30,21 +31,6 @@ namespace {
 // PrepareScene near 0.2 s and moves table texels by ~1e-3 relative, far below the table's own
 // interpolation error, bake/area_specular_tables.h).
 constexpr bake::AreaSpecularQuadrature kFrameAreaQuadrature{128, 128};
-
-shaders::PunctualLight ToPunctual(const SceneLight& light) {
-  shaders::PunctualLight p;
-  p.kind = light.type == LightType::kDirectional ? shaders::PunctualLightKind::kDirectional
-           : light.type == LightType::kSpot      ? shaders::PunctualLightKind::kSpot
-                                                 : shaders::PunctualLightKind::kPoint;
-  p.color = light.color;
-  p.intensity = light.intensity;
-  p.position = light.position;
-  p.direction = light.direction;
-  p.range_m = light.range_m;
-  p.inner_cone_rad = light.inner_cone_rad;
-  p.outer_cone_rad = light.outer_cone_rad;
-  return p;
-}
 
 Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
                                                                    const PrepareOptions& options);
@@ -144,7 +130,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
                                        shaders::SunDiskSolidAngleSr(disk.angular_radius_rad));
     prepared->static_lights.push_back(sun);
   }
-  for (const SceneLight& light : scene.lights) prepared->dynamic_lights.push_back(ToPunctual(light));
+  for (const SceneLight& light : scene.lights) prepared->dynamic_lights.push_back(ToPunctualLight(light));
 
   // Per-mesh data: materials, PRT (shadowed by every non-blended mesh), sun visibility.
   stage("materials");

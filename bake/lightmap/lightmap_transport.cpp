@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "bake/embree_occlusion.h"
+#include "scenes/light_mapping.h"
 #include "shaders_cpp/math/sh_basis.h"
 #include "shaders_cpp/math/sun_disk.h"
 
@@ -79,18 +80,7 @@ Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const Li
   }
   if (options.punctual == LightmapPunctual::kStatic) {
     for (const SceneLight& light : scene.lights) {
-      shaders::PunctualLight p;
-      p.kind = light.type == LightType::kDirectional ? shaders::PunctualLightKind::kDirectional
-               : light.type == LightType::kSpot      ? shaders::PunctualLightKind::kSpot
-                                                     : shaders::PunctualLightKind::kPoint;
-      p.color = light.color;
-      p.intensity = light.intensity;
-      p.position = light.position;
-      p.direction = light.direction;
-      p.range_m = light.range_m;
-      p.inner_cone_rad = light.inner_cone_rad;
-      p.outer_cone_rad = light.outer_cone_rad;
-      t.lights_.push_back(p);
+      t.lights_.push_back(ToPunctualLight(light));
     }
   }
   return t;

@@ -9,21 +9,29 @@ SkyBackgroundShader::SkyBackgroundShader(const SkyMapParams& sky, const glm::dma
       width_px_(static_cast<double>(width_px)),
       height_px_(static_cast<double>(height_px)) {}
 
-glm::vec3 SkyBackgroundShader::PixelRadiance(float x_px, float y_px) const {
-  glm::dvec3 direction = forward;
-  if (!orthographic) {
-    const double x = 2.0 * (static_cast<double>(x_px) - pixel_center_offset_px) / width_px_ - 1.0;
-    const double y = 1.0 - 2.0 * (static_cast<double>(y_px) - pixel_center_offset_px) / height_px_;
+glm::dvec3 BackgroundPixelRay(const BackgroundRayParams& params, float x_px, float y_px) {
+  glm::dvec3 direction = params.forward;
+  if (!params.orthographic) {
+    const double x =
+        2.0 * (static_cast<double>(x_px) - params.pixel_center_offset_px) / params.width_px - 1.0;
+    const double y =
+        1.0 - 2.0 * (static_cast<double>(y_px) - params.pixel_center_offset_px) / params.height_px;
     // Two points of the pixel's ray, both through the matrix: the ray does not depend on how the matrix
     // rounded the eye (a binary32 clip_from_world rounds its translation by ~|eye| 2^-24, which the eye minus
     // a point 2 znear away turns into a ray error of |eye| 2^-24 / znear: 0.1 px at 1 km).
-    const glm::dvec4 n = world_from_clip_ * glm::dvec4(x, y, 0.0, 1.0);
-    const glm::dvec4 p = world_from_clip_ * glm::dvec4(x, y, 0.5, 1.0);
+    const glm::dvec4 n = params.world_from_clip * glm::dvec4(x, y, 0.0, 1.0);
+    const glm::dvec4 p = params.world_from_clip * glm::dvec4(x, y, 0.5, 1.0);
     direction = glm::dvec3(p) / p.w - glm::dvec3(n) / n.w;
   }
   const double length = glm::length(direction);
-  if (!(length > 0.0)) return glm::vec3(0.0f);
-  direction /= length;
+  if (!(length > 0.0)) return glm::dvec3(0.0);
+  return direction / length;
+}
+
+glm::vec3 SkyBackgroundShader::PixelRadiance(float x_px, float y_px) const {
+  const glm::dvec3 direction = BackgroundPixelRay(
+      {world_from_clip_, width_px_, height_px_, pixel_center_offset_px, orthographic, forward}, x_px, y_px);
+  if (direction == glm::dvec3(0.0)) return glm::vec3(0.0f);
   glm::dvec3 radiance = sky_.RadianceRgb(direction);
   if (sun_disk && direction.y >= 0.0)
     radiance +=

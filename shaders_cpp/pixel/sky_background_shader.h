@@ -21,6 +21,17 @@
 
 namespace xs::shaders {
 
+// The view ray described above, unit length, for pixel centre (x_px, y_px) of a width x height target; a zero
+// vector when the two points coincide. Shared by every background shader (also frame/environment.h).
+struct BackgroundRayParams {
+  glm::dmat4 world_from_clip{1.0};
+  double width_px = 1.0, height_px = 1.0;
+  double pixel_center_offset_px = 0.0;
+  bool orthographic = false;
+  glm::dvec3 forward{0.0, 0.0, -1.0};  // orthographic only
+};
+glm::dvec3 BackgroundPixelRay(const BackgroundRayParams& params, float x_px, float y_px);
+
 class SkyBackgroundShader final : public raster::PixelShader {
  public:
   SkyBackgroundShader(const SkyMapParams& sky, const glm::dmat4& world_from_clip, uint32_t width_px,
