@@ -3,7 +3,11 @@
 //   xenoscope bake lightmap SCENE [--out DIR] [--quality draft|low|medium|high] [--samples N] [--bounces B]
 //       [--texels-per-meter T] [--page-size N] [--seed S] [--punctual dynamic|static] [--threads N]
 //       [--shard i/N | --shard auto [--shard-count N]]
-//     SCENE is a built-in name or a glTF file. DIR (default lightmap_<scene>) is created if missing; the bake
+//       [--envmap FILE [--envmap-rotation DEG] [--envmap-scale STOPS]] [--sky preetham|cie|none]
+//       [--turbidity T] [--sun-elevation DEG] [--sun-azimuth DEG] [--sun on|off] [--ground-albedo A]
+//     SCENE is a built-in name or a glTF file; the environment options are render's and compare's
+//     (cli/scene_options.h), so the bake is lit by the sky the frame shows (the map's identity is in the
+//     scene hash). DIR (default lightmap_<scene>) is created if missing; the bake
 //     writes DIR/lightmap.json, DIR/lightmap_page<P>.exr, DIR/lightmap_page<P>_shipped.exr and
 //     DIR/lightmap_run.json (bake/lightmap/lightmap_files.h). With --shard it writes only
 //     DIR/lightmap_shard_<i>_of_<N>.xslm, the raw sums of its share of the texels. --shard auto takes i from
@@ -26,6 +30,7 @@
 #include "bake/lightmap/lightmap_bake.h"
 #include "bake/lightmap/lightmap_files.h"
 #include "cli/commands.h"
+#include "cli/scene_options.h"
 #include "cli/scene_source.h"
 #include "core/terminal_progress.h"
 
@@ -48,6 +53,7 @@ struct BakeLightmapArgs {
   std::string threads = "0";
   std::string shard;
   std::string shard_count;
+  SceneLightingOptions lighting;  // --envmap, --sky, --sun... as render and compare take them
 };
 
 struct MergeArgs {
@@ -219,6 +225,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
 
   Expected<Scene> scene = LoadSceneArgument(args.scene);
   if (!scene) return bad(scene.error().message);
+  if (Expected<bool> lit = ApplySceneLightingOptions(args.lighting, scene.value()); !lit)
+    return bad(lit.error().message);
   std::string name = std::filesystem::path(args.scene).stem().string();
   const std::string dir = args.out.empty() ? "lightmap_" + name : args.out;
   if (!EnsureFolder(dir, why)) return bad(why);
@@ -323,6 +331,11 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
   lm->add_option("--shard", a->shard, "bake shard i of N only (raw sums), or auto from Kubernetes/Slurm")
       ->type_name("i/N|auto");
   lm->add_option("--shard-count", a->shard_count, "N for --shard auto under Kubernetes")->type_name("N");
+  // The sky the frame would light the scene with (cli/scene_options.h); what only a frame has (background,
+  // camera) is not a bake option.
+  AddSceneLightingOptions(*lm, a->lighting);
+  for (const char* frame_only : {"--background", "--camera", "--camera-orbit"})
+    lm->remove_option(lm->get_option(frame_only));
   lm->callback([a, &exit_code] { exit_code = RunBakeLightmap(*a); });
 
   auto m = std::make_shared<MergeArgs>();

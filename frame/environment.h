@@ -1,13 +1,10 @@
 // The environment-map environment (SceneEnvironment kind kMap): its radiance along a world direction, the
 // cube the prepare step bakes from it (SH probe and prefiltered reflections) and the background shader that
-// draws it behind the geometry. Owns: the sampling rule, the rotation and scale, the cube resampling. Does
+// draws it behind the geometry. Owns: the cube resampling and the background shader. Does
 // not own: reading the file (scenes/environment_map.h), the directions of the layouts
 // (shaders_cpp/math/sky_map.h), prefiltering (bake/envmap_prefilter.h).
 //
-// Radiance (cd/m^2) along world direction d: the map direction m = Ry(-rotation) d (the map turned by
-// +rotation about +Y, right-handed, so +Z moves towards +X), sampled bilinearly between texel centres
-// (equirect: wrapping across the longitude seam, clamped at the pole rows; cube: within the face m hits,
-// clamped at its edges), in double, times radiance_scale (the file's values x 2^(--envmap-scale)).
+// Radiance along a direction: scenes/environment_sampling.h (shared with the light-map bake).
 #pragma once
 
 #include <cstdint>
@@ -15,16 +12,14 @@
 #include <glm/glm.hpp>
 
 #include "raster/shader.h"
+#include "scenes/environment_sampling.h"
 #include "scenes/scene.h"
 #include "shaders_cpp/math/sky_map.h"
 
 namespace xs::frame {
 
-// The map's own value along map direction m (unscaled, unrotated). m need not be unit; zero gives texel 0.
-glm::dvec3 SampleEnvironmentMap(const EnvironmentMapImage& map, const glm::dvec3& m);
-
-// Scene radiance along world direction d for a kMap environment (see the header comment).
-glm::dvec3 EnvironmentMapRadiance(const SceneEnvironment& env, const glm::dvec3& d);
+using ::xs::EnvironmentMapRadiance;
+using ::xs::SampleEnvironmentMap;
 
 // A face_px cube of the environment: each texel the mean of s x s EnvironmentMapRadiance samples at stratum
 // centres, s = ceil(source face size / face_px) clamped to [1, 8] (source face size: N, or W/4 for an

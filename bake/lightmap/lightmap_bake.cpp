@@ -115,6 +115,14 @@ uint64_t SceneContentHash(const Scene& scene) {
   f.Value(static_cast<uint8_t>(e.sun_light));
   f.Value(e.ground_radiance);
   f.Value(e.radiance_scale);
+  if (e.kind == EnvironmentKind::kMap && e.map) {  // the map's identity: its texels, layout and rotation
+    f.String("environment map");
+    f.Value(static_cast<int>(e.map->layout));
+    f.Value(e.map->width_px);
+    f.Value(e.map->height_px);
+    f.Vector(e.map->rgb);
+    f.Value(e.map_rotation_rad);
+  }
   return f.h;
 }
 

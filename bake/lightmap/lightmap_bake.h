@@ -14,8 +14,8 @@
 // neighbour order), and becomes kFilled. A chart's rectangle holds its content plus `gutter` texels, so
 // `gutter` >= 1 rounds fill every texel a bilinear fetch inside a chart reads, and never reach into another
 // chart's content. P and N are those of covered texels (zero elsewhere); valid = 1 only for kValid. Shipped
-// layout per valid or filled texel: shaders_cpp/math/lightmap_decode.h LightmapTexelLinearDominantFromSh9 (linear
-// SH + least-squares dominant-light intensity, direction from the linear SH's luminance).
+// layout per valid or filled texel: shaders_cpp/math/lightmap_decode.h LightmapTexelLinearDominantFromSh9
+// (linear SH + least-squares dominant-light intensity, direction from the linear SH's luminance).
 #pragma once
 
 #include <array>
@@ -38,7 +38,8 @@ inline constexpr int kLightmapFormatVersion = 1;
 
 // FNV-1a 64 of a fixed serialisation of everything in the Scene the bake reads: meshes (name, ids, flags,
 // material, every vertex attribute and index as stored bytes), materials (factors, texture references),
-// images (pixels), samplers, lights, the environment. Equal hashes: the same bake input.
+// images (pixels), samplers, lights, the environment (for an environment map its texels, layout, rotation
+// and scale, so a bake is never reused under another map). Equal hashes: the same bake input.
 uint64_t SceneContentHash(const Scene& scene);
 
 struct LightmapPlanTexel {

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "bake/embree_occlusion.h"
+#include "scenes/environment_sampling.h"
 #include "scenes/light_mapping.h"
 #include "shaders_cpp/math/sh_basis.h"
 #include "shaders_cpp/math/sun_disk.h"
@@ -60,10 +61,14 @@ Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const Li
   if (env.kind == EnvironmentKind::kUniform) {
     t.uniform_ = true;
     t.uniform_radiance_ = glm::dvec3(env.uniform_radiance) * double{env.radiance_scale};
+  } else if (env.kind == EnvironmentKind::kMap) {
+    if (!env.map) return MakeError("scene '" + scene.source + "': environment map missing");
+    t.map_ = true;  // no sun: an environment map brings its own (frame/prepare.cpp does the same)
   } else {
     if (env.turbidity < 1.0 || env.turbidity > 30.0)
       return MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
     shaders::SkyMapParams sky;  // as frame/ sets it up
+    if (env.kind == EnvironmentKind::kCieClear) sky.model = shaders::SkyModel::kCieClear;
     sky.sun_direction = t.sun_direction_;
     sky.turbidity = env.turbidity;
     sky.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
@@ -87,7 +92,9 @@ Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const Li
 }
 
 glm::dvec3 LightmapTransport::Environment(const glm::dvec3& direction) const {
-  return uniform_ ? uniform_radiance_ : sky_->RadianceRgb(direction);
+  if (uniform_) return uniform_radiance_;
+  if (map_) return EnvironmentMapRadiance(scene_->environment, direction);
+  return sky_->RadianceRgb(direction);
 }
 
 glm::dvec3 LightmapTransport::SunSample(uint64_t h, uint32_t sample, uint32_t depth) const {

@@ -12,8 +12,13 @@
 //    above the texel's horizon and unoccluded (the sky model has no disk, so it is not counted twice);
 //  - with --punctual static, every punctual light's E_L·y(l) (shaders_cpp/math/punctual_light.h, the frame's
 //    range-windowed inverse square) if above the horizon and unoccluded.
-// L(ω) along a ray: the environment when it escapes (the scene's Preetham sky through shaders_cpp/math/sky_map.h
-// SkyEvaluator with the frame's scale and ground, or its uniform radiance); zero on a back face of a
+// L(ω) along a ray: the environment when it escapes: the scene's Preetham or CIE clear sky through
+// shaders_cpp/math/sky_map.h SkyEvaluator with the frame's scale and ground, its uniform radiance, or its
+// environment map (--envmap, the glTF studio default) through scenes/environment_sampling.h
+// EnvironmentMapRadiance, the frame's own bilinear rule, rotation and scale. The map is sampled by the
+// hemisphere directions above, not importance-sampled: unbiased, of variance Var[L·y·2π] per sample, low
+// for smooth maps (studio, skies) and high for a map with a small bright source (a sun painted into an HDR
+// photo: use more --samples, or --sky with its analytic sun disk instead); zero on a back face of a
 // one-sided surface (what keeps light from leaking through walls); else the surface's emission (front side)
 // plus, while fewer than B reflections have happened, albedo × (E_direct/π + L(ω')) with E_direct the sun
 // (one disk sample) and static punctual lights at the hit, and ω' cosine-distributed about the hit's facing
@@ -75,6 +80,7 @@ class LightmapTransport {
   const LightmapTracer* tracer_ = nullptr;
   LightmapOptions options_;
   bool uniform_ = false;
+  bool map_ = false;
   glm::dvec3 uniform_radiance_{0.0};
   std::shared_ptr<const shaders::SkyEvaluator> sky_;
   bool sun_ = false;
