@@ -3,6 +3,7 @@
 //   xenoscope bake lightmap SCENE [--out DIR] [--quality draft|low|medium|high] [--samples N] [--bounces B]
 //       [--texels-per-meter T] [--page-size N] [--seed S] [--punctual dynamic|static] [--threads N]
 //       [--shard i/N | --shard auto [--shard-count N]]
+//       [--no-denoise] [--no-seam-blend]
 //       [--envmap FILE [--envmap-rotation DEG] [--envmap-scale STOPS]] [--sky preetham|cie|none]
 //       [--turbidity T] [--sun-elevation DEG] [--sun-azimuth DEG] [--sun on|off] [--ground-albedo A]
 //     SCENE is a built-in name or a glTF file; the environment options are render's and compare's
@@ -53,6 +54,8 @@ struct BakeLightmapArgs {
   std::string threads = "0";
   std::string shard;
   std::string shard_count;
+  bool no_denoise = false;
+  bool no_seam_blend = false;
   SceneLightingOptions lighting;  // --envmap, --sky, --sun... as render and compare take them
 };
 
@@ -217,6 +220,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   const auto threads = ParseUnsigned(args.threads, 0, 1024);
   if (!threads) return bad("--threads '" + args.threads + "' is not an integer in 0..1024");
   options.threads = static_cast<uint32_t>(*threads);
+  options.denoise = !args.no_denoise;
+  options.seams = !args.no_seam_blend;
   uint32_t shard = 0, shard_count = 1;
   std::string why;
   const bool sharded = !args.shard.empty();
@@ -331,6 +336,9 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
   lm->add_option("--shard", a->shard, "bake shard i of N only (raw sums), or auto from Kubernetes/Slurm")
       ->type_name("i/N|auto");
   lm->add_option("--shard-count", a->shard_count, "N for --shard auto under Kubernetes")->type_name("N");
+  lm->add_flag("--no-denoise", a->no_denoise,
+               "skip the edge-aware denoiser (on by default: 3 a-trous rounds, range sigma 0.5)");
+  lm->add_flag("--no-seam-blend", a->no_seam_blend, "skip blending the texels along UV seams");
   // The sky the frame would light the scene with (cli/scene_options.h); what only a frame has (background,
   // camera) is not a bake option.
   AddSceneLightingOptions(*lm, a->lighting);

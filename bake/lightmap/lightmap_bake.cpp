@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "bake/lightmap/lightmap_denoise.h"
 #include "shaders_cpp/math/lightmap_decode.h"
 
 namespace xs::bake {
@@ -264,6 +265,11 @@ LightmapResult FinishLightmap(const LightmapPlan& plan, const std::vector<Lightm
     page.valid[at] = 1.0f;
     result.rays += sums[k].rays;
     for (size_t i = 0; i < 27; ++i) page.sh[i][at] = static_cast<float>(sums[k].sh[i] / samples);
+  }
+  if (plan.options.denoise) {
+    for (LightmapPageImage& page : result.pages)
+      DenoiseLightmapPage(page, 1.0 / plan.options.texels_per_meter, LightmapDenoiseSettings{},
+                          plan.options.threads);
   }
   // Dilation.
   static constexpr int kDx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};

@@ -9,13 +9,15 @@
 // texel's sums depend only on the texel (lightmap_transport.h), so the union of any N shards equals the
 // unsharded sums exactly, and the finish runs once on the combined sums: any N gives the same bytes. Finish:
 // coefficient = float(sum / samples) (double sum, one division, rounded to nearest float); invalid texels are
-// zero until filled. Dilation: `gutter` rounds; in each, every empty or invalid texel with at least one valid
-// or already-filled 8-neighbour (as of the previous round) takes the mean of those neighbours (double, fixed
-// neighbour order), and becomes kFilled. A chart's rectangle holds its content plus `gutter` texels, so
-// `gutter` >= 1 rounds fill every texel a bilinear fetch inside a chart reads, and never reach into another
-// chart's content. P and N are those of covered texels (zero elsewhere); valid = 1 only for kValid. Shipped
-// layout per valid or filled texel: shaders_cpp/math/lightmap_decode.h LightmapTexelLinearDominantFromSh9
-// (linear SH + least-squares dominant-light intensity, direction from the linear SH's luminance).
+// zero until filled; then, unless --no-denoise, the edge-aware filter of lightmap_denoise.h on each page;
+// then, unless --no-seam-blend, the seam blending of lightmap_seams.h. Dilation: `gutter` rounds; in each,
+// every empty or invalid texel with at least one valid or already-filled 8-neighbour (as of the previous
+// round) takes the mean of those neighbours (double, fixed neighbour order), and becomes kFilled. A chart's
+// rectangle holds its content plus `gutter` texels, so `gutter` >= 1 rounds fill every texel a bilinear fetch
+// inside a chart reads, and never reach into another chart's content. P and N are those of covered texels
+// (zero elsewhere); valid = 1 only for kValid. Shipped layout per valid or filled texel:
+// shaders_cpp/math/lightmap_decode.h LightmapTexelLinearDominantFromSh9 (linear SH + least-squares
+// dominant-light intensity, direction from the linear SH's luminance).
 #pragma once
 
 #include <array>

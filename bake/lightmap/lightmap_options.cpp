@@ -21,6 +21,8 @@ std::string LightmapOptionsJson(const LightmapOptions& options) {
   j["bounces"] = options.bounces;
   j["seed"] = options.seed;
   j["punctual"] = options.punctual == LightmapPunctual::kStatic ? "static" : "dynamic";
+  j["denoise"] = options.denoise;
+  j["seams"] = options.seams;
   return j.dump();
 }
 
@@ -38,6 +40,8 @@ std::optional<LightmapOptions> LightmapOptionsFromJson(const std::string& text) 
     o.seed = j.at("seed").get<uint64_t>();
     o.punctual = j.at("punctual").get<std::string>() == "static" ? LightmapPunctual::kStatic
                                                                  : LightmapPunctual::kDynamic;
+    o.denoise = j.at("denoise").get<bool>();
+    o.seams = j.at("seams").get<bool>();
     if (LightmapOptionsJson(o) != text || o.samples == 0) return std::nullopt;
     return o;
   } catch (const nlohmann::json::exception&) {

@@ -39,6 +39,8 @@ struct LightmapOptions {
   uint32_t bounces = 3;  // diffuse reflections between an emitter and the texel (0 = direct)
   uint64_t seed = 1;     // every random number is a hash of (seed, texel, sample, bounce, dim)
   LightmapPunctual punctual = LightmapPunctual::kDynamic;
+  bool denoise = true;   // the edge-aware filter of lightmap_denoise.h at its default strength
+  bool seams = true;     // seam blending (lightmap_seams.h)
   uint32_t threads = 0;  // 0 = TBB's default; never changes the result
 };
 
