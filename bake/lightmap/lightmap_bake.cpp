@@ -11,6 +11,7 @@
 #include <tbb/task_arena.h>
 
 #include "bake/lightmap/lightmap_denoise.h"
+#include "bake/lightmap/lightmap_seams.h"
 #include "shaders_cpp/math/lightmap_decode.h"
 
 namespace xs::bake {
@@ -195,6 +196,7 @@ Expected<std::unique_ptr<LightmapSession>> LightmapSession::Prepare(const Scene&
   for (const LightmapTexel& t : session->surfaces_.texels) {
     plan.texels.push_back({t.page, t.x, t.y, t.state, glm::vec3(t.position), glm::vec3(t.normal)});
   }
+  if (options.seams) plan.seams = FindLightmapSeams(scene, session->layout_, session->surfaces_);
   return session;
 }
 
@@ -270,6 +272,16 @@ LightmapResult FinishLightmap(const LightmapPlan& plan, const std::vector<Lightm
     for (LightmapPageImage& page : result.pages)
       DenoiseLightmapPage(page, 1.0 / plan.options.texels_per_meter, LightmapDenoiseSettings{},
                           plan.options.threads);
+  }
+  if (plan.options.seams && !plan.seams.empty()) {
+    std::vector<uint32_t> page_of(plan.texels.size());
+    std::vector<size_t> at_of(plan.texels.size());
+    for (size_t k = 0; k < plan.texels.size(); ++k) {
+      const LightmapPlanTexel& t = plan.texels[k];
+      page_of[k] = t.page;
+      at_of[k] = static_cast<size_t>(t.y) * plan.pages[t.page].width + t.x;
+    }
+    BlendLightmapSeams(result.pages, plan.seams, page_of, at_of);
   }
   // Dilation.
   static constexpr int kDx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};

@@ -25,6 +25,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bake/lightmap/lightmap_layout.h"
@@ -67,7 +68,8 @@ struct LightmapPlan {
   std::vector<LightmapPageSize> pages;
   std::vector<LightmapPlanMesh> meshes;
   std::vector<LightmapPlanTexel> texels;
-  uint64_t setup_rays = 0;  // unocclude rays
+  std::vector<std::pair<uint32_t, uint32_t>> seams;  // texel pairs across UV seams (lightmap_seams.h)
+  uint64_t setup_rays = 0;                           // unocclude rays
 };
 
 // The scene's layout, texels, tracer and transport, ready to bake any share of the texels. Keeps a reference

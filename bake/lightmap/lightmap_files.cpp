@@ -157,6 +157,11 @@ std::vector<uint8_t> PlanBytes(const LightmapPlan& plan) {
     Put(out, t.position);
     Put(out, t.normal);
   }
+  Put(out, static_cast<uint64_t>(plan.seams.size()));
+  for (const auto& [a, b] : plan.seams) {
+    Put(out, a);
+    Put(out, b);
+  }
   return out;
 }
 
@@ -208,6 +213,14 @@ bool ReadPlan(Reader& r, LightmapPlan& plan) {
     if (t.page >= plan.pages.size() || t.x >= plan.pages[t.page].width || t.y >= plan.pages[t.page].height)
       return false;
   }
+  const auto seams = r.Get<uint64_t>();
+  if (!r.ok || seams > (r.bytes.size() - r.pos) / 8) return false;
+  plan.seams.resize(seams);
+  for (auto& [a, b] : plan.seams) {
+    a = r.Get<uint32_t>();
+    b = r.Get<uint32_t>();
+    if (a >= b || b >= plan.texels.size()) return false;
+  }
   return r.ok;
 }
 
@@ -221,7 +234,7 @@ uint64_t Fnv64(const std::vector<uint8_t>& bytes) {
 }
 
 constexpr char kShardMagic[8] = {'X', 'S', 'L', 'M', 'S', 'H', 'R', 'D'};
-constexpr uint32_t kShardVersion = 1;
+constexpr uint32_t kShardVersion = 2;  // 2: the plan carries seam pairs
 
 }  // namespace
 
