@@ -17,7 +17,8 @@
 //   xenoscope bake merge SHARD... --out DIR
 //     Combines every shard of one bake and writes exactly the files the unsharded bake writes (but for the
 //     timing in lightmap_run.json).
-// Exit status: 0; 2 with one line for bad input (nothing is written); 1 when the bake or a file fails.
+// Exit status: 0; 2 with one line for bad input; 1 when the bake or a file fails. A failed run writes
+// nothing: a new --out folder appears only complete (OutFolder below).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,10 +27,13 @@
 #include <optional>
 #include <string>
 #include <thread>
+
+#include <unistd.h>
 #include <vector>
 
 #include "bake/lightmap/lightmap_bake.h"
 #include "bake/lightmap/lightmap_files.h"
+#include "cli/cli_common.h"
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "cli/scene_source.h"
@@ -38,8 +42,7 @@
 namespace xs::cli {
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitFailed = 1;
+constexpr int kExitFailed = kExitRuntimeFailure;
 
 struct BakeLightmapArgs {
   std::string scene;
@@ -63,13 +66,6 @@ struct MergeArgs {
   std::vector<std::string> shards;
   std::string out;
 };
-
-void PrintError(const char* command, std::string message) {
-  for (char& c : message) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::fprintf(stderr, "xenoscope bake %s: %s\n", command, message.c_str());
-}
 
 std::optional<uint64_t> ParseUnsigned(const std::string& text, uint64_t lo, uint64_t hi) {
   if (text.empty() || text.size() > 20) return std::nullopt;
@@ -147,21 +143,67 @@ bool ParseShard(const BakeLightmapArgs& args, uint32_t& index, uint32_t& count, 
   return true;
 }
 
-bool EnsureFolder(const std::string& dir, std::string& why) {
-  std::error_code error;
-  if (std::filesystem::is_directory(dir, error)) return true;
-  const std::filesystem::path parent = std::filesystem::path(dir).parent_path();
-  if (!parent.empty() && !std::filesystem::is_directory(parent, error)) {
-    why = "the folder of --out '" + dir + "' does not exist";
-    return false;
+// The --out folder, written atomically as a whole: when it does not exist yet, the files go into a fresh
+// sibling "<dir>.partial-<pid>" that is renamed to `dir` once every file is written (and removed after a
+// failure), so a failed or interrupted run leaves no folder; an existing folder is written into (each file
+// replaced atomically, lightmap.json last).
+class OutFolder {
+ public:
+  // Checks that `dir` can be made (its parent exists); creates nothing. Error text in `why`.
+  bool Check(const std::string& dir, std::string& why) {
+    final_ = dir;
+    std::error_code error;
+    if (std::filesystem::is_directory(dir, error)) return true;
+    if (std::filesystem::exists(dir, error)) {
+      why = "--out '" + dir + "' exists and is not a folder";
+      return false;
+    }
+    const std::filesystem::path parent = std::filesystem::path(dir).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent, error)) {
+      why = "the folder of --out '" + dir + "' does not exist";
+      return false;
+    }
+    staged_ = true;
+    return true;
   }
-  std::filesystem::create_directory(dir, error);
-  if (error) {
-    why = "cannot create --out '" + dir + "': " + error.message();
-    return false;
+  // The folder to write into (created now when staged); empty after an error in `why`.
+  std::string Open(std::string& why) {
+    if (!staged_) return final_;
+    std::string name = final_;
+    while (name.size() > 1 && name.back() == '/') name.pop_back();
+    write_ = name + ".partial-" + std::to_string(static_cast<long long>(getpid()));
+    std::error_code error;
+    std::filesystem::remove_all(write_, error);
+    if (!std::filesystem::create_directory(write_, error)) {
+      why = "cannot create a folder beside --out '" + final_ + "': " + error.message();
+      write_.clear();
+    }
+    return write_;
   }
-  return true;
-}
+  bool Commit(std::string& why) {
+    if (!staged_) return true;
+    std::error_code error;
+    std::filesystem::rename(write_, final_, error);
+    if (error) {
+      why = "cannot rename '" + write_ + "' to --out '" + final_ + "': " + error.message();
+      Abandon();
+      return false;
+    }
+    write_.clear();
+    return true;
+  }
+  void Abandon() {
+    if (write_.empty()) return;
+    std::error_code error;
+    std::filesystem::remove_all(write_, error);
+    write_.clear();
+  }
+  ~OutFolder() { Abandon(); }
+
+ private:
+  std::string final_, write_;
+  bool staged_ = false;
+};
 
 uint32_t ThreadsUsed(uint32_t threads) {
   return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
@@ -183,7 +225,7 @@ void PrintSummary(const bake::LightmapPlan& plan, const bake::LightmapResult& re
 }
 
 int RunBakeLightmap(const BakeLightmapArgs& args) {
-  constexpr const char* kCommand = "lightmap";
+  constexpr const char* kCommand = "bake lightmap";
   const auto bad = [&](const std::string& message) {
     PrintError(kCommand, message);
     return kExitBadInput;
@@ -234,7 +276,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
     return bad(lit.error().message);
   std::string name = std::filesystem::path(args.scene).stem().string();
   const std::string dir = args.out.empty() ? "lightmap_" + name : args.out;
-  if (!EnsureFolder(dir, why)) return bad(why);
+  OutFolder out;
+  if (!out.Check(dir, why)) return bad(why);
 
   TerminalProgress progress("xenoscope bake lightmap");
   progress.Stage("charts, texels and rays for " + scene->source);
@@ -243,24 +286,30 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   if (!session) {
     progress.Done();
     PrintError(kCommand, session.error().message);
-    return kExitFailed;
+    return kExitFailed;  // nothing was written
   }
   const bake::LightmapSession& s = *session.value();
   const std::vector<bake::LightmapTexelSum> sums = s.BakeShard(shard, shard_count, [&](double f) {
     progress.Stage("baking " + std::to_string(static_cast<int>(f * 100.0)) + " % of " +
                    std::to_string(s.Plan().texels.size()) + " texels");
   });
+  const auto failed = [&](const std::string& message) {
+    progress.Done();
+    PrintError(kCommand, message);
+    return kExitFailed;
+  };
   if (sharded) {
     progress.Stage("writing the shard");
-    const std::string path = (std::filesystem::path(dir) / ("lightmap_shard_" + std::to_string(shard) +
-                                                            "_of_" + std::to_string(shard_count) + ".xslm"))
-                                 .string();
-    const Status status = bake::WriteLightmapShard(path, s.Plan(), shard, shard_count, sums);
+    const std::string file =
+        "lightmap_shard_" + std::to_string(shard) + "_of_" + std::to_string(shard_count) + ".xslm";
+    const std::string write_dir = out.Open(why);
+    if (write_dir.empty()) return failed(why);
+    const Status status = bake::WriteLightmapShard((std::filesystem::path(write_dir) / file).string(),
+                                                   s.Plan(), shard, shard_count, sums);
+    if (!status) return failed(status.error().message);
+    if (!out.Commit(why)) return failed(why);
     progress.Done();
-    if (!status) {
-      PrintError(kCommand, status.error().message);
-      return kExitFailed;
-    }
+    const std::string path = (std::filesystem::path(dir) / file).string();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("shard %u/%u of %s: %zu of %zu texels in %.2f s; wrote %s\n", shard, shard_count,
                 s.Plan().scene_source.c_str(), sums.size(), s.Plan().texels.size(), seconds, path.c_str());
@@ -269,19 +318,19 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   progress.Stage("dilating and writing");
   const bake::LightmapResult result = bake::FinishLightmap(s.Plan(), sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string write_dir = out.Open(why);
+  if (write_dir.empty()) return failed(why);
   const Status status =
-      bake::WriteLightmapFolder(dir, s.Plan(), result, seconds, ThreadsUsed(options.threads));
+      bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds, ThreadsUsed(options.threads));
+  if (!status) return failed(status.error().message);
+  if (!out.Commit(why)) return failed(why);
   progress.Done();
-  if (!status) {
-    PrintError(kCommand, status.error().message);
-    return kExitFailed;
-  }
   PrintSummary(s.Plan(), result, seconds, dir);
   return 0;
 }
 
 int RunBakeMerge(const MergeArgs& args) {
-  constexpr const char* kCommand = "merge";
+  constexpr const char* kCommand = "bake merge";
   if (args.out.empty()) {
     PrintError(kCommand, "--out DIR is required");
     return kExitBadInput;
@@ -293,15 +342,19 @@ int RunBakeMerge(const MergeArgs& args) {
     return kExitBadInput;
   }
   std::string why;
-  if (!EnsureFolder(args.out, why)) {
+  OutFolder out;
+  if (!out.Check(args.out, why)) {
     PrintError(kCommand, why);
     return kExitBadInput;
   }
   const bake::LightmapResult result = bake::FinishLightmap(merged->plan, merged->sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Status status = bake::WriteLightmapFolder(args.out, merged->plan, result, seconds, 1);
-  if (!status) {
-    PrintError(kCommand, status.error().message);
+  const std::string write_dir = out.Open(why);
+  const Status status = write_dir.empty()
+                            ? Status(MakeError(why))
+                            : bake::WriteLightmapFolder(write_dir, merged->plan, result, seconds, 1);
+  if (!status || !out.Commit(why)) {
+    PrintError(kCommand, status ? why : status.error().message);
     return kExitFailed;
   }
   std::printf("merged %zu shard(s)\n", args.shards.size());
