@@ -1,6 +1,6 @@
 #include "bake/embree_occlusion.h"
 
-#include <embree3/rtcore.h>
+#include "bake/embree_scene.h"
 
 #include <cmath>
 #include <limits>
@@ -64,68 +64,23 @@ double BoundsDiagonal(std::span<const PrtMeshView> meshes) {
   return lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
 }
 
-struct OcclusionScene::Handles {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  Handles() = default;
-  Handles(const Handles&) = delete;
-  Handles& operator=(const Handles&) = delete;
-  ~Handles() {
-    if (scene != nullptr) rtcReleaseScene(scene);
-    if (device != nullptr) rtcReleaseDevice(device);
-  }
-};
+struct OcclusionScene::Handles : EmbreeScene {};
 
 OcclusionScene::OcclusionScene(std::unique_ptr<Handles> handles) : handles_(std::move(handles)) {}
 OcclusionScene::OcclusionScene(OcclusionScene&&) noexcept = default;
 OcclusionScene& OcclusionScene::operator=(OcclusionScene&&) noexcept = default;
 OcclusionScene::~OcclusionScene() = default;
 
-namespace {
-
-std::string AttachMesh(RTCDevice device, RTCScene scene, const PrtMeshView& mesh, std::string_view what) {
-  if (mesh.indices.empty()) return {};
-  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  if (geom == nullptr) return std::string(what) + ": Embree could not create a geometry";
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                         3 * sizeof(float), mesh.positions.size()));
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                            3 * sizeof(unsigned), mesh.indices.size() / 3));
-  if (vb == nullptr || ib == nullptr) {
-    rtcReleaseGeometry(geom);
-    return std::string(what) + ": Embree could not allocate buffers for mesh '" + MeshLabel(mesh) + "'";
-  }
-  for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-    vb[3 * v + 0] = mesh.positions[v].x;
-    vb[3 * v + 1] = mesh.positions[v].y;
-    vb[3 * v + 2] = mesh.positions[v].z;
-  }
-  for (std::size_t i = 0; i < mesh.indices.size(); ++i) ib[i] = mesh.indices[i];
-  rtcCommitGeometry(geom);
-  rtcAttachGeometry(scene, geom);
-  rtcReleaseGeometry(geom);
-  return {};
-}
-
-}  // namespace
-
 Expected<OcclusionScene> OcclusionScene::Build(std::span<const PrtMeshView> meshes, std::string_view what) {
   auto handles = std::make_unique<Handles>();
-  handles->device = rtcNewDevice("threads=1");
-  if (handles->device == nullptr) return MakeError(std::string(what) + ": Embree device creation failed");
-  handles->scene = rtcNewScene(handles->device);
-  if (handles->scene == nullptr) return MakeError(std::string(what) + ": Embree scene creation failed");
-  rtcSetSceneFlags(handles->scene, RTC_SCENE_FLAG_ROBUST);
+  if (Status s = OpenEmbreeScene(*handles, what); !s) return s.error();
   for (const PrtMeshView& mesh : meshes) {
-    if (std::string e = AttachMesh(handles->device, handles->scene, mesh, what); !e.empty()) {
-      return MakeError(std::move(e));
-    }
+    if (Status s = AttachEmbreeTriangles(*handles, mesh.positions, mesh.indices, std::nullopt, what,
+                                         MeshLabel(mesh));
+        !s)
+      return s.error();
   }
-  rtcCommitScene(handles->scene);
-  if (const RTCError err = rtcGetDeviceError(handles->device); err != RTC_ERROR_NONE) {
-    return MakeError(std::string(what) + ": Embree error " + std::to_string(static_cast<int>(err)) +
-                     " building the scene");
-  }
+  if (Status s = CommitEmbreeScene(*handles, what); !s) return s.error();
   return OcclusionScene(std::move(handles));
 }
 

@@ -1,8 +1,9 @@
 // Machinery shared by the Embree visibility bakes (prt_bake.h, sun_visibility.h): validation of a
 // PrtMeshView, the occlusion scene (an Embree 3 device and scene of triangle meshes answering "is this ray
-// blocked?"), the ray offset from the bounding box, the splitmix64 jitter hashing and the orthonormal frame
-// about a unit vector. Owns: these helpers and their determinism guarantees. Does not own: any estimator,
-// direction set or option struct (each bake has its own), nor Embree's headers (kept out of this interface).
+// blocked?"), the ray offset from the bounding box and the orthonormal frame about a unit vector (their
+// random numbers: bake_random.h). Owns: these helpers and their determinism guarantees. Does not own: any
+// estimator, direction set or option struct (each bake has its own), nor Embree's headers (kept out of this
+// interface).
 //
 // Determinism: the Embree device is built with threads=1, the scene with RTC_SCENE_FLAG_ROBUST, every
 // triangle occludes from both sides (no back-face culling), and Occluded() is a boolean, independent of the
@@ -22,23 +23,6 @@
 #include "core/expected.h"
 
 namespace xs::bake {
-
-inline uint64_t SplitMix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-// Uniform in [0, 1) from the top 53 bits.
-inline double ToUnit(uint64_t x) { return static_cast<double>(x >> 11) * 0x1.0p-53; }
-
-// The hash a vertex's jitter starts from: splitmix64(splitmix64(seed) ^ splitmix64(vertex)). Sample k of
-// the vertex then draws its two uniforms from splitmix64(vertex_hash + 2k) and splitmix64(vertex_hash + 2k +
-// 1).
-inline uint64_t VertexHash(uint64_t seed, std::size_t vertex) {
-  return SplitMix64(SplitMix64(seed) ^ SplitMix64(static_cast<uint64_t>(vertex)));
-}
 
 // Duff et al. 2017, "Building an Orthonormal Basis, Revisited": t1, t2 with (t1, t2, n) right-handed
 // orthonormal, for a unit n.

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "bake/bake_random.h"
 #include "bake/embree_occlusion.h"
 #include "shaders_cpp/math/sh_basis.h"
 

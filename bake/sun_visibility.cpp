@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "bake/bake_random.h"
 #include "bake/embree_occlusion.h"
 
 namespace xs::bake {

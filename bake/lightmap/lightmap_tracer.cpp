@@ -1,6 +1,6 @@
 #include "bake/lightmap/lightmap_tracer.h"
 
-#include <embree3/rtcore.h>
+#include "bake/embree_scene.h"
 
 #include <algorithm>
 #include <limits>
@@ -9,17 +9,8 @@
 
 namespace xs::bake {
 
-struct LightmapTracer::Handles {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
+struct LightmapTracer::Handles : EmbreeScene {
   const Scene* source = nullptr;
-  Handles() = default;
-  Handles(const Handles&) = delete;
-  Handles& operator=(const Handles&) = delete;
-  ~Handles() {
-    if (scene != nullptr) rtcReleaseScene(scene);
-    if (device != nullptr) rtcReleaseDevice(device);
-  }
 };
 
 LightmapTracer::LightmapTracer(std::unique_ptr<Handles> handles) : handles_(std::move(handles)) {}
@@ -28,42 +19,24 @@ LightmapTracer& LightmapTracer::operator=(LightmapTracer&&) noexcept = default;
 LightmapTracer::~LightmapTracer() = default;
 
 Expected<LightmapTracer> LightmapTracer::Build(const Scene& scene, const std::vector<bool>& include) {
+  constexpr std::string_view kWhat = "light-map bake";
   auto handles = std::make_unique<Handles>();
+  if (Status s = OpenEmbreeScene(*handles, kWhat); !s) return s.error();
   handles->source = &scene;
-  handles->device = rtcNewDevice("threads=1");
-  if (handles->device == nullptr) return MakeError("light-map bake: Embree device creation failed");
-  handles->scene = rtcNewScene(handles->device);
-  if (handles->scene == nullptr) return MakeError("light-map bake: Embree scene creation failed");
-  rtcSetSceneFlags(handles->scene, RTC_SCENE_FLAG_ROBUST);
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     const MeshInstance& mesh = scene.meshes[m];
     if (!include[m] || mesh.indices.empty()) continue;
-    RTCGeometry geom = rtcNewGeometry(handles->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    if (geom == nullptr) return MakeError("light-map bake: Embree could not create a geometry");
-    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                           3 * sizeof(float), mesh.positions.size()));
-    auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.indices.size() / 3));
-    if (vb == nullptr || ib == nullptr) {
-      rtcReleaseGeometry(geom);
-      return MakeError("light-map bake: Embree could not allocate buffers for mesh '" + mesh.name + "'");
+    if (Status s = AttachEmbreeTriangles(*handles, mesh.positions, mesh.indices, static_cast<unsigned>(m),
+                                         kWhat, mesh.name);
+        !s)
+      return s.error();
+    for (const glm::vec3& p : mesh.positions) {
+      lo = glm::min(lo, glm::dvec3(p));
+      hi = glm::max(hi, glm::dvec3(p));
     }
-    for (size_t v = 0; v < mesh.positions.size(); ++v) {
-      for (int c = 0; c < 3; ++c) vb[3 * v + static_cast<size_t>(c)] = mesh.positions[v][c];
-      lo = glm::min(lo, glm::dvec3(mesh.positions[v]));
-      hi = glm::max(hi, glm::dvec3(mesh.positions[v]));
-    }
-    std::copy(mesh.indices.begin(), mesh.indices.end(), ib);
-    rtcCommitGeometry(geom);
-    rtcAttachGeometryByID(handles->scene, geom, static_cast<unsigned>(m));
-    rtcReleaseGeometry(geom);
   }
-  rtcCommitScene(handles->scene);
-  if (const RTCError err = rtcGetDeviceError(handles->device); err != RTC_ERROR_NONE) {
-    return MakeError("light-map bake: Embree error " + std::to_string(static_cast<int>(err)) +
-                     " building the scene");
-  }
+  if (Status s = CommitEmbreeScene(*handles, kWhat); !s) return s.error();
   LightmapTracer tracer(std::move(handles));
   const double diagonal = lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
   tracer.epsilon_ = std::max(1e-5 * diagonal, 1e-5);

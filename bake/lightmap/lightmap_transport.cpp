@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "bake/bake_random.h"
 #include "bake/embree_occlusion.h"
 #include "scenes/environment_sampling.h"
 #include "scenes/light_mapping.h"
