@@ -234,7 +234,7 @@ uint64_t Fnv64(const std::vector<uint8_t>& bytes) {
 }
 
 constexpr char kShardMagic[8] = {'X', 'S', 'L', 'M', 'S', 'H', 'R', 'D'};
-constexpr uint32_t kShardVersion = 2;  // 2: the plan carries seam pairs
+constexpr uint32_t kShardVersion = 3;  // 2: the plan carries seam pairs; 3: the plan only in shard 0
 
 }  // namespace
 
@@ -346,12 +346,14 @@ Status WriteLightmapShard(const std::string& path, const LightmapPlan& plan, uin
   header["shard"] = index;
   header["count"] = count;
   header["texels"] = sums.size();
+  header["plan_texels"] = plan.texels.size();
   const std::string header_text = header.dump();
   std::vector<uint8_t> out;
   PutBytes(out, kShardMagic, sizeof(kShardMagic));
   Put(out, kShardVersion);
   PutString(out, header_text);
-  out.insert(out.end(), plan_bytes.begin(), plan_bytes.end());
+  // The plan (37 bytes a texel) once, in shard 0; the others name it by plan_hash.
+  if (index == 0) out.insert(out.end(), plan_bytes.begin(), plan_bytes.end());
   for (const LightmapTexelSum& s : sums) {
     PutBytes(out, s.sh.data(), sizeof(double) * s.sh.size());
     Put(out, s.rays);
@@ -383,17 +385,34 @@ Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& pat
     s.header = nlohmann::json::parse(header_text, nullptr, false);
     if (!r.ok || s.header.is_discarded() || !s.header.contains("shard") || !s.header.contains("count"))
       return MakeError("shard '" + path + "': damaged header");
-    const size_t plan_start = r.pos;
-    if (!ReadPlan(r, s.plan)) return MakeError("shard '" + path + "': damaged plan");
-    const std::vector<uint8_t> plan_bytes(bytes.begin() + static_cast<std::ptrdiff_t>(plan_start),
-                                          bytes.begin() + static_cast<std::ptrdiff_t>(r.pos));
-    if (Hex64(Fnv64(plan_bytes)) != s.header.value("plan_hash", ""))
-      return MakeError("shard '" + path + "': the plan does not match its hash (damaged file)");
+    const auto unsigned_field = [&](const char* key) {
+      return s.header.contains(key) && s.header[key].is_number_unsigned();
+    };
+    if (!unsigned_field("plan_texels") || !unsigned_field("shard") || !unsigned_field("count") ||
+        !unsigned_field("texels") || !s.header.contains("scene_hash") ||
+        !s.header["scene_hash"].is_string() || !s.header.contains("options") ||
+        !s.header["options"].is_string() || !s.header.contains("plan_hash") ||
+        !s.header["plan_hash"].is_string())
+      return MakeError("shard '" + path + "': damaged header");
+    const uint64_t plan_texels = s.header["plan_texels"].get<uint64_t>();
     s.shard = s.header["shard"].get<uint32_t>();
     s.count = s.header["count"].get<uint32_t>();
     if (s.count == 0 || s.shard >= s.count) return MakeError("shard '" + path + "': bad shard index");
-    const size_t expected = LightmapShardTexels(s.plan.texels.size(), s.shard, s.count).size();
-    if (s.header.value("texels", size_t{0}) != expected)
+    if (s.shard == 0) {
+      const size_t plan_start = r.pos;
+      if (!ReadPlan(r, s.plan)) return MakeError("shard '" + path + "': damaged plan");
+      const std::vector<uint8_t> plan_bytes(bytes.begin() + static_cast<std::ptrdiff_t>(plan_start),
+                                            bytes.begin() + static_cast<std::ptrdiff_t>(r.pos));
+      if (Hex64(Fnv64(plan_bytes)) != s.header.value("plan_hash", "") ||
+          s.plan.texels.size() != plan_texels ||
+          Hex64(s.plan.scene_hash) != s.header.value("scene_hash", "") ||
+          s.plan.options_json != s.header.value("options", ""))
+        return MakeError("shard '" + path + "': the plan does not match its hash (damaged file)");
+    }
+    // The texels k < plan_texels with k mod count = shard (LightmapShardTexels), 224 bytes of sums each.
+    const uint64_t expected = plan_texels > s.shard ? (plan_texels - s.shard + s.count - 1) / s.count : 0;
+    if (s.header["texels"].get<uint64_t>() != expected ||
+        expected > (bytes.size() - std::min(bytes.size(), r.pos)) / (27 * sizeof(double) + sizeof(uint64_t)))
       return MakeError("shard '" + path + "': wrong texel count");
     s.sums.resize(expected);
     for (LightmapTexelSum& sum : s.sums) {
@@ -406,9 +425,9 @@ Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& pat
   const Loaded& first = shards.front();
   std::vector<const Loaded*> by_index(first.count, nullptr);
   for (const Loaded& s : shards) {
-    if (s.plan.scene_hash != first.plan.scene_hash)
+    if (s.header.value("scene_hash", "") != first.header.value("scene_hash", ""))
       return MakeError("shard '" + s.path + "' is of another scene than '" + first.path + "'");
-    if (s.plan.options_json != first.plan.options_json)
+    if (s.header.value("options", "") != first.header.value("options", ""))
       return MakeError("shard '" + s.path + "' was baked with other options than '" + first.path + "'");
     if (s.header.value("plan_hash", "") != first.header.value("plan_hash", ""))
       return MakeError("shard '" + s.path + "' has another texel plan than '" + first.path + "'");
@@ -425,7 +444,7 @@ Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& pat
       return MakeError("shard " + std::to_string(i) + "/" + std::to_string(first.count) + " is missing");
   }
   LightmapMerged merged;
-  merged.plan = first.plan;
+  merged.plan = by_index[0]->plan;
   merged.sums.resize(merged.plan.texels.size());
   for (uint32_t i = 0; i < first.count; ++i) {
     const std::vector<size_t> texels = LightmapShardTexels(merged.plan.texels.size(), i, first.count);

@@ -16,8 +16,9 @@
 // DIR/lightmap_page<P>_shipped.exr: FLOAT channels lsh<i>.R/G/B (i < 4, the linear SH) and dominant.R/G/B
 // (the dominant light's intensity): Halo's shipped "linear SH + dominant light" texel, as floats.
 // Shard file (binary, little-endian): "XSLMSHRD" magic, u32 version, u32 length + that many bytes of JSON
-// header {"scene", "scene_hash", "options", "plan_hash", "shard", "count", "texels"}, the plan (pages,
-// meshes, texels), then for each texel of the shard in plan order 27 f64 sums and a u64 ray count.
+// header {"scene", "scene_hash", "options", "plan_hash", "shard", "count", "texels", "plan_texels"}, in
+// shard 0 only the plan (pages, meshes, texels, seam pairs; the others name it by plan_hash), then for each
+// texel of the shard in plan order 27 f64 sums and a u64 ray count.
 #pragma once
 
 #include <cstdint>
