@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/bench_bake.h"
 #include "cli/bench_bc3.h"
 #include "cli/bench_frame.h"
 #include "cli/bench_workloads.h"
@@ -32,6 +33,7 @@ struct BenchOptions {
 };
 
 constexpr const char* kBc3CaseName = "bc3_encode";
+constexpr const char* kBakeCaseName = "bake_lightmap_hangar";
 
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -44,6 +46,7 @@ int RunBench(const BenchOptions& options) {
     for (const BenchCase& c : cases) std::printf("%s\n", c.name.c_str());
     for (const std::string& name : frame_cases) std::printf("%s\n", name.c_str());
     std::printf("%s\n", kBc3CaseName);
+    std::printf("%s\n", kBakeCaseName);
     return 0;
   }
   std::vector<std::string> wanted;
@@ -52,7 +55,8 @@ int RunBench(const BenchOptions& options) {
     if (!item.empty()) wanted.push_back(item);
   for (const std::string& w : wanted) {
     if (std::none_of(cases.begin(), cases.end(), [&](const BenchCase& c) { return c.name == w; }) &&
-        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end() && w != kBc3CaseName) {
+        std::find(frame_cases.begin(), frame_cases.end(), w) == frame_cases.end() && w != kBc3CaseName &&
+        w != kBakeCaseName) {
       PrintError("bench", "unknown case '" + w + "' (see --list)");
       return kExitBadInput;
     }
@@ -105,6 +109,10 @@ int RunBench(const BenchOptions& options) {
                                                               .threads = options.threads,
                                                               .frames = options.frames});
   if (frames_status != 0) return frames_status;
+  if (wanted.empty() || std::find(wanted.begin(), wanted.end(), kBakeCaseName) != wanted.end()) {
+    const int bake_status = RunBakeBenchCase({.reps = options.reps, .threads = options.threads});
+    if (bake_status != 0) return bake_status;
+  }
   if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), kBc3CaseName) == wanted.end()) return 0;
   return RunBc3BenchCase({.seconds = options.seconds,
                           .reps = options.reps,

@@ -188,5 +188,12 @@ TEST_F(BakeLightmapCli, MergeRefusesMissingDuplicateAndMismatchedShards) {
   ASSERT_EQ(Run("bake merge " + s0 + " " + s1 + " --out " + Path("m")).exit_code, 0);
 }
 
+// The bake's benchmark case is listed (running it takes the hangar's whole bake: docs/benchmarks.md).
+TEST_F(BakeLightmapCli, BenchListsTheHangarBake) {
+  const test::CliResult r = test::RunCli("bench --list");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nbake_lightmap_hangar\n"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace xs
