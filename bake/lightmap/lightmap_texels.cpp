@@ -184,8 +184,7 @@ LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayou
     page.width = layout.pages[p].width;
     page.height = layout.pages[p].height;
     page.texel.assign(claims[p].size(), -1);
-    page.albedo.assign(claims[p].size(), glm::vec3(0.0f));
-    page.emission.assign(claims[p].size(), glm::vec3(0.0f));
+    page.surface.assign(claims[p].size(), LightmapPageTexels::Surface{});
     for (uint32_t y = 0; y < page.height; ++y) {
       for (uint32_t x = 0; x < page.width; ++x) {
         const Claim& c = claims[p][static_cast<size_t>(y) * page.width + x];
@@ -245,8 +244,8 @@ LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayou
       }
     }
     const size_t at = static_cast<size_t>(texel.y) * s.pages[texel.page].width + texel.x;
-    s.pages[texel.page].albedo[at] = glm::vec3(albedo / 16.0) * s.mesh_albedo[texel.mesh];
-    s.pages[texel.page].emission[at] = glm::vec3(emission / 16.0) * s.mesh_emission[texel.mesh];
+    s.pages[texel.page].surface[at].albedo = glm::vec3(albedo / 16.0) * s.mesh_albedo[texel.mesh];
+    s.pages[texel.page].surface[at].emission = glm::vec3(emission / 16.0) * s.mesh_emission[texel.mesh];
 
     glm::dvec3 direction(0.0);
     double t = 0.0;
@@ -277,8 +276,8 @@ void LightmapSurfaceAt(const LightmapLayout& layout, const LightmapSurfaces& sur
   const LightmapPageTexels& page = surfaces.pages[rect.page];
   const size_t at = static_cast<size_t>(y) * page.width + x;
   if (page.texel[at] < 0) return;
-  albedo = glm::dvec3(page.albedo[at]);
-  emission = glm::dvec3(page.emission[at]);
+  albedo = glm::dvec3(page.surface[at].albedo);
+  emission = glm::dvec3(page.surface[at].emission);
 }
 
 }  // namespace xs::bake

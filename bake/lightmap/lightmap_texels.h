@@ -57,7 +57,11 @@ struct LightmapTexel {
 struct LightmapPageTexels {
   uint32_t width = 0, height = 0;
   std::vector<int32_t> texel;  // per page texel, index into LightmapSurfaces::texels, or -1 (empty)
-  std::vector<glm::vec3> albedo, emission;  // per page texel (zero where empty)
+  // Per page texel (zero where empty): albedo and emission side by side, so a ray hit reads one cache line.
+  struct Surface {
+    glm::vec3 albedo{0.0f}, emission{0.0f};
+  };
+  std::vector<Surface> surface;
 };
 
 struct LightmapSurfaces {
