@@ -2,11 +2,15 @@
 // with ONE/ONE to the colour only. A light with a range (KHR_lights_punctual) lights only the meshes whose
 // bounding sphere meets its range sphere, inside the screen rectangle of that sphere (scissor); the range
 // window makes its contribution reach 0 there, so nothing is cut off. Lights without a range light every mesh
-// on the whole screen.
+// on the whole screen. The shader is the light-only one (shaders_cpp/pixel/light_only_shader.h): the punctual
+// term of the layered material on the G-buffer, the same bytes as the whole material under this one light.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "frame/passes.h"
+#include "shaders_cpp/pixel/hdr_split_shader.h"
+#include "shaders_cpp/pixel/light_only_shader.h"
 
 namespace xs::frame {
 
@@ -36,6 +40,26 @@ raster::Scissor SphereScissor(const glm::mat4& clip, const glm::vec3& centre, fl
   return scissor;
 }
 
+// The light-only shader of mesh `m` for `light` (light_only_shader.h: the same bytes as the layered material
+// under this light alone, without self-illumination), times the exposure, through the scheme's split.
+const raster::PixelShader* AddLightOnlyShader(DrawStore& store, const LitContext& context, size_t m,
+                                              const shaders::PunctualLight& light,
+                                              const GBufferImages& gbuffer) {
+  const PreparedScene& prepared = context.prepared;
+  auto shader = std::make_unique<shaders::LightOnlyShader>();
+  shader->params = prepared.meshes[m].material.params;
+  shader->params.exposure = context.exposure;
+  shader->params.self_illum_intensity = 0.0f;  // added once, by static lighting
+  shader->light = light;
+  shader->attenuation = shaders::DistanceAttenuation::kInverseSquareRangeWindow;
+  shader->eye = context.eye;
+  shader->alpha = prepared.meshes[m].material.alpha;
+  shader->two_sided = prepared.meshes[m].material.double_sided;
+  shader->gbuffer = {&gbuffer.albedo, &gbuffer.normal};
+  const raster::PixelShader* inner = store.Add(std::move(shader));
+  return store.Add(std::make_unique<shaders::HdrSplitShader>(inner, context.options.scheme));
+}
+
 }  // namespace
 
 Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& store, const LitContext& context,
@@ -58,9 +82,6 @@ Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& stor
                                                             options.width_px, options.height_px)
                                             : raster::Scissor{};
     if (scissor.enable && (scissor.x0 >= scissor.x1 || scissor.y0 >= scissor.y1)) continue;
-    shaders::MaterialLighting lighting;
-    lighting.lights = {light};
-    lighting.attenuation = shaders::DistanceAttenuation::kInverseSquareRangeWindow;
     for (size_t m : OpaqueMeshes(scene)) {
       if (bounded && glm::length(prepared.meshes[m].bounds_center - light.position) >=
                          light.range_m + prepared.meshes[m].bounds_radius)
@@ -72,7 +93,7 @@ Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& stor
       state.blend = additive.blend;
       state.scissor = scissor;
       state.depth_stencil = DepthState(raster::CompareFunc::kEqual, false);
-      const raster::PixelShader* shader = AddLitShader(store, context, m, lighting, &gbuffer, false);
+      const raster::PixelShader* shader = AddLightOnlyShader(store, context, m, light, gbuffer);
       if (Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kOne, shader, state); !ok)
         return MakeError(ok.error().message);
     }
