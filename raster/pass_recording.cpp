@@ -70,6 +70,14 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
                        " is not below the vertex count " + std::to_string(call.vertex_count));
     }
   }
+  if (const TileMask* mask = call.state.tile_mask.get()) {
+    const TargetSetup& t = impl.targets;
+    if (mask->tile_px < 1 ||
+        mask->tiles_x != static_cast<int32_t>((t.width_px + mask->tile_px - 1) / mask->tile_px) ||
+        mask->tiles_y != static_cast<int32_t>((t.height_px + mask->tile_px - 1) / mask->tile_px) ||
+        mask->on.size() != static_cast<std::size_t>(mask->tiles_x) * mask->tiles_y)
+      return MakeError("tile mask does not match the target set");
+  }
   // Vertex stage over every vertex.
   std::vector<VertexOutput>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation or clearing
   if (vertices.size() < call.vertex_count) vertices.resize(call.vertex_count);
@@ -127,6 +135,17 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
   const int bin_px = options_.bin_tile_px;
   const std::size_t bin_count = static_cast<std::size_t>(impl.bins_x) * impl.bins_y;
   const int bins_x = impl.bins_x;
+  // Bins without an on tile of the draw's tile mask get none of its triangles (execution clips to the on
+  // tiles pixel-exactly, so this only saves work).
+  std::vector<uint8_t> bin_on(bin_count, 1u);
+  if (const TileMask* mask = call.state.tile_mask.get()) {
+    const int32_t w = static_cast<int32_t>(impl.targets.width_px),
+                  h = static_cast<int32_t>(impl.targets.height_px);
+    for (int by = 0; by < impl.bins_y; ++by)
+      for (int bx = 0; bx < bins_x; ++bx)
+        bin_on[static_cast<std::size_t>(by) * bins_x + bx] = mask->AnyOn(
+            bx * bin_px, by * bin_px, std::min(w, (bx + 1) * bin_px), std::min(h, (by + 1) * bin_px));
+  }
   const auto setup_chunk = [&](uint64_t c) {
     DrawRecord::Chunk& chunk = draw.chunks[c];
     chunk.triangles.reserve(kChunkTriangles);
@@ -147,7 +166,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     for (const TriangleSetup& tri : chunk.triangles)
       for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
         for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
-          ++chunk.bin_start[static_cast<std::size_t>(by) * bins_x + bx + 1];
+          chunk.bin_start[static_cast<std::size_t>(by) * bins_x + bx + 1] +=
+              bin_on[static_cast<std::size_t>(by) * bins_x + bx];
     for (std::size_t b = 0; b < bin_count; ++b) chunk.bin_start[b + 1] += chunk.bin_start[b];
     chunk.bin_triangles.resize(chunk.bin_start[bin_count]);
     std::vector<uint32_t> cursor(chunk.bin_start.begin(), chunk.bin_start.end() - 1);
@@ -155,7 +175,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
       const TriangleSetup& tri = chunk.triangles[t];
       for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
         for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
-          chunk.bin_triangles[cursor[static_cast<std::size_t>(by) * bins_x + bx]++] = t;
+          if (bin_on[static_cast<std::size_t>(by) * bins_x + bx])
+            chunk.bin_triangles[cursor[static_cast<std::size_t>(by) * bins_x + bx]++] = t;
     }
   };
   impl.RunParallel(chunk_count, setup_chunk);

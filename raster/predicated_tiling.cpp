@@ -71,6 +71,16 @@ void ExecuteBin(const std::vector<Command>& commands, const BandContext& band, i
       continue;
     }
     const DrawRecord& draw = std::get<DrawRecord>(command);
+    if (const TileMask* mask = draw.state.tile_mask.get()) {  // each on run of the bin, pixel-exactly
+      thread_local std::vector<MaskRect> runs;
+      MaskedRects(*mask, rect.x0, rect.y0, rect.x1, rect.y1, runs);
+      for (const DrawRecord::Chunk& chunk : draw.chunks)
+        for (uint32_t k = chunk.bin_start[bin]; k < chunk.bin_start[bin + 1]; ++k)
+          for (const MaskRect& r : runs)
+            draw_triangle(band, draw, chunk.triangles[chunk.bin_triangles[k]], chunk.attributes.data(),
+                          BinRect{r.x0, r.y0, r.x1, r.y1}, *in, *out);
+      continue;
+    }
     for (const DrawRecord::Chunk& chunk : draw.chunks) {
       for (uint32_t k = chunk.bin_start[bin]; k < chunk.bin_start[bin + 1]; ++k)
         draw_triangle(band, draw, chunk.triangles[chunk.bin_triangles[k]], chunk.attributes.data(), rect, *in,

@@ -5,8 +5,10 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 
 #include "raster/limits.h"
+#include "raster/tile_mask.h"
 
 namespace xs::raster {
 
@@ -141,6 +143,8 @@ struct PipelineState {
   std::array<BlendState, kMaxColorTargets> blend{};
   std::array<float, 4> blend_constant = {0.0f, 0.0f, 0.0f, 0.0f};
   uint32_t centroid_mask = 0;  // bit v: varying v is interpolated at the centroid (SQ_INTERPOLATOR_CNTL)
+  // Host-side: null = none; else only the on tiles are drawn (tile_mask.h). Its size must match the target.
+  std::shared_ptr<const TileMask> tile_mask;
 };
 
 }  // namespace xs::raster
