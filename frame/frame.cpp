@@ -67,7 +67,8 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   Expected<uint64_t> sky_draws = DrawSky(renderer, store, context);
   if (!sky_draws) return MakeError(sky_draws.error().message);
   const SteadyClock::time_point lights_start = SteadyClock::now();
-  Expected<uint64_t> light_draws = DrawDynamicLights(renderer, store, context, gbuffer->images);
+  Expected<uint64_t> light_draws =
+      DrawDynamicLights(renderer, store, context, gbuffer->images, *gbuffer->output.depth);
   if (!light_draws) return MakeError(light_draws.error().message);
   const SteadyClock::time_point transparents_start = SteadyClock::now();
   Expected<uint64_t> transparent_draws = DrawTransparents(renderer, store, context);

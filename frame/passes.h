@@ -52,10 +52,11 @@ Expected<uint64_t> DrawStaticLighting(raster::Renderer& renderer, DrawStore& sto
 // "sky" (sky_pass.cpp): one screen triangle at the far plane where depth is still clear. Returns 0 or 1.
 Expected<uint64_t> DrawSky(raster::Renderer& renderer, DrawStore& store, const LitContext& context);
 
-// "dynamic lights" (dynamic_lights_pass.cpp): per punctual light, the meshes it reaches, ONE/ONE. Returns the
+// "dynamic lights" (dynamic_lights_pass.cpp): per punctual light, the meshes it reaches, ONE/ONE, only on the
+// screen tiles whose surfaces (`depth`: the albedo+normal pass's depth) can be in its range. Returns the
 // blended draws (counted also when context.skip_blended drops them).
 Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& store, const LitContext& context,
-                                     const GBufferImages& gbuffer);
+                                     const GBufferImages& gbuffer, const raster::SurfaceImage& depth);
 
 // "transparents" (transparents_pass.cpp): blended meshes back to front, SrcAlpha/InvSrcAlpha. Returns the
 // blended draws (counted also when context.skip_blended drops them).
