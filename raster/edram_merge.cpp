@@ -4,6 +4,7 @@
 
 #include "raster/block_rows_sse2.h"
 #include "raster/output_merger.h"
+#include "raster/uniform_blend_lut.h"
 
 namespace xs::raster {
 namespace {
@@ -95,6 +96,7 @@ void MergeTargets(const BandContext& band, const DrawRecord& draw, int32_t bx, i
     const ColorTargetSetup& target = band.targets->colors[t];
     const BlendState& blend = draw.state.blend[t];
     if ((blend.write_mask & 0xF) == 0) continue;
+    if (uniform_sources && draw.uniform_lut[t]) continue;  // MergeUniform applied the table
     const SurfaceAddressing& addressing = band.color_addressing[t];
     BlockColor& shader_out = out.color[t];
     if (target.exp_bias != 0 && !uniform_sources) {  // biased in place: the shader's output is consumed
@@ -136,11 +138,31 @@ void MergeUniform(const BandContext& band, const DrawRecord& draw, int32_t bx, i
   for (int t = 0; t < target_count; ++t) {
     const BlendState& blend = draw.state.blend[t];
     if ((blend.write_mask & 0xF) == 0) continue;
+    const SurfaceAddressing& addressing = band.color_addressing[t];
+    if (const UniformBlendLut* lut = draw.uniform_lut[t].get()) {  // blended: the table, per sample
+      uint32_t row_start[4];
+      if (band.samples == 1 && sample_mask[0] == 0xFFFFu &&
+          addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band.band_y0),
+                                    row_start)) {
+        for (int row = 0; row < 4; ++row)
+          for (uint32_t x = 0; x < 4; ++x) data[row_start[row] + x] = lut->Apply(data[row_start[row] + x]);
+        continue;
+      }
+      for (uint32_t s = 0; s < band.samples; ++s) {
+        const uint32_t m = sample_mask[s];
+        if (m == 0) continue;
+        uint32_t address[kBlockLanes];
+        addressing.BlockAddresses(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band.band_y0), s,
+                                  address);
+        for (int lane = 0; lane < kBlockLanes; ++lane)
+          if ((m >> lane) & 1u) data[address[lane]] = lut->Apply(data[address[lane]]);
+      }
+      continue;
+    }
     if (blend.enable || (blend.write_mask & 0xF) != 0xF) {
       any_general = true;
       continue;
     }
-    const SurfaceAddressing& addressing = band.color_addressing[t];
     const PackedPixel bits = draw.uniform_bits[t];
     uint32_t row_start[4];
     if (band.samples == 1 && sample_mask[0] == 0xFFFFu &&

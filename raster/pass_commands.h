@@ -15,6 +15,7 @@
 #include "raster/setup.h"
 #include "raster/shader.h"
 #include "raster/state.h"
+#include "raster/uniform_blend_lut.h"
 
 namespace xs::raster {
 
@@ -23,8 +24,8 @@ struct ClearCommand {
   PackedPixel bits;
 };
 
-// Writes a copied-out depth/stencil surface back into EDRAM (Halo 3's restore_*_depth shaders do this with a
-// full-screen draw; here it is a raw copy of the packed words).
+// Writes a copied-out depth/stencil surface back into EDRAM (Halo 3's restore_*_depth shaders do this with
+// a full-screen draw; here it is a raw copy of the packed words).
 struct RestoreDepthCommand {
   std::shared_ptr<const SurfaceImage> image;
 };
@@ -41,6 +42,9 @@ struct DrawRecord {
   bool uniform = false;
   std::array<PackedPixel, kMaxColorTargets> uniform_bits{};
   std::array<BlockColor, kMaxColorTargets> uniform_block{};  // colour * 2^exp_bias in every lane
+  // Flat shaders into blended or masked 32bpp targets with independent channels: the per-channel tables
+  // (uniform_blend_lut.h) MergeUniform applies; null elsewhere.
+  std::array<std::shared_ptr<const UniformBlendLut>, kMaxColorTargets> uniform_lut{};
   // Triangles in setup chunks (in submission order), each binned by a counting sort:
   // bin b's triangles are bin_triangles[bin_start[b] .. bin_start[b + 1]) of that chunk, in order.
   struct Chunk {

@@ -6,6 +6,7 @@
 
 #include "raster/renderer.h"
 #include "raster/renderer_impl.h"
+#include "raster/uniform_blend_lut.h"
 #include "xenos_formats/format_traits.h"
 
 namespace xs::raster {
@@ -115,6 +116,13 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
         draw.uniform_block[t][c][lane] = target.exp_bias != 0 ? src[c] * scale : src[c];
     draw.uniform_bits[t] =
         OutputMergeSample(target.format, plain, target.exp_bias, src, {}, {}, options_.unknowns);
+    const BlendState& blend = call.state.blend[t];
+    if (blend.enable || (blend.write_mask & 0xF) != 0xF) {
+      const Float4 constant = {call.state.blend_constant[0], call.state.blend_constant[1],
+                               call.state.blend_constant[2], call.state.blend_constant[3]};
+      draw.uniform_lut[t] =
+          MakeUniformBlendLut(target.format, blend, target.exp_bias, src, constant, options_.unknowns);
+    }
   }
   SetupContext context = MakeSetupContext(impl.targets.width_px, impl.targets.height_px, options_.snap,
                                           &draw.state, call.varying_count);
