@@ -9,6 +9,7 @@
 #include "raster/band_context.h"
 #include "raster/block_execute.h"
 #include "raster/block_reference.h"
+#include "raster/depth_stencil_test.h"
 #include "raster/renderer.h"
 #include "raster/renderer_impl.h"
 #include "xenos_formats/edram.h"
@@ -46,6 +47,38 @@ void RestoreDepthRect(const BandContext& band, const SurfaceImage& image, const 
             image.words[image.WordIndex(static_cast<uint32_t>(x), static_cast<uint32_t>(y), s)];
 }
 
+// Hidden-layer discard (llvmpipe's, fast path only): a draw that overwrites every sample of the rectangle
+// on every bound colour target without reading them (no blend, full write mask, no discard, no alpha test)
+// and without depth/stencil work, with one triangle covering the whole rectangle, makes the colour writes
+// of everything before it there dead. So the commands before it that only write colour (clears of colour
+// targets, draws without depth/stencil work) and that draw's earlier triangles are skipped. Nothing reads
+// EDRAM inside a pass except blending, which then reads the covering draw's result; the bytes are the same
+// (tests/raster/hidden_layer_test.cpp compares with the reference path, which never skips).
+bool OverwritesColour(const BandContext& band, const DrawRecord& draw) {
+  if (HasDepthWork(band, draw) || draw.shader->MayDiscard() || draw.shader->WritesDepth() ||
+      draw.state.alpha_test.enable || draw.state.tile_mask)
+    return false;
+  const int targets = static_cast<int>(band.targets->colors.size());
+  if (draw.color_outputs < targets) return false;
+  for (int t = 0; t < targets; ++t)
+    if (draw.state.blend[t].enable || (draw.state.blend[t].write_mask & 0xF) != 0xF) return false;
+  return true;
+}
+
+// Whether `tri` covers every sample position of every pixel of `rect` (its clipped bounds contain the
+// rectangle and every edge is non-negative at the rectangle's subpixel corners, fill-rule bias included).
+bool CoversRect(const TriangleSetup& tri, const BinRect& rect) {
+  if (tri.x0_px > rect.x0 || tri.y0_px > rect.y0 || tri.x1_px < rect.x1 || tri.y1_px < rect.y1) return false;
+  const int64_t x_lo = int64_t{rect.x0} * kSubpixelScale, y_lo = int64_t{rect.y0} * kSubpixelScale;
+  const int64_t x_hi = int64_t{rect.x1} * kSubpixelScale - 1, y_hi = int64_t{rect.y1} * kSubpixelScale - 1;
+  for (int e = 0; e < 3; ++e) {
+    const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
+    const int64_t da = tri.a[e] * (x_hi - x_lo), db = tri.b[e] * (y_hi - y_lo);
+    if (base + std::min<int64_t>(da, 0) + std::min<int64_t>(db, 0) < 0) return false;
+  }
+  return true;
+}
+
 // Every command of the pass over bin `bin`'s pixels within the band's rows [band_begin, band_end).
 void ExecuteBin(const std::vector<Command>& commands, const BandContext& band, int bins_x, int bin,
                 int32_t band_begin, int32_t band_end) {
@@ -61,7 +94,42 @@ void ExecuteBin(const std::vector<Command>& commands, const BandContext& band, i
   thread_local std::unique_ptr<PixelInputs> in = std::make_unique<PixelInputs>();
   thread_local std::unique_ptr<PixelOutputs> out = std::make_unique<PixelOutputs>();
   const auto draw_triangle = band.options->reference ? DrawTriangleReference : DrawTriangleFast;
-  for (const Command& command : commands) {
+  // The last covering triangle (hidden-layer discard above): command index and, in its draw, chunk and
+  // position in the bin's list; execution starts there for colour-only commands.
+  size_t cover_command = 0, cover_chunk = 0;
+  uint32_t cover_k = 0;
+  bool cover = false;
+  for (size_t i = commands.size(); i-- > 0 && !band.options->reference && !cover;) {
+    const auto* draw = std::get_if<DrawRecord>(&commands[i]);
+    if (draw == nullptr || !OverwritesColour(band, *draw)) continue;
+    for (size_t c = draw->chunks.size(); c-- > 0 && !cover;) {
+      const DrawRecord::Chunk& chunk = draw->chunks[c];
+      for (uint32_t k = chunk.bin_start[bin + 1]; k-- > chunk.bin_start[bin];)
+        if (CoversRect(chunk.triangles[chunk.bin_triangles[k]], rect)) {
+          cover = true, cover_command = i, cover_chunk = c, cover_k = k;
+          break;
+        }
+    }
+  }
+  for (size_t i = 0; i < commands.size(); ++i) {
+    const Command& command = commands[i];
+    if (cover && i < cover_command) {
+      if (const auto* clear = std::get_if<ClearCommand>(&command); clear != nullptr && clear->target >= 0)
+        continue;
+      if (const auto* draw = std::get_if<DrawRecord>(&command); draw != nullptr && !HasDepthWork(band, *draw))
+        continue;
+    }
+    if (cover && i == cover_command) {
+      const DrawRecord& draw = std::get<DrawRecord>(command);
+      for (size_t c = cover_chunk; c < draw.chunks.size(); ++c) {
+        const DrawRecord::Chunk& chunk = draw.chunks[c];
+        for (uint32_t k = c == cover_chunk ? cover_k : chunk.bin_start[bin]; k < chunk.bin_start[bin + 1];
+             ++k)
+          draw_triangle(band, draw, chunk.triangles[chunk.bin_triangles[k]], chunk.attributes.data(), rect,
+                        *in, *out);
+      }
+      continue;
+    }
     if (const auto* clear = std::get_if<ClearCommand>(&command)) {
       ClearRect(band, *clear, rect);
       continue;
