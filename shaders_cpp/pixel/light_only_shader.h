@@ -6,9 +6,10 @@
 //
 // LightOnlyRadiance(params, light, law, s) is, bit for bit, EvaluateLayeredMaterial(params, lighting, s) for
 // lighting = {SH all zero, no area tables, no environment, lights = {light}, attenuation = law}, i.e. what
-// the dynamic-light pass evaluated before it had this shader (tests/shaders_cpp/pixel/light_only_shader_test.cpp checks
-// it on random and edge inputs). The zero terms are not evaluated but kept in the sum in the same order and
-// with the same operands, so the signs of zeros and every rounding are those of the full sum:
+// the dynamic-light pass evaluated before it had this shader (checked on random and edge inputs by
+// tests/shaders_cpp/pixel/light_only_shader_test.cpp). The zero terms are not evaluated but kept in the sum
+// in the same order and with the same operands, so the signs of zeros and every rounding are those of the
+// full sum:
 //   diffuse  = (kd · albedo) · (0 · (prt_ratio · occlusion) + direct · light_visibility)
 //   specular = ks · (analytic · (light_visibility · analytical_contribution)
 //                    + 0 · (occlusion · area_contribution)) · specular_occlusion   (only when ks != 0)
