@@ -13,6 +13,8 @@
 // option, the scene, a scheme name, a destination that is not ours without --force, a frame the renderer
 // refuses), 1 when writing fails. On any error no output folder is created and an existing one is left as it
 // was.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +25,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/scene_lightmap.h"
 #include "cli/scene_options.h"
 #include "cli/scene_source.h"
 #include "compare/compare_output.h"
@@ -53,6 +56,7 @@ struct CompareCommandOptions {
   bool json = false;
   bool force = false;
   SceneLightingOptions lighting;  // --envmap, --sky, --background, ... (cli/scene_options.h)
+  SceneLightmapOptions lightmap;  // --lightmap, --no-lightmap, ... (cli/scene_lightmap.h)
 };
 
 std::string AllSchemeNames() {
@@ -138,6 +142,13 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   run.output_folder = options.out;
   run.force = options.force;
   run.prepare.prt_strata = options.prt_strata;
+  Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
+      ResolveSceneLightmap(options.lightmap, options.scene, *scene, isatty(STDERR_FILENO) == 1);
+  if (!lightmap) {
+    PrintError(kCommand, lightmap.error().message);
+    return kExitBadInput;
+  }
+  run.prepare.lightmap = *lightmap;
   run.finish_folder = [](const std::filesystem::path& folder) { return report::WriteReport(folder); };
   compare::CompareFailure failure = compare::CompareFailure::kInput;
   const Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
@@ -194,6 +205,7 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"emulate", "skip"}))
       ->capture_default_str();
   AddSceneLightingOptions(*cmd, options->lighting);
+  AddSceneLightmapOptions(*cmd, options->lightmap);
   cmd->add_option("--prt-strata", options->prt_strata,
                   "PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
       ->check(CLI::Range(0u, 64u))

@@ -40,6 +40,7 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
+#include "cli/scene_lightmap.h"
 #include "cli/scene_options.h"
 #include "cli/scene_source.h"
 #include "core/atomic_file.h"
@@ -69,6 +70,7 @@ struct RenderOptions {
   std::string scheme;  // the frame form's HDR scheme (default 7e3)
   std::string exposure = "auto";
   std::string hdr_out;
+  SceneLightmapOptions lightmap;
   bool stats = false;
   bool no_bloom = false;
   std::string display = "pwl";
@@ -302,6 +304,13 @@ int RunFrameRender(const RenderOptions& options) {
   frame::PrepareOptions prepare_options;
   prepare_options.progress = terminal;
   prepare_options.prt_strata = options.prt_strata;
+  Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
+      ResolveSceneLightmap(options.lightmap, options.scene, *scene, terminal);
+  if (!lightmap) {
+    PrintError(kCommand, lightmap.error().message);
+    return kExitBadInput;
+  }
+  prepare_options.lightmap = *lightmap;
   Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
       frame::PrepareScene(*scene, prepare_options);
   if (!prepared) {
@@ -358,6 +367,11 @@ int RunFrameRender(const RenderOptions& options) {
       stats.predicated_passes == 1 ? "" : "es", frame::BlendOutcomeName(stats.blending),
       static_cast<unsigned long long>(stats.blended_draws), threads, frame::PrepareSeconds(**prepared),
       stats.total_seconds, SecondsSince(start));
+  if (*lightmap)
+    std::printf("  light map: %s pages, %s\n", frame::LightmapSourceName((*lightmap)->frame_options.source),
+                (*lightmap)->origin.c_str());
+  else
+    std::printf("  light map: none (sky probe x PRT)\n");
   if (options.stats) {
     std::printf("  %-28s %10s %8s %10s %7s %7s\n", "pass", "ms", "draws", "triangles", "tiles", "bands");
     std::printf("  %-28s %10.2f\n", "prepare", frame::PrepareSeconds(**prepared) * 1e3);
@@ -407,6 +421,7 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--stats", options->stats, "frame: timings per pass, draws, EDRAM tiles");
   cmd->add_flag("--no-bloom", options->no_bloom, "frame: no bloom");
   AddSceneLightingOptions(*cmd, options->lighting);
+  AddSceneLightmapOptions(*cmd, options->lightmap);
   cmd->add_option("--prt-strata", options->prt_strata,
                   "frame: PRT bake quality, strata x strata visibility rays per vertex (0 = no shadowing)")
       ->check(CLI::Range(0u, 64u))

@@ -134,6 +134,7 @@ std::string ReportJson(const CompareReport& report) {
       {"meter_stops",
        report.meter_stops ? nlohmann::ordered_json(*report.meter_stops) : nlohmann::ordered_json()},
       {"float_blend", FloatBlendName(report.float_blend)},
+      {"lightmap", report.lightmap},
       {"reference", "fp32"},
       {"metrics",
        {{"relative_error", "max_c |t_c - r_c| / max(max_c r_c, floor / 2^exposure_stops)"},
@@ -299,8 +300,8 @@ std::string ReportTable(const CompareReport& report) {
   std::string out = report.scene + ": " + std::to_string(report.width_px) + "x" +
                     std::to_string(report.height_px) + " " + std::string(MsaaName(report.msaa)) +
                     " MSAA, exposure " + exposure + ", float blend " + FloatBlendName(report.float_blend) +
-                    ", prepare " + Fixed(report.prepare_seconds, 2) + " s, total " +
-                    Fixed(report.total_seconds, 2) +
+                    ", light map " + report.lightmap + ", prepare " + Fixed(report.prepare_seconds, 2) +
+                    " s, total " + Fixed(report.total_seconds, 2) +
                     " s; errors vs fp32, levels scheme/reference; files in " + report.output_folder + "\n";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::string line;

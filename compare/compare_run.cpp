@@ -1,15 +1,17 @@
 #include "compare/compare_run.h"
 
+#include "frame/lightmap_frame.h"
+
 #include <chrono>
 #include <filesystem>
 #include <utility>
 
 #include "compare/compare_output.h"
-#include "core/atomic_folder.h"
 #include "compare/raw_dump.h"
+#include "core/atomic_folder.h"
 #include "core/image_io.h"
-#include "core/stopwatch.h"
 #include "core/lock_file.h"
+#include "core/stopwatch.h"
 #include "core/terminal_progress.h"
 #include "shaders_cpp/post/exposure.h"
 
@@ -111,6 +113,9 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   report.exposure_automatic = !options.exposure_stops.has_value();
   report.float_blend = options.float_blend;
   report.prepare_seconds = frame::PrepareSeconds(*prepared);
+  if (const frame::FrameLightmap* lm = frame::PreparedLightmap(*prepared))
+    report.lightmap =
+        std::string(frame::LightmapSourceName(lm->frame_options.source)) + " pages, " + lm->origin;
   report.warnings = scene.warnings;  // the loader's, then the material mapping's
   for (const std::string& w : frame::PrepareWarnings(*prepared)) report.warnings.push_back(w);
   report.output_folder = options.output_folder;

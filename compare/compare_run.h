@@ -79,6 +79,9 @@ struct CompareReport {
   bool exposure_automatic = true;
   std::optional<float> meter_stops;  // the fp32 frame's meter reading when the exposure was automatic
   frame::FloatBlend float_blend = frame::FloatBlend::kEmulate;
+  // The light map: "none" or "<source> pages, <origin>" (frame/lightmap_frame.h FrameLightmap::origin: baked
+  // now in N s, from cache ENTRY, from DIR).
+  std::string lightmap = "none";
   double prepare_seconds = 0.0;
   double total_seconds = 0.0;
   std::string output_folder;

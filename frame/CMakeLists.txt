@@ -8,4 +8,4 @@ add_library(xs_frame ${XS_FRAME_SOURCES})
 add_library(xs::frame ALIAS xs_frame)
 target_include_directories(xs_frame PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(xs_frame PUBLIC xs::bake xs::scenes xs::shaders xs::raster xs::formats xs::core glm::glm
-                               TBB::tbb xs::strict_fp PRIVATE xs::warnings xs::sanitize)
+                               TBB::tbb xs::strict_fp PRIVATE nlohmann_json::nlohmann_json xs::warnings xs::sanitize)

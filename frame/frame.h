@@ -79,6 +79,8 @@ enum class BlendOutcome : uint8_t {
 };
 const char* BlendOutcomeName(BlendOutcome outcome);  // "none", "exact", "host", "emulated", "skipped"
 
+struct FrameLightmap;  // lightmap_frame.h
+
 struct PrepareOptions {
   uint32_t prt_strata = 16;       // strata x strata visibility rays per vertex (bake/prt_bake.h)
   uint32_t sun_strata = 3;        // strata x strata rays per vertex over the sun's disk (sun_visibility.h)
@@ -87,6 +89,9 @@ struct PrepareOptions {
   bool talk_area_tables = false;  // true: the talk's 16x8 area-specular tables; false: 32x32
   int threads = 0;                // 0 = TBB default
   bool progress = false;          // a progress line on stderr (the caller checks for a terminal)
+  // The scene's light map (lightmap_frame.h LoadFrameLightmap, or lightmap_cache.h); null: every mesh is lit
+  // by the probe x PRT (today's path, CLI --no-lightmap). Light-mapped meshes skip the PRT bake.
+  std::shared_ptr<const FrameLightmap> lightmap;
 };
 
 struct FrameOptions {
@@ -150,6 +155,8 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
                                                             const PrepareOptions& options = {});
 // Time PrepareScene took, for --stats.
 double PrepareSeconds(const PreparedScene& prepared);
+// The light map the scene was prepared with (PrepareOptions::lightmap), or null.
+const FrameLightmap* PreparedLightmap(const PreparedScene& prepared);
 // Warnings of the material mapping (scenes/material_mapping.h), one line each, for the CLI to print.
 const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared);
 

@@ -90,7 +90,8 @@ shaders::MaterialLighting StaticLighting(const PreparedScene& prepared) {
 
 const raster::PixelShader* AddLitShader(DrawStore& store, const LitContext& context, size_t m,
                                         const shaders::MaterialLighting& lighting,
-                                        const GBufferImages* gbuffer, bool self_illum) {
+                                        const GBufferImages* gbuffer, bool self_illum,
+                                        const shaders::LightmapPageSource* lightmap) {
   const PreparedScene& prepared = context.prepared;
   auto shader = std::make_unique<shaders::LayeredMaterialShader>();
   shader->params = prepared.meshes[m].material.params;
@@ -102,6 +103,7 @@ const raster::PixelShader* AddLitShader(DrawStore& store, const LitContext& cont
   shader->alpha = prepared.meshes[m].material.alpha;
   shader->two_sided = prepared.meshes[m].material.double_sided;
   if (gbuffer != nullptr) shader->gbuffer = {&gbuffer->albedo, &gbuffer->normal};
+  shader->lightmap = lightmap;
   const raster::PixelShader* inner = store.Add(std::move(shader));
   return store.Add(std::make_unique<shaders::HdrSplitShader>(inner, context.options.scheme));
 }

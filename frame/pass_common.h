@@ -20,6 +20,7 @@
 #include "raster/state.h"
 #include "scenes/scene.h"
 #include "shaders_cpp/math/material.h"
+#include "shaders_cpp/pixel/lightmap_sampling.h"
 #include "xenos_formats/color_format.h"
 #include "xenos_formats/depth_stencil.h"
 #include "xenos_formats/hdr_scheme.h"
@@ -84,10 +85,11 @@ shaders::MaterialLighting StaticLighting(const PreparedScene& prepared);
 
 // The layered material of mesh `m` under `lighting`, times the exposure, through the scheme's split.
 // `gbuffer` null: the material's own textures (transparents); `self_illum` false: no self-illumination
-// (it is added once, by static lighting).
+// (it is added once, by static lighting); `lightmap` set: the shader samples that light-map page at uv1.
 const raster::PixelShader* AddLitShader(DrawStore& store, const LitContext& context, size_t m,
                                         const shaders::MaterialLighting& lighting,
-                                        const GBufferImages* gbuffer, bool self_illum);
+                                        const GBufferImages* gbuffer, bool self_illum,
+                                        const shaders::LightmapPageSource* lightmap = nullptr);
 
 // One line of --stats. `targets`, when given, supplies the target set's EDRAM tiles and predicated-tiling
 // bands, and (with `count_triangles`) its triangle count.

@@ -38,6 +38,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
 }  // namespace
 
 double PrepareSeconds(const PreparedScene& prepared) { return prepared.seconds; }
+const FrameLightmap* PreparedLightmap(const PreparedScene& prepared) { return prepared.lightmap.get(); }
 const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared) { return prepared.warnings; }
 
 Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
@@ -62,6 +63,9 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   };
   auto prepared = std::make_shared<PreparedScene>();
   prepared->scene = scene;
+  prepared->lightmap = options.lightmap;
+  if (options.lightmap && options.lightmap->lightmapped.size() != scene.meshes.size())
+    return MakeError("scene '" + scene.source + "': the light map was loaded for another scene");
   const SceneEnvironment& env = scene.environment;
   const double sun_length = glm::length(env.sun_direction);
   if (!(sun_length > 0.0) || !std::isfinite(sun_length))
@@ -185,6 +189,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
     out.specular_occlusion.assign(n, 1.0f);
     if (out.sun_visibility.size() != n) out.sun_visibility.assign(n, 1.0f);
     if (n == 0 || options.prt_strata == 0) continue;
+    if (options.lightmap && options.lightmap->lightmapped[m]) continue;  // lit by the light map, not PRT
     std::vector<bake::PrtMeshView> occluders;
     for (size_t k = 0; k < views.size(); ++k)
       if (occluder_of[m] != k) occluders.push_back(views[k]);

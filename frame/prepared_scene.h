@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "frame/frame.h"
+#include "frame/lightmap_frame.h"
 #include "raster/texture.h"
 #include "scenes/material_mapping.h"
 #include "scenes/scene.h"
@@ -40,7 +41,8 @@ struct PreparedScene {
   std::vector<shaders::PunctualLight> static_lights;   // the sun
   std::vector<shaders::PunctualLight> dynamic_lights;  // the scene's punctual lights
   std::vector<MeshPrepared> meshes;
-  std::vector<std::string> warnings;  // material mapping
+  std::shared_ptr<const FrameLightmap> lightmap;  // PrepareOptions::lightmap
+  std::vector<std::string> warnings;              // material mapping
   double seconds = 0.0;
 };
 

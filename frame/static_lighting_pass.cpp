@@ -1,6 +1,9 @@
 // "static lighting": the opaque meshes again over the restored depth (EQUAL, no write), lit by the sky's SH
 // probe x PRT ratio, area specular, the prefiltered environment, the sun (with per-vertex visibility) and
-// self-illumination, reading albedo and normal from the albedo+normal pass.
+// self-illumination, reading albedo and normal from the albedo+normal pass. With a light map, light-mapped
+// meshes take their SH and dominant light from it instead of the probe, PRT and the sun (lightmap_frame.h),
+// one draw per page.
+#include "frame/lightmapped_draw.h"
 #include "frame/passes.h"
 
 namespace xs::frame {
@@ -10,10 +13,23 @@ Expected<uint64_t> DrawStaticLighting(raster::Renderer& renderer, DrawStore& sto
   const Scene& scene = context.scene();
   const shaders::MaterialLighting lighting = StaticLighting(context.prepared);
   uint64_t draws = 0;
+  const FrameLightmap* lightmap = context.prepared.lightmap.get();
+  shaders::MaterialLighting lightmapped = lighting;
+  lightmapped.lights.clear();  // the bake traced the sun (lightmap_frame.h)
   for (size_t m : OpaqueMeshes(scene)) {
     raster::PipelineState state =
         MaterialState(scene.materials[static_cast<size_t>(scene.meshes[m].material)]);
     state.depth_stencil = DepthState(raster::CompareFunc::kEqual, false);
+    if (lightmap != nullptr && lightmap->lightmapped[m]) {  // one draw per light-map page
+      for (const LightmapDrawBatch& batch : lightmap->batches[m]) {
+        const raster::PixelShader* shader =
+            AddLitShader(store, context, m, lightmapped, &gbuffer, true, lightmap->sources[batch.page].get());
+        if (Expected<bool> ok = DrawLightmappedBatch(renderer, context, m, batch, shader, state); !ok)
+          return MakeError(ok.error().message);
+        ++draws;
+      }
+      continue;
+    }
     const raster::PixelShader* shader = AddLitShader(store, context, m, lighting, &gbuffer, true);
     if (Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
       return MakeError(ok.error().message);

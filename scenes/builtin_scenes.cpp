@@ -629,21 +629,6 @@ Scene MakeHangar() {
     mesh::AppendSphere(bulb, light.position, 0.06f, 16, 8);
     PushMesh(scene, std::move(bulb));
   }
-  // The light the sunlit floor patch would bounce (the frame has no interreflection): a wide spot on the
-  // patch, shining up, so the ceiling and the walls near the opening read. A Lambertian patch of ~100 m^2 at
-  // ~4 kcd/m^2 has an intensity of ~4e5 cd along its normal; 6e4 cd keeps the walls beside the patch from
-  // flaring (a point stands in for an area). Its outer cone stops short of the figure.
-  SceneLight bounce;
-  bounce.name = "sun bounce fill";
-  bounce.type = LightType::kSpot;
-  bounce.position = {-2.2f, 0.3f, -12.0f};
-  bounce.direction = {0.0f, 1.0f, 0.0f};
-  bounce.color = {1.0f, 0.9f, 0.78f};
-  bounce.intensity = 60000.0f;
-  bounce.inner_cone_rad = 40.0f * kDegToRad;
-  bounce.outer_cone_rad = 75.0f * kDegToRad;
-  bounce.range_m = 20.0f;  // the ceiling is 8.7 m above: dimmed there by 4 %
-  scene.lights.push_back(bounce);
   MeshInstance fixture = NewMesh(scene, "hangar/spot fixture", fixture_mat);
   mesh::AppendBox(fixture, glm::translate(glm::mat4(1.0f), {-2.5f, 8.8f, 2.0f}), {0.25f, 0.1f, 0.25f}, 1.0f,
                   1.0f);
@@ -798,8 +783,8 @@ const std::vector<BuiltinSceneInfo>& BuiltinScenes() {
   static const std::vector<BuiltinSceneInfo> kScenes = {
       {"hangar",
        "interior 24x9x36 m, one 10x6 m opening onto a sunlit apron and Preetham sky; armoured figure "
-       "silhouetted, dark side bays, polished and metal surfaces, 4 point lights + 2 spots (one a "
-       "sun-bounce fill), glass panes, emissive strips"},
+       "silhouetted, dark side bays, polished and metal surfaces, 4 point lights + a ceiling spot, "
+       "glass panes, emissive strips; the sun's bounce light comes from the light map"},
       {"outdoor",
        "60 m walled yard under a Preetham sky, sun 35 deg up: spheres of varying roughness (dielectric and "
        "gold), "

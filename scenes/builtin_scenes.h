@@ -14,9 +14,9 @@
 //            in through the opening onto the floor); a glossy armoured figure silhouetted in front of the
 //            opening, two deep dark side bays, polished floor tiles, metal wall panels (normal and
 //            metallic-roughness maps), rough concrete, four point lights (warm, cool, a floor lamp and a
-//            bright one 0.3 m from a wall), a ceiling spot, an upward spot on the sunlit floor patch standing
-//            in for its bounce light (the frame has no interreflection), three alpha-blended glass panes and
-//            emissive strips.
+//            bright one 0.3 m from a wall), a ceiling spot, three alpha-blended glass panes and emissive
+//            strips. The sunlit floor patch's bounce light comes from the light map (frame/lightmap_frame.h);
+//            an upward spot stood in for it before light maps.
 //   outdoor  a 60 m rough ground, walled just above eye height, under a Preetham sky with the sun 35 degrees
 //            up: two rows of spheres (dielectric and gold, roughness 0.05 ... 1), boxes, a chrome ring, a
 //            brushed metal post and two transparent objects; camera at eye height.

@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 
+#include "shaders_cpp/math/sh_dominant_light.h"
 #include "shaders_cpp/math/sh_irradiance.h"
 
 namespace xs::shaders {
@@ -64,10 +67,41 @@ MaterialTerms EvaluateLayeredMaterialTerms(const MaterialParams& params, const M
   const float inv_pi = static_cast<float>(std::numbers::inv_pi);
   const bool specular_on = k.specular_coefficient != 0.0f;
 
+  // Light-mapped pixels (MaterialLightmapTexel, lightmap_sampling.h): the texel replaces the probe, the PRT
+  // terms and the r·l direction; the shipped layout adds its dominant light to the analytic lights below.
+  const ShRgb9f* sh = &lighting.sh;
+  float prt_ratio = surface.prt_ratio, specular_occlusion = surface.specular_occlusion;
+  glm::vec3 dominant_light = params.area_specular.dominant_light;
+  ShRgb9f lightmap_sh{};
+  std::optional<LightSample> lightmap_light;
+  glm::vec3 lightmap_diffuse(0.0f);
+  if (surface.lightmap) {
+    prt_ratio = specular_occlusion = 1.0f;
+    if (surface.lightmap->full) {
+      sh = &surface.lightmap->sh9;
+      dominant_light = DominantLightDirection(surface.lightmap->sh9);
+    } else {
+      const LightmapTexelLinearDominantf& t = surface.lightmap->shipped;
+      const glm::vec3 d = LightmapDominantDirection(t);
+      lightmap_diffuse = glm::max(
+          HaloLinearShWithDominantLightExitRadiance(t.linear, d, t.dominant_intensity, n), glm::vec3(0.0f));
+      const glm::vec3 k1_i = static_cast<float>(kHaloShK1) * t.dominant_intensity;
+      lightmap_sh[0] = t.linear[0] - static_cast<float>(kHaloShK0) * t.dominant_intensity;
+      lightmap_sh[1] = t.linear[1] + d.y * k1_i;
+      lightmap_sh[2] = t.linear[2] - d.z * k1_i;
+      lightmap_sh[3] = t.linear[3] + d.x * k1_i;
+      sh = &lightmap_sh;
+      dominant_light = d;
+      lightmap_light = LightSample{d, std::numeric_limits<float>::infinity(), t.dominant_intensity};
+    }
+  }
+
   // Diffuse (§2.2 E(n)/π, §6 × PRT ratio, × occlusion), choice (a): E floored at 0.
-  const glm::vec3 irradiance = glm::max(IrradianceZonal<float, glm::vec3>(lighting.sh, n), glm::vec3(0.0f));
   const glm::vec3 indirect_diffuse =
-      LambertianExitRadiance(irradiance) * (surface.prt_ratio * surface.occlusion);
+      (surface.lightmap && !surface.lightmap->full
+           ? lightmap_diffuse
+           : LambertianExitRadiance(glm::max(IrradianceZonal<float, glm::vec3>(*sh, n), glm::vec3(0.0f)))) *
+      (prt_ratio * surface.occlusion);
 
   // Punctual lights: Cook–Torrance (§4.1) or the simple-light lobe, and, choice (c), Lambert diffuse; all
   // times light_visibility.
@@ -83,27 +117,37 @@ MaterialTerms EvaluateLayeredMaterialTerms(const MaterialParams& params, const M
   }
   terms.diffuse =
       (k.diffuse_coefficient * albedo) * (indirect_diffuse + direct_diffuse * surface.light_visibility);
+  // The shipped light map's dominant light: specular only (its diffuse is in indirect_diffuse), unshadowed
+  // here (baked), with the other analytic lights' contribution factor.
+  glm::vec3 lightmap_analytic(0.0f);
+  if (lightmap_light && specular_on) {
+    lightmap_analytic = params.punctual_specular == PunctualSpecularModel::kSimpleLightPhong
+                            ? f0 * SimpleLightSpecular(n, v, *lightmap_light, k.roughness)
+                            : CookTorranceLightRadiance(n, vertex_n, v, *lightmap_light, k.roughness, f0,
+                                                        params.cook_torrance);
+  }
 
   // Area specular (§4.2, §4.3): max(sh_glossy, 0).
   const bool has_tables = lighting.area_tables != nullptr && lighting.area_tables->Valid();
   glm::vec3 sh_glossy(0.0f);
   if (has_tables && specular_on) {
-    sh_glossy = glm::max(
-        AreaSpecularRadiance(*lighting.area_tables, lighting.sh, n, v, k.roughness, f0, params.area_specular),
-        glm::vec3(0.0f));
+    AreaSpecularOptions area = params.area_specular;
+    area.dominant_light = dominant_light;
+    sh_glossy = glm::max(AreaSpecularRadiance(*lighting.area_tables, *sh, n, v, k.roughness, f0, area),
+                         glm::vec3(0.0f));
   }
   if (specular_on) {
     terms.specular = k.specular_coefficient *
                      (analytic * (surface.light_visibility * params.analytical_contribution) +
+                      lightmap_analytic * params.analytical_contribution +
                       sh_glossy * (surface.occlusion * params.area_contribution)) *
-                     surface.specular_occlusion;
+                     specular_occlusion;
   }
 
   // Environment (§4.4): the cube supplies the shape, the SH glossy level (or F0, choice (d)) the level.
   if (lighting.environment != nullptr && k.environment_contribution != 0.0f && specular_on) {
     EnvmapSampleOptions options = params.environment;
-    options.sh_glossy_level =
-        has_tables ? sh_glossy * surface.specular_occlusion : f0 * surface.specular_occlusion;
+    options.sh_glossy_level = has_tables ? sh_glossy * specular_occlusion : f0 * specular_occlusion;
     terms.environment =
         (k.specular_coefficient * k.environment_contribution * surface.occlusion) *
         SampleEnvmap(*lighting.environment, lighting.environment_sampler, n, v, k.roughness, options);

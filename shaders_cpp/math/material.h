@@ -50,6 +50,7 @@
 #include "shaders_cpp/math/area_specular.h"
 #include "shaders_cpp/math/cook_torrance.h"
 #include "shaders_cpp/math/envmap_sample.h"
+#include "shaders_cpp/math/lightmap_decode.h"
 #include "shaders_cpp/math/punctual_light.h"
 #include "shaders_cpp/math/sh_basis.h"
 
@@ -145,6 +146,24 @@ struct MaterialLighting {
   DistanceAttenuation attenuation = DistanceAttenuation::kInverseSquare;
 };
 
+// The light-map texel of a light-mapped pixel (shaders_cpp/pixel/lightmap_sampling.h samples it at uv1).
+// When MaterialSurface::lightmap is set it replaces, for that pixel, lighting.sh, the PRT terms (prt_ratio,
+// specular_occlusion: the bake traced the scene's own occlusion) and params.area_specular.dominant_light,
+// as Halo's light-mapped pixel shader does (docs/evidence/halo3.md §7, lightmap_sampling.fx; §3.3):
+//  shipped (full == false), texel (linear SH λ, dominant intensity I), d = LightmapDominantDirection:
+//   diffuse irradiance/π = max(HaloLinearShWithDominantLightExitRadiance(λ, d, I, n), 0)    (§3.3, kHalo)
+//   area specular        = AreaSpecular of the remainder λ − I·(K0, K1·d) (band 2 zero), r·l about d
+//   analytic specular    += the dominant light as a directional light of irradiance I along d (§3.3 "the
+//                           same (d, I) drives the analytic specular"; E = I·cos is our reading of the
+//                           raw-scale I, the exact form of Halo's 0.281 add-back), NOT times
+//                           light_visibility (the bake traced its shadows)
+//  full (the early 9-coefficient layout, lightmap_sampling_old.fx): sh9 replaces lighting.sh, nothing else.
+struct MaterialLightmapTexel {
+  bool full = false;
+  LightmapTexelLinearDominantf shipped{};
+  ShRgb9f sh9{};
+};
+
 // One pixel's inputs. The *_texel fields are the textures' samples (1 where there is no texture); the
 // pixel shaders fill them.
 struct MaterialSurface {
@@ -164,6 +183,7 @@ struct MaterialSurface {
   float specular_occlusion = 1.0f;                   // §6 T0/0.28209479; 1 = unoccluded
   float light_visibility = 1.0f;  // multiplies every punctual light (diffuse and specular): per-vertex sun
                                   // shadowing; 1 = lit
+  std::optional<MaterialLightmapTexel> lightmap;  // light-mapped pixels only (MaterialLightmapTexel)
 };
 
 // The per-pixel parameters after the material texture rule (MaterialTextureRule).

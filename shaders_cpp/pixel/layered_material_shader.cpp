@@ -4,6 +4,7 @@
 
 #include "raster/sampler.h"
 #include "raster/texture.h"
+#include "shaders_cpp/pixel/lightmap_sampling.h"
 
 namespace xs::shaders {
 namespace {
@@ -167,7 +168,8 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
   // terms (SH diffuse, area specular, environment), emissive only self-illumination (material.h).
   bool sh_zero = true;
   for (const glm::vec3& c : lighting.sh) sh_zero = sh_zero && c == glm::vec3(0.0f);
-  set.occlusion = !sh_zero || lighting.area_tables != nullptr || lighting.environment != nullptr;
+  set.occlusion =
+      !sh_zero || lighting.area_tables != nullptr || lighting.environment != nullptr || lightmap != nullptr;
   set.emissive = params.self_illum_intensity != 0.0f;
   for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
     MaterialSurface surfaces[4];
@@ -181,6 +183,10 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
       if (gb_normal)
         s.normal = DecodeGBufferNormal(glm::vec3(GBufferTexel(*gbuffer.normal, in.x_px[lane], in.y_px[lane])),
                                        s.vertex_normal);
+      if (lightmap != nullptr) {  // the light-map texel at uv1 (lightmap_sampling.h)
+        const auto& uv = in.varyings[kLayeredMaterialUvVarying];
+        s.lightmap = lightmap->Sample(uv[2][lane], uv[3][lane]);
+      }
       const glm::vec3 c = EvaluateLayeredMaterial(params, lighting, s);
       const float a = alpha * albedo_alpha[i];
       for (int t = 0; t < targets; ++t) {

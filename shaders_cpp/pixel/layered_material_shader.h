@@ -89,6 +89,8 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
                                  const glm::vec3& eye, bool two_sided, QuadTextureSet textures,
                                  MaterialSurface surfaces[4], float albedo_alpha[4]);
 
+class LightmapPageSource;  // lightmap_sampling.h
+
 class LayeredMaterialShader final : public raster::PixelShader {
  public:
   MaterialParams params;
@@ -98,6 +100,9 @@ class LayeredMaterialShader final : public raster::PixelShader {
   int color_outputs = 1;   // 1 or 2 (see the header comment)
   bool two_sided = false;  // negate normals on back faces (glTF doubleSided)
   GBufferView gbuffer;     // optional albedo and normal images (header comment)
+  // Optional light-map page: each lane's MaterialSurface::lightmap = lightmap->Sample(uv1) (varying 2 zw,
+  // per lane, no derivatives). Must outlive every draw that uses the shader.
+  const LightmapPageSource* lightmap = nullptr;
 
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override;
   int ColorOutputs() const override { return color_outputs; }
