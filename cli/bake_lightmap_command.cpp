@@ -2,10 +2,11 @@
 // command line. Parsing and printing only.
 //   xenoscope bake lightmap SCENE [--out DIR] [--quality draft|low|medium|high] [--samples N] [--bounces B]
 //       [--texels-per-meter T] [--page-size N] [--seed S] [--punctual dynamic|static] [--threads N]
-//       [--shard i/N | --shard auto [--shard-count N]]
+//       [--shard i/N | --shard auto [--shard-count N]] [--no-compress]
 //     SCENE is a built-in name or a glTF file. DIR (default lightmap_<scene>) is created if missing; the bake
 //     writes DIR/lightmap.json, DIR/lightmap_page<P>.exr, DIR/lightmap_page<P>_shipped.exr and
-//     DIR/lightmap_run.json (bake/lightmap/lightmap_files.h). With --shard it writes only
+//     DIR/lightmap_run.json (bake/lightmap/lightmap_files.h), and unless --no-compress the DXT5 pages
+//     (bake/lightmap/lightmap_compress.h). With --shard it writes only
 //     DIR/lightmap_shard_<i>_of_<N>.xslm, the raw sums of its share of the texels. --shard auto takes i from
 //     JOB_COMPLETION_INDEX (Kubernetes Indexed Job; N from --shard-count, required) or from
 //     SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN with N = SLURM_ARRAY_TASK_COUNT (Slurm job array).
@@ -48,6 +49,7 @@ struct BakeLightmapArgs {
   std::string threads = "0";
   std::string shard;
   std::string shard_count;
+  bool no_compress = false;  // no DXT5 pages (bake/lightmap/lightmap_compress.h)
 };
 
 struct MergeArgs {
@@ -256,8 +258,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   progress.Stage("dilating and writing");
   const bake::LightmapResult result = bake::FinishLightmap(s.Plan(), sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Status status =
-      bake::WriteLightmapFolder(dir, s.Plan(), result, seconds, ThreadsUsed(options.threads));
+  const Status status = bake::WriteLightmapFolder(dir, s.Plan(), result, seconds,
+                                                  ThreadsUsed(options.threads), !args.no_compress);
   progress.Done();
   if (!status) {
     PrintError(kCommand, status.error().message);
@@ -323,6 +325,7 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
   lm->add_option("--shard", a->shard, "bake shard i of N only (raw sums), or auto from Kubernetes/Slurm")
       ->type_name("i/N|auto");
   lm->add_option("--shard-count", a->shard_count, "N for --shard auto under Kubernetes")->type_name("N");
+  lm->add_flag("--no-compress", a->no_compress, "write no DXT5 pages (Halo's compressed form)");
   lm->callback([a, &exit_code] { exit_code = RunBakeLightmap(*a); });
 
   auto m = std::make_shared<MergeArgs>();

@@ -1,5 +1,7 @@
 #include "cli/scene_lightmap.h"
 
+#include <cstdlib>
+
 #include "frame/lightmap_cache.h"
 #include "scenes/builtin_scenes.h"
 
@@ -29,12 +31,16 @@ Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap(
     return MakeError("--lightmap-source '" + options.source + "' is not float or dxt5");
   }
   bake::LightmapOptions bake_options;
-  if (!options.quality.empty()) {
-    const std::optional<uint32_t> samples = bake::LightmapQualitySamples(options.quality);
-    if (!samples)
-      return MakeError("--lightmap-quality '" + options.quality + "' is not draft, low, medium or high");
+  std::string quality = options.quality, quality_from = "--lightmap-quality";
+  if (const char* env = std::getenv(kLightmapQualityEnv); quality.empty() && env != nullptr && *env != '\0') {
+    quality = env;
+    quality_from = kLightmapQualityEnv;
+  }
+  if (!quality.empty()) {
+    const std::optional<uint32_t> samples = bake::LightmapQualitySamples(quality);
+    if (!samples) return MakeError(quality_from + " '" + quality + "' is not draft, low, medium or high");
     bake_options.samples = *samples;
-    bake_options.quality = options.quality;
+    bake_options.quality = quality;
   }
   if (options.none) {
     if (!options.dir.empty()) return MakeError("--no-lightmap and --lightmap DIR contradict each other");

@@ -5,7 +5,8 @@
 //                                   line, if it was baked from another scene or its layout differs)
 //   --lightmap-source float|dxt5    which stored form the frame samples (default float)
 //   --no-lightmap                   every mesh lit by the sky probe x PRT, as before light maps
-//   --lightmap-quality Q            draft|low|medium|high for a first-use bake (default low, the bake's)
+//   --lightmap-quality Q            draft|low|medium|high for a first-use bake (default: the environment
+//                                   variable XENOSCOPE_LIGHTMAP_QUALITY if set, else low, the bake's)
 //   --lightmap-cache DIR            where first-use bakes are kept (default frame/lightmap_cache.h)
 // Rule: --no-lightmap wins; else --lightmap DIR; else a built-in scene bakes on first use into the cache
 // (`stops`, pure emission, has nothing to light and is not baked); a glTF file without --lightmap is lit
@@ -23,6 +24,8 @@
 #include "scenes/scene.h"
 
 namespace xs::cli {
+
+inline constexpr const char* kLightmapQualityEnv = "XENOSCOPE_LIGHTMAP_QUALITY";
 
 struct SceneLightmapOptions {
   std::string dir;

@@ -8,7 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bake/dxt/dds_file.h"
 #include "bake/lightmap/lightmap_bake.h"
+#include "bake/lightmap/lightmap_compress.h"
 #include "bake/lightmap/lightmap_files.h"
 
 namespace xs::frame {
@@ -130,8 +132,42 @@ Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, c
   lm->pages = layout.pages;
 
   // Pages.
-  if (options.source == LightmapSource::kDxt5) return fail("--lightmap-source dxt5: not available yet");
-  for (size_t p = 0; p < layout.pages.size(); ++p) {
+  if (options.source == LightmapSource::kDxt5) {
+    // Halo's DXT5 pages (bake/lightmap/lightmap_compress.h) through raster's texture unit.
+    lm->textures.reserve(layout.pages.size() * 2 * bake::kLightmapCompressedVectors);  // no reallocation
+    for (size_t p = 0; p < layout.pages.size(); ++p) {
+      auto page = std::make_unique<shaders::Dxt5LightmapPage>();
+      try {
+        const auto& dxt5 = j.at("pages").at(p).at("dxt5");
+        for (int k = 0; k < bake::kLightmapCompressedVectors; ++k) {
+          page->map.range[static_cast<size_t>(k)] = dxt5.at("range").at(static_cast<size_t>(k)).get<float>();
+          for (const bool b : {false, true}) {
+            const std::string path = (folder / bake::LightmapDdsFileName(p, k, b)).string();
+            Expected<bake::DdsBc3Image> dds = bake::ReadDdsBc3(path);
+            if (!dds) return fail(dds.error().message);
+            if (dds->width_px != layout.pages[p].width || dds->height_px != layout.pages[p].height)
+              return fail("'" + path + "' is not the page's size");
+            std::vector<raster::TextureLevel> levels(1);
+            levels[0].width_px = dds->width_px;
+            levels[0].height_px = dds->height_px;
+            levels[0].bytes = dds->blocks;
+            lm->textures.push_back(
+                raster::MakeTexture2DFromLevels(raster::TextureFormat::k_DXT4_5, std::move(levels)));
+            const raster::Texture* t = &lm->textures.back();
+            if (k < 4)
+              (b ? page->map.linear_b : page->map.linear_a)[static_cast<size_t>(k)] = t;
+            else
+              (b ? page->map.intensity_b : page->map.intensity_a) = t;
+          }
+        }
+      } catch (const nlohmann::json::exception&) {
+        return fail(
+            "no DXT5 pages (baked with --no-compress, or before they existed): use --lightmap-source float");
+      }
+      lm->sources.push_back(std::move(page));
+    }
+  }
+  for (size_t p = 0; p < layout.pages.size() && options.source == LightmapSource::kFloat; ++p) {
     const std::string name =
         options.full_sh ? bake::LightmapPageFileName(p) : bake::LightmapShippedFileName(p);
     const std::string path = (folder / name).string();

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "bake/lightmap/lightmap_compress.h"
 #include "core/atomic_file.h"
 
 namespace xs::bake {
@@ -230,7 +231,7 @@ std::string LightmapShippedFileName(size_t page) {
   return "lightmap_page" + std::to_string(page) + "_shipped.exr";
 }
 
-std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result) {
+std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result, bool compress) {
   nlohmann::ordered_json j;
   j["format"] = "xenoscope-lightmap";
   j["version"] = kLightmapFormatVersion;
@@ -252,6 +253,12 @@ std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result)
                      {"texels_valid", page.count_valid},
                      {"texels_invalid", page.count_invalid},
                      {"texels_filled", page.count_filled}});
+    if (compress) {  // Halo's DXT5 pages (lightmap_compress.h): files and range constants
+      nlohmann::ordered_json files = nlohmann::ordered_json::array();
+      for (int k = 0; k < kLightmapCompressedVectors; ++k)
+        files.push_back({LightmapDdsFileName(p, k, false), LightmapDdsFileName(p, k, true)});
+      pages.back()["dxt5"] = {{"files", files}, {"range", LightmapCompressionRanges(page)}};
+    }
   }
   j["pages"] = pages;
   nlohmann::ordered_json meshes = nlohmann::ordered_json::array();
@@ -282,7 +289,10 @@ std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result)
 }
 
 Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, const LightmapResult& result,
-                           double seconds, uint32_t threads) {
+                           double seconds, uint32_t threads, bool compress) {
+  if (compress) {
+    if (Status s = WriteCompressedLightmapPages(dir, result); !s) return s;
+  }
   for (size_t p = 0; p < result.pages.size(); ++p) {
     const LightmapPageImage& page = result.pages[p];
     std::vector<std::string> names;
@@ -317,7 +327,7 @@ Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, con
           run_path, std::span(reinterpret_cast<const uint8_t*>(run_text.data()), run_text.size()));
       !s)
     return s;
-  const std::string text = LightmapJson(plan, result);
+  const std::string text = LightmapJson(plan, result, compress);
   return WriteFileAtomically((std::filesystem::path(dir) / "lightmap.json").string(),
                              std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }

@@ -5,7 +5,9 @@
 //
 // DIR/lightmap.json: {"format": "xenoscope-lightmap", "version", "scene", "scene_hash" (16 hex digits,
 // SceneContentHash), "options" (LightmapOptionsJson), "basis" and "units" (text), "pages": [{"index",
-// "width", "height", "file", "shipped_file", "texels_valid", "texels_invalid", "texels_filled"}], "meshes":
+// "width", "height", "file", "shipped_file", "texels_valid", "texels_invalid", "texels_filled", and unless
+// --no-compress "dxt5": {"files": [[A, B] per vector], "range": [5 floats]} (lightmap_compress.h)}],
+// "meshes":
 // [{"name", "node", "mesh", "primitive", "lightmapped", "uv_source" ("TEXCOORD_1" | "generated" | "none"),
 // "charts", "rects": [{"page", "x0", "y0", "x1", "y1" (texels, exclusive ends), "uv": [u0, v0, u1, v1]}]}],
 // "rays_traced"}. Everything in it is a pure function of (scene, options): a merged sharded bake writes the
@@ -33,11 +35,12 @@ namespace xs::bake {
 
 // Writes the bake folder's files (pages first, lightmap.json last, each atomically). `dir` must exist.
 // `seconds` and `threads` go to lightmap_run.json only.
+// `compress`: also Halo's DXT5 pages (lightmap_compress.h), named with their range constants in the JSON.
 Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, const LightmapResult& result,
-                           double seconds, uint32_t threads);
+                           double seconds, uint32_t threads, bool compress = true);
 
 // The plan's meshes, pages and rays as lightmap.json text.
-std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result);
+std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result, bool compress = true);
 
 std::string LightmapPageFileName(size_t page);
 std::string LightmapShippedFileName(size_t page);

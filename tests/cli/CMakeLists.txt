@@ -3,5 +3,6 @@ file(GLOB XS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 xs_add_gtest(xs_cli_tests SOURCES ${XS_CLI_TESTS} LINK xs::formats xs::core xs::shaders nlohmann_json::nlohmann_json
               OpenEXR::OpenEXR)  # OpenEXR: writes envmap-tagged EXRs
 target_include_directories(xs_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(xs_cli_tests PRIVATE XS_CLI_PATH="$<TARGET_FILE:xenoscope>")
+target_compile_definitions(xs_cli_tests PRIVATE XS_CLI_PATH="$<TARGET_FILE:xenoscope>"
+                                               XS_CLI_LIGHTMAP_CACHE="${CMAKE_BINARY_DIR}/lightmap-cache")
 add_dependencies(xs_cli_tests xenoscope)

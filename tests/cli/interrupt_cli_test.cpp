@@ -2,8 +2,8 @@
 // output folder inspected: the previous output is byte-for-byte what it was, and no temporary, partial or
 // lock file is left (after SIGKILL: until the next run, which removes them). Two compares into one folder:
 // the second refuses with one line.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -93,8 +93,9 @@ class Interrupt : public test::TempFolderTest {
   }
   // A slow compare (the hangar, large) into work/out.
   std::vector<std::string> SlowCompare() const {
-    return {"compare", "hangar", "--width",   "2048",      "--height",
-            "2048",    "--out",  Work("out"), "--threads", "1"};
+    // --no-lightmap: this is about interruption, not lighting (and no first-use bake outside the build tree).
+    return {"compare", "hangar",    "--width",   "2048", "--height",     "2048",
+            "--out",   Work("out"), "--threads", "1",    "--no-lightmap"};
   }
   std::vector<std::string> Names() const {
     std::vector<std::string> names;
@@ -162,7 +163,7 @@ TEST_F(Interrupt, SigtermDuringBakeTablesLeavesNoPartials) {
 TEST_F(Interrupt, SigintDuringRenderKeepsThePreviousImage) {
   Write("work/frame.png", "previous");
   const pid_t pid = Start({"render", "hangar", "--width", "4096", "--height", "4096", "--threads", "1",
-                           "--out", Work("frame.png")},
+                           "--no-lightmap", "--out", Work("frame.png")},
                           Work());
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   kill(pid, SIGINT);

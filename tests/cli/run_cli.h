@@ -33,8 +33,12 @@ inline CliResult RunCli(const std::string& args, const std::string& stdin_text =
   const std::string dir = mkdtemp(dir_template);
   const std::string in_path = dir + "/in", out_path = dir + "/out", err_path = dir + "/err";
   std::ofstream(in_path, std::ios::binary) << stdin_text;
-  const std::string command =
-      prefix + std::string(XS_CLI_PATH) + " " + args + " <" + in_path + " >" + out_path + " 2>" + err_path;
+  // First-use light-map bakes (frame/lightmap_cache.h) go to one folder of the build tree, shared by every
+  // test, at draft quality (cli/scene_lightmap.h), unless the test's prefix says otherwise.
+  const std::string cache = std::string("XENOSCOPE_LIGHTMAP_CACHE='") + XS_CLI_LIGHTMAP_CACHE +
+                            "' XENOSCOPE_LIGHTMAP_QUALITY=draft ";
+  const std::string command = cache + prefix + std::string(XS_CLI_PATH) + " " + args + " <" + in_path + " >" +
+                              out_path + " 2>" + err_path;
   const int status = std::system(command.c_str());
   CliResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -208,6 +208,25 @@ TEST(LightmapFrame, EmittingBoxShowsTheGeometricSeriesAndNoSky) {
   std::filesystem::remove_all(dir_black);
 }
 
+// The DXT5 pages through the texture unit light the box as the floats do, within the compressed form's
+// error (tests/bake/lightmap_compress_test.cpp: a 99th percentile under 0.3 stops; a furnace is smooth, so
+// 1 % of the total here).
+TEST(LightmapFrame, Dxt5PagesLightTheBoxAsTheFloatsDo) {
+  const Scene scene = EmittingBox();
+  const std::filesystem::path dir = TestDir("dxt5");
+  BakeInto(scene, SmallBake(), dir);
+  FrameLightmapOptions dxt5;
+  dxt5.source = LightmapSource::kDxt5;
+  Expected<std::shared_ptr<FrameLightmap>> compressed = LoadFrameLightmap(scene, dir.string(), dxt5);
+  ASSERT_TRUE(compressed) << compressed.error().message;
+  Expected<std::shared_ptr<FrameLightmap>> floats = LoadFrameLightmap(scene, dir.string());
+  ASSERT_TRUE(floats) << floats.error().message;
+  const ImageRgba32f a = RenderBox(scene, *compressed), b = RenderBox(scene, *floats);
+  ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_NEAR(a.pixels[i], b.pixels[i], 0.01 * b.pixels[i]) << i;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LightmapFrame, RefusesABakeOfAnotherSceneOrLayoutInOneLine) {
   const Scene scene = EmittingBox();
   const std::filesystem::path dir = TestDir("refuse");
