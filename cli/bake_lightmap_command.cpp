@@ -2,7 +2,7 @@
 // command line. Parsing and printing only.
 //   xenoscope bake lightmap SCENE [--out DIR] [--quality draft|low|medium|high] [--samples N] [--bounces B]
 //       [--texels-per-meter T] [--page-size N] [--seed S] [--punctual dynamic|static] [--threads N]
-//       [--shard i/N | --shard auto [--shard-count N]]
+//       [--shard i/N | --shard auto [--shard-count N]] [--no-compress]
 //       [--no-denoise] [--no-seam-blend]
 //       [--envmap FILE [--envmap-rotation DEG] [--envmap-scale STOPS]] [--sky preetham|cie|none]
 //       [--turbidity T] [--sun-elevation DEG] [--sun-azimuth DEG] [--sun on|off] [--ground-albedo A]
@@ -10,7 +10,8 @@
 //     (cli/scene_options.h), so the bake is lit by the sky the frame shows (the map's identity is in the
 //     scene hash). DIR (default lightmap_<scene>) is created if missing; the bake
 //     writes DIR/lightmap.json, DIR/lightmap_page<P>.exr, DIR/lightmap_page<P>_shipped.exr and
-//     DIR/lightmap_run.json (bake/lightmap/lightmap_files.h). With --shard it writes only
+//     DIR/lightmap_run.json (bake/lightmap/lightmap_files.h), and unless --no-compress the DXT5 pages
+//     (bake/lightmap/lightmap_compress.h). With --shard it writes only
 //     DIR/lightmap_shard_<i>_of_<N>.xslm, the raw sums of its share of the texels. --shard auto takes i from
 //     JOB_COMPLETION_INDEX (Kubernetes Indexed Job; N from --shard-count, required) or from
 //     SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN with N = SLURM_ARRAY_TASK_COUNT (Slurm job array).
@@ -60,6 +61,7 @@ struct BakeLightmapArgs {
   bool no_denoise = false;
   bool no_seam_blend = false;
   SceneLightingOptions lighting;  // --envmap, --sky, --sun... as render and compare take them
+  bool no_compress = false;  // no DXT5 pages (bake/lightmap/lightmap_compress.h)
 };
 
 struct MergeArgs {
@@ -321,7 +323,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   const std::string write_dir = out.Open(why);
   if (write_dir.empty()) return failed(why);
   const Status status =
-      bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds, ThreadsUsed(options.threads));
+      bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds, ThreadsUsed(options.threads),
+                                 !args.no_compress);
   if (!status) return failed(status.error().message);
   if (!out.Commit(why)) return failed(why);
   progress.Done();
@@ -397,6 +400,7 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
   AddSceneLightingOptions(*lm, a->lighting);
   for (const char* frame_only : {"--background", "--camera", "--camera-orbit"})
     lm->remove_option(lm->get_option(frame_only));
+  lm->add_flag("--no-compress", a->no_compress, "write no DXT5 pages (Halo's compressed form)");
   lm->callback([a, &exit_code] { exit_code = RunBakeLightmap(*a); });
 
   auto m = std::make_shared<MergeArgs>();
