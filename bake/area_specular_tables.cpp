@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "shaders_cpp/math/cook_torrance.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 
@@ -32,13 +33,13 @@ AreaSpecularEntry IntegrateAreaSpecularEntry(double m, double sin_theta_v,
     // u = 1 − (1 − s)³: s is the grid variable; du = 3 (1 − s)² ds.
     const double one_minus_s = 1.0 - (a + 0.5) * du;
     const double jacobian = 3.0 * one_minus_s * one_minus_s;
-    const double tan2 = -3.0 * m2 * std::log(one_minus_s);
+    const double tan2 = -3.0 * m2 * shaders::LogD(one_minus_s);
     const double cos_h = 1.0 / std::sqrt(1.0 + tan2);
     const double sin_h = std::sqrt(tan2) * cos_h;
     sh::ShCoefficients9 row_c{}, row_d{};
     for (int b = 0; b < quadrature.phi_count; ++b) {
       const double phi = (b + 0.5) * dphi;
-      const glm::dvec3 h(sin_h * std::cos(phi), sin_h * std::sin(phi), cos_h);
+      const glm::dvec3 h(sin_h * shaders::CosD(phi), sin_h * shaders::SinD(phi), cos_h);
       const double v_dot_h = glm::dot(v, h);
       if (!(v_dot_h > 0.0)) continue;
       const glm::dvec3 l = (2.0 * v_dot_h) * h - v;

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "shaders_cpp/math/cook_torrance.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 namespace {
@@ -49,7 +50,8 @@ void StoreTexel(SkyCubeRgb32f& cube, uint32_t face, uint32_t x, uint32_t y, cons
 
 // d(φ, θ) about +Y.
 glm::dvec3 SphericalDirection(double phi, double theta) {
-  return {std::sin(phi) * std::cos(theta), std::cos(phi), std::sin(phi) * std::sin(theta)};
+  return {shaders::SinD(phi) * shaders::CosD(theta), shaders::CosD(phi),
+          shaders::SinD(phi) * shaders::SinD(theta)};
 }
 
 // Runs f(face, x, y) for every texel of an out_size cube, rows in parallel.
@@ -96,11 +98,11 @@ SkyCubeRgb32f BinomialBlurPass(const SkyCubeRgb32f& in, uint32_t out_size, doubl
   constexpr double kMaxAzimuthStep = 2.0 * std::numbers::pi / 10.0;
   return ForEachTexel(out_size, [&](uint32_t face, uint32_t x, uint32_t y) {
     const glm::dvec3 d = shaders::CubePixelDirection(static_cast<raster::CubeFace>(face), x, y, out_size);
-    const double phi = std::acos(std::clamp(d.y, -1.0, 1.0));
-    const double theta = std::atan2(d.z, d.x);
+    const double phi = shaders::AcosD(std::clamp(d.y, -1.0, 1.0));
+    const double theta = shaders::Atan2D(d.z, d.x);
     double step = delta_rad;
     if (pass == BinomialPass::kAzimuth) {
-      const double s = std::sin(phi);
+      const double s = shaders::SinD(phi);
       step = (s * kMaxAzimuthStep > delta_rad) ? delta_rad / s : kMaxAzimuthStep;
     }
     glm::dvec3 sum(0.0);

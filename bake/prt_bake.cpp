@@ -10,6 +10,7 @@
 
 #include "bake/embree_occlusion.h"
 #include "shaders_cpp/math/sh_basis.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 
@@ -76,7 +77,8 @@ Expected<PrtBakeResult> BakePrtTransfer(const PrtMeshView& receiver, std::span<c
         const double r = std::sqrt(u1);
         const double phi = 2.0 * std::numbers::pi * u2;
         const double z = std::sqrt(std::max(0.0, 1.0 - u1));
-        const glm::dvec3 s = glm::normalize(t1 * (r * std::cos(phi)) + t2 * (r * std::sin(phi)) + n * z);
+        const glm::dvec3 s =
+            glm::normalize(t1 * (r * shaders::CosD(phi)) + t2 * (r * shaders::SinD(phi)) + n * z);
 
         if (occlusion.Occluded(origin, s, eps)) continue;
         const shaders::ShCoefficients9 y = shaders::ShBasis9(s);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bake/embree_occlusion.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 namespace {
@@ -55,7 +56,7 @@ Counts BakeVertices(const PrtMeshView& receiver, const OcclusionScene& occlusion
   const uint32_t strata = options.strata;
   const double inv_m = 1.0 / (static_cast<double>(strata) * static_cast<double>(strata));
   const double inv_strata = 1.0 / static_cast<double>(strata);
-  const double half_sin = std::sin(0.5 * options.angular_radius_rad);
+  const double half_sin = shaders::SinD(0.5 * options.angular_radius_rad);
   const double cap = 2.0 * half_sin * half_sin;  // 1 − cos r without cancellation
   const OrthonormalFrame frame = FrameAbout(l);
 
@@ -84,8 +85,8 @@ Counts BakeVertices(const PrtMeshView& receiver, const OcclusionScene& occlusion
         const double cos_theta = 1.0 - one_minus_cos;
         const double sin_theta = std::sqrt(std::max(0.0, one_minus_cos * (2.0 - one_minus_cos)));
         const double phi = 2.0 * std::numbers::pi * u2;
-        const glm::dvec3 s = glm::normalize(frame.t1 * (sin_theta * std::cos(phi)) +
-                                            frame.t2 * (sin_theta * std::sin(phi)) + l * cos_theta);
+        const glm::dvec3 s = glm::normalize(frame.t1 * (sin_theta * shaders::CosD(phi)) +
+                                            frame.t2 * (sin_theta * shaders::SinD(phi)) + l * cos_theta);
         if (!(glm::dot(n, s) > 0.0)) continue;  // below the tangent plane: hidden by the surface
         if (!occlusion.Occluded(origin, s, eps)) ++unblocked;
       }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::frame {
 
@@ -64,7 +65,7 @@ glm::dvec3 SampleEnvironmentMap(const EnvironmentMapImage& map, const glm::dvec3
 glm::dvec3 EnvironmentMapRadiance(const SceneEnvironment& env, const glm::dvec3& d) {
   if (!env.map) return glm::dvec3(0.0);
   // m = Ry(-a) d: Ry(a) maps (x, z) to (x cos a + z sin a, -x sin a + z cos a).
-  const double c = std::cos(env.map_rotation_rad), s = std::sin(env.map_rotation_rad);
+  const double c = shaders::CosD(env.map_rotation_rad), s = shaders::SinD(env.map_rotation_rad);
   const glm::dvec3 m(d.x * c - d.z * s, d.y, d.x * s + d.z * c);
   return SampleEnvironmentMap(*env.map, m) * static_cast<double>(env.radiance_scale);
 }

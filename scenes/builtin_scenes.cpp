@@ -15,6 +15,7 @@
 #include "scenes/stops_wedge.h"
 #include "shaders_cpp/math/sky_preetham.h"
 #include "shaders_cpp/math/sun_disk.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs {
 namespace {
@@ -67,7 +68,7 @@ float PeriodicFbm(uint32_t seed, int base_period, int octaves, int size, int px,
 
 uint8_t LinearToSrgbCode(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
-  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * shaders::Pow(c, 1.0f / 2.4f) - 0.055f;
   return static_cast<uint8_t>(std::lround(encoded * 255.0f));
 }
 
@@ -130,7 +131,7 @@ SceneImage TileAlbedo() {
         const float shade = 0.8f + 0.4f * Hash01(405u, x / kTile, y / kTile);
         const float warp = PeriodicFbm(406u, 4, 4, kTexturePx, x, y);
         const float vein =
-            std::pow(std::abs(std::sin(0.045f * static_cast<float>(x + y) + 9.0f * warp)), 24.0f);
+            shaders::Pow(std::abs(shaders::Sin(0.045f * static_cast<float>(x + y) + 9.0f * warp)), 24.0f);
         const float grain = PeriodicFbm(407u, 32, 2, kTexturePx, x, y);
         linear =
             shade * (glm::vec3(0.045f, 0.05f, 0.055f) * (0.85f + 0.3f * grain) + vein * glm::vec3(0.12f));
@@ -350,7 +351,8 @@ SceneCamera LookAtCamera(std::string name, glm::vec3 position, glm::vec3 target,
 // Towards the sun from its elevation above the horizon and its azimuth, measured from -Z towards +X.
 glm::dvec3 SunDirection(double elevation_deg, double azimuth_deg) {
   const double el = elevation_deg * std::numbers::pi / 180.0, az = azimuth_deg * std::numbers::pi / 180.0;
-  return glm::normalize(glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az)));
+  return glm::normalize(glm::dvec3(shaders::CosD(el) * shaders::SinD(az), shaders::SinD(el),
+                                   -shaders::CosD(el) * shaders::CosD(az)));
 }
 
 // A point light with a KHR_lights_punctual range: where its illuminance has fallen to 30 lux (a diffuse
@@ -375,7 +377,7 @@ glm::vec3 MeanLinearColor(const SceneImage& image) {
   for (size_t i = 0; i < px.size(); i += 4) {
     for (int c = 0; c < 3; ++c) {
       const double e = px[i + static_cast<size_t>(c)] / 255.0;
-      sum[c] += e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4);
+      sum[c] += e <= 0.04045 ? e / 12.92 : shaders::PowD((e + 0.055) / 1.055, 2.4);
     }
   }
   return glm::vec3(sum / static_cast<double>(px.size() / 4));
@@ -395,8 +397,10 @@ glm::vec3 OpenGroundRadiance(const SceneEnvironment& env, glm::vec3 albedo) {
     const double theta = (i + 0.5) * d_theta;
     for (int j = 0; j < kPhi; ++j) {
       const double phi = (j + 0.5) * d_phi;
-      const glm::dvec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
-      e_sky += shaders::PreethamSkyRgbKcdM2(sky, dir) * (std::cos(theta) * std::sin(theta) * d_theta * d_phi);
+      const glm::dvec3 dir(shaders::SinD(theta) * shaders::CosD(phi), shaders::CosD(theta),
+                           shaders::SinD(theta) * shaders::SinD(phi));
+      e_sky += shaders::PreethamSkyRgbKcdM2(sky, dir) *
+               (shaders::CosD(theta) * shaders::SinD(theta) * d_theta * d_phi);
     }
   }
   const double e_sun = shaders::kSunNoonLuminanceKcdM2 *
@@ -465,7 +469,7 @@ void AddFigure(Scene& scene, glm::vec3 feet, float yaw_rad, int paint, int suit,
 void AddPane(Scene& scene, std::string name, int material, glm::vec3 centre, float width_m, float height_m,
              float yaw_rad) {
   MeshInstance pane = NewMesh(scene, std::move(name), material);
-  const glm::vec3 u(std::cos(yaw_rad), 0.0f, -std::sin(yaw_rad));
+  const glm::vec3 u(shaders::Cos(yaw_rad), 0.0f, -shaders::Sin(yaw_rad));
   const glm::vec3 up(0.0f, 1.0f, 0.0f);
   mesh::GridQuad quad;
   quad.origin = centre - u * (0.5f * width_m) - up * (0.5f * height_m);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs {
 
@@ -17,11 +18,13 @@ SceneCamera OrbitCamera(const SceneBounds& bounds, double yaw_deg, double pitch_
     if (half_diagonal > 0.0 && std::isfinite(half_diagonal)) radius = half_diagonal;
   }
   const double half_v = 0.5 * (std::numbers::pi / 4.0);  // DefaultCamera's 45 degrees, in double as there
-  const double half_h = std::atan((aspect > 0.0 && std::isfinite(aspect) ? aspect : 1.0) * std::tan(half_v));
-  const double distance = radius / std::sin(std::min(half_v, half_h));
+  const double half_h =
+      shaders::AtanD((aspect > 0.0 && std::isfinite(aspect) ? aspect : 1.0) * shaders::TanD(half_v));
+  const double distance = radius / shaders::SinD(std::min(half_v, half_h));
   const double deg = std::numbers::pi / 180.0;
   const double yaw = yaw_deg * deg, pitch = std::clamp(pitch_deg, -89.0, 89.0) * deg;
-  const glm::dvec3 out(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
+  const glm::dvec3 out(shaders::CosD(pitch) * shaders::SinD(yaw), shaders::SinD(pitch),
+                       shaders::CosD(pitch) * shaders::CosD(yaw));
   const glm::dvec3 back = glm::normalize(out);  // the camera's +Z
   const glm::dvec3 right = glm::normalize(glm::cross(glm::dvec3(0.0, 1.0, 0.0), back));
   const glm::dvec3 up = glm::cross(back, right);

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::mesh {
 namespace {
@@ -190,7 +191,7 @@ void AppendLathe(MeshInstance& mesh, const glm::mat4& world_from_local, std::spa
     const float v = static_cast<float>(k) / static_cast<float>(points - 1);
     for (size_t j = 0; j <= seg; ++j) {
       const double phi = 2.0 * std::numbers::pi * static_cast<double>(j) / static_cast<double>(seg);
-      const auto c = static_cast<float>(std::cos(phi)), s = static_cast<float>(std::sin(phi));
+      const auto c = static_cast<float>(shaders::CosD(phi)), s = static_cast<float>(shaders::SinD(phi));
       const glm::vec3 p_local(pp.radius_m * c, pp.height_m, pp.radius_m * s);
       const glm::vec3 n_local(pp.normal.x * c, pp.normal.y, pp.normal.x * s);
       const glm::vec3 t_local(-s, 0.0f, c);
@@ -215,8 +216,8 @@ void AppendEllipsoid(MeshInstance& mesh, const glm::mat4& world_from_unit, int s
   std::vector<ProfilePoint> profile;
   for (int k = 0; k <= rings; ++k) {
     const double theta = std::numbers::pi * k / rings;
-    const float r = (k == 0 || k == rings) ? 0.0f : static_cast<float>(std::sin(theta));
-    const auto h = static_cast<float>(std::cos(theta));
+    const float r = (k == 0 || k == rings) ? 0.0f : static_cast<float>(shaders::SinD(theta));
+    const auto h = static_cast<float>(shaders::CosD(theta));
     profile.push_back({r, h, {r, h}});
   }
   AppendLathe(mesh, world_from_unit, profile, segments);
@@ -236,14 +237,14 @@ void AppendCapsule(MeshInstance& mesh, glm::vec3 a, glm::vec3 b, float radius_m,
   std::vector<ProfilePoint> profile;
   for (int k = 0; k <= cap_rings; ++k) {  // top cap, pole to equator
     const double theta = 0.5 * std::numbers::pi * k / cap_rings;
-    const float r = k == 0 ? 0.0f : static_cast<float>(std::sin(theta));
-    const auto h = k == cap_rings ? 0.0f : static_cast<float>(std::cos(theta));
+    const float r = k == 0 ? 0.0f : static_cast<float>(shaders::SinD(theta));
+    const auto h = k == cap_rings ? 0.0f : static_cast<float>(shaders::CosD(theta));
     profile.push_back({radius_m * r, length + radius_m * h, {r, h}});
   }
   for (int k = 0; k <= cap_rings; ++k) {  // bottom cap, equator to pole
     const double theta = 0.5 * std::numbers::pi * (1.0 + static_cast<double>(k) / cap_rings);
-    const float r = k == cap_rings ? 0.0f : static_cast<float>(std::sin(theta));
-    const auto h = k == 0 ? 0.0f : static_cast<float>(std::cos(theta));
+    const float r = k == cap_rings ? 0.0f : static_cast<float>(shaders::SinD(theta));
+    const auto h = k == 0 ? 0.0f : static_cast<float>(shaders::CosD(theta));
     profile.push_back({radius_m * r, radius_m * h, {r, h}});
   }
   AppendLathe(mesh, FrameAlongY(a, (b - a) / length), profile, segments);
@@ -256,7 +257,7 @@ void AppendTorus(MeshInstance& mesh, const glm::mat4& world_from_local, float ma
   std::vector<ProfilePoint> profile;
   for (int k = 0; k <= tube_segments; ++k) {
     const double alpha = 2.0 * std::numbers::pi * k / tube_segments;
-    const auto c = static_cast<float>(std::cos(alpha)), s = static_cast<float>(std::sin(alpha));
+    const auto c = static_cast<float>(shaders::CosD(alpha)), s = static_cast<float>(shaders::SinD(alpha));
     profile.push_back({major_radius_m + tube_radius_m * c, tube_radius_m * s, {c, s}});
   }
   AppendLathe(mesh, world_from_local, profile, segments);
@@ -268,7 +269,16 @@ void FinishMesh(MeshInstance& mesh, bool keep_tangents) {
 }
 
 glm::mat4 RigidTransform(glm::vec3 translation, glm::vec3 axis, float angle_rad) {
-  return glm::rotate(glm::translate(glm::mat4(1.0f), translation), angle_rad, axis);
+  // Rodrigues' rotation about the normalised axis (glm::rotate's formula) with the project's sin and cos.
+  const float c = shaders::Cos(angle_rad), s = shaders::Sin(angle_rad);
+  const glm::vec3 a = glm::normalize(axis);
+  const glm::vec3 t = (1.0f - c) * a;
+  glm::mat4 m(1.0f);  // column-major: m[column][row]
+  m[0] = glm::vec4(c + t.x * a.x, t.x * a.y + s * a.z, t.x * a.z - s * a.y, 0.0f);
+  m[1] = glm::vec4(t.y * a.x - s * a.z, c + t.y * a.y, t.y * a.z + s * a.x, 0.0f);
+  m[2] = glm::vec4(t.z * a.x + s * a.y, t.z * a.y - s * a.x, c + t.z * a.z, 0.0f);
+  m[3] = glm::vec4(translation, 1.0f);
+  return m;
 }
 
 glm::mat4 FrameAlongY(glm::vec3 origin, glm::vec3 direction) {

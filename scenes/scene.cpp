@@ -1,6 +1,7 @@
 #include "scenes/scene.h"
 
 #include <cmath>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs {
 
@@ -31,7 +32,7 @@ SceneCamera DefaultCamera(const SceneBounds& bounds) {
     if (half_diagonal > 0.0 && std::isfinite(half_diagonal)) radius = half_diagonal;
   }
   constexpr double kYfovRad = 0.78539816339744831;  // 45 degrees
-  const double distance = radius / std::sin(kYfovRad * 0.5);
+  const double distance = radius / shaders::SinD(kYfovRad * 0.5);
   const glm::dvec3 position = centre + glm::dvec3(0.0, 0.0, distance);
 
   SceneCamera camera;
@@ -51,8 +52,8 @@ SceneCamera DefaultCamera(const SceneBounds& bounds) {
 }
 
 glm::mat3 UvTransformMatrix(const TextureTransform& transform) {
-  const float c = std::cos(transform.rotation_rad);
-  const float s = std::sin(transform.rotation_rad);
+  const float c = shaders::Cos(transform.rotation_rad);
+  const float s = shaders::Sin(transform.rotation_rad);
   const glm::mat3 translation(1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, transform.offset.x, transform.offset.y,
                               1.0f);
   const glm::mat3 rotation(c, s, 0.0f, -s, c, 0.0f, 0.0f, 0.0f, 1.0f);

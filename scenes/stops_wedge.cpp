@@ -4,6 +4,7 @@
 #include <string>
 
 #include "scenes/mesh_builder.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs {
 namespace {
@@ -48,7 +49,7 @@ float ColumnX(int column, int columns) {
 float StopsWedge::BandRadiance(int band, int column) {
   const double stop = static_cast<double>(BandStop(band)) +
                       (static_cast<double>(column) + 0.5) / static_cast<double>(kColumnsPerStop);
-  return static_cast<float>(std::exp2(stop));
+  return static_cast<float>(shaders::Exp2D(stop));
 }
 
 std::optional<StopsWedge::Pixel> StopsWedge::CellPixel(int row, int column, int columns_in_row,
@@ -88,7 +89,7 @@ Scene MakeStopsWedgeScene() {
                                                          (c + 0.5) / StopsWedge::kRampColumns;
       AddPatch(scene, "stops/ramp " + std::to_string(r) + "/" + std::to_string(c),
                ColumnX(c, StopsWedge::kRampColumns), ColumnX(c + 1, StopsWedge::kRampColumns), y0, y1,
-               primaries[r], static_cast<float>(std::exp2(stop)));
+               primaries[r], static_cast<float>(shaders::Exp2D(stop)));
     }
   }
   SceneCamera camera;

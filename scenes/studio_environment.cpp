@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs {
 
 double StudioRelativeLuminance(double x, double y, double z) {
   const double kx = -1.0, ky = 2.0, kz = 1.5, kn = std::sqrt(kx * kx + ky * ky + kz * kz);
   const double key = std::max(0.0, (x * kx + y * ky + z * kz) / kn);
-  return 0.35 + 0.25 * (y + 1.0) + 6.0 * std::pow(key, 16.0);
+  return 0.35 + 0.25 * (y + 1.0) + 6.0 * shaders::PowD(key, 16.0);
 }
 
 SceneEnvironment StudioEnvironment() {
@@ -26,9 +27,9 @@ SceneEnvironment StudioEnvironment() {
       // p).
       const double u = (px + 0.5) / kW, v = (py + 0.5) / kH;
       const double lambda = std::numbers::pi * (1.0 - 2.0 * u), phi = std::numbers::pi * (0.5 - v);
-      const double l =
-          kStudioLuminance * StudioRelativeLuminance(std::sin(lambda) * std::cos(phi), std::sin(phi),
-                                                     std::cos(lambda) * std::cos(phi));
+      const double l = kStudioLuminance * StudioRelativeLuminance(shaders::SinD(lambda) * shaders::CosD(phi),
+                                                                  shaders::SinD(phi),
+                                                                  shaders::CosD(lambda) * shaders::CosD(phi));
       for (int c = 0; c < 3; ++c) map->rgb.push_back(static_cast<float>(l));
     }
   }

@@ -5,6 +5,7 @@
 #include <span>
 #include <utility>
 
+#include "shaders_cpp/math/transcendentals_f64.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
 namespace xs {
@@ -86,7 +87,7 @@ Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspec
   if (camera.projection == CameraProjection::kPerspective) {
     if (!Finite(camera.yfov_rad) || camera.yfov_rad <= 0.0f || camera.yfov_rad >= 3.14159265f)
       return MakeError("camera '" + camera.name + "': yfov must be in (0, pi)");
-    const float scale_y = static_cast<float>(1.0 / std::tan(0.5 * static_cast<double>(camera.yfov_rad)));
+    const float scale_y = static_cast<float>(1.0 / shaders::TanD(0.5 * static_cast<double>(camera.yfov_rad)));
     clip[0][0] = scale_y / viewport_aspect;
     clip[1][1] = scale_y;
     clip[2][3] = -1.0f;  // w = -z_view

@@ -47,9 +47,8 @@ glm::mat4 ViewFromWorld(const SceneCamera& camera);
 
 // D3D-style right-handed projection (view -Z in front; clip z = 0 at the near plane, z = w at the far
 // plane, x and y in [-w, w]).
-//   perspective: the camera's yfov, scale 1 / tan(yfov / 2) in double through libm rounded to binary32 (with
-//     KHR_texture_transform's rotation, the only libm calls of the unlit path: only frames using them can
-//     differ between machines); the aspect is `viewport_aspect` (width / height), not the camera's
+//   perspective: the camera's yfov, scale 1 / tan(yfov / 2) in double through the project's TanD
+//     (shaders_cpp/math/transcendentals_f64.h, not libm) rounded to binary32; the aspect is `viewport_aspect` (width / height), not the camera's
 //     aspect_ratio, so the image is never stretched; zfar = 0 is the infinite far plane (z -> w at infinity).
 //   orthographic: half height ymag, half width ymag * viewport_aspect (xmag is ignored for the same reason);
 //     zfar must exceed znear.

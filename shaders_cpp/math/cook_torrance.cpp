@@ -1,6 +1,7 @@
 #include "shaders_cpp/math/cook_torrance.h"
 
 #include <cmath>
+#include "shaders_cpp/math/transcendentals.h"
 
 namespace xs::shaders {
 namespace {
@@ -16,7 +17,7 @@ float BeckmannDistributionHalo(float n_dot_h, float m) {
   const float mc = ClampBeckmannRoughness(m);
   const float m2 = mc * mc;
   const float c2 = n_dot_h * n_dot_h;
-  return std::exp((c2 - 1.0f) / (m2 * c2)) / (m2 * (c2 * c2));
+  return Exp((c2 - 1.0f) / (m2 * c2)) / (m2 * (c2 * c2));
 }
 
 float CookTorranceGeometry(float n_dot_h, float n_dot_v, float n_dot_l, float v_dot_h) {
@@ -112,7 +113,7 @@ glm::vec3 CookTorranceLightRadiance(const glm::vec3& n, const glm::vec3& vertex_
 }
 
 float SimpleLightSpecularPower(float m) {
-  return kSimpleLightPowerScale * std::pow(ClampBeckmannRoughness(m), kSimpleLightPowerExponent);
+  return kSimpleLightPowerScale * Pow(ClampBeckmannRoughness(m), kSimpleLightPowerExponent);
 }
 
 }  // namespace xs::shaders

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "shaders_cpp/math/sh_irradiance.h"
+#include "shaders_cpp/math/transcendentals.h"
 
 namespace xs::shaders {
 namespace {
@@ -48,7 +49,7 @@ glm::vec3 SimpleLightSpecular(const glm::vec3& n, const glm::vec3& v, const Ligh
   const glm::vec3 r = 2.0f * glm::dot(n, v) * n - v;
   const float r_dot_l = std::max(glm::dot(r, light.to_light), 0.0f);
   const float p = SimpleLightSpecularPower(m);
-  return light.irradiance * (p * std::pow(r_dot_l, p));
+  return light.irradiance * (p * Pow(r_dot_l, p));
 }
 
 MaterialTerms EvaluateLayeredMaterialTerms(const MaterialParams& params, const MaterialLighting& lighting,

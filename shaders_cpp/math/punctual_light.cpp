@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include "shaders_cpp/math/transcendentals.h"
 
 namespace xs::shaders {
 
@@ -55,7 +56,7 @@ LightSample EvaluatePunctualLight(const PunctualLight& light, const glm::vec3& p
   float factor = DistanceAttenuationFactor(distance, light.range_m, law);
   if (light.kind == PunctualLightKind::kSpot) {
     const float cos_angle = glm::dot(light.direction, -sample.to_light);
-    factor *= SpotConeAttenuation(cos_angle, std::cos(light.inner_cone_rad), std::cos(light.outer_cone_rad));
+    factor *= SpotConeAttenuation(cos_angle, Cos(light.inner_cone_rad), Cos(light.outer_cone_rad));
   }
   sample.irradiance = radiant * factor;
   return sample;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <vector>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 namespace {
@@ -29,7 +30,7 @@ void Accumulate(ShRgb9& sum, const glm::dvec3& d, double solid_angle, const floa
 double FaceEdge(int k, int n) { return -1.0 + 2.0 * static_cast<double>(k) / static_cast<double>(n); }
 
 // Solid angle of the face rectangle [0, a] × [0, b] at unit distance from the centre (signed).
-double CornerSolidAngle(double a, double b) { return std::atan2(a * b, std::sqrt(a * a + b * b + 1.0)); }
+double CornerSolidAngle(double a, double b) { return Atan2D(a * b, std::sqrt(a * a + b * b + 1.0)); }
 
 }  // namespace
 
@@ -39,8 +40,8 @@ glm::dvec3 EquirectTexelDirection(int width_px, int height_px, int col, int row)
   Check(row >= 0 && row < height_px, "row inside the map", row, height_px);
   const double latitude = kPi / 2.0 - kPi * (static_cast<double>(row) + 0.5) / static_cast<double>(height_px);
   const double longitude = kPi - 2.0 * kPi * (static_cast<double>(col) + 0.5) / static_cast<double>(width_px);
-  const double cos_lat = std::cos(latitude);
-  return {std::sin(longitude) * cos_lat, std::sin(latitude), std::cos(longitude) * cos_lat};
+  const double cos_lat = CosD(latitude);
+  return {SinD(longitude) * cos_lat, SinD(latitude), CosD(longitude) * cos_lat};
 }
 
 double EquirectTexelSolidAngle(int width_px, int height_px, int row) {
@@ -50,7 +51,7 @@ double EquirectTexelSolidAngle(int width_px, int height_px, int row) {
   const double latitude_centre = kPi / 2.0 - kPi * (static_cast<double>(row) + 0.5) / h;
   const double delta_longitude = 2.0 * kPi / static_cast<double>(width_px);
   // sin φ0 − sin φ1 = 2 cos((φ0 + φ1)/2) sin((φ0 − φ1)/2), with φ0 − φ1 = π/H.
-  return delta_longitude * (2.0 * std::cos(latitude_centre) * std::sin(kPi / (2.0 * h)));
+  return delta_longitude * (2.0 * CosD(latitude_centre) * SinD(kPi / (2.0 * h)));
 }
 
 ShRgb9 ProjectEquirectToSh(int width_px, int height_px, std::span<const float> rgb) {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numbers>
 #include <vector>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 namespace {
@@ -39,7 +40,7 @@ Interval PointInterval(int i, int n) {
 }
 
 // Solid angle of the face rectangle [0, a] × [0, b] at unit distance (signed), as in sh_projection.cpp.
-double CornerSolidAngle(double a, double b) { return std::atan2(a * b, std::sqrt(a * a + b * b + 1.0)); }
+double CornerSolidAngle(double a, double b) { return Atan2D(a * b, std::sqrt(a * a + b * b + 1.0)); }
 
 void Accumulate(ShRgb9& sum, const glm::dvec3& d, double solid_angle, const float* rgb) {
   const ShCoefficients9 y = ShBasis9(d);
@@ -121,8 +122,8 @@ glm::dvec3 OpenExrLatLongTexelDirection(int width_px, int height_px, int col, in
   Check(row >= 0 && row < height_px, "row inside the map", row, height_px);
   const double latitude = -(kPi / 2.0) * PointParameter(row, height_px);
   const double longitude = -kPi * PointParameter(col, width_px);
-  const double cos_lat = std::cos(latitude);
-  return {std::sin(longitude) * cos_lat, std::sin(latitude), std::cos(longitude) * cos_lat};
+  const double cos_lat = CosD(latitude);
+  return {SinD(longitude) * cos_lat, SinD(latitude), CosD(longitude) * cos_lat};
 }
 
 double OpenExrLatLongTexelSolidAngle(int width_px, int height_px, int col, int row) {
@@ -132,7 +133,7 @@ double OpenExrLatLongTexelSolidAngle(int width_px, int height_px, int col, int r
   const Interval u = PointInterval(col, width_px), v = PointInterval(row, height_px);
   const double delta_longitude = kPi * (u.hi - u.lo);
   // Latitude runs from +π/2 (v = −1) to −π/2 (v = +1): sin φ_top − sin φ_bottom = sin(−π/2·v.lo) − ...
-  return delta_longitude * (std::sin(-(kPi / 2.0) * v.lo) - std::sin(-(kPi / 2.0) * v.hi));
+  return delta_longitude * (SinD(-(kPi / 2.0) * v.lo) - SinD(-(kPi / 2.0) * v.hi));
 }
 
 ShRgb9 ProjectOpenExrLatLongToSh(int width_px, int height_px, std::span<const float> rgb) {

@@ -14,6 +14,7 @@
 #include <numbers>
 
 #include "shaders_cpp/math/sh_basis.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 
@@ -25,7 +26,7 @@ inline ShBandWindow HanningWindow(double width = 3.0) {
   ShBandWindow h{};
   for (int l = 0; l < 3; ++l) {
     const double x = static_cast<double>(l) / width;
-    h[static_cast<std::size_t>(l)] = x < 1.0 ? 0.5 * (1.0 + std::cos(std::numbers::pi * x)) : 0.0;
+    h[static_cast<std::size_t>(l)] = x < 1.0 ? 0.5 * (1.0 + CosD(std::numbers::pi * x)) : 0.0;
   }
   return h;
 }
@@ -36,7 +37,7 @@ inline ShBandWindow LanczosWindow(double width = 3.0) {
   ShBandWindow h{1.0, 0.0, 0.0};
   for (int l = 1; l < 3; ++l) {
     const double x = std::numbers::pi * static_cast<double>(l) / width;
-    h[static_cast<std::size_t>(l)] = std::sin(x) / x;
+    h[static_cast<std::size_t>(l)] = SinD(x) / x;
   }
   return h;
 }

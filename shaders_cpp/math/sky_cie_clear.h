@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "shaders_cpp/math/sky_preetham.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 
@@ -27,17 +28,17 @@ enum class CieClearSkyForm : uint8_t {
 
 // Scattering indicatrix f(χ), χ the angle to the sun (or the sun's zenith angle, for the denominator).
 inline double CieClearSkyIndicatrix(double chi_rad, CieClearSkyForm form = CieClearSkyForm::kCie1973) {
-  const double cos_chi = std::cos(chi_rad);
+  const double cos_chi = CosD(chi_rad);
   const double constant =
-      form == CieClearSkyForm::kCie1973 ? 0.91 : 1.0 - 10.0 * std::exp(-1.5 * std::numbers::pi);
-  return constant + 10.0 * std::exp(-3.0 * chi_rad) + 0.45 * cos_chi * cos_chi;
+      form == CieClearSkyForm::kCie1973 ? 0.91 : 1.0 - 10.0 * ExpD(-1.5 * std::numbers::pi);
+  return constant + 10.0 * ExpD(-3.0 * chi_rad) + 0.45 * cos_chi * cos_chi;
 }
 
 // Gradation φ(θ) = 1 − e^{−0.32/cos θ} (general form 1 + a·e^{b/cos θ}, a = −1, b = −0.32). At and below the
 // horizon (cos θ ≤ 0) it returns 1, its limit as θ → π/2 from above the horizon, so no θ clamp is needed.
 inline double CieClearSkyGradation(double theta_rad) {
-  const double cos_theta = std::cos(theta_rad);
-  return cos_theta > 0.0 ? 1.0 - std::exp(-0.32 / cos_theta) : 1.0;
+  const double cos_theta = CosD(theta_rad);
+  return cos_theta > 0.0 ? 1.0 - ExpD(-0.32 / cos_theta) : 1.0;
 }
 
 // L(θ, γ)/L_z = f(γ)·φ(θ) / (f(θ_s)·φ(0)): θ the view's zenith angle, γ the view–sun angle, θ_s the sun's

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 namespace {
@@ -65,14 +66,14 @@ struct ParamRect {
 // the parallel, whose arc (≤ Δλ/2 · cos φ) is at least the great-circle distance.
 struct EquirectParams {
   glm::dvec3 Direction(double lon, double lat) const {
-    return {std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat)};
+    return {SinD(lon) * CosD(lat), SinD(lat), CosD(lon) * CosD(lat)};
   }
   double SolidAngle(const ParamRect& r) const {  // Δλ · (sin φ1 − sin φ0), cancellation-free
-    return (r.a1 - r.a0) * 2.0 * std::cos(0.5 * (r.b0 + r.b1)) * std::sin(0.5 * (r.b1 - r.b0));
+    return (r.a1 - r.a0) * 2.0 * CosD(0.5 * (r.b0 + r.b1)) * SinD(0.5 * (r.b1 - r.b0));
   }
   // Angular extents along λ (at the widest latitude) and along φ.
   glm::dvec2 Extents(const ParamRect& r) const {
-    const double widest_cos = r.b0 <= 0.0 && r.b1 >= 0.0 ? 1.0 : std::max(std::cos(r.b0), std::cos(r.b1));
+    const double widest_cos = r.b0 <= 0.0 && r.b1 >= 0.0 ? 1.0 : std::max(CosD(r.b0), CosD(r.b1));
     return {(r.a1 - r.a0) * widest_cos, r.b1 - r.b0};
   }
   double RadiusBound(const ParamRect& r) const {
@@ -87,11 +88,11 @@ struct CubeParams {
   raster::CubeFace face;
   glm::dvec3 Direction(double s, double t) const { return glm::normalize(CubePoint(face, s, t)); }
   double SolidAngle(const ParamRect& r) const {
-    const auto area = [](double s, double t) { return std::atan2(s * t, std::sqrt(s * s + t * t + 1.0)); };
+    const auto area = [](double s, double t) { return Atan2D(s * t, std::sqrt(s * s + t * t + 1.0)); };
     return area(r.a0, r.b0) - area(r.a0, r.b1) - area(r.a1, r.b0) + area(r.a1, r.b1);
   }
   glm::dvec2 Extents(const ParamRect& r) const { return {r.a1 - r.a0, r.b1 - r.b0}; }  // planar, ≥ angular
-  double RadiusBound(const ParamRect& r) const { return 0.5 * std::hypot(r.a1 - r.a0, r.b1 - r.b0); }
+  double RadiusBound(const ParamRect& r) const { return 0.5 * HypotD(r.a1 - r.a0, r.b1 - r.b0); }
 };
 
 // Solid angle of the disk (centre `sun`, radius r) within `rect`, above the horizon: a quadtree. A node whose
@@ -147,14 +148,14 @@ void AddToPixel(float* pixel, const glm::dvec3& rgb) {
 
 glm::dvec3 EquirectDirection(double u, double v) {
   const double lon = kPi * (1.0 - 2.0 * u), lat = kPi * (0.5 - v);
-  const double cos_lat = std::cos(lat);
-  return {std::sin(lon) * cos_lat, std::sin(lat), std::cos(lon) * cos_lat};
+  const double cos_lat = CosD(lat);
+  return {SinD(lon) * cos_lat, SinD(lat), CosD(lon) * cos_lat};
 }
 
 glm::dvec2 EquirectUv(const glm::dvec3& direction) {
   const bool on_axis = direction.x == 0.0 && direction.z == 0.0;
-  const double lon = on_axis ? 0.0 : std::atan2(direction.x, direction.z);
-  const double lat = std::atan2(direction.y, std::hypot(direction.x, direction.z));
+  const double lon = on_axis ? 0.0 : Atan2D(direction.x, direction.z);
+  const double lat = Atan2D(direction.y, HypotD(direction.x, direction.z));
   return {0.5 - lon / (2.0 * kPi), 0.5 - lat / kPi};
 }
 
@@ -174,7 +175,7 @@ glm::uvec2 EquirectPixelOf(const glm::dvec3& direction, uint32_t width_px, uint3
 double EquirectPixelSolidAngleSr(uint32_t y, uint32_t width_px, uint32_t height_px) {
   // cos a − cos b = 2 · sin((a + b)/2) · sin((b − a)/2), free of cancellation near the poles.
   const double a = kPi * y / height_px, b = kPi * (y + 1.0) / height_px;
-  return 2.0 * kPi / width_px * 2.0 * std::sin(0.5 * (a + b)) * std::sin(0.5 * (b - a));
+  return 2.0 * kPi / width_px * 2.0 * SinD(0.5 * (a + b)) * SinD(0.5 * (b - a));
 }
 
 glm::dvec3 CubeFaceDirection(raster::CubeFace face, double u, double v) {
@@ -187,7 +188,7 @@ glm::dvec3 CubePixelDirection(raster::CubeFace face, uint32_t x, uint32_t y, uin
 }
 
 double CubePixelSolidAngleSr(uint32_t x, uint32_t y, uint32_t face_size_px) {
-  const auto area = [](double s, double t) { return std::atan2(s * t, std::sqrt(s * s + t * t + 1.0)); };
+  const auto area = [](double s, double t) { return Atan2D(s * t, std::sqrt(s * s + t * t + 1.0)); };
   const double s0 = 2.0 * x / face_size_px - 1.0, s1 = 2.0 * (x + 1.0) / face_size_px - 1.0;
   const double t0 = 2.0 * y / face_size_px - 1.0, t1 = 2.0 * (y + 1.0) / face_size_px - 1.0;
   return area(s0, t0) - area(s0, t1) - area(s1, t0) + area(s1, t1);
@@ -281,7 +282,7 @@ void AddSunDiskEquirect(SkyImageRgb32f& image, const glm::dvec3& sun_direction, 
   bool all_columns = lat_sun + r >= kPi / 2 || lat_sun - r <= -kPi / 2;
   int64_t x_first = 0, x_last = static_cast<int64_t>(w) - 1;
   if (!all_columns) {
-    const double half_width = std::asin(std::min(1.0, std::sin(r) / std::cos(lat_sun)));
+    const double half_width = AsinD(std::min(1.0, SinD(r) / CosD(lat_sun)));
     const double u_centre = EquirectUv(sun).x, du = half_width / (2.0 * kPi);
     x_first = static_cast<int64_t>(std::floor((u_centre - du) * w)) - 1;
     x_last = static_cast<int64_t>(std::floor((u_centre + du) * w)) + 1;

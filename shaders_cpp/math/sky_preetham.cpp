@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 namespace {
@@ -85,15 +86,15 @@ PreethamCoefficients PreethamPerezCoefficients(double turbidity, PreethamPrecisi
 }
 
 double PerezF(const PerezCoefficients& k, double theta_rad, double gamma_rad) {
-  const double cos_gamma = std::cos(gamma_rad);
-  const double gradation = 1.0 + k.a * std::exp(k.b / std::cos(theta_rad));
-  const double indicatrix = 1.0 + k.c * std::exp(k.d * gamma_rad) + k.e * cos_gamma * cos_gamma;
+  const double cos_gamma = CosD(gamma_rad);
+  const double gradation = 1.0 + k.a * ExpD(k.b / CosD(theta_rad));
+  const double indicatrix = 1.0 + k.c * ExpD(k.d * gamma_rad) + k.e * cos_gamma * cos_gamma;
   return gradation * indicatrix;
 }
 
 double PreethamZenithLuminanceKcdM2(double turbidity, double theta_sun_rad) {
   const double chi = (4.0 / 9.0 - turbidity / 120.0) * (std::numbers::pi - 2.0 * theta_sun_rad);
-  return (4.0453 * turbidity - 4.9710) * std::tan(chi) - 0.2155 * turbidity + 2.4192;
+  return (4.0453 * turbidity - 4.9710) * TanD(chi) - 0.2155 * turbidity + 2.4192;
 }
 
 double PreethamZenithChromaticityX(double turbidity, double theta_sun_rad, PreethamPrecision precision) {
@@ -135,11 +136,11 @@ PreethamSky MakePreethamSky(double turbidity, const glm::dvec3& sun_direction, P
 }
 
 double ZenithAngleRad(const glm::dvec3& direction) {
-  return std::atan2(std::hypot(direction.x, direction.z), direction.y);
+  return Atan2D(HypotD(direction.x, direction.z), direction.y);
 }
 
 double AngleBetweenRad(const glm::dvec3& a, const glm::dvec3& b) {
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+  return Atan2D(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
 Xyy PreethamSkyXyy(const PreethamSky& sky, const glm::dvec3& view_direction) {

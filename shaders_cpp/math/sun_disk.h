@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "shaders_cpp/math/sky_preetham.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::shaders {
 
@@ -36,7 +37,7 @@ struct SunDisk {
 // Solid angle of a cap of angular radius r: 2π(1 − cos r), written as 4π·sin²(r/2) to avoid the cancellation
 // of 1 − cos r for small r (6.8069e−5 sr for the default radius).
 inline double SunDiskSolidAngleSr(double angular_radius_rad) {
-  const double s = std::sin(0.5 * angular_radius_rad);
+  const double s = SinD(0.5 * angular_radius_rad);
   return 4.0 * std::numbers::pi * s * s;
 }
 

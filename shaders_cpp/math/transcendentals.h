@@ -12,14 +12,16 @@
 // its bits equal these.
 //
 // Accuracy, against long-double libm rounded to binary32 (tests/shaders_cpp/transcendentals_test.cpp, which
-// measures it over dense and random arguments): the binary64 work is accurate to about 1e-12 relative, far
+// measures it over dense and random arguments): the binary64 work is accurate to a few 1e-16 relative, far
 // below half a binary32 ulp (3e-8), so each result is the correctly rounded one or its neighbour: at most
 // 1 ulp from the true value. Measured: every one of ~1M swept and ~0.5M random arguments per function was
-// equal to long-double libm rounded to binary32 (0 ulp). Domains where that holds: sin/cos/tan for |x| ≤ 2^17 (the three-part π/2
-// reduction below; beyond it results stay finite and deterministic but lose accuracy); everything else over
-// all binary32 inputs. Special values follow C99 Annex F (NaN in → NaN out; log2(0) = −Inf; pow(x, ±0) = 1;
-// atan2 signed zeros and infinities) except pow of a negative base, which is NaN for every exponent (HLSL
-// and Xenos define pow as exp2(y·log2 x), which is NaN for x < 0; the shaders never raise a negative base).
+// equal to long-double libm rounded to binary32 (0 ulp). Domains where that holds: sin/cos/tan for |x| ≤ 2^17
+// (the three-part π/2 reduction below; beyond it results stay finite and deterministic but lose accuracy);
+// everything else over all binary32 inputs. Special values follow C99 Annex F (NaN in → NaN out, always the
+// canonical quiet NaN 0x7FC00000 so that the bits cannot depend on the compiler's operand order; log2(0) =
+// −Inf; pow(x, ±0) = 1; atan2 signed zeros and infinities) except pow of a negative base, which is NaN for
+// every exponent (HLSL and Xenos define pow as exp2(y·log2 x), which is NaN for x < 0; the shaders never
+// raise a negative base).
 #pragma once
 
 #include <bit>
@@ -47,9 +49,11 @@ inline constexpr double kTanPiOver8 = 0x1.a827999fcef32p-2;  // √2 − 1
 // 2^k for an integer k in [−1022, 1023], built from the exponent bits (exact).
 inline double TwoToThe(int64_t k) { return std::bit_cast<double>(static_cast<uint64_t>(k + 1023) << 52); }
 
-// e^u for |u| ≤ 0.35: Taylor to u^11 (the next term is below 3e-15 relative).
+// e^u for |u| ≤ 0.35: Taylor to u^13 (the next term is below 5e-18 relative).
 inline double ExpSmall(double u) {
-  double p = 1.0 / 39916800.0;  // 1/11!
+  double p = 1.0 / 6227020800.0;  // 1/13!
+  p = p * u + 1.0 / 479001600.0;
+  p = p * u + 1.0 / 39916800.0;
   p = p * u + 1.0 / 3628800.0;
   p = p * u + 1.0 / 362880.0;
   p = p * u + 1.0 / 40320.0;
@@ -78,7 +82,7 @@ inline double Exp2d(double t) {
 }
 
 // log2 x in binary64 for a finite x > 0: x = 2^e·m with m ∈ [1/√2, √2), s = (m − 1)/(m + 1) (|s| ≤ 0.172),
-// ln m = 2 atanh s = 2(s + s³/3 + … + s^15/15) (the next term is below 1e-14 relative).
+// ln m = 2 atanh s = 2(s + s³/3 + … + s^19/19) (the next term is below 3e-17 relative).
 inline double Log2Positive(double x) {
   const uint64_t bits = std::bit_cast<uint64_t>(x);
   int64_t e = static_cast<int64_t>((bits >> 52) & 0x7FF) - 1023;
@@ -92,7 +96,9 @@ inline double Log2Positive(double x) {
   if (m > kSqrt2) m *= 0.5, e += 1;
   const double s = (m - 1.0) / (m + 1.0);
   const double s2 = s * s;
-  double p = 1.0 / 15.0;
+  double p = 1.0 / 19.0;
+  p = p * s2 + 1.0 / 17.0;
+  p = p * s2 + 1.0 / 15.0;
   p = p * s2 + 1.0 / 13.0;
   p = p * s2 + 1.0 / 11.0;
   p = p * s2 + 1.0 / 9.0;
@@ -112,10 +118,12 @@ inline double Log2d(double x) {
   return Log2Positive(x);
 }
 
-// sin and cos of r ∈ [−π/4, π/4]: Taylor to r^13 and r^14 (next terms below 1e-15).
+// sin and cos of r ∈ [−π/4, π/4]: Taylor to r^17 and r^18 (next terms below 1e-16 relative).
 inline double SinSmall(double r) {
   const double r2 = r * r;
-  double p = -1.0 / 6227020800.0;  // −1/13!
+  double p = -1.0 / 355687428096000.0;  // −1/17!
+  p = p * r2 + 1.0 / 1307674368000.0;   // 1/15!
+  p = p * r2 - 1.0 / 6227020800.0;      // −1/13!
   p = p * r2 + 1.0 / 39916800.0;
   p = p * r2 - 1.0 / 362880.0;
   p = p * r2 + 1.0 / 5040.0;
@@ -125,7 +133,9 @@ inline double SinSmall(double r) {
 }
 inline double CosSmall(double r) {
   const double r2 = r * r;
-  double p = 1.0 / 87178291200.0;  // 1/14!
+  double p = 1.0 / 6402373705728000.0;  // 1/18!
+  p = p * r2 - 1.0 / 20922789888000.0;  // −1/16!
+  p = p * r2 + 1.0 / 87178291200.0;     // 1/14!
   p = p * r2 - 1.0 / 479001600.0;
   p = p * r2 + 1.0 / 3628800.0;
   p = p * r2 - 1.0 / 40320.0;
@@ -215,7 +225,11 @@ inline double Atan2d(double y, double x) {
   return std::signbit(y) ? -angle : angle;
 }
 
-inline float ToFloat(double v) { return static_cast<float>(v); }  // round to nearest even, IEEE
+// Round to nearest even (IEEE); every NaN becomes the canonical quiet NaN 0x7FC00000, because a NaN's sign
+// and payload depend on which operand the compiler or the SIMD target happens to pass on.
+inline float ToFloat(double v) {
+  return v != v ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(v);
+}
 
 }  // namespace transcendental_detail
 
@@ -271,9 +285,10 @@ inline float Acos(float x) {
   return transcendental_detail::ToFloat(transcendental_detail::Atan2d(std::sqrt((1.0 - d) * (1.0 + d)), d));
 }
 
-// Real cube root: sign(x)·2^(log2|x| / 3); ±0, ±Inf and NaN return themselves.
+// Real cube root: sign(x)·2^(log2|x| / 3); ±0 and ±Inf return themselves, NaN the canonical NaN.
 inline float Cbrt(float x) {
-  if (x != x || x == 0.0f || std::fabs(x) == std::numeric_limits<float>::infinity()) return x;
+  if (x != x) return std::numeric_limits<float>::quiet_NaN();
+  if (x == 0.0f || std::fabs(x) == std::numeric_limits<float>::infinity()) return x;
   const double magnitude = transcendental_detail::Exp2d(
       transcendental_detail::Log2Positive(std::fabs(static_cast<double>(x))) / 3.0);
   return transcendental_detail::ToFloat(x < 0.0f ? -magnitude : magnitude);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include "shaders_cpp/math/transcendentals.h"
 
 namespace xs::shaders {
 namespace {
@@ -16,19 +17,19 @@ class MeterAccumulator {
     const float i = NonNegative(intensity);
     const float w = NonNegative(weight);
     weight_sum_ += w;
-    weighted_log_sum_ += static_cast<double>(w) * static_cast<double>(std::log2(i + kExposureLogEpsilon));
+    weighted_log_sum_ += static_cast<double>(w) * static_cast<double>(Log2(i + kExposureLogEpsilon));
     weighted_intensity_sum_ += static_cast<double>(w) * static_cast<double>(i);
   }
 
   MeterResult Result(float log_mean_mix) const {
     MeterResult result;
     if (!(weight_sum_ > 0.0)) {
-      const float black = std::log2(kExposureLogEpsilon);
+      const float black = Log2(kExposureLogEpsilon);
       return {black, black, black};
     }
     result.log_average_stops = static_cast<float>(weighted_log_sum_ / weight_sum_);
     const float mean = static_cast<float>(weighted_intensity_sum_ / weight_sum_);
-    result.log_of_mean_stops = std::log2(kExposureLogEpsilon + mean);
+    result.log_of_mean_stops = Log2(kExposureLogEpsilon + mean);
     result.stops = log_mean_mix * result.log_of_mean_stops + (1.0f - log_mean_mix) * result.log_average_stops;
     return result;
   }
@@ -50,7 +51,7 @@ MeterResult MeterStops(std::span<const MeterSample> samples, float log_mean_mix)
 float CentreWeight(float u, float v, const CentreWeighting& mask) {
   const float x = 2.0f * u - 1.0f;
   const float y = 2.0f * v - 1.0f;
-  const float gauss = std::exp(-(x * x + y * y) / (2.0f * mask.sigma * mask.sigma));
+  const float gauss = Exp(-(x * x + y * y) / (2.0f * mask.sigma * mask.sigma));
   return mask.floor + (1.0f - mask.floor) * gauss;
 }
 
@@ -84,11 +85,11 @@ float TargetExposureStops(float meter_stops, const AutoExposureParams& params) {
 float AdaptExposureStops(float current_stops, float target_stops, float dt_s, float time_constant_s) {
   if (!(dt_s > 0.0f)) return current_stops;
   if (!(time_constant_s > 0.0f)) return target_stops;
-  const float keep = std::exp(-dt_s / time_constant_s);
+  const float keep = Exp(-dt_s / time_constant_s);
   return target_stops + (current_stops - target_stops) * keep;
 }
 
-float ExposureScale(float exposure_stops) { return std::exp2(exposure_stops); }
+float ExposureScale(float exposure_stops) { return Exp2(exposure_stops); }
 
 float HdrRetrievePixelThreshold(float stops) {
   const float max_stops = kHdrRetrieveMinStops + kHdrRetrieveSpanStops;

@@ -2,13 +2,14 @@
 
 #include <cmath>
 
+#include "shaders_cpp/math/transcendentals_f64.h"
 #include "shaders_cpp/post/bloom.h"
 #include "xenos_formats/pwl_gamma.h"
 
 namespace xs::shaders {
 
 ToneCurve ToneCurveWithoutQuadratic(double cubic) {
-  const double white_point = std::cbrt(1.0 / (2.0 * std::fabs(cubic)));
+  const double white_point = CbrtD(1.0 / (2.0 * std::fabs(cubic)));
   return {static_cast<float>(white_point), static_cast<float>(1.5 / white_point), 0.0f,
           static_cast<float>(cubic)};
 }
@@ -16,8 +17,8 @@ ToneCurve ToneCurveWithoutQuadratic(double cubic) {
 glm::mat4x3 HueSaturationMatrix(float hue_rad, float saturation, const glm::vec3& luma_weights) {
   // Rodrigues: R = cos t I + sin t [u]x + (1 - cos t) u u^T with u = (1,1,1)/sqrt(3), so u u^T = 1/3
   // everywhere and [u]x has entries +-1/sqrt(3) off the diagonal.
-  const float c = std::cos(hue_rad);
-  const float s = std::sin(hue_rad) / std::sqrt(3.0f);
+  const float c = Cos(hue_rad);
+  const float s = Sin(hue_rad) / std::sqrt(3.0f);
   const float k = (1.0f - c) / 3.0f;
   glm::mat3 rotation;  // glm is column-major: rotation[column][row]
   rotation[0] = glm::vec3(c + k, k + s, k - s);
@@ -40,7 +41,7 @@ glm::mat4x3 HueSaturationMatrix(float hue_rad, float saturation, const glm::vec3
 glm::vec3 ApplyContrast(const glm::vec3& rgb, float power) {
   const float mean = (rgb.x + rgb.y + rgb.z) / 3.0f;
   if (!(mean > 0.0f)) return rgb;
-  return rgb * (std::pow(mean, power) / mean);
+  return rgb * (Pow(mean, power) / mean);
 }
 
 glm::vec3 ApplyCompositeColor(const glm::vec3& blended, const CompositeColorParams& params) {
@@ -57,7 +58,7 @@ float CompositeLumaAlpha(const glm::vec3& rgb) {
 float EncodeSrgb(float linear) {
   const float x = linear > 0.0f ? (linear < 1.0f ? linear : 1.0f) : 0.0f;  // NaN -> 0
   if (x <= 0.0031308f) return 12.92f * x;
-  return 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+  return 1.055f * Pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
 uint32_t EncodeDisplayCode(float linear, DisplayTransfer transfer) {
