@@ -1,8 +1,8 @@
 // The project's frame goldens (tests/golden/frames.json): both built-in scenes under every HDR scheme through
 // the whole frame, verified by the golden library exactly as `xenoscope golden verify
-// tests/golden/frames.json` does: the raw packed targets' FNV-1a-64 first, else the display image against the
-// checked-in PNG under the manifest's tolerance (at most 1 code in at most 0.1 % of the pixels: shaded frames
-// call libm, whose last bit may differ between machines). Failure images go to
+// tests/golden/frames.json` does: the raw packed targets' FNV-1a-64 must match exactly (no display
+// tolerance: the shaders use the project's own transcendentals, not libm, so the bytes are the same on every
+// machine and SIMD target). Failure images go to
 // build/release/golden-failures/. The frame's behaviour is checked without goldens in
 // tests/frame/frame_test.cpp; these guard against unintended change. Updating: tests/golden/README.md
 // (`xenoscope golden update tests/golden/frames.json`).
@@ -38,6 +38,7 @@ TEST(Golden, FramesMatchTheManifest) {
         EXPECT_EQ(c.scheme->Name(), scheme.Name());
         EXPECT_TRUE(c.exposure_stops.has_value()) << name << ": a fixed exposure (no meter, no libm on it)";
         EXPECT_FALSE(c.expected_failure) << name;
+        EXPECT_FALSE(c.tolerance.has_value()) << name << ": frame goldens are exact checksums";
       }
       EXPECT_TRUE(found) << name;
     }
