@@ -7,6 +7,7 @@ packages=(
   cmake g++ make
   libglm-dev libopenexr-dev libopenimageio-dev libembree-dev libtinygltf-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libhwy-dev  # Google Highway: the shaders' SIMD lanes (shaders_cpp/lanes)
   libsquish-dev libstb-dev  # BC3 encoder references (tests, bench)
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
   zlib1g-dev         # report data deflate, raw-dump crc32
