@@ -43,7 +43,7 @@ TEST(ScenesCli, JsonIsAnArrayOfScenesWithCounts) {
     EXPECT_GE(scene["images"].get<int>(), 0);
     EXPECT_GE(scene["lights"].get<int>(), 0);
   }
-  EXPECT_EQ(j[0]["lights"], 6);  // four point lights and two spots
+  EXPECT_EQ(j[0]["lights"], 5);  // four point lights and the ceiling spot
 }
 
 TEST(ScenesCli, UnknownOptionIsBadInput) {
