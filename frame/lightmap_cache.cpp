@@ -87,9 +87,11 @@ std::string LightmapCacheDir() {
 }
 
 std::string LightmapCacheKey(const Scene& scene, const bake::LightmapOptions& options) {
+  // "c2": the cache entry's own layout (2 = with the DXT5 pages), so entries of an older layout are not
+  // reused.
   std::string identity = "v";
   identity += std::to_string(bake::kLightmapFormatVersion);
-  identity += ' ';
+  identity += " c2 ";
   identity += bake::LightmapOptionsJson(options);
   std::string key = Hex64(bake::SceneContentHash(scene));
   key += '-';

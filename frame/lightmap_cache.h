@@ -7,7 +7,8 @@
 // Location: LightmapCacheDir(): $XENOSCOPE_LIGHTMAP_CACHE if set and nonempty, else
 // $XDG_CACHE_HOME/xenoscope/lightmaps, else $HOME/.cache/xenoscope/lightmaps (CLI --lightmap-cache DIR
 // overrides all three). Entry: <cache>/<key>/, key = the 16 hex digits of SceneContentHash, '-', the 16 hex
-// digits of FNV-1a 64 of "v<format version> " + LightmapOptionsJson(options): equal keys, the same bake.
+// digits of FNV-1a 64 of "v<format version> c2 " + LightmapOptionsJson(options) (c2: the entry layout, with
+// DXT5 pages): equal keys, the same bake.
 // Concurrency: <cache>/<key>.lock (core/lock_file.h) is held while an entry is checked and made; a second run
 // waits for it (polling every 100 ms) and then finds the entry made. The entry is written into a temporary
 // sibling and swapped in whole (core/atomic_folder.h, marker file .xenoscope-lightmap), so an interrupted
