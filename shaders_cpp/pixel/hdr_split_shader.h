@@ -1,7 +1,8 @@
 // The last step of every lit pixel shader of the frame: exposed radiance split into the render targets of an
 // HDR scheme (xenos_formats/hdr_scheme.h SplitRadiance; docs/evidence/halo3.md §1.4 for `dual`, whose two
-// targets are written by the same draw, MRT). Owns: the per-lane split and the layout of the host fp32
-// reference. Does not own: the shading (the wrapped shader), the split rule, the target formats.
+// targets are written by the same draw, MRT). Owns: the wrapping shader, the target count. Does not own: the
+// per-lane split and the fp32 reference's layout (hdr_split_lanes.h), the shading (the wrapped shader), the
+// split rule, the target formats.
 //
 // The wrapped shader writes (rgb, alpha) to its target 0. The split clamps negative colours to 0
 // (clamp_positive) for every scheme, fp32 included, so that all schemes see the same input.
@@ -11,6 +12,7 @@
 #pragma once
 
 #include "raster/shader.h"
+#include "shaders_cpp/pixel/hdr_split_lanes.h"
 #include "xenos_formats/hdr_scheme.h"
 
 namespace xs::shaders {
@@ -25,23 +27,10 @@ class HdrSplitShader final : public raster::PixelShader {
   HdrSplitShader(const raster::PixelShader* inner, const HdrScheme& scheme)
       : inner_(inner), scheme_(scheme) {}
 
+  // The split runs on lanes (hdr_split_lanes.h); SplitRadianceBlockScalar is its reference, same bytes.
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
     inner_->Shade(in, out);
-    const bool fp32 = scheme_.kind == HdrSchemeKind::kFp32;
-    for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
-      const Float3 rgb = {out.color[0][0][lane], out.color[0][1][lane], out.color[0][2][lane]};
-      const float alpha = out.color[0][3][lane];
-      const TargetValues split = SplitRadiance(scheme_, rgb, alpha);
-      if (fp32) {
-        const float values[2][4] = {{split[0][0], split[0][1], 0.0f, alpha},
-                                    {split[0][2], alpha, 0.0f, alpha}};
-        for (int t = 0; t < 2; ++t)
-          for (int c = 0; c < 4; ++c) out.color[t][c][lane] = values[t][c];
-        continue;
-      }
-      for (int t = 0; t < scheme_.TargetCount(); ++t)
-        for (int c = 0; c < 4; ++c) out.color[t][c][lane] = split[t][c];
-    }
+    SplitRadianceBlockLanes(scheme_, out);
   }
   bool WritesDepth() const override { return inner_->WritesDepth(); }
   bool MayDiscard() const override { return inner_->MayDiscard(); }
