@@ -10,6 +10,7 @@
 #include "scenes/environment_map.h"
 #include "shaders_cpp/math/sky_map.h"
 #include "shaders_cpp/math/sun_disk.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::cli {
 
@@ -129,7 +130,7 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
     env.kind = EnvironmentKind::kMap;
     env.map = std::make_shared<const EnvironmentMapImage>(std::move(*map));
     env.map_rotation_rad = options.envmap_rotation_deg * kDegToRad;
-    env.radiance_scale = static_cast<float>(std::exp2(options.envmap_scale_stops));
+    env.radiance_scale = static_cast<float>(shaders::Exp2D(options.envmap_scale_stops));
     env.sun_disk = false;
     env.sun_light = false;
   } else if (options.envmap_rotation_deg != 0.0 || options.envmap_scale_stops != 0.0) {
@@ -158,9 +159,12 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
   if (options.turbidity) env.turbidity = *options.turbidity;
   if (options.sun_elevation_deg || options.sun_azimuth_deg) {
     const glm::dvec3 d = glm::normalize(env.sun_direction);
-    const double el = options.sun_elevation_deg ? *options.sun_elevation_deg * kDegToRad : std::asin(d.y);
-    const double az = options.sun_azimuth_deg ? *options.sun_azimuth_deg * kDegToRad : std::atan2(d.x, d.z);
-    env.sun_direction = glm::dvec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+    const double el =
+        options.sun_elevation_deg ? *options.sun_elevation_deg * kDegToRad : shaders::AsinD(d.y);
+    const double az =
+        options.sun_azimuth_deg ? *options.sun_azimuth_deg * kDegToRad : shaders::Atan2D(d.x, d.z);
+    env.sun_direction = glm::dvec3(shaders::CosD(el) * shaders::SinD(az), shaders::SinD(el),
+                                   shaders::CosD(el) * shaders::CosD(az));
   }
   if (options.sun == "off") env.sun_disk = env.sun_light = false;
   if (options.sun == "on") env.sun_disk = env.sun_light = true;

@@ -88,10 +88,12 @@ std::string LightmapCacheDir() {
 
 std::string LightmapCacheKey(const Scene& scene, const bake::LightmapOptions& options) {
   // "c2": the cache entry's own layout (2 = with the DXT5 pages), so entries of an older layout are not
-  // reused.
+  // reused; "b<N>": the bake's revision (kLightmapBakeRevision), so bakes of an older program are not either.
   std::string identity = "v";
   identity += std::to_string(bake::kLightmapFormatVersion);
-  identity += " c2 ";
+  identity += " c2 b";
+  identity += std::to_string(bake::kLightmapBakeRevision);
+  identity += ' ';
   identity += bake::LightmapOptionsJson(options);
   std::string key = Hex64(bake::SceneContentHash(scene));
   key += '-';

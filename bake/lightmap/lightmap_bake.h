@@ -38,6 +38,10 @@
 namespace xs::bake {
 
 inline constexpr int kLightmapFormatVersion = 1;
+// The bake's own revision: raised whenever the same scene and options bake to different numbers (transport,
+// denoiser, seams, the libm-free maths), so that caches keyed by (scene, options) do not hand out a bake of
+// an older program. 2 = denoiser + seam blending + shaders_cpp/math/transcendentals_f64.h instead of libm.
+inline constexpr int kLightmapBakeRevision = 2;
 
 // FNV-1a 64 of a fixed serialisation of everything in the Scene the bake reads: meshes (name, ids, flags,
 // material, every vertex attribute and index as stored bytes), materials (factors, texture references),

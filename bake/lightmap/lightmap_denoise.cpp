@@ -1,4 +1,5 @@
 #include "bake/lightmap/lightmap_denoise.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 #include <array>
 #include <cmath>
@@ -89,7 +90,7 @@ void DenoiseLightmapPage(LightmapPageImage& page, double texel_size_m,
               const double mean = 0.5 * (std::fabs(yp) + std::fabs(yq));
               const double r = yp == yq ? 0.0 : (yp - yq) / (settings.range_sigma * mean);
               const double c2 = c * c, c4 = c2 * c2, c8 = c4 * c4, c16 = c8 * c8, c32 = c16 * c16;
-              const double weight = kTaps[i] * kTaps[j] * (c32 * c32) * std::exp(-(d * d) - r * r);
+              const double weight = kTaps[i] * kTaps[j] * (c32 * c32) * shaders::ExpD(-(d * d) - r * r);
               if (!(weight > 0.0)) continue;
               total += weight;
               for (size_t k = 0; k < 27; ++k) sum[k] += weight * page.sh[k][q];

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "bake/embree_occlusion.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 namespace {
@@ -76,7 +77,7 @@ void PlanarCharts(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gut
       edges[{a, b}].push_back(static_cast<uint32_t>(t));
     }
   }
-  const double min_cos = std::cos(kChartMaxNormalAngleDeg * std::numbers::pi / 180.0);
+  const double min_cos = shaders::CosD(kChartMaxNormalAngleDeg * std::numbers::pi / 180.0);
   local_chart.assign(triangles, -1);
   for (size_t seed = 0; seed < triangles; ++seed) {
     if (!usable[seed] || local_chart[seed] >= 0) continue;

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "bake/embree_occlusion.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 namespace {
@@ -72,7 +73,7 @@ bool SquareOverlaps(const glm::dvec2 v[3], double x, double y) {
 
 double SrgbDecode(double code) {
   const double c = code / 255.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  return c <= 0.04045 ? c / 12.92 : shaders::PowD((c + 0.055) / 1.055, 2.4);
 }
 
 int Wrap(int i, int n, GltfWrap mode) {
@@ -125,7 +126,7 @@ int NearestTangentHit(const LightmapTracer& tracer, const LightmapSurfaces& s, c
   t = std::numeric_limits<double>::infinity();
   for (int k = 0; k < 8; ++k) {
     const double angle = k * std::numbers::pi / 4.0;
-    const glm::dvec3 d = std::cos(angle) * frame.t1 + std::sin(angle) * frame.t2;
+    const glm::dvec3 d = shaders::CosD(angle) * frame.t1 + shaders::SinD(angle) * frame.t2;
     const LightmapHit hit = tracer.Intersect(origin, d, length);
     if (!hit.hit || hit.t >= t) continue;
     t = hit.t;

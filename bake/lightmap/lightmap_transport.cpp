@@ -10,6 +10,7 @@
 #include "scenes/light_mapping.h"
 #include "shaders_cpp/math/sh_basis.h"
 #include "shaders_cpp/math/sun_disk.h"
+#include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
 namespace {
@@ -78,7 +79,7 @@ Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const Li
     if ((env.sun_light || env.sun_disk) && t.sun_direction_.y > 0.0) {
       const shaders::SunDisk disk;
       t.sun_ = true;
-      const double half = std::sin(0.5 * disk.angular_radius_rad);
+      const double half = shaders::SinD(0.5 * disk.angular_radius_rad);
       t.sun_one_minus_cos_ = 2.0 * half * half;
       t.sun_irradiance_ = disk.luminance_kcd_m2 * sky.scene_radiance_per_kcd_m2 * disk.rgb_tint *
                           shaders::SunDiskSolidAngleSr(disk.angular_radius_rad);
@@ -104,7 +105,7 @@ glm::dvec3 LightmapTransport::SunSample(uint64_t h, uint32_t sample, uint32_t de
   const double cos_t = 1.0 - one_minus_cos;
   const double sin_t = std::sqrt(std::max(0.0, one_minus_cos * (2.0 - one_minus_cos)));
   const double phi = 2.0 * kPi * u2;
-  return InFrame(sun_direction_, sin_t * std::cos(phi), sin_t * std::sin(phi), cos_t);
+  return InFrame(sun_direction_, sin_t * shaders::CosD(phi), sin_t * shaders::SinD(phi), cos_t);
 }
 
 glm::dvec3 LightmapTransport::DirectIrradiance(const glm::dvec3& point, const glm::dvec3& normal, uint64_t h,
@@ -152,7 +153,8 @@ glm::dvec3 LightmapTransport::Radiance(const glm::dvec3& origin, const glm::dvec
   const glm::dvec3 direct = DirectIrradiance(point, n, h, sample, next, rays);
   const double u1 = Uniform(h, sample, next, 0), u2 = Uniform(h, sample, next, 1);
   const double r = std::sqrt(u1), phi = 2.0 * kPi * u2;
-  const glm::dvec3 w = InFrame(n, r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1.0 - u1)));
+  const glm::dvec3 w =
+      InFrame(n, r * shaders::CosD(phi), r * shaders::SinD(phi), std::sqrt(std::max(0.0, 1.0 - u1)));
   const glm::dvec3 incoming = Radiance(point + n * tracer_->Epsilon(), w, h, sample, next, rays);
   return emission + albedo * (direct / kPi + incoming);
 }
@@ -169,7 +171,7 @@ LightmapTexelSum LightmapTransport::BakeTexel(const LightmapTexel& texel) const 
     double u2 = RadicalInverse2(s) + r2;
     u2 -= std::floor(u2);
     const double z = u1, rr = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * kPi * u2;
-    const glm::dvec3 d = InFrame(texel.normal, rr * std::cos(phi), rr * std::sin(phi), z);
+    const glm::dvec3 d = InFrame(texel.normal, rr * shaders::CosD(phi), rr * shaders::SinD(phi), z);
     AddSh(sum.sh, Radiance(origin, d, h, s, 0, sum.rays), d, 2.0 * kPi);
     if (sun_) {
       const glm::dvec3 l = SunSample(h, s, 0);
