@@ -15,7 +15,7 @@
 //     DIR/lightmap_shard_<i>_of_<N>.xslm, the raw sums of its share of the texels. --shard auto takes i from
 //     JOB_COMPLETION_INDEX (Kubernetes Indexed Job; N from --shard-count, required) or from
 //     SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN with N = SLURM_ARRAY_TASK_COUNT (Slurm job array).
-//   xenoscope bake merge SHARD... --out DIR
+//   xenoscope bake merge SHARD... --out DIR [--no-compress]
 //     Combines every shard of one bake and writes exactly the files the unsharded bake writes (but for the
 //     timing in lightmap_run.json).
 // Exit status: 0; 2 with one line for bad input; 1 when the bake or a file fails. A failed run writes
@@ -61,12 +61,13 @@ struct BakeLightmapArgs {
   bool no_denoise = false;
   bool no_seam_blend = false;
   SceneLightingOptions lighting;  // --envmap, --sky, --sun... as render and compare take them
-  bool no_compress = false;  // no DXT5 pages (bake/lightmap/lightmap_compress.h)
+  bool no_compress = false;       // no DXT5 pages (bake/lightmap/lightmap_compress.h)
 };
 
 struct MergeArgs {
   std::vector<std::string> shards;
   std::string out;
+  bool no_compress = false;  // as bake lightmap --no-compress, so that the merge writes what that bake writes
 };
 
 std::optional<uint64_t> ParseUnsigned(const std::string& text, uint64_t lo, uint64_t hi) {
@@ -322,9 +323,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string write_dir = out.Open(why);
   if (write_dir.empty()) return failed(why);
-  const Status status =
-      bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds, ThreadsUsed(options.threads),
-                                 !args.no_compress);
+  const Status status = bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds,
+                                                  ThreadsUsed(options.threads), !args.no_compress);
   if (!status) return failed(status.error().message);
   if (!out.Commit(why)) return failed(why);
   progress.Done();
@@ -353,9 +353,9 @@ int RunBakeMerge(const MergeArgs& args) {
   const bake::LightmapResult result = bake::FinishLightmap(merged->plan, merged->sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string write_dir = out.Open(why);
-  const Status status = write_dir.empty()
-                            ? Status(MakeError(why))
-                            : bake::WriteLightmapFolder(write_dir, merged->plan, result, seconds, 1);
+  const Status status = write_dir.empty() ? Status(MakeError(why))
+                                          : bake::WriteLightmapFolder(write_dir, merged->plan, result,
+                                                                      seconds, 1, !args.no_compress);
   if (!status || !out.Commit(why)) {
     PrintError(kCommand, status ? why : status.error().message);
     return kExitFailed;
@@ -407,6 +407,7 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
   auto* merge = bake.add_subcommand("merge", "merge light-map shards into the unsharded bake's files");
   merge->add_option("shards", m->shards, "every shard file of one bake")->required()->type_name("SHARD...");
   merge->add_option("--out", m->out, "output folder, created if missing")->type_name("DIR");
+  merge->add_flag("--no-compress", m->no_compress, "write no DXT5 pages (as bake lightmap --no-compress)");
   merge->callback([m, &exit_code] { exit_code = RunBakeMerge(*m); });
 }
 

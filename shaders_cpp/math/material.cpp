@@ -138,10 +138,13 @@ MaterialTerms EvaluateLayeredMaterialTerms(const MaterialParams& params, const M
                          glm::vec3(0.0f));
   }
   if (specular_on) {
+    // The light map's term is added only where there is one, so that a pixel without a light map computes
+    // exactly the expression it did before light maps (no 0 × contribution, which is NaN for an infinite
+    // contribution, and no −0 + 0).
+    glm::vec3 analytic_sum = analytic * (surface.light_visibility * params.analytical_contribution);
+    if (lightmap_light) analytic_sum = analytic_sum + lightmap_analytic * params.analytical_contribution;
     terms.specular = k.specular_coefficient *
-                     (analytic * (surface.light_visibility * params.analytical_contribution) +
-                      lightmap_analytic * params.analytical_contribution +
-                      sh_glossy * (surface.occlusion * params.area_contribution)) *
+                     (analytic_sum + sh_glossy * (surface.occlusion * params.area_contribution)) *
                      specular_occlusion;
   }
 

@@ -42,8 +42,22 @@ class BakeLightmapCli : public test::TempFolderTest {
   }
 };
 
-const std::vector<std::string> kBakeFiles = {"lightmap.json", "lightmap_page0.exr",
-                                             "lightmap_page0_shipped.exr", "lightmap_run.json"};
+// One page: the float EXRs, Halo's ten DXT5 pages (bake/lightmap/lightmap_compress.h: A and B per linear SH
+// vector and for the dominant intensity), the JSON files.
+const std::vector<std::string> kBakeFiles = {"lightmap.json",
+                                             "lightmap_page0.exr",
+                                             "lightmap_page0_dominant_a.dds",
+                                             "lightmap_page0_dominant_b.dds",
+                                             "lightmap_page0_lsh0_a.dds",
+                                             "lightmap_page0_lsh0_b.dds",
+                                             "lightmap_page0_lsh1_a.dds",
+                                             "lightmap_page0_lsh1_b.dds",
+                                             "lightmap_page0_lsh2_a.dds",
+                                             "lightmap_page0_lsh2_b.dds",
+                                             "lightmap_page0_lsh3_a.dds",
+                                             "lightmap_page0_lsh3_b.dds",
+                                             "lightmap_page0_shipped.exr",
+                                             "lightmap_run.json"};
 
 TEST_F(BakeLightmapCli, WritesTheFolderQuietlyWhenPiped) {
   const test::CliResult r = Run("bake lightmap " + Quad() + " --quality draft --out " + Path("lm"));
