@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/terminal_progress.h"
 #include "frame/frame.h"
+#include "frame/lightmap_cache.h"
 #include "raster/renderer.h"
 #include "raster/surface_readout.h"
 #include "scenes/builtin_scenes.h"
@@ -55,15 +56,30 @@ class SceneCache {
     }
     return it->second.get();
   }
-  Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const std::string& name, uint32_t strata,
-                                                                 int threads) {
-    const std::string key = name + "\n" + std::to_string(strata);
+  // The prepared scene of a frame case; with spec.lightmap a quality, the scene's light map from the
+  // light-map cache (frame/lightmap_cache.h: LightmapCacheDir(), baked there on first use).
+  Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const CaseSpec& spec, int threads) {
+    const std::string& name = spec.scene;
+    const std::string key =
+        name + "\n" + std::to_string(spec.prt_strata) + "\n" + spec.lightmap + "\n" + spec.lightmap_source;
     if (const auto it = prepared_.find(key); it != prepared_.end()) return it->second;
     Expected<const Scene*> scene = Get(name);
     if (!scene) return MakeError(scene.error().message);
     frame::PrepareOptions options;
-    options.prt_strata = strata;
+    options.prt_strata = spec.prt_strata;
     options.threads = threads;
+    if (spec.lightmap != "none") {
+      frame::LightmapCacheRequest request;
+      request.options.samples = *bake::LightmapQualitySamples(spec.lightmap);  // checked by the manifest
+      request.options.quality = spec.lightmap;
+      frame::FrameLightmapOptions frame_options;
+      frame_options.source =
+          spec.lightmap_source == "dxt5" ? frame::LightmapSource::kDxt5 : frame::LightmapSource::kFloat;
+      Expected<std::shared_ptr<frame::FrameLightmap>> lightmap =
+          frame::CachedFrameLightmap(**scene, request, frame_options);
+      if (!lightmap) return MakeError("scene '" + name + "': light map: " + lightmap.error().message);
+      options.lightmap = std::move(*lightmap);
+    }
     Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(**scene, options);
     if (!made) return MakeError("scene '" + name + "': " + made.error().message);
     prepared_[key] = *made;
@@ -79,8 +95,7 @@ class SceneCache {
 Expected<RenderedCase> Render(SceneCache& cache, const CaseSpec& spec, int threads) {
   RenderedCase out;
   if (spec.scheme) {
-    Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
-        cache.Prepared(spec.scene, spec.prt_strata, threads);
+    Expected<std::shared_ptr<const frame::PreparedScene>> prepared = cache.Prepared(spec, threads);
     if (!prepared) return MakeError(prepared.error().message);
     frame::FrameOptions options;
     options.scheme = *spec.scheme;

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "bake/lightmap/lightmap_options.h"
+
 namespace xs::golden {
 namespace {
 
@@ -165,6 +167,14 @@ bool ApplyOption(CaseSpec& c, const std::string& key, const Json& value, const s
       throw BadValue{at, "expected \"emulate\", \"skip\", \"refuse\" or \"host\""};
   } else if (key == "prt_strata") {
     c.prt_strata = UnsignedIn(value, at, 0, 64);
+  } else if (key == "lightmap") {
+    c.lightmap = String(value, at);
+    if (c.lightmap != "none" && !bake::LightmapQualitySamples(c.lightmap))
+      throw BadValue{at, "expected \"none\", \"draft\", \"low\", \"medium\" or \"high\""};
+  } else if (key == "lightmap_source") {
+    c.lightmap_source = String(value, at);
+    if (c.lightmap_source != "float" && c.lightmap_source != "dxt5")
+      throw BadValue{at, "expected \"float\" or \"dxt5\""};
   } else if (key == "tolerance") {
     c.tolerance = ParseTolerance(value, at);
   } else {
@@ -175,6 +185,8 @@ bool ApplyOption(CaseSpec& c, const std::string& key, const Json& value, const s
 
 constexpr const char* kOptionList =
     "scene, scheme, format, width, height, msaa, exposure, bloom, display, float_blend, prt_strata, "
+    "lightmap, "
+    "lightmap_source, "
     "tolerance";
 
 void ParseExpected(CaseSpec& c, const Json& e, const std::string& at) {

@@ -13,8 +13,11 @@
 //   scenes/unlit_draw.h), "width", "height" (px, default 192 x 108), "msaa" (1, 2, 4), "exposure" (stops, or
 //   "auto"; default "auto"; frame only), "bloom" (bool, frame only), "display" ("pwl" or "srgb", frame only),
 //   "float_blend" ("emulate" or "skip" for a scheme, "refuse" or "host" for a format), "prt_strata"
-//   (frame only, default 4), "tolerance" { "fail", "failpercent", "hardfail", "warn", "warnpercent",
-//   "hardwarn" } (codes and percent, golden/tolerance.h; without a tolerance a checksum mismatch fails).
+//   (frame only, default 4), "lightmap" ("none", default, or a bake quality "draft" | "low" | "medium" |
+//   "high": the scene baked on first use into the light-map cache, frame/lightmap_cache.h, frame only),
+//   "lightmap_source" ("float" or "dxt5", default "float"), "tolerance" { "fail", "failpercent", "hardfail",
+//   "warn", "warnpercent", "hardwarn" } (codes and percent, golden/tolerance.h; without a tolerance a
+//   checksum mismatch fails).
 // "expected": { "raw_bytes": N, "raw_fnv1a64": "0x..." or [ "0x...", ... ] (any one matching passes),
 //   "png": file (the display image; default NAME.png) } — written by `update`.
 // The raw checksum is FNV-1a-64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) over every target of
@@ -51,6 +54,8 @@ struct CaseSpec {
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
   std::string float_blend;  // "" = the form's default (emulate / refuse)
   uint32_t prt_strata = 4;
+  std::string lightmap = "none";          // "none" or the first-use bake's quality (frame/lightmap_cache.h)
+  std::string lightmap_source = "float";  // "float" or "dxt5" (frame/lightmap_frame.h LightmapSource)
   std::optional<ToleranceRule> tolerance;
   std::optional<uint64_t> raw_bytes;
   std::vector<uint64_t> raw_fnv1a64;
