@@ -35,13 +35,13 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
   const std::optional<Scene> scene = MakeBuiltinScene(kScene);
   if (!scene) {
     PrintError("bench", std::string("no built-in scene '") + kScene + "'");
-    return kExitBadInput;
+    return kExitRuntimeFailure;
   }
   // Shared by every case and not timed; prepare uses TBB's default threads (PrepareOptions::threads = -1).
   Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(*scene);
   if (!prepared) {
     PrintError("bench", std::string(kScene) + ": " + prepared.error().message);
-    return kExitBadInput;
+    return kExitRuntimeFailure;
   }
   for (const std::string& warning : frame::PrepareWarnings(**prepared)) PrintWarning("bench", warning);
   std::printf("prepare=%s seconds=%.3f\n", kScene, frame::PrepareSeconds(**prepared));
@@ -68,7 +68,7 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
     };
     const auto fail = [&] {
       PrintError("bench", name + ": " + error);
-      return kExitBadInput;
+      return kExitRuntimeFailure;
     };
     if (options.frames > 0) {
       const double elapsed = run(options.frames);

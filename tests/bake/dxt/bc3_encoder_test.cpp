@@ -103,7 +103,7 @@ uint64_t BestSingleColourError(const Rgba8& c) {
 
 TEST(Bc3Encoder, SingleColourBlocksAreOptimal) {
   for (int i = 0; i < 256 + 64; ++i) {
-    const uint32_t h = test::Bc3TestHash(static_cast<uint32_t>(i));
+    const uint32_t h = test::TestHash(static_cast<uint32_t>(i));
     const Rgba8 c =
         i < 256 ? Rgba8{static_cast<uint8_t>(i), static_cast<uint8_t>(i), static_cast<uint8_t>(i), 255}
                 : Rgba8{static_cast<uint8_t>(h), static_cast<uint8_t>(h >> 8), static_cast<uint8_t>(h >> 16),

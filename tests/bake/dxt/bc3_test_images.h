@@ -7,18 +7,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "tests/test_hash.h"
 #include "xenos_formats/texture_blocks.h"
 
 namespace xs::test {
-
-inline uint32_t Bc3TestHash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
 
 enum class Bc3TestPattern { kSmooth, kNoisyGradient, kEdges, kRandom };
 
@@ -26,7 +18,7 @@ inline std::vector<Rgba8> MakeBc3TestImage(Bc3TestPattern pattern, int width, in
   std::vector<Rgba8> image(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      const uint32_t h = Bc3TestHash(seed * 0x9E3779B9U ^ static_cast<uint32_t>(y * width + x));
+      const uint32_t h = TestHash(seed * 0x9E3779B9U ^ static_cast<uint32_t>(y * width + x));
       const double u = (x + 0.5) / width, v = (y + 0.5) / height;
       double r = 0, g = 0, b = 0, a = 0;
       switch (pattern) {

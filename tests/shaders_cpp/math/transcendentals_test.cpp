@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/test_hash.h"
+
 namespace xs::shaders {
 namespace {
 
@@ -27,15 +29,6 @@ int64_t UlpDistance(float a, float b) {
   };
   const int64_t d = ordered(a) - ordered(b);
   return d < 0 ? -d : d;
-}
-
-uint32_t Hash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
 }
 
 // Every 4099th binary32 bit pattern (all signs, binades, NaNs and infinities) plus `extra`.
@@ -108,7 +101,7 @@ TEST(Transcendentals, WithinOneUlpOfLongDoubleLibm) {
 TEST(Transcendentals, WithinOneUlpInShaderRanges) {
   std::vector<float> trig, positive;
   for (uint32_t i = 0; i < 200000; ++i) {
-    const double u = Hash(i) / 4294967296.0;
+    const double u = test::TestHash(i) / 4294967296.0;
     trig.push_back(static_cast<float>((u * 2.0 - 1.0) * 8.0 * 3.14159265358979));
     positive.push_back(static_cast<float>(u * 64.0));
   }
@@ -123,7 +116,7 @@ TEST(Transcendentals, WithinOneUlpInShaderRanges) {
 TEST(Transcendentals, BinaryFunctionsWithinOneUlp) {
   Measured pow_m, atan2_m, hypot_m;
   for (uint32_t i = 0; i < 300000; ++i) {
-    const uint32_t h1 = Hash(2 * i), h2 = Hash(2 * i + 1);
+    const uint32_t h1 = test::TestHash(2 * i), h2 = test::TestHash(2 * i + 1);
     // pow: base in (0, 16], exponent in [−40, 40] (Phong powers, gamma, the tone curve), and any bits.
     const float x = i % 2 ? static_cast<float>(h1 / 4294967296.0 * 16.0) : std::bit_cast<float>(h1);
     const float y =
