@@ -105,7 +105,7 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
     return MakeError("--envmap-scale: expected a finite number of stops in [-64, 64]");
   if (!options.envmap.empty() && !options.sky.empty())
     return MakeError("--envmap and --sky exclude each other");
-  if (options.turbidity && !(*options.turbidity >= 1.0 && *options.turbidity <= 30.0))
+  if (options.turbidity && !(*options.turbidity >= kMinTurbidity && *options.turbidity <= kMaxTurbidity))
     return MakeError("--turbidity: expected a value in [1, 30]");
   if (options.sun_elevation_deg && !(std::fabs(*options.sun_elevation_deg) <= 90.0))
     return MakeError("--sun-elevation: expected degrees in [-90, 90]");
@@ -126,12 +126,8 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
   if (!options.envmap.empty()) {
     Expected<EnvironmentMapImage> map = ReadEnvironmentMap(options.envmap);
     if (!map) return map.error();
-    env.kind = EnvironmentKind::kMap;
-    env.map = std::make_shared<const EnvironmentMapImage>(std::move(*map));
-    env.map_rotation_rad = options.envmap_rotation_deg * kDegToRad;
-    env.radiance_scale = static_cast<float>(std::exp2(options.envmap_scale_stops));
-    env.sun_disk = false;
-    env.sun_light = false;
+    env = MapEnvironment(env, std::make_shared<const EnvironmentMapImage>(std::move(*map)),
+                         options.envmap_rotation_deg, options.envmap_scale_stops);
   } else if (options.envmap_rotation_deg != 0.0 || options.envmap_scale_stops != 0.0) {
     return MakeError("--envmap-rotation and --envmap-scale need --envmap");
   }

@@ -2,8 +2,8 @@
 // cases: a case fills SceneLightingOptions and calls ApplySceneLightingOptions). Owns: their names, parsing,
 // ranges, units and how they rewrite Scene::environment. Does not own: the environment's rendering
 // (frame/environment.h, frame/prepare.cpp) or the map reader (scenes/environment_map.h).
-//   --envmap FILE            HDR environment map (.exr/.hdr; equirect 2:1, cube strip 6:1, cube cross 4:3):
-//                            background, SH probe and reflections. Its values x 2^(--envmap-scale) are
+//   --envmap FILE            HDR environment map (.exr/.hdr; the layouts of scenes/environment_map.h, as
+//                            `sh --layout auto`): background, SH probe and reflections. Its values x 2^(--envmap-scale) are
 //                            taken as radiance in cd/m^2 (nits). Replaces the sky and the sun.
 //   --envmap-rotation DEG    turns the map about +Y (right-handed: +Z towards +X), default 0
 //   --envmap-scale STOPS     multiplies the map by 2^STOPS, default 0

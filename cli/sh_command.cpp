@@ -49,11 +49,11 @@
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
-#include "cli/envmap_layout.h"
 #include "core/image_header.h"
 #include "core/image_io.h"
 #include "core/terminal_progress.h"
 #include "raster/sampler.h"
+#include "scenes/environment_map_layout.h"
 #include "shaders_cpp/math/sh_basis.h"
 #include "shaders_cpp/math/sh_irradiance.h"
 #include "shaders_cpp/math/sh_projection.h"
@@ -187,6 +187,7 @@ int RunSh(const ShOptions& options) {
   std::string why;
   const std::optional<EnvLayout> layout = ChooseEnvLayout(options.layout, envmap, width, height, why);
   if (!layout) {
+    if (options.layout == "auto" && envmap == EnvmapAttribute::kNone) why += "; pick one with --layout";
     PrintError(kCommand, "'" + options.envmap + "': " + why);
     return kExitBadInput;
   }

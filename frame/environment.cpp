@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace xs::frame {
 
@@ -29,11 +30,56 @@ glm::dvec3 Bilinear(const float* rgb, int64_t w, int64_t h, double px, double py
          (at(x0, y0 + 1) * (1.0 - ax) + at(x0 + 1, y0 + 1) * ax) * ay;
 }
 
+// ImfEnvmap.h's maps keep their point texels: texel i of n sits at parameter 2i/(n - 1) - 1 (0 for n = 1), so
+// parameter c in [-1, 1] is the continuous texel coordinate (c + 1)/2 * (n - 1), shifted by +1/2 for
+// Bilinear's centre convention.
+double PointTexelCoordinate(double c, int64_t n) {
+  return (c + 1.0) * 0.5 * static_cast<double>(n - 1) + 0.5;
+}
+
+// The inverse of sh_projection_openexr.h's OpenExrCubeTexelDirection table (ImfEnvmap.cpp CubeMap):
+// +X (1, -b, a), -X (-1, -b, -a), +Y (a, 1, -b), -Y (a, -1, b), +Z (-a, -b, 1), -Z (a, -b, -1). Ties go
+// to x, then y, as the D3D branch below.
+glm::dvec3 SampleOpenExrCube(const EnvironmentMapImage& map, const glm::dvec3& m) {
+  const double ax = std::fabs(m.x), ay = std::fabs(m.y), az = std::fabs(m.z);
+  int face = 0;
+  double a = 0.0, b = 0.0;
+  if (ax >= ay && ax >= az && ax > 0.0) {
+    face = m.x > 0.0 ? 0 : 1;
+    a = (m.x > 0.0 ? m.z : -m.z) / ax;
+    b = -m.y / ax;
+  } else if (ay >= az && ay > 0.0) {
+    face = m.y > 0.0 ? 2 : 3;
+    a = m.x / ay;
+    b = (m.y > 0.0 ? -m.z : m.z) / ay;
+  } else if (az > 0.0) {
+    face = m.z > 0.0 ? 4 : 5;
+    a = (m.z > 0.0 ? -m.x : m.x) / az;
+    b = -m.y / az;
+  }
+  const int64_t n = map.width_px;
+  const float* rgb = map.rgb.data() + static_cast<size_t>(face) * static_cast<size_t>(n * n * 3);
+  return Bilinear(rgb, n, n, PointTexelCoordinate(a, n), PointTexelCoordinate(b, n), false);
+}
+
+// ImfEnvmap.cpp LatLongMap: column (pi - longitude) / 2pi * (W - 1), row (pi/2 - latitude) / pi * (H - 1);
+// the first and last columns both hold the seam, so both axes clamp.
+glm::dvec3 SampleOpenExrLatLong(const EnvironmentMapImage& map, const glm::dvec3& m) {
+  const int64_t w = map.width_px, h = map.height_px;
+  const double longitude = std::atan2(m.x, m.z);
+  const double latitude = std::atan2(m.y, std::sqrt(m.x * m.x + m.z * m.z));
+  constexpr double pi = std::numbers::pi;
+  return Bilinear(map.rgb.data(), w, h, PointTexelCoordinate(-longitude / pi, w),
+                  PointTexelCoordinate(-latitude / (pi / 2.0), h), false);
+}
+
 }  // namespace
 
 glm::dvec3 SampleEnvironmentMap(const EnvironmentMapImage& map, const glm::dvec3& m) {
   const int64_t w = map.width_px, h = map.height_px;
   if (w == 0 || h == 0) return glm::dvec3(0.0);
+  if (map.layout == EnvironmentMapLayout::kOpenExrCube) return SampleOpenExrCube(map, m);
+  if (map.layout == EnvironmentMapLayout::kOpenExrLatLong) return SampleOpenExrLatLong(map, m);
   if (map.layout == EnvironmentMapLayout::kEquirect) {
     const glm::dvec2 uv = shaders::EquirectUv(m);
     return Bilinear(map.rgb.data(), w, h, uv.x * static_cast<double>(w), uv.y * static_cast<double>(h), true);
@@ -74,9 +120,7 @@ shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uin
   cube.face_size_px = face_px;
   cube.rgb.assign(static_cast<size_t>(6) * face_px * face_px * 3, 0.0f);
   if (!env.map || face_px == 0) return cube;
-  const uint32_t source_face = env.map->layout == EnvironmentMapLayout::kCube
-                                   ? env.map->width_px
-                                   : std::max(1u, env.map->width_px / 4);
+  const uint32_t source_face = EnvironmentMapFaceSize(*env.map);
   const uint32_t strata = std::clamp((source_face + face_px - 1) / face_px, 1u, 8u);
   const double n = static_cast<double>(face_px), inv = 1.0 / static_cast<double>(strata * strata);
   for (uint32_t f = 0; f < 6; ++f) {

@@ -7,7 +7,9 @@
 // Radiance (cd/m^2) along world direction d: the map direction m = Ry(-rotation) d (the map turned by
 // +rotation about +Y, right-handed, so +Z moves towards +X), sampled bilinearly between texel centres
 // (equirect: wrapping across the longitude seam, clamped at the pole rows; cube: within the face m hits,
-// clamped at its edges), in double, times radiance_scale (the file's values x 2^(--envmap-scale)).
+// clamped at its edges; the OpenEXR layouts between their point texels, clamped, since their edge texels
+// already lie on the face edges or the seam), in double, times radiance_scale (the file's values x
+// 2^(--envmap-scale)).
 #pragma once
 
 #include <cstdint>

@@ -68,7 +68,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
     return MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
   prepared->sun_direction = env.sun_direction / sun_length;
   const bool sky_model = env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear;
-  if (sky_model && (env.turbidity < 1.0 || env.turbidity > 30.0))
+  if (sky_model && !(env.turbidity >= kMinTurbidity && env.turbidity <= kMaxTurbidity))
     return MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
   if (env.kind == EnvironmentKind::kMap && !env.map)
     return MakeError("scene '" + scene.source + "': environment map missing");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "raster/renderer.h"
 #include "raster/surface_readout.h"
 #include "scenes/builtin_scenes.h"
+#include "scenes/environment_map.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/unlit_draw.h"
 
@@ -55,16 +57,31 @@ class SceneCache {
     }
     return it->second.get();
   }
-  Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const std::string& name, uint32_t strata,
-                                                                 int threads) {
-    const std::string key = name + "\n" + std::to_string(strata);
+  Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const CaseSpec& spec, int threads) {
+    const std::string& name = spec.scene;
+    std::string key = name + "\n" + std::to_string(spec.prt_strata);
+    if (!spec.envmap.empty()) {
+      char angles[64];
+      std::snprintf(angles, sizeof(angles), "\n%.17g\n%.17g", spec.envmap_rotation_deg,
+                    spec.envmap_scale_stops);
+      key += "\n" + spec.envmap + angles;
+    }
     if (const auto it = prepared_.find(key); it != prepared_.end()) return it->second;
     Expected<const Scene*> scene = Get(name);
     if (!scene) return MakeError(scene.error().message);
     frame::PrepareOptions options;
-    options.prt_strata = strata;
+    options.prt_strata = spec.prt_strata;
     options.threads = threads;
-    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(**scene, options);
+    Scene lit = **scene;
+    if (!spec.envmap.empty()) {
+      // The case's map, read as `--envmap` reads it (scenes/environment_map.h) and applied by the same rule.
+      Expected<EnvironmentMapImage> map = ReadEnvironmentMap((manifest_.folder / spec.envmap).string());
+      if (!map) return MakeError(map.error().message);
+      lit.environment =
+          MapEnvironment(lit.environment, std::make_shared<const EnvironmentMapImage>(std::move(*map)),
+                         spec.envmap_rotation_deg, spec.envmap_scale_stops);
+    }
+    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(lit, options);
     if (!made) return MakeError("scene '" + name + "': " + made.error().message);
     prepared_[key] = *made;
     return *made;
@@ -79,8 +96,7 @@ class SceneCache {
 Expected<RenderedCase> Render(SceneCache& cache, const CaseSpec& spec, int threads) {
   RenderedCase out;
   if (spec.scheme) {
-    Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
-        cache.Prepared(spec.scene, spec.prt_strata, threads);
+    Expected<std::shared_ptr<const frame::PreparedScene>> prepared = cache.Prepared(spec, threads);
     if (!prepared) return MakeError(prepared.error().message);
     frame::FrameOptions options;
     options.scheme = *spec.scheme;

@@ -167,6 +167,17 @@ bool ApplyOption(CaseSpec& c, const std::string& key, const Json& value, const s
     c.prt_strata = UnsignedIn(value, at, 0, 64);
   } else if (key == "tolerance") {
     c.tolerance = ParseTolerance(value, at);
+  } else if (key == "envmap") {
+    c.envmap = String(value, at);
+    if (c.envmap.empty()) throw BadValue{at, "empty file name"};
+  } else if (key == "envmap_rotation") {
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      throw BadValue{at, "expected a finite number of degrees"};
+    c.envmap_rotation_deg = value.get<double>();
+  } else if (key == "envmap_scale") {
+    if (!value.is_number() || !std::isfinite(value.get<double>()) || std::fabs(value.get<double>()) > 64.0)
+      throw BadValue{at, "expected a number of stops in [-64, 64]"};
+    c.envmap_scale_stops = value.get<double>();
   } else {
     return false;
   }
@@ -175,7 +186,7 @@ bool ApplyOption(CaseSpec& c, const std::string& key, const Json& value, const s
 
 constexpr const char* kOptionList =
     "scene, scheme, format, width, height, msaa, exposure, bloom, display, float_blend, prt_strata, "
-    "tolerance";
+    "tolerance, envmap, envmap_rotation, envmap_scale";
 
 void ParseExpected(CaseSpec& c, const Json& e, const std::string& at) {
   if (!e.is_object()) throw BadValue{at, "expected an object"};
@@ -281,6 +292,10 @@ Manifest Interpret(const Json& root, const fs::path& path) {
       throw BadValue{at + "/float_blend", "with a format: \"refuse\" or \"host\""};
     if (c.scheme && (c.float_blend == "host" || c.float_blend == "refuse"))
       throw BadValue{at + "/float_blend", "with a scheme: \"emulate\" or \"skip\""};
+    if (c.format && !c.envmap.empty())
+      throw BadValue{at + "/envmap", "an environment map needs a \"scheme\""};
+    if (c.envmap.empty() && (c.envmap_rotation_deg != 0.0 || c.envmap_scale_stops != 0.0))
+      throw BadValue{at, "\"envmap_rotation\" and \"envmap_scale\" need \"envmap\""};
     if (c.png.empty()) c.png = c.name + ".png";
     if (const auto it = expected_failures.find(c.name); it != expected_failures.end()) {
       c.expected_failure = it->second;

@@ -13,7 +13,9 @@
 //   scenes/unlit_draw.h), "width", "height" (px, default 192 x 108), "msaa" (1, 2, 4), "exposure" (stops, or
 //   "auto"; default "auto"; frame only), "bloom" (bool, frame only), "display" ("pwl" or "srgb", frame only),
 //   "float_blend" ("emulate" or "skip" for a scheme, "refuse" or "host" for a format), "prt_strata"
-//   (frame only, default 4), "tolerance" { "fail", "failpercent", "hardfail", "warn", "warnpercent",
+//   (frame only, default 4), "envmap" (an environment map file, relative to the manifest, read as `--envmap`
+//   reads it: scenes/environment_map.h; frame only), "envmap_rotation" (degrees, default 0), "envmap_scale"
+//   (stops, default 0), "tolerance" { "fail", "failpercent", "hardfail", "warn", "warnpercent",
 //   "hardwarn" } (codes and percent, golden/tolerance.h; without a tolerance a checksum mismatch fails).
 // "expected": { "raw_bytes": N, "raw_fnv1a64": "0x..." or [ "0x...", ... ] (any one matching passes),
 //   "png": file (the display image; default NAME.png) } — written by `update`.
@@ -51,6 +53,9 @@ struct CaseSpec {
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
   std::string float_blend;  // "" = the form's default (emulate / refuse)
   uint32_t prt_strata = 4;
+  std::string envmap;  // as written, relative to the manifest's folder; empty: the scene's environment
+  double envmap_rotation_deg = 0.0;
+  double envmap_scale_stops = 0.0;
   std::optional<ToleranceRule> tolerance;
   std::optional<uint64_t> raw_bytes;
   std::vector<uint64_t> raw_fnv1a64;

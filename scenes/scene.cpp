@@ -1,8 +1,22 @@
 #include "scenes/scene.h"
 
 #include <cmath>
+#include <numbers>
+#include <utility>
 
 namespace xs {
+
+SceneEnvironment MapEnvironment(const SceneEnvironment& base, std::shared_ptr<const EnvironmentMapImage> map,
+                                double rotation_deg, double scale_stops) {
+  SceneEnvironment env = base;
+  env.kind = EnvironmentKind::kMap;
+  env.map = std::move(map);
+  env.map_rotation_rad = rotation_deg * (std::numbers::pi / 180.0);
+  env.radiance_scale = static_cast<float>(std::exp2(scale_stops));
+  env.sun_disk = false;
+  env.sun_light = false;
+  return env;
+}
 
 SceneBounds ComputeBounds(const std::vector<MeshInstance>& meshes) {
   SceneBounds bounds;

@@ -167,17 +167,24 @@ struct SceneBounds {
 // visible background (frame/). Scene radiance is in cd/m^2 (nits), illuminance in lux, as everywhere in a
 // Scene. glTF files carry no environment; the loader leaves the default (a Preetham sky, sun 45 degrees up).
 // kPreetham and kCieClear share turbidity, the sun and the ground.
+//
+// Turbidity: one range everywhere, [kMinTurbidity, kMaxTurbidity] = [1, 30], the range sky_preetham.h's
+// MakePreethamSky accepts (the reference port's; Preetham's fit is best for 2..6, outside that the sky is
+// an extrapolation). frame/prepare.cpp rejects a scene outside it, `--turbidity` and `bake sky` an option.
+inline constexpr double kMinTurbidity = 1.0;
+inline constexpr double kMaxTurbidity = 30.0;
 enum class EnvironmentKind {
   kUniform,   // constant radiance `uniform_radiance` from every direction
   kPreetham,  // Preetham sky (shaders_cpp/math/sky_preetham.h) + optional sun disk, Rec.709 linear
-  kCieClear,  // CIE clear sky (shaders_cpp/math/sky_cie_clear.h, grey, zenith luminance Preetham's) + sun as above
+  kCieClear,  // CIE clear sky (shaders_cpp/math/sky_cie_clear.h, grey, zenith luminance Preetham's) + sun as
+              // above
   kMap,       // an environment map (`map`), turned by map_rotation_rad about +Y; no sun
 };
 
 struct SceneEnvironment {
   EnvironmentKind kind = EnvironmentKind::kPreetham;
-  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};                    // kUniform only, cd/m^2
-  double turbidity = 3.0;                                                   // kPreetham: 2..10
+  glm::vec3 uniform_radiance{1000.0f, 1000.0f, 1000.0f};  // kUniform only, cd/m^2
+  double turbidity = 3.0;  // kPreetham, kCieClear: in [kMinTurbidity, kMaxTurbidity] (above)
   glm::dvec3 sun_direction{0.0, 0.70710678118654752, 0.70710678118654752};  // unit, towards the sun
   bool sun_disk = true;   // draw the sun's disk into the sky (background and environment map)
   bool sun_light = true;  // add the sun as a directional light (illuminance from the disk, per-vertex
@@ -209,6 +216,12 @@ struct Scene {
 };
 
 SceneBounds ComputeBounds(const std::vector<MeshInstance>& meshes);
+
+// The environment of `--envmap` and a golden case's "envmap" (one rule): kMap with `map`, turned by
+// rotation_deg about +Y, radiance x 2^scale_stops, no sun disk or sun light; the background and the other
+// fields as `base` had them.
+SceneEnvironment MapEnvironment(const SceneEnvironment& base, std::shared_ptr<const EnvironmentMapImage> map,
+                                double rotation_deg, double scale_stops);
 
 // The camera used when the file has none: perspective, 45 degree vertical field of view, aspect from the
 // viewport, looking along -Z (from the +Z side) at the centre of the bounds, +Y up, at the distance where

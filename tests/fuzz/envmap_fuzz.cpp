@@ -1,14 +1,15 @@
 // Fuzzes the environment-map reader: the bytes as an image file through OpenImageIO (core/image_io.h and
 // core/image_header.h, the first byte picking the reader tried first: EXR, HDR or PNG), then, for small maps,
-// the layout rules of `xenoscope sh` (cli/envmap_layout.h) and the SH projection of the layout chosen.
+// the layout rules of `xenoscope sh` (scenes/environment_map_layout.h) and the SH projection of the layout
+// chosen.
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "cli/envmap_layout.h"
 #include "core/image_header.h"
 #include "core/image_io.h"
+#include "scenes/environment_map_layout.h"
 #include "shaders_cpp/math/sh_projection.h"
 #include "shaders_cpp/math/sh_projection_openexr.h"
 #include "tests/fuzz/fuzz_input.h"
@@ -23,23 +24,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!image || image->width * int64_t{image->height} > 4096) return 0;
   for (const char* requested : {"auto", "equirect", "cube-strip", "cube-cross", "exr-cube", "exr-latlong"}) {
     std::string why;
-    const auto layout = xs::cli::ChooseEnvLayout(
-        requested, header ? header->envmap : xs::EnvmapAttribute::kNone, image->width, image->height, why);
+    const auto layout = xs::ChooseEnvLayout(requested, header ? header->envmap : xs::EnvmapAttribute::kNone,
+                                            image->width, image->height, why);
     if (!layout) continue;
-    const int face = xs::cli::EnvLayoutFaceSize(*layout, image->width, image->height);
-    const std::vector<float> rgb = xs::cli::GatherEnvRgb(*image, *layout, face);
+    const int face = xs::EnvLayoutFaceSize(*layout, image->width, image->height);
+    const std::vector<float> rgb = xs::GatherEnvRgb(*image, *layout, face);
     switch (*layout) {
-      case xs::cli::EnvLayout::kEquirect:
+      case xs::EnvLayout::kEquirect:
         (void)xs::shaders::ProjectEquirectToSh(image->width, image->height, rgb);
         break;
-      case xs::cli::EnvLayout::kExrLatLong:
+      case xs::EnvLayout::kExrLatLong:
         (void)xs::shaders::ProjectOpenExrLatLongToSh(image->width, image->height, rgb);
         break;
-      case xs::cli::EnvLayout::kExrCube:
+      case xs::EnvLayout::kExrCube:
         (void)xs::shaders::ProjectOpenExrCubeToSh(face, rgb);
         break;
-      case xs::cli::EnvLayout::kCubeStrip:
-      case xs::cli::EnvLayout::kCubeCross:
+      case xs::EnvLayout::kCubeStrip:
+      case xs::EnvLayout::kCubeCross:
         (void)xs::shaders::ProjectCubeToSh(face, rgb);
         break;
     }

@@ -57,5 +57,31 @@ TEST(Golden, FramesMatchTheManifest) {
       << "if the change is intended: xenoscope golden update tests/golden/frames.json";
 }
 
+// The frames under --envmap (tests/golden/envmap_frames.json): both map layouts of the one reader
+// (scenes/environment_map.h), each case at a fixed exposure.
+TEST(Golden, EnvmapFramesMatchTheManifest) {
+  const fs::path manifest = fs::path(XS_GOLDEN_DIR) / "envmap_frames.json";
+  const Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  ASSERT_EQ(loaded->cases.size(), 2u);
+  for (const golden::CaseSpec& c : loaded->cases) {
+    EXPECT_FALSE(c.envmap.empty()) << c.name;
+    EXPECT_TRUE(c.exposure_stops.has_value()) << c.name << ": a fixed exposure (no meter, no libm on it)";
+  }
+  golden::RunOptions options;
+  options.out_folder = XS_GOLDEN_FAILURE_DIR;
+  options.threads = 2;
+  options.progress = false;
+  std::string error;
+  const golden::RunReport report = golden::Verify(manifest, options, &error);
+  ASSERT_TRUE(error.empty()) << error;
+  for (const golden::CaseResult& r : report.cases) {
+    EXPECT_TRUE(r.outcome == golden::Outcome::kPass) << golden::CaseLine(r);
+    if (r.outcome == golden::Outcome::kPass) std::printf("%s\n", golden::CaseLine(r).c_str());
+  }
+  EXPECT_EQ(report.exit_code, golden::kExitPass)
+      << "if the change is intended: xenoscope golden update tests/golden/envmap_frames.json";
+}
+
 }  // namespace
 }  // namespace xs

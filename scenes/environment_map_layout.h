@@ -1,7 +1,9 @@
-// The environment-map layouts `xenoscope sh` reads (see sh_command.cpp's header comment and the README):
-// which layout a W x H map with an optional OpenEXR `envmap` attribute has, and the RGB of its texels in the
-// order shaders_cpp/math/sh_projection.h and sh_projection_openexr.h take them. Owns: the layout names, the shape
-// rules and the cross's cell table. Does not own: file reading (core/), the projections (shaders_cpp/).
+// The environment-map layouts every reader of an environment map shares (`xenoscope sh`, `--envmap` of
+// render / compare / bake through scenes/environment_map.h; sh_command.cpp's header comment and the README
+// describe them): which layout a W x H map with an optional OpenEXR `envmap` attribute has, and the RGB of
+// its texels in the order shaders_cpp/math/sh_projection.h and sh_projection_openexr.h take them. Owns: the
+// layout names, the detection rules and the cross's cell table. Does not own: file reading (core/), the
+// projections (shaders_cpp/), sampling (frame/environment.h).
 #pragma once
 
 #include <optional>
@@ -11,7 +13,7 @@
 #include "core/image_header.h"
 #include "core/image_io.h"
 
-namespace xs::cli {
+namespace xs {
 
 enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross, kExrCube, kExrLatLong };
 
@@ -19,7 +21,8 @@ enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross, kExrCube, kExrLatLong 
 const char* EnvLayoutName(EnvLayout layout);
 
 // The layout of a W x H map for `requested` ("auto" or a layout name), or nullopt with `why` (one line,
-// without the file name) when the shape does not fit. "auto": the envmap attribute first, then the shape.
+// without the file name) when the shape does not fit. "auto": the envmap attribute first, then the shape
+// (`sh` adds "; pick one with --layout" to an auto failure).
 std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, EnvmapAttribute envmap, int width,
                                          int height, std::string& why);
 
@@ -34,4 +37,4 @@ bool EnvPixelUsed(EnvLayout layout, int face_size, int x, int y);
 // of the six faces one after another (cube-strip, cube-cross).
 std::vector<float> GatherEnvRgb(const ImageRgba32f& image, EnvLayout layout, int face_size);
 
-}  // namespace xs::cli
+}  // namespace xs

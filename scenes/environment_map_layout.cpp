@@ -1,10 +1,10 @@
-#include "cli/envmap_layout.h"
+#include "scenes/environment_map_layout.h"
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
-namespace xs::cli {
+namespace xs {
 namespace {
 
 // Cell (column, row) of each face in the cross, in D3D face order +X, −X, +Y, −Y, +Z, −Z.
@@ -61,8 +61,7 @@ std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, EnvmapAtt
     if (3 * w == 4 * h && w % 4 == 0) return EnvLayout::kCubeCross;
     if (h == 6 * w) return EnvLayout::kExrCube;
     why = SizeText(width, height) +
-          " matches no layout (equirect 2:1, cube-strip 6:1, cube-cross 4:3, exr-cube 1:6); pick one with "
-          "--layout";
+          " matches no layout (equirect 2:1, cube-strip 6:1, cube-cross 4:3, exr-cube 1:6)";
   }
   return std::nullopt;
 }
@@ -120,4 +119,4 @@ std::vector<float> GatherEnvRgb(const ImageRgba32f& image, EnvLayout layout, int
   return rgb;
 }
 
-}  // namespace xs::cli
+}  // namespace xs
