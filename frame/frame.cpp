@@ -46,6 +46,9 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
 
   Expected<AlbedoNormal> gbuffer = RenderAlbedoNormal(context, renderer_options, lit.stats.passes);
   if (!gbuffer) return MakeError(gbuffer.error().message);
+  lit.geometry_coverage.reserve(gbuffer->images.normal.pixels.size() / 4);
+  for (size_t i = 3; i < gbuffer->images.normal.pixels.size(); i += 4)
+    lit.geometry_coverage.push_back(gbuffer->images.normal.pixels[i]);
 
   // Static lighting, sky, dynamic lights and transparents: one target set, executed once at EndPass.
   bool can_blend = true;

@@ -99,6 +99,11 @@ struct FrameOptions {
   // so the clamp is widened from the meter's defaults to [-24, +8] stops.
   shaders::AutoExposureParams auto_exposure{.min_stops = -24.0f, .max_stops = 8.0f};
   shaders::ExposureMeterParams meter{};
+  // The meter weights geometry over background (ours, meter_pass.cpp): a pixel no opaque or masked mesh
+  // covers counts this much of a covered one, on top of the centre weighting. 1 meters the whole frame
+  // alike (the reading before this knob); a frame with no geometry meters the same (up to rounding) for
+  // any value.
+  float meter_background_weight = 1.0f / 16.0f;
   bool bloom = true;
   shaders::BloomCurve bloom_curve{};
   // Multiplies the blurred bloom before the composite (Halo's "bloom intensity" camera-FX tag, value not

@@ -22,6 +22,9 @@ struct LitFrame {
   std::vector<raster::SurfaceImage> targets;
   std::vector<std::string> target_names;
   ImageRgba32f exposed;
+  // Per pixel, row-major: the alpha of the albedo+normal pass's normal target (1 where an opaque or masked
+  // mesh was drawn, 0 on the background, the covered fraction on an MSAA edge); the meter weights by it.
+  std::vector<float> geometry_coverage;
   FrameStats stats;
 };
 Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& options, float exposure);
@@ -29,6 +32,9 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
 // "meter" (meter_pass.cpp): the frame at 1/8 size under fp32 at exposure 0, metered; returns the exposure in
 // stops and sets stats.meter_stops and the pass line.
 Expected<float> MeterExposure(const PreparedScene& prepared, const FrameOptions& options, FrameStats& stats);
+// The meter's reading of a lit frame: exposure.h's meter with the centre weighting times meter_pass.cpp's
+// geometry-over-background weight.
+shaders::MeterResult MeterLitFrame(const LitFrame& lit, const FrameOptions& options);
 
 // "albedo+normal" (albedo_normal_pass.cpp): opaque and masked meshes into RT0 = albedo, RT1 = normal and
 // D24S8, in a target set of its own; returns its output (the depth for the restore) and its decoded images.

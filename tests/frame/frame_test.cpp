@@ -284,6 +284,8 @@ TEST(Frame, AutoExposureBringsTheMeterToItsTarget) {
   // The log-average alone (s = 0) is invariant under exposure but for the 1e-5 epsilon; the default mix with
   // the log of the mean follows the sun's specular highlights and is clamped at -16 stops on this scene.
   options.meter.log_mean_mix = 0.0f;
+  options.meter_background_weight =
+      1.0f;  // every pixel alike, so exposure.h's MeterImageStops is the reading
   const FrameResult frame = Render(*prepared, options);
   ASSERT_TRUE(frame.stats.meter_stops.has_value());
   EXPECT_FLOAT_EQ(frame.stats.exposure_stops,
