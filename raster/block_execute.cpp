@@ -41,8 +41,9 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
     // Lanes of column x / row y (shader.h LaneAt): valid = union of the in-range columns & of the rows.
     static constexpr uint32_t kColumnLanes[4] = {0x0505u, 0x0A0Au, 0x5050u, 0xA0A0u};
     static constexpr uint32_t kRowLanes[4] = {0x0033u, 0x00CCu, 0x3300u, 0xCC00u};
-    static_assert(((kColumnLanes[2] >> LaneAt(2, 3)) & 1u) && ((kRowLanes[3] >> LaneAt(2, 3)) & 1u) &&
-                  ((kColumnLanes[1] >> LaneAt(1, 0)) & 1u) && ((kRowLanes[0] >> LaneAt(1, 0)) & 1u));
+    static_assert(
+        ((kColumnLanes[2] >> LaneAt(2, 3)) & 1u) != 0u && ((kRowLanes[3] >> LaneAt(2, 3)) & 1u) != 0u &&
+        ((kColumnLanes[1] >> LaneAt(1, 0)) & 1u) != 0u && ((kRowLanes[0] >> LaneAt(1, 0)) & 1u) != 0u);
     uint32_t columns = 0, rows = 0;
     for (int k = 0; k < 4; ++k) {
       if (bx + k >= r.x0 && bx + k < r.x1) columns |= kColumnLanes[k];
