@@ -22,6 +22,11 @@ if(XS_SANITIZE)
     -fno-sanitize-recover=undefined)
   target_link_options(xs_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
+# The fuzz preset: every library carries libFuzzer's coverage counters too (the harnesses add the driver), so
+# the fuzzer is guided by the code under test, not only by the harness file.
+if(XS_FUZZ)
+  target_compile_options(xs_sanitize INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 # ThreadSanitizer (the tsan preset): every target of the project; TBB itself is not instrumented (README).
 option(XS_TSAN "Build with ThreadSanitizer" OFF)
 if(XS_TSAN)
