@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace xs::frame {
 
@@ -12,9 +13,7 @@ shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uin
   cube.face_size_px = face_px;
   cube.rgb.assign(static_cast<size_t>(6) * face_px * face_px * 3, 0.0f);
   if (!env.map || face_px == 0) return cube;
-  const uint32_t source_face = env.map->layout == EnvironmentMapLayout::kCube
-                                   ? env.map->width_px
-                                   : std::max(1u, env.map->width_px / 4);
+  const uint32_t source_face = EnvironmentMapFaceSize(*env.map);
   const uint32_t strata = std::clamp((source_face + face_px - 1) / face_px, 1u, 8u);
   const double n = static_cast<double>(face_px), inv = 1.0 / static_cast<double>(strata * strata);
   for (uint32_t f = 0; f < 6; ++f) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "raster/renderer.h"
 #include "raster/surface_readout.h"
 #include "scenes/builtin_scenes.h"
+#include "scenes/environment_map.h"
 #include "scenes/gltf_loader.h"
 #include "scenes/unlit_draw.h"
 
@@ -56,18 +58,34 @@ class SceneCache {
     }
     return it->second.get();
   }
-  // The prepared scene of a frame case; with spec.lightmap a quality, the scene's light map from the
-  // light-map cache (frame/lightmap_cache.h: LightmapCacheDir(), baked there on first use).
+  // The prepared scene of a frame case: the case's environment map if any (read as `--envmap` reads it), and
+  // with spec.lightmap a quality, the scene's light map from the light-map cache (frame/lightmap_cache.h:
+  // LightmapCacheDir(), baked there on first use, under the same environment).
   Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const CaseSpec& spec, int threads) {
     const std::string& name = spec.scene;
-    const std::string key =
-        name + "\n" + std::to_string(spec.prt_strata) + "\n" + spec.lightmap + "\n" + spec.lightmap_source;
+    std::string key = name + "\n" + std::to_string(spec.prt_strata) + "\n" + spec.lightmap + "\n" +
+                      spec.lightmap_source;
+    if (!spec.envmap.empty()) {
+      char angles[64];
+      std::snprintf(angles, sizeof(angles), "\n%.17g\n%.17g", spec.envmap_rotation_deg,
+                    spec.envmap_scale_stops);
+      key += "\n" + spec.envmap + angles;
+    }
     if (const auto it = prepared_.find(key); it != prepared_.end()) return it->second;
     Expected<const Scene*> scene = Get(name);
     if (!scene) return MakeError(scene.error().message);
     frame::PrepareOptions options;
     options.prt_strata = spec.prt_strata;
     options.threads = threads;
+    Scene lit = **scene;
+    if (!spec.envmap.empty()) {
+      // The case's map, read as `--envmap` reads it (scenes/environment_map.h) and applied by the same rule.
+      Expected<EnvironmentMapImage> map = ReadEnvironmentMap((manifest_.folder / spec.envmap).string());
+      if (!map) return MakeError(map.error().message);
+      lit.environment =
+          MapEnvironment(lit.environment, std::make_shared<const EnvironmentMapImage>(std::move(*map)),
+                         spec.envmap_rotation_deg, spec.envmap_scale_stops);
+    }
     if (spec.lightmap != "none") {
       frame::LightmapCacheRequest request;
       request.options.samples = *bake::LightmapQualitySamples(spec.lightmap);  // checked by the manifest
@@ -76,11 +94,11 @@ class SceneCache {
       frame_options.source =
           spec.lightmap_source == "dxt5" ? frame::LightmapSource::kDxt5 : frame::LightmapSource::kFloat;
       Expected<std::shared_ptr<frame::FrameLightmap>> lightmap =
-          frame::CachedFrameLightmap(**scene, request, frame_options);
+          frame::CachedFrameLightmap(lit, request, frame_options);
       if (!lightmap) return MakeError("scene '" + name + "': light map: " + lightmap.error().message);
       options.lightmap = std::move(*lightmap);
     }
-    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(**scene, options);
+    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(lit, options);
     if (!made) return MakeError("scene '" + name + "': " + made.error().message);
     prepared_[key] = *made;
     return *made;

@@ -13,8 +13,10 @@
 //   scenes/unlit_draw.h), "width", "height" (px, default 192 x 108), "msaa" (1, 2, 4), "exposure" (stops, or
 //   "auto"; default "auto"; frame only), "bloom" (bool, frame only), "display" ("pwl" or "srgb", frame only),
 //   "float_blend" ("emulate" or "skip" for a scheme, "refuse" or "host" for a format), "prt_strata"
-//   (frame only, default 4), "lightmap" ("none", default, or a bake quality "draft" | "low" | "medium" |
-//   "high": the scene baked on first use into the light-map cache, frame/lightmap_cache.h, frame only),
+//   (frame only, default 4), "envmap" (an environment map file, relative to the manifest, read as `--envmap`
+//   reads it: scenes/environment_map.h; frame only), "envmap_rotation" (degrees, default 0), "envmap_scale"
+//   (stops, default 0), "lightmap" ("none", default, or a bake quality "draft" | "low" | "medium" | "high":
+//   the scene baked on first use into the light-map cache, frame/lightmap_cache.h, frame only),
 //   "lightmap_source" ("float" or "dxt5", default "float"), "tolerance" { "fail", "failpercent", "hardfail",
 //   "warn", "warnpercent", "hardwarn" } (codes and percent, golden/tolerance.h; without a tolerance a
 //   checksum mismatch fails).
@@ -54,6 +56,9 @@ struct CaseSpec {
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
   std::string float_blend;  // "" = the form's default (emulate / refuse)
   uint32_t prt_strata = 4;
+  std::string envmap;  // as written, relative to the manifest's folder; empty: the scene's environment
+  double envmap_rotation_deg = 0.0;
+  double envmap_scale_stops = 0.0;
   std::string lightmap = "none";          // "none" or the first-use bake's quality (frame/lightmap_cache.h)
   std::string lightmap_source = "float";  // "float" or "dxt5" (frame/lightmap_frame.h LightmapSource)
   std::optional<ToleranceRule> tolerance;
