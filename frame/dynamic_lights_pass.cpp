@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "bake/lightmap/lightmap_options.h"
 #include "frame/passes.h"
 #include "shaders_cpp/pixel/hdr_split_shader.h"
 #include "shaders_cpp/pixel/light_only_shader.h"
@@ -180,6 +181,8 @@ Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& stor
   }
   uint64_t draws = 0;
   LightTiles tiles;  // made for the first light with a range
+  const bool baked_lights =
+      prepared.lightmap != nullptr && prepared.lightmap->options.punctual == bake::LightmapPunctual::kStatic;
   for (const shaders::PunctualLight& light : prepared.dynamic_lights) {
     const bool bounded = options.light_culling && light.range_m > 0.0f &&
                          light.kind != shaders::PunctualLightKind::kDirectional;
@@ -195,6 +198,10 @@ Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& stor
       if (none) continue;
     }
     for (size_t m : OpaqueMeshes(scene)) {
+      // A light map baked with `--punctual static` already holds these lights (their direct light and
+      // bounces, and through the dominant light their specular), as Halo's static lights: light-mapped
+      // meshes do not get them again here.
+      if (baked_lights && prepared.lightmap->lightmapped[m]) continue;
       if (bounded && glm::length(prepared.meshes[m].bounds_center - light.position) >=
                          light.range_m + prepared.meshes[m].bounds_radius)
         continue;

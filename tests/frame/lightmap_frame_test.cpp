@@ -208,6 +208,58 @@ TEST(LightmapFrame, EmittingBoxShowsTheGeometricSeriesAndNoSky) {
   std::filesystem::remove_all(dir_black);
 }
 
+// A light map baked with --punctual static holds the box's point light: the frame must not add it again in
+// the dynamic-lights pass (once, not twice), while a default (dynamic) bake leaves it to that pass.
+TEST(LightmapFrame, StaticPunctualLightsAreNotDrawnAgain) {
+  Scene lit = EmittingBox();
+  SceneLight bulb;
+  bulb.name = "bulb";
+  bulb.position = glm::vec3(0.5f, 0.7f, 0.6f);
+  bulb.intensity = 60.0f;  // cd: E = 60/0.6² ≈ 170 lux at the far wall's centre, beside its own Le = 100
+  lit.lights.push_back(bulb);
+  const Scene unlit = EmittingBox();
+  bake::LightmapOptions dynamic = SmallBake(), baked = SmallBake();
+  baked.punctual = bake::LightmapPunctual::kStatic;
+  const std::filesystem::path d_dyn = TestDir("dyn"), d_static = TestDir("static"), d_none = TestDir("none");
+  BakeInto(lit, dynamic, d_dyn);
+  BakeInto(lit, baked, d_static);
+  BakeInto(unlit, dynamic, d_none);
+  const auto render = [](const Scene& scene, const std::filesystem::path& dir, uint64_t* blended) {
+    Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, dir.string());
+    EXPECT_TRUE(lm) << lm.error().message;
+    PrepareOptions prepare;
+    prepare.prt_strata = 4;
+    prepare.envmap_face_px = 8;
+    prepare.sky_sh_face_px = 8;
+    prepare.lightmap = *lm;
+    Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
+    EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
+    FrameOptions options;
+    options.scheme = *ParseHdrScheme("fp32");
+    options.width_px = 64;
+    options.height_px = 64;
+    options.exposure_stops = 0.0f;
+    options.bloom = false;
+    Expected<FrameResult> frame = RenderFrame(**prepared, options);
+    EXPECT_TRUE(frame) << (frame ? "" : frame.error().message);
+    *blended = frame ? frame->stats.blended_draws : 0;
+    return frame ? MeanWall(frame->radiance) : 0.0;
+  };
+  uint64_t blended_dyn = 0, blended_static = 0, blended_none = 0;
+  const double base = render(unlit, d_none, &blended_none);
+  const double with_dynamic = render(lit, d_dyn, &blended_dyn);
+  const double with_static = render(lit, d_static, &blended_static);
+  EXPECT_GT(blended_dyn, 0u);
+  EXPECT_EQ(blended_static, 0u) << "the baked light is drawn again";
+  // The bulb's share: the dynamic pass adds its direct light; the static bake holds direct + bounces (a
+  // little more) — but not twice the direct light, which is what drawing it again would give.
+  const double share_dynamic = with_dynamic - base, share_static = with_static - base;
+  EXPECT_GT(share_dynamic, 0.05 * base);
+  EXPECT_GT(share_static, 0.8 * share_dynamic);
+  EXPECT_LT(share_static, 1.6 * share_dynamic);
+  for (const auto& d : {d_dyn, d_static, d_none}) std::filesystem::remove_all(d);
+}
+
 // The DXT5 pages through the texture unit light the box as the floats do, within the compressed form's
 // error (tests/bake/lightmap_compress_test.cpp: a 99th percentile under 0.3 stops; a furnace is smooth, so
 // 1 % of the total here).
