@@ -1,0 +1,203 @@
+#include "scenes/builtin_textures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+
+#include <glm/glm.hpp>
+
+#include "shaders_cpp/math/transcendentals.h"
+
+namespace xs::builtin_detail {
+namespace {
+
+// --- Deterministic noise for the procedural textures -------------------------------------------------------
+
+uint64_t SplitMix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// A uniform value in [0, 1) for a lattice point of one seed.
+float Hash01(uint32_t seed, int x, int y) {
+  const uint64_t key = (uint64_t{seed} << 40) ^ (uint64_t{static_cast<uint32_t>(x)} << 20) ^
+                       uint64_t { static_cast<uint32_t>(y) };
+  return static_cast<float>(SplitMix64(key) >> 40) / static_cast<float>(uint64_t{1} << 24);
+}
+
+// Value noise with `period` lattice cells across a `size` pixel texture, wrapping (so the texture tiles).
+float PeriodicValueNoise(uint32_t seed, int period, int size, int px, int py) {
+  const float fx = static_cast<float>(px) * static_cast<float>(period) / static_cast<float>(size);
+  const float fy = static_cast<float>(py) * static_cast<float>(period) / static_cast<float>(size);
+  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+  const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+  const float sx = tx * tx * (3.0f - 2.0f * tx), sy = ty * ty * (3.0f - 2.0f * ty);
+  const auto at = [&](int x, int y) {
+    return Hash01(seed, ((x % period) + period) % period, ((y % period) + period) % period);
+  };
+  const float a = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * sx;
+  const float b = at(x0, y0 + 1) + (at(x0 + 1, y0 + 1) - at(x0, y0 + 1)) * sx;
+  return a + (b - a) * sy;
+}
+
+// Fractal sum of octaves from `base_period` doubling, amplitudes halving; normalised to [0, 1].
+float PeriodicFbm(uint32_t seed, int base_period, int octaves, int size, int px, int py) {
+  float sum = 0.0f, weight = 0.0f, amplitude = 1.0f;
+  int period = base_period;
+  for (int o = 0; o < octaves; ++o) {
+    sum += amplitude * PeriodicValueNoise(seed + static_cast<uint32_t>(o) * 7919u, period, size, px, py);
+    weight += amplitude;
+    amplitude *= 0.5f;
+    period *= 2;
+  }
+  return sum / weight;
+}
+
+uint8_t LinearToSrgbCode(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * shaders::Pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<uint8_t>(std::lround(encoded * 255.0f));
+}
+
+uint8_t UnormCode(float value) {
+  return static_cast<uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+constexpr int kTexturePx = 256;
+
+SceneImage MakeImage(std::string name) {
+  SceneImage image;
+  image.name = std::move(name);
+  image.pixels.width = kTexturePx;
+  image.pixels.height = kTexturePx;
+  image.pixels.pixels.assign(size_t{kTexturePx} * kTexturePx * 4, 255);
+  return image;
+}
+
+void PutPixel(SceneImage& image, int x, int y, uint8_t r, uint8_t g, uint8_t b, uint8_t a = 255) {
+  const size_t i =
+      (static_cast<size_t>(y) * static_cast<size_t>(image.pixels.width) + static_cast<size_t>(x)) * 4;
+  image.pixels.pixels[i + 0] = r;
+  image.pixels.pixels[i + 1] = g;
+  image.pixels.pixels[i + 2] = b;
+  image.pixels.pixels[i + 3] = a;
+}
+
+}  // namespace
+
+SceneImage ConcreteAlbedo() {
+  SceneImage image = MakeImage("concrete albedo (procedural)");
+  for (int y = 0; y < kTexturePx; ++y) {
+    for (int x = 0; x < kTexturePx; ++x) {
+      const float mottle = PeriodicFbm(101u, 8, 5, kTexturePx, x, y);
+      const float stain = PeriodicFbm(202u, 2, 2, kTexturePx, x, y);
+      const float grain = Hash01(305u, x, y) - 0.5f;
+      float albedo = 0.34f * (1.0f + 0.45f * (mottle - 0.5f) + 0.12f * grain) * (0.85f + 0.25f * stain);
+      if (Hash01(303u, x, y) < 0.025f) albedo *= 0.55f;
+      if (Hash01(304u, x, y) < 0.01f) albedo *= 1.35f;
+      PutPixel(image, x, y, LinearToSrgbCode(albedo * 1.02f), LinearToSrgbCode(albedo),
+               LinearToSrgbCode(albedo * 0.95f));
+    }
+  }
+  return image;
+}
+
+SceneImage TileAlbedo() {
+  SceneImage image = MakeImage("floor tile albedo (procedural)");
+  constexpr int kTile = 128;
+  for (int y = 0; y < kTexturePx; ++y) {
+    for (int x = 0; x < kTexturePx; ++x) {
+      const int tx = x % kTile, ty = y % kTile;
+      const int edge = std::min(std::min(tx, kTile - 1 - tx), std::min(ty, kTile - 1 - ty));
+      glm::vec3 linear;
+      if (edge < 3) {
+        linear = glm::vec3(0.16f, 0.155f, 0.15f);
+      } else {
+        const float shade = 0.8f + 0.4f * Hash01(405u, x / kTile, y / kTile);
+        const float warp = PeriodicFbm(406u, 4, 4, kTexturePx, x, y);
+        const float vein =
+            shaders::Pow(std::abs(shaders::Sin(0.045f * static_cast<float>(x + y) + 9.0f * warp)), 24.0f);
+        const float grain = PeriodicFbm(407u, 32, 2, kTexturePx, x, y);
+        linear =
+            shade * (glm::vec3(0.045f, 0.05f, 0.055f) * (0.85f + 0.3f * grain) + vein * glm::vec3(0.12f));
+      }
+      PutPixel(image, x, y, LinearToSrgbCode(linear.r), LinearToSrgbCode(linear.g),
+               LinearToSrgbCode(linear.b));
+    }
+  }
+  return image;
+}
+
+namespace {
+
+// Distance in pixels from (x, y) to the nearest joint of the 128 px panel grid.
+int PanelEdgeDistance(int x, int y) {
+  constexpr int kPanel = 128;
+  const int tx = x % kPanel, ty = y % kPanel;
+  return std::min(std::min(tx, kPanel - tx), std::min(ty, kPanel - ty));
+}
+
+// Height of the metal panels: a 2 px groove at every joint, a 4 px bevel up to the panel face, and domed
+// rivets every 32 px along each edge, 12 px inside it. Wraps.
+float PanelHeight(int x, int y) {
+  x = ((x % kTexturePx) + kTexturePx) % kTexturePx;
+  y = ((y % kTexturePx) + kTexturePx) % kTexturePx;
+  const int d = PanelEdgeDistance(x, y);
+  float h = d < 2 ? -1.0f : d < 6 ? -1.0f + static_cast<float>(d - 2) / 4.0f : 0.0f;
+  constexpr int kPanel = 128, kInset = 12, kPitch = 32;
+  const int tx = x % kPanel, ty = y % kPanel;
+  for (int line : {kInset, kPanel - kInset}) {
+    for (int along = kInset; along <= kPanel - kInset; along += kPitch) {
+      for (const auto& [cx, cy] : {std::pair{line, along}, std::pair{along, line}}) {
+        const float r2 = static_cast<float>((tx - cx) * (tx - cx) + (ty - cy) * (ty - cy));
+        if (r2 < 16.0f) h = std::max(h, 0.6f * (1.0f - r2 / 16.0f));
+      }
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+SceneImage PanelNormal() {
+  SceneImage image = MakeImage("metal panel normal (procedural)");
+  constexpr float kSlope = 0.45f;
+  for (int y = 0; y < kTexturePx; ++y) {
+    for (int x = 0; x < kTexturePx; ++x) {
+      const float dhdx = 0.5f * (PanelHeight(x + 1, y) - PanelHeight(x - 1, y));
+      const float dhdy = 0.5f * (PanelHeight(x, y + 1) - PanelHeight(x, y - 1));
+      const glm::vec3 n = glm::normalize(glm::vec3(-kSlope * dhdx, kSlope * dhdy, 1.0f));
+      PutPixel(image, x, y, UnormCode(n.x * 0.5f + 0.5f), UnormCode(n.y * 0.5f + 0.5f),
+               UnormCode(n.z * 0.5f + 0.5f));
+    }
+  }
+  return image;
+}
+
+SceneImage PanelMetalRoughness() {
+  SceneImage image = MakeImage("metal panel metallic-roughness (procedural)");
+  for (int y = 0; y < kTexturePx; ++y) {
+    for (int x = 0; x < kTexturePx; ++x) {
+      const float blotch = PeriodicFbm(509u, 4, 4, kTexturePx, x, y);
+      const float streak = PeriodicValueNoise(510u, 64, kTexturePx, x, y / 16) - 0.5f;
+      const float wear = PeriodicFbm(511u, 16, 3, kTexturePx, x, y);
+      float roughness = 0.22f + 0.14f * blotch + 0.05f * streak;
+      float metallic = 0.0f;
+      const int d = PanelEdgeDistance(x, y);
+      if ((d >= 2 && d < 6) || PanelHeight(x, y) > 0.05f || wear > 0.74f) {
+        roughness = 0.15f;
+        metallic = 1.0f;
+      } else if (d < 2) {
+        roughness = 0.6f;  // grime in the groove
+      }
+      PutPixel(image, x, y, 255, UnormCode(roughness), UnormCode(metallic));
+    }
+  }
+  return image;
+}
+
+}  // namespace xs::builtin_detail
