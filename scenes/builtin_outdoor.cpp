@@ -19,7 +19,6 @@
 #include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::builtin_detail {
-namespace {}  // namespace
 
 Scene MakeOutdoor() {
   Scene scene;
