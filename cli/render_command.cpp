@@ -225,7 +225,7 @@ int RunUnlitRender(const RenderOptions& options) {
       options.scene.c_str(), options.width, options.height, std::string(ColorFormatName(*format)).c_str(),
       std::string(MsaaName(*msaa)).c_str(), static_cast<unsigned long long>(stats.triangles_in),
       static_cast<unsigned long long>(stats.triangles_setup), static_cast<unsigned long long>(stats.draws),
-      stats.edram_tiles, stats.passes, stats.passes == 1 ? "" : "es", renderer_options.threads,
+      stats.edram_tiles, stats.bands, stats.bands == 1 ? "" : "es", renderer_options.threads,
       options.reference ? " (reference path)" : "", load_s, render_s,
       color.samples > 1 && !options.out.empty() ? "; image: samples averaged in f32" : "");
   return 0;

@@ -103,7 +103,7 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
     stats.blending = context.skip_blended ? BlendOutcome::kSkipped : BlendOutcome::kEmulated;
   }
   stats.edram_tiles = output.stats.edram_tiles;
-  stats.predicated_passes = output.stats.passes;
+  stats.predicated_passes = output.stats.bands;
   for (ColorFormat f : context.formats) stats.bytes_per_pixel += Traits(f).bits_per_pixel / 8;
 
   const SteadyClock::time_point resolve_start = SteadyClock::now();

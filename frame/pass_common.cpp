@@ -117,7 +117,7 @@ PassStats MakePass(const std::string& name, double seconds, uint64_t draws, cons
   if (targets != nullptr) {
     if (count_triangles) p.triangles = targets->stats.triangles_in;
     p.edram_tiles = targets->stats.edram_tiles;
-    p.predicated_passes = targets->stats.passes;
+    p.predicated_passes = targets->stats.bands;
   }
   return p;
 }

@@ -178,7 +178,7 @@ PassOutput Renderer::EndPass(bool copy_out) {
     rows_per_band = std::max<uint32_t>(1, budget / footprint.row_pitch_tiles);
   const uint32_t band_height_px = rows_per_band * TileRowHeightPx(targets.msaa);
   const uint32_t passes = (targets.height_px + band_height_px - 1) / band_height_px;
-  impl.stats.passes = passes;
+  impl.stats.bands = passes;
   impl.stats.edram_tiles = footprint.total_tiles;
 
   // Output images.

@@ -86,7 +86,7 @@ struct DrawCall {
 };
 
 struct PassStats {
-  uint32_t passes = 1;  // predicated-tiling passes
+  uint32_t bands = 1;  // predicated-tiling bands (passes of the tiled frame over the screen; 1 = fits EDRAM)
   uint32_t edram_tiles = 0;
   uint64_t triangles_in = 0, triangles_setup = 0, draws = 0;
 };

@@ -233,7 +233,7 @@ TEST(PredicatedTiling, ForcedBandsGiveTheSinglePassBytes) {
       single_options.bin_tile_px = 32;
       Renderer single(single_options);
       const PassOutput expected = RenderScene(single, setup, soup, Functions(c.colors.size()), state);
-      EXPECT_EQ(expected.stats.passes, 1u) << c.name;
+      EXPECT_EQ(expected.stats.bands, 1u) << c.name;
 
       RendererOptions tiled_options = single_options;
       tiled_options.edram_tiles = c.edram_tiles;
@@ -244,7 +244,7 @@ TEST(PredicatedTiling, ForcedBandsGiveTheSinglePassBytes) {
       const PassOutput got = RenderScene(tiled, setup, soup, Functions(c.colors.size()), state);
       const uint32_t passes = ExpectedPasses(setup, c.edram_tiles);
       EXPECT_GT(passes, 1u) << c.name;
-      EXPECT_EQ(got.stats.passes, passes) << c.name;
+      EXPECT_EQ(got.stats.bands, passes) << c.name;
       ASSERT_EQ(got.colors.size(), expected.colors.size());
       for (std::size_t t = 0; t < got.colors.size(); ++t) {
         ExpectSameSurface(
@@ -291,7 +291,7 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
   options.threads = 2;
   Renderer renderer(options);
   const PassOutput tiled = RenderScene(renderer, setup, soup, {0, 1}, state);
-  EXPECT_EQ(tiled.stats.passes, plan.passes);
+  EXPECT_EQ(tiled.stats.bands, plan.passes);
   EXPECT_EQ(tiled.stats.edram_tiles, 2160u);
 
   for (int t = 0; t < 2; ++t) {
@@ -300,7 +300,7 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
     PipelineState single_state = state;
     single_state.blend[0] = state.blend[t];
     const PassOutput expected = RenderScene(renderer, single, soup, {t}, single_state);
-    EXPECT_EQ(expected.stats.passes, 1u);
+    EXPECT_EQ(expected.stats.bands, 1u);
     ExpectSameSurface(tiled.colors[t], expected.colors[0], "720p colour " + std::to_string(t));
     ExpectSameSurface(*tiled.depth, *expected.depth, "720p depth vs single-target set " + std::to_string(t));
   }

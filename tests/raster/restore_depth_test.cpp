@@ -181,10 +181,10 @@ TEST(RestoreDepth, EqualPassesOnExactlyTheSamplesTheDepthPassCovered) {
       const std::string what = std::string(c.name) + (reference ? " reference" : " fast");
       ASSERT_TRUE(a.depth && b.depth) << what;
       if (c.edram_tiles < kEdramTileCount) {
-        EXPECT_GT(a.stats.passes, 1u) << what;
-        EXPECT_GT(b.stats.passes, 1u) << what;
+        EXPECT_GT(a.stats.bands, 1u) << what;
+        EXPECT_GT(b.stats.bands, 1u) << what;
         if (c.bands_differ) {
-          EXPECT_NE(a.stats.passes, b.stats.passes) << what;
+          EXPECT_NE(a.stats.bands, b.stats.bands) << what;
         }
       }
       // No depth write in B: its depth is the restored surface, word for word.
@@ -333,7 +333,7 @@ TEST(RestoreDepth, ArbitraryWordsRoundTripThroughEdram) {
                                    std::to_string(layout.colors.size()) + " tiles " +
                                    std::to_string(layout.edram_tiles) + " threads " + std::to_string(threads);
           if (layout.edram_tiles < kEdramTileCount) {
-            EXPECT_GT(out.stats.passes, 1u) << what;
+            EXPECT_GT(out.stats.bands, 1u) << what;
           }
           ASSERT_TRUE(out.depth) << what;
           ExpectSameWords(*out.depth, image, what);
