@@ -2,6 +2,8 @@
 // Owns: each scene's geometry, materials (glTF metallic-roughness semantics, scene.h), procedural textures,
 // camera, punctual lights and sky, and the list `xenoscope scenes` prints. Does not own: the Scene types
 // (scene.h), tessellation helpers (mesh_builder.h), material mapping or rendering (frame/).
+// The code: builtin_textures.h (procedural images), builtin_assembly.h (shared helpers), builtin_hangar.cpp,
+// builtin_outdoor.cpp, stops_wedge.h; builtin_scenes.cpp holds only this registry.
 //
 // Every scene is deterministic (no clock, no unseeded randomness: the textures hash fixed seeds), in glTF
 // conventions (+Y up, metres, counter-clockwise front faces), with unit normals, white COLOR_0, TEXCOORD_0
