@@ -13,6 +13,7 @@
 
 #include "golden/golden_run.h"
 #include "golden/manifest.h"
+#include "tests/golden/verify_manifest.h"
 #include "xenos_formats/hdr_scheme.h"
 
 namespace xs {
@@ -43,19 +44,7 @@ TEST(Golden, FramesMatchTheManifest) {
       EXPECT_TRUE(found) << name;
     }
   }
-  golden::RunOptions options;
-  options.out_folder = XS_GOLDEN_FAILURE_DIR;
-  options.threads = 2;
-  options.progress = false;
-  std::string error;
-  const golden::RunReport report = golden::Verify(manifest, options, &error);
-  ASSERT_TRUE(error.empty()) << error;
-  for (const golden::CaseResult& r : report.cases) {
-    EXPECT_TRUE(r.outcome == golden::Outcome::kPass) << golden::CaseLine(r);
-    if (r.outcome == golden::Outcome::kPass) std::printf("%s\n", golden::CaseLine(r).c_str());
-  }
-  EXPECT_EQ(report.exit_code, golden::kExitPass)
-      << "if the change is intended: xenoscope golden update tests/golden/frames.json";
+  golden_test::ExpectManifestPasses(manifest);
 }
 
 // The frames under --envmap (tests/golden/envmap_frames.json): both map layouts of the one reader
@@ -69,19 +58,7 @@ TEST(Golden, EnvmapFramesMatchTheManifest) {
     EXPECT_FALSE(c.envmap.empty()) << c.name;
     EXPECT_TRUE(c.exposure_stops.has_value()) << c.name << ": a fixed exposure (no meter, no libm on it)";
   }
-  golden::RunOptions options;
-  options.out_folder = XS_GOLDEN_FAILURE_DIR;
-  options.threads = 2;
-  options.progress = false;
-  std::string error;
-  const golden::RunReport report = golden::Verify(manifest, options, &error);
-  ASSERT_TRUE(error.empty()) << error;
-  for (const golden::CaseResult& r : report.cases) {
-    EXPECT_TRUE(r.outcome == golden::Outcome::kPass) << golden::CaseLine(r);
-    if (r.outcome == golden::Outcome::kPass) std::printf("%s\n", golden::CaseLine(r).c_str());
-  }
-  EXPECT_EQ(report.exit_code, golden::kExitPass)
-      << "if the change is intended: xenoscope golden update tests/golden/envmap_frames.json";
+  golden_test::ExpectManifestPasses(manifest);
 }
 
 }  // namespace

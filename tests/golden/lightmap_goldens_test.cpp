@@ -12,6 +12,7 @@
 #include "frame/lightmap_cache.h"
 #include "golden/golden_run.h"
 #include "golden/manifest.h"
+#include "tests/golden/verify_manifest.h"
 
 namespace xs {
 namespace {
@@ -35,19 +36,7 @@ TEST(Golden, LightmappedFramesMatchTheManifest) {
     dxt5 = dxt5 || c.lightmap_source == "dxt5";
   }
   EXPECT_TRUE(dxt5) << "one case samples the DXT5 pages";
-  golden::RunOptions options;
-  options.out_folder = XS_GOLDEN_FAILURE_DIR;
-  options.threads = 2;
-  options.progress = false;
-  std::string error;
-  const golden::RunReport report = golden::Verify(manifest, options, &error);
-  ASSERT_TRUE(error.empty()) << error;
-  for (const golden::CaseResult& r : report.cases) {
-    EXPECT_TRUE(r.outcome == golden::Outcome::kPass) << golden::CaseLine(r);
-    if (r.outcome == golden::Outcome::kPass) std::printf("%s\n", golden::CaseLine(r).c_str());
-  }
-  EXPECT_EQ(report.exit_code, golden::kExitPass)
-      << "if the change is intended: xenoscope golden update tests/golden/lightmap_frames.json";
+  golden_test::ExpectManifestPasses(manifest);
 }
 
 }  // namespace
