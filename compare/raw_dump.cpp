@@ -30,26 +30,6 @@ uint32_t Crc32(std::span<const uint8_t> bytes) {
   return static_cast<uint32_t>(crc);
 }
 
-const char* KindName(HdrSchemeKind kind) {
-  switch (kind) {
-    case HdrSchemeKind::kFp32:
-      return "fp32";
-    case HdrSchemeKind::k16f:
-      return "16f";
-    case HdrSchemeKind::k7e3:
-      return "7e3";
-    case HdrSchemeKind::k10bit:
-      return "10bit";
-    case HdrSchemeKind::k8bit:
-      return "8bit";
-    case HdrSchemeKind::k16bit:
-      return "16bit";
-    case HdrSchemeKind::kDual:
-      return "dual";
-  }
-  return "?";
-}
-
 // The raw index's channel kind names (report/web/decoders.js keys on them).
 const char* RawChannelKindName(ChannelKind kind) {
   switch (kind) {
@@ -123,7 +103,7 @@ std::string RawIndexJson(const RawDump& dump) {
     const DualTargetOptions& d = s.scheme.dual;
     schemes.push_back(
         {{"name", s.name},
-         {"kind", KindName(s.scheme.kind)},
+         {"kind", HdrSchemeKindName(s.scheme.kind)},
          {"multiplier_log2", s.scheme.kind == HdrSchemeKind::kDual ? d.multiplier_log2 : 0},
          {"rt0_gamma2", d.rt0_gamma2},
          {"rt1_gamma2", d.rt1_gamma2},
@@ -178,7 +158,7 @@ Expected<RawDump> ReadRawIndex(const fs::path& folder) {
       for (HdrSchemeKind k :
            {HdrSchemeKind::kFp32, HdrSchemeKind::k16f, HdrSchemeKind::k7e3, HdrSchemeKind::k10bit,
             HdrSchemeKind::k8bit, HdrSchemeKind::k16bit, HdrSchemeKind::kDual}) {
-        if (kind == KindName(k)) {
+        if (kind == HdrSchemeKindName(k)) {
           scheme.scheme.kind = k;
           known = true;
         }

@@ -1,8 +1,7 @@
 // Internal to frame/: drawing a light-mapped mesh in the static-lighting pass, one draw per light-map page
-// (lightmap_frame.h LightmapDrawBatch), with the light-map uv in varying 2 zw. Owns: that vertex stage.
-// Does not own: the mesh draw of the other passes (pass_common.h DrawMesh), whose vertex stage this one
-// must match in every position, normal, uv0 and tangent it writes, so that depth EQUAL finds the
-// albedo+normal pass's depth bit for bit (the corners are the mesh's own vertices, transformed alike).
+// (lightmap_frame.h LightmapDrawBatch), with the light-map uv in varying 2 zw. Owns: the corner list draw.
+// Does not own: the vertex rule (pass_common.h WriteMeshVertex, shared with DrawMesh, so that depth EQUAL
+// finds the albedo+normal pass's depth bit for bit: the corners are the mesh's own vertices).
 #pragma once
 
 #include <cstdint>

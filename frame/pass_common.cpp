@@ -38,25 +38,31 @@ std::vector<size_t> OpaqueMeshes(const Scene& scene) {
   return meshes;
 }
 
+void WriteMeshVertex(const MeshInstance& mesh, const glm::mat4& clip, uint32_t i, const glm::vec2& uv1,
+                     const glm::vec3& prt_terms, raster::VertexOutput& out) {
+  const glm::vec3 p = mesh.positions[i];
+  const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+  out.position = {c.x, c.y, c.z, c.w};
+  const glm::vec3 n = mesh.normals.empty() ? glm::vec3(0.0f, 1.0f, 0.0f) : mesh.normals[i];
+  const glm::vec2 uv0 = mesh.texcoords0.empty() ? glm::vec2(0.0f) : mesh.texcoords0[i];
+  const glm::vec4 t = mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i];
+  out.varyings[shaders::kLayeredMaterialPositionVarying] = {p.x, p.y, p.z, 1.0f};
+  out.varyings[shaders::kLayeredMaterialNormalVarying] = {n.x, n.y, n.z, 0.0f};
+  out.varyings[shaders::kLayeredMaterialUvVarying] = {uv0.x, uv0.y, uv1.x, uv1.y};
+  out.varyings[shaders::kLayeredMaterialPrtVarying] = {prt_terms.x, prt_terms.y, prt_terms.z, 0.0f};
+  out.varyings[shaders::kLayeredMaterialTangentVarying] = {t.x, t.y, t.z, t.w};
+}
+
 namespace {
 
 raster::VertexStage MeshVertexStage(const MeshInstance& mesh, const MeshPrepared& prepared,
                                     const glm::mat4& clip, VisibilityVarying visibility) {
   return [&mesh, &prepared, clip, visibility](uint32_t i, raster::VertexOutput& out) {
-    const glm::vec3 p = mesh.positions[i];
-    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
-    out.position = {c.x, c.y, c.z, c.w};
-    const glm::vec3 n = mesh.normals.empty() ? glm::vec3(0.0f, 1.0f, 0.0f) : mesh.normals[i];
-    const glm::vec2 uv0 = mesh.texcoords0.empty() ? glm::vec2(0.0f) : mesh.texcoords0[i];
     const glm::vec2 uv1 = mesh.texcoords1.empty() ? glm::vec2(0.0f) : mesh.texcoords1[i];
-    const glm::vec4 t = mesh.tangents.empty() ? glm::vec4(0.0f) : mesh.tangents[i];
-    out.varyings[shaders::kLayeredMaterialPositionVarying] = {p.x, p.y, p.z, 1.0f};
-    out.varyings[shaders::kLayeredMaterialNormalVarying] = {n.x, n.y, n.z, 0.0f};
-    out.varyings[shaders::kLayeredMaterialUvVarying] = {uv0.x, uv0.y, uv1.x, uv1.y};
-    out.varyings[shaders::kLayeredMaterialPrtVarying] = {
-        prepared.prt_ratio[i], prepared.specular_occlusion[i],
-        visibility == VisibilityVarying::kSun ? prepared.sun_visibility[i] : 1.0f, 0.0f};
-    out.varyings[shaders::kLayeredMaterialTangentVarying] = {t.x, t.y, t.z, t.w};
+    WriteMeshVertex(mesh, clip, i, uv1,
+                    {prepared.prt_ratio[i], prepared.specular_occlusion[i],
+                     visibility == VisibilityVarying::kSun ? prepared.sun_visibility[i] : 1.0f},
+                    out);
   };
 }
 

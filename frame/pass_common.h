@@ -70,6 +70,13 @@ std::vector<size_t> OpaqueMeshes(const Scene& scene);
 // no shadows).
 enum class VisibilityVarying { kSun, kOne };
 
+// Vertex i of `mesh` as every pass draws it: its clip position and the layered material's varyings
+// (layered_material_shader.h) with the given light-map uv (varying 2 zw) and PRT terms (varying 3 xyz). The
+// one vertex rule of DrawMesh and of the light-mapped draws (lightmapped_draw.h), so that a pass drawing over
+// the restored depth (EQUAL) finds the albedo+normal pass's positions bit for bit.
+void WriteMeshVertex(const MeshInstance& mesh, const glm::mat4& clip, uint32_t i, const glm::vec2& uv1,
+                     const glm::vec3& prt_terms, raster::VertexOutput& out);
+
 // Draws scene mesh `m` (LayeredMaterial varyings) with `shader` and `state`; errors name the mesh.
 Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
                         VisibilityVarying visibility, const raster::PixelShader* shader,

@@ -13,6 +13,7 @@ packages=(
   zlib1g-dev         # report data deflate, raw-dump crc32
   chromium           # the report's browser tests (headless)
   libxml2-utils  # xmllint: the golden tests check the JUnit XML with a strict parser
+  bsdutils       # script(1): a pseudo-terminal for the bake progress test (Essential, listed to be explicit)
 )
 
 missing=()

@@ -38,7 +38,7 @@ int ChannelBitsOf(ColorFormat format) { return Traits(format).channels[0].bits; 
 
 }  // namespace
 
-std::string HdrScheme::Name() const {
+const char* HdrSchemeKindName(HdrSchemeKind kind) {
   switch (kind) {
     case HdrSchemeKind::kFp32:
       return "fp32";
@@ -52,17 +52,21 @@ std::string HdrScheme::Name() const {
       return "8bit";
     case HdrSchemeKind::k16bit:
       return "16bit";
-    case HdrSchemeKind::kDual: {
-      std::string name = "dual" + std::to_string(ChannelBitsOf(dual.rt0_format)) + "+" +
-                         std::to_string(ChannelBitsOf(dual.rt1_format));
-      if (dual.multiplier_log2 != DualTargetOptions{}.multiplier_log2)
-        name += "/M=2^" + std::to_string(dual.multiplier_log2);
-      if (dual.rt0_gamma2 || dual.rt1_gamma2) name += "/g2";
-      if (dual.reconstruction == DualReconstruction::kLdrBelowWhite) name += "-ldr";
-      return name;
-    }
+    case HdrSchemeKind::kDual:
+      return "dual";
   }
   return "?";
+}
+
+std::string HdrScheme::Name() const {
+  if (kind != HdrSchemeKind::kDual) return HdrSchemeKindName(kind);
+  std::string name = "dual" + std::to_string(ChannelBitsOf(dual.rt0_format)) + "+" +
+                     std::to_string(ChannelBitsOf(dual.rt1_format));
+  if (dual.multiplier_log2 != DualTargetOptions{}.multiplier_log2)
+    name += "/M=2^" + std::to_string(dual.multiplier_log2);
+  if (dual.rt0_gamma2 || dual.rt1_gamma2) name += "/g2";
+  if (dual.reconstruction == DualReconstruction::kLdrBelowWhite) name += "-ldr";
+  return name;
 }
 
 std::array<HdrScheme, 8> AllHdrSchemes() {

@@ -25,6 +25,10 @@ namespace xs {
 
 enum class HdrSchemeKind : uint8_t { kFp32, k16f, k7e3, k10bit, k8bit, k16bit, kDual };
 
+// The kind's own word: "fp32", "16f", "7e3", "10bit", "8bit", "16bit", "dual" (a dual scheme's Name() adds
+// its formats and options).
+const char* HdrSchemeKindName(HdrSchemeKind kind);
+
 // How `dual` combines its two decoded targets.
 enum class DualReconstruction : uint8_t {
   // max(RT0, RT1 * M): the shipped convert_from_render_targets (docs/evidence/halo3.md §1.4). With
