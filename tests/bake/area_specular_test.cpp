@@ -49,7 +49,7 @@ void ExpectRowRh(const sh::ShCoefficients9& cs, const std::array<double, 9>& rh,
     ExpectPrinted(as_rh[static_cast<std::size_t>(i)], rh[static_cast<std::size_t>(i)], decimals, what, i);
 }
 
-TEST(AreaSpecularTables, ResearchRow14RoughnessHalf) {
+TEST(AreaSpecularTables, EvidenceRow14RoughnessHalf) {
   // m = 0.5, θ_v = 0: C = (1.00699, 0, 1.23640, 0, 0, 0, 0.71421, 0, 0), D0 ≈ 4e-5.
   const AreaSpecularEntry e0 = IntegrateAreaSpecularEntry(0.5, 0.0, kEntryQuadrature);
   ExpectRowRh(e0.c, {1.00699, 0, 1.23640, 0, 0, 0, 0.71421, 0, 0}, 5, "C(0deg)");
@@ -62,18 +62,18 @@ TEST(AreaSpecularTables, ResearchRow14RoughnessHalf) {
   EXPECT_GT(e45.c[7], 0.7);
 }
 
-TEST(AreaSpecularTables, ResearchRow15RoughnessOne) {
+TEST(AreaSpecularTables, EvidenceRow15RoughnessOne) {
   const AreaSpecularEntry e = IntegrateAreaSpecularEntry(1.0, std::sin(75.0 * kDegree), kEntryQuadrature);
   ExpectRowRh(e.c, {1.02260, 0, 1.09395, -0.68833, 0, 0, 0.38371, -0.65694, 0.27055}, 5, "C");
   ExpectRowRh(e.d, {0.04643, 0, 0.02430, -0.06913, 0, 0, -0.03206, -0.04308, 0.05795}, 5, "D");
 }
 
-TEST(AreaSpecularTables, ResearchRow16WhiteFurnaceAlbedo) {
+TEST(AreaSpecularTables, EvidenceRow16WhiteFurnaceAlbedo) {
   const AreaSpecularEntry e = IntegrateAreaSpecularEntry(0.3, 0.0, kEntryQuadrature);
   ExpectPrinted(e.c[0] * 2.0 * std::sqrt(kPi), 3.98232, 5, "albedo", 0);
 }
 
-TEST(AreaSpecularTables, ResearchRow17SymmetryZeros) {
+TEST(AreaSpecularTables, EvidenceRow17SymmetryZeros) {
   for (double m : {0.05, 0.2, 0.5, 1.0})
     for (double sin_v : {0.0, 0.3, 0.7, 0.95}) {
       const AreaSpecularEntry e = IntegrateAreaSpecularEntry(m, sin_v, {128, 128});
@@ -121,7 +121,7 @@ TEST(AreaSpecularTables, BakeIndependentOfThreadCount) {
 
 TEST(AreaSpecularTables, ImagesAndExrRoundTrip) {
   const sh::AreaSpecularTables tables = BakeAreaSpecularTables({3, 2}, {32, 32});
-  const std::array<ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
+  const std::array<core::ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
   // c78d78 pixel (2, 1) = (C7, C8, 100·D7, 100·D8) of texel (2, 1).
   EXPECT_EQ(images[2].pixels[(1 * 3 + 2) * 4 + 0], tables.Texel(2, 1)[4]);
   EXPECT_EQ(images[2].pixels[(1 * 3 + 2) * 4 + 3], tables.Texel(2, 1)[11]);
@@ -130,7 +130,7 @@ TEST(AreaSpecularTables, ImagesAndExrRoundTrip) {
   std::filesystem::create_directories(dir);
   const std::string prefix = (dir / "tables").string();
   ASSERT_TRUE(WriteAreaSpecularTablesExr(prefix, tables));
-  const Expected<ImageRgba32f> back = ReadImage(prefix + "_cc0236.exr");
+  const core::Expected<core::ImageRgba32f> back = core::ReadImage(prefix + "_cc0236.exr");
   ASSERT_TRUE(back);
   EXPECT_EQ(back.value().pixels, images[0].pixels);
   std::filesystem::remove_all(dir);
@@ -176,7 +176,7 @@ TEST(AreaSpecularLookup, TexelCentresMatchTheShaderLookup) {
   EXPECT_FLOAT_EQ(sh::LookupAreaSpecular(t, 1.0f, 5.5f / 16.0f).c[0], 5070.0f);
 }
 
-TEST(AreaSpecularShader, RDotLRangeResearchRow23) {
+TEST(AreaSpecularShader, RDotLRangeEvidenceRow23) {
   const glm::vec3 n(0, 0, 1);
   const glm::vec3 v = glm::normalize(glm::vec3(0.6f, 0.0f, 0.8f));
   const glm::vec3 r(-0.6f, 0.0f, 0.8f);

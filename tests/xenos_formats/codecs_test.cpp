@@ -29,7 +29,7 @@
 #include "xenos_formats/unorm.h"
 #include "xenos_formats/xenos_half.h"
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 using namespace codec_test;  // NOLINT: the shared sweep names and helpers
@@ -84,7 +84,7 @@ TEST(References, FormatValuesIncreaseStrictlyWithTheCode) {
   EXPECT_EQ(ref::Float20e4Value(0xFFFFFF), ref::kFloat20e4Max);
 }
 
-TEST(References, Float7e3HasTheResearchCounts) {
+TEST(References, Float7e3HasTheEvidenceCounts) {
   // docs/evidence/xenos.md §7: 1024 distinct values, 128 of them (incl. 0) denormal; 0x3FF = 31.875.
   int denormals = 0;
   for (uint32_t c = 0; c < 1024; ++c) denormals += ref::Float7e3Value(c) < 0.25 ? 1 : 0;
@@ -366,4 +366,4 @@ TEST(RoundTrip, PwlGammaEveryCode) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 RenderTargetSet MakeSet(uint32_t width_px, uint32_t height_px, MsaaSamples msaa,
@@ -57,7 +57,7 @@ TEST(Edram, SampleCountsAndNumbering) {
 }
 
 // docs/evidence/xenos.md §7 "EDRAM tiles".
-TEST(Edram, ResearchTileVectors) {
+TEST(Edram, EvidenceTileVectors) {
   EXPECT_EQ(SurfaceTiles(1280, 720, MsaaSamples::k1x, false), 720u);
   EXPECT_EQ(SurfaceTiles(1280, 720, MsaaSamples::k2x, false), 1440u);
   EXPECT_EQ(SurfaceTiles(1280, 720, MsaaSamples::k4x, false), 2880u);
@@ -432,4 +432,4 @@ TEST(EdramAddressDeathTest, ProgrammerErrorsAbortWithOperands) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

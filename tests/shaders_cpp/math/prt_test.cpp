@@ -1,6 +1,6 @@
-// PRT transfer vectors and Halo's ratio trick (shaders_cpp/math/prt.h): docs/evidence/halo3.md §9 row 21 against a
-// transfer vector integrated numerically here, the unoccluded ratio, the ambient special case and an occluded
-// vertex.
+// PRT transfer vectors and Halo's ratio trick (shaders_cpp/math/prt.h): docs/evidence/halo3.md §9 row 21
+// against a transfer vector integrated numerically here, the unoccluded ratio, the ambient special case and
+// an occluded vertex.
 #include "shaders_cpp/math/prt.h"
 
 #include <cmath>
@@ -39,7 +39,7 @@ ShCoefficients9 IntegrateTransfer(const glm::dvec3& n, Visibility visible, int s
 
 const auto kUnoccluded = [](const glm::dvec3&) { return true; };
 
-TEST(Prt, ResearchRow21UnshadowedTransferAtZ) {
+TEST(Prt, EvidenceRow21UnshadowedTransferAtZ) {
   const PrtQuadratic t = UnshadowedTransfer<9>(glm::dvec3(0, 0, 1));
   const double printed[9] = {0.282095, 0, 0.325735, 0, 0, 0, 0.157696, 0, 0};
   for (std::size_t i = 0; i < 9; ++i) sh_test::ExpectTable(t.t[i], printed[i], 6);
