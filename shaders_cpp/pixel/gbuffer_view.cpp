@@ -15,18 +15,37 @@ int ClampedPixel(float p, int size) {
   return static_cast<int>(f);
 }
 
-}  // namespace
-
-glm::vec4 GBufferTexel(const ImageRgba32f& image, float x_px, float y_px) {
+void CheckImage(const ImageRgba32f& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4u) {
     std::fprintf(stderr, "GBufferTexel: bad image %dx%d with %zu floats\n", image.width, image.height,
                  image.pixels.size());
     std::abort();
   }
+}
+
+}  // namespace
+
+glm::vec4 GBufferTexel(const ImageRgba32f& image, float x_px, float y_px) {
+  CheckImage(image);
   const int x = ClampedPixel(x_px, image.width), y = ClampedPixel(y_px, image.height);
   const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4u;
   return glm::vec4(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], image.pixels[i + 3]);
+}
+
+void GBufferBlockRgb(const ImageRgba32f& image, const float* x_px, const float* y_px, uint32_t lanes,
+                     float (*rgb)[16]) {
+  CheckImage(image);
+  const float* pixels = image.pixels.data();
+  for (int lane = 0; lane < 16; ++lane) {
+    if ((lanes & (1u << lane)) == 0) continue;
+    const int x = ClampedPixel(x_px[lane], image.width), y = ClampedPixel(y_px[lane], image.height);
+    const float* p =
+        pixels + (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4u;
+    rgb[0][lane] = p[0];
+    rgb[1][lane] = p[1];
+    rgb[2][lane] = p[2];
+  }
 }
 
 glm::vec3 EncodeGBufferNormal(const glm::vec3& n) { return n * 0.5f + 0.5f; }

@@ -4,6 +4,8 @@
 // normalize(2v − 1). Does not own: the shader that writes the G-buffer (albedo_normal_shader.h), the shader
 // that reads it (layered_material_shader.h), the render targets or their formats (frame/).
 #pragma once
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 #include "core/image_io.h"
@@ -20,6 +22,10 @@ struct GBufferView {
 // Pixel (floor(x_px), floor(y_px)) of `image`, clamped to it; the image must not be empty.
 glm::vec4 GBufferTexel(const ImageRgba32f& image, float x_px, float y_px);
 
+// GBufferTexel's rgb at every lane of `lanes` of a raster block (pixel (floor(x_px), floor(y_px)) of each
+// lane, clamped): rgb[c][lane]; the other lanes are left alone. The image is checked once per block.
+void GBufferBlockRgb(const ImageRgba32f& image, const float* x_px, const float* y_px, uint32_t lanes,
+                     float (*rgb)[16]);
 // n · 0.5 + 0.5 and its inverse normalize(2 v − 1) (`fallback` if that is zero).
 glm::vec3 EncodeGBufferNormal(const glm::vec3& n);
 glm::vec3 DecodeGBufferNormal(const glm::vec3& v, const glm::vec3& fallback);

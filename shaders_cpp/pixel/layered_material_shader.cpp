@@ -4,6 +4,7 @@
 
 #include "raster/sampler.h"
 #include "raster/texture.h"
+#include "shaders_cpp/math/material_lanes.h"
 #include "shaders_cpp/pixel/lightmap_sampling.h"
 
 namespace xs::shaders {
@@ -171,6 +172,37 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
   set.occlusion =
       !sh_zero || lighting.area_tables != nullptr || lighting.environment != nullptr || lightmap != nullptr;
   set.emissive = params.self_illum_intensity != 0.0f;
+  if (lightmap == nullptr && MaterialLanesSupported(params)) {  // on lanes (material_lanes.h), live lanes
+    const uint32_t live = in.live_mask;
+    MaterialSurfaceBlock block;
+    block.eye = eye;
+    block.has_material_texel = params.material_texture != nullptr;
+    block.decode_gbuffer_normal = gb_normal;
+    float albedo_alpha[raster::kBlockLanes];
+    for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
+      MaterialSurface surfaces[4];
+      float quad_alpha[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+      if (((live >> (quad * 4)) & 0xFu) != 0)  // a quad without a live lane is never written
+        LayeredMaterialQuadSurfaces(params, in, quad, eye, two_sided, set, surfaces, quad_alpha);
+      for (int i = 0; i < 4; ++i) {
+        block.Set(quad * 4 + i, params, surfaces[i]);
+        albedo_alpha[quad * 4 + i] = quad_alpha[i];
+      }
+    }
+    if (gb_albedo) GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
+    if (gb_normal) GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
+    float rgb[3][raster::kBlockLanes];
+    EvaluateLayeredMaterialBlock(params, MaterialLightingRef::Of(lighting), block, live, rgb);
+    for (int t = 0; t < targets; ++t) {
+      for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+        out.color[t][0][lane] = rgb[0][lane];
+        out.color[t][1][lane] = rgb[1][lane];
+        out.color[t][2][lane] = rgb[2][lane];
+        out.color[t][3][lane] = alpha * albedo_alpha[lane];
+      }
+    }
+    return;
+  }
   for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
     MaterialSurface surfaces[4];
     float albedo_alpha[4];

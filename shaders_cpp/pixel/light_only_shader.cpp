@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "shaders_cpp/math/material_lanes.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 
 namespace xs::shaders {
@@ -76,6 +77,37 @@ void LightOnlyShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs&
   set.normal = false;
   set.occlusion = false;
   set.emissive = false;
+  if (MaterialLanesSupported(params)) {  // on lanes: the full material with zero SH (header comment)
+    const uint32_t live = in.live_mask;
+    MaterialSurfaceBlock block;
+    block.eye = eye;
+    block.has_material_texel = params.material_texture != nullptr;
+    block.decode_gbuffer_normal = true;
+    for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
+      MaterialSurface surfaces[4];
+      float albedo_alpha[4];
+      if (((live >> (quad * 4)) & 0xFu) != 0)
+        LayeredMaterialQuadSurfaces(params, in, quad, eye, two_sided, set, surfaces, albedo_alpha);
+      for (int i = 0; i < 4; ++i) block.Set(quad * 4 + i, params, surfaces[i]);
+    }
+    GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
+    GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
+    static const ShRgb9f kZeroSh{};
+    MaterialLightingRef lighting;
+    lighting.sh = &kZeroSh;
+    lighting.lights = std::span<const PunctualLight>(&light, 1);
+    lighting.attenuation = attenuation;
+    float rgb[3][raster::kBlockLanes];
+    EvaluateLayeredMaterialBlock(params, lighting, block, live, rgb);
+    for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+      if ((live & (1u << lane)) == 0) continue;
+      out.color[0][0][lane] = rgb[0][lane];
+      out.color[0][1][lane] = rgb[1][lane];
+      out.color[0][2][lane] = rgb[2][lane];
+      out.color[0][3][lane] = alpha;
+    }
+    return;
+  }
   for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
     const uint32_t live = (in.live_mask >> (quad * 4)) & 0xFu;
     if (live == 0) continue;

@@ -1,0 +1,333 @@
+#include "shaders_cpp/math/material_lanes.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "shaders_cpp/math/transcendentals.h"
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "shaders_cpp/math/material_lanes.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
+#include "shaders_cpp/lanes/float_lanes-inl.h"
+#include "shaders_cpp/lanes/mask_lanes-inl.h"
+#include "shaders_cpp/lanes/transcendentals-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace xs::lanes::HWY_NAMESPACE {
+namespace material {
+
+using shaders::kMaterialLanes;
+
+struct V3 {
+  LaneF x, y, z;
+};
+
+HWY_INLINE V3 Load3(const float (*p)[kMaterialLanes]) { return {LoadF(p[0]), LoadF(p[1]), LoadF(p[2])}; }
+HWY_INLINE V3 Splat3(const glm::vec3& a) { return {SplatF(a.x), SplatF(a.y), SplatF(a.z)}; }
+HWY_INLINE V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+HWY_INLINE V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+HWY_INLINE V3 operator*(const V3& a, const V3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+HWY_INLINE V3 operator*(const V3& a, const LaneF& s) { return {a.x * s, a.y * s, a.z * s}; }
+HWY_INLINE V3 operator*(const LaneF& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+HWY_INLINE V3 operator/(const V3& a, const LaneF& s) { return {a.x / s, a.y / s, a.z / s}; }
+HWY_INLINE V3 Select3(const LaneM& m, const V3& a, const V3& b) {
+  return {Select(m, a.x, b.x), Select(m, a.y, b.y), Select(m, a.z, b.z)};
+}
+HWY_INLINE V3 Max3(const V3& a, const LaneF& b) { return {Max(a.x, b), Max(a.y, b), Max(a.z, b)}; }
+HWY_INLINE V3 Min3(const V3& a, const LaneF& b) { return {Min(a.x, b), Min(a.y, b), Min(a.z, b)}; }
+// glm::dot: (x·x' + y·y') + z·z'.
+HWY_INLINE LaneF Dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+// glm::normalize: a · (1/sqrt(dot(a, a))).
+HWY_INLINE V3 Normalize(const V3& a) { return a * (SplatF(1.0f) / Sqrt(Dot(a, a))); }
+// material.cpp's SafeNormalize.
+HWY_INLINE V3 SafeNormalize(const V3& a, const V3& fallback) {
+  return Select3(Dot(a, a) > SplatF(0.0f), Normalize(a), fallback);
+}
+// cook_torrance.cpp's Saturate: x > 0 ? (x < 1 ? x : 1) : 0 (NaN -> 0).
+HWY_INLINE LaneF Saturate(const LaneF& x) {
+  const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
+  return Select(x > zero, Select(x < one, x, one), zero);
+}
+
+// punctual_light.cpp's EvaluatePunctualLight.
+struct Sample {
+  V3 to_light, irradiance;
+};
+HWY_INLINE Sample PunctualSample(const shaders::PunctualLight& light, const V3& position,
+                                 shaders::DistanceAttenuation law) {
+  const glm::vec3 radiant = light.color * light.intensity;
+  if (light.kind == shaders::PunctualLightKind::kDirectional)
+    return {Splat3(-light.direction), Splat3(radiant)};
+  const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
+  const V3 offset = Splat3(light.position) - position;
+  const LaneF distance = Sqrt(Dot(offset, offset));
+  Sample s;
+  s.to_light = Select3(distance > zero, offset / distance, V3{zero, zero, one});
+  const LaneF d2 = distance * distance;
+  const LaneF min_d2 = SplatF(shaders::kMinLightDistanceSquared);
+  LaneF factor = one / Select(d2 > min_d2, d2, min_d2);
+  if (law == shaders::DistanceAttenuation::kInverseSquareRangeWindow) {
+    LaneF window = one;
+    if (light.range_m > 0.0f) {
+      const LaneF ratio = distance / SplatF(light.range_m);
+      const LaneF ratio2 = ratio * ratio;
+      const LaneF w = one - ratio2 * ratio2;
+      window = Select(w < zero, zero, Select(w > one, one, w));
+    }
+    factor = window * factor;
+  }
+  if (light.kind == shaders::PunctualLightKind::kSpot) {
+    const LaneF cos_angle = Dot(Splat3(light.direction), V3{-s.to_light.x, -s.to_light.y, -s.to_light.z});
+    const float cos_inner = shaders::Cos(light.inner_cone_rad),
+                cos_outer = shaders::Cos(light.outer_cone_rad);
+    const float span = cos_inner - cos_outer;
+    const float scale = 1.0f / (span > shaders::kMinSpotCosineSpan ? span : shaders::kMinSpotCosineSpan);
+    const float offset_t = -cos_outer * scale;
+    LaneF t = cos_angle * SplatF(scale) + SplatF(offset_t);
+    t = Select(t < zero, zero, Select(t > one, one, t));
+    factor = factor * (t * t);
+  }
+  s.irradiance = Splat3(radiant) * factor;
+  return s;
+}
+
+// cook_torrance.cpp's FresnelDielectricFromF0 for one channel.
+HWY_INLINE LaneF FresnelDielectric(const LaneF& f0, const LaneF& c) {
+  const LaneF zero = SplatF(0.0f), one = SplatF(1.0f), max_f0 = SplatF(shaders::kFresnelMaxF0);
+  const LaneM positive = f0 > zero;
+  const LaneF clamped = Select(positive, Select(f0 < max_f0, f0, max_f0), zero);
+  const LaneF s = Sqrt(clamped);
+  const LaneF n = (one + s) / (one - s);
+  const LaneF g = Sqrt((n * n + c * c) - one);
+  const LaneF ratio = (g - c) / (g + c);
+  const LaneF polar = (c * (g + c) - one) / (c * (g - c) + one);
+  return Select(positive, ((SplatF(0.5f) * ratio) * ratio) * (one + polar * polar), zero);
+}
+// cook_torrance.cpp's FresnelSchlick for one channel.
+HWY_INLINE LaneF FresnelSchlick(const LaneF& f0, const LaneF& c) {
+  const LaneF one = SplatF(1.0f);
+  const LaneF k = one - c;
+  const LaneF k2 = k * k;
+  return f0 + (one - f0) * ((k2 * k2) * k);
+}
+
+// cook_torrance.cpp's CookTorranceLightRadiance.
+HWY_INLINE V3 CookTorrance(const V3& n, const V3& vertex_n, const V3& v, const Sample& light, const LaneF& m,
+                           const V3& f0, const shaders::CookTorranceOptions& options) {
+  const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
+  const V3& l = light.to_light;
+  const LaneF vertex_n_dot_l = Dot(vertex_n, l);
+  const LaneF n_dot_v = Dot(n, v), n_dot_l = Dot(n, l);
+  const LaneM lit = n_dot_v > zero && n_dot_l > zero;
+  const V3 h = Normalize(v + l);
+  const LaneF n_dot_h = Dot(n, h), v_dot_h = Dot(v, h);
+  // BeckmannDistributionHalo
+  const LaneF min_m = SplatF(shaders::kBeckmannMinRoughness);
+  const LaneF mc = Select(m > min_m, m, min_m);
+  const LaneF m2 = mc * mc, c2 = n_dot_h * n_dot_h;
+  const LaneF d = Select(n_dot_h > zero, Exp((c2 - one) / (m2 * c2)) / (m2 * (c2 * c2)), zero);
+  // CookTorranceGeometry
+  const LaneF nearer = Select(n_dot_v < n_dot_l, n_dot_v, n_dot_l);
+  const LaneF g_raw = ((SplatF(2.0f) * n_dot_h) * nearer) / v_dot_h;
+  const LaneF g = Select(v_dot_h > zero, Select(g_raw < one, g_raw, one), zero);
+  const LaneF dg = d * g;
+  const LaneF c = Saturate(v_dot_h);
+  V3 f;
+  if (options.fresnel == shaders::FresnelModel::kSchlick) {
+    f = {FresnelSchlick(f0.x, c), FresnelSchlick(f0.y, c), FresnelSchlick(f0.z, c)};
+  } else {
+    f = {FresnelDielectric(f0.x, c), FresnelDielectric(f0.y, c), FresnelDielectric(f0.z, c)};
+  }
+  V3 radiance = (f * (dg / SplatF(3.14159265358979323846f))) / n_dot_v;
+  if (options.clamp_to_vertex_n_dot_l) radiance = Min3(radiance, vertex_n_dot_l + one);
+  return Select3(lit, radiance, V3{zero, zero, zero}) * light.irradiance;
+}
+
+// sh_irradiance.h's IrradianceZonal<float, glm::vec3> (basis of sh_basis.h's ShBasis9).
+HWY_INLINE V3 IrradianceZonal(const shaders::ShRgb9f& cs, const V3& n) {
+  const LaneF& x = n.x;
+  const LaneF& y = n.y;
+  const LaneF& z = n.z;
+  const LaneF basis[9] = {
+      SplatF(static_cast<float>(shaders::kShK0)),
+      SplatF(-static_cast<float>(shaders::kShK1)) * y,
+      SplatF(static_cast<float>(shaders::kShK1)) * z,
+      SplatF(-static_cast<float>(shaders::kShK1)) * x,
+      SplatF(static_cast<float>(shaders::kShK2)) * (x * y),
+      SplatF(-static_cast<float>(shaders::kShK2)) * (y * z),
+      SplatF(static_cast<float>(shaders::kShK20)) * (SplatF(3.0f) * (z * z) - SplatF(1.0f)),
+      SplatF(-static_cast<float>(shaders::kShK2)) * (x * z),
+      SplatF(static_cast<float>(shaders::kShK22)) * (x * x - y * y)};
+  const LaneF a[3] = {SplatF(static_cast<float>(shaders::kShCosineA0)),
+                      SplatF(static_cast<float>(shaders::kShCosineA1)),
+                      SplatF(static_cast<float>(shaders::kShCosineA2))};
+  V3 sum = Splat3(cs[0]) * (a[0] * basis[0]);
+  for (int i = 1; i < 9; ++i) sum = sum + Splat3(cs[i]) * (a[i < 4 ? 1 : 2] * basis[i]);
+  return sum;
+}
+
+HWY_INLINE void Store3(const V3& a, float (*p)[kMaterialLanes]) {
+  StoreF(a.x, p[0]), StoreF(a.y, p[1]), StoreF(a.z, p[2]);
+}
+
+}  // namespace material
+
+// material.cpp's EvaluateLayeredMaterialTerms(...).total without a light map, Cook–Torrance lobe.
+void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
+                                  const shaders::MaterialLightingRef& lighting,
+                                  const shaders::MaterialSurfaceBlock& s, uint32_t lanes,
+                                  float rgb[3][shaders::kMaterialLanes]) {
+  using namespace material;
+  using shaders::kMaterialLanes;
+  const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
+  const V3 zero3{zero, zero, zero};
+  const V3 position = Load3(s.position), vertex_normal_in = Load3(s.vertex_normal);
+  V3 normal_in = Load3(s.normal);
+  if (s.decode_gbuffer_normal) {  // gbuffer_view.cpp's DecodeGBufferNormal(rgb, vertex_normal)
+    const V3 t = normal_in * SplatF(2.0f) - V3{one, one, one};
+    normal_in = Select3(Dot(t, t) > zero, Normalize(t), vertex_normal_in);
+  }
+  const V3 n = SafeNormalize(normal_in, V3{zero, zero, one});
+  const V3 vertex_n = SafeNormalize(vertex_normal_in, n);
+  const V3 v = SafeNormalize(Splat3(s.eye) - position, n);
+  const V3 albedo = Load3(s.albedo);
+
+  // ApplyMaterialTexture
+  LaneF kd = SplatF(params.diffuse_coefficient), ks = SplatF(params.specular_coefficient);
+  LaneF blend = SplatF(params.albedo_blend), ke = SplatF(params.environment_contribution);
+  LaneF m = SplatF(params.roughness);
+  switch (params.material_texture_rule) {
+    case shaders::MaterialTextureRule::kHaloReplace:
+      if (s.has_material_texel) {
+        ks = LoadF(s.material_texel[0]);
+        blend = LoadF(s.material_texel[1]);
+        ke = LoadF(s.material_texel[2]);
+        m = LoadF(s.material_texel[3]);
+        kd = one - ks;
+      }
+      break;
+    case shaders::MaterialTextureRule::kMetallicMultiply:
+      if (s.has_material_texel) {
+        ks = ks * LoadF(s.material_texel[0]);
+        blend = blend * LoadF(s.material_texel[1]);
+        ke = ke * LoadF(s.material_texel[2]);
+        m = m * LoadF(s.material_texel[3]);
+      }
+      kd = kd * (one - blend);
+      break;
+  }
+  const V3 fresnel = Splat3(params.fresnel_color);
+  const V3 f0 = fresnel + (albedo - fresnel) * blend;
+  const LaneF inv_pi = SplatF(static_cast<float>(std::numbers::inv_pi));
+  const LaneM specular_on = !(ks == zero);
+  const LaneF occlusion = LoadF(s.occlusion), light_visibility = LoadF(s.light_visibility);
+  const LaneF specular_occlusion = LoadF(s.specular_occlusion);
+
+  const V3 indirect_diffuse =
+      (Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) * (LoadF(s.prt_ratio) * occlusion);
+  V3 direct_diffuse = zero3, analytic = zero3;
+  for (const shaders::PunctualLight& light : lighting.lights) {
+    const Sample sample = PunctualSample(light, position, lighting.attenuation);
+    direct_diffuse = direct_diffuse + sample.irradiance * (Max(Dot(n, sample.to_light), zero) * inv_pi);
+    analytic = Select3(
+        specular_on, analytic + CookTorrance(n, vertex_n, v, sample, m, f0, params.cook_torrance), analytic);
+  }
+  const V3 diffuse = (kd * albedo) * (indirect_diffuse + direct_diffuse * light_visibility);
+
+  // The per-lane terms in scalar code: the area specular and the environment map.
+  const uint32_t spec_lanes = ToBits(specular_on) & lanes;
+  const bool has_tables = lighting.area_tables != nullptr && lighting.area_tables->Valid();
+  const bool has_env = lighting.environment != nullptr;
+  alignas(64) float sh_glossy_a[3][kMaterialLanes] = {};
+  if (spec_lanes != 0 && (has_tables || has_env)) {
+    alignas(64) float n_a[3][kMaterialLanes], v_a[3][kMaterialLanes], f0_a[3][kMaterialLanes];
+    alignas(64) float m_a[kMaterialLanes], ks_a[kMaterialLanes], ke_a[kMaterialLanes];
+    alignas(64) float occ_a[kMaterialLanes], so_a[kMaterialLanes];
+    alignas(64) float env_a[3][kMaterialLanes] = {};
+    Store3(n, n_a), Store3(v, v_a), Store3(f0, f0_a);
+    StoreF(m, m_a), StoreF(ks, ks_a), StoreF(ke, ke_a), StoreF(occlusion, occ_a);
+    StoreF(specular_occlusion, so_a);
+    shaders::AreaSpecularOptions area = params.area_specular;
+    for (int lane = 0; lane < kMaterialLanes; ++lane) {
+      if ((spec_lanes & (1u << lane)) == 0) continue;
+      const glm::vec3 ln(n_a[0][lane], n_a[1][lane], n_a[2][lane]);
+      const glm::vec3 lv(v_a[0][lane], v_a[1][lane], v_a[2][lane]);
+      const glm::vec3 lf0(f0_a[0][lane], f0_a[1][lane], f0_a[2][lane]);
+      glm::vec3 sh_glossy(0.0f);
+      if (has_tables) {
+        sh_glossy = glm::max(
+            shaders::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, ln, lv, m_a[lane], lf0, area),
+            glm::vec3(0.0f));
+      }
+      for (int c = 0; c < 3; ++c) sh_glossy_a[c][lane] = sh_glossy[c];
+      if (has_env && ke_a[lane] != 0.0f) {
+        shaders::EnvmapSampleOptions options = params.environment;
+        options.sh_glossy_level = has_tables ? sh_glossy * so_a[lane] : lf0 * so_a[lane];
+        const glm::vec3 e = (ks_a[lane] * ke_a[lane] * occ_a[lane]) *
+                            shaders::SampleEnvmap(*lighting.environment, *lighting.environment_sampler, ln,
+                                                  lv, m_a[lane], options);
+        for (int c = 0; c < 3; ++c) env_a[c][lane] = e[c];
+      }
+    }
+    if (has_env) {
+      const V3 environment = Load3(env_a);
+      const V3 sh_glossy = Load3(sh_glossy_a);
+      const V3 specular =
+          Select3(specular_on,
+                  (ks * (analytic * (light_visibility * SplatF(params.analytical_contribution)) +
+                         sh_glossy * (occlusion * SplatF(params.area_contribution)))) *
+                      specular_occlusion,
+                  zero3);
+      const V3 self_illum =
+          (Splat3(params.self_illum_color) * Load3(s.self_illum_texel)) * SplatF(params.self_illum_intensity);
+      Store3(SplatF(params.exposure) * (((diffuse + specular) + environment) + self_illum), rgb);
+      return;
+    }
+  }
+  const V3 sh_glossy = Load3(sh_glossy_a);
+  const V3 specular = Select3(specular_on,
+                              (ks * (analytic * (light_visibility * SplatF(params.analytical_contribution)) +
+                                     sh_glossy * (occlusion * SplatF(params.area_contribution)))) *
+                                  specular_occlusion,
+                              zero3);
+  const V3 self_illum =
+      (Splat3(params.self_illum_color) * Load3(s.self_illum_texel)) * SplatF(params.self_illum_intensity);
+  Store3(SplatF(params.exposure) * (((diffuse + specular) + zero3) + self_illum), rgb);
+}
+
+}  // namespace xs::lanes::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace xs::lanes {
+HWY_EXPORT(EvaluateLayeredMaterialBlock);
+}  // namespace xs::lanes
+
+namespace xs::shaders {
+
+void MaterialSurfaceBlock::Set(int lane, const MaterialParams& params, const MaterialSurface& s) {
+  const glm::vec3 a = s.complete_albedo ? *s.complete_albedo : params.albedo * s.albedo_texel;
+  for (int c = 0; c < 3; ++c) {
+    position[c][lane] = s.position[c];
+    normal[c][lane] = s.normal[c];
+    vertex_normal[c][lane] = s.vertex_normal[c];
+    albedo[c][lane] = a[c];
+    self_illum_texel[c][lane] = s.self_illum_texel[c];
+  }
+  for (int c = 0; c < 4; ++c) material_texel[c][lane] = s.material_texel[c];
+  occlusion[lane] = s.occlusion;
+  prt_ratio[lane] = s.prt_ratio;
+  specular_occlusion[lane] = s.specular_occlusion;
+  light_visibility[lane] = s.light_visibility;
+}
+
+void EvaluateLayeredMaterialBlock(const MaterialParams& params, const MaterialLightingRef& lighting,
+                                  const MaterialSurfaceBlock& block, uint32_t lanes,
+                                  float rgb[3][kMaterialLanes]) {
+  HWY_DYNAMIC_DISPATCH(lanes::EvaluateLayeredMaterialBlock)(params, lighting, block, lanes, rgb);
+}
+
+}  // namespace xs::shaders
+#endif  // HWY_ONCE
