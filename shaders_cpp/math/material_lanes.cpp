@@ -13,6 +13,8 @@
 #include "shaders_cpp/lanes/float_lanes-inl.h"
 #include "shaders_cpp/lanes/mask_lanes-inl.h"
 #include "shaders_cpp/lanes/transcendentals-inl.h"
+#include "shaders_cpp/lanes/vec3_lanes-inl.h"
+#include "shaders_cpp/math/area_specular_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace xs::lanes::HWY_NAMESPACE {
@@ -20,31 +22,6 @@ namespace material {
 
 using shaders::kMaterialLanes;
 
-struct V3 {
-  LaneF x, y, z;
-};
-
-HWY_INLINE V3 Load3(const float (*p)[kMaterialLanes]) { return {LoadF(p[0]), LoadF(p[1]), LoadF(p[2])}; }
-HWY_INLINE V3 Splat3(const glm::vec3& a) { return {SplatF(a.x), SplatF(a.y), SplatF(a.z)}; }
-HWY_INLINE V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-HWY_INLINE V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-HWY_INLINE V3 operator*(const V3& a, const V3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-HWY_INLINE V3 operator*(const V3& a, const LaneF& s) { return {a.x * s, a.y * s, a.z * s}; }
-HWY_INLINE V3 operator*(const LaneF& s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-HWY_INLINE V3 operator/(const V3& a, const LaneF& s) { return {a.x / s, a.y / s, a.z / s}; }
-HWY_INLINE V3 Select3(const LaneM& m, const V3& a, const V3& b) {
-  return {Select(m, a.x, b.x), Select(m, a.y, b.y), Select(m, a.z, b.z)};
-}
-HWY_INLINE V3 Max3(const V3& a, const LaneF& b) { return {Max(a.x, b), Max(a.y, b), Max(a.z, b)}; }
-HWY_INLINE V3 Min3(const V3& a, const LaneF& b) { return {Min(a.x, b), Min(a.y, b), Min(a.z, b)}; }
-// glm::dot: (x·x' + y·y') + z·z'.
-HWY_INLINE LaneF Dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
-// glm::normalize: a · (1/sqrt(dot(a, a))).
-HWY_INLINE V3 Normalize(const V3& a) { return a * (SplatF(1.0f) / Sqrt(Dot(a, a))); }
-// material.cpp's SafeNormalize.
-HWY_INLINE V3 SafeNormalize(const V3& a, const V3& fallback) {
-  return Select3(Dot(a, a) > SplatF(0.0f), Normalize(a), fallback);
-}
 // cook_torrance.cpp's Saturate: x > 0 ? (x < 1 ? x : 1) : 0 (NaN -> 0).
 HWY_INLINE LaneF Saturate(const LaneF& x) {
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
@@ -53,18 +30,18 @@ HWY_INLINE LaneF Saturate(const LaneF& x) {
 
 // punctual_light.cpp's EvaluatePunctualLight.
 struct Sample {
-  V3 to_light, irradiance;
+  LaneV3 to_light, irradiance;
 };
-HWY_INLINE Sample PunctualSample(const shaders::PunctualLight& light, const V3& position,
+HWY_INLINE Sample PunctualSample(const shaders::PunctualLight& light, const LaneV3& position,
                                  shaders::DistanceAttenuation law) {
   const glm::vec3 radiant = light.color * light.intensity;
   if (light.kind == shaders::PunctualLightKind::kDirectional)
     return {Splat3(-light.direction), Splat3(radiant)};
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
-  const V3 offset = Splat3(light.position) - position;
+  const LaneV3 offset = Splat3(light.position) - position;
   const LaneF distance = Sqrt(Dot(offset, offset));
   Sample s;
-  s.to_light = Select3(distance > zero, offset / distance, V3{zero, zero, one});
+  s.to_light = Select3(distance > zero, offset / distance, LaneV3{zero, zero, one});
   const LaneF d2 = distance * distance;
   const LaneF min_d2 = SplatF(shaders::kMinLightDistanceSquared);
   LaneF factor = one / Select(d2 > min_d2, d2, min_d2);
@@ -79,7 +56,7 @@ HWY_INLINE Sample PunctualSample(const shaders::PunctualLight& light, const V3& 
     factor = window * factor;
   }
   if (light.kind == shaders::PunctualLightKind::kSpot) {
-    const LaneF cos_angle = Dot(Splat3(light.direction), V3{-s.to_light.x, -s.to_light.y, -s.to_light.z});
+    const LaneF cos_angle = Dot(Splat3(light.direction), LaneV3{-s.to_light.x, -s.to_light.y, -s.to_light.z});
     const float cos_inner = shaders::Cos(light.inner_cone_rad),
                 cos_outer = shaders::Cos(light.outer_cone_rad);
     const float span = cos_inner - cos_outer;
@@ -114,14 +91,15 @@ HWY_INLINE LaneF FresnelSchlick(const LaneF& f0, const LaneF& c) {
 }
 
 // cook_torrance.cpp's CookTorranceLightRadiance.
-HWY_INLINE V3 CookTorrance(const V3& n, const V3& vertex_n, const V3& v, const Sample& light, const LaneF& m,
-                           const V3& f0, const shaders::CookTorranceOptions& options) {
+HWY_INLINE LaneV3 CookTorrance(const LaneV3& n, const LaneV3& vertex_n, const LaneV3& v, const Sample& light,
+                               const LaneF& m, const LaneV3& f0,
+                               const shaders::CookTorranceOptions& options) {
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
-  const V3& l = light.to_light;
+  const LaneV3& l = light.to_light;
   const LaneF vertex_n_dot_l = Dot(vertex_n, l);
   const LaneF n_dot_v = Dot(n, v), n_dot_l = Dot(n, l);
   const LaneM lit = n_dot_v > zero && n_dot_l > zero;
-  const V3 h = Normalize(v + l);
+  const LaneV3 h = Normalize(v + l);
   const LaneF n_dot_h = Dot(n, h), v_dot_h = Dot(v, h);
   // BeckmannDistributionHalo
   const LaneF min_m = SplatF(shaders::kBeckmannMinRoughness);
@@ -134,19 +112,19 @@ HWY_INLINE V3 CookTorrance(const V3& n, const V3& vertex_n, const V3& v, const S
   const LaneF g = Select(v_dot_h > zero, Select(g_raw < one, g_raw, one), zero);
   const LaneF dg = d * g;
   const LaneF c = Saturate(v_dot_h);
-  V3 f;
+  LaneV3 f;
   if (options.fresnel == shaders::FresnelModel::kSchlick) {
     f = {FresnelSchlick(f0.x, c), FresnelSchlick(f0.y, c), FresnelSchlick(f0.z, c)};
   } else {
     f = {FresnelDielectric(f0.x, c), FresnelDielectric(f0.y, c), FresnelDielectric(f0.z, c)};
   }
-  V3 radiance = (f * (dg / SplatF(3.14159265358979323846f))) / n_dot_v;
+  LaneV3 radiance = (f * (dg / SplatF(3.14159265358979323846f))) / n_dot_v;
   if (options.clamp_to_vertex_n_dot_l) radiance = Min3(radiance, vertex_n_dot_l + one);
-  return Select3(lit, radiance, V3{zero, zero, zero}) * light.irradiance;
+  return Select3(lit, radiance, LaneV3{zero, zero, zero}) * light.irradiance;
 }
 
 // sh_irradiance.h's IrradianceZonal<float, glm::vec3> (basis of sh_basis.h's ShBasis9).
-HWY_INLINE V3 IrradianceZonal(const shaders::ShRgb9f& cs, const V3& n) {
+HWY_INLINE LaneV3 IrradianceZonal(const shaders::ShRgb9f& cs, const LaneV3& n) {
   const LaneF& x = n.x;
   const LaneF& y = n.y;
   const LaneF& z = n.z;
@@ -163,13 +141,9 @@ HWY_INLINE V3 IrradianceZonal(const shaders::ShRgb9f& cs, const V3& n) {
   const LaneF a[3] = {SplatF(static_cast<float>(shaders::kShCosineA0)),
                       SplatF(static_cast<float>(shaders::kShCosineA1)),
                       SplatF(static_cast<float>(shaders::kShCosineA2))};
-  V3 sum = Splat3(cs[0]) * (a[0] * basis[0]);
+  LaneV3 sum = Splat3(cs[0]) * (a[0] * basis[0]);
   for (int i = 1; i < 9; ++i) sum = sum + Splat3(cs[i]) * (a[i < 4 ? 1 : 2] * basis[i]);
   return sum;
-}
-
-HWY_INLINE void Store3(const V3& a, float (*p)[kMaterialLanes]) {
-  StoreF(a.x, p[0]), StoreF(a.y, p[1]), StoreF(a.z, p[2]);
 }
 
 }  // namespace material
@@ -182,17 +156,17 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   using namespace material;
   using shaders::kMaterialLanes;
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
-  const V3 zero3{zero, zero, zero};
-  const V3 position = Load3(s.position), vertex_normal_in = Load3(s.vertex_normal);
-  V3 normal_in = Load3(s.normal);
+  const LaneV3 zero3{zero, zero, zero};
+  const LaneV3 position = Load3(s.position), vertex_normal_in = Load3(s.vertex_normal);
+  LaneV3 normal_in = Load3(s.normal);
   if (s.decode_gbuffer_normal) {  // gbuffer_view.cpp's DecodeGBufferNormal(rgb, vertex_normal)
-    const V3 t = normal_in * SplatF(2.0f) - V3{one, one, one};
+    const LaneV3 t = normal_in * SplatF(2.0f) - LaneV3{one, one, one};
     normal_in = Select3(Dot(t, t) > zero, Normalize(t), vertex_normal_in);
   }
-  const V3 n = SafeNormalize(normal_in, V3{zero, zero, one});
-  const V3 vertex_n = SafeNormalize(vertex_normal_in, n);
-  const V3 v = SafeNormalize(Splat3(s.eye) - position, n);
-  const V3 albedo = Load3(s.albedo);
+  const LaneV3 n = SafeNormalize(normal_in, LaneV3{zero, zero, one});
+  const LaneV3 vertex_n = SafeNormalize(vertex_normal_in, n);
+  const LaneV3 v = SafeNormalize(Splat3(s.eye) - position, n);
+  const LaneV3 albedo = Load3(s.albedo);
 
   // ApplyMaterialTexture
   LaneF kd = SplatF(params.diffuse_coefficient), ks = SplatF(params.specular_coefficient);
@@ -218,83 +192,78 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
       kd = kd * (one - blend);
       break;
   }
-  const V3 fresnel = Splat3(params.fresnel_color);
-  const V3 f0 = fresnel + (albedo - fresnel) * blend;
+  const LaneV3 fresnel = Splat3(params.fresnel_color);
+  const LaneV3 f0 = fresnel + (albedo - fresnel) * blend;
   const LaneF inv_pi = SplatF(static_cast<float>(std::numbers::inv_pi));
   const LaneM specular_on = !(ks == zero);
   const LaneF occlusion = LoadF(s.occlusion), light_visibility = LoadF(s.light_visibility);
   const LaneF specular_occlusion = LoadF(s.specular_occlusion);
 
-  const V3 indirect_diffuse =
+  const LaneV3 indirect_diffuse =
       (Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) * (LoadF(s.prt_ratio) * occlusion);
-  V3 direct_diffuse = zero3, analytic = zero3;
+  LaneV3 direct_diffuse = zero3, analytic = zero3;
   for (const shaders::PunctualLight& light : lighting.lights) {
     const Sample sample = PunctualSample(light, position, lighting.attenuation);
     direct_diffuse = direct_diffuse + sample.irradiance * (Max(Dot(n, sample.to_light), zero) * inv_pi);
     analytic = Select3(
         specular_on, analytic + CookTorrance(n, vertex_n, v, sample, m, f0, params.cook_torrance), analytic);
   }
-  const V3 diffuse = (kd * albedo) * (indirect_diffuse + direct_diffuse * light_visibility);
+  const LaneV3 diffuse = (kd * albedo) * (indirect_diffuse + direct_diffuse * light_visibility);
 
-  // The per-lane terms in scalar code: the area specular and the environment map.
+  // Area specular (§4.2, §4.3) on lanes when the tables allow it, else per lane; max(sh_glossy, 0).
   const uint32_t spec_lanes = ToBits(specular_on) & lanes;
   const bool has_tables = lighting.area_tables != nullptr && lighting.area_tables->Valid();
+  const bool tables_on_lanes = has_tables && area::TablesFitLanes(*lighting.area_tables);
   const bool has_env = lighting.environment != nullptr;
-  alignas(64) float sh_glossy_a[3][kMaterialLanes] = {};
-  if (spec_lanes != 0 && (has_tables || has_env)) {
+  LaneV3 sh_glossy = zero3;
+  if (spec_lanes != 0 && tables_on_lanes) {
+    sh_glossy = Max3(
+        area::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, n, v, m, f0, params.area_specular),
+        zero);
+  }
+  // The environment map (and area tables too large for lanes) per lane in scalar code.
+  LaneV3 environment = zero3;
+  if (spec_lanes != 0 && (has_env || (has_tables && !tables_on_lanes))) {
     alignas(64) float n_a[3][kMaterialLanes], v_a[3][kMaterialLanes], f0_a[3][kMaterialLanes];
     alignas(64) float m_a[kMaterialLanes], ks_a[kMaterialLanes], ke_a[kMaterialLanes];
     alignas(64) float occ_a[kMaterialLanes], so_a[kMaterialLanes];
-    alignas(64) float env_a[3][kMaterialLanes] = {};
-    Store3(n, n_a), Store3(v, v_a), Store3(f0, f0_a);
+    alignas(64) float sh_glossy_a[3][kMaterialLanes], env_a[3][kMaterialLanes] = {};
+    Store3(n, n_a), Store3(v, v_a), Store3(f0, f0_a), Store3(sh_glossy, sh_glossy_a);
     StoreF(m, m_a), StoreF(ks, ks_a), StoreF(ke, ke_a), StoreF(occlusion, occ_a);
     StoreF(specular_occlusion, so_a);
-    shaders::AreaSpecularOptions area = params.area_specular;
     for (int lane = 0; lane < kMaterialLanes; ++lane) {
       if ((spec_lanes & (1u << lane)) == 0) continue;
       const glm::vec3 ln(n_a[0][lane], n_a[1][lane], n_a[2][lane]);
       const glm::vec3 lv(v_a[0][lane], v_a[1][lane], v_a[2][lane]);
       const glm::vec3 lf0(f0_a[0][lane], f0_a[1][lane], f0_a[2][lane]);
-      glm::vec3 sh_glossy(0.0f);
-      if (has_tables) {
-        sh_glossy = glm::max(
-            shaders::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, ln, lv, m_a[lane], lf0, area),
-            glm::vec3(0.0f));
+      glm::vec3 lane_glossy(sh_glossy_a[0][lane], sh_glossy_a[1][lane], sh_glossy_a[2][lane]);
+      if (has_tables && !tables_on_lanes) {
+        lane_glossy = glm::max(shaders::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, ln, lv,
+                                                             m_a[lane], lf0, params.area_specular),
+                               glm::vec3(0.0f));
+        for (int c = 0; c < 3; ++c) sh_glossy_a[c][lane] = lane_glossy[c];
       }
-      for (int c = 0; c < 3; ++c) sh_glossy_a[c][lane] = sh_glossy[c];
-      if (has_env && ke_a[lane] != 0.0f) {
+      if (has_env && ke_a[lane] != 0.0f) {  // material.cpp's environment term
         shaders::EnvmapSampleOptions options = params.environment;
-        options.sh_glossy_level = has_tables ? sh_glossy * so_a[lane] : lf0 * so_a[lane];
+        options.sh_glossy_level = has_tables ? lane_glossy * so_a[lane] : lf0 * so_a[lane];
         const glm::vec3 e = (ks_a[lane] * ke_a[lane] * occ_a[lane]) *
                             shaders::SampleEnvmap(*lighting.environment, *lighting.environment_sampler, ln,
                                                   lv, m_a[lane], options);
         for (int c = 0; c < 3; ++c) env_a[c][lane] = e[c];
       }
     }
-    if (has_env) {
-      const V3 environment = Load3(env_a);
-      const V3 sh_glossy = Load3(sh_glossy_a);
-      const V3 specular =
-          Select3(specular_on,
-                  (ks * (analytic * (light_visibility * SplatF(params.analytical_contribution)) +
-                         sh_glossy * (occlusion * SplatF(params.area_contribution)))) *
-                      specular_occlusion,
-                  zero3);
-      const V3 self_illum =
-          (Splat3(params.self_illum_color) * Load3(s.self_illum_texel)) * SplatF(params.self_illum_intensity);
-      Store3(SplatF(params.exposure) * (((diffuse + specular) + environment) + self_illum), rgb);
-      return;
-    }
+    sh_glossy = Load3(sh_glossy_a);
+    environment = Load3(env_a);
   }
-  const V3 sh_glossy = Load3(sh_glossy_a);
-  const V3 specular = Select3(specular_on,
-                              (ks * (analytic * (light_visibility * SplatF(params.analytical_contribution)) +
-                                     sh_glossy * (occlusion * SplatF(params.area_contribution)))) *
-                                  specular_occlusion,
-                              zero3);
-  const V3 self_illum =
+  const LaneV3 specular =
+      Select3(specular_on,
+              (ks * (analytic * (light_visibility * SplatF(params.analytical_contribution)) +
+                     sh_glossy * (occlusion * SplatF(params.area_contribution)))) *
+                  specular_occlusion,
+              zero3);
+  const LaneV3 self_illum =
       (Splat3(params.self_illum_color) * Load3(s.self_illum_texel)) * SplatF(params.self_illum_intensity);
-  Store3(SplatF(params.exposure) * (((diffuse + specular) + zero3) + self_illum), rgb);
+  Store3(SplatF(params.exposure) * (((diffuse + specular) + environment) + self_illum), rgb);
 }
 
 }  // namespace xs::lanes::HWY_NAMESPACE

@@ -155,6 +155,86 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
   }
 }
 
+void LayeredMaterialBlockSurfaces(const MaterialParams& params, const raster::PixelInputs& in, uint32_t live,
+                                  const glm::vec3& eye, bool two_sided, QuadTextureSet textures,
+                                  MaterialSurfaceBlock& block, float albedo_alpha[raster::kBlockLanes]) {
+  constexpr int kLanes = raster::kBlockLanes;
+  block.eye = eye;
+  block.has_material_texel = textures.lighting && params.material_texture != nullptr;
+  // UnpackLaneSurface and the untextured fields of MaterialSurface, for all lanes.
+  const bool flip = two_sided && !in.front_facing;
+  const auto& pos = in.varyings[kLayeredMaterialPositionVarying];
+  const auto& vn = in.varyings[kLayeredMaterialNormalVarying];
+  const auto& prt = in.varyings[kLayeredMaterialPrtVarying];
+  const glm::vec3 albedo = params.albedo * glm::vec3(1.0f);  // params.albedo · albedo_texel, texel 1
+  for (int c = 0; c < 3; ++c) {
+    for (int lane = 0; lane < kLanes; ++lane) {
+      block.position[c][lane] = pos[c][lane];
+      const float n = flip ? -vn[c][lane] : vn[c][lane];
+      block.vertex_normal[c][lane] = n;
+      block.normal[c][lane] = n;
+      block.albedo[c][lane] = albedo[c];
+      block.self_illum_texel[c][lane] = 1.0f;
+    }
+  }
+  for (int lane = 0; lane < kLanes; ++lane) {
+    for (int c = 0; c < 4; ++c) block.material_texel[c][lane] = 1.0f;
+    block.occlusion[lane] = 1.0f;
+    block.prt_ratio[lane] = prt[0][lane];
+    block.specular_occlusion[lane] = prt[1][lane];
+    block.light_visibility[lane] = prt[2][lane];
+    albedo_alpha[lane] = 1.0f;
+  }
+  if (textures.normal && params.normal_texture != nullptr) {  // normal mapping: the per-quad path
+    for (int quad = 0; quad < kLanes / 4; ++quad) {
+      if (((live >> (quad * 4)) & 0xFu) == 0) continue;
+      MaterialSurface surfaces[4];
+      LayeredMaterialQuadSurfaces(params, in, quad, eye, two_sided, textures, surfaces,
+                                  albedo_alpha + quad * 4);
+      for (int i = 0; i < 4; ++i) block.Set(quad * 4 + i, params, surfaces[i]);
+    }
+    return;
+  }
+  // LayeredMaterialQuadSurfaces' texture sampling without the normal map, per live quad.
+  const bool albedo_tex = textures.albedo && params.albedo_texture != nullptr;
+  const bool material_tex = block.has_material_texel;
+  const bool occlusion_tex = textures.lighting && textures.occlusion && params.occlusion_texture != nullptr;
+  const bool emissive_tex = textures.lighting && textures.emissive && params.emissive_texture != nullptr;
+  if (!albedo_tex && !material_tex && !occlusion_tex && !emissive_tex) return;
+  for (int quad = 0; quad < kLanes / 4; ++quad) {
+    if (((live >> (quad * 4)) & 0xFu) == 0) continue;
+    glm::vec2 uv[4];
+    xs::Float4 texels[4] = {};
+    if (albedo_tex) {
+      SampleQuadChannel(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv,
+                        texels);
+      for (int i = 0; i < 4; ++i) {
+        const glm::vec3 a = params.albedo * Rgb(texels[i]);
+        for (int c = 0; c < 3; ++c) block.albedo[c][quad * 4 + i] = a[c];
+        if (params.albedo_texture_alpha) albedo_alpha[quad * 4 + i] = texels[i][3];
+      }
+    }
+    if (material_tex) {
+      SampleQuadChannel(*params.material_texture, params.material_sampler, in, params.material_uv, quad, uv,
+                        texels);
+      for (int i = 0; i < 4; ++i)
+        for (int c = 0; c < 4; ++c) block.material_texel[c][quad * 4 + i] = texels[i][c];
+    }
+    if (occlusion_tex) {
+      SampleQuadChannel(*params.occlusion_texture, params.occlusion_sampler, in, params.occlusion_uv, quad,
+                        uv, texels);
+      for (int i = 0; i < 4; ++i)  // glTF: 1 + strength · (R − 1)
+        block.occlusion[quad * 4 + i] = 1.0f + params.occlusion_strength * (texels[i][0] - 1.0f);
+    }
+    if (emissive_tex) {
+      SampleQuadChannel(*params.emissive_texture, params.emissive_sampler, in, params.emissive_uv, quad, uv,
+                        texels);
+      for (int i = 0; i < 4; ++i)
+        for (int c = 0; c < 3; ++c) block.self_illum_texel[c][quad * 4 + i] = texels[i][c];
+    }
+  }
+}
+
 MaterialSurface LayeredMaterialShader::LaneSurface(const raster::PixelInputs& in, int lane) const {
   return UnpackLaneSurface(in, lane, eye, two_sided);
 }
@@ -175,20 +255,9 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
   if (lightmap == nullptr && MaterialLanesSupported(params)) {  // on lanes (material_lanes.h), live lanes
     const uint32_t live = in.live_mask;
     MaterialSurfaceBlock block;
-    block.eye = eye;
-    block.has_material_texel = params.material_texture != nullptr;
     block.decode_gbuffer_normal = gb_normal;
     float albedo_alpha[raster::kBlockLanes];
-    for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
-      MaterialSurface surfaces[4];
-      float quad_alpha[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-      if (((live >> (quad * 4)) & 0xFu) != 0)  // a quad without a live lane is never written
-        LayeredMaterialQuadSurfaces(params, in, quad, eye, two_sided, set, surfaces, quad_alpha);
-      for (int i = 0; i < 4; ++i) {
-        block.Set(quad * 4 + i, params, surfaces[i]);
-        albedo_alpha[quad * 4 + i] = quad_alpha[i];
-      }
-    }
+    LayeredMaterialBlockSurfaces(params, in, live, eye, two_sided, set, block, albedo_alpha);
     if (gb_albedo) GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
     if (gb_normal) GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
     float rgb[3][raster::kBlockLanes];

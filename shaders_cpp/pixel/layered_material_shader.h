@@ -40,12 +40,14 @@
 // HDR scheme (docs/evidence/halo3.md §1) and target 1 receives the same value as target 0; any rescaling of
 // the second target belongs to whoever sets it up.
 #pragma once
+#include <cstdint>
 #include <optional>
 
 #include <glm/glm.hpp>
 
 #include "raster/shader.h"
 #include "shaders_cpp/math/material.h"
+#include "shaders_cpp/math/material_lanes.h"
 #include "shaders_cpp/pixel/gbuffer_view.h"
 
 namespace xs::shaders {
@@ -88,6 +90,14 @@ struct QuadTextureSet {
 void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::PixelInputs& in, int quad,
                                  const glm::vec3& eye, bool two_sided, QuadTextureSet textures,
                                  MaterialSurface surfaces[4], float albedo_alpha[4]);
+
+// LayeredMaterialQuadSurfaces of every quad with a live lane (`live`, raster's live_mask) straight into
+// `block` (material_lanes.h), lane for lane the values of LayeredMaterialQuadSurfaces followed by
+// MaterialSurfaceBlock::Set, and albedo_alpha[lane]; lanes of quads without a live lane hold the untextured
+// surface of their varyings. Sets block.eye and block.has_material_texel, not decode_gbuffer_normal.
+void LayeredMaterialBlockSurfaces(const MaterialParams& params, const raster::PixelInputs& in, uint32_t live,
+                                  const glm::vec3& eye, bool two_sided, QuadTextureSet textures,
+                                  MaterialSurfaceBlock& block, float albedo_alpha[raster::kBlockLanes]);
 
 class LightmapPageSource;  // lightmap_sampling.h
 

@@ -80,16 +80,9 @@ void LightOnlyShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs&
   if (MaterialLanesSupported(params)) {  // on lanes: the full material with zero SH (header comment)
     const uint32_t live = in.live_mask;
     MaterialSurfaceBlock block;
-    block.eye = eye;
-    block.has_material_texel = params.material_texture != nullptr;
     block.decode_gbuffer_normal = true;
-    for (int quad = 0; quad < raster::kBlockLanes / 4; ++quad) {
-      MaterialSurface surfaces[4];
-      float albedo_alpha[4];
-      if (((live >> (quad * 4)) & 0xFu) != 0)
-        LayeredMaterialQuadSurfaces(params, in, quad, eye, two_sided, set, surfaces, albedo_alpha);
-      for (int i = 0; i < 4; ++i) block.Set(quad * 4 + i, params, surfaces[i]);
-    }
+    float albedo_alpha[raster::kBlockLanes];
+    LayeredMaterialBlockSurfaces(params, in, live, eye, two_sided, set, block, albedo_alpha);
     GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
     GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
     static const ShRgb9f kZeroSh{};
