@@ -2,7 +2,7 @@
 # light-map decode, sky models, post) as pure functions of GLM types, plus pixel shaders for raster's contract.
 # Depends on raster (and below) and core.
 # Three folders, one library: math/ (the equations as pure functions: SH, BRDF, area specular, PRT, sky
-# models, environment-map sampling, light-map decode, the layered material's sum), pixel/ (raster::PixelShader
+# models, environment-map sampling, light-map decode, the layered material's sum and its 16-lane form material_lanes.h), pixel/ (raster::PixelShader
 # implementations built on math/: layered material, albedo+normal G-buffer, sky background, HDR split) and
 # post/ (image post-processing: bloom, exposure, tone curve); lanes/ (header-only: 16-lane float/int/mask types and
 # the transcendentals on Google Highway, included per SIMD target by the files that dispatch). pixel/ and post/

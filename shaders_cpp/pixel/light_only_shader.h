@@ -25,6 +25,8 @@
 // not sample the albedo, normal, occlusion or emissive textures (their terms are absent or replaced by the
 // G-buffer). Quads without a live lane are skipped and only live lanes are evaluated (the other lanes'
 // outputs are 0 and never written); every live lane equals LayeredMaterialShader's on the same inputs.
+// With the Cook–Torrance lobe Shade runs on SIMD lanes (material_lanes.h: the full material with zero SH,
+// which is LightOnlyRadiance bit for bit, as above) and reads the G-buffer once per block.
 #pragma once
 
 #include <glm/glm.hpp>
