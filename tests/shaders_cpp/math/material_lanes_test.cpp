@@ -139,7 +139,18 @@ void ExpectSameBits(float want, float got, const char* what, int block, int lane
                                    << ": " << want << " vs " << got;
 }
 
+// A small mipmapped cube with random texels (the environment term stays per lane in scalar code).
+raster::Texture RandomCube(Gen& g) {
+  std::vector<float> face;
+  for (int i = 0; i < 8 * 8; ++i)
+    face.insert(face.end(), {g.Uniform(0, 4), g.Uniform(0, 4), g.Uniform(0, 4), g.Uniform(0, 1)});
+  return raster::MakeCubeFromF32(raster::TextureFormat::k_32_32_32_32_FLOAT,
+                                 {face, face, face, face, face, face}, 8, true);
+}
+
 void RunKernelCases(bool edges, uint32_t seed) {
+  Gen cube_gen{std::mt19937(seed + 100)};
+  const raster::Texture cube = RandomCube(cube_gen);
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_GE(targets.size(), 2u);
   for (const int64_t target : targets) {
@@ -153,6 +164,12 @@ void RunKernelCases(bool edges, uint32_t seed) {
       if (g.Coin())
         for (glm::vec3& c : lighting.sh) c = g.Vec(-1.0f, 1.0f);
       if (g.Coin()) lighting.area_tables = &tables;
+      if (g.Int(0, 3) == 0) {
+        lighting.environment = &cube;
+        lighting.environment_sampler.min_filter = raster::TextureFilter::kLinear;
+        lighting.environment_sampler.mag_filter = raster::TextureFilter::kLinear;
+        lighting.environment_sampler.mip_filter = raster::MipFilter::kLinear;
+      }
       for (int i = g.Int(0, 3); i > 0; --i) lighting.lights.push_back(RandomLight(g));
       lighting.attenuation =
           g.Coin() ? DistanceAttenuation::kInverseSquareRangeWindow : DistanceAttenuation::kInverseSquare;
