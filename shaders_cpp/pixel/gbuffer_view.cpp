@@ -15,7 +15,7 @@ int ClampedPixel(float p, int size) {
   return static_cast<int>(f);
 }
 
-void CheckImage(const ImageRgba32f& image) {
+void CheckImage(const core::ImageRgba32f& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4u) {
     std::fprintf(stderr, "GBufferTexel: bad image %dx%d with %zu floats\n", image.width, image.height,
@@ -26,14 +26,14 @@ void CheckImage(const ImageRgba32f& image) {
 
 }  // namespace
 
-glm::vec4 GBufferTexel(const ImageRgba32f& image, float x_px, float y_px) {
+glm::vec4 GBufferTexel(const core::ImageRgba32f& image, float x_px, float y_px) {
   CheckImage(image);
   const int x = ClampedPixel(x_px, image.width), y = ClampedPixel(y_px, image.height);
   const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4u;
   return glm::vec4(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2], image.pixels[i + 3]);
 }
 
-void GBufferBlockRgb(const ImageRgba32f& image, const float* x_px, const float* y_px, uint32_t lanes,
+void GBufferBlockRgb(const core::ImageRgba32f& image, const float* x_px, const float* y_px, uint32_t lanes,
                      float (*rgb)[16]) {
   CheckImage(image);
   const float* pixels = image.pixels.data();

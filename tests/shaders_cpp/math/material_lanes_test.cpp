@@ -206,8 +206,8 @@ void RunKernelCases(bool edges, uint32_t seed) {
 TEST(MaterialLanes, EqualsTheScalarMaterialOnRandomInputsOnEveryTarget) { RunKernelCases(false, 21); }
 TEST(MaterialLanes, EqualsTheScalarMaterialOnEdgeInputsOnEveryTarget) { RunKernelCases(true, 22); }
 
-ImageRgba32f RandomImage(Gen& g, int w, int h) {
-  ImageRgba32f image;
+core::ImageRgba32f RandomImage(Gen& g, int w, int h) {
+  core::ImageRgba32f image;
   image.width = w;
   image.height = h;
   for (int i = 0; i < w * h; ++i)
@@ -267,7 +267,7 @@ glm::vec3 ScalarLayeredLane(const LayeredMaterialShader& sh, const raster::Pixel
 
 TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTarget) {
   Gen g{std::mt19937(23)};
-  const ImageRgba32f gb_albedo = RandomImage(g, 8, 8), gb_normal = RandomImage(g, 8, 8);
+  const core::ImageRgba32f gb_albedo = RandomImage(g, 8, 8), gb_normal = RandomImage(g, 8, 8);
   const raster::Texture albedo = RandomTexture(g), normal = RandomTexture(g), material = RandomTexture(g);
   const raster::Texture occlusion = RandomTexture(g), emissive = RandomTexture(g);
   const AreaSpecularTables tables = RandomTables(g);
@@ -315,7 +315,7 @@ TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTar
 
 TEST(MaterialLanes, LightOnlyShaderLiveLanesEqualLightOnlyRadianceOnEveryTarget) {
   Gen g{std::mt19937(24)};
-  const ImageRgba32f gb_albedo = RandomImage(g, 8, 8), gb_normal = RandomImage(g, 8, 8);
+  const core::ImageRgba32f gb_albedo = RandomImage(g, 8, 8), gb_normal = RandomImage(g, 8, 8);
   const raster::Texture material = RandomTexture(g);
   for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
