@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <numbers>
 
-#include <tbb/parallel_for.h>
 
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/cook_torrance.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
@@ -84,7 +84,7 @@ sh::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableResolution&
                        0.0f);
   const int count = tables.view_count * tables.roughness_count;
   // Each texel is one serial integral written to its own slot: the result is independent of scheduling.
-  tbb::parallel_for(0, count, [&](int k) {
+  ParallelFor(0, count, [&](int k) {
     const int i = k % tables.view_count;
     const int j = k / tables.view_count;
     const double m = std::max(tables.Roughness(j), static_cast<double>(sh::kBeckmannMinRoughness));

@@ -1,6 +1,5 @@
 #include "bake/prt_bake.h"
 
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +9,7 @@
 
 #include "bake/bake_random.h"
 #include "bake/embree_occlusion.h"
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/sh_basis.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
@@ -90,7 +90,7 @@ Expected<PrtBakeResult> BakePrtTransfer(const PrtMeshView& receiver, std::span<c
   };
 
   if (options.parallel) {
-    tbb::parallel_for(std::size_t{0}, receiver.positions.size(), bake_vertex);
+    ParallelFor(std::size_t{0}, receiver.positions.size(), bake_vertex);
   } else {
     for (std::size_t v = 0; v < receiver.positions.size(); ++v) bake_vertex(v);
   }

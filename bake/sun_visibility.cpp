@@ -1,6 +1,5 @@
 #include "bake/sun_visibility.h"
 
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include "bake/bake_random.h"
 #include "bake/embree_occlusion.h"
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
@@ -96,7 +96,7 @@ Counts BakeVertices(const PrtMeshView& receiver, const OcclusionScene& occlusion
   };
 
   if (options.parallel) {
-    tbb::parallel_for(std::size_t{0}, receiver.positions.size(), bake_vertex);
+    ParallelFor(std::size_t{0}, receiver.positions.size(), bake_vertex);
   } else {
     for (std::size_t v = 0; v < receiver.positions.size(); ++v) bake_vertex(v);
   }

@@ -85,7 +85,8 @@ std::optional<uint64_t> ParseUnsigned(const std::string& text, uint64_t lo, uint
 std::optional<double> ParsePositive(const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0) || v > 1e4) return std::nullopt;
+  if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0) || v > bake::kLightmapMaxTexelsPerMeter)
+    return std::nullopt;
   return v;
 }
 
@@ -252,7 +253,7 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   const auto tpm = ParsePositive(args.texels_per_meter);
   if (!tpm) return bad("--texels-per-meter '" + args.texels_per_meter + "' is not a number in (0, 10000]");
   options.texels_per_meter = *tpm;
-  const auto page = ParseUnsigned(args.page_size, 8, 16384);
+  const auto page = ParseUnsigned(args.page_size, bake::kLightmapMinPageSizePx, bake::kLightmapMaxPageSizePx);
   if (!page) return bad("--page-size '" + args.page_size + "' is not an integer in 8..16384");
   options.page_size_cap_px = static_cast<uint32_t>(*page);
   const auto seed = ParseUnsigned(args.seed, 0, UINT64_MAX);

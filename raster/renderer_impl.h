@@ -5,13 +5,13 @@
 // (pass_commands.h).
 #pragma once
 
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "core/parallel_for.h"
 #include "raster/edram_storage.h"
 #include "raster/pass_commands.h"
 #include "raster/renderer.h"
@@ -40,7 +40,7 @@ struct Renderer::Impl {
       return;
     }
     if (!arena) arena = std::make_unique<tbb::task_arena>(options.threads);
-    arena->execute([&] { tbb::parallel_for(uint64_t{0}, count, [&](uint64_t i) { f(i); }); });
+    arena->execute([&] { ParallelFor(uint64_t{0}, count, f); });
   }
 };
 

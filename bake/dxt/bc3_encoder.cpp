@@ -1,13 +1,12 @@
 #include "bake/dxt/bc3_encoder.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <numeric>
+
+#include "core/parallel_for.h"
 
 namespace xs::bake {
 namespace {
@@ -433,18 +432,15 @@ std::vector<uint8_t> EncodeBc3Image(std::span<const Rgba8> texels, int width, in
                                     const Bc3EncodeOptions& options) {
   const int blocks_x = (width + 3) / 4, blocks_y = (height + 3) / 4;
   std::vector<uint8_t> out(static_cast<std::size_t>(blocks_x) * blocks_y * 16);
-  tbb::parallel_for(tbb::blocked_range<int>(0, blocks_y), [&](const tbb::blocked_range<int>& rows) {
-    for (int by = rows.begin(); by < rows.end(); ++by) {
-      for (int bx = 0; bx < blocks_x; ++bx) {
-        std::array<Rgba8, 16> block_texels{};
-        for (int i = 0; i < 16; ++i) {
-          const int x = std::min(bx * 4 + i % 4, width - 1), y = std::min(by * 4 + i / 4, height - 1);
-          block_texels[i] = texels[static_cast<std::size_t>(y) * width + x];
-        }
-        const auto block = EncodeBc3Block(block_texels, options);
-        std::copy(block.begin(), block.end(),
-                  out.begin() + (static_cast<std::size_t>(by) * blocks_x + bx) * 16);
+  ParallelFor(0, blocks_y, [&](int by) {
+    for (int bx = 0; bx < blocks_x; ++bx) {
+      std::array<Rgba8, 16> block_texels{};
+      for (int i = 0; i < 16; ++i) {
+        const int x = std::min(bx * 4 + i % 4, width - 1), y = std::min(by * 4 + i / 4, height - 1);
+        block_texels[i] = texels[static_cast<std::size_t>(y) * width + x];
       }
+      const auto block = EncodeBc3Block(block_texels, options);
+      std::copy(block.begin(), block.end(), out.begin() + (static_cast<std::size_t>(by) * blocks_x + bx) * 16);
     }
   });
   return out;

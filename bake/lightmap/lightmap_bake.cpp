@@ -7,11 +7,11 @@
 #include <thread>
 
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "bake/lightmap/lightmap_denoise.h"
 #include "bake/lightmap/lightmap_seams.h"
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/lightmap_decode.h"
 
 namespace xs::bake {
@@ -213,7 +213,7 @@ std::vector<LightmapTexelSum> LightmapSession::BakeShard(uint32_t index, uint32_
   std::atomic<size_t> done{0};
   std::mutex progress_mutex;
   const auto work = [&] {
-    tbb::parallel_for(size_t{0}, texels.size(), [&](size_t j) {
+    ParallelFor(size_t{0}, texels.size(), [&](size_t j) {
       const LightmapTexel& texel = surfaces_.texels[texels[j]];
       if (texel.state == LightmapTexelState::kValid) sums[j] = transport_->BakeTexel(texel);
       const size_t n = done.fetch_add(1) + 1;

@@ -1,11 +1,11 @@
 #include "bake/lightmap/lightmap_denoise.h"
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
 #include <array>
 #include <cmath>
 #include <vector>
 
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 namespace xs::bake {
@@ -67,7 +67,7 @@ void DenoiseLightmapPage(LightmapPageImage& page, double texel_size_m,
   const auto run = [&] {
     for (uint32_t pass = 0; pass < settings.passes; ++pass) {
       const int64_t step = int64_t{1} << pass;
-      tbb::parallel_for(int64_t{0}, h, [&](int64_t y) {
+      ParallelFor(int64_t{0}, h, [&](int64_t y) {
         for (int64_t x = 0; x < w; ++x) {
           const size_t p = static_cast<size_t>(y * w + x);
           if (!valid(p)) continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -35,7 +36,11 @@ void FinishChart(PendingChart& chart, uint32_t gutter) {
     hi = glm::max(hi, c);
   }
   for (glm::dvec2& c : chart.corners) c = c - lo + glm::dvec2(gutter);
-  const auto extent = [](double e) { return std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(e))); };
+  // Saturated at 2^30 texels (NaN too): such a chart exceeds every page cap and is refused by the packer,
+  // and the conversion cannot overflow.
+  const auto extent = [](double e) {
+    return e < 1073741824.0 ? std::max<uint32_t>(1, static_cast<uint32_t>(std::ceil(e))) : uint32_t{1} << 30;
+  };
   chart.width = extent(hi.x - lo.x) + 2 * gutter;
   chart.height = extent(hi.y - lo.y) + 2 * gutter;
 }
@@ -148,6 +153,18 @@ bool IsLightmapped(const Scene& scene, const MeshInstance& mesh) {
 Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapOptions& options) {
   if (!(options.texels_per_meter > 0.0) || !std::isfinite(options.texels_per_meter))
     return MakeError("light-map bake: --texels-per-meter must be positive");
+  if (options.texels_per_meter > kLightmapMaxTexelsPerMeter) {
+    char text[96];
+    std::snprintf(text, sizeof(text), "light-map bake: --texels-per-meter %g exceeds the limit %g",
+                  options.texels_per_meter, kLightmapMaxTexelsPerMeter);
+    return MakeError(text);
+  }
+  if (options.page_size_cap_px < kLightmapMinPageSizePx || options.page_size_cap_px > kLightmapMaxPageSizePx)
+    return MakeError("light-map bake: page size " + std::to_string(options.page_size_cap_px) + " is not in " +
+                     std::to_string(kLightmapMinPageSizePx) + ".." + std::to_string(kLightmapMaxPageSizePx));
+  if (options.gutter_px > kLightmapMaxGutterPx)
+    return MakeError("light-map bake: gutter " + std::to_string(options.gutter_px) + " exceeds the limit " +
+                     std::to_string(kLightmapMaxGutterPx));
   LightmapLayout layout;
   layout.meshes.resize(scene.meshes.size());
   std::vector<PendingChart> charts;
@@ -213,6 +230,12 @@ Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapO
     layout.pages[page].height = std::max(layout.pages[page].height, RoundUp4(y + c.height));
   }
   if (charts.empty()) layout.pages.clear();
+  uint64_t texels = 0;
+  for (const LightmapPageSize& p : layout.pages) texels += uint64_t{p.width} * p.height;
+  if (texels > kLightmapMaxTexels)
+    return MakeError("light-map bake: the layout needs " + std::to_string(texels) + " texels on " +
+                     std::to_string(layout.pages.size()) + " page(s), more than the limit " +
+                     std::to_string(kLightmapMaxTexels) + "; lower --texels-per-meter");
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     LightmapMeshLayout& ml = layout.meshes[m];
     if (!ml.lightmapped) continue;

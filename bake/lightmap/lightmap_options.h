@@ -30,6 +30,15 @@ enum class LightmapPunctual : uint8_t {
   kStatic,   // punctual lights are baked (direct light and their bounces); the frame must then drop them
 };
 
+// The limits every layout checks (BuildLightmapLayout, so both the bake and a reader of lightmap.json, which
+// rebuilds the layout from the file's options, refuse before allocating anything per texel): the density
+// and page size `bake lightmap` accepts, a gutter, and the texels of all pages together (2^26, the image
+// limit of core/image_header.h: 64 M texels already make a bake of several GiB).
+inline constexpr double kLightmapMaxTexelsPerMeter = 10000.0;
+inline constexpr uint32_t kLightmapMinPageSizePx = 8, kLightmapMaxPageSizePx = 16384;
+inline constexpr uint32_t kLightmapMaxGutterPx = 64;
+inline constexpr uint64_t kLightmapMaxTexels = uint64_t{1} << 26;
+
 struct LightmapOptions {
   double texels_per_meter = 4.0;     // 25 cm texels (Halo's 1024² maps for a whole level are of this order)
   uint32_t page_size_cap_px = 1024;  // a page is at most this wide and high; more pages when needed

@@ -5,9 +5,9 @@
 #include <limits>
 #include <numbers>
 
-#include <tbb/parallel_for.h>
 
 #include "bake/embree_occlusion.h"
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
@@ -219,7 +219,7 @@ LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayou
   // Footprint material and unocclude, per texel (independent: any thread order).
   const double half_texel_m = 0.45 / options.texels_per_meter;
   std::vector<uint8_t> moved(s.texels.size(), 0);
-  tbb::parallel_for(size_t{0}, s.texels.size(), [&](size_t i) {
+  ParallelFor(size_t{0}, s.texels.size(), [&](size_t i) {
     LightmapTexel& texel = s.texels[i];
     const MeshInstance& mesh = scene.meshes[texel.mesh];
     const SceneMaterial& mat = scene.materials[static_cast<size_t>(mesh.material)];

@@ -2,12 +2,13 @@
 # harness is a fuzzer, xs_fuzz_<name>; otherwise each is linked with replay_main.cpp into
 # xs_fuzz_replay_<name>, and the default test suite replays its corpus folder tests/fuzz/<name>/ (seeds and
 # every crasher found) once — no libFuzzer needed.
-set(XS_FUZZ_HARNESSES gltf envmap codec texture_blocks golden_manifest)
+set(XS_FUZZ_HARNESSES gltf envmap codec texture_blocks golden_manifest lightmap_json)
 set(XS_FUZZ_LINK_gltf xs::scenes)
 set(XS_FUZZ_LINK_envmap xs::scenes)
 set(XS_FUZZ_LINK_codec xs::core xs::formats)
 set(XS_FUZZ_LINK_texture_blocks xs::formats)
 set(XS_FUZZ_LINK_golden_manifest xs::golden)
+set(XS_FUZZ_LINK_lightmap_json xs::frame)
 
 foreach(harness ${XS_FUZZ_HARNESSES})
   if(XS_FUZZ)
