@@ -45,32 +45,32 @@ namespace xs {
 
 #ifdef XS_TSAN_EDGES
 namespace tsan_detail {
-
 inline thread_local bool t_ignoring = false;  // a TBB worker outside every loop body: untracked
 inline thread_local int t_body_depth = 0;     // loop bodies running on this thread (nested loops)
-
-inline void IgnoreBegin() {
-  AnnotateIgnoreReadsBegin(__FILE__, __LINE__);
-  AnnotateIgnoreWritesBegin(__FILE__, __LINE__);
-  t_ignoring = true;
-}
 inline void IgnoreEnd() {
   AnnotateIgnoreReadsEnd(__FILE__, __LINE__);
   AnnotateIgnoreWritesEnd(__FILE__, __LINE__);
   t_ignoring = false;
 }
-
-// Puts a worker that enters the observed arena (the caller's current one) into ignore mode. A worker stays
-// in it (but inside loop bodies) for the rest of its life: TBB's workers run nothing but TBB and our loops.
+// Ends ignore mode as a worker exits, before TSan's thread-exit check ("finished with ignores enabled").
+struct EndIgnoreAtThreadExit {
+  ~EndIgnoreAtThreadExit() { t_ignoring ? IgnoreEnd() : void(); }
+};
+inline thread_local EndIgnoreAtThreadExit t_end_at_exit;
+inline void IgnoreBegin() {
+  (void)&t_end_at_exit;  // registers its destructor on this thread
+  AnnotateIgnoreReadsBegin(__FILE__, __LINE__);
+  AnnotateIgnoreWritesBegin(__FILE__, __LINE__);
+  t_ignoring = true;
+}
 class WorkerIgnoreObserver final : public tbb::task_scheduler_observer {
  public:
   WorkerIgnoreObserver() { observe(true); }
   ~WorkerIgnoreObserver() override { observe(false); }
-  void on_scheduler_entry(bool is_worker) override {
-    if (is_worker && !t_ignoring && t_body_depth == 0) IgnoreBegin();
+  void on_scheduler_entry(bool worker) override {
+    worker && !t_ignoring && !t_body_depth ? IgnoreBegin() : void();
   }
 };
-
 }  // namespace tsan_detail
 #endif
 
