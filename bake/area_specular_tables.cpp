@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <numbers>
 
-
 #include "core/parallel_for.h"
 #include "shaders_cpp/math/cook_torrance.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
@@ -84,7 +83,7 @@ sh::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableResolution&
                        0.0f);
   const int count = tables.view_count * tables.roughness_count;
   // Each texel is one serial integral written to its own slot: the result is independent of scheduling.
-  ParallelFor(0, count, [&](int k) {
+  core::ParallelFor(0, count, [&](int k) {
     const int i = k % tables.view_count;
     const int j = k / tables.view_count;
     const double m = std::max(tables.Roughness(j), static_cast<double>(sh::kBeckmannMinRoughness));
@@ -100,13 +99,13 @@ sh::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableResolution&
   return tables;
 }
 
-std::array<ImageRgba32f, 3> AreaSpecularTableImages(const sh::AreaSpecularTables& tables) {
-  std::array<ImageRgba32f, 3> images;
+std::array<core::ImageRgba32f, 3> AreaSpecularTableImages(const sh::AreaSpecularTables& tables) {
+  std::array<core::ImageRgba32f, 3> images;
   if (!tables.Valid()) return images;
   // Floats of a texel: C0 C2 C3 C6 C7 C8 D0 D2 D3 D6 D7 D8 (D ×100).
   constexpr std::array<std::array<int, 4>, 3> kChannels = {{{0, 1, 2, 3}, {6, 7, 8, 9}, {4, 5, 10, 11}}};
   for (std::size_t p = 0; p < 3; ++p) {
-    ImageRgba32f& image = images[p];
+    core::ImageRgba32f& image = images[p];
     image.width = tables.view_count;
     image.height = tables.roughness_count;
     image.pixels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4u);
@@ -122,14 +121,16 @@ std::array<ImageRgba32f, 3> AreaSpecularTableImages(const sh::AreaSpecularTables
   return images;
 }
 
-Status WriteAreaSpecularTablesExr(const std::string& path_prefix, const sh::AreaSpecularTables& tables) {
-  const std::array<ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
+core::Status WriteAreaSpecularTablesExr(const std::string& path_prefix,
+                                        const sh::AreaSpecularTables& tables) {
+  const std::array<core::ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
   constexpr std::array<const char*, 3> kSuffixes = {"_cc0236.exr", "_dd0236.exr", "_c78d78.exr"};
   for (std::size_t p = 0; p < 3; ++p) {
-    Status status = WriteImageExr(path_prefix + kSuffixes[p], images[p], ExrPixelType::kFloat);
+    core::Status status =
+        core::WriteImageExr(path_prefix + kSuffixes[p], images[p], core::ExrPixelType::kFloat);
     if (!status) return status;
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 }  // namespace xs::bake

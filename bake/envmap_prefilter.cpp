@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <numbers>
 
-
 #include "core/parallel_for.h"
 #include "shaders_cpp/math/cook_torrance.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
@@ -59,7 +58,7 @@ template <typename F>
 SkyCubeRgb32f ForEachTexel(uint32_t out_size, F&& f) {
   SkyCubeRgb32f out = EmptyCube(out_size);
   const int rows = static_cast<int>(6 * out_size);
-  ParallelFor(0, rows, [&](int row) {
+  core::ParallelFor(0, rows, [&](int row) {
     const auto face = static_cast<uint32_t>(row) / out_size;
     const auto y = static_cast<uint32_t>(row) % out_size;
     for (uint32_t x = 0; x < out_size; ++x) StoreTexel(out, face, x, y, f(face, x, y));
@@ -184,7 +183,7 @@ std::vector<glm::dvec3> BeckmannPrefilterDirections(const SkyCubeRgb32f& source,
   CheckCube(source);
   const TexelTable table = MakeTexelTable(source.face_size_px);
   std::vector<glm::dvec3> out(reflect_dirs.size());
-  ParallelFor(size_t{0}, reflect_dirs.size(),
+  core::ParallelFor(size_t{0}, reflect_dirs.size(),
                     [&](size_t i) { out[i] = BeckmannAt(source, table, reflect_dirs[i], m); });
   return out;
 }

@@ -41,7 +41,7 @@ extern "C" void AnnotateIgnoreWritesBegin(const char* file, int line);
 extern "C" void AnnotateIgnoreWritesEnd(const char* file, int line);
 #endif
 
-namespace xs {
+namespace xs::core {
 
 #ifdef XS_TSAN_EDGES
 namespace tsan_detail {
@@ -133,4 +133,4 @@ void ParallelFor(Index first, Index last, const Body& body) {
   edges.Join();
 }
 
-}  // namespace xs
+}  // namespace xs::core

@@ -40,7 +40,7 @@ struct Renderer::Impl {
       return;
     }
     if (!arena) arena = std::make_unique<tbb::task_arena>(options.threads);
-    arena->execute([&] { ParallelFor(uint64_t{0}, count, f); });
+    arena->execute([&] { core::ParallelFor(uint64_t{0}, count, f); });
   }
 };
 

@@ -67,7 +67,7 @@ void DenoiseLightmapPage(LightmapPageImage& page, double texel_size_m,
   const auto run = [&] {
     for (uint32_t pass = 0; pass < settings.passes; ++pass) {
       const int64_t step = int64_t{1} << pass;
-      ParallelFor(int64_t{0}, h, [&](int64_t y) {
+      core::ParallelFor(int64_t{0}, h, [&](int64_t y) {
         for (int64_t x = 0; x < w; ++x) {
           const size_t p = static_cast<size_t>(y * w + x);
           if (!valid(p)) continue;

@@ -24,7 +24,7 @@ struct PendingChart {
   std::vector<glm::dvec2> corners;  // 3 per entry of `triangles`
 };
 
-glm::dvec3 Corner(const MeshInstance& mesh, size_t t, int k) {
+glm::dvec3 Corner(const scenes::MeshInstance& mesh, size_t t, int k) {
   return glm::dvec3(mesh.positions[mesh.indices[3 * t + static_cast<size_t>(k)]]);
 }
 
@@ -57,7 +57,7 @@ PositionKey KeyOf(const glm::vec3& p) {
   return k;
 }
 
-void PlanarCharts(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gutter,
+void PlanarCharts(const scenes::MeshInstance& mesh, uint32_t m, double tpm, uint32_t gutter,
                   std::vector<PendingChart>& out, std::vector<int32_t>& local_chart) {
   const size_t triangles = mesh.indices.size() / 3;
   std::map<PositionKey, uint32_t> weld;
@@ -114,7 +114,8 @@ void PlanarCharts(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gut
   }
 }
 
-Expected<PendingChart> Texcoord1Chart(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gutter) {
+core::Expected<PendingChart> Texcoord1Chart(const scenes::MeshInstance& mesh, uint32_t m, double tpm,
+                                            uint32_t gutter) {
   PendingChart chart;
   chart.mesh = m;
   double world_area = 0.0, uv_area = 0.0;
@@ -128,7 +129,7 @@ Expected<PendingChart> Texcoord1Chart(const MeshInstance& mesh, uint32_t m, doub
     uv_area += 0.5 * std::abs(e1.x * e2.y - e1.y * e2.x);
   }
   if (!(uv_area > 0.0) || !std::isfinite(uv_area))
-    return MakeError("mesh '" + mesh.name + "': TEXCOORD_1 covers no area");
+    return core::MakeError("mesh '" + mesh.name + "': TEXCOORD_1 covers no area");
   const double scale = tpm * std::sqrt(world_area / uv_area);
   for (size_t t = 0; t < triangles; ++t) {
     chart.triangles.push_back(static_cast<uint32_t>(t));
@@ -144,42 +145,44 @@ uint32_t RoundUp4(uint32_t v) { return (v + 3u) & ~3u; }
 
 }  // namespace
 
-bool IsLightmapped(const Scene& scene, const MeshInstance& mesh) {
+bool IsLightmapped(const scenes::Scene& scene, const scenes::MeshInstance& mesh) {
   if (!mesh.is_static || mesh.indices.empty()) return false;
   if (mesh.material < 0 || static_cast<size_t>(mesh.material) >= scene.materials.size()) return false;
-  return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode != AlphaMode::kBlend;
+  return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode != scenes::AlphaMode::kBlend;
 }
 
-Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapOptions& options) {
+core::Expected<LightmapLayout> BuildLightmapLayout(const scenes::Scene& scene,
+                                                   const LightmapOptions& options) {
   if (!(options.texels_per_meter > 0.0) || !std::isfinite(options.texels_per_meter))
-    return MakeError("light-map bake: --texels-per-meter must be positive");
+    return core::MakeError("light-map bake: --texels-per-meter must be positive");
   if (options.texels_per_meter > kLightmapMaxTexelsPerMeter) {
     char text[96];
     std::snprintf(text, sizeof(text), "light-map bake: --texels-per-meter %g exceeds the limit %g",
                   options.texels_per_meter, kLightmapMaxTexelsPerMeter);
-    return MakeError(text);
+    return core::MakeError(text);
   }
   if (options.page_size_cap_px < kLightmapMinPageSizePx || options.page_size_cap_px > kLightmapMaxPageSizePx)
-    return MakeError("light-map bake: page size " + std::to_string(options.page_size_cap_px) + " is not in " +
-                     std::to_string(kLightmapMinPageSizePx) + ".." + std::to_string(kLightmapMaxPageSizePx));
+    return core::MakeError("light-map bake: page size " + std::to_string(options.page_size_cap_px) +
+                           " is not in " + std::to_string(kLightmapMinPageSizePx) + ".." +
+                           std::to_string(kLightmapMaxPageSizePx));
   if (options.gutter_px > kLightmapMaxGutterPx)
-    return MakeError("light-map bake: gutter " + std::to_string(options.gutter_px) + " exceeds the limit " +
-                     std::to_string(kLightmapMaxGutterPx));
+    return core::MakeError("light-map bake: gutter " + std::to_string(options.gutter_px) +
+                           " exceeds the limit " + std::to_string(kLightmapMaxGutterPx));
   LightmapLayout layout;
   layout.meshes.resize(scene.meshes.size());
   std::vector<PendingChart> charts;
   std::vector<std::pair<uint32_t, int32_t>> chart_base(scene.meshes.size(), {0, 0});
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     LightmapMeshLayout& ml = layout.meshes[m];
     ml.lightmapped = IsLightmapped(scene, mesh);
     if (!ml.lightmapped) continue;
     const auto first = static_cast<int32_t>(charts.size());
     ml.from_texcoord1 = mesh.texcoords1.size() == mesh.positions.size() && !mesh.texcoords1.empty();
     if (ml.from_texcoord1) {
-      Expected<PendingChart> chart =
+      core::Expected<PendingChart> chart =
           Texcoord1Chart(mesh, static_cast<uint32_t>(m), options.texels_per_meter, options.gutter_px);
-      if (!chart) return MakeError(chart.error().message);
+      if (!chart) return core::MakeError(chart.error().message);
       charts.push_back(std::move(chart.value()));
       ml.triangle_chart.assign(mesh.indices.size() / 3, first);
     } else {
@@ -194,9 +197,10 @@ Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapO
   uint32_t widest = 0;
   for (const PendingChart& c : charts) {
     if (c.width > cap || c.height > cap) {
-      return MakeError("mesh '" + scene.meshes[c.mesh].name + "': a chart of " + std::to_string(c.width) +
-                       "x" + std::to_string(c.height) + " texels exceeds the page cap " +
-                       std::to_string(cap) + "; lower --texels-per-meter");
+      return core::MakeError("mesh '" + scene.meshes[c.mesh].name + "': a chart of " +
+                             std::to_string(c.width) + "x" + std::to_string(c.height) +
+                             " texels exceeds the page cap " + std::to_string(cap) +
+                             "; lower --texels-per-meter");
     }
     total_area += static_cast<uint64_t>(c.width) * c.height;
     widest = std::max(widest, c.width);
@@ -233,9 +237,9 @@ Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapO
   uint64_t texels = 0;
   for (const LightmapPageSize& p : layout.pages) texels += uint64_t{p.width} * p.height;
   if (texels > kLightmapMaxTexels)
-    return MakeError("light-map bake: the layout needs " + std::to_string(texels) + " texels on " +
-                     std::to_string(layout.pages.size()) + " page(s), more than the limit " +
-                     std::to_string(kLightmapMaxTexels) + "; lower --texels-per-meter");
+    return core::MakeError("light-map bake: the layout needs " + std::to_string(texels) + " texels on " +
+                           std::to_string(layout.pages.size()) + " page(s), more than the limit " +
+                           std::to_string(kLightmapMaxTexels) + "; lower --texels-per-meter");
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     LightmapMeshLayout& ml = layout.meshes[m];
     if (!ml.lightmapped) continue;

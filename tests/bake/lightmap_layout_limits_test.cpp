@@ -18,24 +18,24 @@ using test::Push;
 using test::UniformSkyScene;
 
 // `count` floor quads of `side` metres, 2 m apart (so none shares a vertex: one chart each).
-Scene Floors(int count, float side) {
-  Scene scene = UniformSkyScene(1000.0f);
+scenes::Scene Floors(int count, float side) {
+  scenes::Scene scene = UniformSkyScene(1000.0f);
   const int material = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));
   for (int i = 0; i < count; ++i) {
-    MeshInstance floor;
+    scenes::MeshInstance floor;
     AddQuad(floor, glm::vec3(2.0f * static_cast<float>(i), 0, 0), {0, 0, side}, {side, 0, 0}, side);
     Push(scene, std::move(floor), material, "floor");
   }
   return scene;
 }
 
-std::string ErrorOf(const Scene& scene, const LightmapOptions& options) {
-  Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
+std::string ErrorOf(const scenes::Scene& scene, const LightmapOptions& options) {
+  core::Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
   return layout ? std::string() : layout.error().message;
 }
 
 TEST(LightmapLayoutLimits, OptionsOutOfRangeAreRefused) {
-  const Scene scene = Floors(1, 1.0f);
+  const scenes::Scene scene = Floors(1, 1.0f);
   LightmapOptions options;
   EXPECT_EQ(ErrorOf(scene, options), "");
   options.texels_per_meter = kLightmapMaxTexelsPerMeter * 1.0001;
@@ -59,7 +59,7 @@ TEST(LightmapLayoutLimits, TotalTexelsAreLimited) {
   LightmapOptions options;
   options.texels_per_meter = kLightmapMaxTexelsPerMeter;
   options.page_size_cap_px = kLightmapMaxPageSizePx;
-  Expected<LightmapLayout> one = BuildLightmapLayout(Floors(1, 0.7f), options);
+  core::Expected<LightmapLayout> one = BuildLightmapLayout(Floors(1, 0.7f), options);
   ASSERT_TRUE(one) << one.error().message;
   ASSERT_EQ(one->pages.size(), 1u);
   EXPECT_LE(uint64_t{one->pages[0].width} * one->pages[0].height, kLightmapMaxTexels);
@@ -71,7 +71,7 @@ TEST(LightmapLayoutLimits, TotalTexelsAreLimited) {
 // A chart wider than any page (here 10^15 m at 1 texel per metre: more texels than a uint32_t holds)
 // is refused by the packer, naming the mesh; the extent saturates instead of overflowing the conversion.
 TEST(LightmapLayoutLimits, HugeExtentIsRefusedNotOverflowed) {
-  Scene scene = Floors(1, 1.0e15f);
+  scenes::Scene scene = Floors(1, 1.0e15f);
   LightmapOptions options;
   options.texels_per_meter = 1.0;
   const std::string why = ErrorOf(scene, options);

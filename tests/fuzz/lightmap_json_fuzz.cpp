@@ -52,14 +52,14 @@ constexpr const char* kRoomGltf =
     R"(:8,"type":"VEC3","min":[-1,0,-1],"max":[1,2,1]},{"bufferView":1,"componentType":5126,"coun)"
     R"(t":8,"type":"VEC3"},{"bufferView":2,"componentType":5123,"count":12,"type":"SCALAR"}]})";
 
-const xs::Scene& BakedScene() {
-  static const xs::Scene scene = [] {
+const xs::scenes::Scene& BakedScene() {
+  static const xs::scenes::Scene scene = [] {
     const std::string path = Folder() + "/room.gltf";
     {
       std::ofstream out(path, std::ios::binary | std::ios::trunc);
       out << kRoomGltf;
     }
-    xs::Expected<xs::Scene> made = xs::LoadGltf(path);
+    xs::core::Expected<xs::scenes::Scene> made = xs::scenes::LoadGltf(path);
     if (!made) std::abort();
     return std::move(*made);
   }();
