@@ -1,7 +1,5 @@
 #include "bake/sun_visibility.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,6 +7,7 @@
 
 #include "bake/bake_random.h"
 #include "bake/embree_occlusion.h"
+#include "core/parallel_for.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
 namespace xs::bake {
@@ -96,7 +95,7 @@ Counts BakeVertices(const PrtMeshView& receiver, const OcclusionScene& occlusion
   };
 
   if (options.parallel) {
-    tbb::parallel_for(std::size_t{0}, receiver.positions.size(), bake_vertex);
+    core::ParallelFor(std::size_t{0}, receiver.positions.size(), bake_vertex);
   } else {
     for (std::size_t v = 0; v < receiver.positions.size(); ++v) bake_vertex(v);
   }
