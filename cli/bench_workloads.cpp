@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "bake/area_specular_tables.h"
+#include "shaders_cpp/pixel/bench_heavy_shader.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 
 namespace xs::cli {
@@ -34,74 +35,6 @@ class VaryingShader final : public raster::PixelShader {
       for (int lane = 0; lane < raster::kBlockLanes; ++lane)
         out.color[0][c][lane] = in.varyings[0][c][lane] * k[c];
     for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][3][lane] = k[3];
-  }
-};
-
-// The heavy shader of the shared cases: GGX + Smith-Schlick + Schlick Fresnel with one point light, SH9
-// ambient with Ramamoorthi-Hanrahan's Grace Cathedral coefficients, Reinhard, sqrt. Varying 0 = position, 1 =
-// normal.
-class HeavyShader final : public raster::PixelShader {
- public:
-  float light_y = 0.5f;
-  float alpha = 1.0f;
-  void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
-    static const float kSh[9][3] = {
-        {0.79f, 0.44f, 0.54f},    {0.39f, 0.35f, 0.60f},    {-0.34f, -0.18f, -0.27f},
-        {-0.29f, -0.06f, 0.01f},  {-0.11f, -0.05f, -0.12f}, {-0.26f, -0.22f, -0.47f},
-        {-0.16f, -0.09f, -0.15f}, {0.56f, 0.21f, 0.14f},    {0.21f, -0.05f, -0.30f}};
-    const float kPi = 3.14159265f;
-    const float albedo[3] = {0.8f, 0.55f, 0.35f};
-    const float rough = 0.45f, metal = 0.2f;
-    for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
-      const float px = in.varyings[0][0][lane], py = in.varyings[0][1][lane], pz = in.varyings[0][2][lane];
-      float nx = in.varyings[1][0][lane], ny = in.varyings[1][1][lane], nz = in.varyings[1][2][lane];
-      const float n_len = 1.0f / std::sqrt(nx * nx + ny * ny + nz * nz);
-      nx *= n_len, ny *= n_len, nz *= n_len;
-      float vx = 0.0f - px, vy = 0.0f - py, vz = 3.0f - pz;
-      const float v_len = 1.0f / std::sqrt(vx * vx + vy * vy + vz * vz);
-      vx *= v_len, vy *= v_len, vz *= v_len;
-      const float lx0 = 0.8f - px, ly0 = light_y - py, lz0 = 1.5f - pz;
-      const float d2 = lx0 * lx0 + ly0 * ly0 + lz0 * lz0;
-      const float l_len = 1.0f / std::sqrt(d2);
-      const float lx = lx0 * l_len, ly = ly0 * l_len, lz = lz0 * l_len;
-      float hx = lx + vx, hy = ly + vy, hz = lz + vz;
-      const float h_len = 1.0f / std::sqrt(hx * hx + hy * hy + hz * hz);
-      hx *= h_len, hy *= h_len, hz *= h_len;
-      const float n_dot_l = std::max(nx * lx + ny * ly + nz * lz, 0.0f);
-      const float n_dot_v = std::max(nx * vx + ny * vy + nz * vz, 1e-4f);
-      const float n_dot_h = std::max(nx * hx + ny * hy + nz * hz, 0.0f);
-      const float v_dot_h = std::max(vx * hx + vy * hy + vz * hz, 0.0f);
-      const float a = rough * rough, a2 = a * a;
-      const float dd = n_dot_h * n_dot_h * (a2 - 1.0f) + 1.0f;
-      const float d = a2 / (kPi * dd * dd);
-      const float k = (rough + 1.0f) * (rough + 1.0f) * 0.125f;
-      const float g = (n_dot_l / (n_dot_l * (1.0f - k) + k)) * (n_dot_v / (n_dot_v * (1.0f - k) + k));
-      const float x = 1.0f - v_dot_h, x2 = x * x, fc = x2 * x2 * x;
-      const float sh_basis[9] = {0.282095f,
-                                 0.488603f * ny,
-                                 0.488603f * nz,
-                                 0.488603f * nx,
-                                 1.092548f * nx * ny,
-                                 1.092548f * ny * nz,
-                                 0.315392f * (3.0f * nz * nz - 1.0f),
-                                 1.092548f * nx * nz,
-                                 0.546274f * (nx * nx - ny * ny)};
-      for (int c = 0; c < 3; ++c) {
-        const float f0 = 0.04f + (albedo[c] - 0.04f) * metal;
-        const float f = f0 + (1.0f - f0) * fc;
-        const float spec = (d * g) * f / (4.0f * n_dot_l * n_dot_v + 1e-4f);
-        const float kd = (1.0f - f) * (1.0f - metal);
-        const float radiance = 6.0f / d2;
-        const float direct = (kd * albedo[c] * (1.0f / kPi) + spec) * radiance * n_dot_l;
-        float sh = 0.0f;
-        for (int i = 0; i < 9; ++i) sh += kSh[i][c] * sh_basis[i];
-        const float ambient = kd * albedo[c] * std::max(sh, 0.0f);
-        float color = ambient + direct;
-        color = color / (1.0f + color);
-        out.color[0][c][lane] = std::sqrt(color);
-      }
-      out.color[0][3][lane] = alpha;
-    }
   }
 };
 
@@ -144,7 +77,7 @@ struct BenchScene::Impl {
   FlatShader flat;
   std::array<FlatShader, 8> layer_shaders;  // draws execute at EndPass: one shader object per layer
   VaryingShader varying;
-  HeavyShader heavy;
+  xs::shaders::BenchHeavyShader heavy;  // the heavy shader of the shared cases, on lanes
   // Scene "material": the layered material with a coarse area table baked once here.
   xs::shaders::AreaSpecularTables material_tables;
   xs::shaders::LayeredMaterialShader material;
@@ -232,8 +165,8 @@ void BenchScene::DrawFrame(raster::Renderer& renderer, unsigned f) {
   draw.vertex_count = static_cast<uint32_t>(impl.positions.size());
   if (!impl.indices.empty()) draw.indices32 = impl.indices;
   if (bc.scene == "heavy") {
-    impl.heavy.light_y = 0.5f + 0.001f * static_cast<float>(f & 7u);
-    impl.heavy.alpha = alpha;
+    impl.heavy.params.light_y = 0.5f + 0.001f * static_cast<float>(f & 7u);
+    impl.heavy.params.alpha = alpha;
     draw.pixel_shader = &impl.heavy;
     draw.varying_count = 2;
   } else if (bc.scene == "material") {
