@@ -64,8 +64,8 @@ std::vector<BenchCase> AllBenchCases() {
     cases.push_back({"heavy_" + s, "heavy", t.format, false, pixels, "Mpix/s"});
     if (can_blend) cases.push_back({"heavy_" + s + "_blend", "heavy", t.format, true, pixels, "Mpix/s"});
   }
-  // The layered Halo 3 material (shaders_cpp/math/material.h) on the heavy case's plane: not one of the shared
-  // llvmpipe cases.
+  // The layered Halo 3 material (shaders_cpp/math/material.h) on the heavy case's plane: not one of the
+  // shared llvmpipe cases.
   cases.push_back({"material_layered_rgba8", "material", ColorFormat::k_8_8_8_8, false, pixels, "Mpix/s"});
   return cases;
 }

@@ -55,7 +55,8 @@ void ShadeBenchHeavy(float light_y, float alpha, const raster::PixelInputs& in, 
   const LaneF d = SplatF(a2) / (SplatF(kPi) * dd * dd);
   const float k = (kRough + 1.0f) * (kRough + 1.0f) * 0.125f;
   const LaneF one_minus_k = SplatF(1.0f - k), k_lanes = SplatF(k);
-  const LaneF g = (n_dot_l / (n_dot_l * one_minus_k + k_lanes)) * (n_dot_v / (n_dot_v * one_minus_k + k_lanes));
+  const LaneF g =
+      (n_dot_l / (n_dot_l * one_minus_k + k_lanes)) * (n_dot_v / (n_dot_v * one_minus_k + k_lanes));
   const LaneF x = one - v_dot_h, x2 = x * x, fc = x2 * x2 * x;
   const LaneF sh_basis[9] = {SplatF(0.282095f),
                              SplatF(0.488603f) * ny,

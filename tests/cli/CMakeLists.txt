@@ -6,3 +6,8 @@ target_include_directories(xs_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(xs_cli_tests PRIVATE XS_CLI_PATH="$<TARGET_FILE:xenoscope>"
                                                XS_CLI_LIGHTMAP_CACHE="${CMAKE_BINARY_DIR}/lightmap-cache")
 add_dependencies(xs_cli_tests xenoscope)
+# The bench workloads' scenes (cli/bench_workloads.cpp, compiled in) rendered by the fast path against the
+# reference path, across thread counts and Highway targets.
+xs_add_gtest(xs_bench_workloads_tests SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench_workloads_frames.cpp
+             ${PROJECT_SOURCE_DIR}/cli/bench_workloads.cpp LINK xs::shaders xs::bake hwy::hwy)
+target_include_directories(xs_bench_workloads_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -98,8 +98,8 @@ TEST(BenchHeavyShader, LanesEqualTheScalarFormOnEveryTarget) {
           }
           if (std::bit_cast<uint32_t>(e) != std::bit_cast<uint32_t>(a)) {
             if (++differing <= 5)
-              ADD_FAILURE() << hwy::TargetName(target) << " block " << b << " lane " << lane << " channel " << c
-                            << ": scalar " << std::hexfloat << e << " lanes " << a;
+              ADD_FAILURE() << hwy::TargetName(target) << " block " << b << " lane " << lane << " channel "
+                            << c << ": scalar " << std::hexfloat << e << " lanes " << a;
           }
         }
     }
