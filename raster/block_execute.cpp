@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "raster/block_codec_sse2.h"
+#include "raster/block_interpolation.h"
 #include "raster/depth_stencil_test.h"
 #include "raster/edram_merge.h"
 #include "raster/limits.h"
@@ -20,7 +21,7 @@ struct EdgeLanes {
 // them, and the structure-of-arrays encode/blend of output_merger.h.
 void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
                    const float* attributes, const EdgeLanes& lanes, const BinRect& r, int32_t bx, int32_t by,
-                   bool known_full, PixelInputs& in, PixelOutputs& out) {
+                   bool known_full, bool narrow, PixelInputs& in, PixelOutputs& out) {
   const uint32_t samples = band.samples;
   const SampleOffset* sample_offsets = band.sample_offsets;
   // Samples of the block lie in [16 bx, 16 bx + 63] x [16 by, 16 by + 63] (offsets within [-8, 7]).
@@ -55,7 +56,11 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
   int64_t e_center[3][kBlockLanes];
   const int64_t cx0 = x_lo + kSubpixelScale / 2, cy0 = y_lo + kSubpixelScale / 2;
   const bool need_bary = draw.varying_count > 0 || draw.needs_z;
-  if (need_bary) {
+  const bool has_depth_work = HasDepthWork(band, draw);
+  const bool centroid_any = draw.state.centroid_mask != 0 && samples > 1;
+  // The int64 edge values at the pixel centres: for depth/stencil and centroids, and for the barycentrics
+  // of triangles whose edge values may exceed int32 (see `narrow`).
+  if (need_bary && (!narrow || has_depth_work || centroid_any)) {
     for (int e = 0; e < 3; ++e) {
       const int64_t base = tri.a[e] * cx0 + tri.b[e] * cy0 + tri.c[e];
       for (int lane = 0; lane < kBlockLanes; ++lane) e_center[e][lane] = base + lanes.offset[e][lane];
@@ -98,7 +103,6 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
     const float b2 = static_cast<float>(e_center[2][lane] + tri.a[2] * ox + tri.b[2] * oy) * tri.inv_area2;
     return tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
   };
-  const bool has_depth_work = HasDepthWork(band, draw);
   if (draw.early_z && has_depth_work) {
     pixel_mask = 0;
     for (uint32_t s = 0; s < samples; ++s) {
@@ -124,16 +128,34 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
     in.x_px[lane] = static_cast<float>(bx + LaneX(lane)) + 0.5f;
     in.y_px[lane] = static_cast<float>(by + LaneY(lane)) + 0.5f;
   }
-  if (need_bary) {
-    float b1[kBlockLanes], b2[kBlockLanes];
-    for (int lane = 0; lane < kBlockLanes; ++lane) {
-      b1[lane] = static_cast<float>(e_center[1][lane]) * tri.inv_area2;
-      b2[lane] = static_cast<float>(e_center[2][lane]) * tri.inv_area2;
-      in.z[lane] = tri.z[0] + b1[lane] * tri.z[1] + b2[lane] * tri.z[2];
+  if (need_bary && narrow && !centroid_any) {
+    InterpolateBlockNarrow(tri, attributes + tri.attr_offset, draw.varying_count,
+                           static_cast<int32_t>(tri.a[1] * cx0 + tri.b[1] * cy0 + tri.c[1]), lanes.offset[1],
+                           static_cast<int32_t>(tri.a[2] * cx0 + tri.b[2] * cy0 + tri.c[2]), lanes.offset[2],
+                           draw.needs_z, in);
+  } else if (need_bary) {
+    alignas(16) float b1[kBlockLanes], b2[kBlockLanes];
+    if (narrow) {
+      // Every edge value at a pixel centre of the triangle's blocks is within +-2^30 (DrawTriangleFast):
+      // step them in int32 lanes; float(int32) rounds as float(int64) of the same integer does.
+      const int32_t base1 = static_cast<int32_t>(tri.a[1] * cx0 + tri.b[1] * cy0 + tri.c[1]);
+      const int32_t base2 = static_cast<int32_t>(tri.a[2] * cx0 + tri.b[2] * cy0 + tri.c[2]);
+      for (int lane = 0; lane < kBlockLanes; ++lane) {
+        b1[lane] = static_cast<float>(base1 + lanes.offset[1][lane]) * tri.inv_area2;
+        b2[lane] = static_cast<float>(base2 + lanes.offset[2][lane]) * tri.inv_area2;
+      }
+    } else {
+      for (int lane = 0; lane < kBlockLanes; ++lane) {
+        b1[lane] = static_cast<float>(e_center[1][lane]) * tri.inv_area2;
+        b2[lane] = static_cast<float>(e_center[2][lane]) * tri.inv_area2;
+      }
+    }
+    if (draw.needs_z) {  // otherwise nothing reads z (PixelShader::ReadsDepth, no depth target)
+      for (int lane = 0; lane < kBlockLanes; ++lane)
+        in.z[lane] = tri.z[0] + b1[lane] * tri.z[1] + b2[lane] * tri.z[2];
     }
     if (draw.varying_count > 0) {
-      const bool centroid_any = draw.state.centroid_mask != 0 && samples > 1;
-      float w[kBlockLanes], cb1[kBlockLanes], cb2[kBlockLanes], cw[kBlockLanes];
+      alignas(16) float w[kBlockLanes], cb1[kBlockLanes], cb2[kBlockLanes], cw[kBlockLanes];
       for (int lane = 0; lane < kBlockLanes; ++lane)
         w[lane] = 1.0f / (tri.inv_w[0] + b1[lane] * tri.inv_w[1] + b2[lane] * tri.inv_w[2]);
       if (centroid_any) {
@@ -224,6 +246,10 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
   const int64_t x_hi = (int64_t{(x1 + kBlockSizePx - 1) & ~(kBlockSizePx - 1)}) * kSubpixelScale - 1;
   const int64_t y_hi = (int64_t{(y1 + kBlockSizePx - 1) & ~(kBlockSizePx - 1)}) * kSubpixelScale - 1;
   bool rect_full = true;
+  // `narrow`: the edge values (bias included, so E itself lies in [min_v, max_v + 1]) stay within +-2^30 over
+  // every sample position of the blocks, pixel centres included; then DrawBlockFast steps them in int32.
+  bool narrow = true;
+  constexpr int64_t kNarrow = int64_t{1} << 30;
   for (int e = 0; e < 3; ++e) {
     const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
     const int64_t da = tri.a[e] * (x_hi - x_lo), db = tri.b[e] * (y_hi - y_lo);
@@ -231,10 +257,12 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
     const int64_t max_v = base + std::max<int64_t>(da, 0) + std::max<int64_t>(db, 0);
     if (max_v < 0) return;
     if (min_v < 0) rect_full = false;
+    if (min_v < -kNarrow || max_v > kNarrow) narrow = false;
   }
   for (int32_t by = y0 & ~(kBlockSizePx - 1); by < y1; by += kBlockSizePx)
     for (int32_t bx = x0 & ~(kBlockSizePx - 1); bx < x1; bx += kBlockSizePx)
-      DrawBlockFast(band, draw, tri, attributes, lanes, BinRect{x0, y0, x1, y1}, bx, by, rect_full, in, out);
+      DrawBlockFast(band, draw, tri, attributes, lanes, BinRect{x0, y0, x1, y1}, bx, by, rect_full, narrow,
+                    in, out);
 }
 
 }  // namespace xs::raster
