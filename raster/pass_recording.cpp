@@ -79,14 +79,24 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
         mask->on.size() != static_cast<std::size_t>(mask->tiles_x) * mask->tiles_y)
       return MakeError("tile mask does not match the target set");
   }
-  // Vertex stage over every vertex.
-  std::vector<VertexOutput>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation or clearing
-  if (vertices.size() < call.vertex_count) vertices.resize(call.vertex_count);
+  // Vertex stage over every vertex, packed: the position and the draw's varyings only (1 + varying_count
+  // Vec4s per vertex instead of a whole VertexOutput), so that setup reads few cache lines per triangle.
+  // What the stage does not write is zero (every vertex starts from a cleared position and varyings).
+  const std::size_t stride = 1 + static_cast<std::size_t>(call.varying_count);
+  std::vector<Vec4>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation
+  if (vertices.size() < call.vertex_count * stride) vertices.resize(call.vertex_count * stride);
   constexpr uint64_t kChunkVertices = 4096;
   impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
     const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
-    for (uint64_t v = c * kChunkVertices; v < end; ++v)
-      call.vertex_stage(static_cast<uint32_t>(v), vertices[v]);
+    VertexOutput out;
+    for (uint64_t v = c * kChunkVertices; v < end; ++v) {
+      out.position = {};
+      for (int i = 0; i < call.varying_count; ++i) out.varyings[i] = {};
+      call.vertex_stage(static_cast<uint32_t>(v), out);
+      Vec4* packed = vertices.data() + v * stride;
+      packed[0] = out.position;
+      for (int i = 0; i < call.varying_count; ++i) packed[1 + i] = out.varyings[i];
+    }
   });
 
   DrawRecord draw;
@@ -167,7 +177,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
       } else {  // odd strip triangles swap the first two to keep the winding
         i0 = index_at(t + 1), i1 = index_at(t), i2 = index_at(t + 2);
       }
-      SetupTriangle(context, vertices[i0], vertices[i1], vertices[i2], chunk.triangles, chunk.attributes);
+      SetupTriangle(context, &vertices[i0 * stride], &vertices[i1 * stride], &vertices[i2 * stride],
+                    chunk.triangles, chunk.attributes);
     }
     // Counting sort of (bin, triangle) pairs: count, prefix-sum, place (stable, so submission order holds).
     chunk.bin_start.assign(bin_count + 1, 0u);

@@ -99,10 +99,10 @@ int32_t SnapToGrid(float window_px, VertexQuantization quantization, VertexRound
   return static_cast<int32_t>(rounded) * step;
 }
 
-void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const VertexOutput& v1,
-                   const VertexOutput& v2, std::vector<TriangleSetup>& out, std::vector<float>& attributes) {
+void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, const Vec4* v2,
+                   std::vector<TriangleSetup>& out, std::vector<float>& attributes) {
   const PipelineState& state = *context.state;
-  if (!Finite(v0.position) || !Finite(v1.position) || !Finite(v2.position)) return;  // documented: dropped
+  if (!Finite(v0[0]) || !Finite(v1[0]) || !Finite(v2[0])) return;  // documented: dropped
   const float vp_w = context.vp_w, vp_h = context.vp_h, vp_x = context.vp_x, vp_y = context.vp_y;
   const float center_offset = context.center_offset;
   const int varying_count = context.varying_count;
@@ -114,12 +114,12 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
   const std::array<Vec4, 6>& planes = context.planes;
   std::array<ClipVertex, 12> polygon_a, polygon_b;
   int count = 3;
-  const VertexOutput* input[3] = {&v0, &v1, &v2};
+  const Vec4* input[3] = {v0, v1, v2};
   uint32_t outside_any = 0;
   for (int i = 0; i < 3; ++i) {
     // The planes' distances with their zero coefficients dropped: the same values as PlaneDistance up to the
     // sign of a zero, which the >= 0 test ignores.
-    const Vec4& q = input[i]->position;
+    const Vec4& q = input[i][0];
     const float distance[6] = {q[2],
                                q[3] - q[2],
                                q[0] + planes[2][3] * q[3],
@@ -130,12 +130,12 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
       if (!(distance[p] >= 0.0f)) outside_any |= 1u << p;
   }
   // Unclipped triangles (the common case) are read in place; clipped ones from the polygon buffers.
-  const Vec4* position[12] = {&v0.position, &v1.position, &v2.position};
-  const std::array<Vec4, kMaxVaryings>* varyings[12] = {&v0.varyings, &v1.varyings, &v2.varyings};
+  const Vec4* position[12] = {v0, v1, v2};
+  const Vec4* varyings[12] = {v0 + 1, v1 + 1, v2 + 1};
   if (outside_any != 0) {
     for (int i = 0; i < 3; ++i) {
-      polygon_a[i].position = input[i]->position;
-      for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i]->varyings[v];
+      polygon_a[i].position = input[i][0];
+      for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i][1 + v];
     }
   }
   ClipVertex* current = polygon_a.data();
@@ -156,7 +156,8 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
   }
   if (count < 3) return;
   if (outside_any != 0) {
-    for (int i = 0; i < count; ++i) position[i] = &current[i].position, varyings[i] = &current[i].varyings;
+    for (int i = 0; i < count; ++i)
+      position[i] = &current[i].position, varyings[i] = current[i].varyings.data();
   }
 
   // Project, map to the window, snap.
@@ -241,9 +242,9 @@ void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const Ve
     tri.attr_offset = static_cast<uint32_t>(attributes.size());
     for (int v = 0; v < varying_count; ++v) {
       for (int c = 0; c < 4; ++c) {
-        const float g0 = (*varyings[index[0]])[v][c] * p0.inv_w;
-        const float g1 = (*varyings[index[1]])[v][c] * p1.inv_w;
-        const float g2 = (*varyings[index[2]])[v][c] * p2.inv_w;
+        const float g0 = varyings[index[0]][v][c] * p0.inv_w;
+        const float g1 = varyings[index[1]][v][c] * p1.inv_w;
+        const float g2 = varyings[index[2]][v][c] * p2.inv_w;
         attributes.push_back(g0);
         attributes.push_back(g1 - g0);
         attributes.push_back(g2 - g0);

@@ -62,8 +62,9 @@ struct SetupContext {
 SetupContext MakeSetupContext(uint32_t target_width_px, uint32_t target_height_px, const SnapSettings& snap,
                               const PipelineState* state, int varying_count);
 
-// Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`.
-void SetupTriangle(const SetupContext& context, const VertexOutput& v0, const VertexOutput& v1,
-                   const VertexOutput& v2, std::vector<TriangleSetup>& out, std::vector<float>& attributes);
+// Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`. Each
+// vertex is 1 + context.varying_count consecutive Vec4s: the clip-space position, then the varyings.
+void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, const Vec4* v2,
+                   std::vector<TriangleSetup>& out, std::vector<float>& attributes);
 
 }  // namespace xs::raster
