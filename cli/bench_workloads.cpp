@@ -31,10 +31,13 @@ class VaryingShader final : public raster::PixelShader {
   raster::Vec4 color{};
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
     const raster::Vec4 k = color;  // a local copy: the compiler cannot prove `out` does not alias the member
-    for (int c = 0; c < 3; ++c)
-      for (int lane = 0; lane < raster::kBlockLanes; ++lane)
-        out.color[0][c][lane] = in.varyings[0][c][lane] * k[c];
-    for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][3][lane] = k[3];
+    for (int c = 0; c < 3; ++c) {
+      const float* __restrict src = in.varyings[0][c];  // restrict: `in` and `out` are distinct blocks
+      float* __restrict dst = out.color[0][c];
+      for (int lane = 0; lane < raster::kBlockLanes; ++lane) dst[lane] = src[lane] * k[c];
+    }
+    float* __restrict alpha = out.color[0][3];
+    for (int lane = 0; lane < raster::kBlockLanes; ++lane) alpha[lane] = k[3];
   }
 };
 

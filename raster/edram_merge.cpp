@@ -9,6 +9,14 @@
 namespace xs::raster {
 namespace {
 
+// The lanes of row `row` of mask `m` (shader.h LaneAt), as bits 0..3 for x = 0..3.
+inline uint32_t RowMask(uint32_t m, int row) {
+  const uint32_t quads = m >> ((row >> 1) * 8 + (row & 1) * 2);  // x 0-1 at bits 0-1, x 2-3 at bits 4-5
+  return (quads & 3u) | ((quads >> 2) & 0xCu);
+}
+static_assert(LaneAt(0, 1) == 2 && LaneAt(1, 1) == 3 && LaneAt(2, 1) == 6 && LaneAt(3, 1) == 7 &&
+              LaneAt(0, 2) == 8 && LaneAt(2, 3) == 14);
+
 // Blended or masked 1x 32bpp block with contiguous rows: gather the destination into lane order, merge with
 // the fused decode-blend-encode-mask, and store back the merged lanes and the old value of the others (the
 // block lies inside this thread's bin). False when the fused merge does not apply; nothing is written then.
@@ -141,11 +149,20 @@ void MergeUniform(const BandContext& band, const DrawRecord& draw, int32_t bx, i
     const SurfaceAddressing& addressing = band.color_addressing[t];
     if (const UniformBlendLut* lut = draw.uniform_lut[t].get()) {  // blended: the table, per sample
       uint32_t row_start[4];
-      if (band.samples == 1 && sample_mask[0] == 0xFFFFu &&
+      if (band.samples == 1 &&
           addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band.band_y0),
                                     row_start)) {
-        for (int row = 0; row < 4; ++row)
-          for (uint32_t x = 0; x < 4; ++x) data[row_start[row] + x] = lut->Apply(data[row_start[row] + x]);
+        const uint32_t m = sample_mask[0];
+        for (int row = 0; row < 4; ++row) {
+          uint32_t* dst = data + row_start[row];
+          if (RowMask(m, row) == 0xFu) {
+            dst[0] = lut->Apply(dst[0]), dst[1] = lut->Apply(dst[1]);
+            dst[2] = lut->Apply(dst[2]), dst[3] = lut->Apply(dst[3]);
+            continue;
+          }
+          for (int x = 0; x < 4; ++x)
+            if ((m >> LaneAt(x, row)) & 1u) dst[x] = lut->Apply(dst[x]);
+        }
         continue;
       }
       for (uint32_t s = 0; s < band.samples; ++s) {
@@ -165,11 +182,18 @@ void MergeUniform(const BandContext& band, const DrawRecord& draw, int32_t bx, i
     }
     const PackedPixel bits = draw.uniform_bits[t];
     uint32_t row_start[4];
-    if (band.samples == 1 && sample_mask[0] == 0xFFFFu &&
-        addressing.BlockRowStarts(static_cast<uint32_t>(bx), static_cast<uint32_t>(by - band.band_y0),
-                                  row_start)) {
-      for (int row = 0; row < 4; ++row)
-        for (uint32_t x = 0; x < 4; ++x) data[row_start[row] + x] = bits.lo;
+    if (band.samples == 1 && addressing.BlockRowStarts(static_cast<uint32_t>(bx),
+                                                       static_cast<uint32_t>(by - band.band_y0), row_start)) {
+      const uint32_t m = sample_mask[0];
+      for (int row = 0; row < 4; ++row) {
+        uint32_t* dst = data + row_start[row];
+        if (RowMask(m, row) == 0xFu) {
+          dst[0] = bits.lo, dst[1] = bits.lo, dst[2] = bits.lo, dst[3] = bits.lo;
+          continue;
+        }
+        for (int x = 0; x < 4; ++x)
+          if ((m >> LaneAt(x, row)) & 1u) dst[x] = bits.lo;
+      }
       continue;
     }
     for (uint32_t s = 0; s < band.samples; ++s) {

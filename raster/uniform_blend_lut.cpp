@@ -41,6 +41,13 @@ std::shared_ptr<const UniformBlendLut> MakeUniformBlendLut(ColorFormat format, c
       lut->table[c][v & mask] = static_cast<uint16_t>((out.lo >> lut->channels[c].shift) & mask);
     }
   }
+  for (int c = 0; c < 4; ++c) {
+    lut->shift[c] = lut->channels[c].shift;
+    lut->mask[c] = (1u << lut->channels[c].bits) - 1u;
+    lut->placed[c].resize(lut->table[c].size());
+    for (size_t v = 0; v < lut->table[c].size(); ++v)
+      lut->placed[c][v] = static_cast<uint32_t>(lut->table[c][v]) << lut->shift[c];
+  }
   return lut;
 }
 

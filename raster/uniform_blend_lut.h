@@ -28,14 +28,13 @@ namespace xs::raster {
 struct UniformBlendLut {
   std::array<ChannelLayout, 4> channels{};
   std::array<std::vector<uint16_t>, 4> table;  // table[c][code of channel c in dst] = its code in the result
+  // The same tables with every entry already shifted into its channel's place (what Apply reads).
+  std::array<std::vector<uint32_t>, 4> placed;
+  std::array<uint32_t, 4> shift{}, mask{};
 
   uint32_t Apply(uint32_t dst) const {
-    uint32_t out = 0;
-    for (int c = 0; c < 4; ++c) {
-      const uint32_t mask = (1u << channels[c].bits) - 1u;
-      out |= static_cast<uint32_t>(table[c][(dst >> channels[c].shift) & mask]) << channels[c].shift;
-    }
-    return out;
+    return placed[0][(dst >> shift[0]) & mask[0]] | placed[1][(dst >> shift[1]) & mask[1]] |
+           placed[2][(dst >> shift[2]) & mask[2]] | placed[3][(dst >> shift[3]) & mask[3]];
   }
 };
 
