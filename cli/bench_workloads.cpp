@@ -4,6 +4,10 @@
 #include <array>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "bake/area_specular_tables.h"
 #include "shaders_cpp/pixel/bench_heavy_shader.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
@@ -31,13 +35,21 @@ class VaryingShader final : public raster::PixelShader {
   raster::Vec4 color{};
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override {
     const raster::Vec4 k = color;  // a local copy: the compiler cannot prove `out` does not alias the member
+#if defined(__SSE2__)
+    // Four lanes at a time (GCC 12 turns the plain loops into shuffles); the same products.
     for (int c = 0; c < 3; ++c) {
-      const float* __restrict src = in.varyings[0][c];  // restrict: `in` and `out` are distinct blocks
-      float* __restrict dst = out.color[0][c];
-      for (int lane = 0; lane < raster::kBlockLanes; ++lane) dst[lane] = src[lane] * k[c];
+      const __m128 kc = _mm_set1_ps(k[c]);
+      for (int g = 0; g < raster::kBlockLanes; g += 4)
+        _mm_store_ps(out.color[0][c] + g, _mm_mul_ps(_mm_load_ps(in.varyings[0][c] + g), kc));
     }
-    float* __restrict alpha = out.color[0][3];
-    for (int lane = 0; lane < raster::kBlockLanes; ++lane) alpha[lane] = k[3];
+    const __m128 alpha = _mm_set1_ps(k[3]);
+    for (int g = 0; g < raster::kBlockLanes; g += 4) _mm_store_ps(out.color[0][3] + g, alpha);
+#else
+    for (int c = 0; c < 3; ++c)
+      for (int lane = 0; lane < raster::kBlockLanes; ++lane)
+        out.color[0][c][lane] = in.varyings[0][c][lane] * k[c];
+    for (int lane = 0; lane < raster::kBlockLanes; ++lane) out.color[0][3][lane] = k[3];
+#endif
   }
 };
 

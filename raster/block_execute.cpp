@@ -132,7 +132,7 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
     InterpolateBlockNarrow(tri, attributes + tri.attr_offset, draw.varying_count,
                            static_cast<int32_t>(tri.a[1] * cx0 + tri.b[1] * cy0 + tri.c[1]), lanes.offset[1],
                            static_cast<int32_t>(tri.a[2] * cx0 + tri.b[2] * cy0 + tri.c[2]), lanes.offset[2],
-                           draw.needs_z, in);
+                           draw.needs_z, pixel_mask, in);
   } else if (need_bary) {
     alignas(16) float b1[kBlockLanes], b2[kBlockLanes];
     if (narrow) {

@@ -164,6 +164,13 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
         bin_on[static_cast<std::size_t>(by) * bins_x + bx] = mask->AnyOn(
             bx * bin_px, by * bin_px, std::min(w, (bx + 1) * bin_px), std::min(h, (by + 1) * bin_px));
   }
+  // The bin of a pixel coordinate (>= 0): a shift for power-of-two bins (the default), else a division.
+  const bool bin_pow2 = (bin_px & (bin_px - 1)) == 0;
+  int bin_shift = 0;
+  while ((1 << bin_shift) < bin_px) ++bin_shift;
+  const auto bin_of = [bin_pow2, bin_shift, bin_px](int32_t px) {
+    return bin_pow2 ? px >> bin_shift : px / bin_px;
+  };
   const auto setup_chunk = [&](uint64_t c) {
     DrawRecord::Chunk& chunk = draw.chunks[c];
     chunk.triangles.reserve(kChunkTriangles);
@@ -183,8 +190,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     // Counting sort of (bin, triangle) pairs: count, prefix-sum, place (stable, so submission order holds).
     chunk.bin_start.assign(bin_count + 1, 0u);
     for (const TriangleSetup& tri : chunk.triangles)
-      for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
-        for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+      for (int by = bin_of(tri.y0_px); by <= bin_of(tri.y1_px - 1); ++by)
+        for (int bx = bin_of(tri.x0_px); bx <= bin_of(tri.x1_px - 1); ++bx)
           chunk.bin_start[static_cast<std::size_t>(by) * bins_x + bx + 1] +=
               bin_on[static_cast<std::size_t>(by) * bins_x + bx];
     for (std::size_t b = 0; b < bin_count; ++b) chunk.bin_start[b + 1] += chunk.bin_start[b];
@@ -192,8 +199,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     std::vector<uint32_t> cursor(chunk.bin_start.begin(), chunk.bin_start.end() - 1);
     for (uint32_t t = 0; t < chunk.triangles.size(); ++t) {
       const TriangleSetup& tri = chunk.triangles[t];
-      for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
-        for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+      for (int by = bin_of(tri.y0_px); by <= bin_of(tri.y1_px - 1); ++by)
+        for (int bx = bin_of(tri.x0_px); bx <= bin_of(tri.x1_px - 1); ++bx)
           if (bin_on[static_cast<std::size_t>(by) * bins_x + bx])
             chunk.bin_triangles[cursor[static_cast<std::size_t>(by) * bins_x + bx]++] = t;
     }

@@ -5,9 +5,11 @@
 // 2x2 quads so that derivatives exist: quad q (0..3) holds lanes 4q..4q+3 in the order top-left, top-right,
 // bottom-left, bottom-right, and the quads themselves are ordered top-left, top-right, bottom-left,
 // bottom-right in the block. ddx of lane i = value[i | 1] - value[i & ~1]; ddy = value[i | 2] - value[i &
-// ~2]. Every lane has valid inputs (uncovered "helper" lanes too); only lanes in `live_mask` are written. A
-// shader must compute each lane from that lane's inputs (and its quad's, for derivatives) only, so that the
-// result does not depend on which other lanes share the block: the reference path shades one quad at a time.
+// ~2]. Every lane of a quad with a live pixel has valid inputs (its uncovered "helper" lanes too); the lanes
+// of quads without one may read 0 for every varying and z (the fast path skips them). Only lanes in
+// `live_mask` are written. A shader must compute each lane from that lane's inputs (and its quad's, for
+// derivatives) only, so that the result does not depend on which other lanes share the block: the reference
+// path shades one quad at a time.
 #pragma once
 
 #include <array>
