@@ -142,6 +142,14 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
     context.sample_min_y = std::min(context.sample_min_y, o.y),
     context.sample_max_y = std::max(context.sample_max_y, o.y);
   }
+  // Every vertex projected once (a small-triangle mesh shares each vertex among ~6 triangles).
+  std::vector<ProjectedVertex>& projected = impl.projected_scratch;
+  if (projected.size() < call.vertex_count) projected.resize(call.vertex_count);
+  impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
+    const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
+    for (uint64_t v = c * kChunkVertices; v < end; ++v)
+      projected[v] = ProjectVertex(context, vertices[v * stride]);
+  });
   const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3
                                   : index_count >= 3                       ? index_count - 2
                                                                            : 0;
@@ -184,8 +192,9 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
       } else {  // odd strip triangles swap the first two to keep the winding
         i0 = index_at(t + 1), i1 = index_at(t), i2 = index_at(t + 2);
       }
+      const ProjectedVertex* triangle_projected[3] = {&projected[i0], &projected[i1], &projected[i2]};
       SetupTriangle(context, &vertices[i0 * stride], &vertices[i1 * stride], &vertices[i2 * stride],
-                    chunk.triangles, chunk.attributes);
+                    chunk.triangles, chunk.attributes, triangle_projected);
     }
     // Counting sort of (bin, triangle) pairs: count, prefix-sum, place (stable, so submission order holds).
     chunk.bin_start.assign(bin_count + 1, 0u);

@@ -30,6 +30,7 @@ struct Renderer::Impl {
   int bins_x = 0, bins_y = 0;
   PassStats stats;
   std::unique_ptr<tbb::task_arena> arena;
+  std::vector<ProjectedVertex> projected_scratch;  // ProjectVertex of each of the draw's vertices
   std::vector<Vec4> vertex_scratch;  // the draw's vertices, packed: position and the used varyings
 
   // Runs f(0..count-1): on the caller when options.threads <= 0, else on the renderer's own worker arena.

@@ -34,7 +34,54 @@ bool Finite(const Vec4& p) {
   return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3]);
 }
 
+// Planes (bit p = plane p of SetupContext::planes) that clip position q lies outside of. The planes'
+// distances with their zero coefficients dropped: the same values as PlaneDistance up to the sign of a zero,
+// which the >= 0 test ignores.
+uint32_t OutsidePlanes(const SetupContext& context, const Vec4& q) {
+  const std::array<Vec4, 6>& planes = context.planes;
+  const float distance[6] = {q[2],
+                             q[3] - q[2],
+                             q[0] + planes[2][3] * q[3],
+                             planes[3][3] * q[3] - q[0],
+                             q[1] + planes[4][3] * q[3],
+                             planes[5][3] * q[3] - q[1]};
+  uint32_t outside = 0;
+  for (int p = 0; p < 6; ++p)
+    if (!(distance[p] >= 0.0f)) outside |= 1u << p;
+  return outside;
+}
+
+// Perspective divide, viewport, snap; false for w <= 0 (or NaN).
+bool Project(const SetupContext& context, const Vec4& p, ProjectedVertex& out) {
+  if (!(p[3] > 0.0f)) return false;
+  const PipelineState& state = *context.state;
+  const float inv_w = 1.0f / p[3];
+  const float ndc_x = p[0] * inv_w, ndc_y = p[1] * inv_w, ndc_z = p[2] * inv_w;
+  const float win_x = context.vp_x + (ndc_x * 0.5f + 0.5f) * context.vp_w + context.center_offset;
+  const float win_y = context.vp_y + (0.5f - ndc_y * 0.5f) * context.vp_h + context.center_offset;
+  if (context.snap.quantization == VertexQuantization::k1_16 &&
+      context.snap.rounding == VertexRounding::kRoundToEven) {  // the default: SnapToGrid inlined
+    out.x = static_cast<int64_t>((static_cast<double>(win_x) * kSubpixelScale + 6755399441055744.0) -
+                                 6755399441055744.0);
+    out.y = static_cast<int64_t>((static_cast<double>(win_y) * kSubpixelScale + 6755399441055744.0) -
+                                 6755399441055744.0);
+  } else {
+    out.x = SnapToGrid(win_x, context.snap.quantization, context.snap.rounding);
+    out.y = SnapToGrid(win_y, context.snap.quantization, context.snap.rounding);
+  }
+  out.z = state.viewport.min_z + ndc_z * (state.viewport.max_z - state.viewport.min_z);
+  out.inv_w = inv_w;
+  return true;
+}
+
 }  // namespace
+
+ProjectedVertex ProjectVertex(const SetupContext& context, const Vec4& clip_position) {
+  ProjectedVertex v{0, 0, 0.0f, 0.0f, false};
+  v.inside = Finite(clip_position) && OutsidePlanes(context, clip_position) == 0 &&
+             Project(context, clip_position, v);
+  return v;
+}
 
 SetupContext MakeSetupContext(uint32_t target_width_px, uint32_t target_height_px, const SnapSettings& snap,
                               const PipelineState* state, int varying_count) {
@@ -100,97 +147,67 @@ int32_t SnapToGrid(float window_px, VertexQuantization quantization, VertexRound
 }
 
 void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, const Vec4* v2,
-                   std::vector<TriangleSetup>& out, std::vector<float>& attributes) {
+                   std::vector<TriangleSetup>& out, std::vector<float>& attributes,
+                   const ProjectedVertex* const* projected_vertices) {
   const PipelineState& state = *context.state;
   if (!Finite(v0[0]) || !Finite(v1[0]) || !Finite(v2[0])) return;  // documented: dropped
-  const float vp_w = context.vp_w, vp_h = context.vp_h, vp_x = context.vp_x, vp_y = context.vp_y;
-  const float center_offset = context.center_offset;
   const int varying_count = context.varying_count;
   const int32_t clip_x0 = context.clip_x0, clip_y0 = context.clip_y0;
   const int32_t clip_x1 = context.clip_x1, clip_y1 = context.clip_y1;
   if (clip_x0 >= clip_x1 || clip_y0 >= clip_y1) return;
 
-  // Clip (Sutherland-Hodgman against the planes a vertex lies outside of).
-  const std::array<Vec4, 6>& planes = context.planes;
-  std::array<ClipVertex, 12> polygon_a, polygon_b;
   int count = 3;
-  const Vec4* input[3] = {v0, v1, v2};
-  uint32_t outside_any = 0;
-  for (int i = 0; i < 3; ++i) {
-    // The planes' distances with their zero coefficients dropped: the same values as PlaneDistance up to the
-    // sign of a zero, which the >= 0 test ignores.
-    const Vec4& q = input[i][0];
-    const float distance[6] = {q[2],
-                               q[3] - q[2],
-                               q[0] + planes[2][3] * q[3],
-                               planes[3][3] * q[3] - q[0],
-                               q[1] + planes[4][3] * q[3],
-                               planes[5][3] * q[3] - q[1]};
-    for (int p = 0; p < 6; ++p)
-      if (!(distance[p] >= 0.0f)) outside_any |= 1u << p;
-  }
   // Unclipped triangles (the common case) are read in place; clipped ones from the polygon buffers.
   const Vec4* position[12] = {v0, v1, v2};
   const Vec4* varyings[12] = {v0 + 1, v1 + 1, v2 + 1};
-  if (outside_any != 0) {
-    for (int i = 0; i < 3; ++i) {
-      polygon_a[i].position = input[i][0];
-      for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i][1 + v];
+  std::array<ProjectedVertex, 12> projected;
+  std::array<ClipVertex, 12> polygon_a, polygon_b;
+  if (projected_vertices != nullptr && projected_vertices[0]->inside && projected_vertices[1]->inside &&
+      projected_vertices[2]->inside) {
+    // Projected once per vertex by the caller (ProjectVertex: the same computation as below).
+    for (int i = 0; i < 3; ++i) projected[i] = *projected_vertices[i];
+  } else {
+    // Clip (Sutherland-Hodgman against the planes a vertex lies outside of).
+    const std::array<Vec4, 6>& planes = context.planes;
+    const Vec4* input[3] = {v0, v1, v2};
+    uint32_t outside_any = 0;
+    for (int i = 0; i < 3; ++i) outside_any |= OutsidePlanes(context, input[i][0]);
+    if (outside_any != 0) {
+      for (int i = 0; i < 3; ++i) {
+        polygon_a[i].position = input[i][0];
+        for (int v = 0; v < varying_count; ++v) polygon_a[i].varyings[v] = input[i][1 + v];
+      }
     }
-  }
-  ClipVertex* current = polygon_a.data();
-  ClipVertex* next = polygon_b.data();
-  for (int p = 0; p < 6 && count >= 3; ++p) {
-    if ((outside_any & (1u << p)) == 0) continue;
-    int next_count = 0;
-    for (int i = 0; i < count; ++i) {
-      const ClipVertex& a = current[i];
-      const ClipVertex& b = current[(i + 1) % count];
-      const float da = PlaneDistance(planes[p], a.position);
-      const float db = PlaneDistance(planes[p], b.position);
-      if (da >= 0.0f) next[next_count++] = a;
-      if ((da >= 0.0f) != (db >= 0.0f)) next[next_count++] = Lerp(a, b, da / (da - db), varying_count);
+    ClipVertex* current = polygon_a.data();
+    ClipVertex* next = polygon_b.data();
+    for (int p = 0; p < 6 && count >= 3; ++p) {
+      if ((outside_any & (1u << p)) == 0) continue;
+      int next_count = 0;
+      for (int i = 0; i < count; ++i) {
+        const ClipVertex& a = current[i];
+        const ClipVertex& b = current[(i + 1) % count];
+        const float da = PlaneDistance(planes[p], a.position);
+        const float db = PlaneDistance(planes[p], b.position);
+        if (da >= 0.0f) next[next_count++] = a;
+        if ((da >= 0.0f) != (db >= 0.0f)) next[next_count++] = Lerp(a, b, da / (da - db), varying_count);
+      }
+      std::swap(current, next);
+      count = next_count;
     }
-    std::swap(current, next);
-    count = next_count;
-  }
-  if (count < 3) return;
-  if (outside_any != 0) {
+    if (count < 3) return;
+    if (outside_any != 0) {
+      for (int i = 0; i < count; ++i)
+        position[i] = &current[i].position, varyings[i] = current[i].varyings.data();
+    }
+    // Project, map to the window, snap.
     for (int i = 0; i < count; ++i)
-      position[i] = &current[i].position, varyings[i] = current[i].varyings.data();
-  }
-
-  // Project, map to the window, snap.
-  struct Projected {
-    int64_t x, y;
-    float z, inv_w;
-  };
-  std::array<Projected, 12> projected;
-  for (int i = 0; i < count; ++i) {
-    const Vec4& p = *position[i];
-    if (!(p[3] > 0.0f)) return;  // only a degenerate input reaches w <= 0 inside the clip volume
-    const float inv_w = 1.0f / p[3];
-    const float ndc_x = p[0] * inv_w, ndc_y = p[1] * inv_w, ndc_z = p[2] * inv_w;
-    const float win_x = vp_x + (ndc_x * 0.5f + 0.5f) * vp_w + center_offset;
-    const float win_y = vp_y + (0.5f - ndc_y * 0.5f) * vp_h + center_offset;
-    if (context.snap.quantization == VertexQuantization::k1_16 &&
-        context.snap.rounding == VertexRounding::kRoundToEven) {  // the default: SnapToGrid inlined
-      projected[i].x = static_cast<int64_t>(
-          (static_cast<double>(win_x) * kSubpixelScale + 6755399441055744.0) - 6755399441055744.0);
-      projected[i].y = static_cast<int64_t>(
-          (static_cast<double>(win_y) * kSubpixelScale + 6755399441055744.0) - 6755399441055744.0);
-    } else {
-      projected[i].x = SnapToGrid(win_x, context.snap.quantization, context.snap.rounding);
-      projected[i].y = SnapToGrid(win_y, context.snap.quantization, context.snap.rounding);
-    }
-    projected[i].z = state.viewport.min_z + ndc_z * (state.viewport.max_z - state.viewport.min_z);
-    projected[i].inv_w = inv_w;
+      if (!Project(context, *position[i], projected[i])) return;  // only a degenerate input reaches w <= 0
   }
 
   for (int fan = 1; fan + 1 < count; ++fan) {
     int index[3] = {0, fan, fan + 1};
     const auto area_of = [&](const int* idx) {
-      const Projected &p0 = projected[idx[0]], &p1 = projected[idx[1]], &p2 = projected[idx[2]];
+      const ProjectedVertex &p0 = projected[idx[0]], &p1 = projected[idx[1]], &p2 = projected[idx[2]];
       return (p1.x - p0.x) * (p2.y - p0.y) - (p1.y - p0.y) * (p2.x - p0.x);
     };
     int64_t area2 = area_of(index);
@@ -207,14 +224,14 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
     tri.inv_area2 = 1.0f / static_cast<float>(area2);
     int64_t min_x = INT64_MAX, min_y = INT64_MAX, max_x = INT64_MIN, max_y = INT64_MIN;
     for (int e = 0; e < 3; ++e) {
-      const Projected& a = projected[index[(e + 1) % 3]];
-      const Projected& b = projected[index[(e + 2) % 3]];
+      const ProjectedVertex& a = projected[index[(e + 1) % 3]];
+      const ProjectedVertex& b = projected[index[(e + 2) % 3]];
       const int64_t dx = b.x - a.x, dy = b.y - a.y;
       tri.a[e] = -dy;
       tri.b[e] = dx;
       tri.c[e] = dy * a.x - dx * a.y;
       tri.bias[e] = (dy < 0 || (dy == 0 && dx > 0)) ? 0 : -1;
-      const Projected& p = projected[index[e]];
+      const ProjectedVertex& p = projected[index[e]];
       min_x = std::min(min_x, p.x);
       min_y = std::min(min_y, p.y);
       max_x = std::max(max_x, p.x);
@@ -232,7 +249,7 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
     tri.y1_px = static_cast<int32_t>(
         std::min<int64_t>(FloorDiv(max_y - half - context.sample_min_y, kSubpixelScale) + 1, clip_y1));
     if (tri.x0_px >= tri.x1_px || tri.y0_px >= tri.y1_px) continue;
-    const Projected &p0 = projected[index[0]], &p1 = projected[index[1]], &p2 = projected[index[2]];
+    const ProjectedVertex &p0 = projected[index[0]], &p1 = projected[index[1]], &p2 = projected[index[2]];
     tri.z[0] = p0.z;
     tri.z[1] = p1.z - p0.z;
     tri.z[2] = p2.z - p0.z;

@@ -62,9 +62,21 @@ struct SetupContext {
 SetupContext MakeSetupContext(uint32_t target_width_px, uint32_t target_height_px, const SnapSettings& snap,
                               const PipelineState* state, int varying_count);
 
+// A vertex after the perspective divide, the viewport and the snap, when it needs no clipping: `inside` =
+// finite, inside all six clip planes and w > 0 (then x, y in 1/16 px, z viewport-mapped, inv_w = 1/w).
+struct ProjectedVertex {  // no member initialisers: SetupTriangle keeps 12 of them on its stack per call
+  int64_t x, y;
+  float z, inv_w;
+  bool inside;
+};
+ProjectedVertex ProjectVertex(const SetupContext& context, const Vec4& clip_position);
+
 // Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`. Each
 // vertex is 1 + context.varying_count consecutive Vec4s: the clip-space position, then the varyings.
+// `projected_vertices` (optional): ProjectVertex of the three, computed once per vertex of a draw; a
+// triangle whose three are inside skips the clip tests and the projection (the same values either way).
 void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, const Vec4* v2,
-                   std::vector<TriangleSetup>& out, std::vector<float>& attributes);
+                   std::vector<TriangleSetup>& out, std::vector<float>& attributes,
+                   const ProjectedVertex* const* projected_vertices = nullptr);
 
 }  // namespace xs::raster
