@@ -1,7 +1,7 @@
 // The benchmark workloads shared with the llvmpipe comparison (docs/benchmarks.md) expressed as raster draws,
-// so that `xenoscope bench` times the same work as the llvmpipe harness. Owns: the geometry, the flat,
-// varying and heavy pixel shaders of those cases and the case list. Does not own: timing or printing
-// (bench_command.cpp).
+// so that `xenoscope bench` times the same work as the llvmpipe harness. Owns: the geometry, the flat
+// and varying pixel shaders of those cases and the case list. Does not own: timing or printing
+// (bench_command.cpp) or the heavy shader (shaders_cpp/pixel/bench_heavy_shader.h).
 #pragma once
 
 #include <memory>
