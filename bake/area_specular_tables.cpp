@@ -100,13 +100,13 @@ sh::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableResolution&
   return tables;
 }
 
-std::array<ImageRgba32f, 3> AreaSpecularTableImages(const sh::AreaSpecularTables& tables) {
-  std::array<ImageRgba32f, 3> images;
+std::array<core::ImageRgba32f, 3> AreaSpecularTableImages(const sh::AreaSpecularTables& tables) {
+  std::array<core::ImageRgba32f, 3> images;
   if (!tables.Valid()) return images;
   // Floats of a texel: C0 C2 C3 C6 C7 C8 D0 D2 D3 D6 D7 D8 (D ×100).
   constexpr std::array<std::array<int, 4>, 3> kChannels = {{{0, 1, 2, 3}, {6, 7, 8, 9}, {4, 5, 10, 11}}};
   for (std::size_t p = 0; p < 3; ++p) {
-    ImageRgba32f& image = images[p];
+    core::ImageRgba32f& image = images[p];
     image.width = tables.view_count;
     image.height = tables.roughness_count;
     image.pixels.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4u);
@@ -122,14 +122,16 @@ std::array<ImageRgba32f, 3> AreaSpecularTableImages(const sh::AreaSpecularTables
   return images;
 }
 
-Status WriteAreaSpecularTablesExr(const std::string& path_prefix, const sh::AreaSpecularTables& tables) {
-  const std::array<ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
+core::Status WriteAreaSpecularTablesExr(const std::string& path_prefix,
+                                        const sh::AreaSpecularTables& tables) {
+  const std::array<core::ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
   constexpr std::array<const char*, 3> kSuffixes = {"_cc0236.exr", "_dd0236.exr", "_c78d78.exr"};
   for (std::size_t p = 0; p < 3; ++p) {
-    Status status = WriteImageExr(path_prefix + kSuffixes[p], images[p], ExrPixelType::kFloat);
+    core::Status status =
+        core::WriteImageExr(path_prefix + kSuffixes[p], images[p], core::ExrPixelType::kFloat);
     if (!status) return status;
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 }  // namespace xs::bake

@@ -72,10 +72,10 @@ xs::shaders::AreaSpecularTables BakeAreaSpecularTables(const AreaSpecularTableRe
 // Halo's packing as three RGBA images of view_count × roughness_count (x = view, y = roughness, top row j =
 // 0): [0] cc0236 = (C0, C2, C3, C6), [1] dd0236 = (100·D0, 100·D2, 100·D3, 100·D6), [2] c78d78 = (C7, C8,
 // 100·D7, 100·D8) (docs/evidence/halo3.md §4.2 "Packing").
-std::array<ImageRgba32f, 3> AreaSpecularTableImages(const xs::shaders::AreaSpecularTables& tables);
+std::array<core::ImageRgba32f, 3> AreaSpecularTableImages(const xs::shaders::AreaSpecularTables& tables);
 
 // Writes the three images as float EXRs <prefix>_cc0236.exr, <prefix>_dd0236.exr, <prefix>_c78d78.exr.
-Status WriteAreaSpecularTablesExr(const std::string& path_prefix,
-                                  const xs::shaders::AreaSpecularTables& tables);
+core::Status WriteAreaSpecularTablesExr(const std::string& path_prefix,
+                                        const xs::shaders::AreaSpecularTables& tables);
 
 }  // namespace xs::bake

@@ -71,16 +71,17 @@ OcclusionScene::OcclusionScene(OcclusionScene&&) noexcept = default;
 OcclusionScene& OcclusionScene::operator=(OcclusionScene&&) noexcept = default;
 OcclusionScene::~OcclusionScene() = default;
 
-Expected<OcclusionScene> OcclusionScene::Build(std::span<const PrtMeshView> meshes, std::string_view what) {
+core::Expected<OcclusionScene> OcclusionScene::Build(std::span<const PrtMeshView> meshes,
+                                                     std::string_view what) {
   auto handles = std::make_unique<Handles>();
-  if (Status s = OpenEmbreeScene(*handles, what); !s) return s.error();
+  if (core::Status s = OpenEmbreeScene(*handles, what); !s) return s.error();
   for (const PrtMeshView& mesh : meshes) {
-    if (Status s = AttachEmbreeTriangles(*handles, mesh.positions, mesh.indices, std::nullopt, what,
-                                         MeshLabel(mesh));
+    if (core::Status s = AttachEmbreeTriangles(*handles, mesh.positions, mesh.indices, std::nullopt, what,
+                                               MeshLabel(mesh));
         !s)
       return s.error();
   }
-  if (Status s = CommitEmbreeScene(*handles, what); !s) return s.error();
+  if (core::Status s = CommitEmbreeScene(*handles, what); !s) return s.error();
   return OcclusionScene(std::move(handles));
 }
 

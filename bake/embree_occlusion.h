@@ -49,7 +49,7 @@ inline double RayEpsilon(double relative, double diagonal) {
 class OcclusionScene {
  public:
   // Errors ("<what>: Embree ...") when Embree cannot create the device, a geometry or its buffers.
-  static Expected<OcclusionScene> Build(std::span<const PrtMeshView> meshes, std::string_view what);
+  static core::Expected<OcclusionScene> Build(std::span<const PrtMeshView> meshes, std::string_view what);
 
   OcclusionScene(OcclusionScene&&) noexcept;
   OcclusionScene& operator=(OcclusionScene&&) noexcept;

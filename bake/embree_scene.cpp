@@ -9,29 +9,29 @@ EmbreeScene::~EmbreeScene() {
   if (device != nullptr) rtcReleaseDevice(device);
 }
 
-Status OpenEmbreeScene(EmbreeScene& s, std::string_view what) {
+core::Status OpenEmbreeScene(EmbreeScene& s, std::string_view what) {
   s.device = rtcNewDevice("threads=1");
-  if (s.device == nullptr) return MakeError(std::string(what) + ": Embree device creation failed");
+  if (s.device == nullptr) return core::MakeError(std::string(what) + ": Embree device creation failed");
   s.scene = rtcNewScene(s.device);
-  if (s.scene == nullptr) return MakeError(std::string(what) + ": Embree scene creation failed");
+  if (s.scene == nullptr) return core::MakeError(std::string(what) + ": Embree scene creation failed");
   rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
-  return OkStatus();
+  return core::OkStatus();
 }
 
-Status AttachEmbreeTriangles(EmbreeScene& scene, std::span<const glm::vec3> positions,
-                             std::span<const uint32_t> indices, std::optional<unsigned> id,
-                             std::string_view what, std::string_view mesh_name) {
-  if (indices.empty()) return OkStatus();
+core::Status AttachEmbreeTriangles(EmbreeScene& scene, std::span<const glm::vec3> positions,
+                                   std::span<const uint32_t> indices, std::optional<unsigned> id,
+                                   std::string_view what, std::string_view mesh_name) {
+  if (indices.empty()) return core::OkStatus();
   RTCGeometry geom = rtcNewGeometry(scene.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  if (geom == nullptr) return MakeError(std::string(what) + ": Embree could not create a geometry");
+  if (geom == nullptr) return core::MakeError(std::string(what) + ": Embree could not create a geometry");
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                          3 * sizeof(float), positions.size()));
   auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                             3 * sizeof(unsigned), indices.size() / 3));
   if (vb == nullptr || ib == nullptr) {
     rtcReleaseGeometry(geom);
-    return MakeError(std::string(what) + ": Embree could not allocate buffers for mesh '" +
-                     std::string(mesh_name) + "'");
+    return core::MakeError(std::string(what) + ": Embree could not allocate buffers for mesh '" +
+                           std::string(mesh_name) + "'");
   }
   for (size_t v = 0; v < positions.size(); ++v) {
     vb[3 * v + 0] = positions[v].x;
@@ -45,16 +45,16 @@ Status AttachEmbreeTriangles(EmbreeScene& scene, std::span<const glm::vec3> posi
   else
     rtcAttachGeometry(scene.scene, geom);
   rtcReleaseGeometry(geom);
-  return OkStatus();
+  return core::OkStatus();
 }
 
-Status CommitEmbreeScene(EmbreeScene& scene, std::string_view what) {
+core::Status CommitEmbreeScene(EmbreeScene& scene, std::string_view what) {
   rtcCommitScene(scene.scene);
   if (const RTCError err = rtcGetDeviceError(scene.device); err != RTC_ERROR_NONE) {
-    return MakeError(std::string(what) + ": Embree error " + std::to_string(static_cast<int>(err)) +
-                     " building the scene");
+    return core::MakeError(std::string(what) + ": Embree error " + std::to_string(static_cast<int>(err)) +
+                           " building the scene");
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 }  // namespace xs::bake

@@ -32,15 +32,15 @@ struct EmbreeScene {
 
 // Fills an empty `scene` with a new device ("threads=1": the BVH is the same on every run) and an empty
 // robust scene. Errors "<what>: Embree device creation failed" / "... scene creation failed".
-Status OpenEmbreeScene(EmbreeScene& scene, std::string_view what);
+core::Status OpenEmbreeScene(EmbreeScene& scene, std::string_view what);
 
 // Attaches one triangle mesh (positions copied as float3, indices as uint3), at geometry id `id` when given
 // (else Embree's next id). An empty index list attaches nothing. Errors name `what` and `mesh_name`.
-Status AttachEmbreeTriangles(EmbreeScene& scene, std::span<const glm::vec3> positions,
-                             std::span<const uint32_t> indices, std::optional<unsigned> id,
-                             std::string_view what, std::string_view mesh_name);
+core::Status AttachEmbreeTriangles(EmbreeScene& scene, std::span<const glm::vec3> positions,
+                                   std::span<const uint32_t> indices, std::optional<unsigned> id,
+                                   std::string_view what, std::string_view mesh_name);
 
 // Commits the scene; "<what>: Embree error N building the scene" when the device reports one.
-Status CommitEmbreeScene(EmbreeScene& scene, std::string_view what);
+core::Status CommitEmbreeScene(EmbreeScene& scene, std::string_view what);
 
 }  // namespace xs::bake

@@ -15,22 +15,23 @@
 
 namespace xs::bake {
 
-PrtMeshView MakePrtMeshView(const MeshInstance& mesh) {
+PrtMeshView MakePrtMeshView(const scenes::MeshInstance& mesh) {
   return PrtMeshView{mesh.name, mesh.positions, mesh.normals, mesh.indices};
 }
 
-Expected<PrtBakeResult> BakePrtTransfer(const PrtMeshView& receiver, std::span<const PrtMeshView> occluders,
-                                        const PrtBakeOptions& options) {
+core::Expected<PrtBakeResult> BakePrtTransfer(const PrtMeshView& receiver,
+                                              std::span<const PrtMeshView> occluders,
+                                              const PrtBakeOptions& options) {
   if (options.strata == 0 || options.strata > 1024) {
-    return MakeError("prt bake: strata " + std::to_string(options.strata) + " is outside 1..1024");
+    return core::MakeError("prt bake: strata " + std::to_string(options.strata) + " is outside 1..1024");
   }
-  if (!std::isfinite(options.albedo)) return MakeError("prt bake: albedo is not finite");
+  if (!std::isfinite(options.albedo)) return core::MakeError("prt bake: albedo is not finite");
   if (!std::isfinite(options.ray_epsilon_relative) || options.ray_epsilon_relative < 0.0) {
-    return MakeError("prt bake: ray epsilon is not a finite non-negative number");
+    return core::MakeError("prt bake: ray epsilon is not a finite non-negative number");
   }
-  if (std::string e = ValidateBakeMesh(receiver, true, "prt bake"); !e.empty()) return MakeError(e);
+  if (std::string e = ValidateBakeMesh(receiver, true, "prt bake"); !e.empty()) return core::MakeError(e);
   for (const PrtMeshView& o : occluders) {
-    if (std::string e = ValidateBakeMesh(o, false, "prt bake"); !e.empty()) return MakeError(e);
+    if (std::string e = ValidateBakeMesh(o, false, "prt bake"); !e.empty()) return core::MakeError(e);
   }
 
   std::vector<PrtMeshView> meshes;

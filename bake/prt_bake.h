@@ -58,7 +58,7 @@ struct PrtMeshView {
   std::span<const uint32_t> indices;
 };
 
-PrtMeshView MakePrtMeshView(const MeshInstance& mesh);
+PrtMeshView MakePrtMeshView(const scenes::MeshInstance& mesh);
 
 struct PrtBakeOptions {
   uint32_t strata = 16;                // strata × strata directions per vertex (default 256)
@@ -76,9 +76,9 @@ struct PrtBakeResult {
 
 // Bakes quadratic transfer at every vertex of `receiver`, shadowed by `receiver` and every mesh in
 // `occluders` (whose normals are not used).
-Expected<PrtBakeResult> BakePrtTransfer(const PrtMeshView& receiver,
-                                        std::span<const PrtMeshView> occluders = {},
-                                        const PrtBakeOptions& options = {});
+core::Expected<PrtBakeResult> BakePrtTransfer(const PrtMeshView& receiver,
+                                              std::span<const PrtMeshView> occluders = {},
+                                              const PrtBakeOptions& options = {});
 
 // The first N coefficients (N = 1 ambient, 4 linear, 9 quadratic).
 template <std::size_t N>

@@ -32,12 +32,12 @@ std::string ValidateOptions(const SunVisibilityOptions& options) {
 }
 
 // The unit light direction, or an error.
-Expected<glm::dvec3> NormalizedLight(const glm::dvec3& to_light) {
+core::Expected<glm::dvec3> NormalizedLight(const glm::dvec3& to_light) {
   const double len = glm::length(to_light);
   if (!std::isfinite(len) || !(len > 0.0)) {
-    return MakeError(std::string(kWhat) + ": light direction (" + std::to_string(to_light.x) + ", " +
-                     std::to_string(to_light.y) + ", " + std::to_string(to_light.z) +
-                     ") is zero or not finite");
+    return core::MakeError(std::string(kWhat) + ": light direction (" + std::to_string(to_light.x) + ", " +
+                           std::to_string(to_light.y) + ", " + std::to_string(to_light.z) +
+                           ") is zero or not finite");
   }
   return to_light / len;
 }
@@ -108,16 +108,16 @@ Counts BakeVertices(const PrtMeshView& receiver, const OcclusionScene& occlusion
 
 }  // namespace
 
-Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& receiver,
-                                                        std::span<const PrtMeshView> occluders,
-                                                        const glm::dvec3& to_light,
-                                                        const SunVisibilityOptions& options) {
-  if (std::string e = ValidateOptions(options); !e.empty()) return MakeError(e);
+core::Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& receiver,
+                                                              std::span<const PrtMeshView> occluders,
+                                                              const glm::dvec3& to_light,
+                                                              const SunVisibilityOptions& options) {
+  if (std::string e = ValidateOptions(options); !e.empty()) return core::MakeError(e);
   auto l = NormalizedLight(to_light);
   if (!l) return l.error();
-  if (std::string e = ValidateBakeMesh(receiver, true, kWhat); !e.empty()) return MakeError(e);
+  if (std::string e = ValidateBakeMesh(receiver, true, kWhat); !e.empty()) return core::MakeError(e);
   for (const PrtMeshView& o : occluders) {
-    if (std::string e = ValidateBakeMesh(o, false, kWhat); !e.empty()) return MakeError(e);
+    if (std::string e = ValidateBakeMesh(o, false, kWhat); !e.empty()) return core::MakeError(e);
   }
 
   std::vector<PrtMeshView> meshes;
@@ -137,21 +137,21 @@ Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& recei
   return result;
 }
 
-Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(const Scene& scene, const glm::dvec3& to_sun,
-                                                                 const SunVisibilityOptions& options,
-                                                                 std::span<const uint8_t> casts_shadow) {
-  if (std::string e = ValidateOptions(options); !e.empty()) return MakeError(e);
+core::Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(
+    const scenes::Scene& scene, const glm::dvec3& to_sun, const SunVisibilityOptions& options,
+    std::span<const uint8_t> casts_shadow) {
+  if (std::string e = ValidateOptions(options); !e.empty()) return core::MakeError(e);
   if (!casts_shadow.empty() && casts_shadow.size() != scene.meshes.size()) {
-    return MakeError(std::string(kWhat) + ": " + std::to_string(casts_shadow.size()) +
-                     " casts_shadow flags for " + std::to_string(scene.meshes.size()) + " meshes");
+    return core::MakeError(std::string(kWhat) + ": " + std::to_string(casts_shadow.size()) +
+                           " casts_shadow flags for " + std::to_string(scene.meshes.size()) + " meshes");
   }
   auto l = NormalizedLight(to_sun);
   if (!l) return l.error();
   std::vector<PrtMeshView> meshes;
   meshes.reserve(scene.meshes.size());
-  for (const MeshInstance& mesh : scene.meshes) {
+  for (const scenes::MeshInstance& mesh : scene.meshes) {
     meshes.push_back(MakePrtMeshView(mesh));
-    if (std::string e = ValidateBakeMesh(meshes.back(), true, kWhat); !e.empty()) return MakeError(e);
+    if (std::string e = ValidateBakeMesh(meshes.back(), true, kWhat); !e.empty()) return core::MakeError(e);
   }
 
   std::vector<std::vector<float>> visibility(scene.meshes.size());

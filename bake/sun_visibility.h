@@ -58,18 +58,18 @@ struct SunVisibilityResult {
 
 // Visibility of the light in direction `to_light` (towards the light, any non-zero length) at every vertex of
 // `receiver`, blocked by `receiver` itself and by every mesh in `occluders` (whose normals are not used).
-Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& receiver,
-                                                        std::span<const PrtMeshView> occluders,
-                                                        const glm::dvec3& to_light,
-                                                        const SunVisibilityOptions& options = {});
+core::Expected<SunVisibilityResult> BakeDirectionalVisibility(const PrtMeshView& receiver,
+                                                              std::span<const PrtMeshView> occluders,
+                                                              const glm::dvec3& to_light,
+                                                              const SunVisibilityOptions& options = {});
 
 // Every mesh of `scene` against all meshes of the scene (one Embree scene built once, one ε from the scene's
 // whole bounding box): result[m][v] is the visibility at vertex v of scene.meshes[m]. `casts_shadow`, when
 // not empty, has one entry per mesh and leaves the meshes with 0 out of the occluders (glass, say); they are
 // still receivers, shadowed by the others but not by themselves. Errors name the mesh (MeshInstance::name),
 // or the size of a `casts_shadow` that does not match.
-Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(const Scene& scene, const glm::dvec3& to_sun,
-                                                                 const SunVisibilityOptions& options = {},
-                                                                 std::span<const uint8_t> casts_shadow = {});
+core::Expected<std::vector<std::vector<float>>> BakeSceneSunVisibility(
+    const scenes::Scene& scene, const glm::dvec3& to_sun, const SunVisibilityOptions& options = {},
+    std::span<const uint8_t> casts_shadow = {});
 
 }  // namespace xs::bake

@@ -39,8 +39,8 @@
 #include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
-#include "core/stopwatch.h"
 #include "core/signal_cleanup.h"
+#include "core/stopwatch.h"
 #include "core/terminal_progress.h"
 #include "shaders_cpp/math/sh_basis.h"
 #include "shaders_cpp/math/sh_projection.h"
@@ -164,18 +164,18 @@ int RunBakeTables(const BakeTablesOptions& options) {
     return kExitBadInput;
   }
 
-  TerminalProgress progress("xenoscope bake tables");
+  core::TerminalProgress progress("xenoscope bake tables");
   const bake::AreaSpecularQuadrature quad{static_cast<int>(*quadrature), static_cast<int>(*quadrature)};
   progress.Stage("integrating " + std::to_string(resolution->roughness_count) + "x" +
                  std::to_string(resolution->view_count) + " texels, quadrature " +
                  std::to_string(quad.u_count) + "x" + std::to_string(quad.phi_count));
   const auto bake_start = std::chrono::steady_clock::now();
   const shaders::AreaSpecularTables tables = bake::BakeAreaSpecularTables(*resolution, quad);
-  const double bake_seconds = SecondsSince(bake_start);
+  const double bake_seconds = core::SecondsSince(bake_start);
 
   progress.Stage("writing");
   const auto write_start = std::chrono::steady_clock::now();
-  const std::array<ImageRgba32f, 3> images = bake::AreaSpecularTableImages(tables);
+  const std::array<core::ImageRgba32f, 3> images = bake::AreaSpecularTableImages(tables);
   constexpr std::array<const char*, 3> kNames = {"area_specular_cc0236.exr", "area_specular_dd0236.exr",
                                                  "area_specular_c78d78.exr"};
   std::array<std::string, 3> finals, partials;
@@ -183,25 +183,25 @@ int RunBakeTables(const BakeTablesOptions& options) {
     finals[p] = (std::filesystem::path(options.out_dir) / kNames[p]).string();
     // ".<name>.tmp-<pid>-partial.exr": the temporary-name rule of core/atomic_file.h, so an interrupt removes
     // it (registered below) and the next bake removes one a SIGKILLed bake left (core/signal_cleanup.h).
-    const std::string prefix = AtomicTemporaryPrefix(kNames[p]);  // "." + name + ".tmp-"
-    RemoveStaleTemporaries(options.out_dir, prefix);
+    const std::string prefix = core::AtomicTemporaryPrefix(kNames[p]);  // "." + name + ".tmp-"
+    core::RemoveStaleTemporaries(options.out_dir, prefix);
     partials[p] =
         (std::filesystem::path(options.out_dir) / (prefix + std::to_string(::getpid()) + "-partial.exr"))
             .string();
   }
   std::array<int, 3> slots{};
-  for (size_t p = 0; p < partials.size(); ++p) slots[p] = RegisterTemporary(partials[p]);
+  for (size_t p = 0; p < partials.size(); ++p) slots[p] = core::RegisterTemporary(partials[p]);
   struct Unregister {
     std::array<int, 3>& slots;
     ~Unregister() {
-      for (int slot : slots) UnregisterTemporary(slot);
+      for (int slot : slots) core::UnregisterTemporary(slot);
     }
   } unregister{slots};
   const auto remove_partials = [&] {
     for (const std::string& partial : partials) std::filesystem::remove(partial, error);
   };
   for (size_t p = 0; p < images.size(); ++p) {
-    const Status status = WriteImageExr(partials[p], images[p], ExrPixelType::kFloat);
+    const core::Status status = core::WriteImageExr(partials[p], images[p], core::ExrPixelType::kFloat);
     if (!status) {
       progress.Done();
       remove_partials();
@@ -218,7 +218,7 @@ int RunBakeTables(const BakeTablesOptions& options) {
       return kExitRuntimeFailure;
     }
   }
-  const double write_seconds = SecondsSince(write_start);
+  const double write_seconds = core::SecondsSince(write_start);
   progress.Done();
 
   std::printf("area-specular tables: %d roughness x %d view samples, quadrature %dx%d, baked in %.3f s\n",
@@ -282,11 +282,11 @@ int RunBakeSky(const BakeSkyOptions& options) {
   const auto width_px = static_cast<uint32_t>(*width);
   const uint32_t height_px = width_px / 2;
 
-  TerminalProgress progress("xenoscope bake sky");
+  core::TerminalProgress progress("xenoscope bake sky");
   progress.Stage("rendering " + std::to_string(width_px) + "x" + std::to_string(height_px) + " equirect");
   const auto start = std::chrono::steady_clock::now();
   const shaders::SkyImageRgb32f sky = shaders::RenderSkyEquirect(params, width_px, height_px);
-  ImageRgba32f image;
+  core::ImageRgba32f image;
   image.width = static_cast<int>(width_px);
   image.height = static_cast<int>(height_px);
   image.pixels.resize(static_cast<size_t>(width_px) * height_px * 4);
@@ -295,7 +295,7 @@ int RunBakeSky(const BakeSkyOptions& options) {
     image.pixels[i * 4 + 3] = 1.0f;
   }
   progress.Stage("writing " + out);
-  const Status status = WriteImageExr(out, image, ExrPixelType::kFloat);
+  const core::Status status = core::WriteImageExr(out, image, core::ExrPixelType::kFloat);
   if (!status) {
     progress.Done();
     PrintError(kCommand, status.error().message);
@@ -306,7 +306,7 @@ int RunBakeSky(const BakeSkyOptions& options) {
     progress.Stage("projecting onto SH");
     sh = shaders::ProjectEquirectToSh(image.width, image.height, sky.rgb);
   }
-  const double seconds = SecondsSince(start);
+  const double seconds = core::SecondsSince(start);
   progress.Done();
 
   std::printf("wrote %s: %ux%u px equirect (OpenEXR lat-long) RGBA float, %s\n", out.c_str(), width_px,

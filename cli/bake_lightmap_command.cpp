@@ -273,19 +273,20 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   if (sharded && !ParseShard(args, shard, shard_count, why)) return bad(why);
   if (!sharded && !args.shard_count.empty()) return bad("--shard-count needs --shard auto");
 
-  Expected<Scene> scene = LoadSceneArgument(args.scene);
+  core::Expected<scenes::Scene> scene = LoadSceneArgument(args.scene);
   if (!scene) return bad(scene.error().message);
-  if (Expected<bool> lit = ApplySceneLightingOptions(args.lighting, scene.value()); !lit)
+  if (core::Expected<bool> lit = ApplySceneLightingOptions(args.lighting, scene.value()); !lit)
     return bad(lit.error().message);
   std::string name = std::filesystem::path(args.scene).stem().string();
   const std::string dir = args.out.empty() ? "lightmap_" + name : args.out;
   OutFolder out;
   if (!out.Check(dir, why)) return bad(why);
 
-  TerminalProgress progress("xenoscope bake lightmap");
+  core::TerminalProgress progress("xenoscope bake lightmap");
   progress.Stage("charts, texels and rays for " + scene->source);
   const auto start = std::chrono::steady_clock::now();
-  Expected<std::unique_ptr<bake::LightmapSession>> session = bake::LightmapSession::Prepare(*scene, options);
+  core::Expected<std::unique_ptr<bake::LightmapSession>> session =
+      bake::LightmapSession::Prepare(*scene, options);
   if (!session) {
     progress.Done();
     PrintError(kCommand, session.error().message);
@@ -307,8 +308,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
         "lightmap_shard_" + std::to_string(shard) + "_of_" + std::to_string(shard_count) + ".xslm";
     const std::string write_dir = out.Open(why);
     if (write_dir.empty()) return failed(why);
-    const Status status = bake::WriteLightmapShard((std::filesystem::path(write_dir) / file).string(),
-                                                   s.Plan(), shard, shard_count, sums);
+    const core::Status status = bake::WriteLightmapShard((std::filesystem::path(write_dir) / file).string(),
+                                                         s.Plan(), shard, shard_count, sums);
     if (!status) return failed(status.error().message);
     if (!out.Commit(why)) return failed(why);
     progress.Done();
@@ -323,8 +324,8 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string write_dir = out.Open(why);
   if (write_dir.empty()) return failed(why);
-  const Status status = bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds,
-                                                  ThreadsUsed(options.threads), !args.no_compress);
+  const core::Status status = bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds,
+                                                        ThreadsUsed(options.threads), !args.no_compress);
   if (!status) return failed(status.error().message);
   if (!out.Commit(why)) return failed(why);
   progress.Done();
@@ -339,7 +340,7 @@ int RunBakeMerge(const MergeArgs& args) {
     return kExitBadInput;
   }
   const auto start = std::chrono::steady_clock::now();
-  Expected<bake::LightmapMerged> merged = bake::MergeLightmapShards(args.shards);
+  core::Expected<bake::LightmapMerged> merged = bake::MergeLightmapShards(args.shards);
   if (!merged) {
     PrintError(kCommand, merged.error().message);
     return kExitBadInput;
@@ -353,9 +354,9 @@ int RunBakeMerge(const MergeArgs& args) {
   const bake::LightmapResult result = bake::FinishLightmap(merged->plan, merged->sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string write_dir = out.Open(why);
-  const Status status = write_dir.empty() ? Status(MakeError(why))
-                                          : bake::WriteLightmapFolder(write_dir, merged->plan, result,
-                                                                      seconds, 1, !args.no_compress);
+  const core::Status status = write_dir.empty() ? core::Status(core::MakeError(why))
+                                                : bake::WriteLightmapFolder(write_dir, merged->plan, result,
+                                                                            seconds, 1, !args.no_compress);
   if (!status || !out.Commit(why)) {
     PrintError(kCommand, status ? why : status.error().message);
     return kExitFailed;

@@ -25,7 +25,7 @@ struct Run {
 }  // namespace
 
 int RunBakeBenchCase(const BakeBenchOptions& options) {
-  Expected<Scene> scene = LoadSceneArgument("hangar");
+  core::Expected<scenes::Scene> scene = LoadSceneArgument("hangar");
   if (!scene) {
     PrintError("bench", scene.error().message);
     return 1;
@@ -36,7 +36,8 @@ int RunBakeBenchCase(const BakeBenchOptions& options) {
   for (int r = 0; r < std::max(1, options.reps); ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = CpuSeconds();
-    Expected<std::unique_ptr<bake::LightmapSession>> session = bake::LightmapSession::Prepare(*scene, lm);
+    core::Expected<std::unique_ptr<bake::LightmapSession>> session =
+        bake::LightmapSession::Prepare(*scene, lm);
     if (!session) {
       PrintError("bench", session.error().message);
       return 1;

@@ -20,7 +20,7 @@ namespace {
 struct BenchImage {
   std::string name;
   int width = 0, height = 0;
-  std::vector<Rgba8> texels;
+  std::vector<formats::Rgba8> texels;
 };
 
 // Smooth, low-contrast, slowly varying colour with a soft shadow edge: what a light-map page looks like.
@@ -42,7 +42,7 @@ BenchImage LightmapLikeImage() {
   return image;
 }
 
-double Psnr(const std::vector<Rgba8>& a, const std::vector<Rgba8>& b, bool alpha) {
+double Psnr(const std::vector<formats::Rgba8>& a, const std::vector<formats::Rgba8>& b, bool alpha) {
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (alpha) {
@@ -66,7 +66,7 @@ int RunBc3BenchCase(const Bc3BenchOptions& options) {
   std::vector<BenchImage> images;
   if (options.image_paths.empty()) images.push_back(LightmapLikeImage());
   for (const std::string& path : options.image_paths) {
-    const auto read = ReadImageRgba8(path);
+    const auto read = core::ReadImageRgba8(path);
     if (!read) {
       PrintError("bench", read.error().message);
       return kExitBadInput;

@@ -20,25 +20,27 @@ double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::string CaseName(const HdrScheme& scheme) { return std::string("frame_") + kScene + "_" + scheme.Name(); }
+std::string CaseName(const formats::HdrScheme& scheme) {
+  return std::string("frame_") + kScene + "_" + scheme.Name();
+}
 
 }  // namespace
 
 std::vector<std::string> FrameBenchCaseNames() {
   std::vector<std::string> names;
-  for (const HdrScheme& scheme : AllHdrSchemes()) names.push_back(CaseName(scheme));
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) names.push_back(CaseName(scheme));
   return names;
 }
 
 int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOptions& options) {
   if (names.empty()) return 0;
-  const std::optional<Scene> scene = MakeBuiltinScene(kScene);
+  const std::optional<scenes::Scene> scene = scenes::MakeBuiltinScene(kScene);
   if (!scene) {
     PrintError("bench", std::string("no built-in scene '") + kScene + "'");
     return kExitRuntimeFailure;
   }
   // Shared by every case and not timed; prepare uses TBB's default threads (PrepareOptions::threads = -1).
-  Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(*scene);
+  core::Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(*scene);
   if (!prepared) {
     PrintError("bench", std::string(kScene) + ": " + prepared.error().message);
     return kExitRuntimeFailure;
@@ -47,7 +49,7 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
   std::printf("prepare=%s seconds=%.3f\n", kScene, frame::PrepareSeconds(**prepared));
   std::fflush(stdout);
 
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
     const std::string name = CaseName(scheme);
     if (std::find(names.begin(), names.end(), name) == names.end()) continue;
     frame::FrameOptions frame_options;
@@ -58,7 +60,7 @@ int RunFrameBenchCases(const std::vector<std::string>& names, const FrameBenchOp
     const auto run = [&](unsigned n) {
       const double t0 = Now();
       for (unsigned i = 0; i < n; ++i) {
-        const Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
+        const core::Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
         if (!result) {
           error = result.error().message;
           return -1.0;

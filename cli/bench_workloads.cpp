@@ -61,13 +61,13 @@ std::vector<BenchCase> AllBenchCases() {
   std::vector<BenchCase> cases;
   struct Target {
     const char* suffix;
-    ColorFormat format;
+    formats::ColorFormat format;
   };
-  for (const Target& t :
-       {Target{"rgba8", ColorFormat::k_8_8_8_8}, Target{"7e3", ColorFormat::k_2_10_10_10_FLOAT},
-        Target{"rgba16f", ColorFormat::k_16_16_16_16_FLOAT}}) {
+  for (const Target& t : {Target{"rgba8", formats::ColorFormat::k_8_8_8_8},
+                          Target{"7e3", formats::ColorFormat::k_2_10_10_10_FLOAT},
+                          Target{"rgba16f", formats::ColorFormat::k_16_16_16_16_FLOAT}}) {
     const std::string s = t.suffix;
-    const bool can_blend = Traits(t.format).Blendable();
+    const bool can_blend = formats::Traits(t.format).Blendable();
     if (s == "rgba8") cases.push_back({"frame_overhead_" + s, "tiny", t.format, false, 1.0, "us/frame"});
     cases.push_back({"fill_" + s, "fill", t.format, false, pixels, "Mpix/s"});
     if (can_blend) cases.push_back({"fill_" + s + "_blend", "fill", t.format, true, pixels, "Mpix/s"});
@@ -81,7 +81,8 @@ std::vector<BenchCase> AllBenchCases() {
   }
   // The layered Halo 3 material (shaders_cpp/math/material.h) on the heavy case's plane: not one of the
   // shared llvmpipe cases.
-  cases.push_back({"material_layered_rgba8", "material", ColorFormat::k_8_8_8_8, false, pixels, "Mpix/s"});
+  cases.push_back(
+      {"material_layered_rgba8", "material", formats::ColorFormat::k_8_8_8_8, false, pixels, "Mpix/s"});
   return cases;
 }
 

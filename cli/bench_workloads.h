@@ -15,7 +15,7 @@ namespace xs::cli {
 struct BenchCase {
   std::string name;   // e.g. "fill_rgba8", "fill_7e3_blend"
   std::string scene;  // tiny | fill | layers | tris | tris_varying | heavy
-  ColorFormat format;
+  formats::ColorFormat format;
   bool blend;
   double work_per_frame;  // pixels, triangles or 1 (per frame)
   std::string unit;       // Mpix/s, Mtris/s, us/frame

@@ -25,7 +25,7 @@ struct CodecOptions {
 
 std::string CodecNameList() {
   std::string names;
-  for (const ScalarCodecInfo& info : kScalarCodecs) {
+  for (const formats::ScalarCodecInfo& info : formats::kScalarCodecs) {
     if (!names.empty()) names += ", ";
     names += info.name;
   }
@@ -56,49 +56,50 @@ std::vector<Input> GatherInputs(const CodecOptions& options) {
   std::size_t line_number = 0;
   while (std::getline(std::cin, line)) {
     ++line_number;
-    if (TrimBlanks(line).empty()) continue;  // blank lines are skipped
-    inputs.push_back({std::string(TrimBlanks(line)), "stdin line " + std::to_string(line_number)});
+    if (core::TrimBlanks(line).empty()) continue;  // blank lines are skipped
+    inputs.push_back({std::string(core::TrimBlanks(line)), "stdin line " + std::to_string(line_number)});
   }
   return inputs;
 }
 
 int RunCodec(const CodecOptions& options, bool encode) {
   const char* command = encode ? "encode" : "decode";
-  const auto codec = ParseScalarCodec(options.codec_name);
+  const auto codec = formats::ParseScalarCodec(options.codec_name);
   if (!codec) {
     PrintError(command, "unknown codec '" + options.codec_name + "' (known: " + CodecNameList() + ")");
     return kExitBadInput;
   }
-  XenosUnknowns unknowns;
-  unknowns.fp16_range = options.fp16_range == "extended" ? Fp16Range::kExtended131008 : Fp16Range::kIeee65504;
-  unknowns.fp16_rounding =
-      options.fp16_rounding == "toward-zero" ? Fp16Rounding::kTowardZero : Fp16Rounding::kNearestEven;
-  const ScalarCodecInfo& info = Info(*codec);
+  formats::XenosUnknowns unknowns;
+  unknowns.fp16_range =
+      options.fp16_range == "extended" ? formats::Fp16Range::kExtended131008 : formats::Fp16Range::kIeee65504;
+  unknowns.fp16_rounding = options.fp16_rounding == "toward-zero" ? formats::Fp16Rounding::kTowardZero
+                                                                  : formats::Fp16Rounding::kNearestEven;
+  const formats::ScalarCodecInfo& info = formats::Info(*codec);
   const std::vector<Input> inputs = GatherInputs(options);
   std::string output;
   output.reserve(inputs.size() * 32);
   for (const Input& input : inputs) {
     if (encode) {
-      const Expected<float> value = ParseFloatInput(input.text);
+      const core::Expected<float> value = core::ParseFloatInput(input.text);
       if (!value) {
         PrintError(command, input.where + ": " + value.error().message);
         return kExitBadInput;
       }
       output += input.text;
       output += ' ';
-      output += HexCode(EncodeScalar(*codec, *value, unknowns), info.code_bits);
+      output += HexCode(formats::EncodeScalar(*codec, *value, unknowns), info.code_bits);
       output += '\n';
     } else {
-      const Expected<uint32_t> code = ParseCodeInput(input.text, info.code_bits);
+      const core::Expected<uint32_t> code = core::ParseCodeInput(input.text, info.code_bits);
       if (!code) {
         PrintError(command,
                    input.where + ": " + code.error().message + " for codec " + std::string(info.name));
         return kExitBadInput;
       }
-      const float value = DecodeScalar(*codec, *code);
+      const float value = formats::DecodeScalar(*codec, *code);
       char buffer[96];
       std::snprintf(buffer, sizeof buffer, "%s 0x%08X %.9g\n", HexCode(*code, info.code_bits).c_str(),
-                    F32Bits(value), static_cast<double>(value));
+                    formats::F32Bits(value), static_cast<double>(value));
       output += buffer;
     }
   }

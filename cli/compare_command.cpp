@@ -61,7 +61,7 @@ struct CompareCommandOptions {
 
 std::string AllSchemeNames() {
   std::string list;
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
     if (!list.empty()) list.append(", ");
     list.append(scheme.Name());
   }
@@ -70,19 +70,21 @@ std::string AllSchemeNames() {
 
 std::string SchemeNameList() { return AllSchemeNames() + ", dual"; }
 
-Expected<std::vector<HdrScheme>> ParseSchemes(const std::string& text) {
-  std::vector<HdrScheme> schemes;
+core::Expected<std::vector<formats::HdrScheme>> ParseSchemes(const std::string& text) {
+  std::vector<formats::HdrScheme> schemes;
   if (text.empty()) return schemes;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = text.find(',', begin);
     const std::string item(
-        TrimBlanks(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
-    const std::optional<HdrScheme> scheme = ParseHdrScheme(item);
+        core::TrimBlanks(text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
+    const std::optional<formats::HdrScheme> scheme = formats::ParseHdrScheme(item);
     if (!scheme)
-      return MakeError("unknown scheme '" + item + "' in --schemes (accepted: " + SchemeNameList() + ")");
-    for (const HdrScheme& seen : schemes) {
-      if (seen.Name() == scheme->Name()) return MakeError("--schemes lists '" + scheme->Name() + "' twice");
+      return core::MakeError("unknown scheme '" + item + "' in --schemes (accepted: " + SchemeNameList() +
+                             ")");
+    for (const formats::HdrScheme& seen : schemes) {
+      if (seen.Name() == scheme->Name())
+        return core::MakeError("--schemes lists '" + scheme->Name() + "' twice");
     }
     schemes.push_back(*scheme);
     if (comma == std::string::npos) break;
@@ -91,38 +93,40 @@ Expected<std::vector<HdrScheme>> ParseSchemes(const std::string& text) {
   return schemes;
 }
 
-Expected<std::optional<float>> ParseExposure(const std::string& text) {
-  if (TrimBlanks(text) == "auto") return std::optional<float>{};
-  const Expected<float> stops = ParseFloatInput(text);
+core::Expected<std::optional<float>> ParseExposure(const std::string& text) {
+  if (core::TrimBlanks(text) == "auto") return std::optional<float>{};
+  const core::Expected<float> stops = core::ParseFloatInput(text);
   if (!stops || !std::isfinite(*stops) || std::fabs(*stops) > kMaxExposureMagnitudeStops)
-    return MakeError("--exposure '" + text + "': expected 'auto' or a finite number of stops in [-64, 64]");
+    return core::MakeError("--exposure '" + text +
+                           "': expected 'auto' or a finite number of stops in [-64, 64]");
   return std::optional<float>{*stops};
 }
 
 int RunCompareCommand(const CompareCommandOptions& options) {
-  const Expected<std::vector<HdrScheme>> schemes = ParseSchemes(options.schemes);
+  const core::Expected<std::vector<formats::HdrScheme>> schemes = ParseSchemes(options.schemes);
   if (!schemes) {
     PrintError(kCommand, schemes.error().message);
     return kExitBadInput;
   }
-  const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
+  const std::optional<formats::MsaaSamples> msaa = formats::MsaaFromSampleCount(options.msaa);
   if (!msaa) {
     PrintError(kCommand, "--msaa must be 1, 2 or 4");
     return kExitBadInput;
   }
-  const Expected<std::optional<float>> exposure = ParseExposure(!options.exposure.empty()  ? options.exposure
-                                                                : options.scene == "stops" ? "0"
-                                                                                           : "auto");
+  const core::Expected<std::optional<float>> exposure =
+      ParseExposure(!options.exposure.empty()  ? options.exposure
+                    : options.scene == "stops" ? "0"
+                                               : "auto");
   if (!exposure) {
     PrintError(kCommand, exposure.error().message);
     return kExitBadInput;
   }
-  Expected<Scene> scene = LoadSceneArgument(options.scene);
+  core::Expected<scenes::Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  if (Expected<bool> applied =
+  if (core::Expected<bool> applied =
           ApplySceneOptions(options.lighting, options.width, options.height, scene.value());
       !applied) {
     PrintError(kCommand, applied.error().message);
@@ -142,7 +146,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   run.output_folder = options.out;
   run.force = options.force;
   run.prepare.prt_strata = options.prt_strata;
-  Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
+  core::Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
       ResolveSceneLightmap(options.lightmap, options.scene, *scene, isatty(STDERR_FILENO) == 1);
   if (!lightmap) {
     PrintError(kCommand, lightmap.error().message);
@@ -151,7 +155,7 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   run.prepare.lightmap = *lightmap;
   run.finish_folder = [](const std::filesystem::path& folder) { return report::WriteReport(folder); };
   compare::CompareFailure failure = compare::CompareFailure::kInput;
-  const Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
+  const core::Expected<compare::CompareReport> report = compare::RunCompare(*scene, run, &failure);
   if (!report) {
     PrintError(kCommand, report.error().message);
     return failure == compare::CompareFailure::kOutput ? kExitRuntimeFailure : kExitBadInput;
@@ -187,10 +191,10 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
                   "comma-separated schemes (default: all of " + AllSchemeNames() +
                       "; 'dual' = dual8+8); fp32, the reference, is always rendered");
   cmd->add_option("--width", options->width, "frame width in pixels")
-      ->check(CLI::Range(1u, kEdramMaxSurfaceWidthPx))
+      ->check(CLI::Range(1u, formats::kEdramMaxSurfaceWidthPx))
       ->capture_default_str();
   cmd->add_option("--height", options->height, "frame height in pixels")
-      ->check(CLI::Range(1u, kEdramMaxSurfaceHeightPx))
+      ->check(CLI::Range(1u, formats::kEdramMaxSurfaceHeightPx))
       ->capture_default_str();
   cmd->add_option("--msaa", options->msaa, "samples per pixel: 1, 2 or 4")->capture_default_str();
   cmd->add_option("--exposure", options->exposure,

@@ -40,49 +40,53 @@ std::optional<uint32_t> ParseSize(std::string_view text, uint32_t max) {
 
 std::string AcceptedDepthFormatNames() {
   std::string names;
-  for (DepthFormat format : kAllDepthFormats) {
+  for (formats::DepthFormat format : formats::kAllDepthFormats) {
     if (!names.empty()) names += ", ";
-    names += DepthFormatName(format);
+    names += formats::DepthFormatName(format);
   }
   return names;
 }
 
 // Parses and validates every option; on failure prints the one-line error and returns nullopt.
-std::optional<RenderTargetSet> ParseSet(const EdramOptions& options) {
-  RenderTargetSet set;
-  const std::optional<uint32_t> width = ParseSize(options.width, kEdramMaxSurfaceWidthPx);
+std::optional<formats::RenderTargetSet> ParseSet(const EdramOptions& options) {
+  formats::RenderTargetSet set;
+  const std::optional<uint32_t> width = ParseSize(options.width, formats::kEdramMaxSurfaceWidthPx);
   if (!width) {
-    PrintError(kCommand, "--width must be an integer in 1.." + std::to_string(kEdramMaxSurfaceWidthPx) +
-                             ", got '" + options.width + "'");
+    PrintError(kCommand, "--width must be an integer in 1.." +
+                             std::to_string(formats::kEdramMaxSurfaceWidthPx) + ", got '" + options.width +
+                             "'");
     return std::nullopt;
   }
-  const std::optional<uint32_t> height = ParseSize(options.height, kEdramMaxSurfaceHeightPx);
+  const std::optional<uint32_t> height = ParseSize(options.height, formats::kEdramMaxSurfaceHeightPx);
   if (!height) {
-    PrintError(kCommand, "--height must be an integer in 1.." + std::to_string(kEdramMaxSurfaceHeightPx) +
-                             ", got '" + options.height + "'");
+    PrintError(kCommand, "--height must be an integer in 1.." +
+                             std::to_string(formats::kEdramMaxSurfaceHeightPx) + ", got '" + options.height +
+                             "'");
     return std::nullopt;
   }
   const std::optional<uint32_t> sample_count = ParseSize(options.msaa, 4);
-  const std::optional<MsaaSamples> msaa = sample_count ? MsaaFromSampleCount(*sample_count) : std::nullopt;
+  const std::optional<formats::MsaaSamples> msaa =
+      sample_count ? formats::MsaaFromSampleCount(*sample_count) : std::nullopt;
   if (!msaa) {
     PrintError(kCommand, "--msaa must be 1, 2 or 4, got '" + options.msaa + "'");
     return std::nullopt;
   }
-  if (options.colors.size() > kEdramMaxColorTargets) {
+  if (options.colors.size() > formats::kEdramMaxColorTargets) {
     PrintError(kCommand, "--color lists " + std::to_string(options.colors.size()) + " formats; at most " +
-                             std::to_string(kEdramMaxColorTargets) + " colour render targets");
+                             std::to_string(formats::kEdramMaxColorTargets) + " colour render targets");
     return std::nullopt;
   }
   for (const std::string& name : options.colors) {
-    const std::optional<ColorFormat> format = ParseColorFormat(name);
+    const std::optional<formats::ColorFormat> format = formats::ParseColorFormat(name);
     if (!format) {
-      PrintError(kCommand, "unknown colour format '" + name + "' (accepted: " + ColorFormatNameList() + ")");
+      PrintError(kCommand,
+                 "unknown colour format '" + name + "' (accepted: " + formats::ColorFormatNameList() + ")");
       return std::nullopt;
     }
     set.color_formats[set.color_count++] = *format;
   }
   if (!options.depth.empty()) {
-    set.depth_format = ParseDepthFormat(options.depth);
+    set.depth_format = formats::ParseDepthFormat(options.depth);
     if (!set.depth_format) {
       PrintError(kCommand, "unknown depth format '" + options.depth +
                                "' (accepted: " + AcceptedDepthFormatNames() + ")");
@@ -92,38 +96,40 @@ std::optional<RenderTargetSet> ParseSet(const EdramOptions& options) {
   set.width_px = *width;
   set.height_px = *height;
   set.msaa = *msaa;
-  if (ValidateRenderTargetSet(set) != RenderTargetSetError::kNone) {
+  if (formats::ValidateRenderTargetSet(set) != formats::RenderTargetSetError::kNone) {
     PrintError(kCommand, "invalid render-target set");  // unreachable after the checks above
     return std::nullopt;
   }
   return set;
 }
 
-std::string SurfaceName(const EdramSurfaceFootprint& surface) {
+std::string SurfaceName(const formats::EdramSurfaceFootprint& surface) {
   return surface.is_depth ? std::string("depth") : "color" + std::to_string(surface.slot);
 }
 
-std::string SurfaceFormatName(const RenderTargetSet& set, const EdramSurfaceFootprint& surface) {
-  return std::string(surface.is_depth ? DepthFormatName(*set.depth_format)
-                                      : ColorFormatName(set.color_formats[surface.slot]));
+std::string SurfaceFormatName(const formats::RenderTargetSet& set,
+                              const formats::EdramSurfaceFootprint& surface) {
+  return std::string(surface.is_depth ? formats::DepthFormatName(*set.depth_format)
+                                      : formats::ColorFormatName(set.color_formats[surface.slot]));
 }
 
 // The base printed for a surface: its own base when the set fits, its band base under predicated tiling.
-uint32_t ShownBase(const EdramFootprint& footprint, const PredicatedTilingPlan& plan, uint32_t i) {
+uint32_t ShownBase(const formats::EdramFootprint& footprint, const formats::PredicatedTilingPlan& plan,
+                   uint32_t i) {
   return footprint.fits ? footprint.surfaces[i].base_tiles : plan.band_base_tiles[i];
 }
 
-void PrintJson(const RenderTargetSet& set, const EdramFootprint& footprint,
-               const PredicatedTilingPlan& plan) {
+void PrintJson(const formats::RenderTargetSet& set, const formats::EdramFootprint& footprint,
+               const formats::PredicatedTilingPlan& plan) {
   nlohmann::ordered_json out;
   out["width_px"] = set.width_px;
   out["height_px"] = set.height_px;
-  out["msaa_samples"] = SampleCount(set.msaa);
-  out["edram_tiles"] = kEdramTileCount;
-  out["tile_bytes"] = kEdramTileSizeBytes;
+  out["msaa_samples"] = formats::SampleCount(set.msaa);
+  out["edram_tiles"] = formats::kEdramTileCount;
+  out["tile_bytes"] = formats::kEdramTileSizeBytes;
   out["surfaces"] = nlohmann::ordered_json::array();
   for (uint32_t i = 0; i < footprint.surface_count; ++i) {
-    const EdramSurfaceFootprint& surface = footprint.surfaces[i];
+    const formats::EdramSurfaceFootprint& surface = footprint.surfaces[i];
     out["surfaces"].push_back({{"name", SurfaceName(surface)},
                                {"kind", surface.is_depth ? "depth" : "color"},
                                {"format", SurfaceFormatName(set, surface)},
@@ -134,7 +140,7 @@ void PrintJson(const RenderTargetSet& set, const EdramFootprint& footprint,
                                {"base_tiles", ShownBase(footprint, plan, i)}});
   }
   out["total_tiles"] = footprint.total_tiles;
-  out["total_bytes"] = static_cast<uint64_t>(footprint.total_tiles) * kEdramTileSizeBytes;
+  out["total_bytes"] = static_cast<uint64_t>(footprint.total_tiles) * formats::kEdramTileSizeBytes;
   out["fits"] = footprint.fits;
   out["base_tiles_per_band"] = !footprint.fits;
   nlohmann::ordered_json tiling;
@@ -145,31 +151,32 @@ void PrintJson(const RenderTargetSet& set, const EdramFootprint& footprint,
   tiling["band_tiles"] = plan.band_tiles;
   tiling["bands"] = nlohmann::ordered_json::array();
   for (uint32_t band = 0; band < plan.passes; ++band) {
-    const PixelRowRange rows = BandRows(plan, band);
+    const formats::PixelRowRange rows = formats::BandRows(plan, band);
     tiling["bands"].push_back({{"y_begin_px", rows.y_begin_px}, {"y_end_px", rows.y_end_px}});
   }
   out["predicated_tiling"] = tiling;
   std::printf("%s\n", out.dump(2).c_str());
 }
 
-void PrintText(const RenderTargetSet& set, const EdramFootprint& footprint,
-               const PredicatedTilingPlan& plan) {
+void PrintText(const formats::RenderTargetSet& set, const formats::EdramFootprint& footprint,
+               const formats::PredicatedTilingPlan& plan) {
   std::printf("EDRAM footprint: %ux%u px, %s MSAA; EDRAM = %u tiles of %u bytes\n", set.width_px,
-              set.height_px, std::string(MsaaName(set.msaa)).c_str(), kEdramTileCount, kEdramTileSizeBytes);
+              set.height_px, std::string(formats::MsaaName(set.msaa)).c_str(), formats::kEdramTileCount,
+              formats::kEdramTileSizeBytes);
   std::printf("%-8s %-32s %8s %11s %9s %6s %6s\n", "surface", "format", "bytes/px", "pitch_tiles",
               "tile_rows", "tiles", footprint.fits ? "base" : "base*");
   for (uint32_t i = 0; i < footprint.surface_count; ++i) {
-    const EdramSurfaceFootprint& surface = footprint.surfaces[i];
+    const formats::EdramSurfaceFootprint& surface = footprint.surfaces[i];
     std::printf("%-8s %-32s %8u %11u %9u %6u %6u\n", SurfaceName(surface).c_str(),
                 SurfaceFormatName(set, surface).c_str(), surface.BytesPerPixel(), surface.pitch_tiles,
                 surface.tile_rows, surface.tiles, ShownBase(footprint, plan, i));
   }
-  std::printf("total: %u of %u tiles (%llu bytes)\n", footprint.total_tiles, kEdramTileCount,
-              static_cast<unsigned long long>(footprint.total_tiles) * kEdramTileSizeBytes);
+  std::printf("total: %u of %u tiles (%llu bytes)\n", footprint.total_tiles, formats::kEdramTileCount,
+              static_cast<unsigned long long>(footprint.total_tiles) * formats::kEdramTileSizeBytes);
   std::printf("fits: %s\n", footprint.fits ? "yes" : "no");
   if (!plan.possible) {
     std::printf("predicated tiling: impossible (one tile row of the set needs %u tiles, more than %u)\n",
-                footprint.row_pitch_tiles, kEdramTileCount);
+                footprint.row_pitch_tiles, formats::kEdramTileCount);
     return;
   }
   std::printf("predicated tiling: %u pass%s, band height %u px (%u tile rows, %u tiles per band)\n",
@@ -179,10 +186,11 @@ void PrintText(const RenderTargetSet& set, const EdramFootprint& footprint,
 }
 
 int RunEdram(const EdramOptions& options) {
-  const std::optional<RenderTargetSet> set = ParseSet(options);
+  const std::optional<formats::RenderTargetSet> set = ParseSet(options);
   if (!set) return kExitBadInput;
-  const EdramFootprint footprint = ComputeEdramFootprint(*set);
-  const PredicatedTilingPlan plan = PlanPredicatedTiling(footprint, set->height_px, set->msaa);
+  const formats::EdramFootprint footprint = formats::ComputeEdramFootprint(*set);
+  const formats::PredicatedTilingPlan plan =
+      formats::PlanPredicatedTiling(footprint, set->height_px, set->msaa);
   if (options.json) {
     PrintJson(*set, footprint, plan);
   } else {

@@ -20,17 +20,17 @@ struct FormatsOptions {
   std::string fp16_range = "ieee";
 };
 
-std::string ChannelsText(const ColorFormatTraits& t) {
+std::string ChannelsText(const formats::ColorFormatTraits& t) {
   static constexpr const char* kNames = "RGBA";
   std::string out;
   for (std::size_t i = 0; i < 4; ++i) {
-    const ChannelLayout& c = t.channels[i];
-    if (c.kind == ChannelKind::kNone) continue;
+    const formats::ChannelLayout& c = t.channels[i];
+    if (c.kind == formats::ChannelKind::kNone) continue;
     if (!out.empty()) out += ' ';
     out += kNames[i];
     out += ':';
-    out += ChannelKindName(c.kind);
-    if (c.kind == ChannelKind::kUnorm) out += std::to_string(c.bits);
+    out += formats::ChannelKindName(c.kind);
+    if (c.kind == formats::ChannelKind::kUnorm) out += std::to_string(c.bits);
   }
   return out;
 }
@@ -41,30 +41,31 @@ std::string RangeText(float lo, float hi) {
   return buffer;
 }
 
-std::string TargetsText(const HdrScheme& scheme) {
+std::string TargetsText(const formats::HdrScheme& scheme) {
   std::string out;
   for (int t = 0; t < scheme.TargetCount(); ++t) {
     if (t > 0) out += " + ";
-    const HdrTarget target = scheme.Target(t);
-    out += target.format ? std::string(ColorFormatName(*target.format)) : std::string("host f32x4");
+    const formats::HdrTarget target = scheme.Target(t);
+    out += target.format ? std::string(formats::ColorFormatName(*target.format)) : std::string("host f32x4");
   }
   return out;
 }
 
-const TalkExposureEntry* TalkEntryFor(const std::string& name) {
-  for (const TalkExposureEntry& entry : TalkExposureTable()) {
+const formats::TalkExposureEntry* TalkEntryFor(const std::string& name) {
+  for (const formats::TalkExposureEntry& entry : formats::TalkExposureTable()) {
     if (entry.scheme == name) return &entry;
   }
   return nullptr;
 }
 
 int RunFormats(const FormatsOptions& options) {
-  XenosUnknowns unknowns;
-  unknowns.fp16_range = options.fp16_range == "extended" ? Fp16Range::kExtended131008 : Fp16Range::kIeee65504;
-  ExposureCriterion criterion;
+  formats::XenosUnknowns unknowns;
+  unknowns.fp16_range =
+      options.fp16_range == "extended" ? formats::Fp16Range::kExtended131008 : formats::Fp16Range::kIeee65504;
+  formats::ExposureCriterion criterion;
   criterion.banding_threshold = options.threshold_percent / 100.0;
   criterion.headroom_stops = options.headroom_stops;
-  ExposureCriterion no_headroom = criterion;
+  formats::ExposureCriterion no_headroom = criterion;
   no_headroom.headroom_stops = 0.0;
 
   nlohmann::json json;
@@ -74,43 +75,44 @@ int RunFormats(const FormatsOptions& options) {
     std::printf("%3s  %-32s %4s %4s  %-44s %-16s %-5s %-5s %-15s %s\n", "#", "format", "bpp", "B/px",
                 "channels", "storage", "add", "other", "blend precision", "RGB range");
   }
-  for (const ColorFormatTraits& t : kColorFormatTraits) {
-    const std::string name(ColorFormatName(t.format));
+  for (const formats::ColorFormatTraits& t : formats::kColorFormatTraits) {
+    const std::string name(formats::ColorFormatName(t.format));
     if (options.json) {
-      json["formats"].push_back({{"number", static_cast<int>(t.format)},
-                                 {"name", name},
-                                 {"bits_per_pixel", t.bits_per_pixel},
-                                 {"bytes_per_pixel", t.BytesPerPixel()},
-                                 {"channel_count", t.channel_count},
-                                 {"channels", ChannelsText(t)},
-                                 {"storage_format", std::string(ColorFormatName(t.storage_format))},
-                                 {"blend_rate_add", std::string(BlendRateName(t.blend_rate_add))},
-                                 {"blend_rate_other", std::string(BlendRateName(t.blend_rate_other))},
-                                 {"blendable", t.Blendable()},
-                                 {"blend_precision", std::string(BlendPrecisionName(t.blend_precision))},
-                                 {"rgb_min", t.rgb_min},
-                                 {"rgb_max", t.rgb_max},
-                                 {"summary", std::string(t.summary)}});
+      json["formats"].push_back(
+          {{"number", static_cast<int>(t.format)},
+           {"name", name},
+           {"bits_per_pixel", t.bits_per_pixel},
+           {"bytes_per_pixel", t.BytesPerPixel()},
+           {"channel_count", t.channel_count},
+           {"channels", ChannelsText(t)},
+           {"storage_format", std::string(formats::ColorFormatName(t.storage_format))},
+           {"blend_rate_add", std::string(formats::BlendRateName(t.blend_rate_add))},
+           {"blend_rate_other", std::string(formats::BlendRateName(t.blend_rate_other))},
+           {"blendable", t.Blendable()},
+           {"blend_precision", std::string(formats::BlendPrecisionName(t.blend_precision))},
+           {"rgb_min", t.rgb_min},
+           {"rgb_max", t.rgb_max},
+           {"summary", std::string(t.summary)}});
     } else {
       std::printf("%3d  %-32s %4u %4u  %-44s %-16s %-5s %-5s %-15s %s\n", static_cast<int>(t.format),
                   name.c_str(), t.bits_per_pixel, t.BytesPerPixel(), ChannelsText(t).c_str(),
-                  std::string(ColorFormatName(t.storage_format)).c_str(),
-                  std::string(BlendRateName(t.blend_rate_add)).c_str(),
-                  std::string(BlendRateName(t.blend_rate_other)).c_str(),
-                  std::string(BlendPrecisionName(t.blend_precision)).c_str(),
+                  std::string(formats::ColorFormatName(t.storage_format)).c_str(),
+                  std::string(formats::BlendRateName(t.blend_rate_add)).c_str(),
+                  std::string(formats::BlendRateName(t.blend_rate_other)).c_str(),
+                  std::string(formats::BlendPrecisionName(t.blend_precision)).c_str(),
                   RangeText(t.rgb_min, t.rgb_max).c_str());
     }
   }
   if (!options.json) std::printf("\nDepth formats (RB_DEPTH_INFO.depth_format; docs/evidence/xenos.md §3)\n");
-  for (const DepthFormatTraits& d : kDepthFormatTraits) {
+  for (const formats::DepthFormatTraits& d : formats::kDepthFormatTraits) {
     if (options.json) {
       json["depth_formats"].push_back({{"number", static_cast<int>(d.format)},
-                                       {"name", std::string(DepthFormatName(d.format))},
+                                       {"name", std::string(formats::DepthFormatName(d.format))},
                                        {"bits_per_pixel", d.bits_per_pixel},
                                        {"summary", std::string(d.summary)}});
     } else {
       std::printf("%3d  %-8s %4u  %s\n", static_cast<int>(d.format),
-                  std::string(DepthFormatName(d.format)).c_str(), d.bits_per_pixel,
+                  std::string(formats::DepthFormatName(d.format)).c_str(), d.bits_per_pixel,
                   std::string(d.summary).c_str());
     }
   }
@@ -124,14 +126,14 @@ int RunFormats(const FormatsOptions& options) {
     std::printf("%-9s %-40s %5s %9s %7s %11s %6s  %s\n", "scheme", "targets", "bpp", "max", "stops",
                 "no-headroom", "talk", "agreement");
   }
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
     const std::string name = scheme.Name();
-    const ValueLadder ladder = ValueLadder::ForScheme(scheme, unknowns);
-    const ExposureRange range = ComputeExposureRange(ladder, criterion);
-    const ExposureRange open = ComputeExposureRange(ladder, no_headroom);
+    const formats::ValueLadder ladder = formats::ValueLadder::ForScheme(scheme, unknowns);
+    const formats::ExposureRange range = formats::ComputeExposureRange(ladder, criterion);
+    const formats::ExposureRange open = formats::ComputeExposureRange(ladder, no_headroom);
     uint32_t bpp = 0;
     for (int t = 0; t < scheme.TargetCount(); ++t) bpp += scheme.Target(t).BitsPerPixel();
-    const TalkExposureEntry* talk = TalkEntryFor(name);
+    const formats::TalkExposureEntry* talk = TalkEntryFor(name);
     if (options.json) {
       nlohmann::json row = {{"scheme", name},
                             {"targets", TargetsText(scheme)},
@@ -155,15 +157,15 @@ int RunFormats(const FormatsOptions& options) {
     }
   }
 
-  const XenosUnknowns defaults;
+  const formats::XenosUnknowns defaults;
   if (options.json) {
     json["criterion"] = {{"banding_threshold", criterion.banding_threshold},
                          {"headroom_stops", criterion.headroom_stops},
                          {"window_stops", criterion.window_stops}};
     json["unknowns"] = {
-        {"fp16_range", Fp16RangeName(unknowns.fp16_range)},
+        {"fp16_range", formats::Fp16RangeName(unknowns.fp16_range)},
         {"fp16_rounding",
-         defaults.fp16_rounding == Fp16Rounding::kNearestEven ? "nearest-even" : "toward-zero"},
+         defaults.fp16_rounding == formats::Fp16Rounding::kNearestEven ? "nearest-even" : "toward-zero"},
         {"float7e3_rounding", "xenia-shift-then-rne"},
         {"depth20e4_rounding", "nearest-even"},
         {"nan_policy", "zero"},
@@ -178,7 +180,7 @@ int RunFormats(const FormatsOptions& options) {
         "shift-then-RNE "
         "(7e3-exact selectable),\n20e4 nearest-even (truncate selectable), NaN -> 0, blending in f32, shader "
         "output not quantised before blending.\n",
-        Fp16RangeName(unknowns.fp16_range));
+        formats::Fp16RangeName(unknowns.fp16_range));
   }
   return 0;
 }

@@ -42,7 +42,7 @@ int RunGoldenCommand(const GoldenCommandOptions& options) {
   if (!error.empty()) std::fprintf(stderr, "xenoscope golden: %s\n", error.c_str());
   if (!options.junit.empty() && !update) {
     const std::string xml = golden::JunitXml(report);
-    const Status written = WriteFileAtomically(
+    const core::Status written = core::WriteFileAtomically(
         options.junit, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(xml.data()), xml.size()));
     if (!written) {
       std::fprintf(stderr, "xenoscope golden: %s\n", written.error().message.c_str());

@@ -7,7 +7,7 @@
 #include "core/signal_cleanup.h"
 
 int main(int argc, char** argv) {
-  xs::InstallSignalCleanup();  // an interrupted run removes its temporaries (README "Interrupted runs")
+  xs::core::InstallSignalCleanup();  // an interrupted run removes its temporaries (README "Interrupted runs")
   CLI::App app{
       "xenoscope — a bit-exact CPU model of the Xbox 360 GPU render-target path (Xenos 7e3, fp16, EDRAM "
       "...)"};

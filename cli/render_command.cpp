@@ -106,13 +106,13 @@ std::optional<std::string> MissingFolder(const std::string& path) {
 // command leaves no file behind.
 class OutputWriter {
  public:
-  explicit OutputWriter(TerminalProgress& progress) : progress_(progress) {}
+  explicit OutputWriter(core::TerminalProgress& progress) : progress_(progress) {}
   // Runs `write` for a non-empty `path`; false (and the error printed, earlier outputs removed) on failure.
   template <typename WriteFn>
   bool Write(const std::string& path, const WriteFn& write) {
     if (path.empty()) return true;
     progress_.Stage("writing " + path);
-    const Status status = write();
+    const core::Status status = write();
     if (!status) {
       progress_.Done();
       for (const std::string& p : written_) std::remove(p.c_str());
@@ -124,18 +124,18 @@ class OutputWriter {
   }
 
  private:
-  TerminalProgress& progress_;
+  core::TerminalProgress& progress_;
   std::vector<std::string> written_;
 };
 
 int RunUnlitRender(const RenderOptions& options) {
-  const std::optional<ColorFormat> format = ParseColorFormat(options.format);
+  const std::optional<formats::ColorFormat> format = formats::ParseColorFormat(options.format);
   if (!format) {
-    PrintError(kCommand,
-               "unknown colour format '" + options.format + "' (accepted: " + ColorFormatNameList() + ")");
+    PrintError(kCommand, "unknown colour format '" + options.format +
+                             "' (accepted: " + formats::ColorFormatNameList() + ")");
     return kExitBadInput;
   }
-  const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
+  const std::optional<formats::MsaaSamples> msaa = formats::MsaaFromSampleCount(options.msaa);
   if (!msaa) {
     PrintError(kCommand, "--msaa must be 1, 2 or 4");
     return kExitBadInput;
@@ -160,23 +160,23 @@ int RunUnlitRender(const RenderOptions& options) {
     }
   }
 
-  TerminalProgress progress("xenoscope render");
+  core::TerminalProgress progress("xenoscope render");
   const auto start = std::chrono::steady_clock::now();
   progress.Stage("loading " + options.scene);
-  Expected<Scene> scene = LoadSceneArgument(options.scene);
+  core::Expected<scenes::Scene> scene = LoadSceneArgument(options.scene);
   if (!scene) {
     progress.Done();
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  const double load_s = SecondsSince(start);
+  const double load_s = core::SecondsSince(start);
   progress.Done();
   for (const std::string& warning : scene->warnings) PrintWarning(kCommand, warning);
 
   const auto render_start = std::chrono::steady_clock::now();
   progress.Stage("drawing");
   const float aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
-  Expected<UnlitDraws> draws = BuildUnlitDraws(*scene, scene->camera, aspect);
+  core::Expected<scenes::UnlitDraws> draws = scenes::BuildUnlitDraws(*scene, scene->camera, aspect);
   if (!draws) {
     progress.Done();
     PrintError(kCommand, options.scene + ": " + draws.error().message);
@@ -192,28 +192,28 @@ int RunUnlitRender(const RenderOptions& options) {
   renderer_options.float_blend =
       options.float_blend == "host" ? raster::FloatBlendPolicy::kHost : raster::FloatBlendPolicy::kRefuse;
   raster::Renderer renderer(renderer_options);
-  const raster::TargetSetup targets = UnlitTargets(options.width, options.height, *format, *msaa);
-  Expected<raster::PassOutput> frame =
-      RenderUnlit(renderer, targets, *scene, *draws, {0.0f, 0.0f, 0.0f, 1.0f});
+  const raster::TargetSetup targets = scenes::UnlitTargets(options.width, options.height, *format, *msaa);
+  core::Expected<raster::PassOutput> frame =
+      scenes::RenderUnlit(renderer, targets, *scene, *draws, {0.0f, 0.0f, 0.0f, 1.0f});
   progress.Done();
   if (!frame) {
     PrintError(kCommand, options.scene + ": " + frame.error().message);
     return kExitBadInput;
   }
-  const double render_s = SecondsSince(render_start);
+  const double render_s = core::SecondsSince(render_start);
   const raster::SurfaceImage& color = frame->colors.at(0);
 
   // Outputs: raw first, then the image; if the second fails the first is removed again.
   OutputWriter writer(progress);
   if (!writer.Write(options.raw, [&] {
-        return WriteFileAtomically(options.raw, raster::SurfaceBytesLittleEndian(color));
+        return core::WriteFileAtomically(options.raw, raster::SurfaceBytesLittleEndian(color));
       }))
     return kExitRuntimeFailure;
   if (!writer.Write(options.out, [&] {
-        const ImageRgba32f decoded = raster::DecodeSamplesAveraged(color);
+        const core::ImageRgba32f decoded = raster::DecodeSamplesAveraged(color);
         return LowerExtension(options.out) == ".exr"
-                   ? WriteImageExr(options.out, decoded, ExrPixelType::kFloat)
-                   : WriteImagePng8(options.out, raster::ToUnorm8Display(decoded));
+                   ? core::WriteImageExr(options.out, decoded, core::ExrPixelType::kFloat)
+                   : core::WriteImagePng8(options.out, raster::ToUnorm8Display(decoded));
       }))
     return kExitRuntimeFailure;
   progress.Done();
@@ -222,8 +222,9 @@ int RunUnlitRender(const RenderOptions& options) {
   std::printf(
       "%s: %ux%u %s %s MSAA, %llu triangles (%llu after clipping and culling) in %llu draws, %u EDRAM tiles, "
       "%u predicated-tiling pass%s, %d threads%s; load %.3f s, render %.3f s%s\n",
-      options.scene.c_str(), options.width, options.height, std::string(ColorFormatName(*format)).c_str(),
-      std::string(MsaaName(*msaa)).c_str(), static_cast<unsigned long long>(stats.triangles_in),
+      options.scene.c_str(), options.width, options.height,
+      std::string(formats::ColorFormatName(*format)).c_str(), std::string(formats::MsaaName(*msaa)).c_str(),
+      static_cast<unsigned long long>(stats.triangles_in),
       static_cast<unsigned long long>(stats.triangles_setup), static_cast<unsigned long long>(stats.draws),
       stats.edram_tiles, stats.bands, stats.bands == 1 ? "" : "es", renderer_options.threads,
       options.reference ? " (reference path)" : "", load_s, render_s,
@@ -233,20 +234,21 @@ int RunUnlitRender(const RenderOptions& options) {
 
 // The frame form: the full Halo 3 frame under an HDR scheme.
 int RunFrameRender(const RenderOptions& options) {
-  const std::optional<HdrScheme> scheme = ParseHdrScheme(options.scheme.empty() ? "7e3" : options.scheme);
+  const std::optional<formats::HdrScheme> scheme =
+      formats::ParseHdrScheme(options.scheme.empty() ? "7e3" : options.scheme);
   if (!scheme) {
     PrintError(kCommand, "unknown HDR scheme '" + options.scheme +
                              "' (accepted: fp32, 16f, 7e3, 10bit, 8bit, 16bit, dual8+8 (= dual), dual8+10)");
     return kExitBadInput;
   }
-  const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(options.msaa);
+  const std::optional<formats::MsaaSamples> msaa = formats::MsaaFromSampleCount(options.msaa);
   if (!msaa) {
     PrintError(kCommand, "--msaa must be 1, 2 or 4");
     return kExitBadInput;
   }
   std::optional<float> exposure_stops;
   if (options.exposure != "auto") {
-    const Expected<float> value = ParseFloatInput(options.exposure);
+    const core::Expected<float> value = core::ParseFloatInput(options.exposure);
     if (!value || !std::isfinite(*value) || *value < -64.0f || *value > 64.0f) {
       PrintError(kCommand, "--exposure '" + options.exposure + "': a number of stops in [-64, 64], or auto");
       return kExitBadInput;
@@ -284,15 +286,15 @@ int RunFrameRender(const RenderOptions& options) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  TerminalProgress progress("xenoscope render");
+  core::TerminalProgress progress("xenoscope render");
   progress.Stage("loading " + options.scene);
-  Expected<Scene> scene = LoadSceneArgument(options.scene);
+  core::Expected<scenes::Scene> scene = LoadSceneArgument(options.scene);
   progress.Done();
   if (!scene) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  if (Expected<bool> applied =
+  if (core::Expected<bool> applied =
           ApplySceneOptions(options.lighting, options.width, options.height, scene.value());
       !applied) {
     PrintError(kCommand, applied.error().message);
@@ -304,14 +306,14 @@ int RunFrameRender(const RenderOptions& options) {
   frame::PrepareOptions prepare_options;
   prepare_options.progress = terminal;
   prepare_options.prt_strata = options.prt_strata;
-  Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
+  core::Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
       ResolveSceneLightmap(options.lightmap, options.scene, *scene, terminal);
   if (!lightmap) {
     PrintError(kCommand, lightmap.error().message);
     return kExitBadInput;
   }
   prepare_options.lightmap = *lightmap;
-  Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
+  core::Expected<std::shared_ptr<const frame::PreparedScene>> prepared =
       frame::PrepareScene(*scene, prepare_options);
   if (!prepared) {
     PrintError(kCommand, prepared.error().message);
@@ -331,7 +333,7 @@ int RunFrameRender(const RenderOptions& options) {
   frame_options.float_blend =
       options.float_blend == "skip" ? frame::FloatBlend::kSkipBlendedDraws : frame::FloatBlend::kEmulate;
   frame_options.progress = terminal;
-  Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
+  core::Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, frame_options);
   if (!result) {
     PrintError(kCommand, options.scene + ": " + result.error().message);
     return kExitBadInput;
@@ -344,13 +346,14 @@ int RunFrameRender(const RenderOptions& options) {
           const std::vector<uint8_t> b = raster::SurfaceBytesLittleEndian(target);
           bytes.insert(bytes.end(), b.begin(), b.end());
         }
-        return WriteFileAtomically(options.raw, bytes);
+        return core::WriteFileAtomically(options.raw, bytes);
       }))
     return kExitRuntimeFailure;
-  if (!writer.Write(options.hdr_out,
-                    [&] { return WriteImageExr(options.hdr_out, result->radiance, ExrPixelType::kFloat); }))
+  if (!writer.Write(options.hdr_out, [&] {
+        return core::WriteImageExr(options.hdr_out, result->radiance, core::ExrPixelType::kFloat);
+      }))
     return kExitRuntimeFailure;
-  if (!writer.Write(options.out, [&] { return WriteImagePng8(options.out, result->display); }))
+  if (!writer.Write(options.out, [&] { return core::WriteImagePng8(options.out, result->display); }))
     return kExitRuntimeFailure;
   progress.Done();
 
@@ -362,11 +365,11 @@ int RunFrameRender(const RenderOptions& options) {
       "predicated-tiling pass%s, blending %s (%llu blended draws), %d threads; prepare %.3f s, frame %.3f s, "
       "total %.3f s\n",
       options.scene.c_str(), options.width, options.height, scheme->Name().c_str(), targets.c_str(),
-      std::string(MsaaName(*msaa)).c_str(), stats.exposure_stops, exposure_stops ? "" : " (auto)",
+      std::string(formats::MsaaName(*msaa)).c_str(), stats.exposure_stops, exposure_stops ? "" : " (auto)",
       stats.bytes_per_pixel, stats.edram_tiles, stats.predicated_passes,
       stats.predicated_passes == 1 ? "" : "es", frame::BlendOutcomeName(stats.blending),
       static_cast<unsigned long long>(stats.blended_draws), threads, frame::PrepareSeconds(**prepared),
-      stats.total_seconds, SecondsSince(start));
+      stats.total_seconds, core::SecondsSince(start));
   if (*lightmap)
     std::printf("  light map: %s pages, %s\n", frame::LightmapSourceName((*lightmap)->frame_options.source),
                 (*lightmap)->origin.c_str());
@@ -430,10 +433,10 @@ void AddRenderCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"pwl", "srgb"}))
       ->capture_default_str();
   cmd->add_option("--width", options->width, "render-target width in pixels")
-      ->check(CLI::Range(1u, kEdramMaxSurfaceWidthPx))
+      ->check(CLI::Range(1u, formats::kEdramMaxSurfaceWidthPx))
       ->capture_default_str();
   cmd->add_option("--height", options->height, "render-target height in pixels")
-      ->check(CLI::Range(1u, kEdramMaxSurfaceHeightPx))
+      ->check(CLI::Range(1u, formats::kEdramMaxSurfaceHeightPx))
       ->capture_default_str();
   cmd->add_option("--format", options->format,
                   "the unlit form: colour render-target format (any; e.g. 8888, 7e3, 16f)");

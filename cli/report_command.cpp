@@ -20,13 +20,13 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitWriteFailed = 1;
 
 int RunReportCommand(const std::string& folder) {
-  const Expected<std::string> html = report::BuildReportHtml(folder);
+  const core::Expected<std::string> html = report::BuildReportHtml(folder);
   if (!html) {
     std::fprintf(stderr, "xenoscope report: %s\n", html.error().message.c_str());
     return kExitBadInput;
   }
   const std::filesystem::path path = std::filesystem::path(folder) / report::kReportFileName;
-  const Status written = WriteFileAtomically(
+  const core::Status written = core::WriteFileAtomically(
       path.string(), std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(html->data()), html->size()));
   if (!written) {
     std::fprintf(stderr, "xenoscope report: %s\n", written.error().message.c_str());

@@ -21,14 +21,14 @@ void AddSceneLightmapOptions(CLI::App& command, SceneLightmapOptions& options) {
       ->type_name("DIR");
 }
 
-Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap(
-    const SceneLightmapOptions& options, const std::string& scene_argument, const Scene& scene,
+core::Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap(
+    const SceneLightmapOptions& options, const std::string& scene_argument, const scenes::Scene& scene,
     bool progress) {
   frame::FrameLightmapOptions frame_options;
   if (options.source == "dxt5") {
     frame_options.source = frame::LightmapSource::kDxt5;
   } else if (options.source != "float") {
-    return MakeError("--lightmap-source '" + options.source + "' is not float or dxt5");
+    return core::MakeError("--lightmap-source '" + options.source + "' is not float or dxt5");
   }
   bake::LightmapOptions bake_options;
   std::string quality = options.quality, quality_from = "--lightmap-quality";
@@ -38,30 +38,32 @@ Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap(
   }
   if (!quality.empty()) {
     const std::optional<uint32_t> samples = bake::LightmapQualitySamples(quality);
-    if (!samples) return MakeError(quality_from + " '" + quality + "' is not draft, low, medium or high");
+    if (!samples)
+      return core::MakeError(quality_from + " '" + quality + "' is not draft, low, medium or high");
     bake_options.samples = *samples;
     bake_options.quality = quality;
   }
   if (options.none) {
-    if (!options.dir.empty()) return MakeError("--no-lightmap and --lightmap DIR contradict each other");
+    if (!options.dir.empty())
+      return core::MakeError("--no-lightmap and --lightmap DIR contradict each other");
     return std::shared_ptr<const frame::FrameLightmap>();
   }
   if (!options.dir.empty()) {
-    Expected<std::shared_ptr<frame::FrameLightmap>> lm =
+    core::Expected<std::shared_ptr<frame::FrameLightmap>> lm =
         frame::LoadFrameLightmap(scene, options.dir, frame_options);
-    if (!lm) return MakeError(lm.error().message);
+    if (!lm) return core::MakeError(lm.error().message);
     return std::shared_ptr<const frame::FrameLightmap>(std::move(*lm));
   }
-  if (!MakeBuiltinScene(scene_argument) || scene_argument == "stops" ||
+  if (!scenes::MakeBuiltinScene(scene_argument) || scene_argument == "stops" ||
       scene_argument.find('/') != std::string::npos)
     return std::shared_ptr<const frame::FrameLightmap>();
   frame::LightmapCacheRequest request;
   request.cache_dir = options.cache;
   request.options = bake_options;
   request.progress = progress;
-  Expected<std::shared_ptr<frame::FrameLightmap>> lm =
+  core::Expected<std::shared_ptr<frame::FrameLightmap>> lm =
       frame::CachedFrameLightmap(scene, request, frame_options);
-  if (!lm) return MakeError(lm.error().message);
+  if (!lm) return core::MakeError(lm.error().message);
   return std::shared_ptr<const frame::FrameLightmap>(std::move(*lm));
 }
 

@@ -39,8 +39,8 @@ void AddSceneLightmapOptions(CLI::App& command, SceneLightmapOptions& options);
 
 // The scene's light map under the rule above; null for none. `scene_argument` is the SCENE the user gave
 // (built-in name or file). Errors are one line naming the option or folder.
-Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap(
-    const SceneLightmapOptions& options, const std::string& scene_argument, const Scene& scene,
+core::Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap(
+    const SceneLightmapOptions& options, const std::string& scene_argument, const scenes::Scene& scene,
     bool progress);
 
 }  // namespace xs::cli

@@ -21,15 +21,15 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // Horizontal illuminance (lux) of the environment's sky model above the horizon plus the sun (when it is a
 // light or a disk): the sky by a 256 x 64 midpoint sum over the upper hemisphere's equirect rows (the sky is
 // smooth), the sun as its disk's normal illuminance times sin(elevation).
-double HorizontalIlluminanceLux(const SceneEnvironment& env) {
+double HorizontalIlluminanceLux(const scenes::SceneEnvironment& env) {
   shaders::SkyMapParams params;
-  params.model =
-      env.kind == EnvironmentKind::kCieClear ? shaders::SkyModel::kCieClear : shaders::SkyModel::kPreetham;
+  params.model = env.kind == scenes::EnvironmentKind::kCieClear ? shaders::SkyModel::kCieClear
+                                                                : shaders::SkyModel::kPreetham;
   params.sun_direction = env.sun_direction;
   params.turbidity = env.turbidity;
   params.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
   double e = 0.0;
-  if (env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear) {
+  if (env.kind == scenes::EnvironmentKind::kPreetham || env.kind == scenes::EnvironmentKind::kCieClear) {
     const shaders::SkyEvaluator sky(params);
     constexpr uint32_t kW = 256, kH = 128;  // rows 0 .. 63 are the upper hemisphere
     for (uint32_t y = 0; y < kH / 2; ++y) {
@@ -50,21 +50,22 @@ double HorizontalIlluminanceLux(const SceneEnvironment& env) {
   return e;
 }
 
-Expected<glm::vec3> ParseRgb(const std::string& text) {
+core::Expected<glm::vec3> ParseRgb(const std::string& text) {
   glm::vec3 rgb(0.0f);
   size_t begin = 0;
   for (int c = 0; c < 3; ++c) {
     const size_t comma = text.find(',', begin);
     if ((c < 2) == (comma == std::string::npos)) break;
-    const Expected<float> v =
-        ParseFloatInput(text.substr(begin, comma == std::string::npos ? comma : comma - begin));
+    const core::Expected<float> v =
+        core::ParseFloatInput(text.substr(begin, comma == std::string::npos ? comma : comma - begin));
     if (!v || !std::isfinite(*v) || *v < 0.0f) break;
     rgb[c] = *v;
     if (c == 2) return rgb;
     begin = comma + 1;
   }
-  return MakeError("--background '" + text +
-                   "': expected environment, none or three linear values R,G,B >= 0 (cd/m^2), e.g. 0,0,0");
+  return core::MakeError(
+      "--background '" + text +
+      "': expected environment, none or three linear values R,G,B >= 0 (cd/m^2), e.g. 0,0,0");
 }
 
 }  // namespace
@@ -97,60 +98,62 @@ void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options) {
       "+X, pitch up)");
 }
 
-Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Scene& scene) {
-  SceneEnvironment& env = scene.environment;
+core::Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, scenes::Scene& scene) {
+  scenes::SceneEnvironment& env = scene.environment;
   auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(options.envmap_rotation_deg))
-    return MakeError("--envmap-rotation: expected a finite number of degrees");
+    return core::MakeError("--envmap-rotation: expected a finite number of degrees");
   if (!finite(options.envmap_scale_stops) || std::fabs(options.envmap_scale_stops) > 64.0)
-    return MakeError("--envmap-scale: expected a finite number of stops in [-64, 64]");
+    return core::MakeError("--envmap-scale: expected a finite number of stops in [-64, 64]");
   if (!options.envmap.empty() && !options.sky.empty())
-    return MakeError("--envmap and --sky exclude each other");
-  if (options.turbidity && !(*options.turbidity >= kMinTurbidity && *options.turbidity <= kMaxTurbidity))
-    return MakeError("--turbidity: expected a value in [1, 30]");
+    return core::MakeError("--envmap and --sky exclude each other");
+  if (options.turbidity &&
+      !(*options.turbidity >= scenes::kMinTurbidity && *options.turbidity <= scenes::kMaxTurbidity))
+    return core::MakeError("--turbidity: expected a value in [1, 30]");
   if (options.sun_elevation_deg && !(std::fabs(*options.sun_elevation_deg) <= 90.0))
-    return MakeError("--sun-elevation: expected degrees in [-90, 90]");
+    return core::MakeError("--sun-elevation: expected degrees in [-90, 90]");
   if (options.sun_azimuth_deg && !finite(*options.sun_azimuth_deg))
-    return MakeError("--sun-azimuth: expected a finite number of degrees");
+    return core::MakeError("--sun-azimuth: expected a finite number of degrees");
   if (options.ground_albedo && !(*options.ground_albedo >= 0.0 && *options.ground_albedo <= 1.0))
-    return MakeError("--ground-albedo: expected a value in [0, 1]");
+    return core::MakeError("--ground-albedo: expected a value in [0, 1]");
   std::optional<glm::vec3> background;
   bool background_none = false;
   if (options.background == "none") {
     background_none = true;
   } else if (!options.background.empty() && options.background != "environment") {
-    Expected<glm::vec3> rgb = ParseRgb(options.background);
+    core::Expected<glm::vec3> rgb = ParseRgb(options.background);
     if (!rgb) return rgb.error();
     background = *rgb;
   }
 
   if (!options.envmap.empty()) {
-    Expected<EnvironmentMapImage> map = ReadEnvironmentMap(options.envmap);
+    core::Expected<scenes::EnvironmentMapImage> map = scenes::ReadEnvironmentMap(options.envmap);
     if (!map) return map.error();
-    env = MapEnvironment(env, std::make_shared<const EnvironmentMapImage>(std::move(*map)),
-                         options.envmap_rotation_deg, options.envmap_scale_stops);
+    env = scenes::MapEnvironment(env, std::make_shared<const scenes::EnvironmentMapImage>(std::move(*map)),
+                                 options.envmap_rotation_deg, options.envmap_scale_stops);
   } else if (options.envmap_rotation_deg != 0.0 || options.envmap_scale_stops != 0.0) {
-    return MakeError("--envmap-rotation and --envmap-scale need --envmap");
+    return core::MakeError("--envmap-rotation and --envmap-scale need --envmap");
   }
   if (options.sky == "preetham" || options.sky == "cie") {
-    if (env.kind == EnvironmentKind::kMap || env.kind == EnvironmentKind::kUniform) {
-      env = SceneEnvironment{};  // the sky and sun a glTF file got before the studio default
+    if (env.kind == scenes::EnvironmentKind::kMap || env.kind == scenes::EnvironmentKind::kUniform) {
+      env = scenes::SceneEnvironment{};  // the sky and sun a glTF file got before the studio default
     }
-    env.kind = options.sky == "cie" ? EnvironmentKind::kCieClear : EnvironmentKind::kPreetham;
+    env.kind = options.sky == "cie" ? scenes::EnvironmentKind::kCieClear : scenes::EnvironmentKind::kPreetham;
   } else if (options.sky == "none") {
     // Black all round, no sun: only the file's own lights.
-    env.kind = EnvironmentKind::kUniform;
+    env.kind = scenes::EnvironmentKind::kUniform;
     env.uniform_radiance = glm::vec3(0.0f);
     env.map.reset();
     env.sun_disk = env.sun_light = false;
   }
-  const bool has_sky = env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear;
+  const bool has_sky =
+      env.kind == scenes::EnvironmentKind::kPreetham || env.kind == scenes::EnvironmentKind::kCieClear;
   const bool sky_options = options.turbidity || options.sun_elevation_deg || options.sun_azimuth_deg ||
                            !options.sun.empty() || options.ground_albedo;
   if (sky_options && !has_sky)
-    return MakeError(
+    return core::MakeError(
         "--turbidity, --sun*, --ground-albedo need a built-in sky (this scene's environment is " +
-        std::string(env.kind == EnvironmentKind::kMap ? "an environment map" : "uniform") +
+        std::string(env.kind == scenes::EnvironmentKind::kMap ? "an environment map" : "uniform") +
         "; add --sky preetham or --sky cie)");
   if (options.turbidity) env.turbidity = *options.turbidity;
   if (options.sun_elevation_deg || options.sun_azimuth_deg) {
@@ -173,35 +176,36 @@ Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Sc
   return true;
 }
 
-Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect, Scene& scene) {
+core::Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect,
+                                             scenes::Scene& scene) {
   if (!options.camera.empty() && !options.camera_orbit.empty())
-    return MakeError("--camera and --camera-orbit exclude each other");
+    return core::MakeError("--camera and --camera-orbit exclude each other");
   if (!options.camera.empty()) {
-    Expected<SceneCamera> camera = SelectSceneCamera(scene, options.camera);
+    core::Expected<scenes::SceneCamera> camera = scenes::SelectSceneCamera(scene, options.camera);
     if (!camera) return camera.error();
     scene.camera = *camera;
     return true;
   }
   if (!options.camera_orbit.empty()) {
     const size_t comma = options.camera_orbit.find(',');
-    const Expected<float> yaw = ParseFloatInput(options.camera_orbit.substr(0, comma));
-    const Expected<float> pitch = comma == std::string::npos
-                                      ? Expected<float>(MakeError(""))
-                                      : ParseFloatInput(options.camera_orbit.substr(comma + 1));
+    const core::Expected<float> yaw = core::ParseFloatInput(options.camera_orbit.substr(0, comma));
+    const core::Expected<float> pitch = comma == std::string::npos
+                                            ? core::Expected<float>(core::MakeError(""))
+                                            : core::ParseFloatInput(options.camera_orbit.substr(comma + 1));
     if (!yaw || !pitch || !std::isfinite(*yaw) || !(std::fabs(*pitch) <= 89.0f))
-      return MakeError("--camera-orbit '" + options.camera_orbit +
-                       "': expected YAW,PITCH in degrees, pitch in [-89, 89], e.g. 30,20");
-    scene.camera = OrbitCamera(scene.bounds, *yaw, *pitch, aspect);
+      return core::MakeError("--camera-orbit '" + options.camera_orbit +
+                             "': expected YAW,PITCH in degrees, pitch in [-89, 89], e.g. 30,20");
+    scene.camera = scenes::OrbitCamera(scene.bounds, *yaw, *pitch, aspect);
     return true;
   }
   if (scene.cameras.empty() && !scene.camera.from_file && scene.camera.name == "default" && aspect < 1.0)
-    scene.camera = OrbitCamera(scene.bounds, 0.0, 0.0, aspect);
+    scene.camera = scenes::OrbitCamera(scene.bounds, 0.0, 0.0, aspect);
   return true;
 }
 
-Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px, uint32_t height_px,
-                                 Scene& scene) {
-  if (Expected<bool> lit = ApplySceneLightingOptions(options, scene); !lit) return lit;
+core::Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px,
+                                       uint32_t height_px, scenes::Scene& scene) {
+  if (core::Expected<bool> lit = ApplySceneLightingOptions(options, scene); !lit) return lit;
   return ApplySceneCameraOptions(options, static_cast<double>(width_px) / static_cast<double>(height_px),
                                  scene);
 }

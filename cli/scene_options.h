@@ -3,8 +3,9 @@
 // ranges, units and how they rewrite Scene::environment. Does not own: the environment's rendering
 // (frame/environment.h, frame/prepare.cpp) or the map reader (scenes/environment_map.h).
 //   --envmap FILE            HDR environment map (.exr/.hdr; the layouts of scenes/environment_map.h, as
-//                            `sh --layout auto`): background, SH probe and reflections. Its values x 2^(--envmap-scale) are
-//                            taken as radiance in cd/m^2 (nits). Replaces the sky and the sun.
+//                            `sh --layout auto`): background, SH probe and reflections. Its values x
+//                            2^(--envmap-scale) are taken as radiance in cd/m^2 (nits). Replaces the sky and
+//                            the sun.
 //   --envmap-rotation DEG    turns the map about +Y (right-handed: +Z towards +X), default 0
 //   --envmap-scale STOPS     multiplies the map by 2^STOPS, default 0
 //   --sky preetham|cie|none  the built-in sky model (none: black all round and no sun: the file's lights)
@@ -49,14 +50,15 @@ struct SceneLightingOptions {
 void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options);
 
 // Rewrites scene.environment; errors name the option (and the file).
-Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, Scene& scene);
+core::Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, scenes::Scene& scene);
 
 // Rewrites scene.camera for --camera / --camera-orbit, and for a scene on the default camera (no camera of
 // its own) refits it to the viewport's aspect (width / height) so a portrait frame holds the whole model.
-Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect, Scene& scene);
+core::Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect,
+                                             scenes::Scene& scene);
 
 // Both of the above, lighting first, for a width_px x height_px frame (what render and compare run).
-Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px, uint32_t height_px,
-                                 Scene& scene);
+core::Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px,
+                                       uint32_t height_px, scenes::Scene& scene);
 
 }  // namespace xs::cli

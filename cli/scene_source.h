@@ -12,6 +12,6 @@
 
 namespace xs::cli {
 
-Expected<Scene> LoadSceneArgument(const std::string& scene);
+core::Expected<scenes::Scene> LoadSceneArgument(const std::string& scene);
 
 }  // namespace xs::cli

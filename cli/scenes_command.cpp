@@ -26,9 +26,9 @@ struct SceneCounts {
   size_t meshes = 0, lights = 0, materials = 0, images = 0;
 };
 
-SceneCounts Count(const Scene& scene) {
+SceneCounts Count(const scenes::Scene& scene) {
   SceneCounts counts;
-  for (const MeshInstance& mesh : scene.meshes) {
+  for (const scenes::MeshInstance& mesh : scene.meshes) {
     counts.triangles += mesh.indices.size() / 3;
     counts.vertices += mesh.positions.size();
   }
@@ -65,8 +65,8 @@ int RunScenes(const ScenesOptions& options) {
     std::printf("%-10s %9s %9s %6s %6s %9s %6s\n", "scene", "triangles", "vertices", "meshes", "lights",
                 "materials", "images");
   }
-  for (const BuiltinSceneInfo& info : BuiltinScenes()) {
-    const std::optional<Scene> scene = MakeBuiltinScene(info.name);
+  for (const scenes::BuiltinSceneInfo& info : scenes::BuiltinScenes()) {
+    const std::optional<scenes::Scene> scene = scenes::MakeBuiltinScene(info.name);
     if (!scene) {  // the list and the factory disagree: a programmer error, reported rather than hidden
       PrintError("scenes", "built-in scene '" + info.name + "' cannot be made");
       return kExitRuntimeFailure;

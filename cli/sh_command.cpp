@@ -78,7 +78,8 @@ std::string SizeText(int width, int height) {
 }
 
 // "N pixels ... first at (x, y)" when a used pixel has NaN or Inf in R, G or B.
-std::optional<std::string> FindNonFinite(const ImageRgba32f& image, EnvLayout layout, int face_size) {
+std::optional<std::string> FindNonFinite(const core::ImageRgba32f& image, scenes::EnvLayout layout,
+                                         int face_size) {
   int64_t count = 0;
   int first_x = 0, first_y = 0;
   for (int y = 0; y < image.height; ++y) {
@@ -87,7 +88,7 @@ std::optional<std::string> FindNonFinite(const ImageRgba32f& image, EnvLayout la
           (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
       const bool finite = std::isfinite(image.pixels[base]) && std::isfinite(image.pixels[base + 1]) &&
                           std::isfinite(image.pixels[base + 2]);
-      if (finite || !EnvPixelUsed(layout, face_size, x, y)) continue;
+      if (finite || !scenes::EnvPixelUsed(layout, face_size, x, y)) continue;
       if (count == 0) {
         first_x = x;
         first_y = y;
@@ -122,14 +123,14 @@ std::array<AxisRadiance, 6> ExitRadianceOnAxes(const shaders::ShRgb9& sh) {
 
 nlohmann::ordered_json Rgb(const glm::dvec3& v) { return nlohmann::ordered_json::array({v.r, v.g, v.b}); }
 
-void PrintJson(const ShOptions& options, const ImageRgba32f& image, EnvLayout layout, int face_size,
-               const shaders::ShRgb9& sh) {
+void PrintJson(const ShOptions& options, const core::ImageRgba32f& image, scenes::EnvLayout layout,
+               int face_size, const shaders::ShRgb9& sh) {
   nlohmann::ordered_json out;
   out["file"] = options.envmap;
-  out["layout"] = EnvLayoutName(layout);
+  out["layout"] = scenes::EnvLayoutName(layout);
   out["width_px"] = image.width;
   out["height_px"] = image.height;
-  if (EnvLayoutHasFaces(layout)) out["face_size_px"] = face_size;
+  if (scenes::EnvLayoutHasFaces(layout)) out["face_size_px"] = face_size;
   out["basis"] = "real SH, Condon-Shortley phase, index = l(l+1)+m";
   out["coefficients"] = nlohmann::ordered_json::array();
   for (int i = 0; i < 9; ++i) {
@@ -144,11 +145,11 @@ void PrintJson(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
   std::printf("%s\n", out.dump(2).c_str());
 }
 
-void PrintText(const ShOptions& options, const ImageRgba32f& image, EnvLayout layout, int face_size,
-               const shaders::ShRgb9& sh) {
-  std::printf("%s: %s, %s", options.envmap.c_str(), EnvLayoutName(layout),
+void PrintText(const ShOptions& options, const core::ImageRgba32f& image, scenes::EnvLayout layout,
+               int face_size, const shaders::ShRgb9& sh) {
+  std::printf("%s: %s, %s", options.envmap.c_str(), scenes::EnvLayoutName(layout),
               SizeText(image.width, image.height).c_str());
-  if (EnvLayoutHasFaces(layout)) std::printf(", faces %dx%d px", face_size, face_size);
+  if (scenes::EnvLayoutHasFaces(layout)) std::printf(", faces %dx%d px", face_size, face_size);
   std::printf("\nSH coefficients L_i = integral of L y_i (real SH, Condon-Shortley phase, i = l(l+1)+m):\n");
   std::printf("%5s %2s %3s %16s %16s %16s\n", "index", "l", "m", "R", "G", "B");
   for (int i = 0; i < 9; ++i) {
@@ -164,20 +165,20 @@ void PrintText(const ShOptions& options, const ImageRgba32f& image, EnvLayout la
 }
 
 int RunSh(const ShOptions& options) {
-  TerminalProgress progress("xenoscope sh");
+  core::TerminalProgress progress("xenoscope sh");
   std::error_code size_error;
   const std::uintmax_t file_bytes = std::filesystem::file_size(options.envmap, size_error);
   if (!size_error && file_bytes >= kProgressMinFileBytes) progress.Stage("reading " + options.envmap);
-  Expected<ImageRgba32f> image = ReadImage(options.envmap);
+  core::Expected<core::ImageRgba32f> image = core::ReadImage(options.envmap);
   progress.Done();
   if (!image) {
     PrintError(kCommand, image.error().message);
     return kExitBadInput;
   }
   const int width = image->width, height = image->height;
-  EnvmapAttribute envmap = EnvmapAttribute::kNone;
+  core::EnvmapAttribute envmap = core::EnvmapAttribute::kNone;
   if (options.layout == "auto") {
-    Expected<ImageHeader> header = ReadImageHeader(options.envmap);
+    core::Expected<core::ImageHeader> header = core::ReadImageHeader(options.envmap);
     if (!header) {
       PrintError(kCommand, header.error().message);
       return kExitBadInput;
@@ -185,33 +186,35 @@ int RunSh(const ShOptions& options) {
     envmap = header->envmap;
   }
   std::string why;
-  const std::optional<EnvLayout> layout = ChooseEnvLayout(options.layout, envmap, width, height, why);
+  const std::optional<scenes::EnvLayout> layout =
+      scenes::ChooseEnvLayout(options.layout, envmap, width, height, why);
   if (!layout) {
-    if (options.layout == "auto" && envmap == EnvmapAttribute::kNone) why += "; pick one with --layout";
+    if (options.layout == "auto" && envmap == core::EnvmapAttribute::kNone) why += "; pick one with --layout";
     PrintError(kCommand, "'" + options.envmap + "': " + why);
     return kExitBadInput;
   }
-  const int face_size = EnvLayoutFaceSize(*layout, width, height);
+  const int face_size = scenes::EnvLayoutFaceSize(*layout, width, height);
   if (const std::optional<std::string> bad = FindNonFinite(*image, *layout, face_size)) {
     PrintError(kCommand, "'" + options.envmap + "': " + *bad);
     return kExitBadInput;
   }
   const bool large = int64_t{width} * height >= kProgressMinPixels;
-  if (large) progress.Stage("projecting " + SizeText(width, height) + " (" + EnvLayoutName(*layout) + ")");
-  const std::vector<float> rgb = GatherEnvRgb(*image, *layout, face_size);
+  if (large)
+    progress.Stage("projecting " + SizeText(width, height) + " (" + scenes::EnvLayoutName(*layout) + ")");
+  const std::vector<float> rgb = scenes::GatherEnvRgb(*image, *layout, face_size);
   shaders::ShRgb9 sh{};
   switch (*layout) {
-    case EnvLayout::kEquirect:
+    case scenes::EnvLayout::kEquirect:
       sh = shaders::ProjectEquirectToSh(width, height, rgb);
       break;
-    case EnvLayout::kExrLatLong:
+    case scenes::EnvLayout::kExrLatLong:
       sh = shaders::ProjectOpenExrLatLongToSh(width, height, rgb);
       break;
-    case EnvLayout::kExrCube:
+    case scenes::EnvLayout::kExrCube:
       sh = shaders::ProjectOpenExrCubeToSh(face_size, rgb);
       break;
-    case EnvLayout::kCubeStrip:
-    case EnvLayout::kCubeCross:
+    case scenes::EnvLayout::kCubeStrip:
+    case scenes::EnvLayout::kCubeCross:
       sh = shaders::ProjectCubeToSh(face_size, rgb);
       break;
   }

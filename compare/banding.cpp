@@ -12,21 +12,21 @@ namespace {
 
 using Triple = std::array<uint32_t, 3>;
 
-std::size_t Index(const ImageRgba32f& image, int x, int y) {
+std::size_t Index(const core::ImageRgba32f& image, int x, int y) {
   return (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(x)) *
          4;
 }
 
-bool FiniteAt(const ImageRgba32f& image, std::size_t i) {
+bool FiniteAt(const core::ImageRgba32f& image, std::size_t i) {
   return std::isfinite(image.pixels[i]) && std::isfinite(image.pixels[i + 1]) &&
          std::isfinite(image.pixels[i + 2]);
 }
 
-double LuminanceAt(const ImageRgba32f& image, std::size_t i) {
+double LuminanceAt(const core::ImageRgba32f& image, std::size_t i) {
   return Luminance(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]);
 }
 
-Triple BitsAt(const ImageRgba32f& image, std::size_t i) {
+Triple BitsAt(const core::ImageRgba32f& image, std::size_t i) {
   Triple bits{};
   for (std::size_t c = 0; c < 3; ++c) {
     const float v = image.pixels[i + c];
@@ -42,7 +42,7 @@ uint64_t CountDistinct(std::vector<Triple>& values) {
 
 }  // namespace
 
-bool LocallySmooth(const ImageRgba32f& reference, const ImageRgba32f& test, int x, int y,
+bool LocallySmooth(const core::ImageRgba32f& reference, const core::ImageRgba32f& test, int x, int y,
                    double exposure_scale) {
   if (x <= 0 || y <= 0 || x >= reference.width - 1 || y >= reference.height - 1) return false;
   const std::size_t centre = Index(reference, x, y);
@@ -60,8 +60,9 @@ bool LocallySmooth(const ImageRgba32f& reference, const ImageRgba32f& test, int 
   return true;
 }
 
-std::vector<BandingBin> SmoothLevelsPerStop(const ImageRgba32f& reference, const ImageRgba32f& test,
-                                            float exposure_stops, int min_stop, int max_stop) {
+std::vector<BandingBin> SmoothLevelsPerStop(const core::ImageRgba32f& reference,
+                                            const core::ImageRgba32f& test, float exposure_stops,
+                                            int min_stop, int max_stop) {
   const double exposure_scale = std::exp2(static_cast<double>(exposure_stops));
   const int bins = std::max(0, max_stop - min_stop + 1);
   std::vector<std::vector<Triple>> test_values(static_cast<std::size_t>(bins));

@@ -31,11 +31,12 @@ struct BandingBin {
 };
 
 // Whether pixel (x, y) is smooth (see the header comment); `exposure_scale` = 2^exposure_stops.
-bool LocallySmooth(const ImageRgba32f& reference, const ImageRgba32f& test, int x, int y,
+bool LocallySmooth(const core::ImageRgba32f& reference, const core::ImageRgba32f& test, int x, int y,
                    double exposure_scale);
 
 // One bin per stop min_stop ... max_stop (same-size images; the caller checks).
-std::vector<BandingBin> SmoothLevelsPerStop(const ImageRgba32f& reference, const ImageRgba32f& test,
-                                            float exposure_stops, int min_stop, int max_stop);
+std::vector<BandingBin> SmoothLevelsPerStop(const core::ImageRgba32f& reference,
+                                            const core::ImageRgba32f& test, float exposure_stops,
+                                            int min_stop, int max_stop);
 
 }  // namespace xs::compare

@@ -18,8 +18,8 @@ const char* FloatBlendName(frame::FloatBlend policy) {
   return policy == frame::FloatBlend::kSkipBlendedDraws ? "skip" : "emulate";
 }
 
-Status WriteText(const fs::path& path, const std::string& text) {
-  return WriteFileAtomically(
+core::Status WriteText(const fs::path& path, const std::string& text) {
+  return core::WriteFileAtomically(
       path.string(), std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
@@ -128,7 +128,7 @@ std::string ReportJson(const CompareReport& report) {
       {"scene", report.scene},
       {"width", report.width_px},
       {"height", report.height_px},
-      {"msaa", SampleCount(report.msaa)},
+      {"msaa", formats::SampleCount(report.msaa)},
       {"exposure_stops", report.exposure_stops},
       {"exposure", report.exposure_automatic ? "auto" : "fixed"},
       {"meter_stops",
@@ -298,7 +298,7 @@ std::string ReportTable(const CompareReport& report) {
   std::snprintf(exposure, sizeof exposure, "%+.3f stops (%s)", static_cast<double>(report.exposure_stops),
                 report.exposure_automatic ? "metered on fp32" : "fixed");
   std::string out = report.scene + ": " + std::to_string(report.width_px) + "x" +
-                    std::to_string(report.height_px) + " " + std::string(MsaaName(report.msaa)) +
+                    std::to_string(report.height_px) + " " + std::string(formats::MsaaName(report.msaa)) +
                     " MSAA, exposure " + exposure + ", float blend " + FloatBlendName(report.float_blend) +
                     ", light map " + report.lightmap + ", prepare " + Fixed(report.prepare_seconds, 2) +
                     " s, total " + Fixed(report.total_seconds, 2) +
@@ -364,22 +364,23 @@ std::string ReportTable(const CompareReport& report) {
   return out;
 }
 
-Status WriteMarkerFile(const fs::path& folder) {
+core::Status WriteMarkerFile(const fs::path& folder) {
   return WriteText(folder / kMarkerFileName,
                    "xenoscope compare output folder: replaced whole by the next run\n");
 }
 
-Status WriteSchemeImages(const fs::path& folder, const std::string& file_stem, const ImageRgba8& display,
-                         const ImageRgba32f& radiance, const ImageRgba8& error_map) {
+core::Status WriteSchemeImages(const fs::path& folder, const std::string& file_stem,
+                               const core::ImageRgba8& display, const core::ImageRgba32f& radiance,
+                               const core::ImageRgba8& error_map) {
   const fs::path base = folder / file_stem;
-  Status written = WriteImagePng8(base.string() + ".png", display);
-  if (written) written = WriteImageExr(base.string() + ".exr", radiance, ExrPixelType::kFloat);
-  if (written) written = WriteImagePng8(base.string() + "_error.png", error_map);
+  core::Status written = core::WriteImagePng8(base.string() + ".png", display);
+  if (written) written = core::WriteImageExr(base.string() + ".exr", radiance, core::ExrPixelType::kFloat);
+  if (written) written = core::WriteImagePng8(base.string() + "_error.png", error_map);
   return written;
 }
 
-Status WriteSummaries(const fs::path& folder, const CompareReport& report) {
-  Status written = WriteText(folder / "summary.json", ReportJson(report));
+core::Status WriteSummaries(const fs::path& folder, const CompareReport& report) {
+  core::Status written = WriteText(folder / "summary.json", ReportJson(report));
   if (written) written = WriteText(folder / "summary.csv", ReportCsv(report));
   return written;
 }

@@ -26,15 +26,15 @@ std::string ReportCsv(const CompareReport& report);
 std::string ReportTable(const CompareReport& report);
 
 // The marker file kMarkerFileName (one line of text) that makes `folder` ours.
-Status WriteMarkerFile(const std::filesystem::path& folder);
+core::Status WriteMarkerFile(const std::filesystem::path& folder);
 
 // <file_stem>.png (display), <file_stem>.exr (radiance, binary32) and <file_stem>_error.png (error_map) in
 // `folder`, in that order; the first error stops.
-Status WriteSchemeImages(const std::filesystem::path& folder, const std::string& file_stem,
-                         const ImageRgba8& display, const ImageRgba32f& radiance,
-                         const ImageRgba8& error_map);
+core::Status WriteSchemeImages(const std::filesystem::path& folder, const std::string& file_stem,
+                               const core::ImageRgba8& display, const core::ImageRgba32f& radiance,
+                               const core::ImageRgba8& error_map);
 
 // summary.json then summary.csv (ReportJson, ReportCsv) in `folder`.
-Status WriteSummaries(const std::filesystem::path& folder, const CompareReport& report);
+core::Status WriteSummaries(const std::filesystem::path& folder, const CompareReport& report);
 
 }  // namespace xs::compare

@@ -30,42 +30,42 @@ std::string FileStem(const std::string& name) {
 
 }  // namespace
 
-Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& options,
-                                   CompareFailure* failure) {
+core::Expected<CompareReport> RunCompare(const scenes::Scene& scene, const CompareOptions& options,
+                                         CompareFailure* failure) {
   const auto start = std::chrono::steady_clock::now();
-  const auto fail = [&](CompareFailure kind, std::string message) -> Expected<CompareReport> {
+  const auto fail = [&](CompareFailure kind, std::string message) -> core::Expected<CompareReport> {
     if (failure) *failure = kind;
-    return MakeError(std::move(message));
+    return core::MakeError(std::move(message));
   };
 
   // The scheme list: fp32 first, then the request in order, no duplicates.
-  std::vector<HdrScheme> requested(options.schemes.begin(), options.schemes.end());
+  std::vector<formats::HdrScheme> requested(options.schemes.begin(), options.schemes.end());
   if (requested.empty()) {
-    const auto all = AllHdrSchemes();
+    const auto all = formats::AllHdrSchemes();
     requested.assign(all.begin(), all.end());
   }
-  std::vector<HdrScheme> schemes = {HdrScheme{HdrSchemeKind::kFp32, {}}};
-  for (const HdrScheme& scheme : requested) {
-    for (const HdrScheme& seen : schemes) {
-      if (seen.Name() == scheme.Name() && scheme.kind != HdrSchemeKind::kFp32)
+  std::vector<formats::HdrScheme> schemes = {formats::HdrScheme{formats::HdrSchemeKind::kFp32, {}}};
+  for (const formats::HdrScheme& scheme : requested) {
+    for (const formats::HdrScheme& seen : schemes) {
+      if (seen.Name() == scheme.Name() && scheme.kind != formats::HdrSchemeKind::kFp32)
         return fail(CompareFailure::kInput, "scheme '" + scheme.Name() + "' is listed twice");
     }
-    if (scheme.kind != HdrSchemeKind::kFp32) schemes.push_back(scheme);
+    if (scheme.kind != formats::HdrSchemeKind::kFp32) schemes.push_back(scheme);
   }
 
-  const fs::path folder = FolderDestinationPath(options.output_folder);
-  AtomicFolderOptions folder_options;
+  const fs::path folder = core::FolderDestinationPath(options.output_folder);
+  core::AtomicFolderOptions folder_options;
   folder_options.marker_file_name = kMarkerFileName;
   folder_options.owner = "xenoscope compare";
   folder_options.writer = "compare";
   folder_options.force = options.force;
-  Expected<FolderDestination> destination = CheckFolderDestination(folder, folder_options);
+  core::Expected<core::FolderDestination> destination = core::CheckFolderDestination(folder, folder_options);
   if (!destination) return fail(CompareFailure::kInput, destination.error().message);
   // One compare per output folder at a time: the lock ".<name>.lock" beside it (core/lock_file.h).
   fs::path lock_parent = folder.parent_path();
   if (lock_parent.empty()) lock_parent = ".";
   bool held_elsewhere = false;
-  Expected<LockFile> lock = LockFile::Acquire(
+  core::Expected<core::LockFile> lock = core::LockFile::Acquire(
       (lock_parent / (std::string(".").append(folder.filename().string()).append(".lock"))).string(),
       &held_elsewhere);
   if (!lock) {
@@ -74,18 +74,18 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
                                : "cannot write '" + folder.string() + "': " + lock.error().message);
   }
 
-  TerminalProgress progress("xenoscope compare");
+  core::TerminalProgress progress("xenoscope compare");
   const auto stage = [&](const std::string& text) {
     if (options.progress) progress.Stage(text);
   };
 
   // The temporary folder first: a destination we cannot write fails before the expensive work.
-  Expected<AtomicFolder> created = AtomicFolder::Create(folder, folder_options);
+  core::Expected<core::AtomicFolder> created = core::AtomicFolder::Create(folder, folder_options);
   if (!created) {
     progress.Done();
     return fail(CompareFailure::kOutput, created.error().message);
   }
-  AtomicFolder output = std::move(created).value();
+  core::AtomicFolder output = std::move(created).value();
   const fs::path& temp = output.temporary();
   const auto fail_and_clean = [&](CompareFailure kind, std::string message) {
     progress.Done();
@@ -97,12 +97,13 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     frame::PrepareOptions prepare_options = options.prepare;
     prepare_options.threads = options.threads;
     prepare_options.progress = false;
-    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(scene, prepare_options);
+    core::Expected<std::shared_ptr<const frame::PreparedScene>> made =
+        frame::PrepareScene(scene, prepare_options);
     if (!made) return fail_and_clean(CompareFailure::kInput, scene.source + ": " + made.error().message);
     prepared = *made;
   }
 
-  if (const Status written = WriteMarkerFile(temp); !written)
+  if (const core::Status written = WriteMarkerFile(temp); !written)
     return fail_and_clean(CompareFailure::kOutput, written.error().message);
 
   CompareReport report;
@@ -120,11 +121,11 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
   for (const std::string& w : frame::PrepareWarnings(*prepared)) report.warnings.push_back(w);
   report.output_folder = options.output_folder;
 
-  ImageRgba32f reference;
+  core::ImageRgba32f reference;
   std::optional<float> exposure = options.exposure_stops;
   RawDump raw{options.width_px, options.height_px, 0.0f, 1.0f, {}};
   for (std::size_t index = 0; index < schemes.size(); ++index) {
-    const HdrScheme& scheme = schemes[index];
+    const formats::HdrScheme& scheme = schemes[index];
     const std::string name = scheme.Name();
     stage(name + " (" + std::to_string(index + 1) + "/" + std::to_string(schemes.size()) + ")");
     frame::FrameOptions frame_options;
@@ -136,7 +137,7 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     frame_options.exposure_stops = exposure;
     frame_options.float_blend = options.float_blend;
     frame_options.progress = false;
-    Expected<frame::FrameResult> result = frame::RenderFrame(*prepared, frame_options);
+    core::Expected<frame::FrameResult> result = frame::RenderFrame(*prepared, frame_options);
     if (!result)
       return fail_and_clean(CompareFailure::kInput,
                             scene.source + ": " + name + ": " + result.error().message);
@@ -152,42 +153,43 @@ Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& opt
     SchemeReport entry;
     entry.name = name;
     entry.file_stem = FileStem(name);
-    const Float3 max = RoundTripRadiance(scheme, {1.0e30f, 1.0e30f, 1.0e30f}, frame_options.unknowns);
+    const formats::Float3 max =
+        formats::RoundTripRadiance(scheme, {1.0e30f, 1.0e30f, 1.0e30f}, frame_options.unknowns);
     entry.max_exposed = {max[0], max[1], max[2]};
     MetricParams params;
     params.exposure_stops = report.exposure_stops;
     params.scheme_max_exposed = entry.max_exposed;
     entry.metrics = ComputeMetrics(reference, result->radiance, params);
     if (scene.source == "stops") {
-      Expected<WedgeRange> wedge = MeasureStopsWedge(result->radiance, report.exposure_stops, scheme);
+      core::Expected<WedgeRange> wedge = MeasureStopsWedge(result->radiance, report.exposure_stops, scheme);
       if (!wedge) return fail_and_clean(CompareFailure::kInput, scene.source + ": " + wedge.error().message);
       entry.wedge = *wedge;
     }
     entry.stats = result->stats;
     entry.target_names = result->target_names;
 
-    const Status written = WriteSchemeImages(temp, entry.file_stem, result->display, result->radiance,
-                                             ErrorHeatMap(reference, result->radiance, params));
+    const core::Status written = WriteSchemeImages(temp, entry.file_stem, result->display, result->radiance,
+                                                   ErrorHeatMap(reference, result->radiance, params));
     if (!written) return fail_and_clean(CompareFailure::kOutput, written.error().message);
-    Expected<std::vector<RawTarget>> dumped = WriteRawTargets(temp, entry.file_stem, result->targets);
+    core::Expected<std::vector<RawTarget>> dumped = WriteRawTargets(temp, entry.file_stem, result->targets);
     if (!dumped) return fail_and_clean(CompareFailure::kOutput, dumped.error().message);
     raw.schemes.push_back({name, scheme, std::move(*dumped)});
     report.schemes.push_back(std::move(entry));
   }
 
   stage("writing " + options.output_folder);
-  report.total_seconds = SecondsSince(start);
-  Status written = WriteSummaries(temp, report);
+  report.total_seconds = core::SecondsSince(start);
+  core::Status written = WriteSummaries(temp, report);
   if (written) written = WriteRawIndex(temp, raw);
   if (written && options.finish_folder) written = options.finish_folder(temp);
   if (!written) return fail_and_clean(CompareFailure::kOutput, written.error().message);
 
   // The destination may have changed while we rendered: check it again before swapping.
-  Expected<FolderDestination> now = CheckFolderDestination(folder, folder_options);
+  core::Expected<core::FolderDestination> now = core::CheckFolderDestination(folder, folder_options);
   if (!now) return fail_and_clean(CompareFailure::kInput, now.error().message);
-  report.replaced_previous = *now != FolderDestination::kAbsent;
-  report.replaced_foreign = *now == FolderDestination::kForeign;
-  const Status swapped = output.Commit(report.replaced_previous);
+  report.replaced_previous = *now != core::FolderDestination::kAbsent;
+  report.replaced_foreign = *now == core::FolderDestination::kForeign;
+  const core::Status swapped = output.Commit(report.replaced_previous);
   if (!swapped) return fail_and_clean(CompareFailure::kOutput, swapped.error().message);
   progress.Done();
   return report;

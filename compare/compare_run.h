@@ -42,10 +42,11 @@ inline constexpr const char* kMarkerFileName = ".xenoscope-compare";
 inline constexpr const char* kDefaultOutputFolder = "xenoscope-out";
 
 struct CompareOptions {
-  std::vector<HdrScheme> schemes;  // empty = AllHdrSchemes(); fp32 is added first when missing; no duplicates
+  std::vector<formats::HdrScheme>
+      schemes;  // empty = AllHdrSchemes(); fp32 is added first when missing; no duplicates
   uint32_t width_px = frame::kDefaultFrameWidthPx;
   uint32_t height_px = frame::kDefaultFrameHeightPx;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   int threads = 0;  // raster workers (0 = synchronous); also PrepareScene's (0 = TBB default)
   std::optional<float> exposure_stops;  // nullopt = fp32's automatic exposure
   frame::FloatBlend float_blend = frame::FloatBlend::kEmulate;
@@ -58,7 +59,7 @@ struct CompareOptions {
   std::shared_ptr<const frame::PreparedScene> prepared;
   // Called on the finished temporary folder before it is swapped in (compare cannot depend on report/,
   // which reads the folder); an error fails the run like any write error. Empty = nothing more.
-  std::function<Status(const std::filesystem::path& folder)> finish_folder;
+  std::function<core::Status(const std::filesystem::path& folder)> finish_folder;
 };
 
 struct SchemeReport {
@@ -74,7 +75,7 @@ struct SchemeReport {
 struct CompareReport {
   std::string scene;  // Scene::source
   uint32_t width_px = 0, height_px = 0;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   float exposure_stops = 0.0f;
   bool exposure_automatic = true;
   std::optional<float> meter_stops;  // the fp32 frame's meter reading when the exposure was automatic
@@ -96,7 +97,7 @@ enum class CompareFailure { kInput, kOutput };
 
 // Renders, measures, writes and swaps in the folder (see the header comment). On error nothing has changed on
 // disk; `failure` (if given) says which kind of error it was.
-Expected<CompareReport> RunCompare(const Scene& scene, const CompareOptions& options,
-                                   CompareFailure* failure = nullptr);
+core::Expected<CompareReport> RunCompare(const scenes::Scene& scene, const CompareOptions& options,
+                                         CompareFailure* failure = nullptr);
 
 }  // namespace xs::compare

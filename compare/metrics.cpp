@@ -11,7 +11,7 @@ namespace {
 
 using Rgb = std::array<float, 3>;
 
-void CheckSameSize(const ImageRgba32f& reference, const ImageRgba32f& test) {
+void CheckSameSize(const core::ImageRgba32f& reference, const core::ImageRgba32f& test) {
   const auto expected =
       static_cast<std::size_t>(reference.width) * static_cast<std::size_t>(reference.height) * 4u;
   if (reference.width != test.width || reference.height != test.height ||
@@ -26,7 +26,7 @@ void CheckSameSize(const ImageRgba32f& reference, const ImageRgba32f& test) {
   }
 }
 
-Rgb PixelAt(const ImageRgba32f& image, std::size_t index) {
+Rgb PixelAt(const core::ImageRgba32f& image, std::size_t index) {
   return {image.pixels[index * 4], image.pixels[index * 4 + 1], image.pixels[index * 4 + 2]};
 }
 
@@ -57,8 +57,9 @@ struct PixelFacts {
   double exposed_luminance = 0.0;  // E Y(r)
 };
 
-BandLevels Band(const ImageRgba32f& reference, const ImageRgba32f& test, const std::vector<PixelFacts>& facts,
-                const std::vector<std::size_t>& candidates, double low_q, double high_q) {
+BandLevels Band(const core::ImageRgba32f& reference, const core::ImageRgba32f& test,
+                const std::vector<PixelFacts>& facts, const std::vector<std::size_t>& candidates,
+                double low_q, double high_q) {
   BandLevels band;
   if (candidates.empty()) return band;
   std::vector<double> sorted;
@@ -111,7 +112,7 @@ double NearestRankPercentile(const std::vector<double>& sorted, double q) {
   return sorted[static_cast<std::size_t>(rank) - 1u];
 }
 
-SchemeMetrics ComputeMetrics(const ImageRgba32f& reference, const ImageRgba32f& test,
+SchemeMetrics ComputeMetrics(const core::ImageRgba32f& reference, const core::ImageRgba32f& test,
                              const MetricParams& params) {
   CheckSameSize(reference, test);
   const double exposure_scale = std::exp2(static_cast<double>(params.exposure_stops));
@@ -206,13 +207,14 @@ std::array<uint8_t, 3> HeatMapColor(double relative_error) {
   return out;
 }
 
-ImageRgba8 ErrorHeatMap(const ImageRgba32f& reference, const ImageRgba32f& test, const MetricParams& params) {
+core::ImageRgba8 ErrorHeatMap(const core::ImageRgba32f& reference, const core::ImageRgba32f& test,
+                              const MetricParams& params) {
   CheckSameSize(reference, test);
   const double exposure_scale = std::exp2(static_cast<double>(params.exposure_stops));
   const double floor_scene = kExposedFloor / exposure_scale;
   const std::size_t count =
       static_cast<std::size_t>(reference.width) * static_cast<std::size_t>(reference.height);
-  ImageRgba8 out;
+  core::ImageRgba8 out;
   out.width = reference.width;
   out.height = reference.height;
   out.pixels.resize(count * 4);

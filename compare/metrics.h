@@ -109,13 +109,14 @@ bool PixelClipped(const std::array<float, 3>& reference_exposed,
 double NearestRankPercentile(const std::vector<double>& sorted, double q);
 
 // Every metric of `test` against `reference` (same size: a mismatch is a programmer error and aborts).
-SchemeMetrics ComputeMetrics(const ImageRgba32f& reference, const ImageRgba32f& test,
+SchemeMetrics ComputeMetrics(const core::ImageRgba32f& reference, const core::ImageRgba32f& test,
                              const MetricParams& params);
 
 // The heat-map colour of a relative error (see the header comment), RGB.
 std::array<uint8_t, 3> HeatMapColor(double relative_error);
 
 // The heat map of `test` against `reference`, opaque RGBA8, same size.
-ImageRgba8 ErrorHeatMap(const ImageRgba32f& reference, const ImageRgba32f& test, const MetricParams& params);
+core::ImageRgba8 ErrorHeatMap(const core::ImageRgba32f& reference, const core::ImageRgba32f& test,
+                              const MetricParams& params);
 
 }  // namespace xs::compare

@@ -31,21 +31,21 @@ uint32_t Crc32(std::span<const uint8_t> bytes) {
 }
 
 // The raw index's channel kind names (report/web/decoders.js keys on them).
-const char* RawChannelKindName(ChannelKind kind) {
+const char* RawChannelKindName(formats::ChannelKind kind) {
   switch (kind) {
-    case ChannelKind::kNone:
+    case formats::ChannelKind::kNone:
       return "none";
-    case ChannelKind::kUnorm:
+    case formats::ChannelKind::kUnorm:
       return "unorm";
-    case ChannelKind::kPwlGamma8:
+    case formats::ChannelKind::kPwlGamma8:
       return "pwl_gamma8";
-    case ChannelKind::kFloat7e3:
+    case formats::ChannelKind::kFloat7e3:
       return "float7e3";
-    case ChannelKind::kFixed16:
+    case formats::ChannelKind::kFixed16:
       return "fixed16";
-    case ChannelKind::kXenosHalf:
+    case formats::ChannelKind::kXenosHalf:
       return "xenos_half";
-    case ChannelKind::kFloat32:
+    case formats::ChannelKind::kFloat32:
       return "float32";
   }
   return "?";
@@ -59,12 +59,12 @@ std::string Hex32(uint32_t bits) {
 
 }  // namespace
 
-Expected<std::vector<RawTarget>> WriteRawTargets(const fs::path& folder, const std::string& stem,
-                                                 const std::vector<raster::SurfaceImage>& targets) {
+core::Expected<std::vector<RawTarget>> WriteRawTargets(const fs::path& folder, const std::string& stem,
+                                                       const std::vector<raster::SurfaceImage>& targets) {
   const fs::path raw = folder / kRawFolderName;
   std::error_code ec;
   fs::create_directories(raw, ec);
-  if (ec) return MakeError("cannot write '" + raw.string() + "': " + ec.message());
+  if (ec) return core::MakeError("cannot write '" + raw.string() + "': " + ec.message());
   std::vector<RawTarget> out;
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const raster::SurfaceImage& image = targets[t];
@@ -76,8 +76,8 @@ Expected<std::vector<RawTarget>> WriteRawTargets(const fs::path& folder, const s
     const std::span<const uint8_t> bytes(reinterpret_cast<const uint8_t*>(image.words.data()),
                                          image.words.size() * sizeof(uint32_t));
     entry.crc32 = Crc32(bytes);
-    const Status written = WriteFileAtomically((raw / entry.file).string(), bytes);
-    if (!written) return MakeError(written.error().message);
+    const core::Status written = core::WriteFileAtomically((raw / entry.file).string(), bytes);
+    if (!written) return core::MakeError(written.error().message);
     out.push_back(entry);
   }
   return out;
@@ -89,54 +89,56 @@ std::string RawIndexJson(const RawDump& dump) {
     nlohmann::ordered_json targets = nlohmann::ordered_json::array();
     for (const RawTarget& t : s.targets) {
       nlohmann::ordered_json channels = nlohmann::ordered_json::array();
-      for (const ChannelLayout& c : Traits(t.format).channels) {
+      for (const formats::ChannelLayout& c : formats::Traits(t.format).channels) {
         channels.push_back(
             {{"kind", RawChannelKindName(c.kind)}, {"bits", c.bits}, {"shift", c.shift}, {"word", c.word}});
       }
       targets.push_back({{"file", t.file},
-                         {"format", std::string(ColorFormatName(t.format))},
+                         {"format", std::string(formats::ColorFormatName(t.format))},
                          {"samples", t.samples},
                          {"words_per_sample", t.words_per_sample},
                          {"crc32", Hex32(t.crc32)},
                          {"channels", channels}});
     }
-    const DualTargetOptions& d = s.scheme.dual;
+    const formats::DualTargetOptions& d = s.scheme.dual;
     schemes.push_back(
         {{"name", s.name},
-         {"kind", HdrSchemeKindName(s.scheme.kind)},
-         {"multiplier_log2", s.scheme.kind == HdrSchemeKind::kDual ? d.multiplier_log2 : 0},
+         {"kind", formats::HdrSchemeKindName(s.scheme.kind)},
+         {"multiplier_log2", s.scheme.kind == formats::HdrSchemeKind::kDual ? d.multiplier_log2 : 0},
          {"rt0_gamma2", d.rt0_gamma2},
          {"rt1_gamma2", d.rt1_gamma2},
-         {"reconstruction", d.reconstruction == DualReconstruction::kMax ? "max" : "ldr_below_white"},
+         {"reconstruction",
+          d.reconstruction == formats::DualReconstruction::kMax ? "max" : "ldr_below_white"},
          {"targets", targets}});
   }
-  const nlohmann::ordered_json root = {{"format", "xenoscope-raw"},
-                                       {"version", 1},
-                                       {"width", dump.width_px},
-                                       {"height", dump.height_px},
-                                       {"exposure_stops", dump.exposure_stops},
-                                       {"inverse_exposure", dump.inverse_exposure},
-                                       {"inverse_exposure_bits", Hex32(F32Bits(dump.inverse_exposure))},
-                                       {"schemes", schemes}};
+  const nlohmann::ordered_json root = {
+      {"format", "xenoscope-raw"},
+      {"version", 1},
+      {"width", dump.width_px},
+      {"height", dump.height_px},
+      {"exposure_stops", dump.exposure_stops},
+      {"inverse_exposure", dump.inverse_exposure},
+      {"inverse_exposure_bits", Hex32(formats::F32Bits(dump.inverse_exposure))},
+      {"schemes", schemes}};
   return root.dump(1) + "\n";
 }
 
-Status WriteRawIndex(const fs::path& folder, const RawDump& dump) {
+core::Status WriteRawIndex(const fs::path& folder, const RawDump& dump) {
   const std::string text = RawIndexJson(dump);
-  return WriteFileAtomically(
+  return core::WriteFileAtomically(
       (folder / kRawFolderName / kRawIndexFileName).string(),
       std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-Expected<RawDump> ReadRawIndex(const fs::path& folder) {
+core::Expected<RawDump> ReadRawIndex(const fs::path& folder) {
   const fs::path path = folder / kRawFolderName / kRawIndexFileName;
   const std::string shown = path.string();
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError("'" + shown + "': no raw index (not a compare folder of this version?)");
+  if (!in) return core::MakeError("'" + shown + "': no raw index (not a compare folder of this version?)");
   nlohmann::json root = nlohmann::json::parse(in, nullptr, false);
-  if (root.is_discarded() || !root.is_object()) return MakeError("'" + shown + "': not valid JSON");
-  const auto bad = [&](const std::string& what) -> Expected<RawDump> {
-    return MakeError("'" + shown + "': " + what);
+  if (root.is_discarded() || !root.is_object()) return core::MakeError("'" + shown + "': not valid JSON");
+  const auto bad = [&](const std::string& what) -> core::Expected<RawDump> {
+    return core::MakeError("'" + shown + "': " + what);
   };
   try {
     if (root.value("format", "") != "xenoscope-raw" || root.value("version", 0) != 1)
@@ -149,51 +151,53 @@ Expected<RawDump> ReadRawIndex(const fs::path& folder) {
     dump.exposure_stops = root.at("exposure_stops").get<float>();
     const uint32_t inverse_bits =
         static_cast<uint32_t>(std::stoul(root.at("inverse_exposure_bits").get<std::string>(), nullptr, 16));
-    dump.inverse_exposure = F32FromBits(inverse_bits);
+    dump.inverse_exposure = formats::F32FromBits(inverse_bits);
     for (const nlohmann::json& s : root.at("schemes")) {
       RawScheme scheme;
       scheme.name = s.at("name").get<std::string>();
       const std::string kind = s.at("kind").get<std::string>();
       bool known = false;
-      for (HdrSchemeKind k :
-           {HdrSchemeKind::kFp32, HdrSchemeKind::k16f, HdrSchemeKind::k7e3, HdrSchemeKind::k10bit,
-            HdrSchemeKind::k8bit, HdrSchemeKind::k16bit, HdrSchemeKind::kDual}) {
-        if (kind == HdrSchemeKindName(k)) {
+      for (formats::HdrSchemeKind k :
+           {formats::HdrSchemeKind::kFp32, formats::HdrSchemeKind::k16f, formats::HdrSchemeKind::k7e3,
+            formats::HdrSchemeKind::k10bit, formats::HdrSchemeKind::k8bit, formats::HdrSchemeKind::k16bit,
+            formats::HdrSchemeKind::kDual}) {
+        if (kind == formats::HdrSchemeKindName(k)) {
           scheme.scheme.kind = k;
           known = true;
         }
       }
       if (!known) return bad("scheme '" + scheme.name + "': unknown kind '" + kind + "'");
-      DualTargetOptions& d = scheme.scheme.dual;
+      formats::DualTargetOptions& d = scheme.scheme.dual;
       d.multiplier_log2 = s.at("multiplier_log2").get<int>();
       d.rt0_gamma2 = s.at("rt0_gamma2").get<bool>();
       d.rt1_gamma2 = s.at("rt1_gamma2").get<bool>();
       d.reconstruction = s.at("reconstruction").get<std::string>() == "max"
-                             ? DualReconstruction::kMax
-                             : DualReconstruction::kLdrBelowWhite;
+                             ? formats::DualReconstruction::kMax
+                             : formats::DualReconstruction::kLdrBelowWhite;
       for (const nlohmann::json& t : s.at("targets")) {
         RawTarget target;
         target.file = t.at("file").get<std::string>();
         if (target.file.find('/') != std::string::npos || target.file.starts_with("."))
           return bad("scheme '" + scheme.name + "': bad file name '" + target.file + "'");
-        const std::optional<ColorFormat> format = ParseColorFormat(t.at("format").get<std::string>());
+        const std::optional<formats::ColorFormat> format =
+            formats::ParseColorFormat(t.at("format").get<std::string>());
         if (!format) return bad("scheme '" + scheme.name + "': unknown format");
         target.format = *format;
         target.samples = t.at("samples").get<uint32_t>();
         target.words_per_sample = t.at("words_per_sample").get<uint32_t>();
         if ((target.samples != 1 && target.samples != 2 && target.samples != 4) ||
-            target.words_per_sample != Traits(*format).bits_per_pixel / 32)
+            target.words_per_sample != formats::Traits(*format).bits_per_pixel / 32)
           return bad("scheme '" + scheme.name + "': bad samples or words per sample");
         target.crc32 = static_cast<uint32_t>(std::stoul(t.at("crc32").get<std::string>(), nullptr, 16));
         scheme.targets.push_back(target);
       }
-      if (scheme.targets.size() != (scheme.scheme.kind == HdrSchemeKind::kFp32
+      if (scheme.targets.size() != (scheme.scheme.kind == formats::HdrSchemeKind::kFp32
                                         ? 2u
                                         : static_cast<std::size_t>(scheme.scheme.TargetCount())))
         return bad("scheme '" + scheme.name + "': wrong number of targets");
       dump.schemes.push_back(scheme);
     }
-    if (dump.schemes.empty() || dump.schemes.front().scheme.kind != HdrSchemeKind::kFp32)
+    if (dump.schemes.empty() || dump.schemes.front().scheme.kind != formats::HdrSchemeKind::kFp32)
       return bad("the first scheme must be the fp32 reference");
     return dump;
   } catch (const std::exception& e) {  // nlohmann::json type/out_of_range errors, std::stoul
@@ -201,24 +205,24 @@ Expected<RawDump> ReadRawIndex(const fs::path& folder) {
   }
 }
 
-Expected<std::vector<uint32_t>> ReadRawWords(const fs::path& folder, const RawDump& dump,
-                                             const RawTarget& target) {
+core::Expected<std::vector<uint32_t>> ReadRawWords(const fs::path& folder, const RawDump& dump,
+                                                   const RawTarget& target) {
   const fs::path path = folder / kRawFolderName / target.file;
   const std::string shown = path.string();
   const uint64_t words = uint64_t{dump.width_px} * dump.height_px * target.samples * target.words_per_sample;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError("'" + shown + "': cannot open");
+  if (!in) return core::MakeError("'" + shown + "': cannot open");
   std::error_code ec;
   const uintmax_t size = fs::file_size(path, ec);
   if (ec || size != words * 4)
-    return MakeError("'" + shown + "': " + std::to_string(ec ? 0 : size) + " bytes, expected " +
-                     std::to_string(words * 4) + " (corrupt raw file)");
+    return core::MakeError("'" + shown + "': " + std::to_string(ec ? 0 : size) + " bytes, expected " +
+                           std::to_string(words * 4) + " (corrupt raw file)");
   std::vector<uint32_t> out(static_cast<std::size_t>(words));
   in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(words * 4));
-  if (!in) return MakeError("'" + shown + "': read failed");
+  if (!in) return core::MakeError("'" + shown + "': read failed");
   const uint32_t crc =
       Crc32(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(out.data()), out.size() * 4));
-  if (crc != target.crc32) return MakeError("'" + shown + "': crc32 mismatch (corrupt raw file)");
+  if (crc != target.crc32) return core::MakeError("'" + shown + "': crc32 mismatch (corrupt raw file)");
   return out;
 }
 

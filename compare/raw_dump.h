@@ -31,14 +31,14 @@ inline constexpr const char* kRawIndexFileName = "index.json";
 
 struct RawTarget {
   std::string file;  // relative to DIR/raw
-  ColorFormat format = ColorFormat::k_8_8_8_8;
+  formats::ColorFormat format = formats::ColorFormat::k_8_8_8_8;
   uint32_t samples = 1, words_per_sample = 1;
   uint32_t crc32 = 0;  // of the file's bytes
 };
 
 struct RawScheme {
   std::string name;  // HdrScheme::Name()
-  HdrScheme scheme;
+  formats::HdrScheme scheme;
   std::vector<RawTarget> targets;
 };
 
@@ -50,19 +50,20 @@ struct RawDump {
 };
 
 // Writes DIR/raw/<stem>.rt<N>.bin for each target (atomically, creating DIR/raw) and returns their entries.
-Expected<std::vector<RawTarget>> WriteRawTargets(const std::filesystem::path& folder, const std::string& stem,
-                                                 const std::vector<raster::SurfaceImage>& targets);
+core::Expected<std::vector<RawTarget>> WriteRawTargets(const std::filesystem::path& folder,
+                                                       const std::string& stem,
+                                                       const std::vector<raster::SurfaceImage>& targets);
 // Writes DIR/raw/index.json (atomically).
-Status WriteRawIndex(const std::filesystem::path& folder, const RawDump& dump);
+core::Status WriteRawIndex(const std::filesystem::path& folder, const RawDump& dump);
 
 // The index as JSON text (also what report/ embeds): every field above plus, per target, its format's name
 // and channel layout, and per scheme its kind, multiplier_log2, gamma-2 flags and reconstruction.
 std::string RawIndexJson(const RawDump& dump);
 
 // Reads and checks DIR/raw/index.json. Errors name the file: missing, not JSON, missing or bad fields.
-Expected<RawDump> ReadRawIndex(const std::filesystem::path& folder);
+core::Expected<RawDump> ReadRawIndex(const std::filesystem::path& folder);
 // Reads one target's words, checking its size against the index and its crc32.
-Expected<std::vector<uint32_t>> ReadRawWords(const std::filesystem::path& folder, const RawDump& dump,
-                                             const RawTarget& target);
+core::Expected<std::vector<uint32_t>> ReadRawWords(const std::filesystem::path& folder, const RawDump& dump,
+                                                   const RawTarget& target);
 
 }  // namespace xs::compare

@@ -12,8 +12,9 @@ namespace {
 
 // Window-averaged relative steps -> usable columns (x <= white), in stops.
 double UsableStops(const std::vector<double>& x, const std::vector<double>& relative, double white,
-                   const ExposureCriterion& criterion) {
-  const int half = static_cast<int>(std::lround(criterion.window_stops * StopsWedge::kColumnsPerStop / 2.0));
+                   const formats::ExposureCriterion& criterion) {
+  const int half =
+      static_cast<int>(std::lround(criterion.window_stops * scenes::StopsWedge::kColumnsPerStop / 2.0));
   const int n = static_cast<int>(x.size());
   int usable = 0;
   for (int i = 0; i < n; ++i) {
@@ -26,7 +27,7 @@ double UsableStops(const std::vector<double>& x, const std::vector<double>& rela
     }
     usable += sum / count <= criterion.banding_threshold;
   }
-  return static_cast<double>(usable) / StopsWedge::kColumnsPerStop;
+  return static_cast<double>(usable) / scenes::StopsWedge::kColumnsPerStop;
 }
 
 std::string Fixed2(double v) {
@@ -37,28 +38,29 @@ std::string Fixed2(double v) {
 
 }  // namespace
 
-Expected<WedgeRange> MeasureStopsWedge(const ImageRgba32f& radiance, float exposure_stops,
-                                       const HdrScheme& scheme, const ExposureCriterion& criterion) {
+core::Expected<WedgeRange> MeasureStopsWedge(const core::ImageRgba32f& radiance, float exposure_stops,
+                                             const formats::HdrScheme& scheme,
+                                             const formats::ExposureCriterion& criterion) {
   const auto width = static_cast<uint32_t>(radiance.width), height = static_cast<uint32_t>(radiance.height);
   const double exposure = std::exp2(static_cast<double>(exposure_stops));
   // Columns from the darkest band (bottom) up, each band left to right: increasing input.
   std::vector<double> x, y;
-  for (int band = StopsWedge::kBands - 1; band >= 0; --band) {
-    for (int c = 0; c < StopsWedge::kColumnsPerStop; ++c) {
-      const std::optional<StopsWedge::Pixel> p =
-          StopsWedge::CellPixel(band, c, StopsWedge::kColumnsPerStop, width, height);
+  for (int band = scenes::StopsWedge::kBands - 1; band >= 0; --band) {
+    for (int c = 0; c < scenes::StopsWedge::kColumnsPerStop; ++c) {
+      const std::optional<scenes::StopsWedge::Pixel> p =
+          scenes::StopsWedge::CellPixel(band, c, scenes::StopsWedge::kColumnsPerStop, width, height);
       if (!p)
-        return MakeError(
+        return core::MakeError(
             "the stops wedge needs a frame of aspect >= 1.6 with cells of at least 2 px (e.g. "
             "256x144 or larger); got " +
             std::to_string(width) + "x" + std::to_string(height));
-      x.push_back(static_cast<double>(StopsWedge::BandRadiance(band, c)) * exposure);
+      x.push_back(static_cast<double>(scenes::StopsWedge::BandRadiance(band, c)) * exposure);
       const std::size_t at = (static_cast<std::size_t>(p->y) * width + p->x) * 4;
       y.push_back(static_cast<double>(radiance.pixels[at]) * exposure);
     }
   }
-  const ValueLadder ladder = ValueLadder::ForScheme(scheme);
-  const ExposureRange model = ComputeExposureRange(ladder, criterion);
+  const formats::ValueLadder ladder = formats::ValueLadder::ForScheme(scheme);
+  const formats::ExposureRange model = formats::ComputeExposureRange(ladder, criterion);
   WedgeRange out;
   out.usable_stops_model = model.usable_stops;
   out.white = model.white;
@@ -84,7 +86,7 @@ Expected<WedgeRange> MeasureStopsWedge(const ImageRgba32f& radiance, float expos
   out.usable_stops_model_in_wedge = UsableStops(x, modelled, out.white, criterion);
   const double top = x.back(), bottom = x.front();
   out.wedge_limited = out.white > top || ladder.MinPositive() < bottom;
-  for (const TalkExposureEntry& t : TalkExposureTable())
+  for (const formats::TalkExposureEntry& t : formats::TalkExposureTable())
     if (t.scheme == scheme.Name()) out.usable_stops_talk = t.talk_stops;
 
   std::string note;
@@ -95,7 +97,8 @@ Expected<WedgeRange> MeasureStopsWedge(const ImageRgba32f& radiance, float expos
            Fixed2(out.usable_stops_model) + " stops";
   else if (out.usable_stops_model - out.usable_stops_model_in_wedge > 0.25)
     note = "the model's range reaches below the wedge's floor (2^" + Fixed2(std::log2(bottom)) + ")";
-  else if (scheme.kind == HdrSchemeKind::kDual && scheme.dual.reconstruction == DualReconstruction::kMax &&
+  else if (scheme.kind == formats::HdrSchemeKind::kDual &&
+           scheme.dual.reconstruction == formats::DualReconstruction::kMax &&
            out.usable_stops_measured < out.usable_stops_model - 0.5)
     note =
         "measured < model: the shipped max(RT0, RT1*M) lets RT1's coarse rounding (steps of M/255 or M/1023) "
@@ -104,7 +107,7 @@ Expected<WedgeRange> MeasureStopsWedge(const ImageRgba32f& radiance, float expos
   else
     note = "measured and model agree within " +
            Fixed2(std::fabs(out.usable_stops_measured - out.usable_stops_model)) + " stop";
-  for (const TalkExposureEntry& t : TalkExposureTable())
+  for (const formats::TalkExposureEntry& t : formats::TalkExposureTable())
     if (t.scheme == scheme.Name()) note += "; talk " + Fixed2(t.talk_stops) + ": " + std::string(t.note);
   if (!out.usable_stops_talk) note += "; not in the talk's table";
   out.note = note;

@@ -41,8 +41,9 @@ struct WedgeRange {
 
 // `radiance` is a frame of the stops scene (scene-referred, FrameResult::radiance) rendered at
 // `exposure_stops`; errors: a frame too narrow or too small for the wedge's cells.
-Expected<WedgeRange> MeasureStopsWedge(const ImageRgba32f& radiance, float exposure_stops,
-                                       const HdrScheme& scheme, const ExposureCriterion& criterion = {});
+core::Expected<WedgeRange> MeasureStopsWedge(const core::ImageRgba32f& radiance, float exposure_stops,
+                                             const formats::HdrScheme& scheme,
+                                             const formats::ExposureCriterion& criterion = {});
 
 // The table `compare` prints for the stops scene: scheme | measured | model on the wedge | model | talk |
 // note.

@@ -10,7 +10,7 @@
 
 #include "core/signal_cleanup.h"
 
-namespace xs {
+namespace xs::core {
 
 namespace {
 
@@ -85,4 +85,4 @@ Status WriteFileAtomically(const std::string& path, std::span<const uint8_t> byt
   return OkStatus();
 }
 
-}  // namespace xs
+}  // namespace xs::core

@@ -10,7 +10,7 @@
 
 #include "core/status.h"
 
-namespace xs {
+namespace xs::core {
 
 // Writes `bytes` to `path` atomically: readers see either the old file (or none) or the complete new one.
 // The temporary is "<folder>/.<name>.tmp-<pid>-<n>", created exclusively, flushed and fsync'ed before
@@ -21,4 +21,4 @@ Status WriteFileAtomically(const std::string& path, std::span<const uint8_t> byt
 // tools that check nothing was left behind).
 std::string AtomicTemporaryPrefix(const std::string& path);
 
-}  // namespace xs
+}  // namespace xs::core

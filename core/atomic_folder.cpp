@@ -12,7 +12,7 @@
 #include <cstring>
 #include <utility>
 
-namespace xs {
+namespace xs::core {
 
 namespace fs = std::filesystem;
 
@@ -66,7 +66,8 @@ Expected<AtomicFolder> AtomicFolder::Create(const fs::path& destination, const A
   static std::atomic<unsigned> counter{0};
   const fs::path parent = ParentOrDot(destination);
   // Leftovers of a run killed by SIGKILL (their pid is gone): core/signal_cleanup.h.
-  RemoveStaleTemporaries(parent.string(), std::string(".").append(destination.filename().string()).append(".tmp-"));
+  RemoveStaleTemporaries(parent.string(),
+                         std::string(".").append(destination.filename().string()).append(".tmp-"));
   for (int attempt = 0; attempt < 100; ++attempt) {
     // Built by append: GCC 12 warns falsely (-Wrestrict) on "." + std::string + "..." (as
     // core/atomic_file.cpp).
@@ -145,4 +146,4 @@ Status AtomicFolder::Commit(bool replace) {
   return OkStatus();
 }
 
-}  // namespace xs
+}  // namespace xs::core

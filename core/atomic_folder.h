@@ -20,7 +20,7 @@
 #include "core/expected.h"
 #include "core/status.h"
 
-namespace xs {
+namespace xs::core {
 
 enum class FolderDestination { kAbsent, kOurs, kForeign };
 
@@ -75,8 +75,8 @@ class AtomicFolder {
   std::filesystem::path destination_;
   std::filesystem::path temporary_;
   AtomicFolderOptions options_;
-  bool live_ = true;  // the temporary is ours to remove (false once committed or moved from)
+  bool live_ = true;      // the temporary is ours to remove (false once committed or moved from)
   int signal_slot_ = -1;  // the temporary's entry in core/signal_cleanup.h (removed on SIGINT / SIGTERM)
 };
 
-}  // namespace xs
+}  // namespace xs::core

@@ -10,7 +10,7 @@
 #include <utility>
 #include <variant>
 
-namespace xs {
+namespace xs::core {
 
 struct Error {
   std::string message;  // one line, names the offending input (file, argument, line)
@@ -53,4 +53,4 @@ class [[nodiscard]] Expected {
 
 inline Error MakeError(std::string message) { return Error{std::move(message)}; }
 
-}  // namespace xs
+}  // namespace xs::core

@@ -8,7 +8,7 @@
 
 #include "core/image_io.h"
 
-namespace xs {
+namespace xs::core {
 
 namespace {
 
@@ -73,4 +73,4 @@ std::string ImageSizeLimitProblem(int64_t width, int64_t height) {
          std::to_string(MaxImagePixels()) + " pixels (raise it with XENOSCOPE_MAX_IMAGE_PIXELS)";
 }
 
-}  // namespace xs
+}  // namespace xs::core

@@ -11,7 +11,7 @@
 
 #include "core/expected.h"
 
-namespace xs {
+namespace xs::core {
 
 enum class EnvmapAttribute : uint8_t {
   kNone,     // no `envmap` attribute (or not an OpenEXR file)
@@ -45,4 +45,4 @@ int64_t MaxImagePixels();
 // MaxImagePixels(), else empty.
 std::string ImageSizeLimitProblem(int64_t width, int64_t height);
 
-}  // namespace xs
+}  // namespace xs::core

@@ -10,7 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/image_header.h"
 
-namespace xs {
+namespace xs::core {
 
 namespace {
 
@@ -226,4 +226,4 @@ Status WriteImageExr(const std::string& path, const ImageRgba32f& image, ExrPixe
   return EncodeAndWrite(path, "openexr", spec, OIIO::TypeDesc::FLOAT, image.pixels.data());
 }
 
-}  // namespace xs
+}  // namespace xs::core

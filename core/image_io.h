@@ -13,7 +13,7 @@
 #include "core/expected.h"
 #include "core/status.h"
 
-namespace xs {
+namespace xs::core {
 
 // Largest image accepted on read by default, checked from the header before any pixel is allocated:
 // 2^26 pixels (8192 x 8192) = 1 GiB as float RGBA. The limit in force is MaxImagePixels()
@@ -66,4 +66,4 @@ enum class ExrPixelType {
 // Writes an RGBA OpenEXR with lossless ZIP compression.
 Status WriteImageExr(const std::string& path, const ImageRgba32f& image, ExrPixelType pixel_type);
 
-}  // namespace xs
+}  // namespace xs::core

@@ -11,7 +11,7 @@
 
 #include "core/signal_cleanup.h"
 
-namespace xs {
+namespace xs::core {
 
 LockFile::LockFile(LockFile&& other) noexcept
     : path_(std::move(other.path_)),
@@ -59,4 +59,4 @@ Expected<LockFile> LockFile::Acquire(const std::string& path, bool* held_elsewhe
   return MakeError("the lock file '" + path + "' keeps being replaced");
 }
 
-}  // namespace xs
+}  // namespace xs::core

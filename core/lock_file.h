@@ -11,7 +11,7 @@
 
 #include "core/expected.h"
 
-namespace xs {
+namespace xs::core {
 
 class LockFile {
  public:
@@ -32,4 +32,4 @@ class LockFile {
   int slot_ = -1;
 };
 
-}  // namespace xs
+}  // namespace xs::core

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-namespace xs {
+namespace xs::core {
 
 std::string_view TrimBlanks(std::string_view text) {
   const auto is_blank = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
@@ -79,4 +79,4 @@ Expected<uint32_t> ParseCodeInput(std::string_view raw, int max_bits) {
   return static_cast<uint32_t>(value);
 }
 
-}  // namespace xs
+}  // namespace xs::core

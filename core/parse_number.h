@@ -7,7 +7,7 @@
 
 #include "core/expected.h"
 
-namespace xs {
+namespace xs::core {
 
 // Decimal ("0.5", "1e-3"), hex-float ("0x1.8p+0"), "nan", "inf", "+inf", "-inf", "-0" (case-insensitive,
 // surrounding blanks ignored). The decimal and hex-float forms are converted with round-to-nearest-even to
@@ -20,4 +20,4 @@ Expected<uint32_t> ParseCodeInput(std::string_view text, int max_bits);
 // Trim ASCII blanks (space, tab, CR, LF) at both ends.
 std::string_view TrimBlanks(std::string_view text);
 
-}  // namespace xs
+}  // namespace xs::core

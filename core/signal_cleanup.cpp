@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <system_error>
 
-namespace xs {
+namespace xs::core {
 namespace {
 
 constexpr int kSlots = 64;
@@ -147,4 +147,4 @@ int RemoveStaleTemporaries(const std::string& folder, const std::string& prefix)
   return removed;
 }
 
-}  // namespace xs
+}  // namespace xs::core

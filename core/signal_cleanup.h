@@ -14,7 +14,7 @@
 
 #include <string>
 
-namespace xs {
+namespace xs::core {
 
 // Installs the handler for SIGINT, SIGTERM and SIGHUP (once; later calls do nothing).
 void InstallSignalCleanup();
@@ -32,4 +32,4 @@ void UnregisterTemporary(int slot);
 // how many were removed; errors are ignored (a leftover that cannot be removed stays).
 int RemoveStaleTemporaries(const std::string& folder, const std::string& prefix);
 
-}  // namespace xs
+}  // namespace xs::core

@@ -6,11 +6,11 @@
 
 #include "core/expected.h"
 
-namespace xs {
+namespace xs::core {
 
 // Expected<std::monostate>: `if (!status) return status.error();` reads like any other Expected.
 using Status = Expected<std::monostate>;
 
 inline Status OkStatus() { return std::monostate{}; }
 
-}  // namespace xs
+}  // namespace xs::core

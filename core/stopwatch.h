@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-namespace xs {
+namespace xs::core {
 
 using SteadyClock = std::chrono::steady_clock;
 
@@ -18,4 +18,4 @@ inline double SecondsSince(SteadyClock::time_point start) {
   return SecondsBetween(start, SteadyClock::now());
 }
 
-}  // namespace xs
+}  // namespace xs::core

@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-namespace xs {
+namespace xs::core {
 
 class TerminalProgress {
  public:
@@ -39,4 +39,4 @@ class TerminalProgress {
   bool shown_ = false;
 };
 
-}  // namespace xs
+}  // namespace xs::core

@@ -7,26 +7,29 @@
 
 namespace xs::frame {
 
-Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context, const raster::RendererOptions& options,
-                                          std::vector<PassStats>& passes) {
-  const SteadyClock::time_point start = SteadyClock::now();
-  const Scene& scene = context.scene();
+core::Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context,
+                                                const raster::RendererOptions& options,
+                                                std::vector<PassStats>& passes) {
+  const core::SteadyClock::time_point start = core::SteadyClock::now();
+  const scenes::Scene& scene = context.scene();
   raster::Renderer renderer(options);
   raster::TargetSetup setup;
   setup.width_px = context.options.width_px;
   setup.height_px = context.options.height_px;
   setup.msaa = context.options.msaa;
-  setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_2_10_10_10, 0}};
-  setup.depth = DepthFormat::kD24S8;
-  if (Expected<bool> ok = renderer.BeginPass(setup); !ok) return MakeError(ok.error().message);
-  if (Expected<bool> ok = renderer.ClearColor(0, {0u, 0u}); !ok) return MakeError(ok.error().message);
-  if (Expected<bool> ok = renderer.ClearColor(1, {0u, 0u}); !ok) return MakeError(ok.error().message);
-  if (Expected<bool> ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
-    return MakeError(ok.error().message);
+  setup.colors = {{formats::ColorFormat::k_8_8_8_8, 0}, {formats::ColorFormat::k_2_10_10_10, 0}};
+  setup.depth = formats::DepthFormat::kD24S8;
+  if (core::Expected<bool> ok = renderer.BeginPass(setup); !ok) return core::MakeError(ok.error().message);
+  if (core::Expected<bool> ok = renderer.ClearColor(0, {0u, 0u}); !ok)
+    return core::MakeError(ok.error().message);
+  if (core::Expected<bool> ok = renderer.ClearColor(1, {0u, 0u}); !ok)
+    return core::MakeError(ok.error().message);
+  if (core::Expected<bool> ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
+    return core::MakeError(ok.error().message);
   DrawStore store;
   uint64_t draws = 0;
   for (size_t m : OpaqueMeshes(scene)) {
-    const SceneMaterial& material = scene.materials[static_cast<size_t>(scene.meshes[m].material)];
+    const scenes::SceneMaterial& material = scene.materials[static_cast<size_t>(scene.meshes[m].material)];
     const MeshPrepared& prepared = context.prepared.meshes[m];
     auto shader = std::make_unique<shaders::AlbedoNormalShader>();
     shader->params = prepared.material.params;
@@ -34,17 +37,17 @@ Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context, const raste
     shader->two_sided = prepared.material.double_sided;
     raster::PipelineState state = MaterialState(material);
     state.depth_stencil = DepthState(raster::CompareFunc::kLess, true);
-    if (material.alpha_mode == AlphaMode::kMask)
+    if (material.alpha_mode == scenes::AlphaMode::kMask)
       state.alpha_test = {true, raster::CompareFunc::kGreaterEqual, material.alpha_cutoff};
-    if (Expected<bool> ok =
+    if (core::Expected<bool> ok =
             DrawMesh(renderer, context, m, VisibilityVarying::kSun, store.Add(std::move(shader)), state);
         !ok)
-      return MakeError(ok.error().message);
+      return core::MakeError(ok.error().message);
     ++draws;
   }
   AlbedoNormal out;
   out.output = renderer.EndPass();
-  passes.push_back(MakePass("albedo+normal", SecondsSince(start), draws, &out.output));
+  passes.push_back(MakePass("albedo+normal", core::SecondsSince(start), draws, &out.output));
   out.images.albedo = raster::DecodeSamplesAveraged(out.output.colors[0]);
   out.images.normal = raster::DecodeSamplesAveraged(out.output.colors[1]);
   return out;

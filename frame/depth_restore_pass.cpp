@@ -5,19 +5,20 @@
 
 namespace xs::frame {
 
-Expected<bool> BeginLightingTargets(raster::Renderer& renderer, const LitContext& context,
-                                    const raster::SurfaceImage& depth) {
+core::Expected<bool> BeginLightingTargets(raster::Renderer& renderer, const LitContext& context,
+                                          const raster::SurfaceImage& depth) {
   raster::TargetSetup setup;
   setup.width_px = context.options.width_px;
   setup.height_px = context.options.height_px;
   setup.msaa = context.options.msaa;
-  for (ColorFormat f : context.formats) setup.colors.push_back({f, 0});
-  setup.depth = DepthFormat::kD24S8;
-  if (Expected<bool> ok = renderer.BeginPass(setup); !ok) return MakeError(ok.error().message);
-  if (Expected<bool> ok = renderer.RestoreDepthStencil(depth); !ok) return MakeError(ok.error().message);
+  for (formats::ColorFormat f : context.formats) setup.colors.push_back({f, 0});
+  setup.depth = formats::DepthFormat::kD24S8;
+  if (core::Expected<bool> ok = renderer.BeginPass(setup); !ok) return core::MakeError(ok.error().message);
+  if (core::Expected<bool> ok = renderer.RestoreDepthStencil(depth); !ok)
+    return core::MakeError(ok.error().message);
   for (size_t t = 0; t < context.formats.size(); ++t)
-    if (Expected<bool> ok = renderer.ClearColor(static_cast<int>(t), {0u, 0u}); !ok)
-      return MakeError(ok.error().message);
+    if (core::Expected<bool> ok = renderer.ClearColor(static_cast<int>(t), {0u, 0u}); !ok)
+      return core::MakeError(ok.error().message);
   return true;
 }
 

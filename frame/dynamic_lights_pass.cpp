@@ -81,13 +81,13 @@ LightTiles MakeLightTiles(const LitContext& context, const raster::SurfaceImage&
       for (int32_t y = y0; y < y1; ++y)
         for (int32_t x = x0; x < x1; ++x)
           for (uint32_t s = 0; s < depth.samples; ++s) {
-            const uint32_t bits = DepthBitsOf(
+            const uint32_t bits = formats::DepthBitsOf(
                 depth.words[depth.WordIndex(static_cast<uint32_t>(x), static_cast<uint32_t>(y), s)]);
-            if (bits == DepthBitsOf(kDepthClearBits)) {
+            if (bits == formats::DepthBitsOf(kDepthClearBits)) {
               far = true;
               continue;
             }
-            const double z = DecodeDepth24(depth.depth_format, bits);
+            const double z = formats::DecodeDepth24(depth.depth_format, bits);
             z_lo = std::min(z_lo, z), z_hi = std::max(z_hi, z);
           }
       const auto piece = [&](double za, double zb) {
@@ -167,9 +167,10 @@ const raster::PixelShader* AddLightOnlyShader(DrawStore& store, const LitContext
 
 }  // namespace
 
-Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& store, const LitContext& context,
-                                     const GBufferImages& gbuffer, const raster::SurfaceImage& depth) {
-  const Scene& scene = context.scene();
+core::Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& store,
+                                           const LitContext& context, const GBufferImages& gbuffer,
+                                           const raster::SurfaceImage& depth) {
+  const scenes::Scene& scene = context.scene();
   const PreparedScene& prepared = context.prepared;
   const FrameOptions& options = context.options;
   // Colour only: the lights add no coverage (alpha keeps the opaque pass's value; for fp32, target 1's second
@@ -214,8 +215,9 @@ Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore& stor
       state.tile_mask = tile_mask;
       state.depth_stencil = DepthState(raster::CompareFunc::kEqual, false);
       const raster::PixelShader* shader = AddLightOnlyShader(store, context, m, light, gbuffer);
-      if (Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kOne, shader, state); !ok)
-        return MakeError(ok.error().message);
+      if (core::Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kOne, shader, state);
+          !ok)
+        return core::MakeError(ok.error().message);
     }
   }
   return draws;

@@ -8,12 +8,12 @@
 
 namespace xs::frame {
 
-shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uint32_t face_px) {
+shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const scenes::SceneEnvironment& env, uint32_t face_px) {
   shaders::SkyCubeRgb32f cube;
   cube.face_size_px = face_px;
   cube.rgb.assign(static_cast<size_t>(6) * face_px * face_px * 3, 0.0f);
   if (!env.map || face_px == 0) return cube;
-  const uint32_t source_face = EnvironmentMapFaceSize(*env.map);
+  const uint32_t source_face = scenes::EnvironmentMapFaceSize(*env.map);
   const uint32_t strata = std::clamp((source_face + face_px - 1) / face_px, 1u, 8u);
   const double n = static_cast<double>(face_px), inv = 1.0 / static_cast<double>(strata * strata);
   for (uint32_t f = 0; f < 6; ++f) {
@@ -23,8 +23,8 @@ shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uin
         for (uint32_t j = 0; j < strata; ++j) {
           for (uint32_t i = 0; i < strata; ++i) {
             const double u = (x + (i + 0.5) / strata) / n, v = (y + (j + 0.5) / strata) / n;
-            sum += EnvironmentMapRadiance(env,
-                                          shaders::CubeFaceDirection(static_cast<raster::CubeFace>(f), u, v));
+            sum += scenes::EnvironmentMapRadiance(
+                env, shaders::CubeFaceDirection(static_cast<raster::CubeFace>(f), u, v));
           }
         }
         const size_t base = cube.FaceOffset(f) + (static_cast<size_t>(y) * face_px + x) * 3;
@@ -36,7 +36,7 @@ shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uin
   return cube;
 }
 
-EnvironmentMapBackgroundShader::EnvironmentMapBackgroundShader(const SceneEnvironment& env,
+EnvironmentMapBackgroundShader::EnvironmentMapBackgroundShader(const scenes::SceneEnvironment& env,
                                                                const glm::dmat4& world_from_clip,
                                                                uint32_t width_px, uint32_t height_px)
     : env_(env),
@@ -48,7 +48,7 @@ glm::vec3 EnvironmentMapBackgroundShader::PixelRadiance(float x_px, float y_px) 
   const glm::dvec3 direction = shaders::BackgroundPixelRay(
       {world_from_clip_, width_px_, height_px_, pixel_center_offset_px, orthographic, forward}, x_px, y_px);
   if (direction == glm::dvec3(0.0)) return glm::vec3(0.0f);
-  return glm::vec3(EnvironmentMapRadiance(env_, direction));
+  return glm::vec3(scenes::EnvironmentMapRadiance(env_, direction));
 }
 
 void EnvironmentMapBackgroundShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const {

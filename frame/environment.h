@@ -18,19 +18,19 @@
 
 namespace xs::frame {
 
-using ::xs::EnvironmentMapRadiance;
-using ::xs::SampleEnvironmentMap;
+using ::xs::scenes::EnvironmentMapRadiance;
+using ::xs::scenes::SampleEnvironmentMap;
 
 // A face_px cube of the environment: each texel the mean of s x s EnvironmentMapRadiance samples at stratum
 // centres, s = ceil(source face size / face_px) clamped to [1, 8] (source face size: N, or W/4 for an
 // equirect), so a large map is averaged rather than point-sampled.
-shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const SceneEnvironment& env, uint32_t face_px);
+shaders::SkyCubeRgb32f RenderEnvironmentMapCube(const scenes::SceneEnvironment& env, uint32_t face_px);
 
 // The background: per pixel the ray of shaders_cpp/pixel/sky_background_shader.h (same reconstruction) and
 // EnvironmentMapRadiance along it, rounded to binary32, times exposure.
 class EnvironmentMapBackgroundShader final : public raster::PixelShader {
  public:
-  EnvironmentMapBackgroundShader(const SceneEnvironment& env, const glm::dmat4& world_from_clip,
+  EnvironmentMapBackgroundShader(const scenes::SceneEnvironment& env, const glm::dmat4& world_from_clip,
                                  uint32_t width_px, uint32_t height_px);
   float exposure = 1.0f;
   bool orthographic = false;
@@ -41,7 +41,7 @@ class EnvironmentMapBackgroundShader final : public raster::PixelShader {
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override;
 
  private:
-  const SceneEnvironment& env_;
+  const scenes::SceneEnvironment& env_;
   glm::dmat4 world_from_clip_;
   double width_px_, height_px_;
 };

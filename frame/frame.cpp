@@ -28,11 +28,12 @@ const char* BlendOutcomeName(BlendOutcome outcome) {
   return "?";
 }
 
-Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& options, float exposure) {
-  const Scene& scene = prepared.scene;
+core::Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& options,
+                                   float exposure) {
+  const scenes::Scene& scene = prepared.scene;
   const float aspect = static_cast<float>(options.width_px) / static_cast<float>(options.height_px);
-  Expected<glm::mat4> clip = ClipFromWorld(scene.camera, aspect);
-  if (!clip) return MakeError("scene '" + scene.source + "': " + clip.error().message);
+  core::Expected<glm::mat4> clip = scenes::ClipFromWorld(scene.camera, aspect);
+  if (!clip) return core::MakeError("scene '" + scene.source + "': " + clip.error().message);
   LitContext context{.prepared = prepared,
                      .options = options,
                      .exposure = exposure,
@@ -44,15 +45,15 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   renderer_options.threads = options.threads;
   renderer_options.unknowns = options.unknowns;
 
-  Expected<AlbedoNormal> gbuffer = RenderAlbedoNormal(context, renderer_options, lit.stats.passes);
-  if (!gbuffer) return MakeError(gbuffer.error().message);
+  core::Expected<AlbedoNormal> gbuffer = RenderAlbedoNormal(context, renderer_options, lit.stats.passes);
+  if (!gbuffer) return core::MakeError(gbuffer.error().message);
   lit.geometry_coverage.reserve(gbuffer->images.normal.pixels.size() / 4);
   for (size_t i = 3; i < gbuffer->images.normal.pixels.size(); i += 4)
     lit.geometry_coverage.push_back(gbuffer->images.normal.pixels[i]);
 
   // Static lighting, sky, dynamic lights and transparents: one target set, executed once at EndPass.
   bool can_blend = true;
-  for (ColorFormat f : context.formats) can_blend = can_blend && Traits(f).Blendable();
+  for (formats::ColorFormat f : context.formats) can_blend = can_blend && formats::Traits(f).Blendable();
   renderer_options.float_blend = raster::FloatBlendPolicy::kRefuse;
   if (context.fp32() || (!can_blend && options.float_blend == FloatBlend::kEmulate))
     renderer_options.float_blend = raster::FloatBlendPolicy::kHost;
@@ -60,38 +61,38 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
       !context.fp32() && !can_blend && options.float_blend == FloatBlend::kSkipBlendedDraws;
 
   raster::Renderer renderer(renderer_options);
-  if (Expected<bool> ok = BeginLightingTargets(renderer, context, *gbuffer->output.depth); !ok)
-    return MakeError(ok.error().message);
+  if (core::Expected<bool> ok = BeginLightingTargets(renderer, context, *gbuffer->output.depth); !ok)
+    return core::MakeError(ok.error().message);
   DrawStore store;
-  const SteadyClock::time_point static_start = SteadyClock::now();
-  Expected<uint64_t> static_draws = DrawStaticLighting(renderer, store, context, gbuffer->images);
-  if (!static_draws) return MakeError(static_draws.error().message);
-  const SteadyClock::time_point sky_start = SteadyClock::now();
-  Expected<uint64_t> sky_draws = DrawSky(renderer, store, context);
-  if (!sky_draws) return MakeError(sky_draws.error().message);
-  const SteadyClock::time_point lights_start = SteadyClock::now();
-  Expected<uint64_t> light_draws =
+  const core::SteadyClock::time_point static_start = core::SteadyClock::now();
+  core::Expected<uint64_t> static_draws = DrawStaticLighting(renderer, store, context, gbuffer->images);
+  if (!static_draws) return core::MakeError(static_draws.error().message);
+  const core::SteadyClock::time_point sky_start = core::SteadyClock::now();
+  core::Expected<uint64_t> sky_draws = DrawSky(renderer, store, context);
+  if (!sky_draws) return core::MakeError(sky_draws.error().message);
+  const core::SteadyClock::time_point lights_start = core::SteadyClock::now();
+  core::Expected<uint64_t> light_draws =
       DrawDynamicLights(renderer, store, context, gbuffer->images, *gbuffer->output.depth);
-  if (!light_draws) return MakeError(light_draws.error().message);
-  const SteadyClock::time_point transparents_start = SteadyClock::now();
-  Expected<uint64_t> transparent_draws = DrawTransparents(renderer, store, context);
-  if (!transparent_draws) return MakeError(transparent_draws.error().message);
-  const SteadyClock::time_point record_end = SteadyClock::now();
+  if (!light_draws) return core::MakeError(light_draws.error().message);
+  const core::SteadyClock::time_point transparents_start = core::SteadyClock::now();
+  core::Expected<uint64_t> transparent_draws = DrawTransparents(renderer, store, context);
+  if (!transparent_draws) return core::MakeError(transparent_draws.error().message);
+  const core::SteadyClock::time_point record_end = core::SteadyClock::now();
   raster::PassOutput output = renderer.EndPass();
-  const double execute_s = SecondsSince(record_end);
+  const double execute_s = core::SecondsSince(record_end);
 
   // Recording (vertex stage, setup, binning) is timed per pass; the tiles execute once for the whole target
   // set, which is its own line.
   const uint64_t drawn_lights = context.skip_blended ? 0 : *light_draws;
   const uint64_t drawn_transparents = context.skip_blended ? 0 : *transparent_draws;
   FrameStats& stats = lit.stats;
+  stats.passes.push_back(MakePass("static lighting", core::SecondsBetween(static_start, sky_start),
+                                  *static_draws, &output, false));
   stats.passes.push_back(
-      MakePass("static lighting", SecondsBetween(static_start, sky_start), *static_draws, &output, false));
-  stats.passes.push_back(
-      MakePass("sky", SecondsBetween(sky_start, lights_start), *sky_draws, &output, false));
-  stats.passes.push_back(MakePass("dynamic lights", SecondsBetween(lights_start, transparents_start),
+      MakePass("sky", core::SecondsBetween(sky_start, lights_start), *sky_draws, &output, false));
+  stats.passes.push_back(MakePass("dynamic lights", core::SecondsBetween(lights_start, transparents_start),
                                   drawn_lights, &output, false));
-  stats.passes.push_back(MakePass("transparents", SecondsBetween(transparents_start, record_end),
+  stats.passes.push_back(MakePass("transparents", core::SecondsBetween(transparents_start, record_end),
                                   drawn_transparents, &output, false));
   stats.passes.push_back(MakePass("lighting tiles", execute_s,
                                   *static_draws + *sky_draws + drawn_lights + drawn_transparents, &output));
@@ -107,32 +108,33 @@ Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOptions& 
   }
   stats.edram_tiles = output.stats.edram_tiles;
   stats.predicated_passes = output.stats.bands;
-  for (ColorFormat f : context.formats) stats.bytes_per_pixel += Traits(f).bits_per_pixel / 8;
+  for (formats::ColorFormat f : context.formats)
+    stats.bytes_per_pixel += formats::Traits(f).bits_per_pixel / 8;
 
-  const SteadyClock::time_point resolve_start = SteadyClock::now();
-  Expected<ResolvedFrame> resolved = ResolveTargets(context, output);
-  if (!resolved) return MakeError(resolved.error().message);
+  const core::SteadyClock::time_point resolve_start = core::SteadyClock::now();
+  core::Expected<ResolvedFrame> resolved = ResolveTargets(context, output);
+  if (!resolved) return core::MakeError(resolved.error().message);
   lit.exposed = std::move(resolved->exposed);
   lit.target_names = std::move(resolved->target_names);
   lit.targets = std::move(output.colors);
-  stats.passes.push_back(MakePass("resolve", SecondsSince(resolve_start), 0));
+  stats.passes.push_back(MakePass("resolve", core::SecondsSince(resolve_start), 0));
   return lit;
 }
 
-Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options) {
-  const SteadyClock::time_point frame_start = SteadyClock::now();
+core::Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options) {
+  const core::SteadyClock::time_point frame_start = core::SteadyClock::now();
   if (options.width_px == 0 || options.height_px == 0 || options.width_px > raster::kMaxTargetSizePx ||
       options.height_px > raster::kMaxTargetSizePx)
-    return MakeError("frame size " + std::to_string(options.width_px) + "x" +
-                     std::to_string(options.height_px) + " is outside 1..8192");
+    return core::MakeError("frame size " + std::to_string(options.width_px) + "x" +
+                           std::to_string(options.height_px) + " is outside 1..8192");
   const uint64_t pixel_samples =
-      static_cast<uint64_t>(options.width_px) * options.height_px * SampleCount(options.msaa);
+      static_cast<uint64_t>(options.width_px) * options.height_px * formats::SampleCount(options.msaa);
   if (pixel_samples > kMaxFramePixelSamples)
-    return MakeError("frame " + std::to_string(options.width_px) + "x" + std::to_string(options.height_px) +
-                     " at " + std::string(MsaaName(options.msaa)) + " MSAA is " +
-                     std::to_string(pixel_samples) + " pixel samples, more than the frame's limit of " +
-                     std::to_string(kMaxFramePixelSamples));
-  TerminalProgress progress("xenoscope frame " + options.scheme.Name());
+    return core::MakeError(
+        "frame " + std::to_string(options.width_px) + "x" + std::to_string(options.height_px) + " at " +
+        std::string(formats::MsaaName(options.msaa)) + " MSAA is " + std::to_string(pixel_samples) +
+        " pixel samples, more than the frame's limit of " + std::to_string(kMaxFramePixelSamples));
+  core::TerminalProgress progress("xenoscope frame " + options.scheme.Name());
   auto stage = [&](const std::string& text) {
     if (options.progress) progress.Stage(text);
   };
@@ -143,30 +145,30 @@ Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOpti
     exposure_stops = *options.exposure_stops;
   } else {
     stage("meter");
-    Expected<float> metered = MeterExposure(prepared, options, meter);
-    if (!metered) return MakeError(metered.error().message);
+    core::Expected<float> metered = MeterExposure(prepared, options, meter);
+    if (!metered) return core::MakeError(metered.error().message);
     exposure_stops = *metered;
   }
-  if (!std::isfinite(exposure_stops)) return MakeError("exposure is not finite");
+  if (!std::isfinite(exposure_stops)) return core::MakeError("exposure is not finite");
   const float exposure = shaders::ExposureScale(exposure_stops);
 
   stage("passes");
-  Expected<LitFrame> lit = RenderLit(prepared, options, exposure);
-  if (!lit) return MakeError(lit.error().message);
+  core::Expected<LitFrame> lit = RenderLit(prepared, options, exposure);
+  if (!lit) return core::MakeError(lit.error().message);
 
   stage("postprocess");
   FrameResult result;
-  const SteadyClock::time_point post_start = SteadyClock::now();
+  const core::SteadyClock::time_point post_start = core::SteadyClock::now();
   Postprocess(options, exposure, lit->exposed, result);
   result.stats = std::move(lit->stats);
   result.stats.passes.insert(result.stats.passes.begin(), meter.passes.begin(), meter.passes.end());
-  result.stats.passes.push_back(MakePass("postprocess", SecondsSince(post_start), 0));
+  result.stats.passes.push_back(MakePass("postprocess", core::SecondsSince(post_start), 0));
   result.stats.exposure_stops = exposure_stops;
   result.stats.meter_stops = meter.meter_stops;
   result.exposed = std::move(lit->exposed);
   result.targets = std::move(lit->targets);
   result.target_names = std::move(lit->target_names);
-  result.stats.total_seconds = SecondsSince(frame_start);
+  result.stats.total_seconds = core::SecondsSince(frame_start);
   return result;
 }
 

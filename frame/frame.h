@@ -95,9 +95,9 @@ struct PrepareOptions {
 };
 
 struct FrameOptions {
-  HdrScheme scheme;
+  formats::HdrScheme scheme;
   uint32_t width_px = kDefaultFrameWidthPx, height_px = kDefaultFrameHeightPx;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   int threads = 0;                      // raster worker threads; 0 = synchronous
   std::optional<float> exposure_stops;  // fixed exposure; nullopt = auto (the "meter" pass)
   // Scene radiance is in cd/m^2: a sunlit floor (~2e4 cd/m^2) needs about -17 stops to reach the 18 % target,
@@ -117,7 +117,7 @@ struct FrameOptions {
   shaders::CompositeColorParams composite{};
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
   FloatBlend float_blend = FloatBlend::kEmulate;
-  XenosUnknowns unknowns{};
+  formats::XenosUnknowns unknowns{};
   // Lights with a range draw only the meshes and the screen rectangle their range sphere can reach; false
   // draws every light on every mesh over the whole target (the same bytes, slower: the tests' reference).
   bool light_culling = true;
@@ -146,9 +146,9 @@ struct FrameStats {
 };
 
 struct FrameResult {
-  ImageRgba8 display;     // the tone-mapped 8-bit image (alpha 255)
-  ImageRgba32f exposed;   // reconstructed exposed radiance from the targets, before bloom (alpha 1)
-  ImageRgba32f radiance;  // scene-referred: exposed / 2^exposure_stops, cd/m^2 (alpha 1)
+  core::ImageRgba8 display;     // the tone-mapped 8-bit image (alpha 255)
+  core::ImageRgba32f exposed;   // reconstructed exposed radiance from the targets, before bloom (alpha 1)
+  core::ImageRgba32f radiance;  // scene-referred: exposed / 2^exposure_stops, cd/m^2 (alpha 1)
   std::vector<raster::SurfaceImage> targets;  // the scheme's packed colour targets, as copied out
   std::vector<std::string> target_names;      // "rt0 k_8_8_8_8", ...
   FrameStats stats;
@@ -156,8 +156,8 @@ struct FrameResult {
 
 // Everything a scene needs before any frame: built once, shared by every scheme (compare renders eight).
 struct PreparedScene;
-Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
-                                                            const PrepareOptions& options = {});
+core::Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const scenes::Scene& scene,
+                                                                  const PrepareOptions& options = {});
 // Time PrepareScene took, for --stats.
 double PrepareSeconds(const PreparedScene& prepared);
 // The light map the scene was prepared with (PrepareOptions::lightmap), or null.
@@ -169,6 +169,6 @@ const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared);
 // full-size float images: 8192 x 8192 at 4x would need tens of GiB), a scene the camera cannot project
 // (ClipFromWorld's errors).
 inline constexpr uint64_t kMaxFramePixelSamples = 1ull << 25;  // e.g. 4096 x 4096 at 2x, 8192 x 4096 at 1x
-Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options);
+core::Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options);
 
 }  // namespace xs::frame

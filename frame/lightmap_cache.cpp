@@ -37,22 +37,23 @@ const char* Env(const char* name) {
 }
 
 // Bakes `scene` into the entry `entry` (absent), atomically.
-Status BakeEntry(const Scene& scene, const bake::LightmapOptions& options, const std::filesystem::path& entry,
-                 bool show_progress, double& seconds) {
-  AtomicFolderOptions folder_options;
+core::Status BakeEntry(const scenes::Scene& scene, const bake::LightmapOptions& options,
+                       const std::filesystem::path& entry, bool show_progress, double& seconds) {
+  core::AtomicFolderOptions folder_options;
   folder_options.marker_file_name = kLightmapCacheMarker;
   folder_options.writer = "the light-map cache";
-  Expected<AtomicFolder> folder = AtomicFolder::Create(entry, folder_options);
-  if (!folder) return MakeError(folder.error().message);
-  TerminalProgress progress("xenoscope light map");
+  core::Expected<core::AtomicFolder> folder = core::AtomicFolder::Create(entry, folder_options);
+  if (!folder) return core::MakeError(folder.error().message);
+  core::TerminalProgress progress("xenoscope light map");
   if (!show_progress) progress.Done();
   const auto stage = [&](const std::string& text) {
     if (show_progress) progress.Stage(text);
   };
   stage("charts, texels and rays for " + scene.source);
   const auto start = std::chrono::steady_clock::now();
-  Expected<std::unique_ptr<bake::LightmapSession>> session = bake::LightmapSession::Prepare(scene, options);
-  if (!session) return MakeError("light map of '" + scene.source + "': " + session.error().message);
+  core::Expected<std::unique_ptr<bake::LightmapSession>> session =
+      bake::LightmapSession::Prepare(scene, options);
+  if (!session) return core::MakeError("light map of '" + scene.source + "': " + session.error().message);
   const bake::LightmapSession& s = *session.value();
   const std::vector<bake::LightmapTexelSum> sums = s.BakeShard(0, 1, [&](double f) {
     stage("baking the light map of " + scene.source + ": " + std::to_string(static_cast<int>(f * 100.0)) +
@@ -63,13 +64,14 @@ Status BakeEntry(const Scene& scene, const bake::LightmapOptions& options, const
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const uint32_t threads =
       options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-  if (Status st = bake::WriteLightmapFolder(folder->temporary().string(), s.Plan(), result, seconds, threads);
+  if (core::Status st =
+          bake::WriteLightmapFolder(folder->temporary().string(), s.Plan(), result, seconds, threads);
       !st)
     return st;
   {
     std::ofstream marker(folder->temporary() / kLightmapCacheMarker);
     marker << "a light-map cache entry of xenoscope\n";
-    if (!marker) return MakeError("cannot write '" + entry.string() + "': marker file");
+    if (!marker) return core::MakeError("cannot write '" + entry.string() + "': marker file");
   }
   progress.Done();
   return folder.value().Commit(false);
@@ -86,7 +88,7 @@ std::string LightmapCacheDir() {
   return "";
 }
 
-std::string LightmapCacheKey(const Scene& scene, const bake::LightmapOptions& options) {
+std::string LightmapCacheKey(const scenes::Scene& scene, const bake::LightmapOptions& options) {
   // "c2": the cache entry's own layout (2 = with the DXT5 pages), so entries of an older layout are not
   // reused; "b<N>": the bake's revision (kLightmapBakeRevision), so bakes of an older program are not either.
   std::string identity = "v";
@@ -101,37 +103,38 @@ std::string LightmapCacheKey(const Scene& scene, const bake::LightmapOptions& op
   return key;
 }
 
-Expected<std::shared_ptr<FrameLightmap>> CachedFrameLightmap(const Scene& scene,
-                                                             const LightmapCacheRequest& request,
-                                                             const FrameLightmapOptions& frame_options) {
+core::Expected<std::shared_ptr<FrameLightmap>> CachedFrameLightmap(
+    const scenes::Scene& scene, const LightmapCacheRequest& request,
+    const FrameLightmapOptions& frame_options) {
   const std::string dir = request.cache_dir.empty() ? LightmapCacheDir() : request.cache_dir;
   if (dir.empty())
-    return MakeError(std::string("no light-map cache folder: set ") + kLightmapCacheEnv +
-                     ", XDG_CACHE_HOME or HOME, or give --lightmap-cache DIR");
+    return core::MakeError(std::string("no light-map cache folder: set ") + kLightmapCacheEnv +
+                           ", XDG_CACHE_HOME or HOME, or give --lightmap-cache DIR");
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) return MakeError("cannot make the light-map cache '" + dir + "': " + error.message());
+  if (error) return core::MakeError("cannot make the light-map cache '" + dir + "': " + error.message());
   const std::filesystem::path entry = std::filesystem::path(dir) / LightmapCacheKey(scene, request.options);
   const std::string lock_path = entry.string() + ".lock";
-  std::optional<LockFile> lock;
+  std::optional<core::LockFile> lock;
   for (;;) {
     bool held = false;
-    Expected<LockFile> acquired = LockFile::Acquire(lock_path, &held);
+    core::Expected<core::LockFile> acquired = core::LockFile::Acquire(lock_path, &held);
     if (acquired) {
       lock.emplace(std::move(acquired.value()));
       break;
     }
-    if (!held) return MakeError("light-map cache lock '" + lock_path + "': " + acquired.error().message);
+    if (!held)
+      return core::MakeError("light-map cache lock '" + lock_path + "': " + acquired.error().message);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));  // another run is baking this entry
   }
   double seconds = 0.0;
   bool baked = false;
   if (!std::filesystem::exists(entry / "lightmap.json", error)) {
-    if (Status st = BakeEntry(scene, request.options, entry, request.progress, seconds); !st)
-      return MakeError(st.error().message);
+    if (core::Status st = BakeEntry(scene, request.options, entry, request.progress, seconds); !st)
+      return core::MakeError(st.error().message);
     baked = true;
   }
-  Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, entry.string(), frame_options);
+  core::Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, entry.string(), frame_options);
   if (!lm) return lm;
   char text[64];
   std::snprintf(text, sizeof(text), "%.1f", seconds);

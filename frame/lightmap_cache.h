@@ -32,7 +32,7 @@ inline constexpr const char* kLightmapCacheEnv = "XENOSCOPE_LIGHTMAP_CACHE";
 std::string LightmapCacheDir();
 
 // The entry name of a bake of `scene` with `options`.
-std::string LightmapCacheKey(const Scene& scene, const bake::LightmapOptions& options);
+std::string LightmapCacheKey(const scenes::Scene& scene, const bake::LightmapOptions& options);
 
 struct LightmapCacheRequest {
   std::string cache_dir;  // empty: LightmapCacheDir()
@@ -42,8 +42,8 @@ struct LightmapCacheRequest {
 
 // The light map of `scene` from the cache, baked into it first when missing. origin: "baked now in S s
 // (cache ENTRY)" or "from cache ENTRY".
-Expected<std::shared_ptr<FrameLightmap>> CachedFrameLightmap(const Scene& scene,
-                                                             const LightmapCacheRequest& request,
-                                                             const FrameLightmapOptions& frame_options = {});
+core::Expected<std::shared_ptr<FrameLightmap>> CachedFrameLightmap(
+    const scenes::Scene& scene, const LightmapCacheRequest& request,
+    const FrameLightmapOptions& frame_options = {});
 
 }  // namespace xs::frame

@@ -82,20 +82,24 @@ std::string LayoutDifference(const nlohmann::ordered_json& j, const bake::Lightm
   return "";
 }
 
-Expected<std::vector<float>> Channel(bake::ExrChannels& exr, const std::string& name,
-                                     const std::string& path) {
+core::Expected<std::vector<float>> Channel(bake::ExrChannels& exr, const std::string& name,
+                                           const std::string& path) {
   auto it = exr.channels.find(name);
-  if (it == exr.channels.end()) return MakeError("light map page '" + path + "' has no channel " + name);
+  if (it == exr.channels.end())
+    return core::MakeError("light map page '" + path + "' has no channel " + name);
   return std::move(it->second);
 }
 
 }  // namespace
 
-Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, const std::string& dir,
-                                                           const FrameLightmapOptions& options) {
+core::Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const scenes::Scene& scene,
+                                                                 const std::string& dir,
+                                                                 const FrameLightmapOptions& options) {
   const std::filesystem::path folder(dir);
   const std::string json_path = (folder / "lightmap.json").string();
-  const auto fail = [&](const std::string& why) { return MakeError("light map '" + dir + "': " + why); };
+  const auto fail = [&](const std::string& why) {
+    return core::MakeError("light map '" + dir + "': " + why);
+  };
   std::ifstream in(json_path, std::ios::binary);
   if (!in) return fail("no lightmap.json (not a bake folder of `xenoscope bake lightmap`)");
   std::stringstream text;
@@ -121,7 +125,7 @@ Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, c
         bake::LightmapOptionsFromJson(j.at("options").dump());
     if (!bake_options) return fail("lightmap.json has options this version does not read");
     lm->options = *bake_options;
-    Expected<bake::LightmapLayout> rebuilt = bake::BuildLightmapLayout(scene, lm->options);
+    core::Expected<bake::LightmapLayout> rebuilt = bake::BuildLightmapLayout(scene, lm->options);
     if (!rebuilt) return fail(rebuilt.error().message);
     layout = std::move(*rebuilt);
     if (const std::string why = LayoutDifference(j, layout); !why.empty())
@@ -143,7 +147,7 @@ Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, c
           page->map.range[static_cast<size_t>(k)] = dxt5.at("range").at(static_cast<size_t>(k)).get<float>();
           for (const bool b : {false, true}) {
             const std::string path = (folder / bake::LightmapDdsFileName(p, k, b)).string();
-            Expected<bake::DdsBc3Image> dds = bake::ReadDdsBc3(path);
+            core::Expected<bake::DdsBc3Image> dds = bake::ReadDdsBc3(path);
             if (!dds) return fail(dds.error().message);
             if (dds->width_px != layout.pages[p].width || dds->height_px != layout.pages[p].height)
               return fail("'" + path + "' is not the page's size");
@@ -171,7 +175,7 @@ Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, c
     const std::string name =
         options.full_sh ? bake::LightmapPageFileName(p) : bake::LightmapShippedFileName(p);
     const std::string path = (folder / name).string();
-    Expected<bake::ExrChannels> exr = bake::ReadExrChannels(path);
+    core::Expected<bake::ExrChannels> exr = bake::ReadExrChannels(path);
     if (!exr) return fail(exr.error().message);
     if (static_cast<uint32_t>(exr->width) != layout.pages[p].width ||
         static_cast<uint32_t>(exr->height) != layout.pages[p].height)
@@ -185,18 +189,21 @@ Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, c
     for (size_t c = 0; c < 3; ++c) {
       if (options.full_sh) {
         for (size_t i = 0; i < 9; ++i) {
-          Expected<std::vector<float>> ch = Channel(exr.value(), "sh" + std::to_string(i) + kSuffix[c], path);
+          core::Expected<std::vector<float>> ch =
+              Channel(exr.value(), "sh" + std::to_string(i) + kSuffix[c], path);
           if (!ch) return fail(ch.error().message);
           page->sh9[3 * i + c] = std::move(*ch);
         }
         continue;
       }
       for (size_t i = 0; i < 4; ++i) {
-        Expected<std::vector<float>> ch = Channel(exr.value(), "lsh" + std::to_string(i) + kSuffix[c], path);
+        core::Expected<std::vector<float>> ch =
+            Channel(exr.value(), "lsh" + std::to_string(i) + kSuffix[c], path);
         if (!ch) return fail(ch.error().message);
         page->shipped[3 * i + c] = std::move(*ch);
       }
-      Expected<std::vector<float>> ch = Channel(exr.value(), std::string("dominant") + kSuffix[c], path);
+      core::Expected<std::vector<float>> ch =
+          Channel(exr.value(), std::string("dominant") + kSuffix[c], path);
       if (!ch) return fail(ch.error().message);
       page->shipped[12 + c] = std::move(*ch);
     }

@@ -67,7 +67,8 @@ struct FrameLightmap {
 };
 
 // Reads and checks the bake in `dir` for `scene` (header comment).
-Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const Scene& scene, const std::string& dir,
-                                                           const FrameLightmapOptions& options = {});
+core::Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const scenes::Scene& scene,
+                                                                 const std::string& dir,
+                                                                 const FrameLightmapOptions& options = {});
 
 }  // namespace xs::frame

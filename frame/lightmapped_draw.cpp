@@ -4,10 +4,10 @@
 
 namespace xs::frame {
 
-Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
-                                    const LightmapDrawBatch& batch, const raster::PixelShader* shader,
-                                    const raster::PipelineState& state) {
-  const MeshInstance& mesh = context.scene().meshes[m];
+core::Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
+                                          const LightmapDrawBatch& batch, const raster::PixelShader* shader,
+                                          const raster::PipelineState& state) {
+  const scenes::MeshInstance& mesh = context.scene().meshes[m];
   const MeshPrepared& prepared = context.prepared.meshes[m];
   const glm::mat4 clip = context.clip;
   raster::DrawCall draw;
@@ -21,8 +21,8 @@ Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext
   draw.varying_count = shaders::kLayeredMaterialVaryingCount;
   draw.pixel_shader = shader;
   draw.state = state;
-  if (Expected<bool> ok = renderer.Draw(draw); !ok)
-    return MakeError("mesh '" + mesh.name + "': " + ok.error().message);
+  if (core::Expected<bool> ok = renderer.Draw(draw); !ok)
+    return core::MakeError("mesh '" + mesh.name + "': " + ok.error().message);
   return true;
 }
 

@@ -15,8 +15,8 @@ namespace xs::frame {
 
 // Draws the corners of `batch` of scene mesh `m` non-indexed (corner i = vertex indices[batch.corners[i]]);
 // the PRT varying is (1, 1, sun visibility, 0): the light map carries the occlusion. Errors name the mesh.
-Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
-                                    const LightmapDrawBatch& batch, const raster::PixelShader* shader,
-                                    const raster::PipelineState& state);
+core::Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
+                                          const LightmapDrawBatch& batch, const raster::PixelShader* shader,
+                                          const raster::PipelineState& state);
 
 }  // namespace xs::frame

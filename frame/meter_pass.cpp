@@ -36,18 +36,19 @@ shaders::MeterResult MeterLitFrame(const LitFrame& lit, const FrameOptions& opti
   return shaders::MeterStops(samples, params.log_mean_mix);
 }
 
-Expected<float> MeterExposure(const PreparedScene& prepared, const FrameOptions& options, FrameStats& stats) {
-  const SteadyClock::time_point start = SteadyClock::now();
+core::Expected<float> MeterExposure(const PreparedScene& prepared, const FrameOptions& options,
+                                    FrameStats& stats) {
+  const core::SteadyClock::time_point start = core::SteadyClock::now();
   FrameOptions meter = options;
-  meter.scheme = HdrScheme{HdrSchemeKind::kFp32, {}};
+  meter.scheme = formats::HdrScheme{formats::HdrSchemeKind::kFp32, {}};
   meter.width_px = std::max(1u, options.width_px / 8);
   meter.height_px = std::max(1u, options.height_px / 8);
-  meter.msaa = MsaaSamples::k1x;
-  Expected<LitFrame> metered = RenderLit(prepared, meter, 1.0f);
-  if (!metered) return MakeError(metered.error().message);
+  meter.msaa = formats::MsaaSamples::k1x;
+  core::Expected<LitFrame> metered = RenderLit(prepared, meter, 1.0f);
+  if (!metered) return core::MakeError(metered.error().message);
   const shaders::MeterResult reading = MeterLitFrame(*metered, options);
   stats.meter_stops = reading.stops;
-  stats.passes.push_back(MakePass("meter", SecondsSince(start), 0));
+  stats.passes.push_back(MakePass("meter", core::SecondsSince(start), 0));
   return shaders::TargetExposureStops(reading.stops, options.auto_exposure);
 }
 

@@ -5,14 +5,15 @@
 
 namespace xs::frame {
 
-std::vector<ColorFormat> SchemeTargetFormats(const HdrScheme& scheme) {
-  if (scheme.kind == HdrSchemeKind::kFp32) return {ColorFormat::k_32_32_FLOAT, ColorFormat::k_32_32_FLOAT};
-  std::vector<ColorFormat> formats;
+std::vector<formats::ColorFormat> SchemeTargetFormats(const formats::HdrScheme& scheme) {
+  if (scheme.kind == formats::HdrSchemeKind::kFp32)
+    return {formats::ColorFormat::k_32_32_FLOAT, formats::ColorFormat::k_32_32_FLOAT};
+  std::vector<formats::ColorFormat> formats;
   for (int t = 0; t < scheme.TargetCount(); ++t) formats.push_back(*scheme.Target(t).format);
   return formats;
 }
 
-raster::PipelineState MaterialState(const SceneMaterial& material) {
+raster::PipelineState MaterialState(const scenes::SceneMaterial& material) {
   raster::PipelineState state;
   state.front_counter_clockwise = true;  // glTF
   state.cull = material.double_sided ? raster::CullMode::kNone : raster::CullMode::kCw;
@@ -27,19 +28,19 @@ raster::DepthStencilState DepthState(raster::CompareFunc func, bool write) {
   return depth;
 }
 
-bool IsBlended(const Scene& scene, const MeshInstance& mesh) {
-  return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode == AlphaMode::kBlend;
+bool IsBlended(const scenes::Scene& scene, const scenes::MeshInstance& mesh) {
+  return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode == scenes::AlphaMode::kBlend;
 }
 
-std::vector<size_t> OpaqueMeshes(const Scene& scene) {
+std::vector<size_t> OpaqueMeshes(const scenes::Scene& scene) {
   std::vector<size_t> meshes;
   for (size_t m = 0; m < scene.meshes.size(); ++m)
     if (!IsBlended(scene, scene.meshes[m]) && !scene.meshes[m].indices.empty()) meshes.push_back(m);
   return meshes;
 }
 
-void WriteMeshVertex(const MeshInstance& mesh, const glm::mat4& clip, uint32_t i, const glm::vec2& uv1,
-                     const glm::vec3& prt_terms, raster::VertexOutput& out) {
+void WriteMeshVertex(const scenes::MeshInstance& mesh, const glm::mat4& clip, uint32_t i,
+                     const glm::vec2& uv1, const glm::vec3& prt_terms, raster::VertexOutput& out) {
   const glm::vec3 p = mesh.positions[i];
   const glm::vec4 c = clip * glm::vec4(p, 1.0f);
   out.position = {c.x, c.y, c.z, c.w};
@@ -55,7 +56,7 @@ void WriteMeshVertex(const MeshInstance& mesh, const glm::mat4& clip, uint32_t i
 
 namespace {
 
-raster::VertexStage MeshVertexStage(const MeshInstance& mesh, const MeshPrepared& prepared,
+raster::VertexStage MeshVertexStage(const scenes::MeshInstance& mesh, const MeshPrepared& prepared,
                                     const glm::mat4& clip, VisibilityVarying visibility) {
   return [&mesh, &prepared, clip, visibility](uint32_t i, raster::VertexOutput& out) {
     const glm::vec2 uv1 = mesh.texcoords1.empty() ? glm::vec2(0.0f) : mesh.texcoords1[i];
@@ -68,10 +69,10 @@ raster::VertexStage MeshVertexStage(const MeshInstance& mesh, const MeshPrepared
 
 }  // namespace
 
-Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
-                        VisibilityVarying visibility, const raster::PixelShader* shader,
-                        const raster::PipelineState& state) {
-  const MeshInstance& mesh = context.scene().meshes[m];
+core::Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
+                              VisibilityVarying visibility, const raster::PixelShader* shader,
+                              const raster::PipelineState& state) {
+  const scenes::MeshInstance& mesh = context.scene().meshes[m];
   raster::DrawCall draw;
   draw.topology = raster::Topology::kTriangleList;
   draw.vertex_count = static_cast<uint32_t>(mesh.positions.size());
@@ -80,8 +81,8 @@ Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, s
   draw.varying_count = shaders::kLayeredMaterialVaryingCount;
   draw.pixel_shader = shader;
   draw.state = state;
-  if (Expected<bool> ok = renderer.Draw(draw); !ok)
-    return MakeError("mesh '" + mesh.name + "': " + ok.error().message);
+  if (core::Expected<bool> ok = renderer.Draw(draw); !ok)
+    return core::MakeError("mesh '" + mesh.name + "': " + ok.error().message);
   return true;
 }
 

@@ -34,14 +34,14 @@ struct LitContext {
   float exposure = 1.0f;        // 2^stops, multiplied in by every lit shader
   glm::mat4 clip{1.0f};         // clip from world
   glm::vec3 eye{0.0f};
-  std::vector<ColorFormat> formats;  // the scheme's colour targets (SchemeTargetFormats)
-  bool skip_blended = false;         // FloatBlend::kSkipBlendedDraws on a target that cannot blend
-  const Scene& scene() const { return prepared.scene; }
-  bool fp32() const { return options.scheme.kind == HdrSchemeKind::kFp32; }
+  std::vector<formats::ColorFormat> formats;  // the scheme's colour targets (SchemeTargetFormats)
+  bool skip_blended = false;                  // FloatBlend::kSkipBlendedDraws on a target that cannot blend
+  const scenes::Scene& scene() const { return prepared.scene; }
+  bool fp32() const { return options.scheme.kind == formats::HdrSchemeKind::kFp32; }
 };
 
 // The scheme's colour targets: fp32 is two k_32_32_FLOAT (RG, BA); the others as hdr_scheme.h lists them.
-std::vector<ColorFormat> SchemeTargetFormats(const HdrScheme& scheme);
+std::vector<formats::ColorFormat> SchemeTargetFormats(const formats::HdrScheme& scheme);
 
 // Everything a pass's draws refer to; it must outlive EndPass.
 struct DrawStore {
@@ -55,16 +55,16 @@ struct DrawStore {
 };
 
 // D24S8 cleared to depth 1.0 (far), stencil 0.
-inline constexpr uint32_t kDepthClearBits = PackDepthStencil(0xFFFFFFu, 0u);
+inline constexpr uint32_t kDepthClearBits = formats::PackDepthStencil(0xFFFFFFu, 0u);
 
 // Culling and winding of a glTF material (counter-clockwise front faces; double-sided: no culling).
-raster::PipelineState MaterialState(const SceneMaterial& material);
+raster::PipelineState MaterialState(const scenes::SceneMaterial& material);
 // Depth test on with `func`; depth writes as `write`; stencil off.
 raster::DepthStencilState DepthState(raster::CompareFunc func, bool write);
 
-bool IsBlended(const Scene& scene, const MeshInstance& mesh);
+bool IsBlended(const scenes::Scene& scene, const scenes::MeshInstance& mesh);
 // Meshes that have triangles and are (not) blended, in scene order.
-std::vector<size_t> OpaqueMeshes(const Scene& scene);
+std::vector<size_t> OpaqueMeshes(const scenes::Scene& scene);
 
 // The sun-visibility varying: per vertex (static lighting, transparents) or 1 (dynamic lights, which carry
 // no shadows).
@@ -74,17 +74,17 @@ enum class VisibilityVarying { kSun, kOne };
 // (layered_material_shader.h) with the given light-map uv (varying 2 zw) and PRT terms (varying 3 xyz). The
 // one vertex rule of DrawMesh and of the light-mapped draws (lightmapped_draw.h), so that a pass drawing over
 // the restored depth (EQUAL) finds the albedo+normal pass's positions bit for bit.
-void WriteMeshVertex(const MeshInstance& mesh, const glm::mat4& clip, uint32_t i, const glm::vec2& uv1,
-                     const glm::vec3& prt_terms, raster::VertexOutput& out);
+void WriteMeshVertex(const scenes::MeshInstance& mesh, const glm::mat4& clip, uint32_t i,
+                     const glm::vec2& uv1, const glm::vec3& prt_terms, raster::VertexOutput& out);
 
 // Draws scene mesh `m` (LayeredMaterial varyings) with `shader` and `state`; errors name the mesh.
-Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
-                        VisibilityVarying visibility, const raster::PixelShader* shader,
-                        const raster::PipelineState& state);
+core::Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
+                              VisibilityVarying visibility, const raster::PixelShader* shader,
+                              const raster::PipelineState& state);
 
 // The albedo and normal images the lighting passes read (from the albedo+normal pass).
 struct GBufferImages {
-  ImageRgba32f albedo, normal;
+  core::ImageRgba32f albedo, normal;
 };
 
 // The static lights of the scene: the SH probe, the area-specular tables, the environment and the sun.

@@ -6,7 +6,7 @@
 
 namespace xs::frame {
 
-shaders::RgbImage ToRgb(const ImageRgba32f& image) {
+shaders::RgbImage ToRgb(const core::ImageRgba32f& image) {
   shaders::RgbImage out;
   out.width = image.width;
   out.height = image.height;
@@ -16,7 +16,7 @@ shaders::RgbImage ToRgb(const ImageRgba32f& image) {
   return out;
 }
 
-void Postprocess(const FrameOptions& options, float exposure, const ImageRgba32f& exposed,
+void Postprocess(const FrameOptions& options, float exposure, const core::ImageRgba32f& exposed,
                  FrameResult& result) {
   const shaders::RgbImage hdr = ToRgb(exposed);
   shaders::RgbImage bloom;

@@ -32,8 +32,8 @@ namespace {
 // interpolation error, bake/area_specular_tables.h).
 constexpr bake::AreaSpecularQuadrature kFrameAreaQuadrature{128, 128};
 
-Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
-                                                                   const PrepareOptions& options);
+core::Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const scenes::Scene& scene,
+                                                                         const PrepareOptions& options);
 
 }  // namespace
 
@@ -41,22 +41,22 @@ double PrepareSeconds(const PreparedScene& prepared) { return prepared.seconds; 
 const FrameLightmap* PreparedLightmap(const PreparedScene& prepared) { return prepared.lightmap.get(); }
 const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared) { return prepared.warnings; }
 
-Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const Scene& scene,
-                                                            const PrepareOptions& options) {
+core::Expected<std::shared_ptr<const PreparedScene>> PrepareScene(const scenes::Scene& scene,
+                                                                  const PrepareOptions& options) {
   if (options.threads < 0) return PrepareSceneOnArena(scene, options);
   // Every bake runs its TBB loops inside this arena, so `threads` bounds them (the results do not depend on
   // it: every bake is deterministic per vertex and texel).
   tbb::task_arena arena(std::max(1, options.threads));
-  Expected<std::shared_ptr<const PreparedScene>> result = MakeError("not run");
+  core::Expected<std::shared_ptr<const PreparedScene>> result = core::MakeError("not run");
   arena.execute([&] { result = PrepareSceneOnArena(scene, options); });
   return result;
 }
 
 namespace {
-Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& scene,
-                                                                   const PrepareOptions& options) {
-  const SteadyClock::time_point start = SteadyClock::now();
-  TerminalProgress progress("xenoscope prepare");
+core::Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const scenes::Scene& scene,
+                                                                         const PrepareOptions& options) {
+  const core::SteadyClock::time_point start = core::SteadyClock::now();
+  core::TerminalProgress progress("xenoscope prepare");
   if (!options.progress) progress.Done();
   auto stage = [&](const std::string& text) {
     if (options.progress) progress.Stage(text);
@@ -65,36 +65,37 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   prepared->scene = scene;
   prepared->lightmap = options.lightmap;
   if (options.lightmap && options.lightmap->lightmapped.size() != scene.meshes.size())
-    return MakeError("scene '" + scene.source + "': the light map was loaded for another scene");
-  const SceneEnvironment& env = scene.environment;
+    return core::MakeError("scene '" + scene.source + "': the light map was loaded for another scene");
+  const scenes::SceneEnvironment& env = scene.environment;
   const double sun_length = glm::length(env.sun_direction);
   if (!(sun_length > 0.0) || !std::isfinite(sun_length))
-    return MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
+    return core::MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
   prepared->sun_direction = env.sun_direction / sun_length;
-  const bool sky_model = env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear;
-  if (sky_model && !(env.turbidity >= kMinTurbidity && env.turbidity <= kMaxTurbidity))
-    return MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
-  if (env.kind == EnvironmentKind::kMap && !env.map)
-    return MakeError("scene '" + scene.source + "': environment map missing");
+  const bool sky_model =
+      env.kind == scenes::EnvironmentKind::kPreetham || env.kind == scenes::EnvironmentKind::kCieClear;
+  if (sky_model && !(env.turbidity >= scenes::kMinTurbidity && env.turbidity <= scenes::kMaxTurbidity))
+    return core::MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
+  if (env.kind == scenes::EnvironmentKind::kMap && !env.map)
+    return core::MakeError("scene '" + scene.source + "': environment map missing");
 
   // The sky and its SH probe. kUniform is rendered as a constant cube (ground included).
   stage("sky probe");
   prepared->sky.sun_direction = prepared->sun_direction;
   prepared->sky.turbidity = env.turbidity;
-  if (env.kind == EnvironmentKind::kCieClear) prepared->sky.model = shaders::SkyModel::kCieClear;
+  if (env.kind == scenes::EnvironmentKind::kCieClear) prepared->sky.model = shaders::SkyModel::kCieClear;
   prepared->sky.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
   prepared->sky.ground_rgb_kcd_m2 = glm::dvec3(env.ground_radiance) / shaders::kSceneRadiancePerKcdM2;
-  if (env.sun_disk && env.kind != EnvironmentKind::kMap) prepared->sun_disk = shaders::SunDisk{};
+  if (env.sun_disk && env.kind != scenes::EnvironmentKind::kMap) prepared->sun_disk = shaders::SunDisk{};
   auto render_cube = [&](uint32_t face_px) {
     shaders::SkyCubeRgb32f cube;
-    if (env.kind == EnvironmentKind::kUniform) {
+    if (env.kind == scenes::EnvironmentKind::kUniform) {
       cube.face_size_px = face_px;
       cube.rgb.resize(static_cast<size_t>(6) * face_px * face_px * 3);
       for (size_t i = 0; i < cube.rgb.size(); ++i)
         cube.rgb[i] = env.uniform_radiance[static_cast<int>(i % 3)] * env.radiance_scale;
       return cube;
     }
-    if (env.kind == EnvironmentKind::kMap) return RenderEnvironmentMapCube(env, face_px);
+    if (env.kind == scenes::EnvironmentKind::kMap) return RenderEnvironmentMapCube(env, face_px);
     cube = shaders::RenderSkyCube(prepared->sky, face_px);
     if (prepared->sun_disk && !env.sun_light)
       shaders::AddSunDiskCube(cube, prepared->sun_direction, *prepared->sun_disk,
@@ -134,18 +135,19 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
                                        shaders::SunDiskSolidAngleSr(disk.angular_radius_rad));
     prepared->static_lights.push_back(sun);
   }
-  for (const SceneLight& light : scene.lights) prepared->dynamic_lights.push_back(ToPunctualLight(light));
+  for (const scenes::SceneLight& light : scene.lights)
+    prepared->dynamic_lights.push_back(scenes::ToPunctualLight(light));
 
   // Per-mesh data: materials, PRT (shadowed by every non-blended mesh), sun visibility.
   stage("materials");
   prepared->meshes.resize(scene.meshes.size());
-  std::vector<MappedMaterial> materials = MapSceneMaterials(scene);
-  for (const MappedMaterial& material : materials)
+  std::vector<scenes::MappedMaterial> materials = scenes::MapSceneMaterials(scene);
+  for (const scenes::MappedMaterial& material : materials)
     for (const std::string& warning : material.warnings) prepared->warnings.push_back(warning);
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     if (mesh.material < 0 || static_cast<size_t>(mesh.material) >= materials.size())
-      return MakeError("scene '" + scene.source + "': mesh '" + mesh.name + "' has no valid material");
+      return core::MakeError("scene '" + scene.source + "': mesh '" + mesh.name + "' has no valid material");
     prepared->meshes[m].material = materials[static_cast<size_t>(mesh.material)];
     glm::vec3 lo(INFINITY), hi(-INFINITY);
     for (const glm::vec3& p : mesh.positions) {
@@ -158,8 +160,8 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   std::vector<bake::PrtMeshView> views;
   std::vector<size_t> occluder_of;  // scene mesh -> index in views, or SIZE_MAX
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const bool blended =
-        scene.materials[static_cast<size_t>(scene.meshes[m].material)].alpha_mode == AlphaMode::kBlend;
+    const bool blended = scene.materials[static_cast<size_t>(scene.meshes[m].material)].alpha_mode ==
+                         scenes::AlphaMode::kBlend;
     occluder_of.push_back(blended ? SIZE_MAX : views.size());
     if (!blended) views.push_back(bake::MakePrtMeshView(scene.meshes[m]));
   }
@@ -171,9 +173,9 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
       casts_shadow.push_back(occluder_of[m] != SIZE_MAX ? 1 : 0);
     bake::SunVisibilityOptions sun_options;
     sun_options.strata = options.sun_strata;
-    Expected<std::vector<std::vector<float>>> sun =
+    core::Expected<std::vector<std::vector<float>>> sun =
         bake::BakeSceneSunVisibility(scene, prepared->sun_direction, sun_options, casts_shadow);
-    if (!sun) return MakeError("scene '" + scene.source + "': " + sun.error().message);
+    if (!sun) return core::MakeError("scene '" + scene.source + "': " + sun.error().message);
     for (size_t m = 0; m < scene.meshes.size(); ++m)
       prepared->meshes[m].sun_visibility = std::move((*sun)[m]);
   }
@@ -182,7 +184,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
   for (size_t i = 0; i < 9; ++i) mono_lighting[i] = mono[i];
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     stage("PRT " + std::to_string(m + 1) + "/" + std::to_string(scene.meshes.size()));
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     MeshPrepared& out = prepared->meshes[m];
     const size_t n = mesh.positions.size();
     out.prt_ratio.assign(n, 1.0f);
@@ -196,8 +198,8 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
     bake::PrtBakeOptions prt_options;
     prt_options.strata = options.prt_strata;
     const bake::PrtMeshView receiver = bake::MakePrtMeshView(mesh);
-    Expected<bake::PrtBakeResult> prt = bake::BakePrtTransfer(receiver, occluders, prt_options);
-    if (!prt) return MakeError("scene '" + scene.source + "': " + prt.error().message);
+    core::Expected<bake::PrtBakeResult> prt = bake::BakePrtTransfer(receiver, occluders, prt_options);
+    if (!prt) return core::MakeError("scene '" + scene.source + "': " + prt.error().message);
     for (size_t v = 0; v < n; ++v) {
       shaders::PrtQuadraticf t{};
       for (size_t i = 0; i < 9; ++i) t.t[i] = static_cast<float>(prt->transfer[v].t[i]);
@@ -211,7 +213,7 @@ Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const Scene& 
     }
   }
   progress.Done();
-  prepared->seconds = SecondsSince(start);
+  prepared->seconds = core::SecondsSince(start);
   return std::shared_ptr<const PreparedScene>(std::move(prepared));
 }
 }  // namespace

@@ -24,13 +24,13 @@ namespace xs::frame {
 
 struct MeshPrepared {
   std::vector<float> prt_ratio, specular_occlusion, sun_visibility;  // per vertex
-  MappedMaterial material;
+  scenes::MappedMaterial material;
   glm::vec3 bounds_center{0.0f};
   float bounds_radius = 0.0f;  // of the box's bounding sphere
 };
 
 struct PreparedScene {
-  Scene scene;
+  scenes::Scene scene;
   shaders::SkyMapParams sky;  // without the sun's disk (the sun is a light when sun_light is set)
   std::optional<shaders::SunDisk> sun_disk;
   glm::dvec3 sun_direction{0.0, 1.0, 0.0};

@@ -9,30 +9,31 @@
 
 namespace xs::frame {
 
-Expected<uint64_t> DrawSky(raster::Renderer& renderer, DrawStore& store, const LitContext& context) {
-  const Scene& scene = context.scene();
+core::Expected<uint64_t> DrawSky(raster::Renderer& renderer, DrawStore& store, const LitContext& context) {
+  const scenes::Scene& scene = context.scene();
   const PreparedScene& prepared = context.prepared;
-  const SceneEnvironment& env = scene.environment;
+  const scenes::SceneEnvironment& env = scene.environment;
   if (!env.background_visible) return uint64_t{0};
   const raster::PixelShader* background = nullptr;
   if (env.background_radiance) {
     const glm::vec3 c = *env.background_radiance * context.exposure;
     background = store.Add(std::make_unique<raster::ConstantColorShader>(raster::Vec4{c.r, c.g, c.b, 1.0f}));
-  } else if (env.kind == EnvironmentKind::kMap) {
+  } else if (env.kind == scenes::EnvironmentKind::kMap) {
     auto map = std::make_unique<EnvironmentMapBackgroundShader>(
         env, glm::inverse(glm::dmat4(context.clip)), context.options.width_px, context.options.height_px);
     map->exposure = context.exposure;
-    map->orthographic = scene.camera.projection == CameraProjection::kOrthographic;
+    map->orthographic = scene.camera.projection == scenes::CameraProjection::kOrthographic;
     map->forward = glm::dvec3(scene.camera.forward);
     background = store.Add(std::move(map));
-  } else if (env.kind == EnvironmentKind::kPreetham || env.kind == EnvironmentKind::kCieClear) {
+  } else if (env.kind == scenes::EnvironmentKind::kPreetham ||
+             env.kind == scenes::EnvironmentKind::kCieClear) {
     const glm::dmat4 world_from_clip = glm::inverse(glm::dmat4(context.clip));
     auto sky = std::make_unique<shaders::SkyBackgroundShader>(
         prepared.sky, world_from_clip, context.options.width_px, context.options.height_px);
     sky->sun_disk = prepared.sun_disk;
     sky->sun_direction = prepared.sun_direction;
     sky->exposure = context.exposure;
-    sky->orthographic = scene.camera.projection == CameraProjection::kOrthographic;
+    sky->orthographic = scene.camera.projection == scenes::CameraProjection::kOrthographic;
     sky->pixel_center_offset_px = 0.5;  // the frame's renderers use the default D3D9 pixel centres
     sky->forward = glm::dvec3(scene.camera.forward);
     background = store.Add(std::move(sky));
@@ -49,7 +50,8 @@ Expected<uint64_t> DrawSky(raster::Renderer& renderer, DrawStore& store, const L
   draw.pixel_shader =
       store.Add(std::make_unique<shaders::HdrSplitShader>(background, context.options.scheme));
   draw.state.depth_stencil = DepthState(raster::CompareFunc::kLessEqual, false);
-  if (Expected<bool> ok = renderer.Draw(draw); !ok) return MakeError("background: " + ok.error().message);
+  if (core::Expected<bool> ok = renderer.Draw(draw); !ok)
+    return core::MakeError("background: " + ok.error().message);
   return uint64_t{1};
 }
 

@@ -8,9 +8,9 @@
 
 namespace xs::frame {
 
-Expected<uint64_t> DrawStaticLighting(raster::Renderer& renderer, DrawStore& store, const LitContext& context,
-                                      const GBufferImages& gbuffer) {
-  const Scene& scene = context.scene();
+core::Expected<uint64_t> DrawStaticLighting(raster::Renderer& renderer, DrawStore& store,
+                                            const LitContext& context, const GBufferImages& gbuffer) {
+  const scenes::Scene& scene = context.scene();
   const shaders::MaterialLighting lighting = StaticLighting(context.prepared);
   uint64_t draws = 0;
   const FrameLightmap* lightmap = context.prepared.lightmap.get();
@@ -24,15 +24,15 @@ Expected<uint64_t> DrawStaticLighting(raster::Renderer& renderer, DrawStore& sto
       for (const LightmapDrawBatch& batch : lightmap->batches[m]) {
         const raster::PixelShader* shader =
             AddLitShader(store, context, m, lightmapped, &gbuffer, true, lightmap->sources[batch.page].get());
-        if (Expected<bool> ok = DrawLightmappedBatch(renderer, context, m, batch, shader, state); !ok)
-          return MakeError(ok.error().message);
+        if (core::Expected<bool> ok = DrawLightmappedBatch(renderer, context, m, batch, shader, state); !ok)
+          return core::MakeError(ok.error().message);
         ++draws;
       }
       continue;
     }
     const raster::PixelShader* shader = AddLitShader(store, context, m, lighting, &gbuffer, true);
-    if (Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
-      return MakeError(ok.error().message);
+    if (core::Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
+      return core::MakeError(ok.error().message);
     ++draws;
   }
   return draws;

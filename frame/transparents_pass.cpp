@@ -7,8 +7,9 @@
 
 namespace xs::frame {
 
-Expected<uint64_t> DrawTransparents(raster::Renderer& renderer, DrawStore& store, const LitContext& context) {
-  const Scene& scene = context.scene();
+core::Expected<uint64_t> DrawTransparents(raster::Renderer& renderer, DrawStore& store,
+                                          const LitContext& context) {
+  const scenes::Scene& scene = context.scene();
   const PreparedScene& prepared = context.prepared;
   std::vector<size_t> order;
   for (size_t m = 0; m < scene.meshes.size(); ++m)
@@ -31,8 +32,8 @@ Expected<uint64_t> DrawTransparents(raster::Renderer& renderer, DrawStore& store
     for (size_t t = 0; t < context.formats.size(); ++t) state.blend[t] = raster::AlphaBlend();
     state.depth_stencil = DepthState(raster::CompareFunc::kLess, false);
     const raster::PixelShader* shader = AddLitShader(store, context, m, lighting, nullptr, true);
-    if (Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
-      return MakeError(ok.error().message);
+    if (core::Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
+      return core::MakeError(ok.error().message);
   }
   return draws;
 }

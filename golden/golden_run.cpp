@@ -28,43 +28,44 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 // A built-in name, or a glTF file relative to the manifest (cli/scene_source.h's rule).
-Expected<Scene> LoadCaseScene(const Manifest& manifest, const std::string& scene) {
+core::Expected<scenes::Scene> LoadCaseScene(const Manifest& manifest, const std::string& scene) {
   const bool looks_like_file =
       scene.find('/') != std::string::npos || scene.ends_with(".gltf") || scene.ends_with(".glb");
   if (!looks_like_file) {
-    if (std::optional<Scene> builtin = MakeBuiltinScene(scene)) return std::move(*builtin);
+    if (std::optional<scenes::Scene> builtin = scenes::MakeBuiltinScene(scene)) return std::move(*builtin);
   }
   const fs::path file = manifest.folder / scene;
   std::error_code ec;
   if (!fs::exists(file, ec)) {
     std::string names;
-    for (const BuiltinSceneInfo& info : BuiltinScenes()) names += (names.empty() ? "" : ", ") + info.name;
-    return MakeError("scene '" + scene + "': no built-in scene of that name (" + names + ") and no file '" +
-                     file.string() + "'");
+    for (const scenes::BuiltinSceneInfo& info : scenes::BuiltinScenes())
+      names += (names.empty() ? "" : ", ") + info.name;
+    return core::MakeError("scene '" + scene + "': no built-in scene of that name (" + names +
+                           ") and no file '" + file.string() + "'");
   }
-  return LoadGltf(file.string());
+  return scenes::LoadGltf(file.string());
 }
 
 // Scenes and prepared scenes shared by the cases of one run.
 class SceneCache {
  public:
   explicit SceneCache(const Manifest& manifest) : manifest_(manifest) {}
-  Expected<const Scene*> Get(const std::string& name) {
+  core::Expected<const scenes::Scene*> Get(const std::string& name) {
     auto it = scenes_.find(name);
     if (it == scenes_.end()) {
-      Expected<Scene> scene = LoadCaseScene(manifest_, name);
-      if (!scene) return MakeError(scene.error().message);
-      it = scenes_.emplace(name, std::make_unique<Scene>(std::move(*scene))).first;
+      core::Expected<scenes::Scene> scene = LoadCaseScene(manifest_, name);
+      if (!scene) return core::MakeError(scene.error().message);
+      it = scenes_.emplace(name, std::make_unique<scenes::Scene>(std::move(*scene))).first;
     }
     return it->second.get();
   }
   // The prepared scene of a frame case: the case's environment map if any (read as `--envmap` reads it), and
   // with spec.lightmap a quality, the scene's light map from the light-map cache (frame/lightmap_cache.h:
   // LightmapCacheDir(), baked there on first use, under the same environment).
-  Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const CaseSpec& spec, int threads) {
+  core::Expected<std::shared_ptr<const frame::PreparedScene>> Prepared(const CaseSpec& spec, int threads) {
     const std::string& name = spec.scene;
-    std::string key = name + "\n" + std::to_string(spec.prt_strata) + "\n" + spec.lightmap + "\n" +
-                      spec.lightmap_source;
+    std::string key =
+        name + "\n" + std::to_string(spec.prt_strata) + "\n" + spec.lightmap + "\n" + spec.lightmap_source;
     if (!spec.envmap.empty()) {
       char angles[64];
       std::snprintf(angles, sizeof(angles), "\n%.17g\n%.17g", spec.envmap_rotation_deg,
@@ -72,19 +73,20 @@ class SceneCache {
       key += "\n" + spec.envmap + angles;
     }
     if (const auto it = prepared_.find(key); it != prepared_.end()) return it->second;
-    Expected<const Scene*> scene = Get(name);
-    if (!scene) return MakeError(scene.error().message);
+    core::Expected<const scenes::Scene*> scene = Get(name);
+    if (!scene) return core::MakeError(scene.error().message);
     frame::PrepareOptions options;
     options.prt_strata = spec.prt_strata;
     options.threads = threads;
-    Scene lit = **scene;
+    scenes::Scene lit = **scene;
     if (!spec.envmap.empty()) {
       // The case's map, read as `--envmap` reads it (scenes/environment_map.h) and applied by the same rule.
-      Expected<EnvironmentMapImage> map = ReadEnvironmentMap((manifest_.folder / spec.envmap).string());
-      if (!map) return MakeError(map.error().message);
-      lit.environment =
-          MapEnvironment(lit.environment, std::make_shared<const EnvironmentMapImage>(std::move(*map)),
-                         spec.envmap_rotation_deg, spec.envmap_scale_stops);
+      core::Expected<scenes::EnvironmentMapImage> map =
+          scenes::ReadEnvironmentMap((manifest_.folder / spec.envmap).string());
+      if (!map) return core::MakeError(map.error().message);
+      lit.environment = scenes::MapEnvironment(
+          lit.environment, std::make_shared<const scenes::EnvironmentMapImage>(std::move(*map)),
+          spec.envmap_rotation_deg, spec.envmap_scale_stops);
     }
     if (spec.lightmap != "none") {
       frame::LightmapCacheRequest request;
@@ -93,28 +95,28 @@ class SceneCache {
       frame::FrameLightmapOptions frame_options;
       frame_options.source =
           spec.lightmap_source == "dxt5" ? frame::LightmapSource::kDxt5 : frame::LightmapSource::kFloat;
-      Expected<std::shared_ptr<frame::FrameLightmap>> lightmap =
+      core::Expected<std::shared_ptr<frame::FrameLightmap>> lightmap =
           frame::CachedFrameLightmap(lit, request, frame_options);
-      if (!lightmap) return MakeError("scene '" + name + "': light map: " + lightmap.error().message);
+      if (!lightmap) return core::MakeError("scene '" + name + "': light map: " + lightmap.error().message);
       options.lightmap = std::move(*lightmap);
     }
-    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(lit, options);
-    if (!made) return MakeError("scene '" + name + "': " + made.error().message);
+    core::Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(lit, options);
+    if (!made) return core::MakeError("scene '" + name + "': " + made.error().message);
     prepared_[key] = *made;
     return *made;
   }
 
  private:
   const Manifest& manifest_;
-  std::map<std::string, std::unique_ptr<Scene>> scenes_;
+  std::map<std::string, std::unique_ptr<scenes::Scene>> scenes_;
   std::map<std::string, std::shared_ptr<const frame::PreparedScene>> prepared_;
 };
 
-Expected<RenderedCase> Render(SceneCache& cache, const CaseSpec& spec, int threads) {
+core::Expected<RenderedCase> Render(SceneCache& cache, const CaseSpec& spec, int threads) {
   RenderedCase out;
   if (spec.scheme) {
-    Expected<std::shared_ptr<const frame::PreparedScene>> prepared = cache.Prepared(spec, threads);
-    if (!prepared) return MakeError(prepared.error().message);
+    core::Expected<std::shared_ptr<const frame::PreparedScene>> prepared = cache.Prepared(spec, threads);
+    if (!prepared) return core::MakeError(prepared.error().message);
     frame::FrameOptions options;
     options.scheme = *spec.scheme;
     options.width_px = spec.width_px;
@@ -126,8 +128,8 @@ Expected<RenderedCase> Render(SceneCache& cache, const CaseSpec& spec, int threa
     options.display = spec.display;
     options.float_blend =
         spec.float_blend == "skip" ? frame::FloatBlend::kSkipBlendedDraws : frame::FloatBlend::kEmulate;
-    Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
-    if (!result) return MakeError("scene '" + spec.scene + "': " + result.error().message);
+    core::Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
+    if (!result) return core::MakeError("scene '" + spec.scene + "': " + result.error().message);
     for (const raster::SurfaceImage& target : result->targets) {
       const std::vector<uint8_t> bytes = raster::SurfaceBytesLittleEndian(target);
       out.raw.insert(out.raw.end(), bytes.begin(), bytes.end());
@@ -135,20 +137,21 @@ Expected<RenderedCase> Render(SceneCache& cache, const CaseSpec& spec, int threa
     out.display = std::move(result->display);
     return out;
   }
-  Expected<const Scene*> scene = cache.Get(spec.scene);
-  if (!scene) return MakeError(scene.error().message);
+  core::Expected<const scenes::Scene*> scene = cache.Get(spec.scene);
+  if (!scene) return core::MakeError(scene.error().message);
   const float aspect = static_cast<float>(spec.width_px) / static_cast<float>(spec.height_px);
-  Expected<UnlitDraws> draws = BuildUnlitDraws(**scene, (*scene)->camera, aspect);
-  if (!draws) return MakeError("scene '" + spec.scene + "': " + draws.error().message);
+  core::Expected<scenes::UnlitDraws> draws = scenes::BuildUnlitDraws(**scene, (*scene)->camera, aspect);
+  if (!draws) return core::MakeError("scene '" + spec.scene + "': " + draws.error().message);
   raster::RendererOptions renderer_options;
   renderer_options.threads = threads;
   renderer_options.float_blend =
       spec.float_blend == "host" ? raster::FloatBlendPolicy::kHost : raster::FloatBlendPolicy::kRefuse;
   raster::Renderer renderer(renderer_options);
-  const raster::TargetSetup targets = UnlitTargets(spec.width_px, spec.height_px, *spec.format, spec.msaa);
-  Expected<raster::PassOutput> frame =
-      RenderUnlit(renderer, targets, **scene, *draws, {0.0f, 0.0f, 0.0f, 1.0f});
-  if (!frame) return MakeError("scene '" + spec.scene + "': " + frame.error().message);
+  const raster::TargetSetup targets =
+      scenes::UnlitTargets(spec.width_px, spec.height_px, *spec.format, spec.msaa);
+  core::Expected<raster::PassOutput> frame =
+      scenes::RenderUnlit(renderer, targets, **scene, *draws, {0.0f, 0.0f, 0.0f, 1.0f});
+  if (!frame) return core::MakeError("scene '" + spec.scene + "': " + frame.error().message);
   const raster::SurfaceImage& color = frame->colors.at(0);
   out.raw = raster::SurfaceBytesLittleEndian(color);
   out.display = raster::ToUnorm8Display(raster::DecodeSamplesAveraged(color));
@@ -164,14 +167,14 @@ std::string Percent(uint64_t count, uint64_t total) {
 
 // Writes actual / expected / diff PNGs into the failure folder; returns the paths written.
 std::vector<std::string> WriteFailureImages(const fs::path& folder, const std::string& name,
-                                            const ImageRgba8& actual, const ImageRgba8* expected,
+                                            const core::ImageRgba8& actual, const core::ImageRgba8* expected,
                                             std::string* problem) {
   std::vector<std::string> written;
   std::error_code ec;
   fs::create_directories(folder, ec);
-  const auto put = [&](const std::string& suffix, const ImageRgba8& image) {
+  const auto put = [&](const std::string& suffix, const core::ImageRgba8& image) {
     const fs::path path = fs::absolute(folder / (name + suffix), ec);
-    const Status s = WriteImagePng8(path.string(), image);
+    const core::Status s = core::WriteImagePng8(path.string(), image);
     if (s)
       written.push_back(path.string());
     else if (problem)
@@ -206,7 +209,7 @@ CaseResult VerifyCase(const Manifest& manifest, SceneCache& cache, const CaseSpe
     }
     return r;
   };
-  Expected<RenderedCase> rendered = Render(cache, spec, options.threads);
+  core::Expected<RenderedCase> rendered = Render(cache, spec, options.threads);
   if (!rendered) return finish(Outcome::kError, rendered.error().message);
   if (spec.raw_fnv1a64.empty() || !spec.raw_bytes)
     return finish(Outcome::kError, "no expected checksum in the manifest (run golden update)");
@@ -220,7 +223,7 @@ CaseResult VerifyCase(const Manifest& manifest, SceneCache& cache, const CaseSpe
   const std::string mismatch =
       "raw checksum " + Hex64(hash) + " != expected " + Hex64(spec.raw_fnv1a64.front());
   const fs::path png = manifest.folder / spec.png;
-  const Expected<ImageRgba8> expected = ReadImageRgba8(png.string());
+  const core::Expected<core::ImageRgba8> expected = core::ReadImageRgba8(png.string());
   if (!expected) return finish(Outcome::kError, mismatch + "; expected image: " + expected.error().message);
   std::string problem;
   if (expected->width != rendered->display.width || expected->height != rendered->display.height) {
@@ -324,7 +327,7 @@ int OutcomeExit(Outcome outcome) {
   }
 }
 
-Expected<RenderedCase> RenderCase(const Manifest& manifest, const CaseSpec& spec, int threads) {
+core::Expected<RenderedCase> RenderCase(const Manifest& manifest, const CaseSpec& spec, int threads) {
   SceneCache cache(manifest);
   return Render(cache, spec, threads);
 }
@@ -333,14 +336,14 @@ RunReport Verify(const fs::path& path, const RunOptions& options, std::string* e
   const auto start = std::chrono::steady_clock::now();
   RunReport report;
   report.manifest = path.string();
-  const Expected<Manifest> manifest = LoadManifest(path);
+  const core::Expected<Manifest> manifest = LoadManifest(path);
   if (!manifest) {
     if (error) *error = manifest.error().message;
     report.exit_code = kExitFileError;
     return report;
   }
   SceneCache cache(*manifest);
-  TerminalProgress progress("xenoscope golden");
+  core::TerminalProgress progress("xenoscope golden");
   for (std::size_t i = 0; i < manifest->cases.size(); ++i) {
     const CaseSpec& spec = manifest->cases[i];
     if (options.progress)
@@ -366,12 +369,12 @@ RunReport Update(const fs::path& path, const RunOptions& options, std::string* e
     report.seconds = SecondsSince(start);
     return report;
   };
-  const Expected<Manifest> manifest = LoadManifest(path);
+  const core::Expected<Manifest> manifest = LoadManifest(path);
   if (!manifest) return failed(manifest.error().message);
   SceneCache cache(*manifest);
-  TerminalProgress progress("xenoscope golden");
+  core::TerminalProgress progress("xenoscope golden");
   std::vector<CaseUpdate> updates;
-  std::vector<ImageRgba8> images;
+  std::vector<core::ImageRgba8> images;
   for (std::size_t i = 0; i < manifest->cases.size(); ++i) {
     const CaseSpec& spec = manifest->cases[i];
     CaseResult r;
@@ -384,7 +387,7 @@ RunReport Update(const fs::path& path, const RunOptions& options, std::string* e
       if (options.progress)
         progress.Stage(spec.name + " (" + std::to_string(i + 1) + "/" +
                        std::to_string(manifest->cases.size()) + ")");
-      Expected<RenderedCase> rendered = Render(cache, spec, options.threads);
+      core::Expected<RenderedCase> rendered = Render(cache, spec, options.threads);
       progress.Done();
       if (!rendered)
         return failed(path.string() + ": " + spec.pointer + " (" + spec.name +
@@ -399,13 +402,13 @@ RunReport Update(const fs::path& path, const RunOptions& options, std::string* e
     r.seconds = SecondsSince(case_start);
     report.cases.push_back(std::move(r));
   }
-  const Expected<std::string> text = RewriteManifest(path, updates);
+  const core::Expected<std::string> text = RewriteManifest(path, updates);
   if (!text) return failed(text.error().message);
   for (std::size_t i = 0; i < updates.size(); ++i) {
-    const Status s = WriteImagePng8((manifest->folder / updates[i].png).string(), images[i]);
+    const core::Status s = core::WriteImagePng8((manifest->folder / updates[i].png).string(), images[i]);
     if (!s) return failed(s.error().message);
   }
-  const Status s = WriteFileAtomically(
+  const core::Status s = core::WriteFileAtomically(
       path.string(), std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text->data()), text->size()));
   if (!s) return failed(s.error().message);
   if (options.on_case)

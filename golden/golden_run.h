@@ -38,7 +38,7 @@ int OutcomeExit(Outcome outcome);
 
 struct RenderedCase {
   std::vector<uint8_t> raw;  // every target, target 0 first
-  ImageRgba8 display;
+  core::ImageRgba8 display;
 };
 
 struct CaseResult {
@@ -65,7 +65,7 @@ struct RunReport {
 };
 
 // Renders one case (errors name the case's scene or the renderer's refusal).
-Expected<RenderedCase> RenderCase(const Manifest& manifest, const CaseSpec& spec, int threads);
+core::Expected<RenderedCase> RenderCase(const Manifest& manifest, const CaseSpec& spec, int threads);
 
 // `xenoscope golden verify` / `update` on a manifest file. A manifest that cannot be read or is invalid
 // gives a report with no cases, exit 4 and the error in `error` (one line naming file and JSON location).

@@ -21,12 +21,12 @@ struct BadValue {
   std::string pointer, what;
 };
 
-Expected<std::string> ReadWhole(const fs::path& path) {
+core::Expected<std::string> ReadWhole(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError(path.string() + ": cannot be read");
+  if (!in) return core::MakeError(path.string() + ": cannot be read");
   std::ostringstream s;
   s << in.rdbuf();
-  if (!in.good() && !in.eof()) return MakeError(path.string() + ": cannot be read");
+  if (!in.good() && !in.eof()) return core::MakeError(path.string() + ": cannot be read");
   return s.str();
 }
 
@@ -44,15 +44,15 @@ std::string LineColumn(const std::string& text, std::size_t byte) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
-Expected<Json> ParseText(const fs::path& path, const std::string& text) {
+core::Expected<Json> ParseText(const fs::path& path, const std::string& text) {
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
     std::string what = e.what();
     const std::size_t colon = what.rfind(": ");
     if (colon != std::string::npos) what = what.substr(colon + 2);
-    return MakeError(path.string() + ": " + LineColumn(text, e.byte > 0 ? e.byte - 1 : 0) +
-                     ": not valid JSON: " + what);
+    return core::MakeError(path.string() + ": " + LineColumn(text, e.byte > 0 ? e.byte - 1 : 0) +
+                           ": not valid JSON: " + what);
   }
 }
 
@@ -118,7 +118,7 @@ ToleranceRule ParseTolerance(const Json& t, const std::string& pointer) {
 
 std::string SchemeNames() {
   std::string list;
-  for (const HdrScheme& s : AllHdrSchemes()) list += (list.empty() ? "" : ", ") + s.Name();
+  for (const formats::HdrScheme& s : formats::AllHdrSchemes()) list += (list.empty() ? "" : ", ") + s.Name();
   return list;
 }
 
@@ -129,19 +129,21 @@ bool ApplyOption(CaseSpec& c, const std::string& key, const Json& value, const s
     if (c.scene.empty()) throw BadValue{at, "empty scene"};
   } else if (key == "scheme") {
     const std::string name = String(value, at);
-    c.scheme = ParseHdrScheme(name);
+    c.scheme = formats::ParseHdrScheme(name);
     if (!c.scheme) throw BadValue{at, "unknown scheme '" + name + "' (accepted: " + SchemeNames() + ")"};
   } else if (key == "format") {
     const std::string name = String(value, at);
-    c.format = ParseColorFormat(name);
+    c.format = formats::ParseColorFormat(name);
     if (!c.format)
-      throw BadValue{at, "unknown colour format '" + name + "' (accepted: " + ColorFormatNameList() + ")"};
+      throw BadValue{
+          at, "unknown colour format '" + name + "' (accepted: " + formats::ColorFormatNameList() + ")"};
   } else if (key == "width") {
-    c.width_px = UnsignedIn(value, at, 1, kEdramMaxSurfaceWidthPx);
+    c.width_px = UnsignedIn(value, at, 1, formats::kEdramMaxSurfaceWidthPx);
   } else if (key == "height") {
-    c.height_px = UnsignedIn(value, at, 1, kEdramMaxSurfaceHeightPx);
+    c.height_px = UnsignedIn(value, at, 1, formats::kEdramMaxSurfaceHeightPx);
   } else if (key == "msaa") {
-    const std::optional<MsaaSamples> msaa = MsaaFromSampleCount(UnsignedIn(value, at, 1, 4));
+    const std::optional<formats::MsaaSamples> msaa =
+        formats::MsaaFromSampleCount(UnsignedIn(value, at, 1, 4));
     if (!msaa) throw BadValue{at, "msaa must be 1, 2 or 4"};
     c.msaa = *msaa;
   } else if (key == "exposure") {
@@ -334,23 +336,24 @@ std::string Hex64(uint64_t value) {
   return text;
 }
 
-Expected<Manifest> LoadManifest(const fs::path& path) {
-  const Expected<std::string> text = ReadWhole(path);
-  if (!text) return MakeError(text.error().message);
-  const Expected<Json> root = ParseText(path, *text);
-  if (!root) return MakeError(root.error().message);
+core::Expected<Manifest> LoadManifest(const fs::path& path) {
+  const core::Expected<std::string> text = ReadWhole(path);
+  if (!text) return core::MakeError(text.error().message);
+  const core::Expected<Json> root = ParseText(path, *text);
+  if (!root) return core::MakeError(root.error().message);
   try {
     return Interpret(*root, path);
   } catch (const BadValue& bad) {
-    return MakeError(path.string() + ": " + (bad.pointer.empty() ? "/" : bad.pointer) + ": " + bad.what);
+    return core::MakeError(path.string() + ": " + (bad.pointer.empty() ? "/" : bad.pointer) + ": " +
+                           bad.what);
   }
 }
 
-Expected<std::string> RewriteManifest(const fs::path& path, const std::vector<CaseUpdate>& updates) {
-  const Expected<std::string> text = ReadWhole(path);
-  if (!text) return MakeError(text.error().message);
-  const Expected<Json> parsed = ParseText(path, *text);
-  if (!parsed) return MakeError(parsed.error().message);
+core::Expected<std::string> RewriteManifest(const fs::path& path, const std::vector<CaseUpdate>& updates) {
+  const core::Expected<std::string> text = ReadWhole(path);
+  if (!text) return core::MakeError(text.error().message);
+  const core::Expected<Json> parsed = ParseText(path, *text);
+  if (!parsed) return core::MakeError(parsed.error().message);
   Json root = *parsed;
   std::map<std::string, const CaseUpdate*> by_name;
   for (const CaseUpdate& u : updates) by_name[u.name] = &u;

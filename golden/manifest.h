@@ -47,10 +47,10 @@ struct CaseSpec {
   std::string name;
   std::string pointer;  // JSON pointer of the case, "/cases/3"
   std::string scene;    // as written
-  std::optional<HdrScheme> scheme;
-  std::optional<ColorFormat> format;
+  std::optional<formats::HdrScheme> scheme;
+  std::optional<formats::ColorFormat> format;
   uint32_t width_px = 192, height_px = 108;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   std::optional<float> exposure_stops;  // nullopt = auto
   bool bloom = true;
   shaders::DisplayTransfer display = shaders::DisplayTransfer::kPwlGamma;
@@ -76,7 +76,7 @@ struct Manifest {
 
 // Reads and checks the manifest. Errors are one line: "<path>: <line>:<column>: <what>" for JSON syntax,
 // "<path>: <JSON pointer>: <what>" for a bad value, "<path>: <reason>" when it cannot be read.
-Expected<Manifest> LoadManifest(const std::filesystem::path& path);
+core::Expected<Manifest> LoadManifest(const std::filesystem::path& path);
 
 // What `update` records for one case.
 struct CaseUpdate {
@@ -88,8 +88,8 @@ struct CaseUpdate {
 
 // The manifest's text with each named case's "expected" replaced (other keys, their order and the case
 // order kept); pretty-printed with 2 spaces, ending in a newline.
-Expected<std::string> RewriteManifest(const std::filesystem::path& path,
-                                      const std::vector<CaseUpdate>& updates);
+core::Expected<std::string> RewriteManifest(const std::filesystem::path& path,
+                                            const std::vector<CaseUpdate>& updates);
 
 // FNV-1a-64 (see the header comment), continuing from `hash`.
 uint64_t Fnv1a64(const std::vector<uint8_t>& bytes, uint64_t hash = 0xcbf29ce484222325ull);

@@ -19,7 +19,8 @@ std::string Fmt(double v) {
 
 }  // namespace
 
-DisplayDiff JudgeDisplay(const ImageRgba8& actual, const ImageRgba8& expected, const ToleranceRule& rule) {
+DisplayDiff JudgeDisplay(const core::ImageRgba8& actual, const core::ImageRgba8& expected,
+                         const ToleranceRule& rule) {
   DisplayDiff d;
   const std::size_t count = std::min(actual.pixels.size(), expected.pixels.size()) / 4;
   d.pixels = count;
@@ -41,8 +42,8 @@ DisplayDiff JudgeDisplay(const ImageRgba8& actual, const ImageRgba8& expected, c
   return d;
 }
 
-ImageRgba8 DifferenceImage(const ImageRgba8& actual, const ImageRgba8& expected) {
-  ImageRgba8 diff = actual;
+core::ImageRgba8 DifferenceImage(const core::ImageRgba8& actual, const core::ImageRgba8& expected) {
+  core::ImageRgba8 diff = actual;
   for (std::size_t i = 0; i < diff.pixels.size() && i < expected.pixels.size(); ++i) {
     diff.pixels[i] =
         i % 4 == 3 ? uint8_t{255}

@@ -42,10 +42,11 @@ struct DisplayDiff {
 };
 
 // Both images must have the same size (the caller reports a size mismatch before).
-DisplayDiff JudgeDisplay(const ImageRgba8& actual, const ImageRgba8& expected, const ToleranceRule& rule);
+DisplayDiff JudgeDisplay(const core::ImageRgba8& actual, const core::ImageRgba8& expected,
+                         const ToleranceRule& rule);
 
 // |actual - expected| x 8 per colour channel, clamped to 255, alpha opaque (same size required).
-ImageRgba8 DifferenceImage(const ImageRgba8& actual, const ImageRgba8& expected);
+core::ImageRgba8 DifferenceImage(const core::ImageRgba8& actual, const core::ImageRgba8& expected);
 
 // "fail 0 in 0.1 %, hardfail 1" style description for messages.
 std::string DescribeRule(const ToleranceRule& rule);

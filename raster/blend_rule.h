@@ -21,18 +21,18 @@ struct BlendClamp {
   float result_min = 0.0f, result_max = 0.0f;
 };
 
-constexpr BlendClamp BlendClampFor(ChannelKind kind) {
+constexpr BlendClamp BlendClampFor(formats::ChannelKind kind) {
   switch (kind) {
-    case ChannelKind::kUnorm:
-    case ChannelKind::kPwlGamma8:
+    case formats::ChannelKind::kUnorm:
+    case formats::ChannelKind::kPwlGamma8:
       return {true, 0.0f, 1.0f, true, 0.0f, 1.0f};
-    case ChannelKind::kFixed16:
+    case formats::ChannelKind::kFixed16:
       return {true, -32.0f, 32.0f, true, -32.0f, 32.0f};
-    case ChannelKind::kFloat7e3:
+    case formats::ChannelKind::kFloat7e3:
       return {false, 0.0f, 0.0f, true, 0.0f, 31.875f};
-    case ChannelKind::kXenosHalf:
-    case ChannelKind::kFloat32:
-    case ChannelKind::kNone:
+    case formats::ChannelKind::kXenosHalf:
+    case formats::ChannelKind::kFloat32:
+    case formats::ChannelKind::kNone:
       return {};
   }
   return {};
@@ -46,8 +46,8 @@ constexpr float Clamp(float v, float lo, float hi) {
 }
 
 // A blend factor for colour channel `c` (0..2) or alpha (c = 3); src, dst, constant already clamped.
-constexpr float BlendFactorValue(BlendFactor factor, int c, const Float4& src, const Float4& dst,
-                                 const Float4& constant) {
+constexpr float BlendFactorValue(BlendFactor factor, int c, const formats::Float4& src,
+                                 const formats::Float4& dst, const formats::Float4& constant) {
   switch (factor) {
     case BlendFactor::kZero:
       return 0.0f;
@@ -106,18 +106,20 @@ constexpr float BlendEquation(BlendOp op, float src, float src_factor, float dst
 // Blend `src` (already multiplied by 2^color_exp_bias) over the decoded destination `dst` for format
 // `format`: sources, destination, constant and factors clamped by each channel's rule, the equation in
 // binary32, the result clamped.
-constexpr Float4 BlendPixel(ColorFormat format, const BlendState& blend, const Float4& src_in,
-                            const Float4& dst_in, const Float4& constant_in) {
-  const ColorFormatTraits& traits = Traits(format);
-  Float4 out{};
+constexpr formats::Float4 BlendPixel(formats::ColorFormat format, const BlendState& blend,
+                                     const formats::Float4& src_in, const formats::Float4& dst_in,
+                                     const formats::Float4& constant_in) {
+  const formats::ColorFormatTraits& traits = formats::Traits(format);
+  formats::Float4 out{};
   for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& channel = traits.channels[c];
+    const formats::ChannelLayout& channel = traits.channels[c];
     const BlendClamp clamp =
-        BlendClampFor(channel.kind == ChannelKind::kNone ? traits.channels[0].kind : channel.kind);
+        BlendClampFor(channel.kind == formats::ChannelKind::kNone ? traits.channels[0].kind : channel.kind);
     // The alpha channel's clamp also governs factors that read alpha (SRC_ALPHA etc.).
-    const BlendClamp alpha_clamp = BlendClampFor(
-        traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
-    Float4 src = src_in, dst = dst_in, constant = constant_in;
+    const BlendClamp alpha_clamp =
+        BlendClampFor(traits.channels[3].kind == formats::ChannelKind::kNone ? traits.channels[0].kind
+                                                                             : traits.channels[3].kind);
+    formats::Float4 src = src_in, dst = dst_in, constant = constant_in;
     if (clamp.clamp_inputs) {
       for (int i = 0; i < 3; ++i) {
         src[i] = Clamp(src[i], clamp.input_min, clamp.input_max);

@@ -116,8 +116,8 @@ void DrawQuad(const BandContext& band, const DrawRecord& draw, const TriangleSet
 
   // Output merger.
   uint32_t* data = band.edram;
-  const Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
-                           draw.state.blend_constant[2], draw.state.blend_constant[3]};
+  const formats::Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
+                                    draw.state.blend_constant[2], draw.state.blend_constant[3]};
   const int target_count = std::min<int>(draw.color_outputs, static_cast<int>(band.targets->colors.size()));
   for (int t = 0; t < target_count; ++t) {
     const ColorTargetSetup& target = band.targets->colors[t];
@@ -125,16 +125,16 @@ void DrawQuad(const BandContext& band, const DrawRecord& draw, const TriangleSet
     if ((blend.write_mask & 0xF) == 0) continue;
     const SurfaceAddressing& addressing = band.color_addressing[t];
     for (int lane = 0; lane < lanes; ++lane) {
-      const Float4 src = {out.color[t][0][lane], out.color[t][1][lane], out.color[t][2][lane],
-                          out.color[t][3][lane]};
+      const formats::Float4 src = {out.color[t][0][lane], out.color[t][1][lane], out.color[t][2][lane],
+                                   out.color[t][3][lane]};
       const uint32_t px = static_cast<uint32_t>(bx + LaneX(lane));
       const uint32_t py = static_cast<uint32_t>(by + LaneY(lane) - band.band_y0);
       for (uint32_t s = 0; s < samples; ++s) {
         if (!((sample_mask[s] >> lane) & 1u)) continue;
         const uint32_t a = addressing.DwordAddress(px, py, s);
-        const PackedPixel old_bits{data[a], addressing.Is64bpp() ? data[a + 1] : 0u};
-        const PackedPixel bits = OutputMergeSample(target.format, blend, target.exp_bias, src, old_bits,
-                                                   constant, band.options->unknowns);
+        const formats::PackedPixel old_bits{data[a], addressing.Is64bpp() ? data[a + 1] : 0u};
+        const formats::PackedPixel bits = OutputMergeSample(target.format, blend, target.exp_bias, src,
+                                                            old_bits, constant, band.options->unknowns);
         data[a] = bits.lo;
         if (addressing.Is64bpp()) data[a + 1] = bits.hi;
       }

@@ -16,14 +16,15 @@ namespace xs::raster {
 // Calls fn(std::integral_constant<ColorFormat, F>{}) for the F of kAllColorFormats equal to `format`, and
 // returns whether one was (false, calling nothing, for a value outside the list).
 template <typename Fn>
-bool DispatchColorFormat(ColorFormat format, Fn&& fn) {
+bool DispatchColorFormat(formats::ColorFormat format, Fn&& fn) {
   return [&]<std::size_t... kIndex>(std::index_sequence<kIndex...>) {
-    return ((format == kAllColorFormats[kIndex]
-                 ? (fn(std::integral_constant<ColorFormat, kAllColorFormats[kIndex]>{}), true)
-                 : false) ||
-            ...);
+    return (
+        (format == formats::kAllColorFormats[kIndex]
+             ? (fn(std::integral_constant<formats::ColorFormat, formats::kAllColorFormats[kIndex]>{}), true)
+             : false) ||
+        ...);
   }
-  (std::make_index_sequence<kAllColorFormats.size()>{});
+  (std::make_index_sequence<formats::kAllColorFormats.size()>{});
 }
 
 }  // namespace xs::raster

@@ -75,8 +75,8 @@ inline bool DepthStencilSample(const BandContext& band, const DrawRecord& draw, 
   uint32_t& word =
       band.edram[band.depth_addressing.DwordAddress(x, y - static_cast<uint32_t>(band.band_y0), s)];
   const uint32_t stored = word;
-  uint32_t depth_bits = DepthBitsOf(stored);
-  uint32_t stencil = StencilOf(stored);
+  uint32_t depth_bits = formats::DepthBitsOf(stored);
+  uint32_t stencil = formats::StencilOf(stored);
   const StencilFace& face = tri.front_facing ? ds.front : ds.back;
   bool stencil_pass = true;
   if (ds.stencil_test) {
@@ -85,7 +85,7 @@ inline bool DepthStencilSample(const BandContext& band, const DrawRecord& draw, 
   }
   bool depth_pass = true;
   const uint32_t new_depth =
-      EncodeDepth24(*band.targets->depth, z, band.options->unknowns.depth20e4_rounding);
+      formats::EncodeDepth24(*band.targets->depth, z, band.options->unknowns.depth20e4_rounding);
   if (stencil_pass && ds.depth_test) depth_pass = Compare<uint32_t>(ds.depth_func, new_depth, depth_bits);
   if (ds.stencil_test) {
     const StencilOp op = !stencil_pass ? face.fail : (!depth_pass ? face.depth_fail : face.pass);
@@ -94,7 +94,7 @@ inline bool DepthStencilSample(const BandContext& band, const DrawRecord& draw, 
   }
   const bool pass = stencil_pass && depth_pass;
   if (pass && ds.depth_test && ds.depth_write) depth_bits = new_depth;
-  word = PackDepthStencil(depth_bits, stencil);
+  word = formats::PackDepthStencil(depth_bits, stencil);
   return pass;
 }
 

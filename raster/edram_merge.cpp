@@ -21,7 +21,7 @@ static_assert(LaneAt(0, 1) == 2 && LaneAt(1, 1) == 3 && LaneAt(2, 1) == 6 && Lan
 // the fused decode-blend-encode-mask, and store back the merged lanes and the old value of the others (the
 // block lies inside this thread's bin). False when the fused merge does not apply; nothing is written then.
 bool MergeRowsFused(const BandContext& band, const ColorTargetSetup& target, const BlendState& blend,
-                    const BlockColor& src, const Float4& constant, uint32_t mask,
+                    const BlockColor& src, const formats::Float4& constant, uint32_t mask,
                     const uint32_t row_start[4]) {
   alignas(16) uint32_t old_lo[kBlockLanes];
   const uint32_t old_hi[kBlockLanes] = {};
@@ -41,11 +41,11 @@ bool MergeRowsFused(const BandContext& band, const ColorTargetSetup& target, con
 // Every sample of the block through its own addresses. `plain`: lo/hi already hold the encoded source;
 // otherwise each sample reads its destination and blends (fused where possible, else the block chain).
 void MergeSamples(const BandContext& band, int t, const BlendState& blend, const BlockColor& src,
-                  const Float4& constant, const uint32_t* sample_mask, int32_t bx, int32_t by, bool plain,
-                  uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes]) {
+                  const formats::Float4& constant, const uint32_t* sample_mask, int32_t bx, int32_t by,
+                  bool plain, uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes]) {
   const ColorTargetSetup& target = band.targets->colors[t];
   const SurfaceAddressing& addressing = band.color_addressing[t];
-  const XenosUnknowns& unknowns = band.options->unknowns;
+  const formats::XenosUnknowns& unknowns = band.options->unknowns;
   const bool wide = addressing.Is64bpp();
   uint32_t* data = band.edram;
   for (uint32_t s = 0; s < band.samples; ++s) {
@@ -78,8 +78,8 @@ void MergeSamples(const BandContext& band, int t, const BlendState& blend, const
         EncodeBlock(target.format, blended, lo, hi, unknowns);
         if ((blend.write_mask & 0xF) != 0xF) {
           for (int lane = 0; lane < kBlockLanes; ++lane) {
-            const PackedPixel merged = MergeWriteMask(target.format, blend.write_mask, {lo[lane], hi[lane]},
-                                                      {old_lo[lane], old_hi[lane]});
+            const formats::PackedPixel merged = MergeWriteMask(
+                target.format, blend.write_mask, {lo[lane], hi[lane]}, {old_lo[lane], old_hi[lane]});
             lo[lane] = merged.lo, hi[lane] = merged.hi;
           }
         }
@@ -97,8 +97,8 @@ void MergeSamples(const BandContext& band, int t, const BlendState& blend, const
 
 void MergeTargets(const BandContext& band, const DrawRecord& draw, int32_t bx, int32_t by,
                   const uint32_t* sample_mask, PixelOutputs& out, bool skip_plain, bool uniform_sources) {
-  const Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
-                           draw.state.blend_constant[2], draw.state.blend_constant[3]};
+  const formats::Float4 constant = {draw.state.blend_constant[0], draw.state.blend_constant[1],
+                                    draw.state.blend_constant[2], draw.state.blend_constant[3]};
   const int target_count = std::min<int>(draw.color_outputs, static_cast<int>(band.targets->colors.size()));
   for (int t = 0; t < target_count; ++t) {
     const ColorTargetSetup& target = band.targets->colors[t];
@@ -180,7 +180,7 @@ void MergeUniform(const BandContext& band, const DrawRecord& draw, int32_t bx, i
       any_general = true;
       continue;
     }
-    const PackedPixel bits = draw.uniform_bits[t];
+    const formats::PackedPixel bits = draw.uniform_bits[t];
     uint32_t row_start[4];
     if (band.samples == 1 && addressing.BlockRowStarts(static_cast<uint32_t>(bx),
                                                        static_cast<uint32_t>(by - band.band_y0), row_start)) {

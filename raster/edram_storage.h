@@ -13,7 +13,7 @@ namespace xs::raster {
 
 class EdramStorage {
  public:
-  static constexpr uint32_t kDwords = kEdramTileCount * kEdramTileDwords;
+  static constexpr uint32_t kDwords = formats::kEdramTileCount * formats::kEdramTileDwords;
   EdramStorage() : dwords_(kDwords, 0u) {}
   uint32_t* Data() { return dwords_.data(); }
   const uint32_t* Data() const { return dwords_.data(); }
@@ -28,7 +28,7 @@ class EdramStorage {
 class SurfaceAddressing {
  public:
   SurfaceAddressing() = default;
-  SurfaceAddressing(const EdramSurface& surface, uint32_t height_px);
+  SurfaceAddressing(const formats::EdramSurface& surface, uint32_t height_px);
 
   uint32_t DwordAddress(uint32_t x_px, uint32_t y_px, uint32_t sample) const {
     const uint32_t sx = x_px * scale_x_ + ((sample >> 1) & 1u);

@@ -5,35 +5,37 @@
 
 namespace xs::raster {
 
-PackedPixel MergeWriteMask(ColorFormat format, uint8_t write_mask, PackedPixel new_bits,
-                           PackedPixel old_bits) {
+formats::PackedPixel MergeWriteMask(formats::ColorFormat format, uint8_t write_mask,
+                                    formats::PackedPixel new_bits, formats::PackedPixel old_bits) {
   if ((write_mask & 0xF) == 0xF) return new_bits;
-  const ColorFormatTraits& traits = Traits(format);
+  const formats::ColorFormatTraits& traits = formats::Traits(format);
   uint32_t keep_lo = 0, keep_hi = 0;
   for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& channel = traits.channels[c];
-    if (channel.kind == ChannelKind::kNone || (write_mask >> c) & 1u) continue;
-    const uint32_t mask = ChannelMask(channel.bits) << channel.shift;
+    const formats::ChannelLayout& channel = traits.channels[c];
+    if (channel.kind == formats::ChannelKind::kNone || (write_mask >> c) & 1u) continue;
+    const uint32_t mask = formats::ChannelMask(channel.bits) << channel.shift;
     (channel.word == 0 ? keep_lo : keep_hi) |= mask;
   }
   return {(new_bits.lo & ~keep_lo) | (old_bits.lo & keep_lo),
           (new_bits.hi & ~keep_hi) | (old_bits.hi & keep_hi)};
 }
 
-PackedPixel OutputMergeSample(ColorFormat format, const BlendState& blend, int color_exp_bias,
-                              const Float4& src_in, PackedPixel dst_bits, const Float4& constant,
-                              const XenosUnknowns& unknowns) {
-  Float4 src = src_in;
+formats::PackedPixel OutputMergeSample(formats::ColorFormat format, const BlendState& blend,
+                                       int color_exp_bias, const formats::Float4& src_in,
+                                       formats::PackedPixel dst_bits, const formats::Float4& constant,
+                                       const formats::XenosUnknowns& unknowns) {
+  formats::Float4 src = src_in;
   if (color_exp_bias != 0) {
     const float scale = ExpBiasScale(color_exp_bias);
     for (float& v : src) v *= scale;  // all four outputs, as Xenia (alpha bias on hardware: unknown)
   }
   if (blend.enable) {
-    if (unknowns.quantize_source_before_blend) src = DecodePixel(format, EncodePixel(format, src, unknowns));
-    const Float4 dst = DecodePixel(format, dst_bits);
+    if (unknowns.quantize_source_before_blend)
+      src = formats::DecodePixel(format, formats::EncodePixel(format, src, unknowns));
+    const formats::Float4 dst = formats::DecodePixel(format, dst_bits);
     src = BlendPixel(format, blend, src, dst, constant);
   }
-  return MergeWriteMask(format, blend.write_mask, EncodePixel(format, src, unknowns), dst_bits);
+  return MergeWriteMask(format, blend.write_mask, formats::EncodePixel(format, src, unknowns), dst_bits);
 }
 
 }  // namespace xs::raster
@@ -44,39 +46,39 @@ namespace {
 
 // One kernel per format with the channel layout known at compile time (shifts, masks and codec choice fold).
 #if XS_HAVE_SSE2
-template <ColorFormat kFormat, int kChannel>
-inline void EncodeChannelGroup(const BlockColor& color, int group, const XenosUnknowns& unknowns,
+template <formats::ColorFormat kFormat, int kChannel>
+inline void EncodeChannelGroup(const BlockColor& color, int group, const formats::XenosUnknowns& unknowns,
                                __m128i* acc) {
-  constexpr ChannelLayout ch = Traits(kFormat).channels[kChannel];
-  if constexpr (ch.kind != ChannelKind::kNone) {
+  constexpr formats::ChannelLayout ch = formats::Traits(kFormat).channels[kChannel];
+  if constexpr (ch.kind != formats::ChannelKind::kNone) {
     const float* v = color[kChannel] + group;
     __m128i code;
-    if constexpr (ch.kind == ChannelKind::kUnorm) {
+    if constexpr (ch.kind == formats::ChannelKind::kUnorm) {
       code = EncodeUnorm4(v, ch.bits);
-    } else if constexpr (ch.kind == ChannelKind::kFloat7e3) {
+    } else if constexpr (ch.kind == formats::ChannelKind::kFloat7e3) {
       code = Encode7e34(v, unknowns.float7e3_rounding);
-    } else if constexpr (ch.kind == ChannelKind::kFixed16) {
+    } else if constexpr (ch.kind == formats::ChannelKind::kFixed16) {
       code = EncodeFixed164(v);
-    } else if constexpr (ch.kind == ChannelKind::kXenosHalf) {
+    } else if constexpr (ch.kind == formats::ChannelKind::kXenosHalf) {
       code = EncodeHalf4(v, unknowns.fp16_range, unknowns.fp16_rounding);
-    } else if constexpr (ch.kind == ChannelKind::kFloat32) {
+    } else if constexpr (ch.kind == formats::ChannelKind::kFloat32) {
       code = _mm_castps_si128(_mm_loadu_ps(v));
     } else {
       alignas(16) uint32_t lanes[4];
-      for (int k = 0; k < 4; ++k) lanes[k] = EncodeChannel(ch.kind, ch.bits, v[k], unknowns);
+      for (int k = 0; k < 4; ++k) lanes[k] = formats::EncodeChannel(ch.kind, ch.bits, v[k], unknowns);
       code = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
     }
     if constexpr (ch.bits < 32)
-      code = _mm_and_si128(code, _mm_set1_epi32(static_cast<int32_t>(ChannelMask(ch.bits))));
+      code = _mm_and_si128(code, _mm_set1_epi32(static_cast<int32_t>(formats::ChannelMask(ch.bits))));
     if constexpr (ch.shift != 0) code = _mm_slli_epi32(code, ch.shift);
     acc[ch.word] = _mm_or_si128(acc[ch.word], code);
   }
 }
 #endif
 
-template <ColorFormat kFormat>
+template <formats::ColorFormat kFormat>
 void EncodeBlockFor(const BlockColor& color, uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes],
-                    const XenosUnknowns& unknowns) {
+                    const formats::XenosUnknowns& unknowns) {
   for (int group = 0; group < kBlockLanes; group += 4) {
 #if XS_HAVE_SSE2
     __m128i acc[2] = {_mm_setzero_si128(), _mm_setzero_si128()};
@@ -87,15 +89,15 @@ void EncodeBlockFor(const BlockColor& color, uint32_t lo[kBlockLanes], uint32_t 
     _mm_storeu_si128(reinterpret_cast<__m128i*>(lo + group), acc[0]);
     _mm_storeu_si128(reinterpret_cast<__m128i*>(hi + group), acc[1]);
 #else
-    constexpr ColorFormatTraits kTraits = Traits(kFormat);
+    constexpr formats::ColorFormatTraits kTraits = formats::Traits(kFormat);
     uint32_t acc[2][4] = {};
     for (int c = 0; c < 4; ++c) {
-      const ChannelLayout ch = kTraits.channels[c];
-      if (ch.kind == ChannelKind::kNone) continue;
+      const formats::ChannelLayout ch = kTraits.channels[c];
+      if (ch.kind == formats::ChannelKind::kNone) continue;
       for (int k = 0; k < 4; ++k)
-        acc[ch.word][k] |=
-            (EncodeChannel(ch.kind, ch.bits, color[c][group + k], unknowns) & ChannelMask(ch.bits))
-            << ch.shift;
+        acc[ch.word][k] |= (formats::EncodeChannel(ch.kind, ch.bits, color[c][group + k], unknowns) &
+                            formats::ChannelMask(ch.bits))
+                           << ch.shift;
     }
     for (int k = 0; k < 4; ++k) lo[group + k] = acc[0][k], hi[group + k] = acc[1][k];
 #endif
@@ -104,17 +106,18 @@ void EncodeBlockFor(const BlockColor& color, uint32_t lo[kBlockLanes], uint32_t 
 
 }  // namespace
 
-void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBlockLanes],
-                 uint32_t hi[kBlockLanes], const XenosUnknowns& unknowns) {
+void EncodeBlock(formats::ColorFormat format, const BlockColor& color_in, uint32_t lo[kBlockLanes],
+                 uint32_t hi[kBlockLanes], const formats::XenosUnknowns& unknowns) {
   const BlockColor* color = &color_in;
   BlockColor nan_fixed;
-  if (unknowns.nan_policy == NanPolicy::kFormatMax) {
-    const ColorFormatTraits& traits = Traits(format);
+  if (unknowns.nan_policy == formats::NanPolicy::kFormatMax) {
+    const formats::ColorFormatTraits& traits = formats::Traits(format);
     for (int c = 0; c < 4; ++c) {
-      const bool raw = traits.channels[c].kind == ChannelKind::kFloat32;
+      const bool raw = traits.channels[c].kind == formats::ChannelKind::kFloat32;
       for (int lane = 0; lane < kBlockLanes; ++lane) {
         const float v = color_in[c][lane];
-        nan_fixed[c][lane] = !raw && F32IsNan(v) ? F32FromBits(kF32PositiveInfinityBits) : v;
+        nan_fixed[c][lane] =
+            !raw && formats::F32IsNan(v) ? formats::F32FromBits(formats::kF32PositiveInfinityBits) : v;
       }
     }
     color = &nan_fixed;
@@ -122,46 +125,46 @@ void EncodeBlock(ColorFormat format, const BlockColor& color_in, uint32_t lo[kBl
   DispatchColorFormat(format, [&](auto f) { EncodeBlockFor<decltype(f)::value>(*color, lo, hi, unknowns); });
 }
 
-void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
+void DecodeBlock(formats::ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
                  BlockColor& out) {
-  const ColorFormatTraits& traits = Traits(format);
+  const formats::ColorFormatTraits& traits = formats::Traits(format);
   for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& ch = traits.channels[c];
+    const formats::ChannelLayout& ch = traits.channels[c];
     float* o = out[c];
-    if (ch.kind == ChannelKind::kNone) {
+    if (ch.kind == formats::ChannelKind::kNone) {
       for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = c == 3 ? 1.0f : 0.0f;
       continue;
     }
     const uint32_t* word = ch.word == 0 ? lo : hi;
-    const uint32_t mask = ChannelMask(ch.bits);
+    const uint32_t mask = formats::ChannelMask(ch.bits);
     const uint32_t shift = ch.shift;
     switch (ch.kind) {
-      case ChannelKind::kUnorm: {
-        const float scale = static_cast<float>(UnormMaxCode(ch.bits));
+      case formats::ChannelKind::kUnorm: {
+        const float scale = static_cast<float>(formats::UnormMaxCode(ch.bits));
         for (int lane = 0; lane < kBlockLanes; ++lane)  // DecodeUnormF32Div: one correctly rounded division
           o[lane] = static_cast<float>(static_cast<int32_t>((word[lane] >> shift) & mask)) / scale;
         break;
       }
-      case ChannelKind::kPwlGamma8:
+      case formats::ChannelKind::kPwlGamma8:
         for (int lane = 0; lane < kBlockLanes; ++lane)
-          o[lane] = DecodePwlGammaToLinearF32((word[lane] >> shift) & mask);
+          o[lane] = formats::DecodePwlGammaToLinearF32((word[lane] >> shift) & mask);
         break;
-      case ChannelKind::kFloat7e3:
+      case formats::ChannelKind::kFloat7e3:
         for (int lane = 0; lane < kBlockLanes; ++lane)
-          o[lane] = Float7e3::FromBits((word[lane] >> shift) & mask).ToFloat();
+          o[lane] = formats::Float7e3::FromBits((word[lane] >> shift) & mask).ToFloat();
         break;
-      case ChannelKind::kFixed16:
+      case formats::ChannelKind::kFixed16:
         for (int lane = 0; lane < kBlockLanes; ++lane)
-          o[lane] = Fixed16::FromBits((word[lane] >> shift) & mask).ToFloat();
+          o[lane] = formats::Fixed16::FromBits((word[lane] >> shift) & mask).ToFloat();
         break;
-      case ChannelKind::kXenosHalf:
+      case formats::ChannelKind::kXenosHalf:
         for (int lane = 0; lane < kBlockLanes; ++lane)
-          o[lane] = XenosHalf::FromBits((word[lane] >> shift) & mask).ToFloat();
+          o[lane] = formats::XenosHalf::FromBits((word[lane] >> shift) & mask).ToFloat();
         break;
-      case ChannelKind::kFloat32:
-        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = F32FromBits(word[lane]);
+      case formats::ChannelKind::kFloat32:
+        for (int lane = 0; lane < kBlockLanes; ++lane) o[lane] = formats::F32FromBits(word[lane]);
         break;
-      case ChannelKind::kNone:
+      case formats::ChannelKind::kNone:
         break;
     }
   }
@@ -201,8 +204,8 @@ inline void MaxLanes(const float* a, const float* b, float* out) {
 }
 
 // factor[lane] for colour channel c (0..2) or alpha (3), structure-of-arrays twin of BlendFactorValue.
-void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColor& d, const Float4& k,
-                 float out[kBlockLanes]) {
+void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColor& d,
+                 const formats::Float4& k, float out[kBlockLanes]) {
   const auto fill = [out](float value) {
     for (int l = 0; l < kBlockLanes; ++l) out[l] = value;
   };
@@ -250,15 +253,16 @@ void FactorLanes(BlendFactor factor, int c, const BlockColor& s, const BlockColo
   }
 }
 
-template <ColorFormat kFormat>
+template <formats::ColorFormat kFormat>
 void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& dst_in,
-                   const Float4& constant_in) {
-  constexpr ColorFormatTraits traits = Traits(kFormat);
+                   const formats::Float4& constant_in) {
+  constexpr formats::ColorFormatTraits traits = formats::Traits(kFormat);
   constexpr BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
-  constexpr BlendClamp alpha_clamp = BlendClampFor(
-      traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
+  constexpr BlendClamp alpha_clamp =
+      BlendClampFor(traits.channels[3].kind == formats::ChannelKind::kNone ? traits.channels[0].kind
+                                                                           : traits.channels[3].kind);
   BlockColor s, d;
-  Float4 k = constant_in;
+  formats::Float4 k = constant_in;
   for (int c = 0; c < 4; ++c) {
     const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
     for (int l = 0; l < kBlockLanes; ++l) s[c][l] = src[c][l];
@@ -313,8 +317,8 @@ void BlendBlockFor(const BlendState& blend, BlockColor& src, const BlockColor& d
 
 }  // namespace
 
-void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
-                const Float4& constant) {
+void BlendBlock(formats::ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
+                const formats::Float4& constant) {
   DispatchColorFormat(format, [&](auto f) { BlendBlockFor<decltype(f)::value>(blend, src, dst, constant); });
 }
 
@@ -325,26 +329,29 @@ namespace xs::raster {
 #if XS_HAVE_SSE2
 namespace {
 
-template <ColorFormat kFormat, int kChannel>
+template <formats::ColorFormat kFormat, int kChannel>
 inline __m128 DecodeChannel4(__m128i word_lo, __m128i word_hi) {
-  constexpr ChannelLayout ch = Traits(kFormat).channels[kChannel];
-  if constexpr (ch.kind == ChannelKind::kNone) {
+  constexpr formats::ChannelLayout ch = formats::Traits(kFormat).channels[kChannel];
+  if constexpr (ch.kind == formats::ChannelKind::kNone) {
     return _mm_set1_ps(kChannel == 3 ? 1.0f : 0.0f);
   } else {
     const __m128i word = ch.word == 0 ? word_lo : word_hi;
-    if constexpr (ch.kind == ChannelKind::kFloat32) {
+    if constexpr (ch.kind == formats::ChannelKind::kFloat32) {
       return _mm_castsi128_ps(word);
     } else {
-      const __m128i code = ch.shift == 0 && ch.bits == 32
-                               ? word
-                               : _mm_and_si128(_mm_srli_epi32(word, ch.shift),
-                                               _mm_set1_epi32(static_cast<int32_t>(ChannelMask(ch.bits))));
-      if constexpr (ch.kind == ChannelKind::kUnorm) {  // DecodeUnormF32Div
-        return _mm_div_ps(_mm_cvtepi32_ps(code), _mm_set1_ps(static_cast<float>(UnormMaxCode(ch.bits))));
-      } else if constexpr (ch.kind == ChannelKind::kFixed16) {  // Fixed16::ToFloat: float(n * 32) / 32767
+      const __m128i code =
+          ch.shift == 0 && ch.bits == 32
+              ? word
+              : _mm_and_si128(_mm_srli_epi32(word, ch.shift),
+                              _mm_set1_epi32(static_cast<int32_t>(formats::ChannelMask(ch.bits))));
+      if constexpr (ch.kind == formats::ChannelKind::kUnorm) {  // DecodeUnormF32Div
+        return _mm_div_ps(_mm_cvtepi32_ps(code),
+                          _mm_set1_ps(static_cast<float>(formats::UnormMaxCode(ch.bits))));
+      } else if constexpr (ch.kind ==
+                           formats::ChannelKind::kFixed16) {  // Fixed16::ToFloat: float(n * 32) / 32767
         const __m128i n = _mm_srai_epi32(_mm_slli_epi32(code, 16), 16);
         return _mm_div_ps(_mm_cvtepi32_ps(_mm_slli_epi32(n, 5)), _mm_set1_ps(32767.0f));
-      } else if constexpr (ch.kind == ChannelKind::kFloat7e3) {  // Float7e3::ToFloat
+      } else if constexpr (ch.kind == formats::ChannelKind::kFloat7e3) {  // Float7e3::ToFloat
         const __m128i e = _mm_srli_epi32(code, 7), m = _mm_and_si128(code, _mm_set1_epi32(0x7F));
         const __m128i normal_bits =
             _mm_or_si128(_mm_slli_epi32(_mm_add_epi32(e, _mm_set1_epi32(124)), 23), _mm_slli_epi32(m, 16));
@@ -356,7 +363,7 @@ inline __m128 DecodeChannel4(__m128i word_lo, __m128i word_hi) {
         alignas(16) uint32_t codes[4];
         alignas(16) float values[4];
         _mm_store_si128(reinterpret_cast<__m128i*>(codes), code);
-        for (int k = 0; k < 4; ++k) values[k] = DecodeChannel(ch.kind, ch.bits, codes[k]);
+        for (int k = 0; k < 4; ++k) values[k] = formats::DecodeChannel(ch.kind, ch.bits, codes[k]);
         return _mm_load_ps(values);
       }
     }
@@ -367,7 +374,7 @@ inline __m128 ClampVec(__m128 v, float lo, float hi) {
   return _mm_min_ps(_mm_max_ps(v, _mm_set1_ps(lo)), _mm_set1_ps(hi));
 }
 
-inline __m128 Factor4(BlendFactor factor, int c, const __m128* s, const __m128* d, const Float4& k) {
+inline __m128 Factor4(BlendFactor factor, int c, const __m128* s, const __m128* d, const formats::Float4& k) {
   const __m128 one = _mm_set1_ps(1.0f);
   switch (factor) {
     case BlendFactor::kZero:
@@ -406,24 +413,25 @@ inline __m128 Factor4(BlendFactor factor, int c, const __m128* s, const __m128* 
 
 // kStandardAlpha: the state is src*SRC_ALPHA + dst*INV_SRC_ALPHA for colour and alpha (the most common
 // blend), with its factors computed inline; the result is the same as through Factor4.
-template <ColorFormat kFormat, bool kStandardAlpha>
+template <formats::ColorFormat kFormat, bool kStandardAlpha>
 void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_t* old_lo,
-                   const uint32_t* old_hi, const Float4& constant, const XenosUnknowns& unknowns,
-                   uint32_t* lo, uint32_t* hi) {
-  constexpr ColorFormatTraits traits = Traits(kFormat);
+                   const uint32_t* old_hi, const formats::Float4& constant,
+                   const formats::XenosUnknowns& unknowns, uint32_t* lo, uint32_t* hi) {
+  constexpr formats::ColorFormatTraits traits = formats::Traits(kFormat);
   constexpr BlendClamp clamp = BlendClampFor(traits.channels[0].kind);
-  constexpr BlendClamp alpha_clamp = BlendClampFor(
-      traits.channels[3].kind == ChannelKind::kNone ? traits.channels[0].kind : traits.channels[3].kind);
-  Float4 k = constant;
+  constexpr BlendClamp alpha_clamp =
+      BlendClampFor(traits.channels[3].kind == formats::ChannelKind::kNone ? traits.channels[0].kind
+                                                                           : traits.channels[3].kind);
+  formats::Float4 k = constant;
   for (int c = 0; c < 4; ++c) {
     const BlendClamp& cl = c == 3 ? alpha_clamp : clamp;
     if (cl.clamp_inputs) k[c] = Clamp(k[c], cl.input_min, cl.input_max);
   }
   uint32_t keep_lo = 0, keep_hi = 0;
   for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& ch = traits.channels[c];
-    if (ch.kind == ChannelKind::kNone || (blend.write_mask >> c) & 1u) continue;
-    (ch.word == 0 ? keep_lo : keep_hi) |= ChannelMask(ch.bits) << ch.shift;
+    const formats::ChannelLayout& ch = traits.channels[c];
+    if (ch.kind == formats::ChannelKind::kNone || (blend.write_mask >> c) & 1u) continue;
+    (ch.word == 0 ? keep_lo : keep_hi) |= formats::ChannelMask(ch.bits) << ch.shift;
   }
   BlockColor result;
   for (int g = 0; g < kBlockLanes; g += 4) {
@@ -440,8 +448,8 @@ void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_
         if (cl.clamp_inputs) {
           s[c] = ClampVec(s[c], cl.input_min, cl.input_max);
           // A decoded unorm or PWL-gamma value is already in [0, 1]: its clamp is the identity.
-          const ChannelKind kind = traits.channels[c].kind;
-          if (kind != ChannelKind::kUnorm && kind != ChannelKind::kPwlGamma8) {
+          const formats::ChannelKind kind = traits.channels[c].kind;
+          if (kind != formats::ChannelKind::kUnorm && kind != formats::ChannelKind::kPwlGamma8) {
             d[c] = ClampVec(d[c], cl.input_min, cl.input_max);
           }
         }
@@ -495,18 +503,18 @@ void BlendMergeFor(const BlendState& blend, const BlockColor& src, const uint32_
 }  // namespace
 #endif
 
-bool BlendMergeBlockFused(ColorFormat format, const BlendState& blend, const BlockColor& src,
+bool BlendMergeBlockFused(formats::ColorFormat format, const BlendState& blend, const BlockColor& src,
                           const uint32_t old_lo[kBlockLanes], const uint32_t old_hi[kBlockLanes],
-                          const Float4& constant, const XenosUnknowns& unknowns, uint32_t lo[kBlockLanes],
-                          uint32_t hi[kBlockLanes]) {
+                          const formats::Float4& constant, const formats::XenosUnknowns& unknowns,
+                          uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes]) {
 #if XS_HAVE_SSE2
-  if (unknowns.nan_policy != NanPolicy::kZero || unknowns.quantize_source_before_blend) return false;
+  if (unknowns.nan_policy != formats::NanPolicy::kZero || unknowns.quantize_source_before_blend) return false;
   const bool standard_alpha = blend.enable && blend.src_color == BlendFactor::kSrcAlpha &&
                               blend.dst_color == BlendFactor::kInvSrcAlpha &&
                               blend.color_op == BlendOp::kAdd && blend.src_alpha == BlendFactor::kSrcAlpha &&
                               blend.dst_alpha == BlendFactor::kInvSrcAlpha && blend.alpha_op == BlendOp::kAdd;
   return DispatchColorFormat(format, [&](auto f) {
-    constexpr ColorFormat kFormat = decltype(f)::value;
+    constexpr formats::ColorFormat kFormat = decltype(f)::value;
     if (standard_alpha) {
       BlendMergeFor<kFormat, true>(blend, src, old_lo, old_hi, constant, unknowns, lo, hi);
     } else {

@@ -26,14 +26,15 @@ enum class FloatBlendPolicy : uint8_t {
 };
 
 // Keep the bits of channels whose write-mask bit is 0 from `old_bits`.
-PackedPixel MergeWriteMask(ColorFormat format, uint8_t write_mask, PackedPixel new_bits,
-                           PackedPixel old_bits);
+formats::PackedPixel MergeWriteMask(formats::ColorFormat format, uint8_t write_mask,
+                                    formats::PackedPixel new_bits, formats::PackedPixel old_bits);
 
 // The whole read-modify-write of one sample: exp bias, optional source quantisation (XenosUnknowns), blend,
 // encode, write mask. `dst_bits` is the stored sample.
-PackedPixel OutputMergeSample(ColorFormat format, const BlendState& blend, int color_exp_bias,
-                              const Float4& src, PackedPixel dst_bits, const Float4& constant,
-                              const XenosUnknowns& unknowns);
+formats::PackedPixel OutputMergeSample(formats::ColorFormat format, const BlendState& blend,
+                                       int color_exp_bias, const formats::Float4& src,
+                                       formats::PackedPixel dst_bits, const formats::Float4& constant,
+                                       const formats::XenosUnknowns& unknowns);
 
 // 2^bias as a binary32 (exact for the 6-bit signed field, -32..31).
 inline float ExpBiasScale(int bias) { return std::ldexp(1.0f, bias); }
@@ -46,13 +47,13 @@ namespace xs::raster {
 // bit-identical to the per-pixel functions above (same operations in the same order); tests compare them.
 using BlockColor = float[4][kBlockLanes];
 
-void EncodeBlock(ColorFormat format, const BlockColor& color, uint32_t lo[kBlockLanes],
-                 uint32_t hi[kBlockLanes], const XenosUnknowns& unknowns);
-void DecodeBlock(ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
+void EncodeBlock(formats::ColorFormat format, const BlockColor& color, uint32_t lo[kBlockLanes],
+                 uint32_t hi[kBlockLanes], const formats::XenosUnknowns& unknowns);
+void DecodeBlock(formats::ColorFormat format, const uint32_t lo[kBlockLanes], const uint32_t hi[kBlockLanes],
                  BlockColor& out);
 // src <- blend(src, dst) for every lane.
-void BlendBlock(ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
-                const Float4& constant);
+void BlendBlock(formats::ColorFormat format, const BlendState& blend, BlockColor& src, const BlockColor& dst,
+                const formats::Float4& constant);
 
 }  // namespace xs::raster
 
@@ -63,9 +64,9 @@ namespace xs::raster {
 // (no SSE2, a NaN policy other than kZero, or source quantisation) and the caller uses
 // EncodeBlock/DecodeBlock/BlendBlock. Bit-identical to OutputMergeSample for every lane (tests compare the
 // fast and reference renderers).
-bool BlendMergeBlockFused(ColorFormat format, const BlendState& blend, const BlockColor& src,
+bool BlendMergeBlockFused(formats::ColorFormat format, const BlendState& blend, const BlockColor& src,
                           const uint32_t old_lo[kBlockLanes], const uint32_t old_hi[kBlockLanes],
-                          const Float4& constant, const XenosUnknowns& unknowns, uint32_t lo[kBlockLanes],
-                          uint32_t hi[kBlockLanes]);
+                          const formats::Float4& constant, const formats::XenosUnknowns& unknowns,
+                          uint32_t lo[kBlockLanes], uint32_t hi[kBlockLanes]);
 
 }  // namespace xs::raster

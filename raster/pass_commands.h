@@ -21,7 +21,7 @@ namespace xs::raster {
 
 struct ClearCommand {
   int target;  // -1 = depth/stencil
-  PackedPixel bits;
+  formats::PackedPixel bits;
 };
 
 // Writes a copied-out depth/stencil surface back into EDRAM (Halo 3's restore_*_depth shaders do this with
@@ -40,7 +40,7 @@ struct DrawRecord {
   // Flat shaders: every output uniform, nothing discarded; then shading is skipped in the fast path and
   // unblended targets store `uniform_bits`, encoded once with the exponent bias applied.
   bool uniform = false;
-  std::array<PackedPixel, kMaxColorTargets> uniform_bits{};
+  std::array<formats::PackedPixel, kMaxColorTargets> uniform_bits{};
   std::array<BlockColor, kMaxColorTargets> uniform_block{};  // colour * 2^exp_bias in every lane
   // Flat shaders into blended or masked 32bpp targets with independent channels: the per-channel tables
   // (uniform_blend_lut.h) MergeUniform applies; null elsewhere.

@@ -11,55 +11,56 @@
 
 namespace xs::raster {
 
-Expected<bool> Renderer::ClearColor(int target, PackedPixel bits) {
-  if (!impl_->in_pass) return MakeError("ClearColor outside BeginPass/EndPass");
+core::Expected<bool> Renderer::ClearColor(int target, formats::PackedPixel bits) {
+  if (!impl_->in_pass) return core::MakeError("ClearColor outside BeginPass/EndPass");
   impl_->commands.emplace_back(ClearCommand{target, bits});
   return true;
 }
 
-Expected<bool> Renderer::ClearDepthStencil(uint32_t packed_bits) {
-  if (!impl_->in_pass) return MakeError("ClearDepthStencil outside BeginPass/EndPass");
+core::Expected<bool> Renderer::ClearDepthStencil(uint32_t packed_bits) {
+  if (!impl_->in_pass) return core::MakeError("ClearDepthStencil outside BeginPass/EndPass");
   impl_->commands.emplace_back(ClearCommand{-1, {packed_bits, 0}});
   return true;
 }
 
-Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
-  if (!impl_->in_pass) return MakeError("RestoreDepthStencil outside BeginPass/EndPass");
+core::Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
+  if (!impl_->in_pass) return core::MakeError("RestoreDepthStencil outside BeginPass/EndPass");
   const TargetSetup& t = impl_->targets;
-  if (!t.depth) return MakeError("restore of depth/stencil into a target set without depth");
+  if (!t.depth) return core::MakeError("restore of depth/stencil into a target set without depth");
   if (!image.is_depth || image.depth_format != *t.depth || image.width_px != t.width_px ||
       image.height_px != t.height_px || image.samples != impl_->samples || image.words_per_sample != 1 ||
       image.words.size() != static_cast<std::size_t>(t.width_px) * t.height_px * impl_->samples) {
-    return MakeError("restored depth/stencil surface does not match the target set");
+    return core::MakeError("restored depth/stencil surface does not match the target set");
   }
   impl_->commands.emplace_back(RestoreDepthCommand{std::make_shared<const SurfaceImage>(std::move(image))});
   return true;
 }
 
-Expected<bool> Renderer::Draw(const DrawCall& call) {
+core::Expected<bool> Renderer::Draw(const DrawCall& call) {
   Impl& impl = *impl_;
-  if (!impl.in_pass) return MakeError("Draw outside BeginPass/EndPass");
-  if (call.pixel_shader == nullptr) return MakeError("draw without a pixel shader");
-  if (!call.vertex_stage) return MakeError("draw without a vertex stage");
+  if (!impl.in_pass) return core::MakeError("Draw outside BeginPass/EndPass");
+  if (call.pixel_shader == nullptr) return core::MakeError("draw without a pixel shader");
+  if (!call.vertex_stage) return core::MakeError("draw without a vertex stage");
   if (call.varying_count < 0 || call.varying_count > kMaxVaryings)
-    return MakeError("varying count outside 0..16");
+    return core::MakeError("varying count outside 0..16");
   if (!call.indices16.empty() && !call.indices32.empty())
-    return MakeError("a draw has one index buffer at most");
+    return core::MakeError("a draw has one index buffer at most");
   const int outputs =
       std::min<int>(call.pixel_shader->ColorOutputs(), static_cast<int>(impl.targets.colors.size()));
   for (int t = 0; t < outputs; ++t) {
-    const ColorFormat format = impl.targets.colors[t].format;
-    if (call.state.blend[t].enable && !Traits(format).Blendable() &&
+    const formats::ColorFormat format = impl.targets.colors[t].format;
+    if (call.state.blend[t].enable && !formats::Traits(format).Blendable() &&
         options_.float_blend == FloatBlendPolicy::kRefuse) {
-      return MakeError("blending into " + std::string(ColorFormatName(format)) +
-                       " is refused: Xenos cannot blend fp16/fp32 targets (use the 'host' float-blend policy "
-                       "for a what-if)");
+      return core::MakeError(
+          "blending into " + std::string(formats::ColorFormatName(format)) +
+          " is refused: Xenos cannot blend fp16/fp32 targets (use the 'host' float-blend policy "
+          "for a what-if)");
     }
   }
   const uint64_t index_count = !call.indices16.empty()   ? call.indices16.size()
                                : !call.indices32.empty() ? call.indices32.size()
                                                          : call.vertex_count;
-  if (index_count > kMaxIndicesPerDraw) return MakeError("draw has more than 2^28 indices");
+  if (index_count > kMaxIndicesPerDraw) return core::MakeError("draw has more than 2^28 indices");
   const auto index_at = [&](uint64_t i) -> uint32_t {
     if (!call.indices16.empty()) return call.indices16[i];
     if (!call.indices32.empty()) return call.indices32[i];
@@ -67,8 +68,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
   };
   for (uint64_t i = 0; i < index_count; ++i) {
     if (index_at(i) >= call.vertex_count) {
-      return MakeError("index " + std::to_string(index_at(i)) + " at position " + std::to_string(i) +
-                       " is not below the vertex count " + std::to_string(call.vertex_count));
+      return core::MakeError("index " + std::to_string(index_at(i)) + " at position " + std::to_string(i) +
+                             " is not below the vertex count " + std::to_string(call.vertex_count));
     }
   }
   if (const TileMask* mask = call.state.tile_mask.get()) {
@@ -77,7 +78,7 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
         mask->tiles_x != static_cast<int32_t>((t.width_px + mask->tile_px - 1) / mask->tile_px) ||
         mask->tiles_y != static_cast<int32_t>((t.height_px + mask->tile_px - 1) / mask->tile_px) ||
         mask->on.size() != static_cast<std::size_t>(mask->tiles_x) * mask->tiles_y)
-      return MakeError("tile mask does not match the target set");
+      return core::MakeError("tile mask does not match the target set");
   }
   // Vertex stage over every vertex, packed: the position and the draw's varyings only (1 + varying_count
   // Vec4s per vertex instead of a whole VertexOutput), so that setup reads few cache lines per triangle.
@@ -116,7 +117,7 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
       break;
     }
     const ColorTargetSetup& target = impl.targets.colors[t];
-    const Float4 src = {(*color)[0], (*color)[1], (*color)[2], (*color)[3]};
+    const formats::Float4 src = {(*color)[0], (*color)[1], (*color)[2], (*color)[3]};
     BlendState plain = call.state.blend[t];
     plain.enable = false;
     plain.write_mask = 0xF;
@@ -128,8 +129,8 @@ Expected<bool> Renderer::Draw(const DrawCall& call) {
         OutputMergeSample(target.format, plain, target.exp_bias, src, {}, {}, options_.unknowns);
     const BlendState& blend = call.state.blend[t];
     if (blend.enable || (blend.write_mask & 0xF) != 0xF) {
-      const Float4 constant = {call.state.blend_constant[0], call.state.blend_constant[1],
-                               call.state.blend_constant[2], call.state.blend_constant[3]};
+      const formats::Float4 constant = {call.state.blend_constant[0], call.state.blend_constant[1],
+                                        call.state.blend_constant[2], call.state.blend_constant[3]};
       draw.uniform_lut[t] =
           MakeUniformBlendLut(target.format, blend, target.exp_bias, src, constant, options_.unknowns);
     }

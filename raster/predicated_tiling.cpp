@@ -164,19 +164,19 @@ PassOutput Renderer::EndPass(bool copy_out) {
   const TargetSetup& targets = impl.targets;
   PassOutput output;
   // EDRAM placement: the set's footprint; predicated tiling in horizontal bands when it exceeds the budget.
-  RenderTargetSet set;
+  formats::RenderTargetSet set;
   set.width_px = targets.width_px;
   set.height_px = targets.height_px;
   set.msaa = targets.msaa;
   set.color_count = static_cast<uint32_t>(targets.colors.size());
   for (std::size_t i = 0; i < targets.colors.size(); ++i) set.color_formats[i] = targets.colors[i].format;
   set.depth_format = targets.depth;
-  const EdramFootprint footprint = ComputeEdramFootprint(set);
-  const uint32_t budget = std::min<uint32_t>(options_.edram_tiles, kEdramTileCount);
+  const formats::EdramFootprint footprint = formats::ComputeEdramFootprint(set);
+  const uint32_t budget = std::min<uint32_t>(options_.edram_tiles, formats::kEdramTileCount);
   uint32_t rows_per_band = footprint.tile_rows;
   if (footprint.total_tiles > budget)
     rows_per_band = std::max<uint32_t>(1, budget / footprint.row_pitch_tiles);
-  const uint32_t band_height_px = rows_per_band * TileRowHeightPx(targets.msaa);
+  const uint32_t band_height_px = rows_per_band * formats::TileRowHeightPx(targets.msaa);
   const uint32_t passes = (targets.height_px + band_height_px - 1) / band_height_px;
   impl.stats.bands = passes;
   impl.stats.edram_tiles = footprint.total_tiles;
@@ -191,7 +191,7 @@ PassOutput Renderer::EndPass(bool copy_out) {
     image.width_px = targets.width_px;
     image.height_px = targets.height_px;
     image.samples = samples;
-    image.words_per_sample = Traits(c.format).Is64bpp() ? 2 : 1;
+    image.words_per_sample = formats::Traits(c.format).Is64bpp() ? 2 : 1;
     image.words.assign(
         static_cast<std::size_t>(image.width_px) * image.height_px * samples * image.words_per_sample, 0);
     output.colors.push_back(std::move(image));
@@ -223,8 +223,8 @@ PassOutput Renderer::EndPass(bool copy_out) {
     color_addressing.clear();
     uint32_t base = 0;
     for (std::size_t i = 0; i < footprint.surface_count; ++i) {
-      const EdramSurfaceFootprint& f = footprint.surfaces[i];
-      EdramSurface surface{base, targets.width_px, targets.msaa, f.is_64bpp, f.is_depth};
+      const formats::EdramSurfaceFootprint& f = footprint.surfaces[i];
+      formats::EdramSurface surface{base, targets.width_px, targets.msaa, f.is_64bpp, f.is_depth};
       if (f.is_depth) {
         context.depth_addressing = SurfaceAddressing(surface, band_rows);
       } else {

@@ -46,7 +46,7 @@ enum class SamplePattern : uint8_t { kD3D10Standard, kCentered };
 struct SampleOffset {
   int32_t x, y;  // 1/16 px from the pixel centre
 };
-std::vector<SampleOffset> SampleOffsets(MsaaSamples msaa, SamplePattern pattern);
+std::vector<SampleOffset> SampleOffsets(formats::MsaaSamples msaa, SamplePattern pattern);
 
 struct RendererOptions {
   int threads = 0;  // 0: synchronous on the caller; N >= 1: N worker threads
@@ -55,21 +55,21 @@ struct RendererOptions {
   SnapSettings snap;
   SamplePattern sample_pattern = SamplePattern::kD3D10Standard;
   FloatBlendPolicy float_blend = FloatBlendPolicy::kRefuse;
-  XenosUnknowns unknowns;
+  formats::XenosUnknowns unknowns;
   uint32_t edram_tiles =
-      kEdramTileCount;  // < 2048 only in tests, to force predicated tiling on small targets
+      formats::kEdramTileCount;  // < 2048 only in tests, to force predicated tiling on small targets
 };
 
 struct ColorTargetSetup {
-  ColorFormat format = ColorFormat::k_8_8_8_8;
+  formats::ColorFormat format = formats::ColorFormat::k_8_8_8_8;
   int exp_bias = 0;  // RB_COLOR_INFO.color_exp_bias, -32..31
 };
 
 struct TargetSetup {
   uint32_t width_px = 0, height_px = 0;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   std::vector<ColorTargetSetup> colors;
-  std::optional<DepthFormat> depth;
+  std::optional<formats::DepthFormat> depth;
 };
 
 enum class Topology : uint8_t { kTriangleList, kTriangleStrip };
@@ -105,19 +105,19 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Starts a pass on a target set. Errors: sizes out of range, more than 4 colour targets.
-  Expected<bool> BeginPass(const TargetSetup& targets);
+  core::Expected<bool> BeginPass(const TargetSetup& targets);
   // Clears write raw bit patterns (docs/evidence/xenos.md §4.4), like the resolve-clear of the hardware. A
   // clear of a target the set lacks does nothing. Errors: outside BeginPass/EndPass (as for Draw: the
   // command would be dropped by the next BeginPass).
-  Expected<bool> ClearColor(int target, PackedPixel bits);
-  Expected<bool> ClearDepthStencil(uint32_t packed_bits);
+  core::Expected<bool> ClearColor(int target, formats::PackedPixel bits);
+  core::Expected<bool> ClearDepthStencil(uint32_t packed_bits);
   // Writes a depth/stencil surface copied out of an earlier pass (same size, format and sample count) back
   // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes. Errors: outside
   // BeginPass/EndPass, a target set without depth, a surface that does not match it.
-  Expected<bool> RestoreDepthStencil(SurfaceImage image);
+  core::Expected<bool> RestoreDepthStencil(SurfaceImage image);
   // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndPass.
   // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.
-  Expected<bool> Draw(const DrawCall& draw);
+  core::Expected<bool> Draw(const DrawCall& draw);
   // Executes every recorded command (in predicated-tiling bands when the set exceeds EDRAM) and, unless
   // `copy_out` is false, copies the surfaces out of EDRAM. Without copy-out a single-band pass's pixels stay
   // in EDRAM (Edram()), as on the console before a resolve; predicated tiling always copies each band out.

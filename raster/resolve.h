@@ -39,11 +39,11 @@ enum class CopySampleSelect : uint8_t { k0 = 0, k1 = 1, k2 = 2, k3 = 3, k01 = 4,
 
 // Xenia draw_util.cc SanitizeCopySampleSelect: 4x: codes above k0123 -> k0123; 2x: k2 -> k0, k3 -> k1,
 // anything above k01 -> k01; 1x: always k0. Depth is never averaged: k01 / k0123 -> k0, k23 -> k2.
-constexpr CopySampleSelect SanitizeCopySampleSelect(CopySampleSelect select, MsaaSamples msaa,
+constexpr CopySampleSelect SanitizeCopySampleSelect(CopySampleSelect select, formats::MsaaSamples msaa,
                                                     bool is_depth) {
   using S = CopySampleSelect;
-  if (msaa == MsaaSamples::k1x) return S::k0;
-  if (msaa == MsaaSamples::k2x) {
+  if (msaa == formats::MsaaSamples::k1x) return S::k0;
+  if (msaa == formats::MsaaSamples::k2x) {
     if (select == S::k2) return S::k0;
     if (select == S::k3) return S::k1;
     if (select > S::k01) select = S::k01;
@@ -65,7 +65,7 @@ constexpr uint32_t SelectedSampleCount(CopySampleSelect select) {
 // 2^exp_bias with the averaging weight folded in, as Xenia's resolve.xesli builds it: the bias as f32 bits
 // ((bias << 23) + bits(1.0)), then `*= 0.5f` once per averaging level. Exact for bias in [-32, 31].
 constexpr float ExpBiasFactor(int32_t exp_bias, uint32_t averaged_samples) {
-  float factor = F32FromBits(static_cast<uint32_t>(exp_bias + 127) << 23);
+  float factor = formats::F32FromBits(static_cast<uint32_t>(exp_bias + 127) << 23);
   if (averaged_samples >= 2u) factor *= 0.5f;
   if (averaged_samples >= 4u) factor *= 0.5f;
   return factor;
@@ -114,7 +114,7 @@ constexpr uint32_t EndianSwap32(uint32_t word, Endian128 endian) {
 // Xenia xenos.h IsColorResolveFormatBitwiseEquivalent (8888 and 8888_GAMMA -> 8888; 2_10_10_10 and
 // AS_10_10_10_10 -> 2_10_10_10; 16_16_FLOAT, 16_16_16_16_FLOAT, 32_FLOAT, 32_32_FLOAT -> themselves; never
 // 7e3), plus 7e3 -> k_2_10_10_10 when `float7e3_as_2_10_10_10_bits` (Float7e3To2_10_10_10::kRawBits).
-bool IsColorResolveFormatBitwiseEquivalent(ColorFormat rt, CopyDestFormat dest,
+bool IsColorResolveFormatBitwiseEquivalent(formats::ColorFormat rt, CopyDestFormat dest,
                                            bool float7e3_as_2_10_10_10_bits);
 
 constexpr uint32_t kResolveAlignmentPx = 8;  // Xenia xenos.h kResolveAlignmentPixels
@@ -131,7 +131,7 @@ struct PixelRect {
 // register"). Depth/stencil: RB_DEPTH_CLEAR = (depth24 << 8) | stencil.
 struct ResolveClear {
   bool color = false;  // RB_COPY_CONTROL.color_clear_enable; only when the copy source is a colour target
-  PackedPixel color_bits;
+  formats::PackedPixel color_bits;
   bool depth = false;  // depth_clear_enable; clears the depth surface whatever the copy source
   uint32_t depth_bits = 0;
 };
@@ -183,7 +183,7 @@ enum class MissingChannelFill : uint8_t { kZero, kAlphaOne };
 enum class ResolveDecodeArithmetic : uint8_t { kCodec, kXeniaShader };
 
 struct ResolveOptions {
-  XenosUnknowns unknowns;  // fp16 destinations: XenosHalf::Encode with fp16_range and fp16_rounding
+  formats::XenosUnknowns unknowns;  // fp16 destinations: XenosHalf::Encode with fp16_range and fp16_rounding
   RectAlignment rect_alignment = RectAlignment::kExpandTo8;
   GammaResolveAveraging gamma_averaging = GammaResolveAveraging::kGammaSpace;
   CopyCommandPolicy copy_command = CopyCommandPolicy::kXeniaRawIsConvert;
@@ -207,19 +207,21 @@ struct ResolveOptions {
 using DestTexelWords = std::array<uint32_t, 4>;
 
 // Step 1: one sample's f32 channels per the options (gamma space or linear, missing channels, -1 clamp).
-Float4 DecodeResolveSample(ColorFormat format, PackedPixel bits, const ResolveOptions& options);
+formats::Float4 DecodeResolveSample(formats::ColorFormat format, formats::PackedPixel bits,
+                                    const ResolveOptions& options);
 // Step 4's pack of the converted channels (unorm: EncodeUnormF32MulAddTrunc; fp16: XenosHalf::Encode with
 // the unknowns; f32: the bits). Not for depth destinations (aborts).
-DestTexelWords PackResolveTexel(CopyDestFormat format, const Float4& rgba, const XenosUnknowns& unknowns);
+DestTexelWords PackResolveTexel(CopyDestFormat format, const formats::Float4& rgba,
+                                const formats::XenosUnknowns& unknowns);
 // R/B swap on the bits for the bitwise path (resolve.xesli XeResolveSwapRedBlue_*): 8888 formats swap bytes
 // 0 and 2, 2_10_10_10 and 7e3 formats swap the 10-bit fields 0 and 2, 16_16_16_16(_FLOAT) swap the low 16
 // bits of the two dwords; other formats are returned unchanged.
-PackedPixel SwapRedBlueBits(ColorFormat format, PackedPixel bits);
+formats::PackedPixel SwapRedBlueBits(formats::ColorFormat format, formats::PackedPixel bits);
 
 // The rectangle after alignment and clipping to a width x height surface. Errors: unaligned under
 // kRequire8, empty after clipping.
-Expected<PixelRect> ResolveRectangle(const PixelRect& rect, uint32_t width_px, uint32_t height_px,
-                                     RectAlignment alignment);
+core::Expected<PixelRect> ResolveRectangle(const PixelRect& rect, uint32_t width_px, uint32_t height_px,
+                                           RectAlignment alignment);
 
 struct ResolvedImage {
   CopyDestFormat format = CopyDestFormat::k_8_8_8_8;
@@ -239,30 +241,30 @@ struct ResolvedImage {
 // match source.is_depth). Does not clear: see ResolvePass and ClearSurfaceRect. Errors: exp_bias outside
 // -32..31, copy_command kConstantOne / kNull (Xenia rejects them too), a depth destination format for a
 // colour source, kRawCopiesBits with different bits per pixel, a bad rectangle.
-Expected<ResolvedImage> Resolve(const SurfaceImage& source, const ResolveParams& params,
-                                const ResolveOptions& options = {});
+core::Expected<ResolvedImage> Resolve(const SurfaceImage& source, const ResolveParams& params,
+                                      const ResolveOptions& options = {});
 
 // Writes `bits` to every sample of `rect` (clipped to the surface): dword 0 = bits.lo, dword 1 = bits.hi for
 // 64bpp surfaces. Raw patterns, no format conversion.
-void ClearSurfaceRect(SurfaceImage& surface, const PixelRect& rect, PackedPixel bits);
+void ClearSurfaceRect(SurfaceImage& surface, const PixelRect& rect, formats::PackedPixel bits);
 
 // The resolve as the command processor runs it on a pass's output: pick the source (colour target
 // params.source or the depth surface), copy, then clear the same aligned rectangle (colour: the source
 // target, only for a colour copy, as Xenia's IsClearingColor; depth: the depth surface). Errors: Resolve's, a
 // missing source or depth surface.
-Expected<ResolvedImage> ResolvePass(PassOutput& pass, const ResolveParams& params,
-                                    const ResolveOptions& options = {});
+core::Expected<ResolvedImage> ResolvePass(PassOutput& pass, const ResolveParams& params,
+                                          const ResolveOptions& options = {});
 
 // Level 0 of a linear 2D texture for the texture unit: the endian swap undone (texture_blocks.h
 // ApplyTextureEndianSwap, as the fetch constant would), little-endian texels. With `signs` left empty, a
 // k_8_8_8_8 image of a gamma target gets RGB TextureSign::kGamma, anything else kUnsigned. Errors: formats
 // the texture unit does not read (k_24_8, k_24_8_FLOAT, k_16_16, k_16_16_16_16, k_32_32_FLOAT).
-Expected<Texture> ResolvedImageToTexture(const ResolvedImage& image,
-                                         std::optional<std::array<TextureSign, 4>> signs = std::nullopt);
+core::Expected<Texture> ResolvedImageToTexture(
+    const ResolvedImage& image, std::optional<std::array<TextureSign, 4>> signs = std::nullopt);
 
 // Float RGBA of every texel for tools: unorm n / (2^n - 1), fp16 and f32 values, RGB through the PWL table
 // when `gamma_to_linear` (8888 only); missing channels 0 and alpha 1; depth formats give R = depth (D24 unorm
 // or 20e4), G = stencil / 255, B = 0, A = 1.
-ImageRgba32f DecodeResolvedImage(const ResolvedImage& image, bool gamma_to_linear = false);
+core::ImageRgba32f DecodeResolvedImage(const ResolvedImage& image, bool gamma_to_linear = false);
 
 }  // namespace xs::raster

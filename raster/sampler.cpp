@@ -25,15 +25,15 @@ double Log2Deterministic(double x) {
 }
 
 float LodFromRhoSquared(float rho_squared) {
-  if (F32IsNan(rho_squared)) return rho_squared;
-  if (!(rho_squared > 0.0f)) return -F32FromBits(kF32PositiveInfinityBits);
-  if (F32Bits(rho_squared) == kF32PositiveInfinityBits) return rho_squared;
+  if (formats::F32IsNan(rho_squared)) return rho_squared;
+  if (!(rho_squared > 0.0f)) return -formats::F32FromBits(formats::kF32PositiveInfinityBits);
+  if (formats::F32Bits(rho_squared) == formats::kF32PositiveInfinityBits) return rho_squared;
   return static_cast<float>(0.5 * Log2Deterministic(static_cast<double>(rho_squared)));
 }
 
 MipSelection SelectMipLevels(const SamplerState& sampler, float lod, uint32_t level_count) {
   float total = lod + sampler.lod_bias;
-  if (F32IsNan(total)) total = 0.0f;
+  if (formats::F32IsNan(total)) total = 0.0f;
   if (sampler.model.lod_fraction_bits > 0) {
     const auto scale = static_cast<float>(uint32_t{1} << sampler.model.lod_fraction_bits);
     const float scaled = total * scale;
@@ -92,7 +92,8 @@ CubeFaceCoord SelectCubeFace(float x, float y, float z) {
     c.t_axis = 1, c.t_sign = -1.0f;                    // tc = -y
   }
   const float abs_ma = ma < 0.0f ? -ma : ma;
-  if (!(abs_ma > 0.0f) || F32Bits(abs_ma) == kF32PositiveInfinityBits) return c;  // centre: u = v = 0.5
+  if (!(abs_ma > 0.0f) || formats::F32Bits(abs_ma) == formats::kF32PositiveInfinityBits)
+    return c;  // centre: u = v = 0.5
   const float dir[3] = {x, y, z};
   const float sc = c.s_sign * dir[c.s_axis];
   const float tc = c.t_sign * dir[c.t_axis];

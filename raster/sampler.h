@@ -109,7 +109,7 @@ constexpr std::optional<uint32_t> AddressTexel(AddressMode mode, int32_t i, uint
 // coordinates that far out are not meaningful) and NaN becomes 0, so every coordinate maps to some texel.
 inline constexpr float kMaxTexelCoordinate = 16777216.0f;
 constexpr float SanitizeTexelCoordinate(float t) {
-  if (F32IsNan(t)) return 0.0f;
+  if (formats::F32IsNan(t)) return 0.0f;
   return t < -kMaxTexelCoordinate ? -kMaxTexelCoordinate
                                   : (t > kMaxTexelCoordinate ? kMaxTexelCoordinate : t);
 }
@@ -164,7 +164,7 @@ constexpr float FootprintSquared(float du_dx, float dv_dx, float du_dy, float dv
   const float ax = du_dx * w, bx = dv_dx * h, ay = du_dy * w, by = dv_dy * h;
   const float length_x = ax * ax + bx * bx;
   const float length_y = ay * ay + by * by;
-  if (F32IsNan(length_x) || F32IsNan(length_y)) return F32FromBits(0x7FC00000u);
+  if (formats::F32IsNan(length_x) || formats::F32IsNan(length_y)) return formats::F32FromBits(0x7FC00000u);
   return length_x > length_y ? length_x : length_y;
 }
 

@@ -15,8 +15,8 @@ namespace xs::raster {
 // sample for 32bpp formats and two (low dword first) for 64bpp.
 struct SurfaceImage {
   bool is_depth = false;
-  ColorFormat color_format = ColorFormat::k_8_8_8_8;
-  DepthFormat depth_format = DepthFormat::kD24S8;
+  formats::ColorFormat color_format = formats::ColorFormat::k_8_8_8_8;
+  formats::DepthFormat depth_format = formats::DepthFormat::kD24S8;
   uint32_t width_px = 0, height_px = 0, samples = 1, words_per_sample = 1;
   std::vector<uint32_t> words;
   uint32_t WordIndex(uint32_t x, uint32_t y, uint32_t s) const {

@@ -2,7 +2,7 @@
 
 namespace xs::raster {
 
-PackedPixel SampleBits(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s) {
+formats::PackedPixel SampleBits(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s) {
   const uint32_t i = image.WordIndex(x, y, s);
   return {image.words[i], image.words_per_sample == 2 ? image.words[i + 1] : 0u};
 }
@@ -15,17 +15,17 @@ std::vector<uint8_t> SurfaceBytesLittleEndian(const SurfaceImage& image) {
   return bytes;
 }
 
-ImageRgba32f DecodeSamplesAveraged(const SurfaceImage& image) {
-  ImageRgba32f out;
+core::ImageRgba32f DecodeSamplesAveraged(const SurfaceImage& image) {
+  core::ImageRgba32f out;
   out.width = static_cast<int>(image.width_px);
   out.height = static_cast<int>(image.height_px);
   out.pixels.resize(static_cast<std::size_t>(image.width_px) * image.height_px * 4);
   const float weight = 1.0f / static_cast<float>(image.samples);
   for (uint32_t y = 0; y < image.height_px; ++y) {
     for (uint32_t x = 0; x < image.width_px; ++x) {
-      Float4 sum = {0.0f, 0.0f, 0.0f, 0.0f};
+      formats::Float4 sum = {0.0f, 0.0f, 0.0f, 0.0f};
       for (uint32_t s = 0; s < image.samples; ++s) {
-        const Float4 v = DecodePixel(image.color_format, SampleBits(image, x, y, s));
+        const formats::Float4 v = formats::DecodePixel(image.color_format, SampleBits(image, x, y, s));
         for (std::size_t c = 0; c < 4; ++c) sum[c] += v[c];
       }
       float* p = &out.pixels[(static_cast<std::size_t>(y) * image.width_px + x) * 4];
@@ -35,8 +35,8 @@ ImageRgba32f DecodeSamplesAveraged(const SurfaceImage& image) {
   return out;
 }
 
-ImageRgba8 ToUnorm8Display(const ImageRgba32f& image) {
-  ImageRgba8 out;
+core::ImageRgba8 ToUnorm8Display(const core::ImageRgba32f& image) {
+  core::ImageRgba8 out;
   out.width = image.width;
   out.height = image.height;
   out.pixels.resize(image.pixels.size());

@@ -13,7 +13,7 @@
 namespace xs::raster {
 
 // The packed bits of sample s of pixel (x, y); the high dword is 0 for 32bpp formats.
-PackedPixel SampleBits(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s);
+formats::PackedPixel SampleBits(const SurfaceImage& image, uint32_t x, uint32_t y, uint32_t s);
 
 // SurfaceImage::words as little-endian bytes: row-major, top row first, the samples of a pixel consecutive,
 // one dword per sample for 32bpp formats and two (low first) for 64bpp — the layout of `render --raw`.
@@ -21,9 +21,9 @@ std::vector<uint8_t> SurfaceBytesLittleEndian(const SurfaceImage& image);
 
 // Every sample decoded (DecodePixel), the samples of a pixel summed in sample order and multiplied by
 // 1/samples in binary32. For display only: not the hardware's resolve average and not tone-mapped.
-ImageRgba32f DecodeSamplesAveraged(const SurfaceImage& image);
+core::ImageRgba32f DecodeSamplesAveraged(const SurfaceImage& image);
 
 // x255 of each channel after clamping to [0, 1] (NaN -> 0), rounded half up: the PNG rule of `render --out`.
-ImageRgba8 ToUnorm8Display(const ImageRgba32f& image);
+core::ImageRgba8 ToUnorm8Display(const core::ImageRgba32f& image);
 
 }  // namespace xs::raster

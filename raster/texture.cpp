@@ -132,13 +132,13 @@ std::vector<uint8_t> EncodeLevelF32(TextureFormat format, std::span<const float>
   const uint64_t texels = uint64_t{width_px} * height_px;
   Check(rgba.size() == texels * 4u, "RGBA f32 size", rgba.size(), texels * 4u);
   std::vector<uint8_t> out(LevelSizeBytes(format, width_px, height_px));
-  const XenosUnknowns unknowns;
+  const formats::XenosUnknowns unknowns;
   for (std::size_t i = 0; i < texels; ++i) {
     const float* p = &rgba[i * 4];
     const std::size_t at = i * layout.bytes_per_block;
-    const auto unorm = [](float v, int bits) { return EncodeUnormF32MulAddTrunc(v, bits); };
+    const auto unorm = [](float v, int bits) { return formats::EncodeUnormF32MulAddTrunc(v, bits); };
     const auto half = [&](float v) {
-      return XenosHalf::Encode(v, unknowns.fp16_range, unknowns.fp16_rounding).Bits();
+      return formats::XenosHalf::Encode(v, unknowns.fp16_range, unknowns.fp16_rounding).Bits();
     };
     switch (format) {
       case TextureFormat::k_8:
@@ -156,7 +156,7 @@ std::vector<uint8_t> EncodeLevelF32(TextureFormat format, std::span<const float>
             unorm(p[0], 10) | (unorm(p[1], 10) << 10) | (unorm(p[2], 10) << 20) | (unorm(p[3], 2) << 30));
         break;
       case TextureFormat::k_2_10_10_10_FLOAT: {
-        const auto f7e3 = [](float v) { return Float7e3::EncodeXeniaShiftThenRne(v).Bits(); };
+        const auto f7e3 = [](float v) { return formats::Float7e3::EncodeXeniaShiftThenRne(v).Bits(); };
         StoreLe32(out, at, f7e3(p[0]) | (f7e3(p[1]) << 10) | (f7e3(p[2]) << 20) | (unorm(p[3], 2) << 30));
         break;
       }
@@ -167,10 +167,10 @@ std::vector<uint8_t> EncodeLevelF32(TextureFormat format, std::span<const float>
         for (int c = 0; c < 4; ++c) StoreLe16(out, at + 2 * c, half(p[c]));
         break;
       case TextureFormat::k_32_FLOAT:
-        StoreLe32(out, at, F32Bits(p[0]));
+        StoreLe32(out, at, formats::F32Bits(p[0]));
         break;
       case TextureFormat::k_32_32_32_32_FLOAT:
-        for (int c = 0; c < 4; ++c) StoreLe32(out, at + 4 * c, F32Bits(p[c]));
+        for (int c = 0; c < 4; ++c) StoreLe32(out, at + 4 * c, formats::F32Bits(p[c]));
         break;
       default:
         break;  // compressed: rejected above
@@ -296,16 +296,16 @@ Value FilterLevel(const Texture& texture, const SamplerState& sampler, uint32_t 
   return Lerp(Lerp(t00, t10, tx.weight), Lerp(t01, t11, tx.weight), ty.weight);
 }
 
-Float4 SampleFace(const Texture& texture, const SamplerState& sampler, uint32_t face, float u, float v,
-                  float lod) {
+formats::Float4 SampleFace(const Texture& texture, const SamplerState& sampler, uint32_t face, float u,
+                           float v, float lod) {
   const MipSelection mip = SelectMipLevels(sampler, lod, texture.LevelCount());
   const TextureFilter filter = mip.magnify ? sampler.mag_filter : sampler.min_filter;
   Value value = FilterLevel(texture, sampler, face, mip.level0, filter, u, v);
   if (mip.weight != 0.0f)
     value = Lerp(value, FilterLevel(texture, sampler, face, mip.level1, filter, u, v), mip.weight);
   const float scale =
-      F32FromBits(static_cast<uint32_t>(127 + texture.exp_adjust) << 23);  // 2^exp_adjust, exact
-  Float4 out;
+      formats::F32FromBits(static_cast<uint32_t>(127 + texture.exp_adjust) << 23);  // 2^exp_adjust, exact
+  formats::Float4 out;
   for (int c = 0; c < 4; ++c) {
     float x = value[c];
     if (sampler.model.gamma_after_filter &&
@@ -320,20 +320,21 @@ Float4 SampleFace(const Texture& texture, const SamplerState& sampler, uint32_t 
 
 }  // namespace
 
-Float4 SampleLevel(const Texture& texture, const SamplerState& sampler, float u, float v, float lod) {
+formats::Float4 SampleLevel(const Texture& texture, const SamplerState& sampler, float u, float v,
+                            float lod) {
   Check(texture.dimension == TextureDimension::k2D, "SampleLevel needs a 2D texture");
   return SampleFace(texture, sampler, 0, u, v, lod);
 }
 
-Float4 SampleCubeLevel(const Texture& texture, const SamplerState& sampler, float x, float y, float z,
-                       float lod) {
+formats::Float4 SampleCubeLevel(const Texture& texture, const SamplerState& sampler, float x, float y,
+                                float z, float lod) {
   Check(texture.dimension == TextureDimension::kCube, "SampleCubeLevel needs a cube texture");
   const CubeFaceCoord c = SelectCubeFace(x, y, z);
   return SampleFace(texture, sampler, static_cast<uint32_t>(c.face), c.u, c.v, lod);
 }
 
 void SampleQuad(const Texture& texture, const SamplerState& sampler, const float u[4], const float v[4],
-                float bias, Float4 out[4]) {
+                float bias, formats::Float4 out[4]) {
   for (int lane = 0; lane < 4; ++lane) {
     const QuadDerivativeLanes d = DerivativeLanes(sampler.model.derivatives, lane);
     const float rho2 = FootprintSquared(u[d.x1] - u[d.x0], v[d.x1] - v[d.x0], u[d.y1] - u[d.y0],
@@ -343,7 +344,7 @@ void SampleQuad(const Texture& texture, const SamplerState& sampler, const float
 }
 
 void SampleCubeQuad(const Texture& texture, const SamplerState& sampler, const float x[4], const float y[4],
-                    const float z[4], float bias, Float4 out[4]) {
+                    const float z[4], float bias, formats::Float4 out[4]) {
   const float* dirs[3] = {x, y, z};
   for (int lane = 0; lane < 4; ++lane) {
     const QuadDerivativeLanes d = DerivativeLanes(sampler.model.derivatives, lane);

@@ -40,7 +40,7 @@ struct Texture {
   TextureDimension dimension = TextureDimension::k2D;
   std::array<TextureSign, 4> signs{};  // per stored component X, Y, Z, W (texture_format.h EffectiveSign)
   int32_t exp_adjust = 0;              // fetch constant dword 3 bits 13-18, signed: -32 .. 31
-  Bc1PaletteRounding bc1_rounding = Bc1PaletteRounding::kXeniaFloorThirds;
+  formats::Bc1PaletteRounding bc1_rounding = formats::Bc1PaletteRounding::kXeniaFloorThirds;
   // faces[face][level]: one face for 2D, six in CubeFace order for cubes; every face has the same chain,
   // level l of size max(1, w >> l) x max(1, h >> l).
   std::vector<std::vector<TextureLevel>> faces;
@@ -100,23 +100,23 @@ std::array<float, 4> FetchTexel(const Texture& texture, uint32_t face, uint32_t 
                                 bool defer_gamma);
 
 // 2D sample at an explicit LOD (SampleLevel / tfetch with a given LOD); sampler.lod_bias is added.
-Float4 SampleLevel(const Texture& texture, const SamplerState& sampler, float u, float v, float lod);
+formats::Float4 SampleLevel(const Texture& texture, const SamplerState& sampler, float u, float v, float lod);
 // Cube sample at an explicit LOD along direction (x, y, z) (SelectCubeFace). Faces are sampled on their own:
 // addressing applies within the face and filters never cross into a neighbour face (D3D9-style, not
 // seamless; whether Xenos filters across cube edges is [unknown]).
-Float4 SampleCubeLevel(const Texture& texture, const SamplerState& sampler, float x, float y, float z,
-                       float lod);
+formats::Float4 SampleCubeLevel(const Texture& texture, const SamplerState& sampler, float x, float y,
+                                float z, float lod);
 
 // A 2x2 quad, lanes 0 = top-left, 1 = top-right, 2 = bottom-left, 3 = bottom-right. Lane i's LOD =
 // LodFromRhoSquared(FootprintSquared(...)) of its derivatives (sampler.model.derivatives: fine by default,
 // as raster/shader.h), plus `bias` (the instruction's) and sampler.lod_bias.
 void SampleQuad(const Texture& texture, const SamplerState& sampler, const float u[4], const float v[4],
-                float bias, Float4 out[4]);
+                float bias, formats::Float4 out[4]);
 // Cube quad: lane i's derivatives of the direction are projected onto the face lane i's direction selects
 // (the derivative of u = (sc / |ma| + 1) / 2 by the quotient rule, at lane i:
 // du = 0.5 * ((dsc * |ma| - sc * d|ma|) / (ma * ma)), likewise dv), scaled by the face size; each lane then
 // samples its own face.
 void SampleCubeQuad(const Texture& texture, const SamplerState& sampler, const float x[4], const float y[4],
-                    const float z[4], float bias, Float4 out[4]);
+                    const float z[4], float bias, formats::Float4 out[4]);
 
 }  // namespace xs::raster

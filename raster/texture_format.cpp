@@ -41,16 +41,16 @@ const char* TextureFormatName(TextureFormat format) {
 
 namespace {
 
-TexelCodes FromRgba8(const Rgba8& t) { return {t.r, t.g, t.b, t.a}; }
-TexelCodes FromRg8(const Rg8& t) { return {t.r, t.g, 0, 0}; }
+TexelCodes FromRgba8(const formats::Rgba8& t) { return {t.r, t.g, t.b, t.a}; }
+TexelCodes FromRg8(const formats::Rg8& t) { return {t.r, t.g, 0, 0}; }
 
 // Bits [first, first + count) of a little-endian 32-bit word.
-uint32_t Field(uint32_t word, int first, int count) { return (word >> first) & UnormMaxCode(count); }
+uint32_t Field(uint32_t word, int first, int count) { return (word >> first) & formats::UnormMaxCode(count); }
 
 }  // namespace
 
 TexelCodes FetchTexelCodes(TextureFormat format, std::span<const uint8_t> bytes, uint32_t width_px,
-                           uint32_t x, uint32_t y, Bc1PaletteRounding rounding) {
+                           uint32_t x, uint32_t y, formats::Bc1PaletteRounding rounding) {
   const TextureFormatLayout layout = TextureLayout(format);
   if (layout.Compressed()) {
     const uint32_t blocks_wide = (width_px + 3u) / 4u;
@@ -61,17 +61,17 @@ TexelCodes FetchTexelCodes(TextureFormat format, std::span<const uint8_t> bytes,
     const auto block16 = [&] { return std::span<const uint8_t, 16>(block.data(), 16); };
     switch (format) {
       case TextureFormat::k_DXT1:
-        return FromRgba8(DecodeDxt1Texel(block8(), texel, rounding));
+        return FromRgba8(formats::DecodeDxt1Texel(block8(), texel, rounding));
       case TextureFormat::k_DXT2_3:
-        return FromRgba8(DecodeDxt3Texel(block16(), texel, rounding));
+        return FromRgba8(formats::DecodeDxt3Texel(block16(), texel, rounding));
       case TextureFormat::k_DXT4_5:
-        return FromRgba8(DecodeDxt5Texel(block16(), texel, rounding));
+        return FromRgba8(formats::DecodeDxt5Texel(block16(), texel, rounding));
       case TextureFormat::k_DXN:
-        return FromRg8(DecodeDxnTexel(block16(), texel));
+        return FromRg8(formats::DecodeDxnTexel(block16(), texel));
       case TextureFormat::k_CTX1:
-        return FromRg8(DecodeCtx1Texel(block8(), texel));
+        return FromRg8(formats::DecodeCtx1Texel(block8(), texel));
       case TextureFormat::k_DXT5A:
-        return {DecodeDxt5aTexel(block8(), texel), 0, 0, 0};
+        return {formats::DecodeDxt5aTexel(block8(), texel), 0, 0, 0};
       default:
         return {};
     }
@@ -86,19 +86,19 @@ TexelCodes FetchTexelCodes(TextureFormat format, std::span<const uint8_t> bytes,
       return {bytes[offset], bytes[offset + 1], bytes[offset + 2], bytes[offset + 3]};
     case TextureFormat::k_2_10_10_10:
     case TextureFormat::k_2_10_10_10_FLOAT: {
-      const uint32_t word = LoadLe32(bytes, offset);
+      const uint32_t word = formats::LoadLe32(bytes, offset);
       return {Field(word, 0, 10), Field(word, 10, 10), Field(word, 20, 10), Field(word, 30, 2)};
     }
     case TextureFormat::k_16_16_FLOAT:
-      return {LoadLe16(bytes, offset), LoadLe16(bytes, offset + 2), 0, 0};
+      return {formats::LoadLe16(bytes, offset), formats::LoadLe16(bytes, offset + 2), 0, 0};
     case TextureFormat::k_16_16_16_16_FLOAT:
-      return {LoadLe16(bytes, offset), LoadLe16(bytes, offset + 2), LoadLe16(bytes, offset + 4),
-              LoadLe16(bytes, offset + 6)};
+      return {formats::LoadLe16(bytes, offset), formats::LoadLe16(bytes, offset + 2),
+              formats::LoadLe16(bytes, offset + 4), formats::LoadLe16(bytes, offset + 6)};
     case TextureFormat::k_32_FLOAT:
-      return {LoadLe32(bytes, offset), 0, 0, 0};
+      return {formats::LoadLe32(bytes, offset), 0, 0, 0};
     case TextureFormat::k_32_32_32_32_FLOAT:
-      return {LoadLe32(bytes, offset), LoadLe32(bytes, offset + 4), LoadLe32(bytes, offset + 8),
-              LoadLe32(bytes, offset + 12)};
+      return {formats::LoadLe32(bytes, offset), formats::LoadLe32(bytes, offset + 4),
+              formats::LoadLe32(bytes, offset + 8), formats::LoadLe32(bytes, offset + 12)};
     default:
       return {};
   }

@@ -130,7 +130,7 @@ const char* TextureFormatName(TextureFormat format);
 // division (Xenia xenos.h SignedRepeatingFractionMode::kZeroClampMinusOne: "Microsoft-style representation
 // with two -1 representations (one is slightly past -1 but clamped)").
 constexpr float SignedComponentF32(uint32_t code, int bits) {
-  const uint32_t mask = UnormMaxCode(bits);
+  const uint32_t mask = formats::UnormMaxCode(bits);
   const uint32_t half = uint32_t{1} << (bits - 1);
   const int32_t s = (code & half) != 0 ? static_cast<int32_t>(code & mask) - static_cast<int32_t>(mask + 1u)
                                        : static_cast<int32_t>(code & mask);
@@ -140,7 +140,7 @@ constexpr float SignedComponentF32(uint32_t code, int bits) {
 
 // kUnsignedBiased: x * 2 (exact) - 1 (one rounding), x = code / (2^n - 1).
 constexpr float UnsignedBiasedComponentF32(uint32_t code, int bits) {
-  return DecodeUnormF32Div(code, bits) * 2.0f - 1.0f;
+  return formats::DecodeUnormF32Div(code, bits) * 2.0f - 1.0f;
 }
 
 // PWL gamma -> linear on a real-valued gamma in [0, 1], literally Xenia's shader rule (XePWLGammaToLinear,
@@ -151,13 +151,13 @@ constexpr float UnsignedBiasedComponentF32(uint32_t code, int bits) {
 // the texture unit uses it only where Xenia would: on non-8-bit codes and after filtering
 // (gamma_after_filter).
 constexpr float PwlGammaToLinearXeniaF32(float gamma) {
-  const float g = SaturateNanToZero(gamma);
+  const float g = formats::SaturateNanToZero(gamma);
   const bool piece1 = g >= 64.0f / 255.0f, piece2 = g >= 96.0f / 255.0f, piece3 = g >= 192.0f / 255.0f;
   const float scale =
       piece2 ? (piece3 ? 8.0f / 1024.0f : 4.0f / 1024.0f) : (piece1 ? 2.0f / 1024.0f : 1.0f / 1024.0f);
   const float offset = piece2 ? (piece3 ? -1024.0f : -256.0f) : (piece1 ? -64.0f : 0.0f);
   float linear = g * (255.0f * 1024.0f) * scale + offset;
-  linear += static_cast<float>(TruncToInt(linear * scale));
+  linear += static_cast<float>(formats::TruncToInt(linear * scale));
   return linear * (1.0f / 1023.0f);
 }
 
@@ -168,15 +168,15 @@ constexpr float PwlGammaToLinearXeniaF32(float gamma) {
 constexpr float FixedComponentF32(uint32_t code, int bits, TextureSign sign, bool defer_gamma) {
   switch (sign) {
     case TextureSign::kUnsigned:
-      return DecodeUnormF32Div(code, bits);
+      return formats::DecodeUnormF32Div(code, bits);
     case TextureSign::kSigned:
       return SignedComponentF32(code, bits);
     case TextureSign::kUnsignedBiased:
       return UnsignedBiasedComponentF32(code, bits);
     case TextureSign::kGamma:
-      if (defer_gamma) return DecodeUnormF32Div(code, bits);
-      if (bits == 8) return DecodePwlGammaToLinearF32(code);
-      return PwlGammaToLinearXeniaF32(DecodeUnormF32Div(code, bits));
+      if (defer_gamma) return formats::DecodeUnormF32Div(code, bits);
+      if (bits == 8) return formats::DecodePwlGammaToLinearF32(code);
+      return PwlGammaToLinearXeniaF32(formats::DecodeUnormF32Div(code, bits));
   }
   return 0.0f;
 }
@@ -189,11 +189,11 @@ constexpr float ComponentF32(ComponentKind kind, int bits, uint32_t code, Textur
     case ComponentKind::kFixed:
       return FixedComponentF32(code, bits, sign, defer_gamma);
     case ComponentKind::kFloat7e3:
-      return Float7e3::FromBits(code).ToFloat();
+      return formats::Float7e3::FromBits(code).ToFloat();
     case ComponentKind::kXenosHalf:
-      return XenosHalf::FromBits(code).ToFloat();
+      return formats::XenosHalf::FromBits(code).ToFloat();
     case ComponentKind::kFloat32:
-      return F32FromBits(code);
+      return formats::F32FromBits(code);
   }
   return 0.0f;
 }
@@ -208,7 +208,7 @@ using TexelCodes = std::array<uint32_t, 4>;
 // texture_blocks.h expects it, i.e. after the endian swap), `width_px` the level width. Little-endian fields:
 // component 0 in the lowest bits. Requires x < width, y < height and bytes of the level's size.
 TexelCodes FetchTexelCodes(TextureFormat format, std::span<const uint8_t> bytes, uint32_t width_px,
-                           uint32_t x, uint32_t y, Bc1PaletteRounding rounding);
+                           uint32_t x, uint32_t y, formats::Bc1PaletteRounding rounding);
 
 // The sign that governs output component c: that of the component it comes from (c itself, or the last stored
 // component for the replicated ones; model choice — the signs of components a format lacks are ignored).

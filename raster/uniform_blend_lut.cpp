@@ -10,19 +10,21 @@ bool ReadsDestAlpha(BlendFactor f) {
 
 }  // namespace
 
-std::shared_ptr<const UniformBlendLut> MakeUniformBlendLut(ColorFormat format, const BlendState& blend,
-                                                           int color_exp_bias, const Float4& src,
-                                                           const Float4& constant,
-                                                           const XenosUnknowns& unknowns) {
-  const ColorFormatTraits& traits = Traits(format);
+std::shared_ptr<const UniformBlendLut> MakeUniformBlendLut(formats::ColorFormat format,
+                                                           const BlendState& blend, int color_exp_bias,
+                                                           const formats::Float4& src,
+                                                           const formats::Float4& constant,
+                                                           const formats::XenosUnknowns& unknowns) {
+  const formats::ColorFormatTraits& traits = formats::Traits(format);
   if (traits.Is64bpp() || (blend.write_mask & 0xF) == 0) return nullptr;
   if (blend.enable && (ReadsDestAlpha(blend.src_color) || ReadsDestAlpha(blend.dst_color))) return nullptr;
   auto lut = std::make_shared<UniformBlendLut>();
   int max_bits = 0;
   uint32_t covered = 0;
   for (int c = 0; c < 4; ++c) {
-    const ChannelLayout& ch = traits.channels[c];
-    if (ch.kind == ChannelKind::kNone || ch.bits == 0 || ch.bits > 10 || ch.word != 0) return nullptr;
+    const formats::ChannelLayout& ch = traits.channels[c];
+    if (ch.kind == formats::ChannelKind::kNone || ch.bits == 0 || ch.bits > 10 || ch.word != 0)
+      return nullptr;
     lut->channels[c] = ch;
     max_bits = ch.bits > max_bits ? ch.bits : max_bits;
     const uint32_t mask = ((1u << ch.bits) - 1u) << ch.shift;
@@ -34,7 +36,7 @@ std::shared_ptr<const UniformBlendLut> MakeUniformBlendLut(ColorFormat format, c
   for (uint32_t v = 0; v < (1u << max_bits); ++v) {
     uint32_t dst = 0;
     for (int c = 0; c < 4; ++c) dst |= (v & ((1u << lut->channels[c].bits) - 1u)) << lut->channels[c].shift;
-    const PackedPixel out =
+    const formats::PackedPixel out =
         OutputMergeSample(format, blend, color_exp_bias, src, {dst, 0u}, constant, unknowns);
     for (int c = 0; c < 4; ++c) {
       const uint32_t mask = (1u << lut->channels[c].bits) - 1u;

@@ -26,7 +26,7 @@
 namespace xs::raster {
 
 struct UniformBlendLut {
-  std::array<ChannelLayout, 4> channels{};
+  std::array<formats::ChannelLayout, 4> channels{};
   std::array<std::vector<uint16_t>, 4> table;  // table[c][code of channel c in dst] = its code in the result
   // The same tables with every entry already shifted into its channel's place (what Apply reads).
   std::array<std::vector<uint32_t>, 4> placed;
@@ -39,9 +39,10 @@ struct UniformBlendLut {
 };
 
 // The table for a uniform `src` blended with `blend` into `format`, or null where it does not apply.
-std::shared_ptr<const UniformBlendLut> MakeUniformBlendLut(ColorFormat format, const BlendState& blend,
-                                                           int color_exp_bias, const Float4& src,
-                                                           const Float4& constant,
-                                                           const XenosUnknowns& unknowns);
+std::shared_ptr<const UniformBlendLut> MakeUniformBlendLut(formats::ColorFormat format,
+                                                           const BlendState& blend, int color_exp_bias,
+                                                           const formats::Float4& src,
+                                                           const formats::Float4& constant,
+                                                           const formats::XenosUnknowns& unknowns);
 
 }  // namespace xs::raster

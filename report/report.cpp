@@ -31,11 +31,11 @@ std::string EscapeForScript(const std::string& text) {
   return out;
 }
 
-Status ReplaceOnce(std::string& text, const std::string& placeholder, std::string_view value) {
+core::Status ReplaceOnce(std::string& text, const std::string& placeholder, std::string_view value) {
   const std::size_t at = text.find(placeholder);
-  if (at == std::string::npos) return MakeError("report template lacks " + placeholder);
+  if (at == std::string::npos) return core::MakeError("report template lacks " + placeholder);
   text.replace(at, placeholder.size(), value);
-  return OkStatus();
+  return core::OkStatus();
 }
 
 // "'<path>': <what>", built by append: GCC 12 warns falsely (-Wrestrict) on "'" + std::string + "...".
@@ -47,9 +47,9 @@ std::string About(const fs::path& path, std::string_view what) {
   return out;
 }
 
-Expected<std::string> ReadText(const fs::path& path) {
+core::Expected<std::string> ReadText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError(About(path, "cannot open"));
+  if (!in) return core::MakeError(About(path, "cannot open"));
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
@@ -89,29 +89,29 @@ std::vector<uint8_t> ShuffleWordBytes(std::span<const uint32_t> words) {
   return out;
 }
 
-Expected<std::string> BuildReportHtml(const fs::path& folder) {
+core::Expected<std::string> BuildReportHtml(const fs::path& folder) {
   std::error_code ec;
-  if (!fs::exists(folder, ec)) return MakeError(About(folder, "no such folder"));
-  if (!fs::is_directory(folder, ec)) return MakeError(About(folder, "not a folder"));
+  if (!fs::exists(folder, ec)) return core::MakeError(About(folder, "no such folder"));
+  if (!fs::is_directory(folder, ec)) return core::MakeError(About(folder, "not a folder"));
   if (!fs::is_regular_file(folder / compare::kMarkerFileName, ec) ||
       !fs::is_regular_file(folder / "summary.json", ec))
-    return MakeError(About(folder, std::string("not a xenoscope compare folder (no ") +
-                                       compare::kMarkerFileName + " or summary.json)"));
-  Expected<std::string> summary_text = ReadText(folder / "summary.json");
-  if (!summary_text) return MakeError(summary_text.error().message);
+    return core::MakeError(About(folder, std::string("not a xenoscope compare folder (no ") +
+                                             compare::kMarkerFileName + " or summary.json)"));
+  core::Expected<std::string> summary_text = ReadText(folder / "summary.json");
+  if (!summary_text) return core::MakeError(summary_text.error().message);
   const nlohmann::json summary = nlohmann::json::parse(*summary_text, nullptr, false);
   if (summary.is_discarded() || !summary.is_object())
-    return MakeError(About(folder / "summary.json", "not valid JSON"));
-  Expected<compare::RawDump> dump = compare::ReadRawIndex(folder);
-  if (!dump) return MakeError(dump.error().message);
+    return core::MakeError(About(folder / "summary.json", "not valid JSON"));
+  core::Expected<compare::RawDump> dump = compare::ReadRawIndex(folder);
+  if (!dump) return core::MakeError(dump.error().message);
 
   std::string data;
   nlohmann::ordered_json blobs = nlohmann::ordered_json::array();
   int id = 0;
   for (const compare::RawScheme& scheme : dump->schemes) {
     for (std::size_t t = 0; t < scheme.targets.size(); ++t) {
-      Expected<std::vector<uint32_t>> words = compare::ReadRawWords(folder, *dump, scheme.targets[t]);
-      if (!words) return MakeError(words.error().message);
+      core::Expected<std::vector<uint32_t>> words = compare::ReadRawWords(folder, *dump, scheme.targets[t]);
+      if (!words) return core::MakeError(words.error().message);
       const std::vector<uint8_t> packed = Deflate(ShuffleWordBytes(*words));
       const std::string element = "xs-data-" + std::to_string(id++);
       blobs.push_back({{"scheme", scheme.name},
@@ -138,17 +138,17 @@ Expected<std::string> BuildReportHtml(const fs::path& folder) {
   std::string style = "<style>\n";
   style.append(ReportCss());
   style += "</style>";
-  Status replaced = ReplaceOnce(html, "<!--XS_STYLE-->", style);
+  core::Status replaced = ReplaceOnce(html, "<!--XS_STYLE-->", style);
   if (replaced) replaced = ReplaceOnce(html, "<!--XS_DATA-->", data);
   if (replaced) replaced = ReplaceOnce(html, "<!--XS_SCRIPTS-->", scripts);
-  if (!replaced) return MakeError(replaced.error().message);
+  if (!replaced) return core::MakeError(replaced.error().message);
   return html;
 }
 
-Status WriteReport(const fs::path& folder) {
-  Expected<std::string> html = BuildReportHtml(folder);
-  if (!html) return MakeError(html.error().message);
-  return WriteFileAtomically(
+core::Status WriteReport(const fs::path& folder) {
+  core::Expected<std::string> html = BuildReportHtml(folder);
+  if (!html) return core::MakeError(html.error().message);
+  return core::WriteFileAtomically(
       (folder / kReportFileName).string(),
       std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(html->data()), html->size()));
 }

@@ -24,10 +24,10 @@ inline constexpr const char* kReportFileName = "report.html";
 
 // The page for compare folder `folder`. Errors (one line, naming the path): no such folder, not a compare
 // folder (no marker or summary.json), a raw index or raw file that is missing or corrupt.
-Expected<std::string> BuildReportHtml(const std::filesystem::path& folder);
+core::Expected<std::string> BuildReportHtml(const std::filesystem::path& folder);
 
 // BuildReportHtml, then `folder`/report.html written atomically.
-Status WriteReport(const std::filesystem::path& folder);
+core::Status WriteReport(const std::filesystem::path& folder);
 
 // Building blocks, public for tests: RFC 4648 base64 with padding; zlib deflate (level 6); the byte shuffle.
 std::string Base64(std::span<const uint8_t> bytes);

@@ -12,7 +12,7 @@
 #include "shaders_cpp/math/sun_disk.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs::builtin_detail {
+namespace xs::scenes::builtin_detail {
 
 // --- Scene assembly ----------------------------------------------------------------------------------------
 
@@ -194,4 +194,4 @@ void Finish(Scene& scene, SceneCamera camera) {
     scene.lights[i].node = static_cast<int>(scene.meshes.size() + i);
 }
 
-}  // namespace xs::builtin_detail
+}  // namespace xs::scenes::builtin_detail

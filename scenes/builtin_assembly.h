@@ -15,7 +15,7 @@
 
 #include "scenes/scene.h"
 
-namespace xs::builtin_detail {
+namespace xs::scenes::builtin_detail {
 
 constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
 
@@ -90,4 +90,4 @@ void Finish(Scene& scene, SceneCamera camera);
 Scene MakeHangar();   // builtin_hangar.cpp
 Scene MakeOutdoor();  // builtin_outdoor.cpp
 
-}  // namespace xs::builtin_detail
+}  // namespace xs::scenes::builtin_detail

@@ -18,7 +18,7 @@
 #include "shaders_cpp/math/transcendentals.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs::builtin_detail {
+namespace xs::scenes::builtin_detail {
 namespace {
 
 constexpr float kCellM = 0.5f;
@@ -272,4 +272,4 @@ Scene MakeHangar() {
   return scene;
 }
 
-}  // namespace xs::builtin_detail
+}  // namespace xs::scenes::builtin_detail

@@ -18,7 +18,7 @@
 #include "shaders_cpp/math/transcendentals.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs::builtin_detail {
+namespace xs::scenes::builtin_detail {
 
 Scene MakeOutdoor() {
   Scene scene;
@@ -129,4 +129,4 @@ Scene MakeOutdoor() {
   return scene;
 }
 
-}  // namespace xs::builtin_detail
+}  // namespace xs::scenes::builtin_detail

@@ -3,7 +3,7 @@
 #include "scenes/builtin_assembly.h"
 #include "scenes/stops_wedge.h"
 
-namespace xs {
+namespace xs::scenes {
 
 const std::vector<BuiltinSceneInfo>& BuiltinScenes() {
   static const std::vector<BuiltinSceneInfo> kScenes = {
@@ -29,4 +29,4 @@ std::optional<Scene> MakeBuiltinScene(std::string_view name) {
   return std::nullopt;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

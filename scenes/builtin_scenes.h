@@ -33,7 +33,7 @@
 
 #include "scenes/scene.h"
 
-namespace xs {
+namespace xs::scenes {
 
 struct BuiltinSceneInfo {
   std::string name, description;
@@ -61,4 +61,4 @@ struct HangarLayout {
   static constexpr float kBayHeightM = 5.0f;
 };
 
-}  // namespace xs
+}  // namespace xs::scenes

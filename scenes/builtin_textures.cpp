@@ -10,7 +10,7 @@
 
 #include "shaders_cpp/math/transcendentals.h"
 
-namespace xs::builtin_detail {
+namespace xs::scenes::builtin_detail {
 namespace {
 
 // --- Deterministic noise for the procedural textures -------------------------------------------------------
@@ -200,4 +200,4 @@ SceneImage PanelMetalRoughness() {
   return image;
 }
 
-}  // namespace xs::builtin_detail
+}  // namespace xs::scenes::builtin_detail

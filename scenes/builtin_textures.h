@@ -6,7 +6,7 @@
 
 #include "scenes/scene.h"
 
-namespace xs::builtin_detail {
+namespace xs::scenes::builtin_detail {
 
 // Cast concrete, sRGB-encoded: a mottled grey (linear albedo about 0.22 ... 0.46) with darker speckles and
 // broad stains; tiles seamlessly.
@@ -25,4 +25,4 @@ SceneImage PanelNormal();
 // polished metal (metallic 1, roughness 0.15) on the bevels, the rivets and in scattered scratches.
 SceneImage PanelMetalRoughness();
 
-}  // namespace xs::builtin_detail
+}  // namespace xs::scenes::builtin_detail

@@ -5,7 +5,7 @@
 #include <numbers>
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs {
+namespace xs::scenes {
 
 SceneCamera OrbitCamera(const SceneBounds& bounds, double yaw_deg, double pitch_deg, double aspect) {
   SceneCamera camera = DefaultCamera(bounds);  // centre, radius and the fixed fields
@@ -40,7 +40,7 @@ SceneCamera OrbitCamera(const SceneBounds& bounds, double yaw_deg, double pitch_
   return camera;
 }
 
-Expected<SceneCamera> SelectSceneCamera(const Scene& scene, const std::string& which) {
+core::Expected<SceneCamera> SelectSceneCamera(const Scene& scene, const std::string& which) {
   std::string names;
   for (size_t i = 0; i < scene.cameras.size(); ++i) {
     names += (i ? ", " : "") + std::to_string(i) + " '" + scene.cameras[i].name + "'";
@@ -49,8 +49,9 @@ Expected<SceneCamera> SelectSceneCamera(const Scene& scene, const std::string& w
   const bool digits = !which.empty() && which.size() < 10 &&
                       std::all_of(which.begin(), which.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (digits && std::stoul(which) < scene.cameras.size()) return scene.cameras[std::stoul(which)];
-  return MakeError("--camera '" + which + "': " +
-                   (scene.cameras.empty() ? "the scene has no cameras" : "no such camera (" + names + ")"));
+  return core::MakeError(
+      "--camera '" + which +
+      "': " + (scene.cameras.empty() ? "the scene has no cameras" : "no such camera (" + names + ")"));
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

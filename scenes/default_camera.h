@@ -16,12 +16,12 @@
 #include "core/expected.h"
 #include "scenes/scene.h"
 
-namespace xs {
+namespace xs::scenes {
 
 SceneCamera OrbitCamera(const SceneBounds& bounds, double yaw_deg, double pitch_deg, double aspect);
 
 // `which` is an index into scene.cameras (decimal digits) or a camera's name (exact). Errors list the
 // cameras there are.
-Expected<SceneCamera> SelectSceneCamera(const Scene& scene, const std::string& which);
+core::Expected<SceneCamera> SelectSceneCamera(const Scene& scene, const std::string& which);
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -5,7 +5,7 @@
 
 #include "scenes/environment_map_layout.h"
 
-namespace xs {
+namespace xs::scenes {
 
 bool IsCubeLayout(EnvironmentMapLayout layout) {
   return layout == EnvironmentMapLayout::kCube || layout == EnvironmentMapLayout::kOpenExrCube;
@@ -15,15 +15,16 @@ uint32_t EnvironmentMapFaceSize(const EnvironmentMapImage& map) {
   return IsCubeLayout(map.layout) ? map.width_px : std::max(1u, map.width_px / 4);
 }
 
-Expected<EnvironmentMapImage> EnvironmentMapFromImage(const ImageRgba32f& image, const std::string& name,
-                                                      EnvmapAttribute envmap) {
+core::Expected<EnvironmentMapImage> EnvironmentMapFromImage(const core::ImageRgba32f& image,
+                                                            const std::string& name,
+                                                            core::EnvmapAttribute envmap) {
   const int64_t w = image.width, h = image.height;
   const std::string size = std::to_string(w) + "x" + std::to_string(h) + " px";
   if (w <= 0 || h <= 0 || image.pixels.size() != static_cast<size_t>(w * h * 4))
-    return MakeError("environment map '" + name + "': empty or malformed image (" + size + ")");
+    return core::MakeError("environment map '" + name + "': empty or malformed image (" + size + ")");
   std::string why;
   const std::optional<EnvLayout> layout = ChooseEnvLayout("auto", envmap, image.width, image.height, why);
-  if (!layout) return MakeError("environment map '" + name + "': " + why);
+  if (!layout) return core::MakeError("environment map '" + name + "': " + why);
   const int face = EnvLayoutFaceSize(*layout, image.width, image.height);
   // The first non-finite used pixel, in image coordinates (row-major), as `xenoscope sh` reports it.
   for (int64_t y = 0; y < h; ++y) {
@@ -31,8 +32,8 @@ Expected<EnvironmentMapImage> EnvironmentMapFromImage(const ImageRgba32f& image,
       const float* p = image.pixels.data() + (y * w + x) * 4;
       if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) continue;
       if (!EnvPixelUsed(*layout, face, static_cast<int>(x), static_cast<int>(y))) continue;
-      return MakeError("environment map '" + name + "': NaN or Inf in R, G or B at (x, y) = (" +
-                       std::to_string(x) + ", " + std::to_string(y) + ")");
+      return core::MakeError("environment map '" + name + "': NaN or Inf in R, G or B at (x, y) = (" +
+                             std::to_string(x) + ", " + std::to_string(y) + ")");
     }
   }
   EnvironmentMapImage map;
@@ -62,12 +63,12 @@ Expected<EnvironmentMapImage> EnvironmentMapFromImage(const ImageRgba32f& image,
   return map;
 }
 
-Expected<EnvironmentMapImage> ReadEnvironmentMap(const std::string& path) {
-  Expected<ImageHeader> header = ReadImageHeader(path);
-  if (!header) return MakeError("environment map: " + header.error().message);
-  Expected<ImageRgba32f> image = ReadImage(path);
-  if (!image) return MakeError("environment map: " + image.error().message);
+core::Expected<EnvironmentMapImage> ReadEnvironmentMap(const std::string& path) {
+  core::Expected<core::ImageHeader> header = core::ReadImageHeader(path);
+  if (!header) return core::MakeError("environment map: " + header.error().message);
+  core::Expected<core::ImageRgba32f> image = core::ReadImage(path);
+  if (!image) return core::MakeError("environment map: " + image.error().message);
   return EnvironmentMapFromImage(*image, path, header->envmap);
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

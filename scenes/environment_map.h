@@ -25,7 +25,7 @@
 #include "core/image_header.h"
 #include "core/image_io.h"
 
-namespace xs {
+namespace xs::scenes {
 
 enum class EnvironmentMapLayout : uint8_t {
   kEquirect,       // cell-centred latitude-longitude (sky_map.h)
@@ -55,12 +55,13 @@ uint32_t EnvironmentMapFaceSize(const EnvironmentMapImage& map);
 
 // The map of a decoded image whose header carried `envmap` (kNone when it had no attribute); `name` names it
 // in errors ("environment map '<name>': ...").
-Expected<EnvironmentMapImage> EnvironmentMapFromImage(const ImageRgba32f& image, const std::string& name,
-                                                      EnvmapAttribute envmap = EnvmapAttribute::kNone);
+core::Expected<EnvironmentMapImage> EnvironmentMapFromImage(
+    const core::ImageRgba32f& image, const std::string& name,
+    core::EnvmapAttribute envmap = core::EnvmapAttribute::kNone);
 
 // The single entry point every command uses to read an environment map file (so another layout reader
 // plugs in here only): ReadImageHeader (the `envmap` attribute) and ReadImage (core/, any OIIO format:
 // .exr, .hdr, ...), then EnvironmentMapFromImage. Errors name the file.
-Expected<EnvironmentMapImage> ReadEnvironmentMap(const std::string& path);
+core::Expected<EnvironmentMapImage> ReadEnvironmentMap(const std::string& path);
 
-}  // namespace xs
+}  // namespace xs::scenes

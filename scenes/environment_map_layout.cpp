@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 // Cell (column, row) of each face in the cross, in D3D face order +X, −X, +Y, −Y, +Z, −Z.
@@ -32,8 +32,8 @@ const char* EnvLayoutName(EnvLayout layout) {
   return "?";
 }
 
-std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, EnvmapAttribute envmap, int width,
-                                         int height, std::string& why) {
+std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, core::EnvmapAttribute envmap,
+                                         int width, int height, std::string& why) {
   const int64_t w = width, h = height;
   if (requested == "equirect") {
     if (w == 2 * h) return EnvLayout::kEquirect;
@@ -49,11 +49,11 @@ std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, EnvmapAtt
     why = SizeText(width, height) + " is not 1:6 (exr-cube needs height = 6 x width)";
   } else if (requested == "exr-latlong") {
     return EnvLayout::kExrLatLong;
-  } else if (envmap == EnvmapAttribute::kCube) {
+  } else if (envmap == core::EnvmapAttribute::kCube) {
     if (h == 6 * w) return EnvLayout::kExrCube;
     why = "the envmap attribute says cube but " + SizeText(width, height) +
           " is not 1:6 (OpenEXR cube maps are width N, height 6N)";
-  } else if (envmap == EnvmapAttribute::kLatLong) {
+  } else if (envmap == core::EnvmapAttribute::kLatLong) {
     return EnvLayout::kExrLatLong;
   } else {
     if (w == 2 * h) return EnvLayout::kEquirect;
@@ -94,7 +94,7 @@ int EnvLayoutFaceSize(EnvLayout layout, int width, int height) {
   return 0;
 }
 
-std::vector<float> GatherEnvRgb(const ImageRgba32f& image, EnvLayout layout, int face_size) {
+std::vector<float> GatherEnvRgb(const core::ImageRgba32f& image, EnvLayout layout, int face_size) {
   std::vector<float> rgb;
   rgb.reserve(static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 3);
   auto append = [&](int x, int y) {
@@ -119,4 +119,4 @@ std::vector<float> GatherEnvRgb(const ImageRgba32f& image, EnvLayout layout, int
   return rgb;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

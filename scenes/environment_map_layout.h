@@ -13,7 +13,7 @@
 #include "core/image_header.h"
 #include "core/image_io.h"
 
-namespace xs {
+namespace xs::scenes {
 
 enum class EnvLayout { kEquirect, kCubeStrip, kCubeCross, kExrCube, kExrLatLong };
 
@@ -23,8 +23,8 @@ const char* EnvLayoutName(EnvLayout layout);
 // The layout of a W x H map for `requested` ("auto" or a layout name), or nullopt with `why` (one line,
 // without the file name) when the shape does not fit. "auto": the envmap attribute first, then the shape
 // (`sh` adds "; pick one with --layout" to an auto failure).
-std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, EnvmapAttribute envmap, int width,
-                                         int height, std::string& why);
+std::optional<EnvLayout> ChooseEnvLayout(const std::string& requested, core::EnvmapAttribute envmap,
+                                         int width, int height, std::string& why);
 
 // Whether the layout has cube faces, and their size in pixels (0 for lat-long layouts).
 bool EnvLayoutHasFaces(EnvLayout layout);
@@ -35,6 +35,6 @@ bool EnvPixelUsed(EnvLayout layout, int face_size, int x, int y);
 
 // RGB of the whole image (lat-long layouts, exr-cube whose faces already follow one another row-major) or
 // of the six faces one after another (cube-strip, cube-cross).
-std::vector<float> GatherEnvRgb(const ImageRgba32f& image, EnvLayout layout, int face_size);
+std::vector<float> GatherEnvRgb(const core::ImageRgba32f& image, EnvLayout layout, int face_size);
 
-}  // namespace xs
+}  // namespace xs::scenes

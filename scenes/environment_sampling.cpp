@@ -8,7 +8,7 @@
 #include "shaders_cpp/math/sky_map.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs {
+namespace xs::scenes {
 
 namespace {
 
@@ -117,4 +117,4 @@ glm::dvec3 EnvironmentMapRadiance(const SceneEnvironment& env, const glm::dvec3&
   return SampleEnvironmentMap(*env.map, m) * static_cast<double>(env.radiance_scale);
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -17,7 +17,7 @@
 #include "scenes/environment_map.h"
 #include "scenes/scene.h"
 
-namespace xs {
+namespace xs::scenes {
 
 // The map's own value along map direction m (unscaled, unrotated). m need not be unit; zero gives texel 0.
 glm::dvec3 SampleEnvironmentMap(const EnvironmentMapImage& map, const glm::dvec3& m);
@@ -25,4 +25,4 @@ glm::dvec3 SampleEnvironmentMap(const EnvironmentMapImage& map, const glm::dvec3
 // Scene radiance along world direction d for a kMap environment (see the header comment); zero without a map.
 glm::dvec3 EnvironmentMapRadiance(const SceneEnvironment& env, const glm::dvec3& d);
 
-}  // namespace xs
+}  // namespace xs::scenes

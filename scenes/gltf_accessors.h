@@ -17,7 +17,7 @@
 #include "core/expected.h"
 #include "core/status.h"
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
 // One accessor, checked against its bufferView: element i starts at base + i * stride.
 struct AccessorView {
@@ -41,23 +41,23 @@ struct AttributeRule {
 };
 
 // The bytes of bufferView `view_index`, checked against its buffer.
-Expected<std::span<const uint8_t>> ViewBytes(const tinygltf::Model& model, int view_index,
-                                             const std::string& what);
+core::Expected<std::span<const uint8_t>> ViewBytes(const tinygltf::Model& model, int view_index,
+                                                   const std::string& what);
 
 // Accessor `accessor_index`, checked: a glTF type and component type, a count within kMaxAccessorElements,
 // every element inside its bufferView at the view's byteStride.
-Expected<AccessorView> ViewAccessor(const tinygltf::Model& model, int accessor_index,
-                                    const std::string& what);
+core::Expected<AccessorView> ViewAccessor(const tinygltf::Model& model, int accessor_index,
+                                          const std::string& what);
 
 // Every element of an attribute accessor as floats (count x components, sparse values substituted), after
 // checking its type against `rule`; `components` receives the accessor's component count.
-Expected<std::vector<float>> ReadFloats(const tinygltf::Model& model, int accessor_index,
-                                        const std::string& what, const AttributeRule& rule,
-                                        std::size_t& components);
+core::Expected<std::vector<float>> ReadFloats(const tinygltf::Model& model, int accessor_index,
+                                              const std::string& what, const AttributeRule& rule,
+                                              std::size_t& components);
 
 // Every element of a SCALAR UNSIGNED_BYTE/SHORT/INT accessor (sparse values substituted). Not checked against
 // a vertex count.
-Expected<std::vector<uint32_t>> ReadIndices(const tinygltf::Model& model, int accessor_index,
-                                            const std::string& what);
+core::Expected<std::vector<uint32_t>> ReadIndices(const tinygltf::Model& model, int accessor_index,
+                                                  const std::string& what);
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

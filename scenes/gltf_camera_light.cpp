@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <string>
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
 void Converter::AddCamera(int node_index, const glm::dmat4& world) {
   const int camera_index = model_.nodes[static_cast<std::size_t>(node_index)].camera;
@@ -57,18 +57,18 @@ void Converter::AddCamera(int node_index, const glm::dmat4& world) {
   scene_.cameras.push_back(std::move(out));
 }
 
-Status Converter::AddLight(int node_index, const glm::dmat4& world) {
+core::Status Converter::AddLight(int node_index, const glm::dmat4& world) {
   const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(node_index)];
   const auto ext = node.extensions.find("KHR_lights_punctual");
-  if (ext == node.extensions.end()) return OkStatus();
+  if (ext == node.extensions.end()) return core::OkStatus();
   const std::string what = "node " + Str(node_index) + " KHR_lights_punctual";
   const std::optional<double> light_number =
       ext->second.IsObject() && ext->second.Has("light") ? Number(ext->second.Get("light")) : std::nullopt;
-  if (!light_number) return MakeError(what + ": no light index");
+  if (!light_number) return core::MakeError(what + ": no light index");
   if (*light_number < 0.0 || *light_number >= static_cast<double>(model_.lights.size()) ||
       *light_number != std::floor(*light_number)) {
-    return MakeError(what + ": light " + FormatNumber(*light_number) + " out of range (" +
-                     Str(uint64_t{model_.lights.size()}) + " lights)");
+    return core::MakeError(what + ": light " + FormatNumber(*light_number) + " out of range (" +
+                           Str(uint64_t{model_.lights.size()}) + " lights)");
   }
   const auto light_index = static_cast<std::size_t>(*light_number);
   const tinygltf::Light& light = model_.lights[light_index];
@@ -84,7 +84,7 @@ Status Converter::AddLight(int node_index, const glm::dmat4& world) {
     out.type = LightType::kSpot;
   } else {
     Warn(light_what + ": unknown type '" + light.type + "', ignored");
-    return OkStatus();
+    return core::OkStatus();
   }
   if (light.color.size() == 3 && AllFitFloat(light.color)) {
     out.color = glm::vec3(glm::dvec3(light.color[0], light.color[1], light.color[2]));
@@ -121,10 +121,10 @@ Status Converter::AddLight(int node_index, const glm::dmat4& world) {
   if (out.direction == glm::vec3(0.0f) || !std::isfinite(out.position.x) || !std::isfinite(out.position.y) ||
       !std::isfinite(out.position.z)) {
     Warn(light_what + " (node " + Str(node_index) + "): degenerate transform, ignored");
-    return OkStatus();
+    return core::OkStatus();
   }
   scene_.lights.push_back(std::move(out));
-  return OkStatus();
+  return core::OkStatus();
 }
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

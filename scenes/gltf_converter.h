@@ -29,7 +29,7 @@
 #include "scenes/gltf_io.h"
 #include "scenes/scene.h"
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
 // "a, b, c" of the names, in order.
 inline std::string Join(const std::set<std::string>& names) {
@@ -117,7 +117,7 @@ class Converter {
   Converter(const tinygltf::Model& model, const ImageFailures& failures, Scene& scene)
       : model_(model), failures_(failures), scene_(scene) {}
 
-  Status Run();
+  core::Status Run();
 
  private:
   void Warn(std::string line) { scene_.warnings.push_back(std::move(line)); }
@@ -135,21 +135,22 @@ class Converter {
   }
 
   void WarnMissingTexcoords(const LocalPrimitive& primitive, const std::string& what);
-  Status CheckExtensions();
-  Status ConvertImages();
+  core::Status CheckExtensions();
+  core::Status ConvertImages();
   void ConvertSamplers();
-  Status ConvertMaterials();
-  Expected<SceneTextureRef> TextureRef(const tinygltf::TextureInfo& info, const std::string& what);
-  Expected<SceneTextureRef> TextureRef(int texture, int texcoord, const tinygltf::ExtensionMap& extensions,
-                                       float scale, const std::string& what);
-  Expected<std::vector<int>> CheckNodeGraphAndRoots();
-  Expected<glm::dmat4> LocalMatrix(int node_index) const;
-  Expected<const LocalPrimitive*> Primitive(int mesh_index, int primitive_index);
-  Expected<LocalPrimitive> ConvertPrimitive(int mesh_index, int primitive_index);
-  Status Instance(int node_index, int mesh_index, int primitive_index, const LocalPrimitive& local,
-                  const glm::dmat4& world);
+  core::Status ConvertMaterials();
+  core::Expected<SceneTextureRef> TextureRef(const tinygltf::TextureInfo& info, const std::string& what);
+  core::Expected<SceneTextureRef> TextureRef(int texture, int texcoord,
+                                             const tinygltf::ExtensionMap& extensions, float scale,
+                                             const std::string& what);
+  core::Expected<std::vector<int>> CheckNodeGraphAndRoots();
+  core::Expected<glm::dmat4> LocalMatrix(int node_index) const;
+  core::Expected<const LocalPrimitive*> Primitive(int mesh_index, int primitive_index);
+  core::Expected<LocalPrimitive> ConvertPrimitive(int mesh_index, int primitive_index);
+  core::Status Instance(int node_index, int mesh_index, int primitive_index, const LocalPrimitive& local,
+                        const glm::dmat4& world);
   void AddCamera(int node_index, const glm::dmat4& world);
-  Status AddLight(int node_index, const glm::dmat4& world);
+  core::Status AddLight(int node_index, const glm::dmat4& world);
   int DefaultMaterial();
 
   const tinygltf::Model& model_;
@@ -167,4 +168,4 @@ class Converter {
   uint64_t total_triangles_ = 0;
 };
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
 // A material's texture that reads a TEXCOORD set the primitive does not have (glTF requires it; exporters
 // sometimes drop the second set of a light-mapped mesh): one warning per missing set, naming the slots.
@@ -34,25 +34,26 @@ void Converter::WarnMissingTexcoords(const LocalPrimitive& primitive, const std:
 
 // The node graph must be a forest (glTF 2.0 spec section 3.5.3: "node hierarchy MUST be a set of disjoint
 // strict trees"); the scene's nodes must be roots. Returns the roots to traverse.
-Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
+core::Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
   const std::size_t node_count = model_.nodes.size();
   std::vector<int> parent(node_count, -1);
   for (std::size_t n = 0; n < node_count; ++n) {
     for (int child : model_.nodes[n].children) {
       if (child < 0 || static_cast<std::size_t>(child) >= node_count) {
-        return MakeError("node " + Str(uint64_t{n}) + ": child " + Str(child) + " out of range (" +
-                         Str(uint64_t{node_count}) + " nodes)");
+        return core::MakeError("node " + Str(uint64_t{n}) + ": child " + Str(child) + " out of range (" +
+                               Str(uint64_t{node_count}) + " nodes)");
       }
       if (static_cast<std::size_t>(child) == n) {
-        return MakeError("node " + Str(uint64_t{n}) + " is its own child");
+        return core::MakeError("node " + Str(uint64_t{n}) + " is its own child");
       }
       int& p = parent[static_cast<std::size_t>(child)];
       if (p == static_cast<int>(n)) {
-        return MakeError("node " + Str(uint64_t{n}) + " lists node " + Str(child) + " as a child twice");
+        return core::MakeError("node " + Str(uint64_t{n}) + " lists node " + Str(child) +
+                               " as a child twice");
       }
       if (p >= 0) {
-        return MakeError("node " + Str(child) + " has two parents (nodes " + Str(p) + " and " +
-                         Str(uint64_t{n}) + ")");
+        return core::MakeError("node " + Str(child) + " has two parents (nodes " + Str(p) + " and " +
+                               Str(uint64_t{n}) + ")");
       }
       p = static_cast<int>(n);
     }
@@ -70,7 +71,7 @@ Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
       n = parent[static_cast<std::size_t>(n)];
     }
     if (n >= 0 && state[static_cast<std::size_t>(n)] == 1) {
-      return MakeError("the node hierarchy has a cycle through node " + Str(n));
+      return core::MakeError("the node hierarchy has a cycle through node " + Str(n));
     }
     for (int c : chain) state[static_cast<std::size_t>(c)] = 2;
   }
@@ -78,7 +79,7 @@ Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
   std::vector<int> roots;
   if (model_.scenes.empty()) {
     if (model_.defaultScene >= 0) {
-      return MakeError("scene " + Str(model_.defaultScene) + " out of range (0 scenes)");
+      return core::MakeError("scene " + Str(model_.defaultScene) + " out of range (0 scenes)");
     }
     for (std::size_t n = 0; n < node_count; ++n) {
       if (parent[n] < 0) roots.push_back(static_cast<int>(n));
@@ -87,23 +88,23 @@ Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
     return roots;
   }
   if (model_.defaultScene >= 0 && static_cast<std::size_t>(model_.defaultScene) >= model_.scenes.size()) {
-    return MakeError("scene " + Str(model_.defaultScene) + " out of range (" +
-                     Str(uint64_t{model_.scenes.size()}) + " scenes)");
+    return core::MakeError("scene " + Str(model_.defaultScene) + " out of range (" +
+                           Str(uint64_t{model_.scenes.size()}) + " scenes)");
   }
   const std::size_t scene_index =
       model_.defaultScene >= 0 ? static_cast<std::size_t>(model_.defaultScene) : 0;
   std::vector<bool> listed(node_count, false);
   for (int n : model_.scenes[scene_index].nodes) {
     if (n < 0 || static_cast<std::size_t>(n) >= node_count) {
-      return MakeError("scene " + Str(uint64_t{scene_index}) + ": node " + Str(n) + " out of range (" +
-                       Str(uint64_t{node_count}) + " nodes)");
+      return core::MakeError("scene " + Str(uint64_t{scene_index}) + ": node " + Str(n) + " out of range (" +
+                             Str(uint64_t{node_count}) + " nodes)");
     }
     if (parent[static_cast<std::size_t>(n)] >= 0) {
-      return MakeError("scene " + Str(uint64_t{scene_index}) + " lists node " + Str(n) +
-                       ", a child of node " + Str(parent[static_cast<std::size_t>(n)]) + ", as a root");
+      return core::MakeError("scene " + Str(uint64_t{scene_index}) + " lists node " + Str(n) +
+                             ", a child of node " + Str(parent[static_cast<std::size_t>(n)]) + ", as a root");
     }
     if (listed[static_cast<std::size_t>(n)]) {
-      return MakeError("scene " + Str(uint64_t{scene_index}) + " lists node " + Str(n) + " twice");
+      return core::MakeError("scene " + Str(uint64_t{scene_index}) + " lists node " + Str(n) + " twice");
     }
     listed[static_cast<std::size_t>(n)] = true;
     roots.push_back(n);
@@ -112,32 +113,33 @@ Expected<std::vector<int>> Converter::CheckNodeGraphAndRoots() {
 }
 
 // glTF 2.0 spec section 3.5.2: `matrix` (column-major) or T * R * S, rotation a unit quaternion (x, y, z, w).
-Expected<glm::dmat4> Converter::LocalMatrix(int node_index) const {
+core::Expected<glm::dmat4> Converter::LocalMatrix(int node_index) const {
   const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(node_index)];
   const std::string what = "node " + Str(node_index);
   if (!node.matrix.empty()) {
     if (node.matrix.size() != 16) {
-      return MakeError(what + ": matrix has " + Str(uint64_t{node.matrix.size()}) + " numbers, not 16");
+      return core::MakeError(what + ": matrix has " + Str(uint64_t{node.matrix.size()}) + " numbers, not 16");
     }
-    if (!AllFinite(node.matrix)) return MakeError(what + ": matrix is not finite");
+    if (!AllFinite(node.matrix)) return core::MakeError(what + ": matrix is not finite");
     glm::dmat4 m(1.0);
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 4; ++r) m[c][r] = node.matrix[static_cast<std::size_t>(c * 4 + r)];
     }
     return m;
   }
-  const auto check = [&](const std::vector<double>& values, std::size_t size, const char* name) -> Status {
-    if (values.empty()) return OkStatus();
+  const auto check = [&](const std::vector<double>& values, std::size_t size,
+                         const char* name) -> core::Status {
+    if (values.empty()) return core::OkStatus();
     if (values.size() != size) {
-      return MakeError(what + ": " + name + " has " + Str(uint64_t{values.size()}) + " numbers, not " +
-                       Str(uint64_t{size}));
+      return core::MakeError(what + ": " + name + " has " + Str(uint64_t{values.size()}) + " numbers, not " +
+                             Str(uint64_t{size}));
     }
-    if (!AllFinite(values)) return MakeError(what + ": " + name + " is not finite");
-    return OkStatus();
+    if (!AllFinite(values)) return core::MakeError(what + ": " + name + " is not finite");
+    return core::OkStatus();
   };
-  if (Status s = check(node.translation, 3, "translation"); !s) return s.error();
-  if (Status s = check(node.rotation, 4, "rotation"); !s) return s.error();
-  if (Status s = check(node.scale, 3, "scale"); !s) return s.error();
+  if (core::Status s = check(node.translation, 3, "translation"); !s) return s.error();
+  if (core::Status s = check(node.rotation, 4, "rotation"); !s) return s.error();
+  if (core::Status s = check(node.scale, 3, "scale"); !s) return s.error();
 
   const glm::dvec3 t = node.translation.empty()
                            ? glm::dvec3(0.0)
@@ -152,7 +154,7 @@ Expected<glm::dmat4> Converter::LocalMatrix(int node_index) const {
     w = node.rotation[3];
     const double length = std::sqrt(x * x + y * y + z * z + w * w);
     if (!(length > 0.0) || !std::isfinite(length)) {
-      return MakeError(what + ": rotation is not a unit quaternion");
+      return core::MakeError(what + ": rotation is not a unit quaternion");
     }
     x /= length;
     y /= length;
@@ -171,7 +173,7 @@ Expected<glm::dmat4> Converter::LocalMatrix(int node_index) const {
   return m;
 }
 
-Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primitive_index) {
+core::Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primitive_index) {
   const tinygltf::Primitive& primitive = model_.meshes[static_cast<std::size_t>(mesh_index)]
                                              .primitives[static_cast<std::size_t>(primitive_index)];
   const std::string what = "mesh " + Str(mesh_index) + " primitive " + Str(primitive_index);
@@ -185,18 +187,18 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
     return out;
   }
   if (primitive.mode < 4 || primitive.mode > 6) {
-    return MakeError(what + ": invalid mode " + Str(primitive.mode));
+    return core::MakeError(what + ": invalid mode " + Str(primitive.mode));
   }
 
   if (primitive.material >= 0 && static_cast<std::size_t>(primitive.material) >= model_.materials.size()) {
-    return MakeError(what + ": material " + Str(primitive.material) + " out of range (" +
-                     Str(uint64_t{model_.materials.size()}) + " materials)");
+    return core::MakeError(what + ": material " + Str(primitive.material) + " out of range (" +
+                           Str(uint64_t{model_.materials.size()}) + " materials)");
   }
   out.material = primitive.material;
   if (!primitive.targets.empty()) ignored_morph_targets_ = true;
 
   const auto position_it = primitive.attributes.find("POSITION");
-  if (position_it == primitive.attributes.end()) return MakeError(what + ": no POSITION attribute");
+  if (position_it == primitive.attributes.end()) return core::MakeError(what + ": no POSITION attribute");
 
   // Counts are checked against the scene limits before anything is read or allocated.
   const auto count_of = [&](int accessor) -> uint64_t {
@@ -205,11 +207,11 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
                : 0;
   };
   if (count_of(position_it->second) > kMaxSceneVertices) {
-    return MakeError(what + ": " + Str(count_of(position_it->second)) +
-                     " vertices exceed the scene limit of " + Str(kMaxSceneVertices));
+    return core::MakeError(what + ": " + Str(count_of(position_it->second)) +
+                           " vertices exceed the scene limit of " + Str(kMaxSceneVertices));
   }
   std::size_t components = 0;
-  Expected<std::vector<float>> positions =
+  core::Expected<std::vector<float>> positions =
       ReadFloats(model_, position_it->second, what + " POSITION",
                  AttributeRule{{TINYGLTF_TYPE_VEC3}, quantized_, quantized_, quantized_}, components);
   if (!positions) return positions.error();
@@ -218,31 +220,31 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   for (std::size_t v = 0; v < vertex_count; ++v) {
     const float* p = &(*positions)[v * 3];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
-      return MakeError(what + ": POSITION " + Str(uint64_t{v}) + " is not finite");
+      return core::MakeError(what + ": POSITION " + Str(uint64_t{v}) + " is not finite");
     }
     out.positions[v] = glm::vec3(p[0], p[1], p[2]);
   }
 
   // Optional attributes; each must have one element per vertex.
   const auto read = [&](const std::string& name, const AttributeRule& rule,
-                        std::size_t& n_components) -> Expected<std::vector<float>> {
+                        std::size_t& n_components) -> core::Expected<std::vector<float>> {
     const auto it = primitive.attributes.find(name);
     if (it == primitive.attributes.end()) return std::vector<float>{};
     const bool known = it->second >= 0 && static_cast<std::size_t>(it->second) < model_.accessors.size();
     if (known && count_of(it->second) != vertex_count) {
-      return MakeError(what + ": " + name + " has " + Str(count_of(it->second)) + " elements, POSITION has " +
-                       Str(uint64_t{vertex_count}));
+      return core::MakeError(what + ": " + name + " has " + Str(count_of(it->second)) +
+                             " elements, POSITION has " + Str(uint64_t{vertex_count}));
     }
     return ReadFloats(model_, it->second, what + " " + name, rule, n_components);
   };
   std::size_t n = 0;
-  Expected<std::vector<float>> normals =
+  core::Expected<std::vector<float>> normals =
       read("NORMAL", AttributeRule{{TINYGLTF_TYPE_VEC3}, false, quantized_}, n);
   if (!normals) return normals.error();
   for (std::size_t v = 0; v < normals->size() / 3; ++v) {
     out.normals.emplace_back((*normals)[v * 3], (*normals)[v * 3 + 1], (*normals)[v * 3 + 2]);
   }
-  Expected<std::vector<float>> tangents =
+  core::Expected<std::vector<float>> tangents =
       read("TANGENT", AttributeRule{{TINYGLTF_TYPE_VEC4}, false, quantized_}, n);
   if (!tangents) return tangents.error();
   for (std::size_t v = 0; v < tangents->size() / 4; ++v) {
@@ -250,7 +252,7 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
     out.tangents.emplace_back(t[0], t[1], t[2], t[3] < 0.0f ? -1.0f : 1.0f);
   }
   for (int set = 0; set < 2; ++set) {
-    Expected<std::vector<float>> uv =
+    core::Expected<std::vector<float>> uv =
         read("TEXCOORD_" + Str(set), AttributeRule{{TINYGLTF_TYPE_VEC2}, true, quantized_, quantized_}, n);
     if (!uv) return uv.error();
     ReplaceNonFinite(uv.value(), what + " TEXCOORD_" + Str(set));
@@ -259,7 +261,7 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   }
   WarnMissingTexcoords(out, what);
   std::size_t color_components = 0;
-  Expected<std::vector<float>> colors =
+  core::Expected<std::vector<float>> colors =
       read("COLOR_0", AttributeRule{{TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true}, color_components);
   if (!colors) return colors.error();
   ReplaceNonFinite(colors.value(), what + " COLOR_0");
@@ -283,15 +285,16 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   const bool indexed = primitive.indices >= 0;
   if (indexed) {
     if (count_of(primitive.indices) > 3 * kMaxSceneTriangles + 2) {
-      return MakeError(what + ": " + Str(count_of(primitive.indices)) + " indices exceed the scene limit");
+      return core::MakeError(what + ": " + Str(count_of(primitive.indices)) +
+                             " indices exceed the scene limit");
     }
-    Expected<std::vector<uint32_t>> indices = ReadIndices(model_, primitive.indices, what + " indices");
+    core::Expected<std::vector<uint32_t>> indices = ReadIndices(model_, primitive.indices, what + " indices");
     if (!indices) return indices.error();
     given = std::move(indices).value();
     for (std::size_t k = 0; k < given.size(); ++k) {
       if (given[k] >= vertex_count) {
-        return MakeError(what + ": index " + Str(uint64_t{given[k]}) + " (element " + Str(uint64_t{k}) +
-                         ") out of range of " + Str(uint64_t{vertex_count}) + " vertices");
+        return core::MakeError(what + ": index " + Str(uint64_t{given[k]}) + " (element " + Str(uint64_t{k}) +
+                               ") out of range of " + Str(uint64_t{vertex_count}) + " vertices");
       }
     }
   }
@@ -311,7 +314,7 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
     triangles = index_count >= 3 ? index_count - 2 : 0;
   }
   if (triangles > kMaxSceneTriangles) {
-    return MakeError(what + ": more than " + Str(kMaxSceneTriangles) + " triangles");
+    return core::MakeError(what + ": more than " + Str(kMaxSceneTriangles) + " triangles");
   }
   out.indices.reserve(triangles * 3);
   for (std::size_t i = 0; i < triangles; ++i) {
@@ -330,8 +333,8 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   if (out.normals.empty()) {
     const std::size_t corners = out.indices.size();
     if (corners > kMaxSceneVertices) {
-      return MakeError(what + ": " + Str(uint64_t{corners}) +
-                       " vertices after unwelding for flat normals exceed " + Str(kMaxSceneVertices));
+      return core::MakeError(what + ": " + Str(uint64_t{corners}) +
+                             " vertices after unwelding for flat normals exceed " + Str(kMaxSceneVertices));
     }
     LocalPrimitive flat;
     flat.material = out.material;
@@ -359,25 +362,25 @@ Expected<LocalPrimitive> Converter::ConvertPrimitive(int mesh_index, int primiti
   return out;
 }
 
-Expected<const LocalPrimitive*> Converter::Primitive(int mesh_index, int primitive_index) {
+core::Expected<const LocalPrimitive*> Converter::Primitive(int mesh_index, int primitive_index) {
   const auto key = std::make_pair(mesh_index, primitive_index);
   auto it = primitives_.find(key);
   if (it == primitives_.end()) {
-    Expected<LocalPrimitive> converted = ConvertPrimitive(mesh_index, primitive_index);
+    core::Expected<LocalPrimitive> converted = ConvertPrimitive(mesh_index, primitive_index);
     if (!converted) return converted.error();
     it = primitives_.emplace(key, std::move(converted).value()).first;
   }
   return &it->second;
 }
 
-Status Converter::Instance(int node_index, int mesh_index, int primitive_index, const LocalPrimitive& local,
-                           const glm::dmat4& world) {
+core::Status Converter::Instance(int node_index, int mesh_index, int primitive_index,
+                                 const LocalPrimitive& local, const glm::dmat4& world) {
   const std::size_t vertex_count = local.positions.size();
   total_vertices_ += vertex_count;
   total_triangles_ += local.indices.size() / 3;
   if (total_vertices_ > kMaxSceneVertices || total_triangles_ > kMaxSceneTriangles) {
-    return MakeError("the flattened scene exceeds " + Str(kMaxSceneVertices) + " vertices or " +
-                     Str(kMaxSceneTriangles) + " triangles");
+    return core::MakeError("the flattened scene exceeds " + Str(kMaxSceneVertices) + " vertices or " +
+                           Str(kMaxSceneTriangles) + " triangles");
   }
   const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(node_index)];
   const tinygltf::Mesh& mesh = model_.meshes[static_cast<std::size_t>(mesh_index)];
@@ -400,8 +403,8 @@ Status Converter::Instance(int node_index, int mesh_index, int primitive_index, 
   for (const glm::vec3& p : local.positions) {
     const glm::dvec4 w = world * glm::dvec4(glm::dvec3(p), 1.0);
     if (!FitsFloat(w.x) || !FitsFloat(w.y) || !FitsFloat(w.z)) {
-      return MakeError("node " + Str(node_index) + ": a world position of mesh " + Str(mesh_index) +
-                       " is not finite (transform overflows)");
+      return core::MakeError("node " + Str(node_index) + ": a world position of mesh " + Str(mesh_index) +
+                             " is not finite (transform overflows)");
     }
     out.positions.push_back(glm::vec3(w));
   }
@@ -425,7 +428,7 @@ Status Converter::Instance(int node_index, int mesh_index, int primitive_index, 
     }
   }
   scene_.meshes.push_back(std::move(out));
-  return OkStatus();
+  return core::OkStatus();
 }
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

@@ -13,7 +13,7 @@
 #include "core/status.h"
 #include "scenes/scene_limits.h"
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
 std::string OneLine(std::string_view text) {
   std::string out;
@@ -59,22 +59,22 @@ std::vector<std::string> Lines(std::string_view text) {
 // ---- Files --------------------------------------------------------------------------------------
 
 // Reasons only; the caller names the file being loaded.
-Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
+core::Expected<std::vector<uint8_t>> ReadFileBytes(const std::string& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) return MakeError("'" + path + "': no such file");
-  if (!fs::is_regular_file(status)) return MakeError("'" + path + "': not a regular file");
+  if (ec || !fs::exists(status)) return core::MakeError("'" + path + "': no such file");
+  if (!fs::is_regular_file(status)) return core::MakeError("'" + path + "': not a regular file");
   const uintmax_t size = fs::file_size(path, ec);
-  if (ec) return MakeError("'" + path + "': " + ec.message());
+  if (ec) return core::MakeError("'" + path + "': " + ec.message());
   if (size > kMaxGltfFileBytes) {
-    return MakeError("'" + path + "': " + Str(uint64_t{size}) + " bytes exceeds the limit of " +
-                     Str(kMaxGltfFileBytes));
+    return core::MakeError("'" + path + "': " + Str(uint64_t{size}) + " bytes exceeds the limit of " +
+                           Str(kMaxGltfFileBytes));
   }
   std::vector<uint8_t> bytes(static_cast<std::size_t>(size));
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError("'" + path + "': cannot open");
+  if (!in) return core::MakeError("'" + path + "': cannot open");
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (static_cast<uintmax_t>(in.gcount()) != size) return MakeError("'" + path + "': read failed");
+  if (static_cast<uintmax_t>(in.gcount()) != size) return core::MakeError("'" + path + "': read failed");
   return bytes;
 }
 
@@ -106,7 +106,7 @@ std::string FsExpandFilePath(const std::string& path, void* user_data) {
 }
 
 bool FsReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
-  Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
+  core::Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
   if (!bytes) {
     if (err) *err += bytes.error().message + "\n";
     return false;
@@ -135,10 +135,10 @@ void DecodeImage(tinygltf::Image* image, int image_index, int req_width, int req
   // The size from the header before stb allocates width x height x 4 (x 2 for 16 bits) bytes. The name only
   // picks OIIO's first reader; glTF allows PNG and JPEG.
   const bool png = size >= 4 && bytes[0] == 0x89 && bytes[1] == 'P' && bytes[2] == 'N' && bytes[3] == 'G';
-  Expected<ImageHeader> header =
-      ReadImageHeaderFromMemory(std::span<const uint8_t>(bytes, size), png ? "image.png" : "image.jpg");
+  core::Expected<core::ImageHeader> header =
+      core::ReadImageHeaderFromMemory(std::span<const uint8_t>(bytes, size), png ? "image.png" : "image.jpg");
   if (header) {
-    if (std::string problem = ImageSizeLimitProblem(header->width, header->height); !problem.empty()) {
+    if (std::string problem = core::ImageSizeLimitProblem(header->width, header->height); !problem.empty()) {
       failures.refused[image_index] = std::move(problem);
       return;
     }
@@ -163,7 +163,7 @@ bool LoadImageCallback(tinygltf::Image* image, const int image_index, std::strin
 
 // ---- JSON and GLB framing -----------------------------------------------------------------------
 
-Status CheckJsonDepth(std::string_view json) {
+core::Status CheckJsonDepth(std::string_view json) {
   int depth = 0;
   bool in_string = false;
   bool escaped = false;
@@ -180,13 +180,13 @@ Status CheckJsonDepth(std::string_view json) {
       in_string = true;
     } else if (c == '{' || c == '[') {
       if (++depth > kMaxJsonDepth) {
-        return MakeError("JSON nested deeper than " + Str(kMaxJsonDepth) + " levels");
+        return core::MakeError("JSON nested deeper than " + Str(kMaxJsonDepth) + " levels");
       }
     } else if (c == '}' || c == ']') {
       --depth;
     }
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 uint32_t ReadLe32(const uint8_t* p) {
@@ -202,36 +202,36 @@ bool HasGlbMagic(std::span<const uint8_t> bytes) {
 
 // glTF 2.0 spec section 4.4 "Binary glTF Layout": 12-byte header (magic, version 2, total length), then
 // chunks of (length, type, payload). Returns the JSON chunk; tinygltf re-checks the rest.
-Expected<std::string_view> CheckGlbFraming(std::span<const uint8_t> bytes) {
+core::Expected<std::string_view> CheckGlbFraming(std::span<const uint8_t> bytes) {
   if (bytes.size() < 12) {
-    return MakeError("truncated .glb: " + Str(uint64_t{bytes.size()}) + " bytes, the header needs 12");
+    return core::MakeError("truncated .glb: " + Str(uint64_t{bytes.size()}) + " bytes, the header needs 12");
   }
   const uint32_t version = ReadLe32(bytes.data() + 4);
   const uint32_t length = ReadLe32(bytes.data() + 8);
   if (version != 2) {
-    return MakeError("GLB container version " + Str(uint64_t{version}) + ", only 2 is supported");
+    return core::MakeError("GLB container version " + Str(uint64_t{version}) + ", only 2 is supported");
   }
   if (length > bytes.size()) {
-    return MakeError("truncated .glb: the header says " + Str(uint64_t{length}) + " bytes, the file has " +
-                     Str(uint64_t{bytes.size()}));
+    return core::MakeError("truncated .glb: the header says " + Str(uint64_t{length}) +
+                           " bytes, the file has " + Str(uint64_t{bytes.size()}));
   }
-  if (length < 20) return MakeError("truncated .glb: no room for the JSON chunk header");
+  if (length < 20) return core::MakeError("truncated .glb: no room for the JSON chunk header");
   const uint64_t json_length = ReadLe32(bytes.data() + 12);
   const uint32_t json_type = ReadLe32(bytes.data() + 16);
-  if (json_type != kGlbChunkJson) return MakeError("the first GLB chunk is not JSON");
+  if (json_type != kGlbChunkJson) return core::MakeError("the first GLB chunk is not JSON");
   if (20 + json_length > length) {
-    return MakeError("truncated .glb: the JSON chunk of " + Str(json_length) + " bytes runs past the end (" +
-                     Str(uint64_t{length}) + " bytes)");
+    return core::MakeError("truncated .glb: the JSON chunk of " + Str(json_length) +
+                           " bytes runs past the end (" + Str(uint64_t{length}) + " bytes)");
   }
   uint64_t offset = 20 + json_length;
   while (offset < length) {  // every further chunk must fit too
     if (offset + 8 > length) {
-      return MakeError("truncated .glb: chunk header at byte " + Str(offset) + " is cut off");
+      return core::MakeError("truncated .glb: chunk header at byte " + Str(offset) + " is cut off");
     }
     const uint64_t chunk_length = ReadLe32(bytes.data() + offset);
     if (offset + 8 + chunk_length > length) {
-      return MakeError("truncated .glb: the chunk at byte " + Str(offset) + " (" + Str(chunk_length) +
-                       " bytes) runs past the end");
+      return core::MakeError("truncated .glb: the chunk at byte " + Str(offset) + " (" + Str(chunk_length) +
+                             " bytes) runs past the end");
     }
     offset += 8 + chunk_length;
   }
@@ -241,25 +241,25 @@ Expected<std::string_view> CheckGlbFraming(std::span<const uint8_t> bytes) {
 
 }  // namespace
 
-Expected<ParsedGltf> ParseGltfFile(const std::string& path) {
-  Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
+core::Expected<ParsedGltf> ParseGltfFile(const std::string& path) {
+  core::Expected<std::vector<uint8_t>> bytes = ReadFileBytes(path);
   if (!bytes) {
     // ReadFileBytes names the path itself; the caller adds it once, so keep only the reason.
     const std::string& message = bytes.error().message;
     const std::string prefix = "'" + path + "': ";
-    return MakeError(message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message);
+    return core::MakeError(message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message);
   }
-  if (bytes->empty()) return MakeError("empty file");
+  if (bytes->empty()) return core::MakeError("empty file");
   const bool binary = HasGlbMagic(*bytes);
   std::string_view json;
   if (binary) {
-    Expected<std::string_view> json_chunk = CheckGlbFraming(*bytes);
+    core::Expected<std::string_view> json_chunk = CheckGlbFraming(*bytes);
     if (!json_chunk) return json_chunk.error();
     json = *json_chunk;
   } else {
     json = std::string_view(reinterpret_cast<const char*>(bytes->data()), bytes->size());
   }
-  if (Status s = CheckJsonDepth(json); !s) return s.error();
+  if (core::Status s = CheckJsonDepth(json); !s) return s.error();
 
   tinygltf::TinyGLTF gltf;
   tinygltf::FsCallbacks callbacks{};
@@ -287,7 +287,7 @@ Expected<ParsedGltf> ParseGltfFile(const std::string& path) {
   }
   if (!ok) {
     const std::string reason = OneLine(err);
-    return MakeError(reason.empty() ? "tinygltf failed without a message" : "tinygltf: " + reason);
+    return core::MakeError(reason.empty() ? "tinygltf failed without a message" : "tinygltf: " + reason);
   }
 
   // tinygltf reports a missing external image with two lines of its own; the loader's one line per image
@@ -306,15 +306,16 @@ Expected<ParsedGltf> ParseGltfFile(const std::string& path) {
     if (image.bufferView < 0 || !image.image.empty()) continue;
     const int bv = image.bufferView;
     if (static_cast<std::size_t>(bv) >= model.bufferViews.size()) {
-      return MakeError("image " + Str(uint64_t{i}) + ": bufferView " + Str(bv) + " out of range");
+      return core::MakeError("image " + Str(uint64_t{i}) + ": bufferView " + Str(bv) + " out of range");
     }
     const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(bv)];
     if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
-      return MakeError("image " + Str(uint64_t{i}) + ": bufferView " + Str(bv) + " names a missing buffer");
+      return core::MakeError("image " + Str(uint64_t{i}) + ": bufferView " + Str(bv) +
+                             " names a missing buffer");
     }
     const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset) {
-      return MakeError("image " + Str(uint64_t{i}) + ": bufferView " + Str(bv) + " exceeds its buffer");
+      return core::MakeError("image " + Str(uint64_t{i}) + ": bufferView " + Str(bv) + " exceeds its buffer");
     }
     DecodeImage(&image, static_cast<int>(i), image.width, image.height, data.data() + view.byteOffset,
                 view.byteLength, parsed.image_failures);
@@ -322,4 +323,4 @@ Expected<ParsedGltf> ParseGltfFile(const std::string& path) {
   return parsed;
 }
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

@@ -15,7 +15,7 @@
 
 #include "core/expected.h"
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
 // Joins the lines of a multi-line message with "; " and writes other control characters (a NUL that
 // tinygltf decoded from "%00" in a URI, say) as \xNN, so the message prints whole on one line.
@@ -36,6 +36,6 @@ struct ParsedGltf {
 
 // Reads and parses `path` (.gltf or .glb, chosen by the GLB magic). Errors carry the reason only; the
 // caller names the file.
-Expected<ParsedGltf> ParseGltfFile(const std::string& path);
+core::Expected<ParsedGltf> ParseGltfFile(const std::string& path);
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

@@ -22,7 +22,7 @@
 #include "scenes/gltf_converter.h"
 #include "scenes/gltf_io.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace gltf {
 namespace {
 
@@ -76,13 +76,13 @@ std::set<std::string> ExtensionsOnObjects(const tinygltf::Model& model) {
 
 }  // namespace
 
-Status Converter::CheckExtensions() {
+core::Status Converter::CheckExtensions() {
   std::set<std::string> unsupported_required;
   for (const std::string& name : model_.extensionsRequired) {
     if (!IsSupportedExtension(name)) unsupported_required.insert(name);
   }
   if (!unsupported_required.empty()) {
-    return MakeError("requires unsupported extension(s): " + Join(unsupported_required));
+    return core::MakeError("requires unsupported extension(s): " + Join(unsupported_required));
   }
   const auto declared = [&](const std::vector<std::string>& names) {
     return std::find(names.begin(), names.end(), "KHR_mesh_quantization") != names.end();
@@ -97,18 +97,18 @@ Status Converter::CheckExtensions() {
     if (!IsSupportedExtension(name)) unsupported_used.insert(name);
   }
   if (!unsupported_used.empty()) Warn("unsupported extensions ignored: " + Join(unsupported_used));
-  return OkStatus();
+  return core::OkStatus();
 }
 
-Status Converter::Run() {
+core::Status Converter::Run() {
   if (model_.asset.version.rfind("2.", 0) != 0) {
-    return MakeError("asset version '" + model_.asset.version + "' is not glTF 2.x");
+    return core::MakeError("asset version '" + model_.asset.version + "' is not glTF 2.x");
   }
-  if (Status s = CheckExtensions(); !s) return s;
-  if (Status s = ConvertImages(); !s) return s;
+  if (core::Status s = CheckExtensions(); !s) return s;
+  if (core::Status s = ConvertImages(); !s) return s;
   ConvertSamplers();
-  if (Status s = ConvertMaterials(); !s) return s;
-  Expected<std::vector<int>> roots = CheckNodeGraphAndRoots();
+  if (core::Status s = ConvertMaterials(); !s) return s;
+  core::Expected<std::vector<int>> roots = CheckNodeGraphAndRoots();
   if (!roots) return roots.error();
 
   // Depth-first, pre-order, children in file order; the forest check above guarantees termination.
@@ -119,40 +119,41 @@ Status Converter::Run() {
     const int n = stack.back();
     stack.pop_back();
     const tinygltf::Node& node = model_.nodes[static_cast<std::size_t>(n)];
-    Expected<glm::dmat4> local = LocalMatrix(n);
+    core::Expected<glm::dmat4> local = LocalMatrix(n);
     if (!local) return local.error();
     const int p = parent[static_cast<std::size_t>(n)];
     world[static_cast<std::size_t>(n)] = p >= 0 ? world[static_cast<std::size_t>(p)] * *local : *local;
     const glm::dmat4& m = world[static_cast<std::size_t>(n)];
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 4; ++r) {
-        if (!FitsFloat(m[c][r])) return MakeError("node " + Str(n) + ": world transform exceeds float range");
+        if (!FitsFloat(m[c][r]))
+          return core::MakeError("node " + Str(n) + ": world transform exceeds float range");
       }
     }
 
     if (node.skin >= 0) ignored_skins_ = true;
     if (node.mesh >= 0) {
       if (static_cast<std::size_t>(node.mesh) >= model_.meshes.size()) {
-        return MakeError("node " + Str(n) + ": mesh " + Str(node.mesh) + " out of range (" +
-                         Str(uint64_t{model_.meshes.size()}) + " meshes)");
+        return core::MakeError("node " + Str(n) + ": mesh " + Str(node.mesh) + " out of range (" +
+                               Str(uint64_t{model_.meshes.size()}) + " meshes)");
       }
       const std::size_t primitive_count =
           model_.meshes[static_cast<std::size_t>(node.mesh)].primitives.size();
       for (std::size_t i = 0; i < primitive_count; ++i) {
-        Expected<const LocalPrimitive*> primitive = Primitive(node.mesh, static_cast<int>(i));
+        core::Expected<const LocalPrimitive*> primitive = Primitive(node.mesh, static_cast<int>(i));
         if (!primitive) return primitive.error();
         if ((*primitive)->skipped) continue;
-        if (Status s = Instance(n, node.mesh, static_cast<int>(i), **primitive, m); !s) return s;
+        if (core::Status s = Instance(n, node.mesh, static_cast<int>(i), **primitive, m); !s) return s;
       }
     }
     if (node.camera >= 0) {
       if (static_cast<std::size_t>(node.camera) >= model_.cameras.size()) {
-        return MakeError("node " + Str(n) + ": camera " + Str(node.camera) + " out of range (" +
-                         Str(uint64_t{model_.cameras.size()}) + " cameras)");
+        return core::MakeError("node " + Str(n) + ": camera " + Str(node.camera) + " out of range (" +
+                               Str(uint64_t{model_.cameras.size()}) + " cameras)");
       }
       AddCamera(n, m);
     }
-    if (Status s = AddLight(n, m); !s) return s;
+    if (core::Status s = AddLight(n, m); !s) return s;
     for (auto child = node.children.rbegin(); child != node.children.rend(); ++child) {
       parent[static_cast<std::size_t>(*child)] = n;
       stack.push_back(*child);
@@ -166,36 +167,36 @@ Status Converter::Run() {
 
   scene_.bounds = ComputeBounds(scene_.meshes);
   scene_.camera = scene_.cameras.empty() ? DefaultCamera(scene_.bounds) : scene_.cameras.front();
-  return OkStatus();
+  return core::OkStatus();
 }
 
 }  // namespace gltf
 
 namespace {
 
-Expected<Scene> LoadGltfOrReason(const std::string& path) {
-  Expected<gltf::ParsedGltf> parsed = gltf::ParseGltfFile(path);
+core::Expected<Scene> LoadGltfOrReason(const std::string& path) {
+  core::Expected<gltf::ParsedGltf> parsed = gltf::ParseGltfFile(path);
   if (!parsed) return parsed.error();
   Scene scene;
   scene.source = path;
   scene.warnings = std::move(parsed->warnings);
   gltf::Converter converter(parsed->model, parsed->image_failures, scene);
-  if (Status s = converter.Run(); !s) return s.error();
+  if (core::Status s = converter.Run(); !s) return s.error();
   return scene;
 }
 
 }  // namespace
 
-Expected<Scene> LoadGltf(const std::string& path) {
+core::Expected<Scene> LoadGltf(const std::string& path) {
   try {
-    Expected<Scene> scene = LoadGltfOrReason(path);
-    if (!scene) return MakeError("cannot load '" + path + "': " + gltf::OneLine(scene.error().message));
+    core::Expected<Scene> scene = LoadGltfOrReason(path);
+    if (!scene) return core::MakeError("cannot load '" + path + "': " + gltf::OneLine(scene.error().message));
     return scene;
   } catch (const std::bad_alloc&) {
-    return MakeError("cannot load '" + path + "': out of memory");
+    return core::MakeError("cannot load '" + path + "': out of memory");
   } catch (const std::exception& e) {
-    return MakeError("cannot load '" + path + "': " + gltf::OneLine(e.what()));
+    return core::MakeError("cannot load '" + path + "': " + gltf::OneLine(e.what()));
   }
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -23,10 +23,10 @@
 #include "core/expected.h"
 #include "scenes/scene.h"
 
-namespace xs {
+namespace xs::scenes {
 
 // Loads `path`; the format is chosen by content (the GLB magic "glTF"), not by the extension. Errors are
 // one line naming the file: "cannot load '<path>': <reason>". Never aborts on malformed input.
-Expected<Scene> LoadGltf(const std::string& path);
+core::Expected<Scene> LoadGltf(const std::string& path);
 
-}  // namespace xs
+}  // namespace xs::scenes

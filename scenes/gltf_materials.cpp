@@ -5,9 +5,9 @@
 #include <cstddef>
 #include <string>
 
-namespace xs::gltf {
+namespace xs::scenes::gltf {
 
-Status Converter::ConvertImages() {
+core::Status Converter::ConvertImages() {
   image_ok_.assign(model_.images.size(), false);
   for (std::size_t i = 0; i < model_.images.size(); ++i) {
     const tinygltf::Image& image = model_.images[i];
@@ -18,7 +18,8 @@ Status Converter::ConvertImages() {
                            : "image " + Str(uint64_t{i});
     if (const auto refused = failures_.refused.find(static_cast<int>(i));
         refused != failures_.refused.end()) {
-      return MakeError("image " + Str(uint64_t{i}) + " ('" + scene_image.name + "'): " + refused->second);
+      return core::MakeError("image " + Str(uint64_t{i}) + " ('" + scene_image.name +
+                             "'): " + refused->second);
     }
     const std::size_t bytes_per_channel = image.bits == 16 ? 2 : 1;
     const bool decoded = !image.image.empty() && image.width > 0 && image.height > 0 &&
@@ -51,7 +52,7 @@ Status Converter::ConvertImages() {
     }
     scene_.images.push_back(std::move(scene_image));
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 void Converter::ConvertSamplers() {
@@ -102,25 +103,26 @@ void Converter::ConvertSamplers() {
   }
 }
 
-Expected<SceneTextureRef> Converter::TextureRef(const tinygltf::TextureInfo& info, const std::string& what) {
+core::Expected<SceneTextureRef> Converter::TextureRef(const tinygltf::TextureInfo& info,
+                                                      const std::string& what) {
   return TextureRef(info.index, info.texCoord, info.extensions, 1.0f, what);
 }
 
-Expected<SceneTextureRef> Converter::TextureRef(int texture, int texcoord,
-                                                const tinygltf::ExtensionMap& extensions, float scale,
-                                                const std::string& what) {
+core::Expected<SceneTextureRef> Converter::TextureRef(int texture, int texcoord,
+                                                      const tinygltf::ExtensionMap& extensions, float scale,
+                                                      const std::string& what) {
   SceneTextureRef ref;
   if (texture < 0) return ref;
   if (static_cast<std::size_t>(texture) >= model_.textures.size()) {
-    return MakeError(what + ": texture " + Str(texture) + " out of range (" +
-                     Str(uint64_t{model_.textures.size()}) + " textures)");
+    return core::MakeError(what + ": texture " + Str(texture) + " out of range (" +
+                           Str(uint64_t{model_.textures.size()}) + " textures)");
   }
   const tinygltf::Texture& tex = model_.textures[static_cast<std::size_t>(texture)];
   if (tex.sampler >= 0 && static_cast<std::size_t>(tex.sampler) >= model_.samplers.size()) {
-    return MakeError("texture " + Str(texture) + ": sampler " + Str(tex.sampler) + " out of range");
+    return core::MakeError("texture " + Str(texture) + ": sampler " + Str(tex.sampler) + " out of range");
   }
   if (tex.source >= 0 && static_cast<std::size_t>(tex.source) >= model_.images.size()) {
-    return MakeError("texture " + Str(texture) + ": image " + Str(tex.source) + " out of range");
+    return core::MakeError("texture " + Str(texture) + ": image " + Str(tex.source) + " out of range");
   }
   if (tex.source < 0) {
     // KHR_texture_basisu, EXT_texture_webp, MSFT_texture_dds... without a PNG/JPEG fallback: one warning per
@@ -183,7 +185,7 @@ Expected<SceneTextureRef> Converter::TextureRef(int texture, int texcoord,
   return ref;
 }
 
-Status Converter::ConvertMaterials() {
+core::Status Converter::ConvertMaterials() {
   for (std::size_t i = 0; i < model_.materials.size(); ++i) {
     const tinygltf::Material& material = model_.materials[i];
     const std::string what = "material " + Str(uint64_t{i});
@@ -232,30 +234,30 @@ Status Converter::ConvertMaterials() {
     out.alpha_cutoff = factor(material.alphaCutoff, 0.5f, "alphaCutoff");
     out.double_sided = material.doubleSided;
 
-    const auto texture = [&](Expected<SceneTextureRef> ref, SceneTextureRef& slot) -> Status {
+    const auto texture = [&](core::Expected<SceneTextureRef> ref, SceneTextureRef& slot) -> core::Status {
       if (!ref) return ref.error();
       slot = *ref;
-      return OkStatus();
+      return core::OkStatus();
     };
-    if (Status s =
+    if (core::Status s =
             texture(TextureRef(pbr.baseColorTexture, what + " baseColorTexture"), out.base_color_texture);
         !s) {
       return s;
     }
-    if (Status s = texture(TextureRef(pbr.metallicRoughnessTexture, what + " metallicRoughnessTexture"),
-                           out.metallic_roughness_texture);
+    if (core::Status s = texture(TextureRef(pbr.metallicRoughnessTexture, what + " metallicRoughnessTexture"),
+                                 out.metallic_roughness_texture);
         !s) {
       return s;
     }
-    if (Status s = texture(TextureRef(material.normalTexture.index, material.normalTexture.texCoord,
-                                      material.normalTexture.extensions,
-                                      factor(material.normalTexture.scale, 1.0f, "normalTexture.scale"),
-                                      what + " normalTexture"),
-                           out.normal_texture);
+    if (core::Status s = texture(TextureRef(material.normalTexture.index, material.normalTexture.texCoord,
+                                            material.normalTexture.extensions,
+                                            factor(material.normalTexture.scale, 1.0f, "normalTexture.scale"),
+                                            what + " normalTexture"),
+                                 out.normal_texture);
         !s) {
       return s;
     }
-    if (Status s =
+    if (core::Status s =
             texture(TextureRef(material.occlusionTexture.index, material.occlusionTexture.texCoord,
                                material.occlusionTexture.extensions,
                                factor(material.occlusionTexture.strength, 1.0f, "occlusionTexture.strength"),
@@ -264,14 +266,14 @@ Status Converter::ConvertMaterials() {
         !s) {
       return s;
     }
-    if (Status s =
+    if (core::Status s =
             texture(TextureRef(material.emissiveTexture, what + " emissiveTexture"), out.emissive_texture);
         !s) {
       return s;
     }
     scene_.materials.push_back(std::move(out));
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 int Converter::DefaultMaterial() {
@@ -284,4 +286,4 @@ int Converter::DefaultMaterial() {
   return default_material_;
 }
 
-}  // namespace xs::gltf
+}  // namespace xs::scenes::gltf

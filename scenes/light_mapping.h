@@ -7,7 +7,7 @@
 #include "scenes/scene.h"
 #include "shaders_cpp/math/punctual_light.h"
 
-namespace xs {
+namespace xs::scenes {
 
 inline shaders::PunctualLight ToPunctualLight(const SceneLight& light) {
   shaders::PunctualLight p;
@@ -24,4 +24,4 @@ inline shaders::PunctualLight ToPunctualLight(const SceneLight& light) {
   return p;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -8,7 +8,7 @@
 #include "scenes/unlit_draw.h"
 #include "shaders_cpp/math/cook_torrance.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 raster::Texture LinearTexture(const SceneImage& image) {
@@ -18,7 +18,7 @@ raster::Texture LinearTexture(const SceneImage& image) {
 
 bool ImageUsable(const Scene& scene, int index) {
   if (index < 0 || static_cast<size_t>(index) >= scene.images.size()) return false;
-  const ImageRgba8& px = scene.images[static_cast<size_t>(index)].pixels;
+  const core::ImageRgba8& px = scene.images[static_cast<size_t>(index)].pixels;
   return px.width > 0 && px.height > 0 &&
          px.pixels.size() == static_cast<size_t>(px.width) * static_cast<size_t>(px.height) * 4u;
 }
@@ -113,7 +113,7 @@ MappedMaterial MapSceneMaterial(const Scene& scene, int index, const MaterialMap
                            "': metallicRoughnessTexture refers to missing or empty image " +
                            std::to_string(mr.image) + "; ignored");
   } else if (mr.present()) {
-    const ImageRgba8& src = scene.images[static_cast<size_t>(mr.image)].pixels;
+    const core::ImageRgba8& src = scene.images[static_cast<size_t>(mr.image)].pixels;
     std::vector<uint8_t> codes(src.pixels.size());
     for (size_t i = 0; i < src.pixels.size(); i += 4) {
       const glm::vec4 t =
@@ -171,4 +171,4 @@ std::vector<MappedMaterial> MapSceneMaterials(const Scene& scene, const Material
   return out;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -51,7 +51,7 @@
 #include "scenes/scene.h"
 #include "shaders_cpp/math/material.h"
 
-namespace xs {
+namespace xs::scenes {
 
 inline constexpr float kUnlitLuminanceCdM2 = 1000.0f;  // white KHR_materials_unlit base colour, cd/m^2
 
@@ -96,4 +96,4 @@ MappedMaterial MapSceneMaterial(const Scene& scene, int index, const MaterialMap
 // Every material of the scene, in order, sharing textures between them.
 std::vector<MappedMaterial> MapSceneMaterials(const Scene& scene, const MaterialMappingOptions& options = {});
 
-}  // namespace xs
+}  // namespace xs::scenes

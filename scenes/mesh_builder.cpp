@@ -11,7 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs::mesh {
+namespace xs::scenes::mesh {
 namespace {
 
 void Check(bool ok, const char* what) {
@@ -294,4 +294,4 @@ glm::mat4 FrameAlongY(glm::vec3 origin, glm::vec3 direction) {
   return m;
 }
 
-}  // namespace xs::mesh
+}  // namespace xs::scenes::mesh

@@ -19,7 +19,7 @@
 
 #include "scenes/scene.h"
 
-namespace xs::mesh {
+namespace xs::scenes::mesh {
 
 // |cross(b - a, c - a)| below this (m^2) counts as degenerate.
 inline constexpr float kMinDoubledAreaM2 = 1e-9f;
@@ -115,4 +115,4 @@ glm::mat4 RigidTransform(glm::vec3 translation, glm::vec3 axis, float angle_rad)
 // The rotation that takes +Y to `direction` (unit), as a matrix with translation `origin`.
 glm::mat4 FrameAlongY(glm::vec3 origin, glm::vec3 direction);
 
-}  // namespace xs::mesh
+}  // namespace xs::scenes::mesh

@@ -6,7 +6,7 @@
 
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs {
+namespace xs::scenes {
 
 SceneEnvironment MapEnvironment(const SceneEnvironment& base, std::shared_ptr<const EnvironmentMapImage> map,
                                 double rotation_deg, double scale_stops) {
@@ -76,4 +76,4 @@ glm::mat3 UvTransformMatrix(const TextureTransform& transform) {
   return translation * rotation * scale;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

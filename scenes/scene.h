@@ -22,7 +22,7 @@
 #include "core/image_io.h"
 #include "scenes/environment_map.h"
 
-namespace xs {
+namespace xs::scenes {
 
 // Sampler filters, numbered as in glTF (= OpenGL enums).
 enum class GltfFilter : int {
@@ -55,7 +55,7 @@ struct SceneSampler {
 // them (the loader resets such references and warns).
 struct SceneImage {
   std::string name;  // glTF name, else the uri (not for data: URIs), else "image <index>"
-  ImageRgba8 pixels;
+  core::ImageRgba8 pixels;
 };
 
 // KHR_texture_transform: uv' = T(offset) * R(rotation) * S(scale) * uv, with R rotating counter-clockwise
@@ -234,4 +234,4 @@ SceneCamera DefaultCamera(const SceneBounds& bounds);
 // M = T(offset) * R(rotation) * S(scale), R = mat3(cos, sin, 0, -sin, cos, 0, 0, 0, 1) in GLSL column order.
 glm::mat3 UvTransformMatrix(const TextureTransform& transform);
 
-}  // namespace xs
+}  // namespace xs::scenes

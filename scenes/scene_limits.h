@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace xs {
+namespace xs::scenes {
 
 // A .gltf/.glb file and every external buffer or image it names: at most 1 GiB each. tinygltf takes sizes
 // as unsigned int and hands image sizes to stb as int, so anything at or above 2^31 would wrap.
@@ -26,4 +26,4 @@ inline constexpr uint64_t kMaxSceneTriangles = uint64_t{1} << 26;
 // nested deeper than this is refused before parsing instead of overflowing the stack.
 inline constexpr int kMaxJsonDepth = 256;
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -6,7 +6,7 @@
 #include "scenes/mesh_builder.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 constexpr float kRowM = 2.0f * StopsWedge::kHalfHeightM / static_cast<float>(StopsWedge::kRows);
@@ -113,4 +113,4 @@ Scene MakeStopsWedgeScene() {
   return scene;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

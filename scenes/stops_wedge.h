@@ -20,7 +20,7 @@
 
 #include "scenes/scene.h"
 
-namespace xs {
+namespace xs::scenes {
 
 struct StopsWedge {
   static constexpr int kMinStop = -24;
@@ -49,4 +49,4 @@ struct StopsWedge {
 
 Scene MakeStopsWedgeScene();
 
-}  // namespace xs
+}  // namespace xs::scenes

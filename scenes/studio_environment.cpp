@@ -5,7 +5,7 @@
 #include <numbers>
 #include "shaders_cpp/math/transcendentals_f64.h"
 
-namespace xs {
+namespace xs::scenes {
 
 double StudioRelativeLuminance(double x, double y, double z) {
   const double kx = -1.0, ky = 2.0, kz = 1.5, kn = std::sqrt(kx * kx + ky * ky + kz * kz);
@@ -41,4 +41,4 @@ SceneEnvironment StudioEnvironment() {
   return env;
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -21,7 +21,7 @@
 #include "scenes/environment_map.h"
 #include "scenes/scene.h"
 
-namespace xs {
+namespace xs::scenes {
 
 inline constexpr float kStudioLuminance = 1000.0f;  // cd/m^2: a lit interior's level, a choice
 
@@ -31,4 +31,4 @@ double StudioRelativeLuminance(double x, double y, double z);
 // The studio as an equirect map (256 x 128 texels, each L at its centre) in a kMap environment.
 SceneEnvironment StudioEnvironment();
 
-}  // namespace xs
+}  // namespace xs::scenes

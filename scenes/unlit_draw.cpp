@@ -8,7 +8,7 @@
 #include "shaders_cpp/math/transcendentals_f64.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 bool IsIdentity(const TextureTransform& t) {
@@ -76,17 +76,17 @@ glm::mat4 ViewFromWorld(const SceneCamera& camera) {
   return view;
 }
 
-Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspect) {
+core::Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspect) {
   if (!Finite(viewport_aspect) || viewport_aspect <= 0.0f)
-    return MakeError("viewport aspect ratio must be positive and finite");
+    return core::MakeError("viewport aspect ratio must be positive and finite");
   const float n = camera.znear_m, far = camera.zfar_m;
-  if (!Finite(n) || n <= 0.0f) return MakeError("camera '" + camera.name + "': znear must be positive");
+  if (!Finite(n) || n <= 0.0f) return core::MakeError("camera '" + camera.name + "': znear must be positive");
   if (!Finite(far) || far < 0.0f || (far > 0.0f && far <= n))
-    return MakeError("camera '" + camera.name + "': zfar must exceed znear");
+    return core::MakeError("camera '" + camera.name + "': zfar must exceed znear");
   glm::mat4 clip(0.0f);
   if (camera.projection == CameraProjection::kPerspective) {
     if (!Finite(camera.yfov_rad) || camera.yfov_rad <= 0.0f || camera.yfov_rad >= 3.14159265f)
-      return MakeError("camera '" + camera.name + "': yfov must be in (0, pi)");
+      return core::MakeError("camera '" + camera.name + "': yfov must be in (0, pi)");
     const float scale_y = static_cast<float>(1.0 / shaders::TanD(0.5 * static_cast<double>(camera.yfov_rad)));
     clip[0][0] = scale_y / viewport_aspect;
     clip[1][1] = scale_y;
@@ -100,9 +100,9 @@ Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspec
     }
     return clip;
   }
-  if (far == 0.0f) return MakeError("camera '" + camera.name + "': an orthographic camera needs zfar");
+  if (far == 0.0f) return core::MakeError("camera '" + camera.name + "': an orthographic camera needs zfar");
   if (!Finite(camera.ymag) || camera.ymag <= 0.0f)
-    return MakeError("camera '" + camera.name + "': ymag must be positive");
+    return core::MakeError("camera '" + camera.name + "': ymag must be positive");
   clip[0][0] = 1.0f / (camera.ymag * viewport_aspect);
   clip[1][1] = 1.0f / camera.ymag;
   clip[2][2] = -1.0f / (far - n);  // z = (-z_view - n) / (f - n)
@@ -111,8 +111,8 @@ Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspec
   return clip;
 }
 
-Expected<glm::mat4> ClipFromWorld(const SceneCamera& camera, float viewport_aspect) {
-  Expected<glm::mat4> projection = ClipFromView(camera, viewport_aspect);
+core::Expected<glm::mat4> ClipFromWorld(const SceneCamera& camera, float viewport_aspect) {
+  core::Expected<glm::mat4> projection = ClipFromView(camera, viewport_aspect);
   if (!projection) return projection.error();
   return *projection * ViewFromWorld(camera);
 }
@@ -139,8 +139,9 @@ raster::Texture UnlitBaseColorTexture(const SceneImage& image) {
   return texture;
 }
 
-Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& camera, float viewport_aspect) {
-  Expected<glm::mat4> clip_from_world = ClipFromWorld(camera, viewport_aspect);
+core::Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& camera,
+                                           float viewport_aspect) {
+  core::Expected<glm::mat4> clip_from_world = ClipFromWorld(camera, viewport_aspect);
   if (!clip_from_world) return clip_from_world.error();
   const glm::mat4 matrix = *clip_from_world;
 
@@ -182,8 +183,8 @@ Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& came
   for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
     const MeshInstance& mesh = scene.meshes[m];
     if (mesh.material < 0 || static_cast<std::size_t>(mesh.material) >= scene.materials.size())
-      return MakeError("mesh '" + mesh.name + "' has material " + std::to_string(mesh.material) + " of " +
-                       std::to_string(scene.materials.size()));
+      return core::MakeError("mesh '" + mesh.name + "' has material " + std::to_string(mesh.material) +
+                             " of " + std::to_string(scene.materials.size()));
     if (mesh.indices.size() < 3 || mesh.positions.empty()) continue;
     const bool blend =
         scene.materials[static_cast<std::size_t>(mesh.material)].alpha_mode == AlphaMode::kBlend;
@@ -248,44 +249,44 @@ Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& came
   return out;
 }
 
-raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, ColorFormat format,
-                                 MsaaSamples msaa) {
+raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, formats::ColorFormat format,
+                                 formats::MsaaSamples msaa) {
   raster::TargetSetup targets;
   targets.width_px = width_px;
   targets.height_px = height_px;
   targets.msaa = msaa;
   targets.colors.push_back({format, 0});
-  targets.depth = DepthFormat::kD24S8;
+  targets.depth = formats::DepthFormat::kD24S8;
   return targets;
 }
 
-Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
-                                         const Scene& scene, const UnlitDraws& draws,
-                                         const Float4& clear_rgba) {
-  const Expected<bool> begin = renderer.BeginPass(targets);
+core::Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
+                                               const Scene& scene, const UnlitDraws& draws,
+                                               const formats::Float4& clear_rgba) {
+  const core::Expected<bool> begin = renderer.BeginPass(targets);
   if (!begin) return begin.error();
   for (int t = 0; t < static_cast<int>(targets.colors.size()); ++t) {
-    const Expected<bool> cleared =
-        renderer.ClearColor(t, EncodePixel(targets.colors[static_cast<std::size_t>(t)].format, clear_rgba,
-                                           renderer.Options().unknowns));
+    const core::Expected<bool> cleared =
+        renderer.ClearColor(t, formats::EncodePixel(targets.colors[static_cast<std::size_t>(t)].format,
+                                                    clear_rgba, renderer.Options().unknowns));
     if (!cleared) return cleared.error();
   }
   if (targets.depth) {
-    const Expected<bool> cleared = renderer.ClearDepthStencil(kUnlitDepthClearBits);
+    const core::Expected<bool> cleared = renderer.ClearDepthStencil(kUnlitDepthClearBits);
     if (!cleared) return cleared.error();
   }
   for (std::size_t d = 0; d < draws.draws.size(); ++d) {
-    const Expected<bool> drawn = renderer.Draw(draws.draws[d]);
+    const core::Expected<bool> drawn = renderer.Draw(draws.draws[d]);
     if (!drawn) {
       (void)renderer.EndPass(false);
       const int m = draws.draw_meshes[d];
       const std::string name = m >= 0 && static_cast<std::size_t>(m) < scene.meshes.size()
                                    ? scene.meshes[static_cast<std::size_t>(m)].name
                                    : std::to_string(d);
-      return MakeError("mesh '" + name + "': " + drawn.error().message);
+      return core::MakeError("mesh '" + name + "': " + drawn.error().message);
     }
   }
   return renderer.EndPass();
 }
 
-}  // namespace xs
+}  // namespace xs::scenes

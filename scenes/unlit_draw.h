@@ -39,7 +39,7 @@
 #include "scenes/scene.h"
 #include "shaders_cpp/pixel/unlit_shader.h"
 
-namespace xs {
+namespace xs::scenes {
 
 // The view matrix of a camera: rigid, from its position, forward and up (orthonormalised; any scale of the
 // camera node is ignored). The camera looks down its -Z with +Y up (glTF).
@@ -48,14 +48,15 @@ glm::mat4 ViewFromWorld(const SceneCamera& camera);
 // D3D-style right-handed projection (view -Z in front; clip z = 0 at the near plane, z = w at the far
 // plane, x and y in [-w, w]).
 //   perspective: the camera's yfov, scale 1 / tan(yfov / 2) in double through the project's TanD
-//     (shaders_cpp/math/transcendentals_f64.h, not libm) rounded to binary32; the aspect is `viewport_aspect` (width / height), not the camera's
-//     aspect_ratio, so the image is never stretched; zfar = 0 is the infinite far plane (z -> w at infinity).
+//     (shaders_cpp/math/transcendentals_f64.h, not libm) rounded to binary32; the aspect is `viewport_aspect`
+//     (width / height), not the camera's aspect_ratio, so the image is never stretched; zfar = 0 is the
+//     infinite far plane (z -> w at infinity).
 //   orthographic: half height ymag, half width ymag * viewport_aspect (xmag is ignored for the same reason);
 //     zfar must exceed znear.
 // Errors: a non-positive or non-finite aspect, znear <= 0, zfar in (0, znear], an orthographic zfar of 0,
 // a yfov outside (0, pi) or ymag <= 0.
-Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspect);
-Expected<glm::mat4> ClipFromWorld(const SceneCamera& camera, float viewport_aspect);
+core::Expected<glm::mat4> ClipFromView(const SceneCamera& camera, float viewport_aspect);
+core::Expected<glm::mat4> ClipFromWorld(const SceneCamera& camera, float viewport_aspect);
 
 // glTF sampler -> texture-unit sampler. magFilter NEAREST -> point, LINEAR or unset -> linear. minFilter
 // NEAREST / LINEAR -> point / linear with MipFilter::kBaseMap (level 0 only); X_MIPMAP_Y -> min filter X,
@@ -79,10 +80,12 @@ struct UnlitDraws {
 
 // Builds the draws. Meshes without triangles are skipped. Errors: ClipFromWorld's, and a mesh whose
 // material index is out of range.
-Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& camera, float viewport_aspect);
+core::Expected<UnlitDraws> BuildUnlitDraws(const Scene& scene, const SceneCamera& camera,
+                                           float viewport_aspect);
 
 // The target set the unlit draws expect: one colour target and a D24S8 depth target.
-raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, ColorFormat format, MsaaSamples msaa);
+raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, formats::ColorFormat format,
+                                 formats::MsaaSamples msaa);
 
 // Depth/stencil clear value: depth 1.0, stencil 0.
 inline constexpr uint32_t kUnlitDepthClearBits = 0xFFFFFF00u;
@@ -90,8 +93,8 @@ inline constexpr uint32_t kUnlitDepthClearBits = 0xFFFFFF00u;
 // One whole frame: BeginPass, clear colour to EncodePixel(format, clear_rgba) and depth to
 // kUnlitDepthClearBits, every draw, EndPass. Errors: BeginPass's and Draw's (e.g. a BLEND material on an
 // fp16/fp32 target under FloatBlendPolicy::kRefuse), prefixed by the mesh name for draws.
-Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
-                                         const Scene& scene, const UnlitDraws& draws,
-                                         const Float4& clear_rgba);
+core::Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
+                                               const Scene& scene, const UnlitDraws& draws,
+                                               const formats::Float4& clear_rgba);
 
-}  // namespace xs
+}  // namespace xs::scenes

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <string>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 std::string Lower(std::string_view text) {
@@ -82,4 +82,4 @@ std::optional<DepthFormat> ParseDepthFormat(std::string_view text) {
   return std::nullopt;
 }
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-namespace xs {
+namespace xs::formats {
 
 enum class ColorFormat : uint8_t {
   k_8_8_8_8 = 0,
@@ -124,4 +124,4 @@ inline constexpr std::array<ColorFormatAlias, 14> kColorFormatAliases = {{
     {"32_32f", ColorFormat::k_32_32_FLOAT},
 }};
 
-}  // namespace xs
+}  // namespace xs::formats

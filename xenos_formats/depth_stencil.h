@@ -10,7 +10,7 @@
 #include "xenos_formats/hardware_unknowns.h"
 #include "xenos_formats/unorm.h"
 
-namespace xs {
+namespace xs::formats {
 
 constexpr uint32_t PackDepthStencil(uint32_t depth24_bits, uint32_t stencil8) {
   return ((depth24_bits & 0xFFFFFFu) << 8) | (stencil8 & 0xFFu);
@@ -32,4 +32,4 @@ constexpr float DecodeDepth24(DepthFormat format, uint32_t depth24_bits) {
                                        : Float20e4::FromBits(depth24_bits).ToFloat();
 }
 
-}  // namespace xs
+}  // namespace xs::formats

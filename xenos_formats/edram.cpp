@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-namespace xs::edram_detail {
+namespace xs::formats::edram_detail {
 
 void CheckFailed(const char* condition, uint32_t value, uint32_t limit) {
   std::fprintf(stderr, "xenos_formats/edram.h: check failed: %s (value %u, limit %u)\n", condition, value,
@@ -12,4 +12,4 @@ void CheckFailed(const char* condition, uint32_t value, uint32_t limit) {
   std::abort();
 }
 
-}  // namespace xs::edram_detail
+}  // namespace xs::formats::edram_detail

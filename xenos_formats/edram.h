@@ -18,7 +18,7 @@
 #include "xenos_formats/color_format.h"
 #include "xenos_formats/format_traits.h"
 
-namespace xs {
+namespace xs::formats {
 
 // --- Constants -----------------------------------------------------------------------------------------
 
@@ -320,4 +320,4 @@ constexpr PixelRowRange BandRows(const PredicatedTilingPlan& plan, uint32_t band
   return {begin, end < plan.height_px ? end : plan.height_px};
 }
 
-}  // namespace xs
+}  // namespace xs::formats

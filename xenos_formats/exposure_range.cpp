@@ -6,7 +6,7 @@
 #include "xenos_formats/format_traits.h"
 #include "xenos_formats/scalar_codec.h"
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 ScalarCodec CodecForChannel(ChannelKind kind, int bits) {
@@ -200,4 +200,4 @@ const std::vector<TalkExposureEntry>& TalkExposureTable() {
   return table;
 }
 
-}  // namespace xs
+}  // namespace xs::formats

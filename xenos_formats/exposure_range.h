@@ -24,7 +24,7 @@
 #include "xenos_formats/hardware_unknowns.h"
 #include "xenos_formats/hdr_scheme.h"
 
-namespace xs {
+namespace xs::formats {
 
 struct ExposureCriterion {
   double banding_threshold = 0.015;  // relative step, averaged over the window
@@ -82,4 +82,4 @@ struct TalkExposureEntry {
 };
 const std::vector<TalkExposureEntry>& TalkExposureTable();
 
-}  // namespace xs
+}  // namespace xs::formats

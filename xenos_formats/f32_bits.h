@@ -5,7 +5,7 @@
 #include <bit>
 #include <cstdint>
 
-namespace xs {
+namespace xs::formats {
 
 constexpr uint32_t F32Bits(float value) { return std::bit_cast<uint32_t>(value); }
 constexpr float F32FromBits(uint32_t bits) { return std::bit_cast<float>(bits); }
@@ -45,4 +45,4 @@ constexpr int64_t RoundHalfToEven(double value) {
   return result;
 }
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -13,7 +13,7 @@
 
 #include "xenos_formats/f32_bits.h"
 
-namespace xs {
+namespace xs::formats {
 
 class Fixed16 {
  public:
@@ -45,4 +45,4 @@ class Fixed16 {
   uint16_t bits_ = 0;
 };
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -12,7 +12,7 @@
 
 #include "xenos_formats/f32_bits.h"
 
-namespace xs {
+namespace xs::formats {
 
 class Float20e4 {
  public:
@@ -59,4 +59,4 @@ class Float20e4 {
   uint32_t bits_ = 0;
 };
 
-}  // namespace xs
+}  // namespace xs::formats

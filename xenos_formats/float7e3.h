@@ -17,7 +17,7 @@
 
 #include "xenos_formats/f32_bits.h"
 
-namespace xs {
+namespace xs::formats {
 
 class Float7e3 {
  public:
@@ -87,4 +87,4 @@ class Float7e3 {
   uint16_t bits_ = 0;
 };
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -13,7 +13,7 @@
 
 #include "xenos_formats/color_format.h"
 
-namespace xs {
+namespace xs::formats {
 
 // What a channel stores.
 enum class ChannelKind : uint8_t { kNone, kUnorm, kPwlGamma8, kFloat7e3, kFixed16, kXenosHalf, kFloat32 };
@@ -170,4 +170,4 @@ inline constexpr std::array<DepthFormatTraits, 2> kDepthFormatTraits = {{
 static_assert(kDepthFormatTraits[0].format == kAllDepthFormats[0] &&
               kDepthFormatTraits[1].format == kAllDepthFormats[1]);
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-namespace xs {
+namespace xs::formats {
 
 // f32 -> Xenos fp16 range. Xenos fp16 has no Inf/NaN: exponent 31 is an ordinary binade, so the format can
 // hold up to 131008 (docs/evidence/xenos.md §2.3, Xenia render_target_cache.h "doesn't have special values").
@@ -59,4 +59,4 @@ constexpr const char* Fp16RangeName(Fp16Range range) {
   return "?";
 }
 
-}  // namespace xs
+}  // namespace xs::formats

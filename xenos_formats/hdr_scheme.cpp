@@ -4,7 +4,7 @@
 
 #include "xenos_formats/format_traits.h"
 
-namespace xs {
+namespace xs::formats {
 
 uint32_t HdrTarget::BitsPerPixel() const { return format ? Traits(*format).bits_per_pixel : 128u; }
 
@@ -145,4 +145,4 @@ Float3 RoundTripRadiance(const HdrScheme& scheme, const Float3& rgb, const Xenos
   return ReconstructRadiance(scheme, decoded);
 }
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -21,7 +21,7 @@
 #include "xenos_formats/hardware_unknowns.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
-namespace xs {
+namespace xs::formats {
 
 enum class HdrSchemeKind : uint8_t { kFp32, k16f, k7e3, k10bit, k8bit, k16bit, kDual };
 
@@ -87,4 +87,4 @@ Float3 ReconstructRadiance(const HdrScheme& scheme, const TargetValues& decoded)
 // Split, encode each target with its codec, decode, reconstruct: the radiance the scheme can hold.
 Float3 RoundTripRadiance(const HdrScheme& scheme, const Float3& rgb, const XenosUnknowns& unknowns = {});
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -18,7 +18,7 @@
 
 #include "xenos_formats/f32_bits.h"
 
-namespace xs {
+namespace xs::formats {
 
 // 8-bit gamma code -> 10-bit linear code (pure integer rule above).
 constexpr uint32_t PwlGammaToLinear10(uint32_t gamma_code) {
@@ -70,4 +70,4 @@ inline constexpr std::array<uint16_t, 256> kPwlGammaToLinear10 = MakePwlGammaToL
 
 static_assert(PwlGammaToLinear10(255) == 1023u && PwlGammaToLinear10(128) == 257u);
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -16,7 +16,7 @@
 #include "xenos_formats/unorm.h"
 #include "xenos_formats/xenos_half.h"
 
-namespace xs {
+namespace xs::formats {
 
 using Float4 = std::array<float, 4>;
 
@@ -100,4 +100,4 @@ constexpr Float4 DecodePixel(ColorFormat format, PackedPixel pixel) {
   return out;
 }
 
-}  // namespace xs
+}  // namespace xs::formats

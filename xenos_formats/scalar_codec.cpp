@@ -8,7 +8,7 @@
 #include "xenos_formats/unorm.h"
 #include "xenos_formats/xenos_half.h"
 
-namespace xs {
+namespace xs::formats {
 
 std::optional<ScalarCodec> ParseScalarCodec(std::string_view name) {
   for (const ScalarCodecInfo& info : kScalarCodecs) {
@@ -90,9 +90,9 @@ uint32_t MaxNonNegativeCode(ScalarCodec codec, const XenosUnknowns& unknowns) {
   }
 }
 
-}  // namespace xs
+}  // namespace xs::formats
 
-namespace xs {
+namespace xs::formats {
 namespace {
 constexpr bool RegistryFollowsEnumOrder() {
   for (std::size_t i = 0; i < kScalarCodecs.size(); ++i) {
@@ -102,4 +102,4 @@ constexpr bool RegistryFollowsEnumOrder() {
 }
 static_assert(RegistryFollowsEnumOrder(), "kScalarCodecs must list every ScalarCodec in enum order");
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

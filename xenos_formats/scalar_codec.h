@@ -10,7 +10,7 @@
 
 #include "xenos_formats/hardware_unknowns.h"
 
-namespace xs {
+namespace xs::formats {
 
 enum class ScalarCodec : uint8_t {
   k7e3,        // Float7e3::EncodeXeniaShiftThenRne
@@ -63,4 +63,4 @@ float DecodeScalar(ScalarCodec codec, uint32_t code);
 // signed codecs (fixed16, f16, f32) and the whole code space of unsigned ones.
 uint32_t MaxNonNegativeCode(ScalarCodec codec, const XenosUnknowns& unknowns = {});
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -18,7 +18,7 @@
 #include <span>
 #include <utility>
 
-namespace xs {
+namespace xs::formats {
 
 inline constexpr int kBlockTexels = 16;
 
@@ -273,4 +273,4 @@ constexpr std::array<uint8_t, 16> DecodeDxt5aBlock(std::span<const uint8_t, 8> b
   return texels;
 }
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -7,7 +7,7 @@
 
 #include "xenos_formats/f32_bits.h"
 
-namespace xs {
+namespace xs::formats {
 
 constexpr uint32_t UnormMaxCode(int bits) { return (uint32_t{1} << bits) - 1u; }
 
@@ -46,4 +46,4 @@ constexpr float DecodeUnorm24(uint32_t code) {
   return static_cast<float>(n + (n >> 23)) * (1.0f / 16777216.0f);
 }
 
-}  // namespace xs
+}  // namespace xs::formats

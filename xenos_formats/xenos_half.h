@@ -15,7 +15,7 @@
 #include "xenos_formats/f32_bits.h"
 #include "xenos_formats/hardware_unknowns.h"
 
-namespace xs {
+namespace xs::formats {
 
 class XenosHalf {
  public:
@@ -80,4 +80,4 @@ class XenosHalf {
   uint16_t bits_ = 0;
 };
 
-}  // namespace xs
+}  // namespace xs::formats

@@ -42,7 +42,7 @@ void SearchBc4(std::span<const uint8_t, 16> values, int a0_centre, int a1_centre
   for (int a0 = std::max(0, a0_centre - r); a0 <= std::min(255, a0_centre + r); ++a0) {
     for (int a1 = std::max(0, a1_centre - r); a1 <= std::min(255, a1_centre + r); ++a1) {
       if ((a0 > a1) != eight_entries) continue;
-      const auto palette = Bc4Palette(static_cast<uint32_t>(a0), static_cast<uint32_t>(a1));
+      const auto palette = formats::Bc4Palette(static_cast<uint32_t>(a0), static_cast<uint32_t>(a1));
       const uint64_t error = Bc4Error(palette, values, best.error);
       if (error < best.error) best = {static_cast<uint32_t>(a0), static_cast<uint32_t>(a1), error};
     }
@@ -54,7 +54,7 @@ void SearchBc4(std::span<const uint8_t, 16> values, int a0_centre, int a1_centre
 // exact 0 and 255 entries left out). Returns false when the assignment does not determine both endpoints.
 bool RefitBc4(std::span<const uint8_t, 16> values, const Bc4Choice& choice, bool eight_entries, int& a0_out,
               int& a1_out) {
-  const auto palette = Bc4Palette(choice.a0, choice.a1);
+  const auto palette = formats::Bc4Palette(choice.a0, choice.a1);
   const int steps = eight_entries ? 7 : 5;
   double ww = 0, w1 = 0, n = 0, vw = 0, v1 = 0;  // sums of w², w(1 − w)... built from w and 1
   for (const uint8_t v : values) {
@@ -143,19 +143,19 @@ Endpoints565 Quantize(Vec3 a, Vec3 b) {
   return e;
 }
 
-uint32_t SquaredRgbError(const Rgba8& p, const Rgba8& q) {
+uint32_t SquaredRgbError(const formats::Rgba8& p, const formats::Rgba8& q) {
   const int dr = int{p.r} - int{q.r}, dg = int{p.g} - int{q.g}, db = int{p.b} - int{q.b};
   return static_cast<uint32_t>(dr * dr + dg * dg + db * db);
 }
 
 // The exact error of a pair against the decoder's palette, and the index of the best entry per texel (the
 // lowest index on a tie).
-uint64_t ColourError(const Endpoints565& e, std::span<const Rgba8, 16> texels, Bc1PaletteRounding rounding,
-                     uint32_t* indices) {
-  const auto palette = Bc1Palette(e.Packed(0), e.Packed(1), false, rounding);
+uint64_t ColourError(const Endpoints565& e, std::span<const formats::Rgba8, 16> texels,
+                     formats::Bc1PaletteRounding rounding, uint32_t* indices) {
+  const auto palette = formats::Bc1Palette(e.Packed(0), e.Packed(1), false, rounding);
   uint64_t sum = 0;
   uint32_t bits = 0;
-  for (int i = 0; i < kBlockTexels; ++i) {
+  for (int i = 0; i < formats::kBlockTexels; ++i) {
     uint32_t best = std::numeric_limits<uint32_t>::max(), best_k = 0;
     for (uint32_t k = 0; k < 4; ++k) {
       const uint32_t d = SquaredRgbError(texels[i], palette[k]);
@@ -170,7 +170,7 @@ uint64_t ColourError(const Endpoints565& e, std::span<const Rgba8, 16> texels, B
 
 // Greedy descent over the six 5:6:5 components, one code up or down at a time, moving to the best strictly
 // better neighbour each round.
-uint64_t RefineEndpoints(Endpoints565& e, std::span<const Rgba8, 16> texels,
+uint64_t RefineEndpoints(Endpoints565& e, std::span<const formats::Rgba8, 16> texels,
                          const Bc3EncodeOptions& options) {
   uint64_t error = ColourError(e, texels, options.rounding, nullptr);
   for (int round = 0; round < options.colour_refine_rounds && error > 0; ++round) {
@@ -273,17 +273,19 @@ struct SingleColourEntry {
 };
 using SingleColourTable = std::array<SingleColourEntry, 256>;
 
-SingleColourTable BuildSingleColourTable(int bits, bool one_third, Bc1PaletteRounding rounding) {
+SingleColourTable BuildSingleColourTable(int bits, bool one_third, formats::Bc1PaletteRounding rounding) {
   SingleColourTable table{};
   const int codes = 1 << bits;
   const auto expand = [bits](int c) {
-    return bits == 5 ? Expand5To8(static_cast<uint32_t>(c)) : Expand6To8(static_cast<uint32_t>(c));
+    return bits == 5 ? formats::Expand5To8(static_cast<uint32_t>(c))
+                     : formats::Expand6To8(static_cast<uint32_t>(c));
   };
   for (int v = 0; v < 256; ++v) {
     SingleColourEntry best{0, 0, UINT16_MAX};
     for (int e0 = 0; e0 < codes; ++e0) {
       for (int e1 = 0; e1 < (one_third ? codes : 1); ++e1) {
-        const uint32_t value = one_third ? Bc1OneThird(expand(e0), expand(e1), rounding) : expand(e0);
+        const uint32_t value =
+            one_third ? formats::Bc1OneThird(expand(e0), expand(e1), rounding) : expand(e0);
         const int d = v - static_cast<int>(value);
         if (d * d < best.error)
           best = {static_cast<uint8_t>(e0), static_cast<uint8_t>(one_third ? e1 : e0),
@@ -295,19 +297,20 @@ SingleColourTable BuildSingleColourTable(int bits, bool one_third, Bc1PaletteRou
   return table;
 }
 
-const SingleColourTable& SingleColour(int bits, bool one_third, Bc1PaletteRounding rounding) {
+const SingleColourTable& SingleColour(int bits, bool one_third, formats::Bc1PaletteRounding rounding) {
   static const auto tables = [] {
     std::array<std::array<std::array<SingleColourTable, 2>, 2>, 3> all{};
     for (int r = 0; r < 3; ++r)
       for (int b = 0; b < 2; ++b)
         for (int t = 0; t < 2; ++t)
-          all[r][b][t] = BuildSingleColourTable(b == 0 ? 5 : 6, t == 1, static_cast<Bc1PaletteRounding>(r));
+          all[r][b][t] =
+              BuildSingleColourTable(b == 0 ? 5 : 6, t == 1, static_cast<formats::Bc1PaletteRounding>(r));
     return all;
   }();
   return tables[static_cast<std::size_t>(rounding)][bits == 5 ? 0 : 1][one_third ? 1 : 0];
 }
 
-Endpoints565 SingleColourEndpoints(const Rgba8& c, Bc1PaletteRounding rounding) {
+Endpoints565 SingleColourEndpoints(const formats::Rgba8& c, formats::Bc1PaletteRounding rounding) {
   Endpoints565 best;
   int best_error = INT32_MAX;
   for (const bool one_third : {false, true}) {
@@ -355,9 +358,9 @@ std::array<uint8_t, 8> EncodeBc4Block(std::span<const uint8_t, 16> values, int s
     if (inner_hi < 0) inner_lo = inner_hi = 0;
     SearchBc4Mode(values, inner_lo, inner_hi, search_radius, false, best);
   }
-  const auto palette = Bc4Palette(best.a0, best.a1);
+  const auto palette = formats::Bc4Palette(best.a0, best.a1);
   uint64_t indices = 0;
-  for (int i = 0; i < kBlockTexels; ++i) {
+  for (int i = 0; i < formats::kBlockTexels; ++i) {
     uint32_t best_d = std::numeric_limits<uint32_t>::max(), best_k = 0;
     for (uint32_t k = 0; k < 8; ++k) {
       const int d = int{values[i]} - int{palette[k]};
@@ -370,7 +373,7 @@ std::array<uint8_t, 8> EncodeBc4Block(std::span<const uint8_t, 16> values, int s
   return block;
 }
 
-std::array<uint8_t, 8> EncodeBc1ColourBlock(std::span<const Rgba8, 16> texels,
+std::array<uint8_t, 8> EncodeBc1ColourBlock(std::span<const formats::Rgba8, 16> texels,
                                             const Bc3EncodeOptions& options) {
   std::array<Vec3, 16> points{};
   for (int i = 0; i < 16; ++i)
@@ -407,7 +410,8 @@ std::array<uint8_t, 8> EncodeBc1ColourBlock(std::span<const Rgba8, 16> texels,
   return PackBc1(best_endpoints, indices);
 }
 
-std::array<uint8_t, 16> EncodeBc3Block(std::span<const Rgba8, 16> texels, const Bc3EncodeOptions& options) {
+std::array<uint8_t, 16> EncodeBc3Block(std::span<const formats::Rgba8, 16> texels,
+                                       const Bc3EncodeOptions& options) {
   std::array<uint8_t, 16> alpha_values{};
   for (int i = 0; i < 16; ++i) alpha_values[i] = texels[i].a;
   const auto alpha = EncodeBc4Block(alpha_values, options.alpha_search_radius);
@@ -418,25 +422,25 @@ std::array<uint8_t, 16> EncodeBc3Block(std::span<const Rgba8, 16> texels, const 
   return block;
 }
 
-uint64_t Bc3BlockSquaredError(std::span<const uint8_t, 16> block, std::span<const Rgba8, 16> texels,
-                              Bc1PaletteRounding rounding) {
-  const auto decoded = DecodeDxt5Block(block, rounding);
+uint64_t Bc3BlockSquaredError(std::span<const uint8_t, 16> block, std::span<const formats::Rgba8, 16> texels,
+                              formats::Bc1PaletteRounding rounding) {
+  const auto decoded = formats::DecodeDxt5Block(block, rounding);
   uint64_t sum = 0;
-  for (int i = 0; i < kBlockTexels; ++i) {
+  for (int i = 0; i < formats::kBlockTexels; ++i) {
     const int da = int{decoded[i].a} - int{texels[i].a};
     sum += SquaredRgbError(decoded[i], texels[i]) + static_cast<uint64_t>(da * da);
   }
   return sum;
 }
 
-std::vector<uint8_t> EncodeBc3Image(std::span<const Rgba8> texels, int width, int height,
+std::vector<uint8_t> EncodeBc3Image(std::span<const formats::Rgba8> texels, int width, int height,
                                     const Bc3EncodeOptions& options) {
   const int blocks_x = (width + 3) / 4, blocks_y = (height + 3) / 4;
   std::vector<uint8_t> out(static_cast<std::size_t>(blocks_x) * blocks_y * 16);
   tbb::parallel_for(tbb::blocked_range<int>(0, blocks_y), [&](const tbb::blocked_range<int>& rows) {
     for (int by = rows.begin(); by < rows.end(); ++by) {
       for (int bx = 0; bx < blocks_x; ++bx) {
-        std::array<Rgba8, 16> block_texels{};
+        std::array<formats::Rgba8, 16> block_texels{};
         for (int i = 0; i < 16; ++i) {
           const int x = std::min(bx * 4 + i % 4, width - 1), y = std::min(by * 4 + i / 4, height - 1);
           block_texels[i] = texels[static_cast<std::size_t>(y) * width + x];
@@ -450,15 +454,16 @@ std::vector<uint8_t> EncodeBc3Image(std::span<const Rgba8> texels, int width, in
   return out;
 }
 
-std::vector<Rgba8> DecodeBc3Image(std::span<const uint8_t> blocks, int width, int height,
-                                  Bc1PaletteRounding rounding) {
+std::vector<formats::Rgba8> DecodeBc3Image(std::span<const uint8_t> blocks, int width, int height,
+                                           formats::Bc1PaletteRounding rounding) {
   const int blocks_x = (width + 3) / 4;
-  std::vector<Rgba8> out(static_cast<std::size_t>(width) * height);
+  std::vector<formats::Rgba8> out(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const std::size_t at = (static_cast<std::size_t>(y / 4) * blocks_x + x / 4) * 16;
       const std::span<const uint8_t, 16> block(blocks.data() + at, 16);
-      out[static_cast<std::size_t>(y) * width + x] = DecodeDxt5Texel(block, (y % 4) * 4 + x % 4, rounding);
+      out[static_cast<std::size_t>(y) * width + x] =
+          formats::DecodeDxt5Texel(block, (y % 4) * 4 + x % 4, rounding);
     }
   }
   return out;

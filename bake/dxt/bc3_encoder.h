@@ -23,7 +23,7 @@ namespace xs::bake {
 
 struct Bc3EncodeOptions {
   // The decoder rule the encoder optimises for; must match the rule the blocks are decoded with.
-  Bc1PaletteRounding rounding = Bc1PaletteRounding::kXeniaFloorThirds;
+  formats::Bc1PaletteRounding rounding = formats::Bc1PaletteRounding::kXeniaFloorThirds;
   // Rounds of the exact-palette local search on the colour endpoints (0 = cluster fit + rounding only).
   int colour_refine_rounds = 8;
   // Half-width, in 8-bit codes, of the alpha endpoint search around each candidate pair (bc3_encoder.cpp).
@@ -37,27 +37,28 @@ std::array<uint8_t, 8> EncodeBc4Block(std::span<const uint8_t, 16> values, int s
 
 // The 8 bytes of a 4-colour BC1 block (as used inside DXT3/DXT5): colour0, colour1 (5:6:5, little-endian),
 // then 32 bits of 2-bit indices. The alpha of `texels` is ignored.
-std::array<uint8_t, 8> EncodeBc1ColourBlock(std::span<const Rgba8, 16> texels,
+std::array<uint8_t, 8> EncodeBc1ColourBlock(std::span<const formats::Rgba8, 16> texels,
                                             const Bc3EncodeOptions& options);
 
 // One DXT5 block: the BC4 alpha block (bytes 0-7), then the BC1 colour block (bytes 8-15).
-std::array<uint8_t, 16> EncodeBc3Block(std::span<const Rgba8, 16> texels,
+std::array<uint8_t, 16> EncodeBc3Block(std::span<const formats::Rgba8, 16> texels,
                                        const Bc3EncodeOptions& options = {});
 
 // Sum over the block of the squared 8-bit error of every channel (r, g, b, a) after decoding `block` with
 // `rounding` (texture_blocks.h DecodeDxt5Block): the measure the encoder minimises.
-uint64_t Bc3BlockSquaredError(std::span<const uint8_t, 16> block, std::span<const Rgba8, 16> texels,
-                              Bc1PaletteRounding rounding);
+uint64_t Bc3BlockSquaredError(std::span<const uint8_t, 16> block, std::span<const formats::Rgba8, 16> texels,
+                              formats::Bc1PaletteRounding rounding);
 
 // A whole image (row-major, `width` × `height` texels, both > 0): blocks in row-major order, 16 bytes each,
 // ceil(width/4) × ceil(height/4) of them; texels past the right or bottom edge repeat the last column / row.
 // Blocks are encoded in parallel (TBB); each block depends only on its texels, so the bytes do not depend on
 // the thread count.
-std::vector<uint8_t> EncodeBc3Image(std::span<const Rgba8> texels, int width, int height,
+std::vector<uint8_t> EncodeBc3Image(std::span<const formats::Rgba8> texels, int width, int height,
                                     const Bc3EncodeOptions& options = {});
 
 // The inverse for tests and tools: decodes the blocks of EncodeBc3Image's layout back to `width` × `height`.
-std::vector<Rgba8> DecodeBc3Image(std::span<const uint8_t> blocks, int width, int height,
-                                  Bc1PaletteRounding rounding = Bc1PaletteRounding::kXeniaFloorThirds);
+std::vector<formats::Rgba8> DecodeBc3Image(
+    std::span<const uint8_t> blocks, int width, int height,
+    formats::Bc1PaletteRounding rounding = formats::Bc1PaletteRounding::kXeniaFloorThirds);
 
 }  // namespace xs::bake

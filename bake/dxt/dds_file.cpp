@@ -55,8 +55,8 @@ std::vector<uint8_t> EncodeDdsBc3(const DdsBc3Image& image) {
   return out;
 }
 
-Expected<DdsBc3Image> DecodeDdsBc3(std::span<const uint8_t> bytes, const std::string& source) {
-  const auto fail = [&](const std::string& what) { return MakeError("'" + source + "': " + what); };
+core::Expected<DdsBc3Image> DecodeDdsBc3(std::span<const uint8_t> bytes, const std::string& source) {
+  const auto fail = [&](const std::string& what) { return core::MakeError("'" + source + "': " + what); };
   if (bytes.size() < kDdsHeaderBytes || Get32(bytes, 0) != kMagic) return fail("not a DDS file");
   if (Get32(bytes, 4) != 124 || Get32(bytes, 76) != 32) return fail("DDS header sizes are not 124 and 32");
   if ((Get32(bytes, 80) & kDdpfFourCc) == 0 || Get32(bytes, 84) != kFourCcDxt5) {
@@ -79,13 +79,13 @@ Expected<DdsBc3Image> DecodeDdsBc3(std::span<const uint8_t> bytes, const std::st
   return image;
 }
 
-Status WriteDdsBc3(const std::string& path, const DdsBc3Image& image) {
-  return WriteFileAtomically(path, EncodeDdsBc3(image));
+core::Status WriteDdsBc3(const std::string& path, const DdsBc3Image& image) {
+  return core::WriteFileAtomically(path, EncodeDdsBc3(image));
 }
 
-Expected<DdsBc3Image> ReadDdsBc3(const std::string& path) {
+core::Expected<DdsBc3Image> ReadDdsBc3(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return MakeError("cannot read '" + path + "'");
+  if (!in) return core::MakeError("cannot read '" + path + "'");
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   return DecodeDdsBc3(bytes, path);
 }

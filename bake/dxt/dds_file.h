@@ -30,10 +30,10 @@ struct DdsBc3Image {
 std::vector<uint8_t> EncodeDdsBc3(const DdsBc3Image& image);
 
 // Parses a DDS file; errors name `source` and what is wrong (not DDS, not DXT5, sizes, truncation).
-Expected<DdsBc3Image> DecodeDdsBc3(std::span<const uint8_t> bytes, const std::string& source);
+core::Expected<DdsBc3Image> DecodeDdsBc3(std::span<const uint8_t> bytes, const std::string& source);
 
 // File forms: written atomically (core/atomic_file.h); read whole.
-Status WriteDdsBc3(const std::string& path, const DdsBc3Image& image);
-Expected<DdsBc3Image> ReadDdsBc3(const std::string& path);
+core::Status WriteDdsBc3(const std::string& path, const DdsBc3Image& image);
+core::Expected<DdsBc3Image> ReadDdsBc3(const std::string& path);
 
 }  // namespace xs::bake

@@ -39,7 +39,7 @@ struct Fnv {
     Value(static_cast<uint64_t>(s.size()));
     Bytes(s.data(), s.size());
   }
-  void Texture(const SceneTextureRef& t) {
+  void Texture(const scenes::SceneTextureRef& t) {
     Value(t.image);
     Value(t.sampler);
     Value(t.texcoord);
@@ -52,11 +52,11 @@ struct Fnv {
 
 }  // namespace
 
-uint64_t SceneContentHash(const Scene& scene) {
+uint64_t SceneContentHash(const scenes::Scene& scene) {
   Fnv f;
   f.String("xenoscope scene v1");
   f.Value(static_cast<uint64_t>(scene.meshes.size()));
-  for (const MeshInstance& m : scene.meshes) {
+  for (const scenes::MeshInstance& m : scene.meshes) {
     f.String(m.name);
     f.Value(m.node);
     f.Value(m.mesh);
@@ -72,7 +72,7 @@ uint64_t SceneContentHash(const Scene& scene) {
     f.Vector(m.indices);
   }
   f.Value(static_cast<uint64_t>(scene.materials.size()));
-  for (const SceneMaterial& m : scene.materials) {
+  for (const scenes::SceneMaterial& m : scene.materials) {
     f.Value(m.base_color_factor);
     f.Texture(m.base_color_texture);
     f.Value(m.metallic_factor);
@@ -88,17 +88,17 @@ uint64_t SceneContentHash(const Scene& scene) {
     f.Value(static_cast<uint8_t>(m.double_sided));
   }
   f.Value(static_cast<uint64_t>(scene.images.size()));
-  for (const SceneImage& image : scene.images) {
+  for (const scenes::SceneImage& image : scene.images) {
     f.Value(image.pixels.width);
     f.Value(image.pixels.height);
     f.Vector(image.pixels.pixels);
   }
-  for (const SceneSampler& s : scene.samplers) {
+  for (const scenes::SceneSampler& s : scene.samplers) {
     f.Value(static_cast<int>(s.wrap_s));
     f.Value(static_cast<int>(s.wrap_t));
   }
   f.Value(static_cast<uint64_t>(scene.lights.size()));
-  for (const SceneLight& l : scene.lights) {
+  for (const scenes::SceneLight& l : scene.lights) {
     f.Value(static_cast<int>(l.type));
     f.Value(l.color);
     f.Value(l.intensity);
@@ -108,7 +108,7 @@ uint64_t SceneContentHash(const Scene& scene) {
     f.Value(l.position);
     f.Value(l.direction);
   }
-  const SceneEnvironment& e = scene.environment;
+  const scenes::SceneEnvironment& e = scene.environment;
   f.Value(static_cast<int>(e.kind));
   f.Value(e.uniform_radiance);
   f.Value(e.turbidity);
@@ -117,7 +117,8 @@ uint64_t SceneContentHash(const Scene& scene) {
   f.Value(static_cast<uint8_t>(e.sun_light));
   f.Value(e.ground_radiance);
   f.Value(e.radiance_scale);
-  if (e.kind == EnvironmentKind::kMap && e.map) {  // the map's identity: its texels, layout and rotation
+  if (e.kind == scenes::EnvironmentKind::kMap &&
+      e.map) {  // the map's identity: its texels, layout and rotation
     f.String("environment map");
     f.Value(static_cast<int>(e.map->layout));
     f.Value(e.map->width_px);
@@ -128,19 +129,20 @@ uint64_t SceneContentHash(const Scene& scene) {
   return f.h;
 }
 
-LightmapSession::LightmapSession(const Scene& scene, LightmapTracer tracer)
+LightmapSession::LightmapSession(const scenes::Scene& scene, LightmapTracer tracer)
     : scene_(scene), tracer_(std::move(tracer)) {}
 
-Expected<std::unique_ptr<LightmapSession>> LightmapSession::Prepare(const Scene& scene,
-                                                                    const LightmapOptions& options) {
-  if (options.samples == 0) return MakeError("light-map bake: --samples must be at least 1");
-  if (options.page_size_cap_px < 8) return MakeError("light-map bake: the page size cap must be at least 8");
-  Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
-  if (!layout) return MakeError(layout.error().message);
+core::Expected<std::unique_ptr<LightmapSession>> LightmapSession::Prepare(const scenes::Scene& scene,
+                                                                          const LightmapOptions& options) {
+  if (options.samples == 0) return core::MakeError("light-map bake: --samples must be at least 1");
+  if (options.page_size_cap_px < 8)
+    return core::MakeError("light-map bake: the page size cap must be at least 8");
+  core::Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
+  if (!layout) return core::MakeError(layout.error().message);
   std::vector<bool> include(scene.meshes.size());
   for (size_t m = 0; m < scene.meshes.size(); ++m) include[m] = layout->meshes[m].lightmapped;
-  Expected<LightmapTracer> tracer = LightmapTracer::Build(scene, include);
-  if (!tracer) return MakeError(tracer.error().message);
+  core::Expected<LightmapTracer> tracer = LightmapTracer::Build(scene, include);
+  if (!tracer) return core::MakeError(tracer.error().message);
   std::unique_ptr<LightmapSession> session(new LightmapSession(scene, std::move(tracer.value())));
   session->layout_ = std::move(layout.value());
   {
@@ -154,9 +156,9 @@ Expected<std::unique_ptr<LightmapSession>> LightmapSession::Prepare(const Scene&
     else
       rasterize();
   }
-  Expected<LightmapTransport> transport =
+  core::Expected<LightmapTransport> transport =
       LightmapTransport::Make(scene, session->layout_, session->surfaces_, session->tracer_, options);
-  if (!transport) return MakeError(transport.error().message);
+  if (!transport) return core::MakeError(transport.error().message);
   session->transport_ = std::make_unique<LightmapTransport>(std::move(transport.value()));
 
   LightmapPlan& plan = session->plan_;
@@ -167,7 +169,7 @@ Expected<std::unique_ptr<LightmapSession>> LightmapSession::Prepare(const Scene&
   plan.pages = session->layout_.pages;
   plan.setup_rays = session->surfaces_.unocclude_rays;
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     const LightmapMeshLayout& ml = session->layout_.meshes[m];
     LightmapPlanMesh pm;
     pm.name = mesh.name;

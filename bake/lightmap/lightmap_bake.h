@@ -47,7 +47,7 @@ inline constexpr int kLightmapBakeRevision = 2;
 // material, every vertex attribute and index as stored bytes), materials (factors, texture references),
 // images (pixels), samplers, lights, the environment (for an environment map its texels, layout, rotation
 // and scale, so a bake is never reused under another map). Equal hashes: the same bake input.
-uint64_t SceneContentHash(const Scene& scene);
+uint64_t SceneContentHash(const scenes::Scene& scene);
 
 struct LightmapPlanTexel {
   uint32_t page = 0, x = 0, y = 0;
@@ -80,8 +80,8 @@ struct LightmapPlan {
 // to the Scene, which must outlive it.
 class LightmapSession {
  public:
-  static Expected<std::unique_ptr<LightmapSession>> Prepare(const Scene& scene,
-                                                            const LightmapOptions& options);
+  static core::Expected<std::unique_ptr<LightmapSession>> Prepare(const scenes::Scene& scene,
+                                                                  const LightmapOptions& options);
   const LightmapPlan& Plan() const { return plan_; }
   const LightmapLayout& Layout() const { return layout_; }
 
@@ -91,8 +91,8 @@ class LightmapSession {
                                           const std::function<void(double)>& progress) const;
 
  private:
-  LightmapSession(const Scene& scene, LightmapTracer tracer);
-  const Scene& scene_;
+  LightmapSession(const scenes::Scene& scene, LightmapTracer tracer);
+  const scenes::Scene& scene_;
   LightmapTracer tracer_;
   LightmapLayout layout_;
   LightmapSurfaces surfaces_;

@@ -54,7 +54,7 @@ LightmapCompressedPage CompressLightmapPage(const LightmapPageImage& page) {
   const size_t n = static_cast<size_t>(page.width) * page.height;
   const int w = static_cast<int>(page.width), h = static_cast<int>(page.height);
   for (int k = 0; k < kLightmapCompressedVectors; ++k) {
-    std::vector<Rgba8> a(n), b(n);
+    std::vector<formats::Rgba8> a(n), b(n);
     const double r = out.range[static_cast<size_t>(k)];
     for (size_t i = 0; i < n; ++i) {
       glm::dvec3 c(0.0);
@@ -74,18 +74,18 @@ LightmapCompressedPage CompressLightmapPage(const LightmapPageImage& page) {
   return out;
 }
 
-Status WriteCompressedLightmapPages(const std::string& dir, const LightmapResult& result) {
+core::Status WriteCompressedLightmapPages(const std::string& dir, const LightmapResult& result) {
   for (size_t p = 0; p < result.pages.size(); ++p) {
     const LightmapCompressedPage page = CompressLightmapPage(result.pages[p]);
     for (int k = 0; k < kLightmapCompressedVectors; ++k) {
       for (const bool b : {false, true}) {
         const std::string path = (std::filesystem::path(dir) / LightmapDdsFileName(p, k, b)).string();
         const DdsBc3Image& image = b ? page.b[static_cast<size_t>(k)] : page.a[static_cast<size_t>(k)];
-        if (Status s = WriteDdsBc3(path, image); !s) return s;
+        if (core::Status s = WriteDdsBc3(path, image); !s) return s;
       }
     }
   }
-  return OkStatus();
+  return core::OkStatus();
 }
 
 }  // namespace xs::bake

@@ -48,6 +48,6 @@ std::array<float, kLightmapCompressedVectors> LightmapCompressionRanges(const Li
 LightmapCompressedPage CompressLightmapPage(const LightmapPageImage& page);
 
 // Compresses and writes every page's DDS files into `dir` (each atomically).
-Status WriteCompressedLightmapPages(const std::string& dir, const LightmapResult& result);
+core::Status WriteCompressedLightmapPages(const std::string& dir, const LightmapResult& result);
 
 }  // namespace xs::bake

@@ -44,8 +44,8 @@ struct NamedChannel {
   const std::vector<float>* data;
 };
 
-Status WriteExr(const std::string& path, uint32_t width, uint32_t height,
-                const std::vector<NamedChannel>& channels) {
+core::Status WriteExr(const std::string& path, uint32_t width, uint32_t height,
+                      const std::vector<NamedChannel>& channels) {
   try {
     Imf::Header header(static_cast<int>(width), static_cast<int>(height));
     header.compression() = Imf::ZIP_COMPRESSION;
@@ -62,11 +62,11 @@ Status WriteExr(const std::string& path, uint32_t width, uint32_t height,
       file.setFrameBuffer(frame);
       file.writePixels(static_cast<int>(height));
     }
-    return WriteFileAtomically(path, stream.Bytes());
+    return core::WriteFileAtomically(path, stream.Bytes());
   } catch (const std::exception& e) {
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
-    return MakeError("cannot write '" + path + "': " + what);
+    return core::MakeError("cannot write '" + path + "': " + what);
   }
 }
 
@@ -301,10 +301,11 @@ std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result,
   return j.dump(2) + "\n";
 }
 
-Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, const LightmapResult& result,
-                           double seconds, uint32_t threads, bool compress) {
+core::Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan,
+                                 const LightmapResult& result, double seconds, uint32_t threads,
+                                 bool compress) {
   if (compress) {
-    if (Status s = WriteCompressedLightmapPages(dir, result); !s) return s;
+    if (core::Status s = WriteCompressedLightmapPages(dir, result); !s) return s;
   }
   for (size_t p = 0; p < result.pages.size(); ++p) {
     const LightmapPageImage& page = result.pages[p];
@@ -318,7 +319,7 @@ Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, con
     for (size_t c = 0; c < 3; ++c) channels.push_back({std::string("N") + kAxisSuffix[c], &page.normal[c]});
     channels.push_back({"valid", &page.valid});
     const std::string path = (std::filesystem::path(dir) / LightmapPageFileName(p)).string();
-    if (Status s = WriteExr(path, page.width, page.height, channels); !s) return s;
+    if (core::Status s = WriteExr(path, page.width, page.height, channels); !s) return s;
     std::vector<NamedChannel> shipped;
     for (size_t i = 0; i < 4; ++i) {
       for (size_t c = 0; c < 3; ++c)
@@ -327,7 +328,7 @@ Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, con
     for (size_t c = 0; c < 3; ++c)
       shipped.push_back({std::string("dominant") + kChannelSuffix[c], &page.dominant[c]});
     const std::string shipped_path = (std::filesystem::path(dir) / LightmapShippedFileName(p)).string();
-    if (Status s = WriteExr(shipped_path, page.width, page.height, shipped); !s) return s;
+    if (core::Status s = WriteExr(shipped_path, page.width, page.height, shipped); !s) return s;
   }
   nlohmann::ordered_json run;
   run["seconds"] = seconds;
@@ -336,17 +337,17 @@ Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, con
   run["threads"] = threads;
   const std::string run_text = run.dump(2) + "\n";
   const std::string run_path = (std::filesystem::path(dir) / "lightmap_run.json").string();
-  if (Status s = WriteFileAtomically(
+  if (core::Status s = core::WriteFileAtomically(
           run_path, std::span(reinterpret_cast<const uint8_t*>(run_text.data()), run_text.size()));
       !s)
     return s;
   const std::string text = LightmapJson(plan, result, compress);
-  return WriteFileAtomically((std::filesystem::path(dir) / "lightmap.json").string(),
-                             std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+  return core::WriteFileAtomically((std::filesystem::path(dir) / "lightmap.json").string(),
+                                   std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-Status WriteLightmapShard(const std::string& path, const LightmapPlan& plan, uint32_t index, uint32_t count,
-                          const std::vector<LightmapTexelSum>& sums) {
+core::Status WriteLightmapShard(const std::string& path, const LightmapPlan& plan, uint32_t index,
+                                uint32_t count, const std::vector<LightmapTexelSum>& sums) {
   const std::vector<uint8_t> plan_bytes = PlanBytes(plan);
   nlohmann::ordered_json header;
   header["scene"] = plan.scene_source;
@@ -368,11 +369,11 @@ Status WriteLightmapShard(const std::string& path, const LightmapPlan& plan, uin
     PutBytes(out, s.sh.data(), sizeof(double) * s.sh.size());
     Put(out, s.rays);
   }
-  return WriteFileAtomically(path, out);
+  return core::WriteFileAtomically(path, out);
 }
 
-Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& paths) {
-  if (paths.empty()) return MakeError("no shard files given");
+core::Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& paths) {
+  if (paths.empty()) return core::MakeError("no shard files given");
   struct Loaded {
     std::string path;
     nlohmann::json header;
@@ -383,18 +384,19 @@ Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& pat
   std::vector<Loaded> shards;
   for (const std::string& path : paths) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return MakeError("cannot read shard '" + path + "'");
+    if (!in) return core::MakeError("cannot read shard '" + path + "'");
     const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (bytes.size() < 12 || std::memcmp(bytes.data(), kShardMagic, 8) != 0)
-      return MakeError("'" + path + "' is not a light-map shard");
+      return core::MakeError("'" + path + "' is not a light-map shard");
     Reader r{bytes, 8};
-    if (r.Get<uint32_t>() != kShardVersion) return MakeError("shard '" + path + "': unsupported version");
+    if (r.Get<uint32_t>() != kShardVersion)
+      return core::MakeError("shard '" + path + "': unsupported version");
     Loaded s;
     s.path = path;
     const std::string header_text = r.String();
     s.header = nlohmann::json::parse(header_text, nullptr, false);
     if (!r.ok || s.header.is_discarded() || !s.header.contains("shard") || !s.header.contains("count"))
-      return MakeError("shard '" + path + "': damaged header");
+      return core::MakeError("shard '" + path + "': damaged header");
     const auto unsigned_field = [&](const char* key) {
       return s.header.contains(key) && s.header[key].is_number_unsigned();
     };
@@ -403,55 +405,56 @@ Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& pat
         !s.header["scene_hash"].is_string() || !s.header.contains("options") ||
         !s.header["options"].is_string() || !s.header.contains("plan_hash") ||
         !s.header["plan_hash"].is_string())
-      return MakeError("shard '" + path + "': damaged header");
+      return core::MakeError("shard '" + path + "': damaged header");
     const uint64_t plan_texels = s.header["plan_texels"].get<uint64_t>();
     s.shard = s.header["shard"].get<uint32_t>();
     s.count = s.header["count"].get<uint32_t>();
-    if (s.count == 0 || s.shard >= s.count) return MakeError("shard '" + path + "': bad shard index");
+    if (s.count == 0 || s.shard >= s.count) return core::MakeError("shard '" + path + "': bad shard index");
     if (s.shard == 0) {
       const size_t plan_start = r.pos;
-      if (!ReadPlan(r, s.plan)) return MakeError("shard '" + path + "': damaged plan");
+      if (!ReadPlan(r, s.plan)) return core::MakeError("shard '" + path + "': damaged plan");
       const std::vector<uint8_t> plan_bytes(bytes.begin() + static_cast<std::ptrdiff_t>(plan_start),
                                             bytes.begin() + static_cast<std::ptrdiff_t>(r.pos));
       if (Hex64(Fnv64(plan_bytes)) != s.header.value("plan_hash", "") ||
           s.plan.texels.size() != plan_texels ||
           Hex64(s.plan.scene_hash) != s.header.value("scene_hash", "") ||
           s.plan.options_json != s.header.value("options", ""))
-        return MakeError("shard '" + path + "': the plan does not match its hash (damaged file)");
+        return core::MakeError("shard '" + path + "': the plan does not match its hash (damaged file)");
     }
     // The texels k < plan_texels with k mod count = shard (LightmapShardTexels), 224 bytes of sums each.
     const uint64_t expected = plan_texels > s.shard ? (plan_texels - s.shard + s.count - 1) / s.count : 0;
     if (s.header["texels"].get<uint64_t>() != expected ||
         expected > (bytes.size() - std::min(bytes.size(), r.pos)) / (27 * sizeof(double) + sizeof(uint64_t)))
-      return MakeError("shard '" + path + "': wrong texel count");
+      return core::MakeError("shard '" + path + "': wrong texel count");
     s.sums.resize(expected);
     for (LightmapTexelSum& sum : s.sums) {
       for (double& v : sum.sh) v = r.Get<double>();
       sum.rays = r.Get<uint64_t>();
     }
-    if (!r.ok || r.pos != bytes.size()) return MakeError("shard '" + path + "': truncated or overlong");
+    if (!r.ok || r.pos != bytes.size()) return core::MakeError("shard '" + path + "': truncated or overlong");
     shards.push_back(std::move(s));
   }
   const Loaded& first = shards.front();
   std::vector<const Loaded*> by_index(first.count, nullptr);
   for (const Loaded& s : shards) {
     if (s.header.value("scene_hash", "") != first.header.value("scene_hash", ""))
-      return MakeError("shard '" + s.path + "' is of another scene than '" + first.path + "'");
+      return core::MakeError("shard '" + s.path + "' is of another scene than '" + first.path + "'");
     if (s.header.value("options", "") != first.header.value("options", ""))
-      return MakeError("shard '" + s.path + "' was baked with other options than '" + first.path + "'");
+      return core::MakeError("shard '" + s.path + "' was baked with other options than '" + first.path + "'");
     if (s.header.value("plan_hash", "") != first.header.value("plan_hash", ""))
-      return MakeError("shard '" + s.path + "' has another texel plan than '" + first.path + "'");
+      return core::MakeError("shard '" + s.path + "' has another texel plan than '" + first.path + "'");
     if (s.count != first.count)
-      return MakeError("shard '" + s.path + "' is one of " + std::to_string(s.count) + ", '" + first.path +
-                       "' one of " + std::to_string(first.count));
+      return core::MakeError("shard '" + s.path + "' is one of " + std::to_string(s.count) + ", '" +
+                             first.path + "' one of " + std::to_string(first.count));
     if (by_index[s.shard] != nullptr)
-      return MakeError("shard " + std::to_string(s.shard) + "/" + std::to_string(s.count) +
-                       " given twice ('" + by_index[s.shard]->path + "', '" + s.path + "')");
+      return core::MakeError("shard " + std::to_string(s.shard) + "/" + std::to_string(s.count) +
+                             " given twice ('" + by_index[s.shard]->path + "', '" + s.path + "')");
     by_index[s.shard] = &s;
   }
   for (uint32_t i = 0; i < first.count; ++i) {
     if (by_index[i] == nullptr)
-      return MakeError("shard " + std::to_string(i) + "/" + std::to_string(first.count) + " is missing");
+      return core::MakeError("shard " + std::to_string(i) + "/" + std::to_string(first.count) +
+                             " is missing");
   }
   LightmapMerged merged;
   merged.plan = by_index[0]->plan;
@@ -463,7 +466,7 @@ Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& pat
   return merged;
 }
 
-Expected<ExrChannels> ReadExrChannels(const std::string& path) {
+core::Expected<ExrChannels> ReadExrChannels(const std::string& path) {
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
@@ -484,7 +487,7 @@ Expected<ExrChannels> ReadExrChannels(const std::string& path) {
   } catch (const std::exception& e) {
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
-    return MakeError("cannot read '" + path + "': " + what);
+    return core::MakeError("cannot read '" + path + "': " + what);
   }
 }
 

@@ -37,8 +37,9 @@ namespace xs::bake {
 // Writes the bake folder's files (pages first, lightmap.json last, each atomically). `dir` must exist.
 // `seconds` and `threads` go to lightmap_run.json only.
 // `compress`: also Halo's DXT5 pages (lightmap_compress.h), named with their range constants in the JSON.
-Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan, const LightmapResult& result,
-                           double seconds, uint32_t threads, bool compress = true);
+core::Status WriteLightmapFolder(const std::string& dir, const LightmapPlan& plan,
+                                 const LightmapResult& result, double seconds, uint32_t threads,
+                                 bool compress = true);
 
 // The plan's meshes, pages and rays as lightmap.json text.
 std::string LightmapJson(const LightmapPlan& plan, const LightmapResult& result, bool compress = true);
@@ -47,8 +48,8 @@ std::string LightmapPageFileName(size_t page);
 std::string LightmapShippedFileName(size_t page);
 
 // Writes shard `index` of `count` (its sums in LightmapShardTexels order) atomically to `path`.
-Status WriteLightmapShard(const std::string& path, const LightmapPlan& plan, uint32_t index, uint32_t count,
-                          const std::vector<LightmapTexelSum>& sums);
+core::Status WriteLightmapShard(const std::string& path, const LightmapPlan& plan, uint32_t index,
+                                uint32_t count, const std::vector<LightmapTexelSum>& sums);
 
 struct LightmapMerged {
   LightmapPlan plan;
@@ -58,13 +59,13 @@ struct LightmapMerged {
 // Reads every shard, refuses (one line naming the file) unreadable or malformed files, shards of different
 // scenes, options or plans, a count that differs, a duplicate index or a missing one; then places each
 // shard's sums, in shard order.
-Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& paths);
+core::Expected<LightmapMerged> MergeLightmapShards(const std::vector<std::string>& paths);
 
 // Every channel of a float EXR, by name (planar, width × height each); for tests and inspection.
 struct ExrChannels {
   int width = 0, height = 0;
   std::map<std::string, std::vector<float>> channels;
 };
-Expected<ExrChannels> ReadExrChannels(const std::string& path);
+core::Expected<ExrChannels> ReadExrChannels(const std::string& path);
 
 }  // namespace xs::bake

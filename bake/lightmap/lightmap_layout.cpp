@@ -23,7 +23,7 @@ struct PendingChart {
   std::vector<glm::dvec2> corners;  // 3 per entry of `triangles`
 };
 
-glm::dvec3 Corner(const MeshInstance& mesh, size_t t, int k) {
+glm::dvec3 Corner(const scenes::MeshInstance& mesh, size_t t, int k) {
   return glm::dvec3(mesh.positions[mesh.indices[3 * t + static_cast<size_t>(k)]]);
 }
 
@@ -52,7 +52,7 @@ PositionKey KeyOf(const glm::vec3& p) {
   return k;
 }
 
-void PlanarCharts(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gutter,
+void PlanarCharts(const scenes::MeshInstance& mesh, uint32_t m, double tpm, uint32_t gutter,
                   std::vector<PendingChart>& out, std::vector<int32_t>& local_chart) {
   const size_t triangles = mesh.indices.size() / 3;
   std::map<PositionKey, uint32_t> weld;
@@ -109,7 +109,8 @@ void PlanarCharts(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gut
   }
 }
 
-Expected<PendingChart> Texcoord1Chart(const MeshInstance& mesh, uint32_t m, double tpm, uint32_t gutter) {
+core::Expected<PendingChart> Texcoord1Chart(const scenes::MeshInstance& mesh, uint32_t m, double tpm,
+                                            uint32_t gutter) {
   PendingChart chart;
   chart.mesh = m;
   double world_area = 0.0, uv_area = 0.0;
@@ -123,7 +124,7 @@ Expected<PendingChart> Texcoord1Chart(const MeshInstance& mesh, uint32_t m, doub
     uv_area += 0.5 * std::abs(e1.x * e2.y - e1.y * e2.x);
   }
   if (!(uv_area > 0.0) || !std::isfinite(uv_area))
-    return MakeError("mesh '" + mesh.name + "': TEXCOORD_1 covers no area");
+    return core::MakeError("mesh '" + mesh.name + "': TEXCOORD_1 covers no area");
   const double scale = tpm * std::sqrt(world_area / uv_area);
   for (size_t t = 0; t < triangles; ++t) {
     chart.triangles.push_back(static_cast<uint32_t>(t));
@@ -139,30 +140,31 @@ uint32_t RoundUp4(uint32_t v) { return (v + 3u) & ~3u; }
 
 }  // namespace
 
-bool IsLightmapped(const Scene& scene, const MeshInstance& mesh) {
+bool IsLightmapped(const scenes::Scene& scene, const scenes::MeshInstance& mesh) {
   if (!mesh.is_static || mesh.indices.empty()) return false;
   if (mesh.material < 0 || static_cast<size_t>(mesh.material) >= scene.materials.size()) return false;
-  return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode != AlphaMode::kBlend;
+  return scene.materials[static_cast<size_t>(mesh.material)].alpha_mode != scenes::AlphaMode::kBlend;
 }
 
-Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapOptions& options) {
+core::Expected<LightmapLayout> BuildLightmapLayout(const scenes::Scene& scene,
+                                                   const LightmapOptions& options) {
   if (!(options.texels_per_meter > 0.0) || !std::isfinite(options.texels_per_meter))
-    return MakeError("light-map bake: --texels-per-meter must be positive");
+    return core::MakeError("light-map bake: --texels-per-meter must be positive");
   LightmapLayout layout;
   layout.meshes.resize(scene.meshes.size());
   std::vector<PendingChart> charts;
   std::vector<std::pair<uint32_t, int32_t>> chart_base(scene.meshes.size(), {0, 0});
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     LightmapMeshLayout& ml = layout.meshes[m];
     ml.lightmapped = IsLightmapped(scene, mesh);
     if (!ml.lightmapped) continue;
     const auto first = static_cast<int32_t>(charts.size());
     ml.from_texcoord1 = mesh.texcoords1.size() == mesh.positions.size() && !mesh.texcoords1.empty();
     if (ml.from_texcoord1) {
-      Expected<PendingChart> chart =
+      core::Expected<PendingChart> chart =
           Texcoord1Chart(mesh, static_cast<uint32_t>(m), options.texels_per_meter, options.gutter_px);
-      if (!chart) return MakeError(chart.error().message);
+      if (!chart) return core::MakeError(chart.error().message);
       charts.push_back(std::move(chart.value()));
       ml.triangle_chart.assign(mesh.indices.size() / 3, first);
     } else {
@@ -177,9 +179,10 @@ Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapO
   uint32_t widest = 0;
   for (const PendingChart& c : charts) {
     if (c.width > cap || c.height > cap) {
-      return MakeError("mesh '" + scene.meshes[c.mesh].name + "': a chart of " + std::to_string(c.width) +
-                       "x" + std::to_string(c.height) + " texels exceeds the page cap " +
-                       std::to_string(cap) + "; lower --texels-per-meter");
+      return core::MakeError("mesh '" + scene.meshes[c.mesh].name + "': a chart of " +
+                             std::to_string(c.width) + "x" + std::to_string(c.height) +
+                             " texels exceeds the page cap " + std::to_string(cap) +
+                             "; lower --texels-per-meter");
     }
     total_area += static_cast<uint64_t>(c.width) * c.height;
     widest = std::max(widest, c.width);

@@ -40,7 +40,7 @@ namespace xs::bake {
 
 inline constexpr double kChartMaxNormalAngleDeg = 30.0;
 
-bool IsLightmapped(const Scene& scene, const MeshInstance& mesh);
+bool IsLightmapped(const scenes::Scene& scene, const scenes::MeshInstance& mesh);
 
 struct LightmapPageSize {
   uint32_t width = 0, height = 0;
@@ -68,6 +68,7 @@ struct LightmapLayout {
 };
 
 // Deterministic: a pure function of the scene's meshes, materials and the options' density, cap and gutter.
-Expected<LightmapLayout> BuildLightmapLayout(const Scene& scene, const LightmapOptions& options);
+core::Expected<LightmapLayout> BuildLightmapLayout(const scenes::Scene& scene,
+                                                   const LightmapOptions& options);
 
 }  // namespace xs::bake

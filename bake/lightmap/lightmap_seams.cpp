@@ -24,13 +24,14 @@ struct EdgeSide {
 
 }  // namespace
 
-std::vector<std::pair<uint32_t, uint32_t>> FindLightmapSeams(const Scene& scene, const LightmapLayout& layout,
+std::vector<std::pair<uint32_t, uint32_t>> FindLightmapSeams(const scenes::Scene& scene,
+                                                             const LightmapLayout& layout,
                                                              const LightmapSurfaces& surfaces) {
   std::map<std::pair<PositionBits, PositionBits>, std::vector<EdgeSide>> edges;
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
     const LightmapMeshLayout& ml = layout.meshes[m];
     if (!ml.lightmapped) continue;
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     for (size_t t = 0; t < ml.triangle_chart.size(); ++t) {
       if (ml.triangle_chart[t] < 0) continue;
       for (int e = 0; e < 3; ++e) {

@@ -32,7 +32,8 @@ struct LightmapPageImage;
 inline constexpr uint32_t kLightmapSeamRounds = 4;
 
 // Pairs of texel indices (into surfaces.texels, which is the plan's texel order), first < second.
-std::vector<std::pair<uint32_t, uint32_t>> FindLightmapSeams(const Scene& scene, const LightmapLayout& layout,
+std::vector<std::pair<uint32_t, uint32_t>> FindLightmapSeams(const scenes::Scene& scene,
+                                                             const LightmapLayout& layout,
                                                              const LightmapSurfaces& surfaces);
 
 // Blends the pairs' SH on the finished pages. page_of / at_of: the page and the offset in it of every plan

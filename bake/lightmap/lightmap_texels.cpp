@@ -76,9 +76,9 @@ double SrgbDecode(double code) {
   return c <= 0.04045 ? c / 12.92 : shaders::PowD((c + 0.055) / 1.055, 2.4);
 }
 
-int Wrap(int i, int n, GltfWrap mode) {
-  if (mode == GltfWrap::kClampToEdge) return std::clamp(i, 0, n - 1);
-  if (mode == GltfWrap::kMirroredRepeat) {
+int Wrap(int i, int n, scenes::GltfWrap mode) {
+  if (mode == scenes::GltfWrap::kClampToEdge) return std::clamp(i, 0, n - 1);
+  if (mode == scenes::GltfWrap::kMirroredRepeat) {
     const int period = 2 * n;
     int k = ((i % period) + period) % period;
     return k < n ? k : period - 1 - k;
@@ -87,12 +87,13 @@ int Wrap(int i, int n, GltfWrap mode) {
 }
 
 // Nearest texel of an sRGB texture at uv, decoded; white when absent.
-glm::dvec3 SampleSrgb(const Scene& scene, const SceneTextureRef& ref, const glm::dvec2& uv_in) {
+glm::dvec3 SampleSrgb(const scenes::Scene& scene, const scenes::SceneTextureRef& ref,
+                      const glm::dvec2& uv_in) {
   if (!ref.present() || static_cast<size_t>(ref.image) >= scene.images.size()) return glm::dvec3(1.0);
-  const ImageRgba8& image = scene.images[static_cast<size_t>(ref.image)].pixels;
+  const core::ImageRgba8& image = scene.images[static_cast<size_t>(ref.image)].pixels;
   if (image.width <= 0 || image.height <= 0) return glm::dvec3(1.0);
-  const glm::vec3 t = UvTransformMatrix(ref.transform) * glm::vec3(glm::vec2(uv_in), 1.0f);
-  GltfWrap ws = GltfWrap::kRepeat, wt = GltfWrap::kRepeat;
+  const glm::vec3 t = scenes::UvTransformMatrix(ref.transform) * glm::vec3(glm::vec2(uv_in), 1.0f);
+  scenes::GltfWrap ws = scenes::GltfWrap::kRepeat, wt = scenes::GltfWrap::kRepeat;
   if (ref.sampler >= 0 && static_cast<size_t>(ref.sampler) < scene.samplers.size()) {
     ws = scene.samplers[static_cast<size_t>(ref.sampler)].wrap_s;
     wt = scene.samplers[static_cast<size_t>(ref.sampler)].wrap_t;
@@ -110,7 +111,7 @@ struct Claim {
   glm::dvec3 bary{0.0};
 };
 
-glm::dvec2 Texcoord(const MeshInstance& mesh, int set, uint32_t t, const glm::dvec3& b) {
+glm::dvec2 Texcoord(const scenes::MeshInstance& mesh, int set, uint32_t t, const glm::dvec3& b) {
   const std::vector<glm::vec2>& uv = set == 1 ? mesh.texcoords1 : mesh.texcoords0;
   if (uv.size() != mesh.positions.size()) return glm::dvec2(0.0);
   return b.x * glm::dvec2(uv[mesh.indices[3 * t]]) + b.y * glm::dvec2(uv[mesh.indices[3 * t + 1]]) +
@@ -138,11 +139,11 @@ int NearestTangentHit(const LightmapTracer& tracer, const LightmapSurfaces& s, c
 
 }  // namespace
 
-LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayout& layout,
+LightmapSurfaces RasterizeLightmapTexels(const scenes::Scene& scene, const LightmapLayout& layout,
                                          const LightmapTracer& tracer, const LightmapOptions& options) {
   LightmapSurfaces s;
-  for (const MeshInstance& mesh : scene.meshes) {
-    const SceneMaterial& mat = scene.materials[static_cast<size_t>(mesh.material)];
+  for (const scenes::MeshInstance& mesh : scene.meshes) {
+    const scenes::SceneMaterial& mat = scene.materials[static_cast<size_t>(mesh.material)];
     s.mesh_albedo.push_back(glm::vec3(mat.base_color_factor) * (1.0f - mat.metallic_factor));
     s.mesh_emission.push_back(mat.emissive_factor * mat.emissive_strength);
     s.mesh_double_sided.push_back(mat.double_sided);
@@ -197,7 +198,7 @@ LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayou
         texel.y = y;
         texel.mesh = c.mesh;
         texel.triangle = c.triangle;
-        const MeshInstance& mesh = scene.meshes[c.mesh];
+        const scenes::MeshInstance& mesh = scene.meshes[c.mesh];
         const uint32_t* idx = &mesh.indices[3 * c.triangle];
         const glm::dvec3 a(mesh.positions[idx[0]]), b(mesh.positions[idx[1]]), cc(mesh.positions[idx[2]]);
         texel.position = c.bary.x * a + c.bary.y * b + c.bary.z * cc;
@@ -221,8 +222,8 @@ LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayou
   std::vector<uint8_t> moved(s.texels.size(), 0);
   tbb::parallel_for(size_t{0}, s.texels.size(), [&](size_t i) {
     LightmapTexel& texel = s.texels[i];
-    const MeshInstance& mesh = scene.meshes[texel.mesh];
-    const SceneMaterial& mat = scene.materials[static_cast<size_t>(mesh.material)];
+    const scenes::MeshInstance& mesh = scene.meshes[texel.mesh];
+    const scenes::SceneMaterial& mat = scene.materials[static_cast<size_t>(mesh.material)];
     const LightmapMeshLayout& ml = layout.meshes[texel.mesh];
     const glm::dvec2 v[3] = {ml.corner_px[3 * texel.triangle], ml.corner_px[3 * texel.triangle + 1],
                              ml.corner_px[3 * texel.triangle + 2]};

@@ -72,7 +72,7 @@ struct LightmapSurfaces {
   uint64_t unocclude_rays = 0;
 };
 
-LightmapSurfaces RasterizeLightmapTexels(const Scene& scene, const LightmapLayout& layout,
+LightmapSurfaces RasterizeLightmapTexels(const scenes::Scene& scene, const LightmapLayout& layout,
                                          const LightmapTracer& tracer, const LightmapOptions& options);
 
 // Albedo and emission at a point of a light-mapped triangle (barycentrics b1, b2 of corners 1 and 2): those

@@ -10,7 +10,7 @@
 namespace xs::bake {
 
 struct LightmapTracer::Handles : EmbreeScene {
-  const Scene* source = nullptr;
+  const scenes::Scene* source = nullptr;
 };
 
 LightmapTracer::LightmapTracer(std::unique_ptr<Handles> handles) : handles_(std::move(handles)) {}
@@ -18,17 +18,18 @@ LightmapTracer::LightmapTracer(LightmapTracer&&) noexcept = default;
 LightmapTracer& LightmapTracer::operator=(LightmapTracer&&) noexcept = default;
 LightmapTracer::~LightmapTracer() = default;
 
-Expected<LightmapTracer> LightmapTracer::Build(const Scene& scene, const std::vector<bool>& include) {
+core::Expected<LightmapTracer> LightmapTracer::Build(const scenes::Scene& scene,
+                                                     const std::vector<bool>& include) {
   constexpr std::string_view kWhat = "light-map bake";
   auto handles = std::make_unique<Handles>();
-  if (Status s = OpenEmbreeScene(*handles, kWhat); !s) return s.error();
+  if (core::Status s = OpenEmbreeScene(*handles, kWhat); !s) return s.error();
   handles->source = &scene;
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t m = 0; m < scene.meshes.size(); ++m) {
-    const MeshInstance& mesh = scene.meshes[m];
+    const scenes::MeshInstance& mesh = scene.meshes[m];
     if (!include[m] || mesh.indices.empty()) continue;
-    if (Status s = AttachEmbreeTriangles(*handles, mesh.positions, mesh.indices, static_cast<unsigned>(m),
-                                         kWhat, mesh.name);
+    if (core::Status s = AttachEmbreeTriangles(*handles, mesh.positions, mesh.indices,
+                                               static_cast<unsigned>(m), kWhat, mesh.name);
         !s)
       return s.error();
     for (const glm::vec3& p : mesh.positions) {
@@ -36,7 +37,7 @@ Expected<LightmapTracer> LightmapTracer::Build(const Scene& scene, const std::ve
       hi = glm::max(hi, glm::dvec3(p));
     }
   }
-  if (Status s = CommitEmbreeScene(*handles, kWhat); !s) return s.error();
+  if (core::Status s = CommitEmbreeScene(*handles, kWhat); !s) return s.error();
   LightmapTracer tracer(std::move(handles));
   const double diagonal = lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
   tracer.epsilon_ = std::max(1e-5 * diagonal, 1e-5);
@@ -77,7 +78,7 @@ LightmapHit LightmapTracer::Intersect(const glm::dvec3& origin, const glm::dvec3
   hit.t = rayhit.ray.tfar;
   hit.b1 = rayhit.hit.u;
   hit.b2 = rayhit.hit.v;
-  const MeshInstance& mesh = handles_->source->meshes[hit.mesh];
+  const scenes::MeshInstance& mesh = handles_->source->meshes[hit.mesh];
   const glm::dvec3 a(mesh.positions[mesh.indices[3 * hit.triangle]]);
   const glm::dvec3 b(mesh.positions[mesh.indices[3 * hit.triangle + 1]]);
   const glm::dvec3 c(mesh.positions[mesh.indices[3 * hit.triangle + 2]]);

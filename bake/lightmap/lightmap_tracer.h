@@ -32,7 +32,7 @@ struct LightmapHit {
 class LightmapTracer {
  public:
   // Every triangle of every mesh with include[m] set (include.size() == scene.meshes.size()).
-  static Expected<LightmapTracer> Build(const Scene& scene, const std::vector<bool>& include);
+  static core::Expected<LightmapTracer> Build(const scenes::Scene& scene, const std::vector<bool>& include);
 
   LightmapTracer(LightmapTracer&&) noexcept;
   LightmapTracer& operator=(LightmapTracer&&) noexcept;

@@ -45,32 +45,33 @@ void AddSh(std::array<double, 27>& sum, const glm::dvec3& radiance, const glm::d
 
 }  // namespace
 
-Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const LightmapLayout& layout,
-                                                    const LightmapSurfaces& surfaces,
-                                                    const LightmapTracer& tracer,
-                                                    const LightmapOptions& options) {
+core::Expected<LightmapTransport> LightmapTransport::Make(const scenes::Scene& scene,
+                                                          const LightmapLayout& layout,
+                                                          const LightmapSurfaces& surfaces,
+                                                          const LightmapTracer& tracer,
+                                                          const LightmapOptions& options) {
   LightmapTransport t;
   t.scene_ = &scene;
   t.layout_ = &layout;
   t.surfaces_ = &surfaces;
   t.tracer_ = &tracer;
   t.options_ = options;
-  const SceneEnvironment& env = scene.environment;
+  const scenes::SceneEnvironment& env = scene.environment;
   const double sun_length = glm::length(env.sun_direction);
   if (!(sun_length > 0.0) || !std::isfinite(sun_length))
-    return MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
+    return core::MakeError("scene '" + scene.source + "': the sun direction is zero or not finite");
   t.sun_direction_ = env.sun_direction / sun_length;
-  if (env.kind == EnvironmentKind::kUniform) {
+  if (env.kind == scenes::EnvironmentKind::kUniform) {
     t.uniform_ = true;
     t.uniform_radiance_ = glm::dvec3(env.uniform_radiance) * double{env.radiance_scale};
-  } else if (env.kind == EnvironmentKind::kMap) {
-    if (!env.map) return MakeError("scene '" + scene.source + "': environment map missing");
+  } else if (env.kind == scenes::EnvironmentKind::kMap) {
+    if (!env.map) return core::MakeError("scene '" + scene.source + "': environment map missing");
     t.map_ = true;  // no sun: an environment map brings its own (frame/prepare.cpp does the same)
   } else {
     if (env.turbidity < 1.0 || env.turbidity > 30.0)
-      return MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
+      return core::MakeError("scene '" + scene.source + "': turbidity outside [1, 30]");
     shaders::SkyMapParams sky;  // as frame/ sets it up
-    if (env.kind == EnvironmentKind::kCieClear) sky.model = shaders::SkyModel::kCieClear;
+    if (env.kind == scenes::EnvironmentKind::kCieClear) sky.model = shaders::SkyModel::kCieClear;
     sky.sun_direction = t.sun_direction_;
     sky.turbidity = env.turbidity;
     sky.scene_radiance_per_kcd_m2 = shaders::kSceneRadiancePerKcdM2 * env.radiance_scale;
@@ -86,8 +87,8 @@ Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const Li
     }
   }
   if (options.punctual == LightmapPunctual::kStatic) {
-    for (const SceneLight& light : scene.lights) {
-      t.lights_.push_back(ToPunctualLight(light));
+    for (const scenes::SceneLight& light : scene.lights) {
+      t.lights_.push_back(scenes::ToPunctualLight(light));
     }
   }
   return t;
@@ -95,7 +96,7 @@ Expected<LightmapTransport> LightmapTransport::Make(const Scene& scene, const Li
 
 glm::dvec3 LightmapTransport::Environment(const glm::dvec3& direction) const {
   if (uniform_) return uniform_radiance_;
-  if (map_) return EnvironmentMapRadiance(scene_->environment, direction);
+  if (map_) return scenes::EnvironmentMapRadiance(scene_->environment, direction);
   return sky_->RadianceRgb(direction);
 }
 
@@ -143,7 +144,7 @@ glm::dvec3 LightmapTransport::Radiance(const glm::dvec3& origin, const glm::dvec
   glm::dvec3 albedo, emission;
   LightmapSurfaceAt(*layout_, *surfaces_, hit.mesh, hit.triangle, hit.b1, hit.b2, albedo, emission);
   if (depth >= options_.bounces) return emission;
-  const MeshInstance& mesh = scene_->meshes[hit.mesh];
+  const scenes::MeshInstance& mesh = scene_->meshes[hit.mesh];
   const uint32_t* idx = &mesh.indices[3 * hit.triangle];
   const glm::dvec3 a(mesh.positions[idx[0]]), b(mesh.positions[idx[1]]), c(mesh.positions[idx[2]]);
   glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));

@@ -57,9 +57,9 @@ inline uint64_t LightmapTexelKey(uint32_t page, uint32_t x, uint32_t y) {
 class LightmapTransport {
  public:
   // Errors for an environment the frame would also reject (turbidity, zero sun direction).
-  static Expected<LightmapTransport> Make(const Scene& scene, const LightmapLayout& layout,
-                                          const LightmapSurfaces& surfaces, const LightmapTracer& tracer,
-                                          const LightmapOptions& options);
+  static core::Expected<LightmapTransport> Make(const scenes::Scene& scene, const LightmapLayout& layout,
+                                                const LightmapSurfaces& surfaces,
+                                                const LightmapTracer& tracer, const LightmapOptions& options);
 
   LightmapTexelSum BakeTexel(const LightmapTexel& texel) const;
 
@@ -74,7 +74,7 @@ class LightmapTransport {
                               uint32_t depth, uint64_t& rays) const;
   glm::dvec3 SunSample(uint64_t h, uint32_t sample, uint32_t depth) const;
 
-  const Scene* scene_ = nullptr;
+  const scenes::Scene* scene_ = nullptr;
   const LightmapLayout* layout_ = nullptr;
   const LightmapSurfaces* surfaces_ = nullptr;
   const LightmapTracer* tracer_ = nullptr;

@@ -48,7 +48,7 @@ inline glm::vec3 EnvmapReflect(const glm::vec3& n, const glm::vec3& v) {
 // Decodes one filtered texel per `encoding`. For RGBM the texture unit filters rgb and a separately, so a
 // filtered decode is filter(rgb)·filter(a)·256, not filter(rgb·a·256): exact for point sampling and for
 // neighbours with equal a (as any RGBM-in-RGBA8 sampler, Halo's included).
-inline glm::vec3 DecodeEnvmapTexel(const xs::Float4& texel, EnvmapEncoding encoding) {
+inline glm::vec3 DecodeEnvmapTexel(const xs::formats::Float4& texel, EnvmapEncoding encoding) {
   const glm::vec3 rgb(texel[0], texel[1], texel[2]);
   return encoding == EnvmapEncoding::kRgbm256 ? rgb * (texel[3] * kEnvmapRgbmRange) : rgb;
 }
@@ -59,8 +59,8 @@ inline glm::vec3 SampleEnvmap(const raster::Texture& cube, const raster::Sampler
                               const glm::vec3& n, const glm::vec3& v, float roughness,
                               const EnvmapSampleOptions& options = {}) {
   const glm::vec3 r = EnvmapReflect(n, v);
-  const xs::Float4 texel = raster::SampleCubeLevel(cube, sampler, r.x, r.y, r.z,
-                                                   EnvmapLod(roughness, options.env_roughness_scale));
+  const xs::formats::Float4 texel = raster::SampleCubeLevel(
+      cube, sampler, r.x, r.y, r.z, EnvmapLod(roughness, options.env_roughness_scale));
   glm::vec3 color = DecodeEnvmapTexel(texel, options.encoding);
   if (options.sh_glossy_level)
     color *= glm::max(*options.sh_glossy_level, glm::vec3(kEnvmapMinLowFrequencySpecular));

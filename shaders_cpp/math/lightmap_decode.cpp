@@ -7,7 +7,7 @@ namespace xs::shaders {
 
 namespace {
 
-glm::vec4 ToVec4(const Float4& texel) { return {texel[0], texel[1], texel[2], texel[3]}; }
+glm::vec4 ToVec4(const formats::Float4& texel) { return {texel[0], texel[1], texel[2], texel[3]}; }
 
 const raster::Texture& Checked(const raster::Texture* texture, const char* what) {
   if (texture == nullptr) {

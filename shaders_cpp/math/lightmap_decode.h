@@ -153,7 +153,8 @@ template <typename T>
 T SnapToDxtEndpoint(T v, int bits) {
   const uint32_t max_code = (1u << bits) - 1u;
   const auto decoded = [&](uint32_t code) {
-    const uint32_t c8 = bits == 5 ? Expand5To8(code) : (bits == 6 ? Expand6To8(code) : code);
+    const uint32_t c8 =
+        bits == 5 ? formats::Expand5To8(code) : (bits == 6 ? formats::Expand6To8(code) : code);
     return T(c8) / T(255);
   };
   const T clamped = std::clamp(v, T(0), T(1));

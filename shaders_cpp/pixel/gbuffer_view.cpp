@@ -17,7 +17,7 @@ int ClampedPixel(float p, int size) {
 
 }  // namespace
 
-glm::vec4 GBufferTexel(const ImageRgba32f& image, float x_px, float y_px) {
+glm::vec4 GBufferTexel(const core::ImageRgba32f& image, float x_px, float y_px) {
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != static_cast<size_t>(image.width) * static_cast<size_t>(image.height) * 4u) {
     std::fprintf(stderr, "GBufferTexel: bad image %dx%d with %zu floats\n", image.width, image.height,

@@ -13,12 +13,12 @@ namespace xs::shaders {
 // Images the size of the render target, row-major, top row first (core/image_io.h). nullptr = not used.
 // They must outlive every draw that reads them.
 struct GBufferView {
-  const ImageRgba32f* albedo = nullptr;
-  const ImageRgba32f* normal = nullptr;
+  const core::ImageRgba32f* albedo = nullptr;
+  const core::ImageRgba32f* normal = nullptr;
 };
 
 // Pixel (floor(x_px), floor(y_px)) of `image`, clamped to it; the image must not be empty.
-glm::vec4 GBufferTexel(const ImageRgba32f& image, float x_px, float y_px);
+glm::vec4 GBufferTexel(const core::ImageRgba32f& image, float x_px, float y_px);
 
 // n · 0.5 + 0.5 and its inverse normalize(2 v − 1) (`fallback` if that is zero).
 glm::vec3 EncodeGBufferNormal(const glm::vec3& n);

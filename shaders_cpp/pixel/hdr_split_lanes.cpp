@@ -53,12 +53,12 @@ HWY_EXPORT(SplitRadianceBlock);
 
 namespace xs::shaders {
 
-void SplitRadianceBlockScalar(const HdrScheme& scheme, raster::PixelOutputs& out) {
-  const bool fp32 = scheme.kind == HdrSchemeKind::kFp32;
+void SplitRadianceBlockScalar(const formats::HdrScheme& scheme, raster::PixelOutputs& out) {
+  const bool fp32 = scheme.kind == formats::HdrSchemeKind::kFp32;
   for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
-    const Float3 rgb = {out.color[0][0][lane], out.color[0][1][lane], out.color[0][2][lane]};
+    const formats::Float3 rgb = {out.color[0][0][lane], out.color[0][1][lane], out.color[0][2][lane]};
     const float alpha = out.color[0][3][lane];
-    const TargetValues split = SplitRadiance(scheme, rgb, alpha);
+    const formats::TargetValues split = formats::SplitRadiance(scheme, rgb, alpha);
     if (fp32) {
       const float values[2][4] = {{split[0][0], split[0][1], 0.0f, alpha}, {split[0][2], alpha, 0.0f, alpha}};
       for (int t = 0; t < 2; ++t)
@@ -70,8 +70,10 @@ void SplitRadianceBlockScalar(const HdrScheme& scheme, raster::PixelOutputs& out
   }
 }
 
-void SplitRadianceBlockLanes(const HdrScheme& scheme, raster::PixelOutputs& out) {
-  const int kind = scheme.kind == HdrSchemeKind::kFp32 ? 2 : scheme.kind == HdrSchemeKind::kDual ? 1 : 0;
+void SplitRadianceBlockLanes(const formats::HdrScheme& scheme, raster::PixelOutputs& out) {
+  const int kind = scheme.kind == formats::HdrSchemeKind::kFp32   ? 2
+                   : scheme.kind == formats::HdrSchemeKind::kDual ? 1
+                                                                  : 0;
   const float inverse_m = kind == 1 ? std::ldexp(1.0f, -scheme.dual.multiplier_log2) : 1.0f;  // exact
   HWY_DYNAMIC_DISPATCH(lanes::SplitRadianceBlock)
   (kind, inverse_m, scheme.dual.rt0_gamma2, scheme.dual.rt1_gamma2, out);

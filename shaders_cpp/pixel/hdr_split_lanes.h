@@ -14,9 +14,9 @@
 namespace xs::shaders {
 
 // The reference: SplitRadiance per lane.
-void SplitRadianceBlockScalar(const HdrScheme& scheme, raster::PixelOutputs& out);
+void SplitRadianceBlockScalar(const formats::HdrScheme& scheme, raster::PixelOutputs& out);
 
 // The same on lanes (HWY_DYNAMIC_DISPATCH to the chosen target).
-void SplitRadianceBlockLanes(const HdrScheme& scheme, raster::PixelOutputs& out);
+void SplitRadianceBlockLanes(const formats::HdrScheme& scheme, raster::PixelOutputs& out);
 
 }  // namespace xs::shaders

@@ -18,13 +18,13 @@
 namespace xs::shaders {
 
 // Number of colour targets a scheme's frame binds: 2 for dual and for the fp32 reference, else 1.
-inline int HdrSchemeTargetCount(const HdrScheme& scheme) {
-  return scheme.kind == HdrSchemeKind::kDual || scheme.kind == HdrSchemeKind::kFp32 ? 2 : 1;
+inline int HdrSchemeTargetCount(const formats::HdrScheme& scheme) {
+  return scheme.kind == formats::HdrSchemeKind::kDual || scheme.kind == formats::HdrSchemeKind::kFp32 ? 2 : 1;
 }
 
 class HdrSplitShader final : public raster::PixelShader {
  public:
-  HdrSplitShader(const raster::PixelShader* inner, const HdrScheme& scheme)
+  HdrSplitShader(const raster::PixelShader* inner, const formats::HdrScheme& scheme)
       : inner_(inner), scheme_(scheme) {}
 
   // The split runs on lanes (hdr_split_lanes.h); SplitRadianceBlockScalar is its reference, same bytes.
@@ -39,7 +39,7 @@ class HdrSplitShader final : public raster::PixelShader {
 
  private:
   const raster::PixelShader* inner_;
-  HdrScheme scheme_;
+  formats::HdrScheme scheme_;
 };
 
 }  // namespace xs::shaders

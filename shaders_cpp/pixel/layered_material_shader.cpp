@@ -25,7 +25,7 @@ glm::vec2 LaneUv(const raster::PixelInputs& in, const MaterialUv& channel, int l
 // Samples `texture` over the quad at the channel's uv (SampleQuad: LOD from the quad).
 void SampleQuadChannel(const raster::Texture& texture, const raster::SamplerState& sampler,
                        const raster::PixelInputs& in, const MaterialUv& channel, int quad, glm::vec2 uv[4],
-                       xs::Float4 texels[4]) {
+                       xs::formats::Float4 texels[4]) {
   float u[4], v[4];
   for (int i = 0; i < 4; ++i) {
     uv[i] = LaneUv(in, channel, quad * 4 + i);
@@ -35,7 +35,7 @@ void SampleQuadChannel(const raster::Texture& texture, const raster::SamplerStat
   raster::SampleQuad(texture, sampler, u, v, 0.0f, texels);
 }
 
-glm::vec3 Rgb(const xs::Float4& t) { return glm::vec3(t[0], t[1], t[2]); }
+glm::vec3 Rgb(const xs::formats::Float4& t) { return glm::vec3(t[0], t[1], t[2]); }
 
 }  // namespace
 
@@ -99,7 +99,7 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
     albedo_alpha[i] = 1.0f;
   }
   glm::vec2 uv[4];
-  xs::Float4 texels[4] = {};
+  xs::formats::Float4 texels[4] = {};
   if (textures.albedo && params.albedo_texture != nullptr) {
     SampleQuadChannel(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv, texels);
     for (int i = 0; i < 4; ++i) {

@@ -13,10 +13,10 @@ UnlitShader::UnlitShader(glm::vec4 base_color_factor, const raster::Texture* tex
 
 void UnlitShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const {
   for (int quad = 0; quad < 4; ++quad) {
-    Float4 texel[4] = {{1.0f, 1.0f, 1.0f, 1.0f},
-                       {1.0f, 1.0f, 1.0f, 1.0f},
-                       {1.0f, 1.0f, 1.0f, 1.0f},
-                       {1.0f, 1.0f, 1.0f, 1.0f}};
+    formats::Float4 texel[4] = {{1.0f, 1.0f, 1.0f, 1.0f},
+                                {1.0f, 1.0f, 1.0f, 1.0f},
+                                {1.0f, 1.0f, 1.0f, 1.0f},
+                                {1.0f, 1.0f, 1.0f, 1.0f}};
     if (texture_ != nullptr) {
       float u[4], v[4];
       for (int i = 0; i < 4; ++i) {

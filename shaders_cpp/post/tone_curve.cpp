@@ -64,14 +64,14 @@ float EncodeSrgb(float linear) {
 uint32_t EncodeDisplayCode(float linear, DisplayTransfer transfer) {
   switch (transfer) {
     case DisplayTransfer::kPwlGamma:
-      return EncodeLinearToPwlGammaF32(linear);
+      return formats::EncodeLinearToPwlGammaF32(linear);
     case DisplayTransfer::kSrgb: {
       const float code = EncodeSrgb(linear) * 255.0f + 0.5f;
       const uint32_t truncated = static_cast<uint32_t>(code);
       return truncated > 255u ? 255u : truncated;
     }
   }
-  return EncodeLinearToPwlGammaF32(linear);
+  return formats::EncodeLinearToPwlGammaF32(linear);
 }
 
 }  // namespace xs::shaders

@@ -121,7 +121,7 @@ TEST(AreaSpecularTables, BakeIndependentOfThreadCount) {
 
 TEST(AreaSpecularTables, ImagesAndExrRoundTrip) {
   const sh::AreaSpecularTables tables = BakeAreaSpecularTables({3, 2}, {32, 32});
-  const std::array<ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
+  const std::array<core::ImageRgba32f, 3> images = AreaSpecularTableImages(tables);
   // c78d78 pixel (2, 1) = (C7, C8, 100·D7, 100·D8) of texel (2, 1).
   EXPECT_EQ(images[2].pixels[(1 * 3 + 2) * 4 + 0], tables.Texel(2, 1)[4]);
   EXPECT_EQ(images[2].pixels[(1 * 3 + 2) * 4 + 3], tables.Texel(2, 1)[11]);
@@ -130,7 +130,7 @@ TEST(AreaSpecularTables, ImagesAndExrRoundTrip) {
   std::filesystem::create_directories(dir);
   const std::string prefix = (dir / "tables").string();
   ASSERT_TRUE(WriteAreaSpecularTablesExr(prefix, tables));
-  const Expected<ImageRgba32f> back = ReadImage(prefix + "_cc0236.exr");
+  const core::Expected<core::ImageRgba32f> back = core::ReadImage(prefix + "_cc0236.exr");
   ASSERT_TRUE(back);
   EXPECT_EQ(back.value().pixels, images[0].pixels);
   std::filesystem::remove_all(dir);

@@ -193,10 +193,12 @@ TEST(EnvmapPrefilter, ChainConvertsToRasterCube) {
         for (uint32_t x = 0; x < n; ++x) {
           const glm::dvec3 d = shaders::CubePixelDirection(static_cast<raster::CubeFace>(f), x, y, n);
           const auto dx = static_cast<float>(d.x), dy = static_cast<float>(d.y), dz = static_cast<float>(d.z);
-          const xs::Float4 a = raster::SampleCubeLevel(f32, point, dx, dy, dz, static_cast<float>(l));
+          const xs::formats::Float4 a =
+              raster::SampleCubeLevel(f32, point, dx, dy, dz, static_cast<float>(l));
           const float expected = chain.levels[l].rgb[chain.levels[l].FaceOffset(f) + (y * n + x) * 3];
           EXPECT_EQ(a[0], expected);
-          const xs::Float4 b = raster::SampleCubeLevel(rgbm, point, dx, dy, dz, static_cast<float>(l));
+          const xs::formats::Float4 b =
+              raster::SampleCubeLevel(rgbm, point, dx, dy, dz, static_cast<float>(l));
           const double decoded = static_cast<double>(b[0]) * b[3] * 256.0;
           EXPECT_NEAR(decoded, expected, (expected + 256.0 / 255.0) / 510.0 + 1e-4);
         }

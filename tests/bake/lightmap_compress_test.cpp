@@ -32,21 +32,22 @@ struct Baked {
 };
 
 Baked BakeSunBox() {
-  Scene scene;
+  scenes::Scene scene;
   scene.source = "compress test";
-  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.kind = scenes::EnvironmentKind::kPreetham;
   scene.environment.sun_direction = glm::normalize(glm::dvec3(0.3, 0.6, 0.7));
-  SceneMaterial grey;
+  scenes::SceneMaterial grey;
   grey.base_color_factor = glm::vec4(0.6f, 0.5f, 0.4f, 1.0f);
   grey.metallic_factor = 0.0f;
   scene.materials = {grey};
-  MeshInstance floor, box;
-  mesh::AppendGridQuad(floor, mesh::MakeGridQuad(glm::vec3(-3, 0, -3), {0, 0, 6}, {6, 0, 0}, 0.5f),
-                       mesh::PlanarUv{});
-  mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.75f, 0.0f)), glm::vec3(0.75f), 0.5f,
-                  1.0f);
+  scenes::MeshInstance floor, box;
+  scenes::mesh::AppendGridQuad(floor,
+                               scenes::mesh::MakeGridQuad(glm::vec3(-3, 0, -3), {0, 0, 6}, {6, 0, 0}, 0.5f),
+                               scenes::mesh::PlanarUv{});
+  scenes::mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.75f, 0.0f)),
+                          glm::vec3(0.75f), 0.5f, 1.0f);
   int index = 0;
-  for (MeshInstance* m : {&floor, &box}) {
+  for (scenes::MeshInstance* m : {&floor, &box}) {
     m->name = index == 0 ? "floor" : "box";
     m->material = 0;
     m->node = m->mesh = index++;
@@ -56,7 +57,7 @@ Baked BakeSunBox() {
   LightmapOptions options;
   options.texels_per_meter = 8.0;
   options.samples = 16;
-  Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
+  core::Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
   EXPECT_TRUE(session) << (session ? "" : session.error().message);
   Baked b;
   b.session = std::move(session.value());
@@ -92,7 +93,7 @@ TEST(LightmapCompress, OpenImageIoReadsEveryPageFileWithinOneCodeOfOurDecode) {
       std::vector<uint8_t> pixels(static_cast<size_t>(w) * static_cast<size_t>(h) * 4);
       ASSERT_TRUE(buf.get_pixels(buf.roi(), OIIO::TypeDesc::UINT8, pixels.data()));
       const DdsBc3Image& image = second ? page.b[static_cast<size_t>(k)] : page.a[static_cast<size_t>(k)];
-      const std::vector<Rgba8> ours = DecodeBc3Image(image.blocks, w, h);
+      const std::vector<formats::Rgba8> ours = DecodeBc3Image(image.blocks, w, h);
       for (size_t i = 0; i < ours.size(); ++i) {
         const int c[4] = {ours[i].r, ours[i].g, ours[i].b, ours[i].a};
         for (size_t ch = 0; ch < 4; ++ch) {
@@ -124,12 +125,12 @@ TEST(LightmapCompress, CompressedFormIsWithinItsStatedErrorOfTheFloats) {
   const LightmapPageImage& page = b.result.pages[0];
   const LightmapCompressedPage compressed = CompressLightmapPage(page);
   const int w = static_cast<int>(page.width), h = static_cast<int>(page.height);
-  std::array<std::vector<Rgba8>, kLightmapCompressedVectors> a, bb;
+  std::array<std::vector<formats::Rgba8>, kLightmapCompressedVectors> a, bb;
   for (size_t k = 0; k < kLightmapCompressedVectors; ++k) {
     a[k] = DecodeBc3Image(compressed.a[k].blocks, w, h);
     bb[k] = DecodeBc3Image(compressed.b[k].blocks, w, h);
   }
-  const auto f4 = [](const Rgba8& t) { return glm::dvec4(t.r, t.g, t.b, t.a) / 255.0; };
+  const auto f4 = [](const formats::Rgba8& t) { return glm::dvec4(t.r, t.g, t.b, t.a) / 255.0; };
   std::vector<double> floats, dxt;
   for (const LightmapPlanTexel& t : b.session->Plan().texels) {
     if (t.state != LightmapTexelState::kValid) continue;

@@ -46,8 +46,8 @@ Stats Of(const std::vector<double>& v) {
 // in band 1, keeps its mean within 4 standard errors of the unfiltered texels' (σ/√N) of the analytic L.
 TEST(LightmapDenoise, NoiseFallsOnAUniformSkyFloorAndTheMeanStays) {
   constexpr float kSky = 1000.0f;
-  Scene scene = UniformSkyScene(kSky);
-  MeshInstance floor;
+  scenes::Scene scene = UniformSkyScene(kSky);
+  scenes::MeshInstance floor;
   AddQuad(floor, glm::vec3(-2, 0, -2), {0, 0, 4}, {4, 0, 0});
   Push(scene, std::move(floor), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "floor");
   LightmapOptions options;
@@ -98,14 +98,14 @@ TEST(LightmapDenoise, NoiseFallsOnAUniformSkyFloorAndTheMeanStays) {
 // between the lit level (z < -1.625) and the shadow level (-1.375 < z < -0.625), interpolated linearly
 // between texel centres, lies within one texel (0.125 m) of -1.5 with the filter on, as it does off.
 TEST(LightmapDenoise, HardShadowEdgeStaysWhereGeometryPutsIt) {
-  Scene scene;
+  scenes::Scene scene;
   scene.source = "denoise sun test";
-  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.kind = scenes::EnvironmentKind::kPreetham;
   scene.environment.sun_direction = glm::dvec3(0.0, std::sqrt(0.5), std::sqrt(0.5));
-  MeshInstance floor, box;
+  scenes::MeshInstance floor, box;
   AddQuad(floor, glm::vec3(-2, 0, -2), {0, 0, 4}, {4, 0, 0});
-  mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), glm::vec3(0.5f), 0.5f,
-                  1.0f);
+  scenes::mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), glm::vec3(0.5f),
+                          0.5f, 1.0f);
   const int grey = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));
   Push(scene, std::move(floor), grey, "floor");
   Push(scene, std::move(box), grey, "box");
@@ -154,8 +154,8 @@ TEST(LightmapDenoise, HardShadowEdgeStaysWhereGeometryPutsIt) {
 
 // The filtered page does not depend on the number of threads.
 TEST(LightmapDenoise, ResultIsIndependentOfThreads) {
-  Scene scene = UniformSkyScene(1000.0f);
-  MeshInstance floor, wall;
+  scenes::Scene scene = UniformSkyScene(1000.0f);
+  scenes::MeshInstance floor, wall;
   AddQuad(floor, glm::vec3(-1, 0, -1), {0, 0, 2}, {2, 0, 0});
   AddQuad(wall, glm::vec3(-1, 0, -1), {2, 0, 0}, {0, 1, 0});
   const int grey = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));

@@ -16,10 +16,10 @@ namespace {
 using namespace test;  // NOLINT(google-build-using-namespace)
 
 // A W x W/2 equirect map: L where the map direction's x > 0 (or everywhere when `half` is false), else 0.
-std::shared_ptr<const EnvironmentMapImage> EquirectMap(float radiance, bool half, uint32_t w = 64) {
-  auto map = std::make_shared<EnvironmentMapImage>();
+std::shared_ptr<const scenes::EnvironmentMapImage> EquirectMap(float radiance, bool half, uint32_t w = 64) {
+  auto map = std::make_shared<scenes::EnvironmentMapImage>();
   map->source = "test map";
-  map->layout = EnvironmentMapLayout::kEquirect;
+  map->layout = scenes::EnvironmentMapLayout::kEquirect;
   map->width_px = w;
   map->height_px = w / 2;
   map->rgb.assign(static_cast<size_t>(w) * (w / 2) * 3, 0.0f);
@@ -33,10 +33,10 @@ std::shared_ptr<const EnvironmentMapImage> EquirectMap(float radiance, bool half
   return map;
 }
 
-Scene MapScene(std::shared_ptr<const EnvironmentMapImage> map) {
-  Scene scene;
+scenes::Scene MapScene(std::shared_ptr<const scenes::EnvironmentMapImage> map) {
+  scenes::Scene scene;
   scene.source = "envmap test";
-  scene.environment.kind = EnvironmentKind::kMap;
+  scene.environment.kind = scenes::EnvironmentKind::kMap;
   scene.environment.map = std::move(map);
   scene.environment.sun_disk = scene.environment.sun_light = false;
   return scene;
@@ -59,8 +59,8 @@ std::vector<double> ExitRadiance(const Baked& b, const glm::vec3& facing) {
 // the band-1 half within the jittered strata's 0.3 % sigma at 32 samples: 2 % allowed).
 TEST(LightmapEnvmap, UniformWhiteMapGivesTheFloorTheMapsRadiance) {
   constexpr float kL = 800.0f;
-  Scene scene = MapScene(EquirectMap(kL, false));
-  MeshInstance floor;
+  scenes::Scene scene = MapScene(EquirectMap(kL, false));
+  scenes::MeshInstance floor;
   AddQuad(floor, glm::vec3(-1, 0, -1), {0, 0, 2}, {2, 0, 0});
   Push(scene, std::move(floor), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "floor");
   LightmapOptions options;
@@ -78,9 +78,9 @@ TEST(LightmapEnvmap, UniformWhiteMapGivesTheFloorTheMapsRadiance) {
 TEST(LightmapEnvmap, HemisphereMapLightsOnlyTheWallThatFacesIt) {
   constexpr float kL = 500.0f;
   for (const double rotation : {0.0, std::numbers::pi}) {
-    Scene scene = MapScene(EquirectMap(kL, true));
+    scenes::Scene scene = MapScene(EquirectMap(kL, true));
     scene.environment.map_rotation_rad = rotation;
-    MeshInstance east, west;
+    scenes::MeshInstance east, west;
     AddQuad(east, glm::vec3(0, 0, 0), {0, 2, 0}, {0, 0, 2});   // x = 0, facing +x
     AddQuad(west, glm::vec3(-3, 0, 0), {0, 0, 2}, {0, 2, 0});  // x = -3, facing -x
     const int grey = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));
@@ -103,13 +103,13 @@ TEST(LightmapEnvmap, HemisphereMapLightsOnlyTheWallThatFacesIt) {
 // The map's texels and rotation are part of the scene hash (a cached bake is never reused for another map);
 // the scale already was (radiance_scale).
 TEST(LightmapEnvmap, SceneHashNamesTheMap) {
-  const Scene a = MapScene(EquirectMap(1.0f, true));
-  Scene b = MapScene(EquirectMap(1.0f, false));
-  Scene c = MapScene(EquirectMap(1.0f, true));
+  const scenes::Scene a = MapScene(EquirectMap(1.0f, true));
+  scenes::Scene b = MapScene(EquirectMap(1.0f, false));
+  scenes::Scene c = MapScene(EquirectMap(1.0f, true));
   c.environment.map_rotation_rad = 0.5;
-  Scene d = MapScene(EquirectMap(1.0f, true));
+  scenes::Scene d = MapScene(EquirectMap(1.0f, true));
   d.environment.radiance_scale = 2.0f;
-  const Scene same = MapScene(EquirectMap(1.0f, true));
+  const scenes::Scene same = MapScene(EquirectMap(1.0f, true));
   EXPECT_EQ(SceneContentHash(a), SceneContentHash(same));
   EXPECT_NE(SceneContentHash(a), SceneContentHash(b));
   EXPECT_NE(SceneContentHash(a), SceneContentHash(c));

@@ -48,9 +48,9 @@ struct SeamError {
   size_t points = 0;
 };
 
-SeamError MeasureSeams(const Scene& scene, const Baked& b) {
+SeamError MeasureSeams(const scenes::Scene& scene, const Baked& b) {
   const LightmapLayout& layout = b.session->Layout();
-  const MeshInstance& mesh = scene.meshes[0];
+  const scenes::MeshInstance& mesh = scene.meshes[0];
   const LightmapMeshLayout& ml = layout.meshes[0];
   struct Side {
     size_t tri;
@@ -113,13 +113,13 @@ SeamError MeasureSeams(const Scene& scene, const Baked& b) {
 // texels' noise and the half-texel gradient (measured: rms 1.7 %, max 4.2 %); with it the rms relative
 // difference is below 0.5 % and at least 5× smaller (measured: rms 0.13 %, max 0.46 %).
 TEST(LightmapSeams, BothSidesOfEverySeamAgree) {
-  Scene scene;
+  scenes::Scene scene;
   scene.source = "seam test";
-  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.kind = scenes::EnvironmentKind::kPreetham;
   scene.environment.sun_direction = glm::normalize(glm::dvec3(0.3, 0.5, 0.8));
-  MeshInstance cylinder;
-  const mesh::ProfilePoint profile[2] = {{1.0f, 2.0f, {1.0f, 0.0f}}, {1.0f, 0.0f, {1.0f, 0.0f}}};
-  mesh::AppendLathe(cylinder, glm::mat4(1.0f), profile, 48);
+  scenes::MeshInstance cylinder;
+  const scenes::mesh::ProfilePoint profile[2] = {{1.0f, 2.0f, {1.0f, 0.0f}}, {1.0f, 0.0f, {1.0f, 0.0f}}};
+  scenes::mesh::AppendLathe(cylinder, glm::mat4(1.0f), profile, 48);
   Push(scene, std::move(cylinder), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "cylinder");
   LightmapOptions options;
   options.texels_per_meter = 8.0;
@@ -142,9 +142,9 @@ TEST(LightmapSeams, BothSidesOfEverySeamAgree) {
 // A box's edges are UV seams with a hard crease: no pair is made across them (the lighting of two faces
 // meeting at 90° differs for real).
 TEST(LightmapSeams, HardCreasesAreNotBlended) {
-  Scene scene = UniformSkyScene(1000.0f);
-  MeshInstance box;
-  mesh::AppendBox(box, glm::mat4(1.0f), glm::vec3(0.5f), 0.5f, 1.0f);
+  scenes::Scene scene = UniformSkyScene(1000.0f);
+  scenes::MeshInstance box;
+  scenes::mesh::AppendBox(box, glm::mat4(1.0f), glm::vec3(0.5f), 0.5f, 1.0f);
   Push(scene, std::move(box), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "box");
   LightmapOptions options;
   options.samples = 4;

@@ -36,8 +36,8 @@ using namespace test;  // NOLINT(google-build-using-namespace): the shared scene
 // relative standard deviation 1/sqrt(3·S³) = 0.3 % at S = 32; 2 % is over 6 sigma.
 TEST(LightmapFurnace, IncidentRadianceIsTheGeometricSeries) {
   constexpr float kRho = 0.5f, kLe = 100.0f;
-  Scene scene = UniformSkyScene(1.0e6f);  // a leak of the outside would be obvious
-  MeshInstance box;
+  scenes::Scene scene = UniformSkyScene(1.0e6f);  // a leak of the outside would be obvious
+  scenes::MeshInstance box;
   AddInwardBox(box, glm::vec3(0.0f), 1.0f);
   Push(scene, std::move(box), AddMaterial(scene, glm::vec3(kRho), glm::vec3(kLe)), "box");
   for (uint32_t bounces : {0u, 1u, 3u}) {
@@ -69,8 +69,8 @@ TEST(LightmapFurnace, IncidentRadianceIsTheGeometricSeries) {
 // half carries the jittered-strata error of mean(z) (0.3 % sigma at 32 samples, see above): 2 % allowed.
 TEST(LightmapSky, FloorUnderUniformSkyHasExitRadianceOfTheSky) {
   constexpr float kSky = 1000.0f;
-  Scene scene = UniformSkyScene(kSky);
-  MeshInstance floor;
+  scenes::Scene scene = UniformSkyScene(kSky);
+  scenes::MeshInstance floor;
   AddQuad(floor, glm::vec3(-1, 0, -1), {0, 0, 2}, {2, 0, 0});
   Push(scene, std::move(floor), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "floor");
   LightmapOptions options;
@@ -92,8 +92,8 @@ TEST(LightmapSky, FloorUnderUniformSkyHasExitRadianceOfTheSky) {
 // Two closed rooms side by side sharing one wall that faces only into the lit room (emissive ceiling): no
 // light reaches the dark room, through the wall, its edges or the conservative texels along it.
 TEST(LightmapLeaks, DarkRoomBehindAOneSidedWallStaysDark) {
-  Scene scene = UniformSkyScene(1.0e6f);
-  MeshInstance lit, lamp, dark;
+  scenes::Scene scene = UniformSkyScene(1.0e6f);
+  scenes::MeshInstance lit, lamp, dark;
   AddInwardBox(lit, glm::vec3(0.0f), 1.0f);
   // Replace the lit room's ceiling by an emissive one: the lit box without ceiling is simpler to build whole,
   // so the lamp is a smaller emissive quad 1 cm below the ceiling, facing down.
@@ -149,10 +149,10 @@ TEST(LightmapLeaks, DarkRoomBehindAOneSidedWallStaysDark) {
 // at any point of any light-mapped triangle (corners, edge midpoints and a 6 × 6 barycentric grid) reads four
 // texels that are baked or filled by dilation.
 TEST(LightmapGutters, BilinearFetchesInsideChartsReadOnlyBakedTexels) {
-  Scene scene = UniformSkyScene(1000.0f);
-  MeshInstance floor, ball;
+  scenes::Scene scene = UniformSkyScene(1000.0f);
+  scenes::MeshInstance floor, ball;
   AddQuad(floor, glm::vec3(-1, 0, -1), {0, 0, 2}, {2, 0, 0});
-  mesh::AppendSphere(ball, glm::vec3(0.0f, 0.5f, 0.0f), 0.4f, 12, 6);
+  scenes::mesh::AppendSphere(ball, glm::vec3(0.0f, 0.5f, 0.0f), 0.4f, 12, 6);
   const int grey = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));
   Push(scene, std::move(floor), grey, "floor");
   Push(scene, std::move(ball), grey, "ball");
@@ -200,14 +200,14 @@ TEST(LightmapGutters, BilinearFetchesInsideChartsReadOnlyBakedTexels) {
 // sun, texels as far outside it in front of the box get it all. The sun's direct normal illuminance (about
 // 109 klx at the default disk) dwarfs the sky's, so "in shadow" is < 10 % of the lit level.
 TEST(LightmapSun, BoxShadowFallsWhereGeometryPutsIt) {
-  Scene scene;
+  scenes::Scene scene;
   scene.source = "sun test";
-  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.kind = scenes::EnvironmentKind::kPreetham;
   scene.environment.sun_direction = glm::dvec3(0.0, std::sqrt(0.5), std::sqrt(0.5));
-  MeshInstance floor, box;
+  scenes::MeshInstance floor, box;
   AddQuad(floor, glm::vec3(-2, 0, -2), {0, 0, 4}, {4, 0, 0});
-  mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), glm::vec3(0.5f), 0.5f,
-                  1.0f);
+  scenes::mesh::AppendBox(box, glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.5f, 0.0f)), glm::vec3(0.5f),
+                          0.5f, 1.0f);
   const int grey = AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f));
   Push(scene, std::move(floor), grey, "floor");
   Push(scene, std::move(box), grey, "box");
@@ -245,20 +245,20 @@ TEST(LightmapSun, BoxShadowFallsWhereGeometryPutsIt) {
 // A mesh with TEXCOORD_1 keeps the file's UVs, scaled to the density: a 2 m floor mapped onto [0, 1]² at 4
 // texels per metre is one 8 × 8 chart (8 texels per UV unit) inside a 2-texel gutter.
 TEST(LightmapLayoutTest, Texcoord1IsUsedWhenPresent) {
-  Scene scene = UniformSkyScene(1000.0f);
-  MeshInstance floor;
+  scenes::Scene scene = UniformSkyScene(1000.0f);
+  scenes::MeshInstance floor;
   AddQuad(floor, glm::vec3(-1, 0, -1), {0, 0, 2}, {2, 0, 0}, 2.0f);
   for (const glm::vec3& p : floor.positions) floor.texcoords1.emplace_back(p.x / 2 + 0.5f, p.z / 2 + 0.5f);
   Push(scene, std::move(floor), AddMaterial(scene, glm::vec3(0.5f), glm::vec3(0.0f)), "floor");
   LightmapOptions options;
-  Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
+  core::Expected<LightmapLayout> layout = BuildLightmapLayout(scene, options);
   ASSERT_TRUE(layout);
   const LightmapMeshLayout& ml = layout->meshes[0];
   EXPECT_TRUE(ml.from_texcoord1);
   ASSERT_EQ(ml.charts.size(), 1u);
   EXPECT_EQ(ml.charts[0].x1 - ml.charts[0].x0, 12u);
   EXPECT_EQ(ml.charts[0].y1 - ml.charts[0].y0, 12u);
-  const MeshInstance& mesh = scene.meshes[0];
+  const scenes::MeshInstance& mesh = scene.meshes[0];
   for (size_t c = 0; c < mesh.indices.size(); ++c) {
     const glm::dvec2 uv(mesh.texcoords1[mesh.indices[c]]);
     const glm::dvec2 expected = uv * 8.0 + glm::dvec2(ml.charts[0].x0 + 2.0, ml.charts[0].y0 + 2.0);
@@ -269,12 +269,12 @@ TEST(LightmapLayoutTest, Texcoord1IsUsedWhenPresent) {
 
 // --- Determinism and shards ---------------------------------------------------------------------------
 
-Scene SmallRoom() {
-  Scene scene = UniformSkyScene(500.0f);
-  MeshInstance room, lamp, ball;
+scenes::Scene SmallRoom() {
+  scenes::Scene scene = UniformSkyScene(500.0f);
+  scenes::MeshInstance room, lamp, ball;
   AddInwardBox(room, glm::vec3(0.0f), 1.0f, /*skip_x_max=*/true);  // open on +x: the sky comes in
   AddQuad(lamp, glm::vec3(0.3f, 0.98f, 0.3f), {0.3f, 0, 0}, {0, 0, 0.3f});
-  mesh::AppendSphere(ball, glm::vec3(0.5f, 0.25f, 0.5f), 0.2f, 8, 4);
+  scenes::mesh::AppendSphere(ball, glm::vec3(0.5f, 0.25f, 0.5f), 0.2f, 8, 4);
   Push(scene, std::move(room), AddMaterial(scene, glm::vec3(0.6f, 0.5f, 0.4f), glm::vec3(0.0f)), "room");
   Push(scene, std::move(lamp), AddMaterial(scene, glm::vec3(0.0f), glm::vec3(300.0f)), "lamp");
   Push(scene, std::move(ball), AddMaterial(scene, glm::vec3(0.9f), glm::vec3(0.0f)), "ball");
@@ -312,12 +312,12 @@ std::vector<std::string> BakeFiles(const LightmapPlan& plan) {
 }
 
 TEST(LightmapDeterminism, SumsAreIdenticalForAnyThreadCount) {
-  const Scene scene = SmallRoom();
+  const scenes::Scene scene = SmallRoom();
   std::vector<LightmapTexelSum> reference;
   for (uint32_t threads : {1u, 2u, 3u}) {
     LightmapOptions options = SmallOptions();
     options.threads = threads;
-    Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
+    core::Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
     ASSERT_TRUE(session);
     const std::vector<LightmapTexelSum> sums = session.value()->BakeShard(0, 1, {});
     if (reference.empty()) {
@@ -333,9 +333,9 @@ TEST(LightmapDeterminism, SumsAreIdenticalForAnyThreadCount) {
 }
 
 TEST(LightmapShards, MergedShardsWriteTheUnshardedBytes) {
-  const Scene scene = SmallRoom();
+  const scenes::Scene scene = SmallRoom();
   const LightmapOptions options = SmallOptions();
-  Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
+  core::Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
   ASSERT_TRUE(session);
   const LightmapSession& s = *session.value();
   const std::string whole = TempDir("whole");
@@ -348,7 +348,7 @@ TEST(LightmapShards, MergedShardsWriteTheUnshardedBytes) {
       ASSERT_TRUE(WriteLightmapShard(path, s.Plan(), i, count, s.BakeShard(i, count, {})));
       shards.push_back(path);
     }
-    Expected<LightmapMerged> merged = MergeLightmapShards(shards);
+    core::Expected<LightmapMerged> merged = MergeLightmapShards(shards);
     ASSERT_TRUE(merged) << merged.error().message;
     const std::string out = dir + "/merged";
     std::filesystem::create_directory(out);
@@ -361,7 +361,7 @@ TEST(LightmapShards, MergedShardsWriteTheUnshardedBytes) {
     std::filesystem::remove_all(dir);
   }
   // The page EXR holds the documented channels.
-  Expected<ExrChannels> exr = ReadExrChannels(whole + "/" + LightmapPageFileName(0));
+  core::Expected<ExrChannels> exr = ReadExrChannels(whole + "/" + LightmapPageFileName(0));
   ASSERT_TRUE(exr) << exr.error().message;
   EXPECT_EQ(exr->channels.size(), 27u + 7u);
   EXPECT_TRUE(exr->channels.contains("sh8.B") && exr->channels.contains("P.Z") &&
@@ -370,11 +370,11 @@ TEST(LightmapShards, MergedShardsWriteTheUnshardedBytes) {
 }
 
 TEST(LightmapShards, MergeRefusesMissingDuplicateAndMismatchedShards) {
-  const Scene scene = SmallRoom();
+  const scenes::Scene scene = SmallRoom();
   LightmapOptions options = SmallOptions();
   options.samples = 1;
   options.bounces = 0;
-  Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
+  core::Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
   ASSERT_TRUE(session);
   const LightmapSession& s = *session.value();
   const std::string dir = TempDir("refusals");
@@ -384,7 +384,7 @@ TEST(LightmapShards, MergeRefusesMissingDuplicateAndMismatchedShards) {
     ASSERT_TRUE(WriteLightmapShard(paths.back(), s.Plan(), i, 3, s.BakeShard(i, 3, {})));
   }
   options.seed = 2;
-  Expected<std::unique_ptr<LightmapSession>> other = LightmapSession::Prepare(scene, options);
+  core::Expected<std::unique_ptr<LightmapSession>> other = LightmapSession::Prepare(scene, options);
   ASSERT_TRUE(other);
   const std::string other_path = dir + "/other";
   ASSERT_TRUE(
@@ -393,7 +393,7 @@ TEST(LightmapShards, MergeRefusesMissingDuplicateAndMismatchedShards) {
   std::ofstream(garbage) << "not a shard";
 
   const auto error = [](const std::vector<std::string>& list) {
-    Expected<LightmapMerged> m = MergeLightmapShards(list);
+    core::Expected<LightmapMerged> m = MergeLightmapShards(list);
     return m ? std::string("(merged)") : m.error().message;
   };
   EXPECT_TRUE(MergeLightmapShards(paths));

@@ -13,12 +13,14 @@
 namespace xs::bake::test {
 
 // A quad origin + s·u + t·v facing cross(u, v), cut into cells of about `cell` metres.
-inline void AddQuad(MeshInstance& mesh, glm::vec3 origin, glm::vec3 u, glm::vec3 v, float cell = 0.5f) {
-  mesh::AppendGridQuad(mesh, mesh::MakeGridQuad(origin, u, v, cell), mesh::PlanarUv{});
+inline void AddQuad(scenes::MeshInstance& mesh, glm::vec3 origin, glm::vec3 u, glm::vec3 v,
+                    float cell = 0.5f) {
+  scenes::mesh::AppendGridQuad(mesh, scenes::mesh::MakeGridQuad(origin, u, v, cell),
+                               scenes::mesh::PlanarUv{});
 }
 
 // The six inward faces of the box [lo, lo + size]; `skip_x_max` leaves out the face at x = lo.x + size.
-inline void AddInwardBox(MeshInstance& mesh, glm::vec3 lo, float size, bool skip_x_max = false) {
+inline void AddInwardBox(scenes::MeshInstance& mesh, glm::vec3 lo, float size, bool skip_x_max = false) {
   const float s = size;
   AddQuad(mesh, lo, {0, 0, s}, {s, 0, 0});                                        // floor, +y
   AddQuad(mesh, lo + glm::vec3(0, s, 0), {s, 0, 0}, {0, 0, s});                   // ceiling, -y
@@ -28,8 +30,8 @@ inline void AddInwardBox(MeshInstance& mesh, glm::vec3 lo, float size, bool skip
   AddQuad(mesh, lo + glm::vec3(0, 0, s), {0, s, 0}, {s, 0, 0});                   // z = hi, -z
 }
 
-inline int AddMaterial(Scene& scene, glm::vec3 albedo, glm::vec3 emission) {
-  SceneMaterial m;
+inline int AddMaterial(scenes::Scene& scene, glm::vec3 albedo, glm::vec3 emission) {
+  scenes::SceneMaterial m;
   m.base_color_factor = glm::vec4(albedo, 1.0f);
   m.metallic_factor = 0.0f;
   m.emissive_factor = emission;
@@ -37,15 +39,15 @@ inline int AddMaterial(Scene& scene, glm::vec3 albedo, glm::vec3 emission) {
   return static_cast<int>(scene.materials.size()) - 1;
 }
 
-inline Scene UniformSkyScene(float sky) {
-  Scene scene;
+inline scenes::Scene UniformSkyScene(float sky) {
+  scenes::Scene scene;
   scene.source = "test";
-  scene.environment.kind = EnvironmentKind::kUniform;
+  scene.environment.kind = scenes::EnvironmentKind::kUniform;
   scene.environment.uniform_radiance = glm::vec3(sky);
   return scene;
 }
 
-inline void Push(Scene& scene, MeshInstance mesh, int material, const char* name) {
+inline void Push(scenes::Scene& scene, scenes::MeshInstance mesh, int material, const char* name) {
   mesh.name = name;
   mesh.material = material;
   mesh.node = mesh.mesh = static_cast<int>(scene.meshes.size());
@@ -58,8 +60,8 @@ struct Baked {
   LightmapResult result;
 };
 
-inline Baked Bake(const Scene& scene, const LightmapOptions& options) {
-  Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
+inline Baked Bake(const scenes::Scene& scene, const LightmapOptions& options) {
+  core::Expected<std::unique_ptr<LightmapSession>> session = LightmapSession::Prepare(scene, options);
   EXPECT_TRUE(session) << (session ? "" : session.error().message);
   Baked b;
   b.session = std::move(session.value());

@@ -159,7 +159,7 @@ TEST(PrtBake, DeterministicAndThreadCountIndependent) {
   PrtBakeOptions serial = options;
   serial.parallel = false;
   auto c = BakePrtTransfer(box.View("box"), {}, serial);
-  std::optional<Expected<PrtBakeResult>> d;
+  std::optional<core::Expected<PrtBakeResult>> d;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     d.emplace(BakePrtTransfer(box.View("box"), {}, options));
@@ -242,7 +242,7 @@ TEST(PrtBake, MalformedMeshesAreErrors) {
 }
 
 TEST(PrtBake, MeshInstanceView) {
-  MeshInstance mi;
+  scenes::MeshInstance mi;
   mi.name = "node/mesh/0";
   mi.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   mi.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};

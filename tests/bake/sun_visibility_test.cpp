@@ -189,7 +189,7 @@ TEST(SunVisibility, DeterministicAndThreadCountIndependent) {
   SunVisibilityOptions serial = options;
   serial.parallel = false;
   auto c = BakeDirectionalVisibility(plane.View("plane"), occluders, l, serial);
-  std::optional<Expected<SunVisibilityResult>> d;
+  std::optional<core::Expected<SunVisibilityResult>> d;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     d.emplace(BakeDirectionalVisibility(plane.View("plane"), occluders, l, options));
@@ -217,21 +217,21 @@ TEST(SunVisibility, DeterministicAndThreadCountIndependent) {
 }
 
 TEST(SunVisibility, SceneConvenienceBakesEveryMeshAgainstAll) {
-  Scene scene;
+  scenes::Scene scene;
   const Mesh plane = Grid(4, 2.0f);
   const Mesh roof = Roof(1.0f);
   Mesh top = Roof(1.01f);  // above the roof, facing up
   for (glm::vec3& n : top.normals) n = -n;
   const std::pair<const char*, const Mesh*> parts[] = {{"floor", &plane}, {"roof", &roof}, {"top", &top}};
   for (const auto& [name, mesh] : parts) {
-    MeshInstance mi;
+    scenes::MeshInstance mi;
     mi.name = name;
     mi.positions = mesh->positions;
     mi.normals = mesh->normals;
     mi.indices = mesh->indices;
     scene.meshes.push_back(mi);
   }
-  scene.meshes.push_back(MeshInstance{});  // an empty mesh is fine
+  scene.meshes.push_back(scenes::MeshInstance{});  // an empty mesh is fine
   scene.meshes.back().name = "empty";
   auto r = BakeSceneSunVisibility(scene, glm::dvec3(0, 0, 2));
   ASSERT_TRUE(r.has_value()) << r.error().message;
@@ -307,7 +307,7 @@ TEST(SunVisibility, MalformedInputsAreErrors) {
 
   EXPECT_FALSE(BakeDirectionalVisibility(quad.View("q"), {}, glm::dvec3(0)).has_value());
   EXPECT_FALSE(BakeDirectionalVisibility(quad.View("q"), {}, glm::dvec3(0, std::nan(""), 1)).has_value());
-  EXPECT_FALSE(BakeSceneSunVisibility(Scene{}, glm::dvec3(0)).has_value());
+  EXPECT_FALSE(BakeSceneSunVisibility(scenes::Scene{}, glm::dvec3(0)).has_value());
   for (double radius : {-0.1, 1.6, std::nan("")}) {
     SunVisibilityOptions o;
     o.angular_radius_rad = radius;

@@ -17,7 +17,7 @@
 #include "shaders_cpp/math/sky_preetham.h"
 #include "tests/cli/run_cli.h"
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,7 +50,7 @@ class TempDir {
   std::string path_;
 };
 
-bool AllFinite(const ImageRgba32f& image) {
+bool AllFinite(const core::ImageRgba32f& image) {
   return std::all_of(image.pixels.begin(), image.pixels.end(), [](float v) { return std::isfinite(v); });
 }
 
@@ -69,7 +69,7 @@ TEST(BakeTablesCli, WritesThreeFloatExrsOfTheRequestedSize) {
   EXPECT_EQ(dir.Entries(), expected);  // no partial files left beside them
   for (const std::string& name : expected) {
     EXPECT_NE(result.out.find(dir.File(name)), std::string::npos) << result.out;
-    Expected<ImageRgba32f> image = ReadImage(dir.File(name));
+    core::Expected<core::ImageRgba32f> image = core::ReadImage(dir.File(name));
     ASSERT_TRUE(image) << image.error().message;
     EXPECT_EQ(image->width, 8);
     EXPECT_EQ(image->height, 8);
@@ -78,7 +78,7 @@ TEST(BakeTablesCli, WritesThreeFloatExrsOfTheRequestedSize) {
   EXPECT_NE(result.out.find("8x8 px"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find(" s\n"), std::string::npos) << result.out;
   // C0 (the cosine-weighted lobe's DC term) is positive everywhere.
-  Expected<ImageRgba32f> cc = ReadImage(dir.File("area_specular_cc0236.exr"));
+  core::Expected<core::ImageRgba32f> cc = core::ReadImage(dir.File("area_specular_cc0236.exr"));
   ASSERT_TRUE(cc);
   for (size_t i = 0; i < cc->pixels.size(); i += 4) EXPECT_GT(cc->pixels[i], 0.0f);
 }
@@ -88,7 +88,7 @@ TEST(BakeTablesCli, ResolutionIsRoughnessByView) {
   const test::CliResult result =
       test::RunCli("bake tables --resolution 4x8 --quadrature 16 --out " + dir.Path());
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  Expected<ImageRgba32f> image = ReadImage(dir.File("area_specular_dd0236.exr"));
+  core::Expected<core::ImageRgba32f> image = core::ReadImage(dir.File("area_specular_dd0236.exr"));
   ASSERT_TRUE(image) << image.error().message;
   EXPECT_EQ(image->width, 8);   // view samples
   EXPECT_EQ(image->height, 4);  // roughness samples
@@ -122,13 +122,14 @@ glm::dvec3 CellDirection(int x, int y, int width, int height) {
   return {std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat)};
 }
 
-glm::dvec3 PixelRgb(const ImageRgba32f& image, int x, int y) {
+glm::dvec3 PixelRgb(const core::ImageRgba32f& image, int x, int y) {
   const size_t base =
       (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
   return {image.pixels[base], image.pixels[base + 1], image.pixels[base + 2]};
 }
 
-void ExpectPixelMatchesPreetham(const ImageRgba32f& image, const shaders::PreethamSky& sky, int x, int y) {
+void ExpectPixelMatchesPreetham(const core::ImageRgba32f& image, const shaders::PreethamSky& sky, int x,
+                                int y) {
   const glm::dvec3 expected =
       shaders::PreethamSkyRgbKcdM2(sky, CellDirection(x, y, image.width, image.height)) *
       shaders::kSceneRadiancePerKcdM2;
@@ -147,7 +148,7 @@ TEST(BakeSkyCli, PreethamEquirectMatchesTheModel) {
       test::RunCli("bake sky --turbidity 3 --sun-elevation 30 --width 64 --out " + out);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find(out), std::string::npos) << result.out;
-  Expected<ImageRgba32f> image = ReadImage(out);
+  core::Expected<core::ImageRgba32f> image = core::ReadImage(out);
   ASSERT_TRUE(image) << image.error().message;
   ASSERT_EQ(image->width, 64);
   ASSERT_EQ(image->height, 32);
@@ -175,7 +176,7 @@ TEST(BakeSkyCli, AzimuthTurnsTheSunTowardsX) {
   const test::CliResult result =
       test::RunCli("bake sky --turbidity 2.5 --sun-elevation 10 --sun-azimuth 90 --width 32 --out " + out);
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  Expected<ImageRgba32f> image = ReadImage(out);
+  core::Expected<core::ImageRgba32f> image = core::ReadImage(out);
   ASSERT_TRUE(image) << image.error().message;
   ASSERT_EQ(image->width, 32);
   ASSERT_EQ(image->height, 16);
@@ -198,7 +199,7 @@ TEST(BakeSkyCli, SunDiskCieAndShOptions) {
       "bake sky --turbidity 3 --sun-elevation 45 --model cie --width 64 --sun-disk --sh --out " + disk);
   ASSERT_EQ(with_disk.exit_code, 0) << with_disk.err;
   EXPECT_NE(with_disk.out.find("SH coefficients"), std::string::npos) << with_disk.out;
-  Expected<ImageRgba32f> a = ReadImage(plain), b = ReadImage(disk);
+  core::Expected<core::ImageRgba32f> a = core::ReadImage(plain), b = core::ReadImage(disk);
   ASSERT_TRUE(a && b);
   double sum_a = 0, sum_b = 0;
   for (size_t i = 0; i < a->pixels.size(); i += 4) sum_a += a->pixels[i + 1];
@@ -216,7 +217,7 @@ TEST(BakeSkyCli, DefaultFileName) {
   fs::remove(name, error);
   const test::CliResult result = test::RunCli("bake sky --turbidity 2.5 --sun-elevation 12 --width 16");
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  Expected<ImageRgba32f> image = ReadImage(name);
+  core::Expected<core::ImageRgba32f> image = core::ReadImage(name);
   ASSERT_TRUE(image) << image.error().message;
   EXPECT_EQ(image->width, 16);
   EXPECT_EQ(image->height, 8);
@@ -255,4 +256,4 @@ TEST(BakeSkyCli, ErrorsAreOneLineExitTwoAndWriteNothing) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

@@ -13,7 +13,7 @@
 #include "tests/cli/cli_fixtures.h"
 #include "tests/cli/run_cli.h"
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 // Every variable --shard auto reads, cleared, so the machine's own environment cannot leak in.
@@ -210,4 +210,4 @@ TEST_F(BakeLightmapCli, BenchListsTheHangarBake) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

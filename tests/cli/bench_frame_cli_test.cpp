@@ -6,7 +6,7 @@
 
 #include "tests/cli/run_cli.h"
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 TEST(BenchFrameCli, ListNamesOneFrameCasePerScheme) {
@@ -34,4 +34,4 @@ TEST(BenchFrameCli, AnUnknownFrameCaseIsAnError) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

@@ -50,7 +50,7 @@ TEST(DecodeCli, StdinCarriesManyCodesAndSkipsBlankLines) {
   std::string code, bits, value;
   uint32_t expected_code = 0;
   while (lines >> code >> bits >> value) {
-    const float decoded = Float7e3::FromBits(expected_code).ToFloat();
+    const float decoded = formats::Float7e3::FromBits(expected_code).ToFloat();
     EXPECT_EQ(std::stoul(code, nullptr, 16), expected_code);
     EXPECT_EQ(std::stoul(bits, nullptr, 16), std::bit_cast<uint32_t>(decoded));
     ++expected_code;
@@ -60,7 +60,7 @@ TEST(DecodeCli, StdinCarriesManyCodesAndSkipsBlankLines) {
 
 TEST(EncodeCli, StdinRoundTripsThroughDecode) {
   std::ostringstream in;
-  for (uint32_t c = 0; c < 1024; ++c) in << std::hexfloat << Float7e3::FromBits(c).ToFloat() << "\n";
+  for (uint32_t c = 0; c < 1024; ++c) in << std::hexfloat << formats::Float7e3::FromBits(c).ToFloat() << "\n";
   const CliResult r = RunCli("encode --codec 7e3", in.str());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream lines(r.out);

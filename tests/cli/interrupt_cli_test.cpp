@@ -21,7 +21,7 @@
 
 extern char** environ;
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 namespace fs = std::filesystem;
@@ -174,4 +174,4 @@ TEST_F(Interrupt, SigintDuringRenderKeepsThePreviousImage) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

@@ -17,7 +17,7 @@
 #include "tests/cli/cli_fixtures.h"
 #include "tests/cli/run_cli.h"
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 // 4 GiB of address space: enough for the binary's threads and libraries, far below 10^10 pixels.
@@ -157,4 +157,4 @@ TEST_F(Limits, RenderTargetSizesBeyondTheEdramLimitAreRefused) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

@@ -52,11 +52,11 @@ TEST_F(RenderCli, WritesPngExrAndRaw) {
   const std::size_t centre = (24u * 64u + 32u) * 4u;
   uint32_t word = 0;
   for (int i = 0; i < 4; ++i) word |= static_cast<uint32_t>(static_cast<uint8_t>(raw[centre + i])) << (8 * i);
-  EXPECT_EQ(word, EncodePixel(ColorFormat::k_8_8_8_8, {1.0f, 0.0f, 0.0f, 1.0f}).lo);
+  EXPECT_EQ(word, formats::EncodePixel(formats::ColorFormat::k_8_8_8_8, {1.0f, 0.0f, 0.0f, 1.0f}).lo);
   // The corner is the clear colour, opaque black.
   uint32_t corner = 0;
   for (int i = 0; i < 4; ++i) corner |= static_cast<uint32_t>(static_cast<uint8_t>(raw[i])) << (8 * i);
-  EXPECT_EQ(corner, EncodePixel(ColorFormat::k_8_8_8_8, {0.0f, 0.0f, 0.0f, 1.0f}).lo);
+  EXPECT_EQ(corner, formats::EncodePixel(formats::ColorFormat::k_8_8_8_8, {0.0f, 0.0f, 0.0f, 1.0f}).lo);
 
   const CliResult exr = RunCli("render " + Path("quad.gltf") +
                                " --format 8888 --width 32 --height 32 --msaa 4 --out " + Path("b.EXR"));

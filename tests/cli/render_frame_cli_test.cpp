@@ -38,14 +38,14 @@ TEST_F(RenderFrameCli, WritesDisplayHdrAndRawForEachScheme) {
                              "postprocess", "meter"})
       EXPECT_NE(r.out.find(pass), std::string::npos) << c.scheme << " lacks pass " << pass << ":\n" << r.out;
     EXPECT_EQ(fs::file_size(Path(base + ".raw")), 64u * 36u * c.bytes_per_pixel) << c.scheme;
-    const Expected<ImageRgba32f> hdr = ReadImage(Path(base + ".exr"));
+    const core::Expected<core::ImageRgba32f> hdr = core::ReadImage(Path(base + ".exr"));
     ASSERT_TRUE(hdr) << hdr.error().message;
     EXPECT_EQ(hdr->width, 64);
     EXPECT_EQ(hdr->height, 36);
     float max_radiance = 0.0f;
     for (size_t i = 0; i < hdr->pixels.size(); i += 4) max_radiance = std::max(max_radiance, hdr->pixels[i]);
     EXPECT_GT(max_radiance, 100.0f) << c.scheme;  // cd/m^2: the sky through the opening
-    const Expected<ImageRgba32f> png = ReadImage(Path(base + ".png"));
+    const core::Expected<core::ImageRgba32f> png = core::ReadImage(Path(base + ".png"));
     ASSERT_TRUE(png) << png.error().message;
     EXPECT_EQ(png->width, 64);
   }

@@ -18,7 +18,7 @@
 #include "core/image_io.h"
 #include "tests/cli/run_cli.h"
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 using Rgb = std::array<double, 3>;
@@ -48,8 +48,8 @@ class TempDir {
   std::vector<std::string> files_;
 };
 
-ImageRgba32f BlankImage(int width, int height, float value = 0.0f) {
-  ImageRgba32f image;
+core::ImageRgba32f BlankImage(int width, int height, float value = 0.0f) {
+  core::ImageRgba32f image;
   image.width = width;
   image.height = height;
   image.pixels.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * 4, value);
@@ -57,16 +57,16 @@ ImageRgba32f BlankImage(int width, int height, float value = 0.0f) {
   return image;
 }
 
-void SetPixel(ImageRgba32f& image, int x, int y, const Rgb& rgb) {
+void SetPixel(core::ImageRgba32f& image, int x, int y, const Rgb& rgb) {
   const size_t base =
       (static_cast<size_t>(y) * static_cast<size_t>(image.width) + static_cast<size_t>(x)) * 4;
   for (size_t c = 0; c < 3; ++c) image.pixels[base + c] = static_cast<float>(rgb[c]);
 }
 
 // Equirect cell centres: longitude π at the left edge to −π at the right, latitude π/2 at the top.
-ImageRgba32f EquirectOf(int height, const Radiance& f) {
+core::ImageRgba32f EquirectOf(int height, const Radiance& f) {
   const int width = 2 * height;
-  ImageRgba32f image = BlankImage(width, height);
+  core::ImageRgba32f image = BlankImage(width, height);
   for (int row = 0; row < height; ++row) {
     const double lat = kPi / 2 - kPi * (row + 0.5) / height;
     for (int col = 0; col < width; ++col) {
@@ -107,9 +107,9 @@ std::array<double, 3> CubeDirection(int face, double s, double t) {
 
 // Face cell (column, row) in units of N: the strip puts face k at (k, 0); the cross is documented in the
 // README as  . +Y . . / −X +Z +X −Z / . −Y . .
-ImageRgba32f CubeOf(int face_size, bool cross, const Radiance& f, float unused_value = 0.0f) {
+core::ImageRgba32f CubeOf(int face_size, bool cross, const Radiance& f, float unused_value = 0.0f) {
   const std::array<std::array<int, 2>, 6> cross_cell = {{{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}}};
-  ImageRgba32f image =
+  core::ImageRgba32f image =
       cross ? BlankImage(4 * face_size, 3 * face_size, unused_value) : BlankImage(6 * face_size, face_size);
   for (int face = 0; face < 6; ++face) {
     const int x0 = (cross ? cross_cell[face][0] : face) * face_size;
@@ -192,10 +192,10 @@ TEST(ShCli, ConstantMapGivesOnlyL00AndExitRadianceC) {
   for (const char* layout : {"equirect", "cube-strip", "cube-cross"}) {
     const std::string path = dir.File(std::string(layout) + ".exr");
     const Radiance constant = [c](double, double, double) { return Rgb{c, c, c}; };
-    const ImageRgba32f image = std::string(layout) == "equirect"
-                                   ? EquirectOf(32, constant)
-                                   : CubeOf(16, std::string(layout) == "cube-cross", constant);
-    ASSERT_TRUE(WriteImageExr(path, image, ExrPixelType::kFloat).has_value());
+    const core::ImageRgba32f image = std::string(layout) == "equirect"
+                                         ? EquirectOf(32, constant)
+                                         : CubeOf(16, std::string(layout) == "cube-cross", constant);
+    ASSERT_TRUE(core::WriteImageExr(path, image, core::ExrPixelType::kFloat).has_value());
     const nlohmann::json j = RunJson("sh --json " + path);  // auto layout
     EXPECT_EQ(j["layout"], layout);
     for (int ch = 0; ch < 3; ++ch) {
@@ -217,7 +217,7 @@ TEST(ShCli, ConstantMapGivesOnlyL00AndExitRadianceC) {
 TEST(ShCli, TextOutputListsCoefficientsAndAxes) {
   TempDir dir;
   const std::string path = dir.File("one.exr");
-  ASSERT_TRUE(WriteImageExr(path, BlankImage(16, 8, 1.0f), ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(core::WriteImageExr(path, BlankImage(16, 8, 1.0f), core::ExrPixelType::kFloat).has_value());
   const test::CliResult result = test::RunCli("sh " + path);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.err, "");
@@ -238,7 +238,7 @@ TEST(ShCli, BrightNearPlusYLightsUpwardFacingSurfaces) {
   const Radiance zenith = [](double, double y, double) {
     return y > 0.9 ? Rgb{10, 10, 10} : Rgb{0.1, 0.1, 0.1};
   };
-  ASSERT_TRUE(WriteImageExr(path, EquirectOf(64, zenith), ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(core::WriteImageExr(path, EquirectOf(64, zenith), core::ExrPixelType::kFloat).has_value());
   const nlohmann::json j = RunJson("sh --json " + path);
   for (size_t ch = 0; ch < 3; ++ch) {
     const double up = j["exit_radiance_over_pi"]["+Y"][ch].get<double>();
@@ -259,11 +259,13 @@ TEST(ShCli, StripAndCrossAgreeWithEquirect) {
   TempDir dir;
   const std::string equirect = dir.File("f_equirect.exr"), strip = dir.File("f_strip.exr"),
                     cross = dir.File("f_cross.exr");
-  ASSERT_TRUE(WriteImageExr(equirect, EquirectOf(64, Analytic), ExrPixelType::kFloat).has_value());
-  ASSERT_TRUE(WriteImageExr(strip, CubeOf(32, false, Analytic), ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(
+      core::WriteImageExr(equirect, EquirectOf(64, Analytic), core::ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(
+      core::WriteImageExr(strip, CubeOf(32, false, Analytic), core::ExrPixelType::kFloat).has_value());
   // Unused cross cells hold NaN: they must not be read.
-  ASSERT_TRUE(WriteImageExr(cross, CubeOf(32, true, Analytic, std::numeric_limits<float>::quiet_NaN()),
-                            ExrPixelType::kFloat)
+  ASSERT_TRUE(core::WriteImageExr(cross, CubeOf(32, true, Analytic, std::numeric_limits<float>::quiet_NaN()),
+                                  core::ExrPixelType::kFloat)
                   .has_value());
   const nlohmann::json je = RunJson("sh --json --layout equirect " + equirect);
   const nlohmann::json js = RunJson("sh --json --layout cube-strip " + strip);
@@ -304,10 +306,10 @@ TEST(ShCli, UnreadableFileIsOneLine) {
 TEST(ShCli, WrongAspectIsOneLine) {
   TempDir dir;
   const std::string path = dir.File("square.exr");
-  ASSERT_TRUE(WriteImageExr(path, BlankImage(12, 10, 1.0f), ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(core::WriteImageExr(path, BlankImage(12, 10, 1.0f), core::ExrPixelType::kFloat).has_value());
   ExpectOneErrorLine(test::RunCli("sh " + path), path);
   const std::string equirect = dir.File("two_to_one.exr");
-  ASSERT_TRUE(WriteImageExr(equirect, BlankImage(16, 8, 1.0f), ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(core::WriteImageExr(equirect, BlankImage(16, 8, 1.0f), core::ExrPixelType::kFloat).has_value());
   const test::CliResult strip = test::RunCli("sh --layout cube-strip " + equirect);
   ExpectOneErrorLine(strip, "16x8 px is not 6:1");
   ExpectOneErrorLine(test::RunCli("sh --layout cube-cross " + equirect), equirect);
@@ -316,11 +318,11 @@ TEST(ShCli, WrongAspectIsOneLine) {
 TEST(ShCli, NonFinitePixelsAreCountedAndLocated) {
   TempDir dir;
   const std::string path = dir.File("nan.exr");
-  ImageRgba32f image = BlankImage(16, 8, 1.0f);
+  core::ImageRgba32f image = BlankImage(16, 8, 1.0f);
   SetPixel(image, 5, 2, {1, std::numeric_limits<double>::quiet_NaN(), 1});
   SetPixel(image, 9, 6, {std::numeric_limits<double>::infinity(), 1, 1});
   SetPixel(image, 3, 7, {1, 1, -std::numeric_limits<double>::infinity()});
-  ASSERT_TRUE(WriteImageExr(path, image, ExrPixelType::kFloat).has_value());
+  ASSERT_TRUE(core::WriteImageExr(path, image, core::ExrPixelType::kFloat).has_value());
   const test::CliResult result = test::RunCli("sh " + path);
   ExpectOneErrorLine(result, path);
   EXPECT_NE(result.err.find("3 pixels have NaN or Inf"), std::string::npos) << result.err;
@@ -334,4 +336,4 @@ TEST(ShCli, BadLayoutNameIsRejected) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

@@ -24,7 +24,7 @@
 #include "tests/cli/cli_fixtures.h"
 #include "tests/cli/run_cli.h"
 
-namespace xs {
+namespace xs::cli {
 namespace {
 
 using Rgb = std::array<float, 3>;
@@ -185,4 +185,4 @@ TEST_F(ShOpenExrEnvmap, ACubeAttributeOnTheWrongShapeIsOneLine) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::cli

@@ -14,8 +14,8 @@
 namespace xs::compare {
 namespace {
 
-ImageRgba32f Grey(int w, int h, float v) {
-  ImageRgba32f image;
+core::ImageRgba32f Grey(int w, int h, float v) {
+  core::ImageRgba32f image;
   image.width = w;
   image.height = h;
   image.pixels.assign(static_cast<std::size_t>(w * h * 4), v);
@@ -23,7 +23,7 @@ ImageRgba32f Grey(int w, int h, float v) {
   return image;
 }
 
-void Set(ImageRgba32f& image, int x, int y, float v) {
+void Set(core::ImageRgba32f& image, int x, int y, float v) {
   const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 4;
   image.pixels[i] = image.pixels[i + 1] = image.pixels[i + 2] = v;
 }
@@ -40,7 +40,7 @@ const BandingBin& Bin(const std::vector<BandingBin>& bins, int stop) {
 // sixteenths: floor(16 v) / 16 takes the values 8/16 ... 15/16 on the inner pixels.
 TEST(Banding, QuantisedRampHasItsKnownLevelCount) {
   constexpr int kW = 256, kH = 3;
-  ImageRgba32f ref = Grey(kW, kH, 0.0f), test = Grey(kW, kH, 0.0f);
+  core::ImageRgba32f ref = Grey(kW, kH, 0.0f), test = Grey(kW, kH, 0.0f);
   std::set<float> expected_levels;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
@@ -74,7 +74,7 @@ TEST(Banding, QuantisedRampHasItsKnownLevelCount) {
 // many levels the scheme keeps; beside it a smooth ramp still counts.
 TEST(Banding, TextureDoesNotCountButTheSmoothPartDoes) {
   constexpr int kW = 64, kH = 5;
-  ImageRgba32f ref = Grey(kW, kH, 0.0f);
+  core::ImageRgba32f ref = Grey(kW, kH, 0.0f);
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {
       const bool left = x < kW / 2;
@@ -93,7 +93,7 @@ TEST(Banding, TextureDoesNotCountButTheSmoothPartDoes) {
 }
 
 TEST(Banding, FlatPatchIsOneLevelAndBadPixelsAreLeftOut) {
-  ImageRgba32f ref = Grey(6, 6, 1.5f), test = Grey(6, 6, 1.5f);
+  core::ImageRgba32f ref = Grey(6, 6, 1.5f), test = Grey(6, 6, 1.5f);
   // 4 x 4 inner pixels, all smooth, one level.
   std::vector<BandingBin> bins = SmoothLevelsPerStop(ref, test, 0.0f, 0, 0);
   EXPECT_EQ(bins[0].smooth_px, 16u);
@@ -107,7 +107,7 @@ TEST(Banding, FlatPatchIsOneLevelAndBadPixelsAreLeftOut) {
   EXPECT_EQ(bins[0].smooth_px, 16u);  // 1.5 x 2^-1 = 0.75: stop -1
   EXPECT_EQ(bins[1].smooth_px, 0u);
   // The 2 % gradient bound: a neighbour 2 % brighter is smooth, 2.1 % is not.
-  ImageRgba32f step = Grey(3, 3, 1.0f);
+  core::ImageRgba32f step = Grey(3, 3, 1.0f);
   Set(step, 2, 1, 1.02f);
   EXPECT_TRUE(LocallySmooth(step, step, 1, 1, 1.0));
   Set(step, 2, 1, 1.021f);

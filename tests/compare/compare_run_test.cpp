@@ -42,12 +42,12 @@ std::vector<std::string> Names(const fs::path& folder) {
   return names;
 }
 
-const Scene& Hangar() {
-  static const Scene scene = [] {
-    std::optional<Scene> made = MakeBuiltinScene("hangar");
+const scenes::Scene& Hangar() {
+  static const scenes::Scene scene = [] {
+    std::optional<scenes::Scene> made = scenes::MakeBuiltinScene("hangar");
     if (!made) {
       ADD_FAILURE() << "no built-in hangar";
-      return Scene{};
+      return scenes::Scene{};
     }
     return *made;
   }();
@@ -63,7 +63,7 @@ std::shared_ptr<const frame::PreparedScene> PreparedHangar() {
     options.envmap_face_px = 16;
     options.sky_sh_face_px = 8;
     options.threads = 2;
-    Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(Hangar(), options);
+    core::Expected<std::shared_ptr<const frame::PreparedScene>> made = frame::PrepareScene(Hangar(), options);
     if (!made) {
       ADD_FAILURE() << made.error().message;
       return std::shared_ptr<const frame::PreparedScene>{};
@@ -84,7 +84,7 @@ class CompareRun : public testing::Test {
   // Small and cheap: 64x36 (the summary test uses 128x72), the scene prepared once, two threads.
   CompareOptions Options(const std::string& folder, std::vector<std::string> schemes = {}) const {
     CompareOptions options;
-    for (const std::string& name : schemes) options.schemes.push_back(*ParseHdrScheme(name));
+    for (const std::string& name : schemes) options.schemes.push_back(*formats::ParseHdrScheme(name));
     options.width_px = 64;
     options.height_px = 36;
     options.threads = 2;
@@ -113,10 +113,10 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
   CompareOptions options = Options("out");
   options.width_px = 128;
   options.height_px = 72;
-  const Expected<CompareReport> report = RunCompare(Hangar(), options);
+  const core::Expected<CompareReport> report = RunCompare(Hangar(), options);
   ASSERT_TRUE(report) << report.error().message;
   std::vector<std::string> all;
-  for (const HdrScheme& s : AllHdrSchemes()) all.push_back(s.Name());
+  for (const formats::HdrScheme& s : formats::AllHdrSchemes()) all.push_back(s.Name());
   const fs::path out = dir_ / "out";
   EXPECT_EQ(Names(out), ExpectedFiles(all));
   EXPECT_EQ(Names(dir_), std::vector<std::string>{"out"});  // no temporaries beside it
@@ -130,7 +130,7 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
   EXPECT_EQ(exposure, report->exposure_stops);
   ASSERT_EQ(summary["schemes"].size(), all.size());
 
-  const Expected<ImageRgba32f> reference = ReadImage((out / "fp32.exr").string());
+  const core::Expected<core::ImageRgba32f> reference = core::ReadImage((out / "fp32.exr").string());
   ASSERT_TRUE(reference) << reference.error().message;
   ASSERT_EQ(reference->width, 128);
   ASSERT_EQ(reference->height, 72);
@@ -140,11 +140,12 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
     const std::string name = all[i];
     SCOPED_TRACE(name);
     ASSERT_EQ(row["name"], name);
-    const Expected<ImageRgba32f> radiance = ReadImage((out / (name + ".exr")).string());
+    const core::Expected<core::ImageRgba32f> radiance = core::ReadImage((out / (name + ".exr")).string());
     ASSERT_TRUE(radiance) << radiance.error().message;
     MetricParams params;
     params.exposure_stops = exposure;
-    const Float3 max = RoundTripRadiance(*ParseHdrScheme(name), {1.0e30f, 1.0e30f, 1.0e30f});
+    const formats::Float3 max =
+        formats::RoundTripRadiance(*formats::ParseHdrScheme(name), {1.0e30f, 1.0e30f, 1.0e30f});
     params.scheme_max_exposed = {max[0], max[1], max[2]};
     const SchemeMetrics m = ComputeMetrics(*reference, *radiance, params);
     EXPECT_EQ(row["pixels"].get<uint64_t>(), 128u * 72u);
@@ -194,10 +195,11 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
     EXPECT_EQ(row["edram_tiles"].get<uint32_t>(), 10u * (bytes / 4u) + 10u);
     EXPECT_EQ(row["predicated_passes"].get<uint32_t>(), 1u);
     // The heat map is ErrorHeatMap of the written EXRs, the display image is the frame's size.
-    const Expected<ImageRgba8> heat = ReadImageRgba8((out / (name + "_error.png")).string());
+    const core::Expected<core::ImageRgba8> heat =
+        core::ReadImageRgba8((out / (name + "_error.png")).string());
     ASSERT_TRUE(heat) << heat.error().message;
     EXPECT_EQ(heat->pixels, ErrorHeatMap(*reference, *radiance, params).pixels);
-    const Expected<ImageRgba8> display = ReadImageRgba8((out / (name + ".png")).string());
+    const core::Expected<core::ImageRgba8> display = core::ReadImageRgba8((out / (name + ".png")).string());
     ASSERT_TRUE(display) << display.error().message;
     EXPECT_EQ(display->width, 128);
     EXPECT_EQ(display->height, 72);
@@ -224,7 +226,7 @@ TEST_F(CompareRun, EveryFileIsWrittenAndTheSummaryMatchesTheExrs) {
 TEST_F(CompareRun, AFixedExposureIsUsedForEveryScheme) {
   CompareOptions options = Options("fixed", {"7e3"});
   options.exposure_stops = -3.5f;
-  const Expected<CompareReport> report = RunCompare(Hangar(), options);
+  const core::Expected<CompareReport> report = RunCompare(Hangar(), options);
   ASSERT_TRUE(report) << report.error().message;
   EXPECT_FALSE(report->exposure_automatic);
   ASSERT_EQ(report->schemes.size(), 2u);  // fp32 is added first
@@ -236,7 +238,7 @@ TEST_F(CompareRun, AFixedExposureIsUsedForEveryScheme) {
 TEST_F(CompareRun, OurFolderIsReplacedWhole) {
   ASSERT_TRUE(RunCompare(Hangar(), Options("out", {"8bit"})));
   std::ofstream(dir_ / "out" / "stale.txt") << "old";
-  const Expected<CompareReport> again = RunCompare(Hangar(), Options("out", {"7e3"}));
+  const core::Expected<CompareReport> again = RunCompare(Hangar(), Options("out", {"7e3"}));
   ASSERT_TRUE(again) << again.error().message;
   EXPECT_TRUE(again->replaced_previous);
   EXPECT_FALSE(again->replaced_foreign);
@@ -258,7 +260,7 @@ TEST_F(CompareRun, AForeignFolderIsRefusedUnlessForced) {
   fs::create_directory(dir_ / "mine");
   std::ofstream(dir_ / "mine" / "notes.txt") << "keep";
   CompareFailure failure = CompareFailure::kOutput;
-  const Expected<CompareReport> refused = RunCompare(Hangar(), Options("mine", {"8bit"}), &failure);
+  const core::Expected<CompareReport> refused = RunCompare(Hangar(), Options("mine", {"8bit"}), &failure);
   ASSERT_FALSE(refused);
   EXPECT_EQ(failure, CompareFailure::kInput);
   EXPECT_NE(refused.error().message.find("not made by xenoscope compare"), std::string::npos)
@@ -273,7 +275,7 @@ TEST_F(CompareRun, AForeignFolderIsRefusedUnlessForced) {
 
   CompareOptions forced = Options("mine", {"8bit"});
   forced.force = true;
-  const Expected<CompareReport> replaced = RunCompare(Hangar(), forced);
+  const core::Expected<CompareReport> replaced = RunCompare(Hangar(), forced);
   ASSERT_TRUE(replaced) << replaced.error().message;
   EXPECT_TRUE(replaced->replaced_foreign);
   EXPECT_EQ(Names(dir_ / "mine"), ExpectedFiles({"fp32", "8bit"}));
@@ -286,7 +288,7 @@ TEST_F(CompareRun, AnErrorLeavesNoFolderAndNoTemporary) {
   CompareOptions too_wide = Options("out", {"8bit"});
   too_wide.width_px = 100000;
   CompareFailure failure = CompareFailure::kOutput;
-  const Expected<CompareReport> failed = RunCompare(Hangar(), too_wide, &failure);
+  const core::Expected<CompareReport> failed = RunCompare(Hangar(), too_wide, &failure);
   ASSERT_FALSE(failed);
   EXPECT_EQ(failure, CompareFailure::kInput);
   EXPECT_TRUE(Names(dir_).empty());
@@ -299,7 +301,7 @@ TEST_F(CompareRun, AnErrorLeavesNoFolderAndNoTemporary) {
   // A missing parent folder and a duplicate scheme are input errors before anything is written.
   EXPECT_FALSE(RunCompare(Hangar(), Options("no/such/out", {"8bit"})));
   CompareOptions twice = Options("twice", {"8bit", "8bit"});
-  const Expected<CompareReport> duplicate = RunCompare(Hangar(), twice);
+  const core::Expected<CompareReport> duplicate = RunCompare(Hangar(), twice);
   ASSERT_FALSE(duplicate);
   EXPECT_NE(duplicate.error().message.find("twice"), std::string::npos);
   EXPECT_EQ(Names(dir_), std::vector<std::string>{"out"});

@@ -18,8 +18,8 @@ namespace {
 constexpr std::array<float, 3> kHuge = {3.0e38f, 3.0e38f, 3.0e38f};
 constexpr std::array<float, 3> kUnit = {1.0f, 1.0f, 1.0f};
 
-ImageRgba32f Image(int width, int height) {
-  ImageRgba32f image;
+core::ImageRgba32f Image(int width, int height) {
+  core::ImageRgba32f image;
   image.width = width;
   image.height = height;
   image.pixels.assign(static_cast<std::size_t>(width * height) * 4u, 0.0f);
@@ -27,13 +27,13 @@ ImageRgba32f Image(int width, int height) {
   return image;
 }
 
-void Set(ImageRgba32f& image, int index, float r, float g, float b) {
+void Set(core::ImageRgba32f& image, int index, float r, float g, float b) {
   image.pixels[static_cast<std::size_t>(index) * 4u] = r;
   image.pixels[static_cast<std::size_t>(index) * 4u + 1u] = g;
   image.pixels[static_cast<std::size_t>(index) * 4u + 2u] = b;
 }
 
-void SetGrey(ImageRgba32f& image, int index, float v) { Set(image, index, v, v, v); }
+void SetGrey(core::ImageRgba32f& image, int index, float v) { Set(image, index, v, v, v); }
 
 MetricParams Params(float exposure_stops, std::array<float, 3> scheme_max = kHuge) {
   MetricParams p;
@@ -43,7 +43,7 @@ MetricParams Params(float exposure_stops, std::array<float, 3> scheme_max = kHug
 }
 
 TEST(CompareMetrics, IdenticalImagesHaveNoErrorAndEqualLevels) {
-  ImageRgba32f ref = Image(64, 4);
+  core::ImageRgba32f ref = Image(64, 4);
   for (int i = 0; i < 256; ++i)
     Set(ref, i, static_cast<float>(i) / 64.0f, static_cast<float>(i) / 128.0f, 0.25f);
   const SchemeMetrics m = ComputeMetrics(ref, ref, Params(0.0f));
@@ -59,7 +59,7 @@ TEST(CompareMetrics, IdenticalImagesHaveNoErrorAndEqualLevels) {
 
 TEST(CompareMetrics, UniformRelativeErrorIsMeanAndMax) {
   // r has few mantissa bits, so r (1 + 2^-8) is exact; the largest channel sets the normaliser.
-  ImageRgba32f ref = Image(16, 16), test = Image(16, 16);
+  core::ImageRgba32f ref = Image(16, 16), test = Image(16, 16);
   for (int i = 0; i < 256; ++i) {
     const float v = static_cast<float>(i + 1) / 16.0f;
     Set(ref, i, v, v / 2.0f, v / 4.0f);
@@ -69,7 +69,7 @@ TEST(CompareMetrics, UniformRelativeErrorIsMeanAndMax) {
   EXPECT_DOUBLE_EQ(m.mean_relative_error, 1.0 / 256.0);
   EXPECT_DOUBLE_EQ(m.max_relative_error, 1.0 / 256.0);
   // An error on the smallest channel counts relative to the largest: 2^-8 x (v/4) / v = 2^-10.
-  ImageRgba32f test_blue = ref;
+  core::ImageRgba32f test_blue = ref;
   for (int i = 0; i < 256; ++i) {
     const float v = static_cast<float>(i + 1) / 16.0f;
     Set(test_blue, i, v, v / 2.0f, v / 4.0f * (1.0f + 1.0f / 256.0f));
@@ -79,7 +79,7 @@ TEST(CompareMetrics, UniformRelativeErrorIsMeanAndMax) {
 
 TEST(CompareMetrics, BlackReferenceDividesByTheFloor) {
   // Exposure 3 stops: the floor is 2^-12 exposed = 2^-15 in scene units; a test value of 2^-16 is e = 1/2.
-  ImageRgba32f ref = Image(4, 4), test = Image(4, 4);
+  core::ImageRgba32f ref = Image(4, 4), test = Image(4, 4);
   for (int i = 0; i < 16; ++i) Set(test, i, 0.0f, std::ldexp(1.0f, -16), 0.0f);
   const SchemeMetrics m = ComputeMetrics(ref, test, Params(3.0f));
   EXPECT_DOUBLE_EQ(m.mean_relative_error, 0.5);
@@ -95,7 +95,7 @@ TEST(CompareMetrics, StopBinsCountExposedLuminance) {
   // one black pixel; exposure -4 stops, so the scene value is 2^(k+4). Pixel k's error is 2^-(k+14)
   // (representable: 1 + 2^-22 at k = 8).
   const float stops = -4.0f;
-  ImageRgba32f ref = Image(24, 1), test = Image(24, 1);
+  core::ImageRgba32f ref = Image(24, 1), test = Image(24, 1);
   for (int k = -14; k <= 8; ++k) {
     const float scene = std::ldexp(1.0f, k + 4);
     SetGrey(ref, k + 14, scene);
@@ -118,7 +118,7 @@ TEST(CompareMetrics, StopBinsCountExposedLuminance) {
 TEST(CompareMetrics, ClippingAgainstTheSchemeMaximum) {
   // Scheme holds exposed [0, 1]; the test saturates. Exposure +1 stop: scene 0.25, 0.5, 0.75, 1.5 (blue
   // only).
-  ImageRgba32f ref = Image(4, 1), test = Image(4, 1);
+  core::ImageRgba32f ref = Image(4, 1), test = Image(4, 1);
   SetGrey(ref, 0, 0.25f);
   SetGrey(ref, 1, 0.5f);
   SetGrey(ref, 2, 0.75f);
@@ -142,7 +142,7 @@ TEST(CompareMetrics, BandingLevelsOfAQuantisedGradient) {
   // 91 pixels, 91 reference levels; quantised down to multiples of 1/64 they take floor(0.64) = 0 ..
   // floor(6.4) = 6: 7 levels. Bright band [P90, P99] = [0.900, 0.990]: 91 pixels, floor(57.6) = 57 ..
   // floor(63.36) = 63: 7 levels.
-  ImageRgba32f ref = Image(1000, 1), test = Image(1000, 1);
+  core::ImageRgba32f ref = Image(1000, 1), test = Image(1000, 1);
   for (int i = 0; i < 1000; ++i) {
     const float v = static_cast<float>(i + 1) / 1000.0f;
     SetGrey(ref, i, v);
@@ -161,7 +161,7 @@ TEST(CompareMetrics, BandingLevelsOfAQuantisedGradient) {
 
   // Clipped pixels leave the bright set: 1000 more pixels at 2.0 (> S = 1) change the dark percentiles of the
   // 2000 lit pixels but not the bright band of the 1000 unclipped ones.
-  ImageRgba32f ref2 = Image(2000, 1), test2 = Image(2000, 1);
+  core::ImageRgba32f ref2 = Image(2000, 1), test2 = Image(2000, 1);
   for (int i = 0; i < 2000; ++i) {
     SetGrey(ref2, i, i < 1000 ? ref.pixels[static_cast<std::size_t>(i) * 4u] : 2.0f);
     SetGrey(test2, i, i < 1000 ? test.pixels[static_cast<std::size_t>(i) * 4u] : 1.0f);
@@ -174,7 +174,7 @@ TEST(CompareMetrics, BandingLevelsOfAQuantisedGradient) {
 }
 
 TEST(CompareMetrics, NegativeZeroIsOneLevel) {
-  ImageRgba32f ref = Image(1000, 1), test = Image(1000, 1);
+  core::ImageRgba32f ref = Image(1000, 1), test = Image(1000, 1);
   for (int i = 0; i < 1000; ++i) {
     SetGrey(ref, i, static_cast<float>(i + 1) / 1000.0f);
     SetGrey(test, i, i % 2 == 0 ? 0.0f : -0.0f);
@@ -183,7 +183,7 @@ TEST(CompareMetrics, NegativeZeroIsOneLevel) {
 }
 
 TEST(CompareMetrics, NonFinitePixelsAreCountedAndLeftOut) {
-  ImageRgba32f ref = Image(4, 1), test = Image(4, 1);
+  core::ImageRgba32f ref = Image(4, 1), test = Image(4, 1);
   for (int i = 0; i < 4; ++i) SetGrey(ref, i, 1.0f);
   SetGrey(test, 0, 1.0f);
   SetGrey(test, 1, 1.5f);
@@ -195,7 +195,7 @@ TEST(CompareMetrics, NonFinitePixelsAreCountedAndLeftOut) {
   EXPECT_DOUBLE_EQ(m.mean_relative_error, 0.25);
   EXPECT_DOUBLE_EQ(m.max_relative_error, 0.5);
   EXPECT_EQ(m.lit_px, 2u);
-  const ImageRgba8 heat = ErrorHeatMap(ref, test, Params(0.0f));
+  const core::ImageRgba8 heat = ErrorHeatMap(ref, test, Params(0.0f));
   EXPECT_EQ(heat.pixels[2 * 4 + 0], 255);
   EXPECT_EQ(heat.pixels[2 * 4 + 1], 0);
   EXPECT_EQ(heat.pixels[2 * 4 + 2], 255);
@@ -226,12 +226,12 @@ TEST(CompareMetrics, HeatMapRamp) {
   EXPECT_EQ(HeatMapColor(1.0), (C{255, 255, 255}));
   EXPECT_EQ(HeatMapColor(1.0e9), (C{255, 255, 255}));
   // Clipped pixels are magenta whatever their error; opaque everywhere.
-  ImageRgba32f ref = Image(2, 1), test = Image(2, 1);
+  core::ImageRgba32f ref = Image(2, 1), test = Image(2, 1);
   SetGrey(ref, 0, 0.5f);
   SetGrey(test, 0, 0.5f * (1.0f + 1.0f / 256.0f));
   SetGrey(ref, 1, 4.0f);
   SetGrey(test, 1, 1.0f);
-  const ImageRgba8 heat = ErrorHeatMap(ref, test, Params(0.0f, kUnit));
+  const core::ImageRgba8 heat = ErrorHeatMap(ref, test, Params(0.0f, kUnit));
   ASSERT_EQ(heat.pixels.size(), 8u);
   EXPECT_EQ((std::array<uint8_t, 4>{heat.pixels[0], heat.pixels[1], heat.pixels[2], heat.pixels[3]}),
             (std::array<uint8_t, 4>{0, 255, 255, 255}));
@@ -242,15 +242,15 @@ TEST(CompareMetrics, HeatMapRamp) {
 TEST(CompareMetrics, SevenEThreeStaysUnderItsRoundingBound) {
   // 7e3 has 7 mantissa bits: in its normal range [0.25, 31.875] the rounded relative error per channel is
   // at most 2^-8 of the channel, so e <= 2^-8. The scheme maximum is RoundTripRadiance of a huge value.
-  const HdrScheme scheme = *ParseHdrScheme("7e3");
-  const Float3 max = RoundTripRadiance(scheme, {1.0e30f, 1.0e30f, 1.0e30f});
+  const formats::HdrScheme scheme = *formats::ParseHdrScheme("7e3");
+  const formats::Float3 max = formats::RoundTripRadiance(scheme, {1.0e30f, 1.0e30f, 1.0e30f});
   EXPECT_EQ(max[0], 31.875f);
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> dist(0.25f, 31.0f);
-  ImageRgba32f ref = Image(100, 100), test = Image(100, 100);
+  core::ImageRgba32f ref = Image(100, 100), test = Image(100, 100);
   for (int i = 0; i < 10000; ++i) {
-    const Float3 r = {dist(rng), dist(rng), dist(rng)};
-    const Float3 t = RoundTripRadiance(scheme, r);
+    const formats::Float3 r = {dist(rng), dist(rng), dist(rng)};
+    const formats::Float3 t = formats::RoundTripRadiance(scheme, r);
     Set(ref, i, r[0], r[1], r[2]);
     Set(test, i, t[0], t[1], t[2]);
   }

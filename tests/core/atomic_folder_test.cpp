@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace xs {
+namespace xs::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -198,4 +198,4 @@ TEST_F(AtomicFolderTest, CreateFailsWithoutAParent) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::core

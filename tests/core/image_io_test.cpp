@@ -17,7 +17,7 @@
 
 #include "core/atomic_file.h"
 
-namespace xs {
+namespace xs::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -298,4 +298,4 @@ TEST_F(ImageIoTest, AtomicWriteWritesExactBytes) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::core

@@ -5,7 +5,7 @@
 #include <bit>
 #include <cmath>
 
-namespace xs {
+namespace xs::core {
 namespace {
 
 uint32_t Bits(float v) { return std::bit_cast<uint32_t>(v); }
@@ -41,4 +41,4 @@ TEST(ParseCodeInput, HexDecimalAndWidth) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::core

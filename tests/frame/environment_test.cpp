@@ -28,9 +28,9 @@ glm::vec3 FaceColour(int face) {
   return glm::vec3(100.0f * static_cast<float>(face + 1), 10.0f * static_cast<float>(face + 1), 7.0f);
 }
 
-std::shared_ptr<const EnvironmentMapImage> ConstantFaceCube(uint32_t n) {
-  auto map = std::make_shared<EnvironmentMapImage>();
-  map->layout = EnvironmentMapLayout::kCube;
+std::shared_ptr<const scenes::EnvironmentMapImage> ConstantFaceCube(uint32_t n) {
+  auto map = std::make_shared<scenes::EnvironmentMapImage>();
+  map->layout = scenes::EnvironmentMapLayout::kCube;
   map->width_px = map->height_px = n;
   for (int f = 0; f < 6; ++f)
     for (uint32_t i = 0; i < n * n; ++i)
@@ -40,8 +40,8 @@ std::shared_ptr<const EnvironmentMapImage> ConstantFaceCube(uint32_t n) {
 
 TEST(EnvironmentMap, CubeSamplesAtTexelCentresAreTheTexels) {
   constexpr uint32_t kN = 5;
-  EnvironmentMapImage map;
-  map.layout = EnvironmentMapLayout::kCube;
+  scenes::EnvironmentMapImage map;
+  map.layout = scenes::EnvironmentMapLayout::kCube;
   map.width_px = map.height_px = kN;
   for (int f = 0; f < 6; ++f)
     for (uint32_t y = 0; y < kN; ++y)
@@ -53,7 +53,7 @@ TEST(EnvironmentMap, CubeSamplesAtTexelCentresAreTheTexels) {
       for (uint32_t x = 0; x < kN; ++x) {
         // sky_map.h's direction of the texel centre, the convention the map is stored in.
         const glm::dvec3 d = shaders::CubePixelDirection(static_cast<raster::CubeFace>(f), x, y, kN);
-        const glm::dvec3 v = SampleEnvironmentMap(map, d);
+        const glm::dvec3 v = scenes::SampleEnvironmentMap(map, d);
         for (int c = 0; c < 3; ++c)
           ASSERT_NEAR(v[c], TexelValue(f, static_cast<int>(x), static_cast<int>(y), c), 1e-9)
               << f << " " << x << " " << y;
@@ -62,7 +62,7 @@ TEST(EnvironmentMap, CubeSamplesAtTexelCentresAreTheTexels) {
 
 TEST(EnvironmentMap, EquirectSamplesAtTexelCentresAreTheTexels) {
   constexpr uint32_t kW = 16, kH = 8;
-  EnvironmentMapImage map;
+  scenes::EnvironmentMapImage map;
   map.width_px = kW;
   map.height_px = kH;
   for (uint32_t y = 0; y < kH; ++y)
@@ -71,12 +71,12 @@ TEST(EnvironmentMap, EquirectSamplesAtTexelCentresAreTheTexels) {
         map.rgb.push_back(TexelValue(0, static_cast<int>(x), static_cast<int>(y), c));
   for (uint32_t y = 0; y < kH; ++y)
     for (uint32_t x = 0; x < kW; ++x) {
-      const glm::dvec3 v = SampleEnvironmentMap(map, shaders::EquirectPixelDirection(x, y, kW, kH));
+      const glm::dvec3 v = scenes::SampleEnvironmentMap(map, shaders::EquirectPixelDirection(x, y, kW, kH));
       for (int c = 0; c < 3; ++c)
         ASSERT_NEAR(v[c], TexelValue(0, static_cast<int>(x), static_cast<int>(y), c), 1e-9) << x << " " << y;
     }
   // Halfway across the seam: the mean of the first and last column.
-  const glm::dvec3 seam = SampleEnvironmentMap(map, shaders::EquirectDirection(0.0, 3.5 / kH));
+  const glm::dvec3 seam = scenes::SampleEnvironmentMap(map, shaders::EquirectDirection(0.0, 3.5 / kH));
   EXPECT_NEAR(seam.x, 0.5 * (TexelValue(0, 0, 3, 0) + TexelValue(0, kW - 1, 3, 0)), 1e-9);
 }
 
@@ -87,7 +87,7 @@ TEST(EnvironmentMap, ReadsEquirectStripAndCrossFiles) {
   constexpr int kN = 4;
   const int cross[6][2] = {{2, 1}, {0, 1}, {1, 0}, {1, 2}, {1, 1}, {3, 1}};
   for (int layout = 0; layout < 3; ++layout) {
-    ImageRgba32f image;
+    core::ImageRgba32f image;
     image.width = layout == 0 ? 2 * kN : layout == 1 ? 6 * kN : 4 * kN;
     image.height = layout == 0 ? kN : layout == 1 ? kN : 3 * kN;
     image.pixels.assign(static_cast<size_t>(image.width * image.height * 4), -7.0f);  // unused cross cells
@@ -108,10 +108,11 @@ TEST(EnvironmentMap, ReadsEquirectStripAndCrossFiles) {
           }
     }
     const std::string path = (dir / ("map" + std::to_string(layout) + ".exr")).string();
-    ASSERT_TRUE(WriteImageExr(path, image, ExrPixelType::kFloat).has_value());
-    const Expected<EnvironmentMapImage> map = ReadEnvironmentMap(path);
+    ASSERT_TRUE(core::WriteImageExr(path, image, core::ExrPixelType::kFloat).has_value());
+    const core::Expected<scenes::EnvironmentMapImage> map = scenes::ReadEnvironmentMap(path);
     ASSERT_TRUE(map) << map.error().message;
-    EXPECT_EQ(map->layout, layout == 0 ? EnvironmentMapLayout::kEquirect : EnvironmentMapLayout::kCube);
+    EXPECT_EQ(map->layout,
+              layout == 0 ? scenes::EnvironmentMapLayout::kEquirect : scenes::EnvironmentMapLayout::kCube);
     size_t i = 0;
     const int faces = layout == 0 ? 1 : 6, w = layout == 0 ? 2 * kN : kN;
     for (int f = 0; f < faces; ++f)
@@ -120,27 +121,28 @@ TEST(EnvironmentMap, ReadsEquirectStripAndCrossFiles) {
           for (int c = 0; c < 3; ++c) ASSERT_EQ(map->rgb.at(i++), TexelValue(f, x, y, c)) << layout;
     EXPECT_EQ(i, map->rgb.size());
   }
-  ImageRgba32f odd;
+  core::ImageRgba32f odd;
   odd.width = 5;
   odd.height = 3;
   odd.pixels.assign(60, 1.0f);
-  const Expected<EnvironmentMapImage> bad = EnvironmentMapFromImage(odd, "odd.exr");
+  const core::Expected<scenes::EnvironmentMapImage> bad = scenes::EnvironmentMapFromImage(odd, "odd.exr");
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().message.find("odd.exr"), std::string::npos);
-  EXPECT_FALSE(ReadEnvironmentMap((dir / "missing.exr").string()));
+  EXPECT_FALSE(scenes::ReadEnvironmentMap((dir / "missing.exr").string()));
   std::filesystem::remove_all(dir);
 }
 
 // An empty scene under a constant-face cube, the camera looking along -Z: every pixel sees the -Z face (45
 // degree vertical field of view at 2:1 spans 39.7 degrees either side horizontally, inside the face's 45).
-Scene EmptySceneUnder(std::shared_ptr<const EnvironmentMapImage> map, double rotation_deg, float scale) {
-  Scene scene;
+scenes::Scene EmptySceneUnder(std::shared_ptr<const scenes::EnvironmentMapImage> map, double rotation_deg,
+                              float scale) {
+  scenes::Scene scene;
   scene.source = "environment_test";
   scene.camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
   scene.camera.yfov_rad = static_cast<float>(std::numbers::pi / 4.0);
   scene.camera.znear_m = 0.1f;
   scene.camera.zfar_m = 10.0f;
-  scene.environment.kind = EnvironmentKind::kMap;
+  scene.environment.kind = scenes::EnvironmentKind::kMap;
   scene.environment.map = std::move(map);
   scene.environment.map_rotation_rad = rotation_deg * std::numbers::pi / 180.0;
   scene.environment.radiance_scale = scale;
@@ -148,26 +150,26 @@ Scene EmptySceneUnder(std::shared_ptr<const EnvironmentMapImage> map, double rot
   return scene;
 }
 
-ImageRgba32f BackgroundRadiance(const Scene& scene) {
+core::ImageRgba32f BackgroundRadiance(const scenes::Scene& scene) {
   PrepareOptions prepare;
   prepare.envmap_face_px = 8;
   prepare.sky_sh_face_px = 4;
   prepare.talk_area_tables = true;
-  Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
+  core::Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
   EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
   if (!prepared) return {};
   FrameOptions options;
-  options.scheme = *ParseHdrScheme("fp32");
+  options.scheme = *formats::ParseHdrScheme("fp32");
   options.width_px = 16;
   options.height_px = 8;
   options.exposure_stops = -8.0f;  // a power of two: exposed / 2^-8 is exact
   options.bloom = false;
-  Expected<FrameResult> frame = RenderFrame(**prepared, options);
+  core::Expected<FrameResult> frame = RenderFrame(**prepared, options);
   EXPECT_TRUE(frame) << (frame ? "" : frame.error().message);
-  return frame ? frame->radiance : ImageRgba32f{};
+  return frame ? frame->radiance : core::ImageRgba32f{};
 }
 
-void ExpectEveryPixel(const ImageRgba32f& image, glm::vec3 rgb) {
+void ExpectEveryPixel(const core::ImageRgba32f& image, glm::vec3 rgb) {
   ASSERT_EQ(image.pixels.size(), static_cast<size_t>(16 * 8 * 4));
   for (size_t i = 0; i < image.pixels.size(); i += 4)
     for (int c = 0; c < 3; ++c) ASSERT_EQ(image.pixels[i + static_cast<size_t>(c)], rgb[c]) << i / 4;
@@ -189,7 +191,7 @@ TEST(EnvironmentMap, ScaleMultipliesTheRadiance) {
 }
 
 TEST(EnvironmentMap, BakedCubeOfAConstantFaceMapKeepsTheFaces) {
-  Scene scene = EmptySceneUnder(ConstantFaceCube(16), 0.0, 1.0f);
+  scenes::Scene scene = EmptySceneUnder(ConstantFaceCube(16), 0.0, 1.0f);
   const shaders::SkyCubeRgb32f cube = RenderEnvironmentMapCube(scene.environment, 4);
   for (uint32_t f = 0; f < 6; ++f)
     for (size_t i = 0; i < 16; ++i)

@@ -16,19 +16,19 @@ namespace xs::frame {
 namespace {
 
 TEST(FrameSimdTargets, BytesDoNotDependOnTheSimdTargetOrThreads) {
-  const std::optional<Scene> scene = MakeBuiltinScene("hangar");
+  const std::optional<scenes::Scene> scene = scenes::MakeBuiltinScene("hangar");
   ASSERT_TRUE(scene);
   PrepareOptions prepare;
   prepare.prt_strata = 2;
   prepare.envmap_face_px = 16;
   prepare.sky_sh_face_px = 8;
-  Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(*scene, prepare);
+  core::Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(*scene, prepare);
   ASSERT_TRUE(prepared) << prepared.error().message;
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_GE(targets.size(), 2u);
   for (const char* name : {"7e3", "dual8+8", "fp32"}) {
     FrameOptions options;
-    options.scheme = *ParseHdrScheme(name);
+    options.scheme = *formats::ParseHdrScheme(name);
     options.width_px = 64;
     options.height_px = 48;
     options.exposure_stops = -10.0f;
@@ -36,7 +36,7 @@ TEST(FrameSimdTargets, BytesDoNotDependOnTheSimdTargetOrThreads) {
     for (size_t i = 0; i < targets.size(); ++i) {
       hwy::SetSupportedTargetsForTest(targets[i]);
       options.threads = i % 2 == 0 ? 1 : 3;
-      Expected<FrameResult> frame = RenderFrame(**prepared, options);
+      core::Expected<FrameResult> frame = RenderFrame(**prepared, options);
       ASSERT_TRUE(frame) << frame.error().message;
       if (!first) {
         first = std::move(*frame);

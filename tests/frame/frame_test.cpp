@@ -20,7 +20,7 @@ namespace xs::frame {
 namespace {
 
 // A quad from four corners (counter-clockwise seen from the side `normal` points to).
-void AddQuad(MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+void AddQuad(scenes::MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
   const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
   const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
   for (const glm::vec3& p : {a, b, c, d}) {
@@ -33,8 +33,8 @@ void AddQuad(MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec
 }
 
 // An axis-aligned box, faces outwards.
-MeshInstance Box(glm::vec3 lo, glm::vec3 hi, int material) {
-  MeshInstance mesh;
+scenes::MeshInstance Box(glm::vec3 lo, glm::vec3 hi, int material) {
+  scenes::MeshInstance mesh;
   mesh.name = "box";
   mesh.material = material;
   const glm::vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
@@ -49,47 +49,47 @@ MeshInstance Box(glm::vec3 lo, glm::vec3 hi, int material) {
 }
 
 // A floor, a box on it, a Preetham sky; optionally a point light and a blended pane.
-Scene TestScene(bool with_light, bool with_pane) {
-  Scene scene;
+scenes::Scene TestScene(bool with_light, bool with_pane) {
+  scenes::Scene scene;
   scene.source = "frame_test";
-  SceneMaterial floor;
+  scenes::SceneMaterial floor;
   floor.name = "floor";
   floor.base_color_factor = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
   floor.metallic_factor = 0.0f;
   floor.roughness_factor = 0.8f;
-  SceneMaterial box = floor;
+  scenes::SceneMaterial box = floor;
   box.name = "box";
   box.base_color_factor = glm::vec4(0.8f, 0.3f, 0.2f, 1.0f);
   box.roughness_factor = 0.3f;
-  SceneMaterial glass = floor;
+  scenes::SceneMaterial glass = floor;
   glass.name = "glass";
   glass.base_color_factor = glm::vec4(0.5f, 0.7f, 0.9f, 0.4f);
-  glass.alpha_mode = AlphaMode::kBlend;
+  glass.alpha_mode = scenes::AlphaMode::kBlend;
   glass.double_sided = true;
   scene.materials = {floor, box, glass};
-  MeshInstance ground;
+  scenes::MeshInstance ground;
   ground.name = "ground";
   ground.material = 0;
   AddQuad(ground, {-6, 0, 6}, {6, 0, 6}, {6, 0, -6}, {-6, 0, -6});
   scene.meshes.push_back(ground);
   scene.meshes.push_back(Box({-1, 0, -1}, {1, 1.5f, 1}, 1));
   if (with_pane) {
-    MeshInstance pane;
+    scenes::MeshInstance pane;
     pane.name = "pane";
     pane.material = 2;
     AddQuad(pane, {-2, 0.2f, 2.5f}, {2, 0.2f, 2.5f}, {2, 2.2f, 2.5f}, {-2, 2.2f, 2.5f});
     scene.meshes.push_back(pane);
   }
   if (with_light) {
-    SceneLight light;
+    scenes::SceneLight light;
     light.name = "lamp";
-    light.type = LightType::kPoint;
+    light.type = scenes::LightType::kPoint;
     light.intensity = 2000.0f;
     light.position = glm::vec3(2.0f, 2.0f, 2.0f);
     scene.lights.push_back(light);
   }
-  scene.bounds = ComputeBounds(scene.meshes);
-  SceneCamera camera;
+  scene.bounds = scenes::ComputeBounds(scene.meshes);
+  scenes::SceneCamera camera;
   camera.position = glm::vec3(0.0f, 2.0f, 7.0f);
   camera.forward = glm::normalize(glm::vec3(0.0f, -0.25f, -1.0f));
   camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
@@ -97,24 +97,24 @@ Scene TestScene(bool with_light, bool with_pane) {
   camera.znear_m = 0.1f;
   camera.zfar_m = 100.0f;
   scene.camera = camera;
-  scene.environment.kind = EnvironmentKind::kPreetham;
+  scene.environment.kind = scenes::EnvironmentKind::kPreetham;
   scene.environment.sun_direction = glm::normalize(glm::dvec3(0.4, 0.6, 0.5));
   scene.environment.ground_radiance = glm::vec3(1500.0f, 1400.0f, 1300.0f);
   return scene;
 }
 
-std::shared_ptr<const PreparedScene> Prepare(const Scene& scene) {
+std::shared_ptr<const PreparedScene> Prepare(const scenes::Scene& scene) {
   PrepareOptions options;
   options.prt_strata = 4;
   options.envmap_face_px = 16;
   options.sky_sh_face_px = 8;
   options.talk_area_tables = true;
-  Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, options);
+  core::Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, options);
   EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
   return prepared ? *prepared : nullptr;
 }
 
-FrameOptions Small(const HdrScheme& scheme) {
+FrameOptions Small(const formats::HdrScheme& scheme) {
   FrameOptions options;
   options.scheme = scheme;
   options.width_px = 96;
@@ -124,7 +124,7 @@ FrameOptions Small(const HdrScheme& scheme) {
 }
 
 FrameResult Render(const PreparedScene& prepared, const FrameOptions& options) {
-  Expected<FrameResult> result = RenderFrame(prepared, options);
+  core::Expected<FrameResult> result = RenderFrame(prepared, options);
   EXPECT_TRUE(result) << (result ? "" : result.error().message);
   return result ? std::move(*result) : FrameResult{};
 }
@@ -150,21 +150,21 @@ float ResolvedFixed16(float v) {
 TEST(Frame, OpaqueSchemesHoldExactlyTheRoundTripOfTheReference) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
   ASSERT_TRUE(prepared);
-  const FrameResult reference = Render(*prepared, Small(*ParseHdrScheme("fp32")));
+  const FrameResult reference = Render(*prepared, Small(*formats::ParseHdrScheme("fp32")));
   ASSERT_EQ(reference.exposed.width, 96);
   EXPECT_EQ(reference.stats.blending, BlendOutcome::kNone);
   int lit = 0;
   for (size_t i = 0; i < 96 * 64; ++i) lit += reference.exposed.pixels[i * 4] > 0.0f;
   EXPECT_GT(lit, 96 * 64 / 2);  // the floor, the box and the sky cover the image
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
-    if (scheme.kind == HdrSchemeKind::kFp32) continue;
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
+    if (scheme.kind == formats::HdrSchemeKind::kFp32) continue;
     const FrameResult frame = Render(*prepared, Small(scheme));
     int mismatches = 0;
     for (size_t i = 0; i < 96 * 64; ++i) {
-      const Float3 rgb = {reference.exposed.pixels[i * 4], reference.exposed.pixels[i * 4 + 1],
-                          reference.exposed.pixels[i * 4 + 2]};
-      Float3 expected = RoundTripRadiance(scheme, rgb);
-      if (scheme.kind == HdrSchemeKind::k16bit)
+      const formats::Float3 rgb = {reference.exposed.pixels[i * 4], reference.exposed.pixels[i * 4 + 1],
+                                   reference.exposed.pixels[i * 4 + 2]};
+      formats::Float3 expected = formats::RoundTripRadiance(scheme, rgb);
+      if (scheme.kind == formats::HdrSchemeKind::k16bit)
         for (float& v : expected) v = ResolvedFixed16(v);
       for (size_t c = 0; c < 3; ++c) {
         if (Bits(expected[c]) != Bits(frame.exposed.pixels[i * 4 + c]) && mismatches < 3)
@@ -184,8 +184,8 @@ TEST(Frame, OpaqueSchemesHoldExactlyTheRoundTripOfTheReference) {
 TEST(Frame, MsaaResolveQuantisesTheSampleAverageToTheDestination) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
   ASSERT_TRUE(prepared);
-  FrameOptions options = Small(*ParseHdrScheme("8bit"));
-  options.msaa = MsaaSamples::k4x;
+  FrameOptions options = Small(*formats::ParseHdrScheme("8bit"));
+  options.msaa = formats::MsaaSamples::k4x;
   const FrameResult frame = Render(*prepared, options);
   ASSERT_EQ(frame.targets.size(), 1u);
   const raster::SurfaceImage& target = frame.targets[0];
@@ -195,9 +195,9 @@ TEST(Frame, MsaaResolveQuantisesTheSampleAverageToTheDestination) {
       float sum[3] = {0.0f, 0.0f, 0.0f};
       bool differ = false;
       for (uint32_t s = 0; s < 4; ++s) {
-        const PackedPixel bits = raster::SampleBits(target, x, y, s);
+        const formats::PackedPixel bits = raster::SampleBits(target, x, y, s);
         differ = differ || bits.lo != raster::SampleBits(target, x, y, 0).lo;
-        const Float4 v = DecodePixel(ColorFormat::k_8_8_8_8, bits);
+        const formats::Float4 v = formats::DecodePixel(formats::ColorFormat::k_8_8_8_8, bits);
         for (size_t c = 0; c < 3; ++c) sum[c] += v[c];
       }
       edges += differ;
@@ -215,15 +215,15 @@ TEST(Frame, MsaaResolveQuantisesTheSampleAverageToTheDestination) {
 TEST(Frame, BlendingOutcomePerScheme) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
   ASSERT_TRUE(prepared);
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
     const FrameResult frame = Render(*prepared, Small(scheme));
-    const BlendOutcome expected = scheme.kind == HdrSchemeKind::kFp32  ? BlendOutcome::kHost
-                                  : scheme.kind == HdrSchemeKind::k16f ? BlendOutcome::kEmulated
-                                                                       : BlendOutcome::kExact;
+    const BlendOutcome expected = scheme.kind == formats::HdrSchemeKind::kFp32  ? BlendOutcome::kHost
+                                  : scheme.kind == formats::HdrSchemeKind::k16f ? BlendOutcome::kEmulated
+                                                                                : BlendOutcome::kExact;
     EXPECT_EQ(frame.stats.blending, expected) << scheme.Name();
     EXPECT_EQ(frame.stats.blended_draws, 3u) << scheme.Name();  // the light on 2 meshes + the pane
   }
-  FrameOptions skip = Small(*ParseHdrScheme("16f"));
+  FrameOptions skip = Small(*formats::ParseHdrScheme("16f"));
   skip.float_blend = FloatBlend::kSkipBlendedDraws;
   const FrameResult skipped = Render(*prepared, skip);
   EXPECT_EQ(skipped.stats.blending, BlendOutcome::kSkipped);
@@ -234,7 +234,7 @@ TEST(Frame, BlendingOutcomePerScheme) {
   const FrameResult without = Render(*plain, skip);
   EXPECT_EQ(skipped.exposed.pixels, without.exposed.pixels);
   // Emulated blending adds light: some pixels brighter than the skipped frame.
-  const FrameResult emulated = Render(*prepared, Small(*ParseHdrScheme("16f")));
+  const FrameResult emulated = Render(*prepared, Small(*formats::ParseHdrScheme("16f")));
   int brighter = 0;
   for (size_t i = 0; i < emulated.exposed.pixels.size(); i += 4)
     brighter += emulated.exposed.pixels[i] > skipped.exposed.pixels[i];
@@ -251,7 +251,7 @@ TEST(Frame, EdramReportPerScheme) {
   // 1152x640: 600 tiles per 32-bpp surface (docs/evidence/halo3.md §1.5), 1200 at 64 bpp; D24S8 600.
   for (const Case& c : {Case{"7e3", 4, 1200, 1}, Case{"16f", 8, 1800, 1}, Case{"dual8+8", 8, 1800, 1},
                         Case{"16bit", 8, 1800, 1}, Case{"fp32", 16, 3000, 2}}) {
-    FrameOptions options = Small(*ParseHdrScheme(c.scheme));
+    FrameOptions options = Small(*formats::ParseHdrScheme(c.scheme));
     options.width_px = 1152;
     options.height_px = 640;
     options.bloom = false;
@@ -265,7 +265,7 @@ TEST(Frame, EdramReportPerScheme) {
 TEST(Frame, SceneRadianceDoesNotDependOnAPowerOfTwoExposure) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
   ASSERT_TRUE(prepared);
-  FrameOptions a = Small(*ParseHdrScheme("fp32"));
+  FrameOptions a = Small(*formats::ParseHdrScheme("fp32"));
   FrameOptions b = a;
   b.exposure_stops = -9.0f;
   const FrameResult fa = Render(*prepared, a), fb = Render(*prepared, b);
@@ -277,7 +277,7 @@ TEST(Frame, SceneRadianceDoesNotDependOnAPowerOfTwoExposure) {
 TEST(Frame, AutoExposureBringsTheMeterToItsTarget) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, false));
   ASSERT_TRUE(prepared);
-  FrameOptions options = Small(*ParseHdrScheme("fp32"));
+  FrameOptions options = Small(*formats::ParseHdrScheme("fp32"));
   options.exposure_stops.reset();
   options.width_px = 192;
   options.height_px = 128;
@@ -315,7 +315,7 @@ TEST(Frame, BytesDoNotDependOnThreadCount) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
   ASSERT_TRUE(prepared);
   for (const char* name : {"7e3", "dual8+8", "16f"}) {
-    FrameOptions a = Small(*ParseHdrScheme(name));
+    FrameOptions a = Small(*formats::ParseHdrScheme(name));
     FrameOptions b = a;
     b.threads = 3;
     const FrameResult fa = Render(*prepared, a), fb = Render(*prepared, b);
@@ -329,7 +329,7 @@ TEST(Frame, BytesDoNotDependOnThreadCount) {
 TEST(Frame, DisplayIsTheToneCurveOfTheExposedImageWithoutBloom) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(true, true));
   ASSERT_TRUE(prepared);
-  FrameOptions options = Small(*ParseHdrScheme("7e3"));
+  FrameOptions options = Small(*formats::ParseHdrScheme("7e3"));
   options.bloom = false;
   const FrameResult frame = Render(*prepared, options);
   for (size_t i = 0; i < frame.exposed.pixels.size(); i += 4) {
@@ -349,28 +349,28 @@ TEST(Frame, DisplayIsTheToneCurveOfTheExposedImageWithoutBloom) {
 // A light with a range is drawn on fewer meshes inside a scissor rectangle; the bytes equal drawing it on
 // every mesh over the whole target, and pixels out of its reach equal the frame without it.
 TEST(Frame, LightCullingChangesNoByte) {
-  Scene scene = TestScene(true, true);
+  scenes::Scene scene = TestScene(true, true);
   scene.lights[0].range_m = 2.5f;
   scene.lights[0].position = glm::vec3(2.5f, 0.5f, 2.0f);
-  SceneLight far = scene.lights[0];
+  scenes::SceneLight far = scene.lights[0];
   far.position = glm::vec3(-30.0f, 1.0f, -30.0f);  // reaches no mesh
   scene.lights.push_back(far);
   const std::shared_ptr<const PreparedScene> prepared = Prepare(scene);
   ASSERT_TRUE(prepared);
   for (const char* name : {"7e3", "fp32", "16f"}) {
-    FrameOptions culled = Small(*ParseHdrScheme(name));
+    FrameOptions culled = Small(*formats::ParseHdrScheme(name));
     FrameOptions all = culled;
     all.light_culling = false;
     const FrameResult a = Render(*prepared, culled), b = Render(*prepared, all);
     for (size_t t = 0; t < a.targets.size(); ++t) EXPECT_EQ(a.targets[t].words, b.targets[t].words) << name;
     EXPECT_LT(a.stats.blended_draws, b.stats.blended_draws) << name;
   }
-  Scene unlit = scene;
+  scenes::Scene unlit = scene;
   unlit.lights.clear();
   const std::shared_ptr<const PreparedScene> dark = Prepare(unlit);
   ASSERT_TRUE(dark);
-  const FrameResult with = Render(*prepared, Small(*ParseHdrScheme("fp32")));
-  const FrameResult without = Render(*dark, Small(*ParseHdrScheme("fp32")));
+  const FrameResult with = Render(*prepared, Small(*formats::ParseHdrScheme("fp32")));
+  const FrameResult without = Render(*dark, Small(*formats::ParseHdrScheme("fp32")));
   int changed = 0;
   for (size_t i = 0; i < with.exposed.pixels.size(); ++i)
     changed += with.exposed.pixels[i] != without.exposed.pixels[i];
@@ -385,7 +385,7 @@ TEST(Frame, LightCullingChangesNoByte) {
 // the 16f encode of that binary32 blend of s with the decoded 16f destination.
 TEST(Frame, AlphaBlendedPaneIsSrcAlphaOverInvSrcAlpha) {
   auto with_pane = [](float alpha) {
-    Scene scene = TestScene(false, true);
+    scenes::Scene scene = TestScene(false, true);
     scene.materials[2].base_color_factor.a = alpha;
     return scene;
   };
@@ -393,9 +393,9 @@ TEST(Frame, AlphaBlendedPaneIsSrcAlphaOverInvSrcAlpha) {
   const std::shared_ptr<const PreparedScene> half_pane = Prepare(with_pane(0.5f));
   const std::shared_ptr<const PreparedScene> no_pane = Prepare(TestScene(false, false));
   ASSERT_TRUE(opaque_pane && half_pane && no_pane);
-  const FrameOptions fp32 = Small(*ParseHdrScheme("fp32"));
+  const FrameOptions fp32 = Small(*formats::ParseHdrScheme("fp32"));
   const FrameResult s = Render(*opaque_pane, fp32), d = Render(*no_pane, fp32), c = Render(*half_pane, fp32);
-  const FrameOptions half16 = Small(*ParseHdrScheme("16f"));
+  const FrameOptions half16 = Small(*formats::ParseHdrScheme("16f"));
   const FrameResult d16 = Render(*no_pane, half16), c16 = Render(*half_pane, half16);
   int pane_pixels = 0;
   for (size_t i = 0; i < c.exposed.pixels.size(); i += 4) {
@@ -407,8 +407,9 @@ TEST(Frame, AlphaBlendedPaneIsSrcAlphaOverInvSrcAlpha) {
       const float expected = s.exposed.pixels[i + k] * 0.5f + d.exposed.pixels[i + k] * 0.5f;
       ASSERT_EQ(Bits(c.exposed.pixels[i + k]), Bits(expected)) << "fp32 pixel " << i / 4 << " channel " << k;
       const float blended16 = s.exposed.pixels[i + k] * 0.5f + d16.exposed.pixels[i + k] * 0.5f;
-      const float expected16 =
-          XenosHalf::Encode(blended16, Fp16Range::kIeee65504, Fp16Rounding::kNearestEven).ToFloat();
+      const float expected16 = formats::XenosHalf::Encode(blended16, formats::Fp16Range::kIeee65504,
+                                                          formats::Fp16Rounding::kNearestEven)
+                                   .ToFloat();
       ASSERT_EQ(Bits(c16.exposed.pixels[i + k]), Bits(expected16))
           << "16f pixel " << i / 4 << " channel " << k;
     }
@@ -419,12 +420,12 @@ TEST(Frame, AlphaBlendedPaneIsSrcAlphaOverInvSrcAlpha) {
 TEST(Frame, ErrorsAreValues) {
   const std::shared_ptr<const PreparedScene> prepared = Prepare(TestScene(false, false));
   ASSERT_TRUE(prepared);
-  FrameOptions options = Small(*ParseHdrScheme("7e3"));
+  FrameOptions options = Small(*formats::ParseHdrScheme("7e3"));
   options.width_px = 0;
   EXPECT_FALSE(RenderFrame(*prepared, options));
   options.width_px = 9000;
   EXPECT_FALSE(RenderFrame(*prepared, options));
-  Scene bad = TestScene(false, false);
+  scenes::Scene bad = TestScene(false, false);
   bad.environment.sun_direction = glm::dvec3(0.0);
   EXPECT_FALSE(PrepareScene(bad));
 }

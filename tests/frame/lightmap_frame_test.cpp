@@ -24,7 +24,7 @@ namespace {
 constexpr float kRho = 0.5f, kLe = 100.0f, kSky = 1.0e6f;
 constexpr uint32_t kBounces = 3;
 
-void AddQuad(MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
+void AddQuad(scenes::MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
   const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
   const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
   for (const glm::vec3& p : {a, b, c, d}) {
@@ -38,17 +38,17 @@ void AddQuad(MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec
 
 // The closed box [0, 1]^3, one quad per wall, faces inwards (counter-clockwise seen from inside), albedo ρ,
 // emission Le; a uniform sky of 1e6 cd/m² all round outside; the camera at the centre looking down -z.
-Scene EmittingBox(float rho = kRho) {
-  Scene scene;
+scenes::Scene EmittingBox(float rho = kRho) {
+  scenes::Scene scene;
   scene.source = "emitting box";
-  SceneMaterial wall;
+  scenes::SceneMaterial wall;
   wall.name = "wall";
   wall.base_color_factor = glm::vec4(rho, rho, rho, 1.0f);
   wall.metallic_factor = 0.0f;
   wall.roughness_factor = 1.0f;
   wall.emissive_factor = glm::vec3(kLe);
   scene.materials = {wall};
-  MeshInstance box;
+  scenes::MeshInstance box;
   box.name = "box";
   box.material = 0;
   const glm::vec3 p[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
@@ -60,8 +60,8 @@ Scene EmittingBox(float rho = kRho) {
   AddQuad(box, p[4], p[5], p[1], p[0]);  // y = 0, normal +y
   AddQuad(box, p[3], p[2], p[6], p[7]);  // y = 1, normal -y
   scene.meshes.push_back(box);
-  scene.bounds = ComputeBounds(scene.meshes);
-  SceneCamera camera;
+  scene.bounds = scenes::ComputeBounds(scene.meshes);
+  scenes::SceneCamera camera;
   camera.position = glm::vec3(0.5f, 0.5f, 0.5f);
   camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
   camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
@@ -69,7 +69,7 @@ Scene EmittingBox(float rho = kRho) {
   camera.znear_m = 0.05f;
   camera.zfar_m = 10.0f;
   scene.camera = camera;
-  scene.environment.kind = EnvironmentKind::kUniform;
+  scene.environment.kind = scenes::EnvironmentKind::kUniform;
   scene.environment.uniform_radiance = glm::vec3(kSky);
   scene.environment.sun_disk = false;
   scene.environment.sun_light = false;
@@ -92,8 +92,10 @@ std::filesystem::path TestDir(const std::string& name) {
   return dir;
 }
 
-void BakeInto(const Scene& scene, const bake::LightmapOptions& options, const std::filesystem::path& dir) {
-  Expected<std::unique_ptr<bake::LightmapSession>> session = bake::LightmapSession::Prepare(scene, options);
+void BakeInto(const scenes::Scene& scene, const bake::LightmapOptions& options,
+              const std::filesystem::path& dir) {
+  core::Expected<std::unique_ptr<bake::LightmapSession>> session =
+      bake::LightmapSession::Prepare(scene, options);
   ASSERT_TRUE(session) << session.error().message;
   const bake::LightmapResult result =
       bake::FinishLightmap((*session)->Plan(), (*session)->BakeShard(0, 1, {}));
@@ -101,30 +103,30 @@ void BakeInto(const Scene& scene, const bake::LightmapOptions& options, const st
 }
 
 // The frame's scene-referred radiance (fp32, exposure 0, no bloom) of `scene`, with `lightmap` or none.
-ImageRgba32f RenderBox(const Scene& scene, std::shared_ptr<const FrameLightmap> lightmap) {
+core::ImageRgba32f RenderBox(const scenes::Scene& scene, std::shared_ptr<const FrameLightmap> lightmap) {
   PrepareOptions prepare;
   prepare.prt_strata = 4;
   prepare.envmap_face_px = 8;
   prepare.sky_sh_face_px = 8;
   prepare.talk_area_tables = true;
   prepare.lightmap = std::move(lightmap);
-  Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
+  core::Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
   EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
   if (!prepared) return {};
   FrameOptions options;
-  options.scheme = *ParseHdrScheme("fp32");
+  options.scheme = *formats::ParseHdrScheme("fp32");
   options.width_px = 64;
   options.height_px = 64;
   options.exposure_stops = 0.0f;
   options.bloom = false;
-  Expected<FrameResult> frame = RenderFrame(**prepared, options);
+  core::Expected<FrameResult> frame = RenderFrame(**prepared, options);
   EXPECT_TRUE(frame) << (frame ? "" : frame.error().message);
-  return frame ? frame->radiance : ImageRgba32f{};
+  return frame ? frame->radiance : core::ImageRgba32f{};
 }
 
 // The far wall's pixels: the central 32 × 32 (the camera sees the z = 0 wall over the middle of the frame).
 template <typename Check>
-void ForWallPixels(const ImageRgba32f& image, Check check) {
+void ForWallPixels(const core::ImageRgba32f& image, Check check) {
   ASSERT_EQ(image.width, 64);
   for (size_t y = 16; y < 48; ++y)
     for (size_t x = 16; x < 48; ++x) {
@@ -161,7 +163,7 @@ constexpr double kStoredRho = 128.0 / 255.0;
 constexpr double kTolerance = 0.01;
 
 // The wall pixels' mean green radiance.
-double MeanWall(const ImageRgba32f& image) {
+double MeanWall(const core::ImageRgba32f& image) {
   double sum = 0.0;
   int n = 0;
   ForWallPixels(image, [&](const glm::vec4& c) {
@@ -177,7 +179,7 @@ double MeanWall(const ImageRgba32f& image) {
 // are linear in the texel's SH and both fields are uniform. What remains is checked against the analytic
 // diffuse value of each layout.
 TEST(LightmapFrame, EmittingBoxShowsTheGeometricSeriesAndNoSky) {
-  const Scene scene = EmittingBox(), black = EmittingBox(0.0f);
+  const scenes::Scene scene = EmittingBox(), black = EmittingBox(0.0f);
   const std::filesystem::path dir = TestDir("box"), dir_black = TestDir("black");
   BakeInto(scene, SmallBake(), dir);
   BakeInto(black, SmallBake(), dir_black);
@@ -185,9 +187,10 @@ TEST(LightmapFrame, EmittingBoxShowsTheGeometricSeriesAndNoSky) {
   for (const bool full_sh : {true, false}) {
     FrameLightmapOptions options;
     options.full_sh = full_sh;
-    Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, dir.string(), options);
+    core::Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, dir.string(), options);
     ASSERT_TRUE(lm) << lm.error().message;
-    Expected<std::shared_ptr<FrameLightmap>> lm_black = LoadFrameLightmap(black, dir_black.string(), options);
+    core::Expected<std::shared_ptr<FrameLightmap>> lm_black =
+        LoadFrameLightmap(black, dir_black.string(), options);
     ASSERT_TRUE(lm_black) << lm_black.error().message;
     // The black box: Le + its specular, a few per cent of Le, and no sky (1e6 cd/m² outside).
     const double specular_black = MeanWall(RenderBox(black, *lm_black)) - kLe;
@@ -211,36 +214,36 @@ TEST(LightmapFrame, EmittingBoxShowsTheGeometricSeriesAndNoSky) {
 // A light map baked with --punctual static holds the box's point light: the frame must not add it again in
 // the dynamic-lights pass (once, not twice), while a default (dynamic) bake leaves it to that pass.
 TEST(LightmapFrame, StaticPunctualLightsAreNotDrawnAgain) {
-  Scene lit = EmittingBox();
-  SceneLight bulb;
+  scenes::Scene lit = EmittingBox();
+  scenes::SceneLight bulb;
   bulb.name = "bulb";
   bulb.position = glm::vec3(0.5f, 0.7f, 0.6f);
   bulb.intensity = 60.0f;  // cd: E = 60/0.6² ≈ 170 lux at the far wall's centre, beside its own Le = 100
   lit.lights.push_back(bulb);
-  const Scene unlit = EmittingBox();
+  const scenes::Scene unlit = EmittingBox();
   bake::LightmapOptions dynamic = SmallBake(), baked = SmallBake();
   baked.punctual = bake::LightmapPunctual::kStatic;
   const std::filesystem::path d_dyn = TestDir("dyn"), d_static = TestDir("static"), d_none = TestDir("none");
   BakeInto(lit, dynamic, d_dyn);
   BakeInto(lit, baked, d_static);
   BakeInto(unlit, dynamic, d_none);
-  const auto render = [](const Scene& scene, const std::filesystem::path& dir, uint64_t* blended) {
-    Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, dir.string());
+  const auto render = [](const scenes::Scene& scene, const std::filesystem::path& dir, uint64_t* blended) {
+    core::Expected<std::shared_ptr<FrameLightmap>> lm = LoadFrameLightmap(scene, dir.string());
     EXPECT_TRUE(lm) << lm.error().message;
     PrepareOptions prepare;
     prepare.prt_strata = 4;
     prepare.envmap_face_px = 8;
     prepare.sky_sh_face_px = 8;
     prepare.lightmap = *lm;
-    Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
+    core::Expected<std::shared_ptr<const PreparedScene>> prepared = PrepareScene(scene, prepare);
     EXPECT_TRUE(prepared) << (prepared ? "" : prepared.error().message);
     FrameOptions options;
-    options.scheme = *ParseHdrScheme("fp32");
+    options.scheme = *formats::ParseHdrScheme("fp32");
     options.width_px = 64;
     options.height_px = 64;
     options.exposure_stops = 0.0f;
     options.bloom = false;
-    Expected<FrameResult> frame = RenderFrame(**prepared, options);
+    core::Expected<FrameResult> frame = RenderFrame(**prepared, options);
     EXPECT_TRUE(frame) << (frame ? "" : frame.error().message);
     *blended = frame ? frame->stats.blended_draws : 0;
     return frame ? MeanWall(frame->radiance) : 0.0;
@@ -264,48 +267,49 @@ TEST(LightmapFrame, StaticPunctualLightsAreNotDrawnAgain) {
 // error (tests/bake/lightmap_compress_test.cpp: a 99th percentile under 0.3 stops; a furnace is smooth, so
 // 1 % of the total here).
 TEST(LightmapFrame, Dxt5PagesLightTheBoxAsTheFloatsDo) {
-  const Scene scene = EmittingBox();
+  const scenes::Scene scene = EmittingBox();
   const std::filesystem::path dir = TestDir("dxt5");
   BakeInto(scene, SmallBake(), dir);
   FrameLightmapOptions dxt5;
   dxt5.source = LightmapSource::kDxt5;
-  Expected<std::shared_ptr<FrameLightmap>> compressed = LoadFrameLightmap(scene, dir.string(), dxt5);
+  core::Expected<std::shared_ptr<FrameLightmap>> compressed = LoadFrameLightmap(scene, dir.string(), dxt5);
   ASSERT_TRUE(compressed) << compressed.error().message;
-  Expected<std::shared_ptr<FrameLightmap>> floats = LoadFrameLightmap(scene, dir.string());
+  core::Expected<std::shared_ptr<FrameLightmap>> floats = LoadFrameLightmap(scene, dir.string());
   ASSERT_TRUE(floats) << floats.error().message;
-  const ImageRgba32f a = RenderBox(scene, *compressed), b = RenderBox(scene, *floats);
+  const core::ImageRgba32f a = RenderBox(scene, *compressed), b = RenderBox(scene, *floats);
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
   for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_NEAR(a.pixels[i], b.pixels[i], 0.01 * b.pixels[i]) << i;
   std::filesystem::remove_all(dir);
 }
 
 TEST(LightmapFrame, RefusesABakeOfAnotherSceneOrLayoutInOneLine) {
-  const Scene scene = EmittingBox();
+  const scenes::Scene scene = EmittingBox();
   const std::filesystem::path dir = TestDir("refuse");
   BakeInto(scene, SmallBake(), dir);
-  Scene other = scene;
+  scenes::Scene other = scene;
   other.materials[0].base_color_factor = glm::vec4(0.25f, 0.25f, 0.25f, 1.0f);
-  Expected<std::shared_ptr<FrameLightmap>> refused = LoadFrameLightmap(other, dir.string());
+  core::Expected<std::shared_ptr<FrameLightmap>> refused = LoadFrameLightmap(other, dir.string());
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("baked from another scene"), std::string::npos)
       << refused.error().message;
   EXPECT_EQ(refused.error().message.find('\n'), std::string::npos);
-  Expected<std::shared_ptr<FrameLightmap>> missing = LoadFrameLightmap(scene, (dir / "nothing").string());
+  core::Expected<std::shared_ptr<FrameLightmap>> missing =
+      LoadFrameLightmap(scene, (dir / "nothing").string());
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().message.find("no lightmap.json"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
 TEST(LightmapFrame, CacheBakesOnFirstUseAndReusesAfter) {
-  const Scene scene = EmittingBox();
+  const scenes::Scene scene = EmittingBox();
   const std::filesystem::path dir = TestDir("cache");
   LightmapCacheRequest request;
   request.cache_dir = dir.string();
   request.options = SmallBake();
-  Expected<std::shared_ptr<FrameLightmap>> first = CachedFrameLightmap(scene, request);
+  core::Expected<std::shared_ptr<FrameLightmap>> first = CachedFrameLightmap(scene, request);
   ASSERT_TRUE(first) << first.error().message;
   EXPECT_EQ((*first)->origin.rfind("baked now in ", 0), 0u) << (*first)->origin;
-  Expected<std::shared_ptr<FrameLightmap>> second = CachedFrameLightmap(scene, request);
+  core::Expected<std::shared_ptr<FrameLightmap>> second = CachedFrameLightmap(scene, request);
   ASSERT_TRUE(second) << second.error().message;
   EXPECT_EQ((*second)->origin.rfind("from cache ", 0), 0u) << (*second)->origin;
   const std::filesystem::path entry = dir / LightmapCacheKey(scene, request.options);

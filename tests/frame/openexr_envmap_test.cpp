@@ -113,20 +113,20 @@ std::vector<Rgb> CellEquirect(int w, int h) {
   return pixels;
 }
 
-EnvironmentMapImage Read(const std::string& path) {
-  Expected<EnvironmentMapImage> map = ReadEnvironmentMap(path);
+scenes::EnvironmentMapImage Read(const std::string& path) {
+  core::Expected<scenes::EnvironmentMapImage> map = scenes::ReadEnvironmentMap(path);
   EXPECT_TRUE(map) << (map ? "" : map.error().message);
-  return map ? *map : EnvironmentMapImage{};
+  return map ? *map : scenes::EnvironmentMapImage{};
 }
 
 // The largest |sample - analytic| over many random directions.
-double WorstAnalyticError(const EnvironmentMapImage& map) {
+double WorstAnalyticError(const scenes::EnvironmentMapImage& map) {
   std::mt19937 rng(7);
   std::normal_distribution<double> g(0.0, 1.0);
   double worst = 0.0;
   for (int i = 0; i < 4000; ++i) {
     const glm::dvec3 d(g(rng), g(rng), g(rng));
-    const glm::dvec3 v = SampleEnvironmentMap(map, d);
+    const glm::dvec3 v = scenes::SampleEnvironmentMap(map, d);
     const Rgb want = Radiance(d.x, d.y, d.z);
     for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(v[c] - want[static_cast<size_t>(c)]));
   }
@@ -139,11 +139,11 @@ TEST(OpenExrEnvironmentMap, TaggedCubeSamplesAreTheLibrarysTexels) {
   const std::vector<Texel> texels = CubeTexels(kN);
   const std::vector<Rgb> pixels = Pixels(kN, 6 * kN, texels);
   WriteExr(path, kN, 6 * kN, pixels, Imf::ENVMAP_CUBE);
-  const EnvironmentMapImage map = Read(path);
-  ASSERT_EQ(map.layout, EnvironmentMapLayout::kOpenExrCube);
+  const scenes::EnvironmentMapImage map = Read(path);
+  ASSERT_EQ(map.layout, scenes::EnvironmentMapLayout::kOpenExrCube);
   ASSERT_EQ(map.width_px, static_cast<uint32_t>(kN));
   for (const Texel& t : texels) {
-    const glm::dvec3 v = SampleEnvironmentMap(map, glm::dvec3(t.dir.x, t.dir.y, t.dir.z));
+    const glm::dvec3 v = scenes::SampleEnvironmentMap(map, glm::dvec3(t.dir.x, t.dir.y, t.dir.z));
     const Rgb& want = pixels[static_cast<size_t>(t.y * kN + t.x)];
     // The library's directions are binary32, so a sample lands within ~1e-6 texel of the point.
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(v[c], want[static_cast<size_t>(c)], 1e-5) << t.x << " " << t.y;
@@ -160,11 +160,11 @@ TEST(OpenExrEnvironmentMap, TaggedLatLongSamplesAreTheLibrarysTexels) {
   const std::vector<Texel> texels = LatLongTexels(kW, kH);
   const std::vector<Rgb> pixels = Pixels(kW, kH, texels);
   WriteExr(path, kW, kH, pixels, Imf::ENVMAP_LATLONG);
-  const EnvironmentMapImage map = Read(path);
-  ASSERT_EQ(map.layout, EnvironmentMapLayout::kOpenExrLatLong);  // the attribute beats the 2:1 shape
+  const scenes::EnvironmentMapImage map = Read(path);
+  ASSERT_EQ(map.layout, scenes::EnvironmentMapLayout::kOpenExrLatLong);  // the attribute beats the 2:1 shape
   for (const Texel& t : texels) {
     if (t.y == 0 || t.y == kH - 1) continue;  // the pole rows: every column is the same direction
-    const glm::dvec3 v = SampleEnvironmentMap(map, glm::dvec3(t.dir.x, t.dir.y, t.dir.z));
+    const glm::dvec3 v = scenes::SampleEnvironmentMap(map, glm::dvec3(t.dir.x, t.dir.y, t.dir.z));
     const Rgb& want = pixels[static_cast<size_t>(t.y * kW + t.x)];
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(v[c], want[static_cast<size_t>(c)], 1e-5) << t.x << " " << t.y;
   }
@@ -180,17 +180,17 @@ TEST(OpenExrEnvironmentMap, CubeLatLongAndEquirectOfOneFunctionAgree) {
   WriteExr(untagged, 32, 6 * 32, Pixels(32, 6 * 32, CubeTexels(32)), std::nullopt);
   WriteExr(latlong, 128, 64, Pixels(128, 64, LatLongTexels(128, 64)), Imf::ENVMAP_LATLONG);
   WriteExr(equirect, 128, 64, CellEquirect(128, 64), std::nullopt);
-  const EnvironmentMapImage c = Read(cube), u = Read(untagged), l = Read(latlong), e = Read(equirect);
-  EXPECT_EQ(u.layout, EnvironmentMapLayout::kOpenExrCube);  // H = 6W without the attribute
-  EXPECT_EQ(e.layout, EnvironmentMapLayout::kEquirect);
+  const scenes::EnvironmentMapImage c = Read(cube), u = Read(untagged), l = Read(latlong), e = Read(equirect);
+  EXPECT_EQ(u.layout, scenes::EnvironmentMapLayout::kOpenExrCube);  // H = 6W without the attribute
+  EXPECT_EQ(e.layout, scenes::EnvironmentMapLayout::kEquirect);
   EXPECT_EQ(u.rgb, c.rgb);
   std::mt19937 rng(11);
   std::normal_distribution<double> g(0.0, 1.0);
   double worst = 0.0;
   for (int i = 0; i < 4000; ++i) {
     const glm::dvec3 d(g(rng), g(rng), g(rng));
-    const glm::dvec3 vc = SampleEnvironmentMap(c, d), vl = SampleEnvironmentMap(l, d),
-                     ve = SampleEnvironmentMap(e, d);
+    const glm::dvec3 vc = scenes::SampleEnvironmentMap(c, d), vl = scenes::SampleEnvironmentMap(l, d),
+                     ve = scenes::SampleEnvironmentMap(e, d);
     for (int k = 0; k < 3; ++k)
       worst = std::max({worst, std::abs(vc[k] - ve[k]), std::abs(vl[k] - ve[k]), std::abs(vc[k] - vl[k])});
   }
@@ -202,7 +202,7 @@ TEST(OpenExrEnvironmentMap, CubeLatLongAndEquirectOfOneFunctionAgree) {
 TEST(OpenExrEnvironmentMap, ACubeAttributeOnTheWrongShapeNamesTheFile) {
   const std::string path = (Folder() / "bad.exr").string();
   WriteExr(path, 16, 8, Pixels(16, 8, LatLongTexels(16, 8)), Imf::ENVMAP_CUBE);
-  const Expected<EnvironmentMapImage> map = ReadEnvironmentMap(path);
+  const core::Expected<scenes::EnvironmentMapImage> map = scenes::ReadEnvironmentMap(path);
   ASSERT_FALSE(map);
   EXPECT_NE(map.error().message.find("bad.exr"), std::string::npos) << map.error().message;
   EXPECT_NE(map.error().message.find("envmap attribute says cube"), std::string::npos) << map.error().message;

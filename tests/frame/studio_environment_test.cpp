@@ -14,28 +14,28 @@
 #include "frame/frame.h"
 #include "xenos_formats/hdr_scheme.h"
 
-namespace xs {
+namespace xs::frame {
 namespace {
 
 TEST(StudioEnvironment, LuminanceIsTheStatedGradientAndKey) {
-  EXPECT_DOUBLE_EQ(StudioRelativeLuminance(0.0, -1.0, 0.0), 0.35);  // straight down: no key (d.k < 0)
-  EXPECT_DOUBLE_EQ(StudioRelativeLuminance(1.0, 0.0, 0.0), 0.6);    // the horizon at +X: d.k < 0
+  EXPECT_DOUBLE_EQ(scenes::StudioRelativeLuminance(0.0, -1.0, 0.0), 0.35);  // straight down: no key (d.k < 0)
+  EXPECT_DOUBLE_EQ(scenes::StudioRelativeLuminance(1.0, 0.0, 0.0), 0.6);    // the horizon at +X: d.k < 0
   const double kn = std::sqrt(1.0 + 4.0 + 2.25);
-  EXPECT_NEAR(StudioRelativeLuminance(-1.0 / kn, 2.0 / kn, 1.5 / kn), 0.35 + 0.25 * (2.0 / kn + 1.0) + 6.0,
-              1e-12);
+  EXPECT_NEAR(scenes::StudioRelativeLuminance(-1.0 / kn, 2.0 / kn, 1.5 / kn),
+              0.35 + 0.25 * (2.0 / kn + 1.0) + 6.0, 1e-12);
   // The map holds L at its texel centres: straight up (the top row's centre, sampled bilinearly) is
   // 0.85 L0 up to the top row's distance from the pole and the key's tail there.
-  const SceneEnvironment env = StudioEnvironment();
-  EXPECT_EQ(env.kind, EnvironmentKind::kMap);
+  const scenes::SceneEnvironment env = scenes::StudioEnvironment();
+  EXPECT_EQ(env.kind, scenes::EnvironmentKind::kMap);
   EXPECT_FALSE(env.sun_light);
   const glm::dvec3 down = frame::EnvironmentMapRadiance(env, glm::dvec3(0.0, -1.0, 0.0));
-  EXPECT_NEAR(down.g, 0.35 * kStudioLuminance, 1e-3 * kStudioLuminance);
+  EXPECT_NEAR(down.g, 0.35 * scenes::kStudioLuminance, 1e-3 * scenes::kStudioLuminance);
   EXPECT_EQ(down.r, down.g);
   EXPECT_EQ(down.b, down.g);
 }
 
-MeshInstance UvSphere(float radius, int material) {
-  MeshInstance mesh;
+scenes::MeshInstance UvSphere(float radius, int material) {
+  scenes::MeshInstance mesh;
   mesh.name = "sphere";
   mesh.material = material;
   constexpr int kRings = 24, kSegments = 48;
@@ -66,34 +66,34 @@ struct SphereCodes {
 // The display codes of the unit white Lambertian sphere, auto-exposed, 64 x 64 under `env` (pixels within
 // 15 px of the centre: the default camera fits the bounding sphere (radius sqrt(3)) to the 45 degree field
 // of view, so the silhouette's radius is about 32 / sqrt(3) = 18.5 px).
-SphereCodes WhiteSphereCodes(const SceneEnvironment& env, float meter_background_weight) {
-  Scene scene;
+SphereCodes WhiteSphereCodes(const scenes::SceneEnvironment& env, float meter_background_weight) {
+  scenes::Scene scene;
   scene.source = "white_sphere";
-  SceneMaterial white;
+  scenes::SceneMaterial white;
   white.name = "white";
   white.metallic_factor = 0.0f;
   white.roughness_factor = 1.0f;
   scene.materials = {white};
   scene.meshes.push_back(UvSphere(1.0f, 0));
-  scene.bounds = ComputeBounds(scene.meshes);
-  scene.camera = DefaultCamera(scene.bounds);
+  scene.bounds = scenes::ComputeBounds(scene.meshes);
+  scene.camera = scenes::DefaultCamera(scene.bounds);
   scene.environment = env;
   frame::PrepareOptions prepare;
   prepare.prt_strata = 4;
   prepare.envmap_face_px = 16;
   prepare.sky_sh_face_px = 16;
   prepare.talk_area_tables = true;
-  Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(scene, prepare);
+  core::Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(scene, prepare);
   EXPECT_TRUE(prepared) << prepared.error().message;
   SphereCodes codes;
   if (!prepared) return codes;
   frame::FrameOptions options;
-  options.scheme = *ParseHdrScheme("7e3");
+  options.scheme = *formats::ParseHdrScheme("7e3");
   options.width_px = 64;
   options.height_px = 64;
   options.bloom = false;
   options.meter_background_weight = meter_background_weight;
-  Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
+  core::Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
   EXPECT_TRUE(result) << result.error().message;
   if (!result) return codes;
   codes.exposure_stops = result->stats.exposure_stops;
@@ -114,11 +114,11 @@ SphereCodes WhiteSphereCodes(const SceneEnvironment& env, float meter_background
 // the +Z side looking along -Z, sees past it), the lights behind the camera — a 40 cd/m^2 wall over
 // d.z > 0.2 and a small 400 cd/m^2 softbox (1.5 % of the sphere) up and to the left — lighting the model's
 // visible side. The background is 80 times darker than the wall: metering every pixel alike exposed for it.
-SceneEnvironment DarkStudio() {
+scenes::SceneEnvironment DarkStudio() {
   constexpr uint32_t kW = 128, kH = 64;
-  auto map = std::make_shared<EnvironmentMapImage>();
+  auto map = std::make_shared<scenes::EnvironmentMapImage>();
   map->source = "dark studio (test)";
-  map->layout = EnvironmentMapLayout::kEquirect;
+  map->layout = scenes::EnvironmentMapLayout::kEquirect;
   map->width_px = kW;
   map->height_px = kH;
   const glm::dvec3 key = glm::normalize(glm::dvec3(-1.0, 2.0, 1.5));
@@ -128,8 +128,8 @@ SceneEnvironment DarkStudio() {
       const float l = glm::dot(d, key) > 0.97 ? 400.0f : d.z > 0.2 ? 40.0f : 0.5f;
       for (int c = 0; c < 3; ++c) map->rgb.push_back(l);
     }
-  SceneEnvironment env;
-  env.kind = EnvironmentKind::kMap;
+  scenes::SceneEnvironment env;
+  env.kind = scenes::EnvironmentKind::kMap;
   env.map = map;
   env.sun_light = false;
   env.sun_disk = false;
@@ -155,30 +155,30 @@ TEST(StudioEnvironment, TheMeterWeightsTheModelOverADarkBackground) {
 }
 
 TEST(StudioEnvironment, WhiteLambertianSphereIsNeitherClippedNorCrushed) {
-  Scene scene;
+  scenes::Scene scene;
   scene.source = "studio_test";
-  SceneMaterial white;
+  scenes::SceneMaterial white;
   white.name = "white";
   white.metallic_factor = 0.0f;
   white.roughness_factor = 1.0f;
   scene.materials = {white};
   scene.meshes.push_back(UvSphere(1.0f, 0));
-  scene.bounds = ComputeBounds(scene.meshes);
-  scene.camera = DefaultCamera(scene.bounds);
-  scene.environment = StudioEnvironment();
+  scene.bounds = scenes::ComputeBounds(scene.meshes);
+  scene.camera = scenes::DefaultCamera(scene.bounds);
+  scene.environment = scenes::StudioEnvironment();
   frame::PrepareOptions prepare;
   prepare.prt_strata = 4;
   prepare.envmap_face_px = 16;
   prepare.sky_sh_face_px = 16;
   prepare.talk_area_tables = true;
-  Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(scene, prepare);
+  core::Expected<std::shared_ptr<const frame::PreparedScene>> prepared = frame::PrepareScene(scene, prepare);
   ASSERT_TRUE(prepared) << prepared.error().message;
   frame::FrameOptions options;
-  options.scheme = *ParseHdrScheme("7e3");
+  options.scheme = *formats::ParseHdrScheme("7e3");
   options.width_px = 64;
   options.height_px = 64;
   options.bloom = false;
-  Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
+  core::Expected<frame::FrameResult> result = frame::RenderFrame(**prepared, options);
   ASSERT_TRUE(result) << result.error().message;
   // The default camera fits the bounding sphere (radius sqrt(3)) to the 45 degree field of view, so the
   // unit sphere's silhouette has a radius of about 32 / sqrt(3) = 18.5 px around the centre; pixels within
@@ -201,4 +201,4 @@ TEST(StudioEnvironment, WhiteLambertianSphereIsNeitherClippedNorCrushed) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::frame

@@ -12,33 +12,33 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const size_t newline = text.find('\n');
   const std::string_view name = text.substr(0, newline);
-  std::vector<xs::ScalarCodec> codecs;
-  if (const auto codec = xs::ParseScalarCodec(name)) {
+  std::vector<xs::formats::ScalarCodec> codecs;
+  if (const auto codec = xs::formats::ParseScalarCodec(name)) {
     codecs.push_back(*codec);
   } else {
-    for (const xs::ScalarCodecInfo& info : xs::kScalarCodecs) codecs.push_back(info.codec);
+    for (const xs::formats::ScalarCodecInfo& info : xs::formats::kScalarCodecs) codecs.push_back(info.codec);
   }
-  xs::XenosUnknowns extended;
-  extended.fp16_range = xs::Fp16Range::kExtended131008;
-  extended.fp16_rounding = xs::Fp16Rounding::kTowardZero;
+  xs::formats::XenosUnknowns extended;
+  extended.fp16_range = xs::formats::Fp16Range::kExtended131008;
+  extended.fp16_rounding = xs::formats::Fp16Rounding::kTowardZero;
   if (newline == std::string_view::npos) return 0;
   std::string_view rest = text.substr(newline + 1);
   while (!rest.empty()) {
     const size_t end = rest.find('\n');
     const std::string_view line = rest.substr(0, end);
-    const xs::Expected<float> value = xs::ParseFloatInput(line);
-    for (const xs::ScalarCodec codec : codecs) {
-      const xs::ScalarCodecInfo& info = xs::Info(codec);
+    const xs::core::Expected<float> value = xs::core::ParseFloatInput(line);
+    for (const xs::formats::ScalarCodec codec : codecs) {
+      const xs::formats::ScalarCodecInfo& info = xs::formats::Info(codec);
       if (value) {
-        for (const xs::XenosUnknowns& unknowns : {xs::XenosUnknowns{}, extended}) {
-          const uint32_t code = xs::EncodeScalar(codec, *value, unknowns);
+        for (const xs::formats::XenosUnknowns& unknowns : {xs::formats::XenosUnknowns{}, extended}) {
+          const uint32_t code = xs::formats::EncodeScalar(codec, *value, unknowns);
           if (info.code_bits < 32 && code >> info.code_bits != 0)
             __builtin_trap();  // a code wider than its field
-          (void)xs::DecodeScalar(codec, code);
+          (void)xs::formats::DecodeScalar(codec, code);
         }
       }
-      if (const xs::Expected<uint32_t> code = xs::ParseCodeInput(line, info.code_bits)) {
-        (void)xs::DecodeScalar(codec, *code);
+      if (const xs::core::Expected<uint32_t> code = xs::core::ParseCodeInput(line, info.code_bits)) {
+        (void)xs::formats::DecodeScalar(codec, *code);
       }
     }
     if (end == std::string_view::npos) break;

@@ -19,28 +19,29 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::array<const char*, 3> kNames = {"map.exr", "map.hdr", "map.png"};
   const std::string name = kNames[data[0] % 3];
   const std::span<const uint8_t> bytes(data + 1, size - 1);
-  const xs::Expected<xs::ImageHeader> header = xs::ReadImageHeaderFromMemory(bytes, name);
-  const xs::Expected<xs::ImageRgba32f> image = xs::ReadImageFromMemory(bytes, name);
+  const xs::core::Expected<xs::core::ImageHeader> header = xs::core::ReadImageHeaderFromMemory(bytes, name);
+  const xs::core::Expected<xs::core::ImageRgba32f> image = xs::core::ReadImageFromMemory(bytes, name);
   if (!image || image->width * int64_t{image->height} > 4096) return 0;
   for (const char* requested : {"auto", "equirect", "cube-strip", "cube-cross", "exr-cube", "exr-latlong"}) {
     std::string why;
-    const auto layout = xs::ChooseEnvLayout(requested, header ? header->envmap : xs::EnvmapAttribute::kNone,
-                                            image->width, image->height, why);
+    const auto layout =
+        xs::scenes::ChooseEnvLayout(requested, header ? header->envmap : xs::core::EnvmapAttribute::kNone,
+                                    image->width, image->height, why);
     if (!layout) continue;
-    const int face = xs::EnvLayoutFaceSize(*layout, image->width, image->height);
-    const std::vector<float> rgb = xs::GatherEnvRgb(*image, *layout, face);
+    const int face = xs::scenes::EnvLayoutFaceSize(*layout, image->width, image->height);
+    const std::vector<float> rgb = xs::scenes::GatherEnvRgb(*image, *layout, face);
     switch (*layout) {
-      case xs::EnvLayout::kEquirect:
+      case xs::scenes::EnvLayout::kEquirect:
         (void)xs::shaders::ProjectEquirectToSh(image->width, image->height, rgb);
         break;
-      case xs::EnvLayout::kExrLatLong:
+      case xs::scenes::EnvLayout::kExrLatLong:
         (void)xs::shaders::ProjectOpenExrLatLongToSh(image->width, image->height, rgb);
         break;
-      case xs::EnvLayout::kExrCube:
+      case xs::scenes::EnvLayout::kExrCube:
         (void)xs::shaders::ProjectOpenExrCubeToSh(face, rgb);
         break;
-      case xs::EnvLayout::kCubeStrip:
-      case xs::EnvLayout::kCubeCross:
+      case xs::scenes::EnvLayout::kCubeStrip:
+      case xs::scenes::EnvLayout::kCubeCross:
         (void)xs::shaders::ProjectCubeToSh(face, rgb);
         break;
     }

@@ -49,6 +49,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       std::filesystem::remove(Folder() + externals[i], ec);
     }
   }
-  (void)xs::LoadGltf(scene);
+  (void)xs::scenes::LoadGltf(scene);
   return 0;
 }

@@ -22,20 +22,22 @@ void Check(bool ok) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace xs;
   for (size_t at = 0; at + 16 <= size; at += 16) {
-    for (const TextureEndian endian :
-         {TextureEndian::kNone, TextureEndian::k8in16, TextureEndian::k8in32, TextureEndian::k16in32}) {
+    for (const xs::formats::TextureEndian endian :
+         {xs::formats::TextureEndian::kNone, xs::formats::TextureEndian::k8in16,
+          xs::formats::TextureEndian::k8in32, xs::formats::TextureEndian::k16in32}) {
       std::array<uint8_t, 16> block{};
       std::memcpy(block.data(), data + at, 16);
-      ApplyTextureEndianSwap(endian, block);
+      xs::formats::ApplyTextureEndianSwap(endian, block);
       const std::span<const uint8_t, 16> whole(block);
-      for (const Bc1PaletteRounding rounding :
-           {Bc1PaletteRounding::kXeniaFloorThirds, Bc1PaletteRounding::kAmd43Over64,
-            Bc1PaletteRounding::kD3D9Round}) {
-        (void)DecodeDxt1Block(FirstHalf(whole), rounding);
-        (void)DecodeDxt3Block(whole, rounding);
-        (void)DecodeDxt5Block(whole, rounding);
+      for (const xs::formats::Bc1PaletteRounding rounding :
+           {xs::formats::Bc1PaletteRounding::kXeniaFloorThirds, xs::formats::Bc1PaletteRounding::kAmd43Over64,
+            xs::formats::Bc1PaletteRounding::kD3D9Round}) {
+        (void)xs::formats::DecodeDxt1Block(xs::formats::FirstHalf(whole), rounding);
+        (void)xs::formats::DecodeDxt3Block(whole, rounding);
+        (void)xs::formats::DecodeDxt5Block(whole, rounding);
         // Four-colour palette entries 2 and 3 lie between the endpoints, channel by channel.
-        const auto palette = Bc1Palette(LoadLe16(block, 0), LoadLe16(block, 2), false, rounding);
+        const auto palette = xs::formats::Bc1Palette(xs::formats::LoadLe16(block, 0),
+                                                     xs::formats::LoadLe16(block, 2), false, rounding);
         for (int e = 2; e < 4; ++e) {
           Check(std::min(palette[0].r, palette[1].r) <= palette[e].r &&
                 palette[e].r <= std::max(palette[0].r, palette[1].r));
@@ -45,11 +47,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 palette[e].b <= std::max(palette[0].b, palette[1].b));
         }
       }
-      (void)DecodeDxnBlock(whole);
-      (void)DecodeCtx1Block(FirstHalf(whole));
-      (void)DecodeCtx1Block(SecondHalf(whole));
-      (void)DecodeDxt5aBlock(FirstHalf(whole));
-      (void)DecodeDxt5aBlock(SecondHalf(whole));
+      (void)xs::formats::DecodeDxnBlock(whole);
+      (void)xs::formats::DecodeCtx1Block(xs::formats::FirstHalf(whole));
+      (void)xs::formats::DecodeCtx1Block(xs::formats::SecondHalf(whole));
+      (void)xs::formats::DecodeDxt5aBlock(xs::formats::FirstHalf(whole));
+      (void)xs::formats::DecodeDxt5aBlock(xs::formats::SecondHalf(whole));
     }
   }
   return 0;

@@ -16,7 +16,7 @@
 #include "tests/golden/verify_manifest.h"
 #include "xenos_formats/hdr_scheme.h"
 
-namespace xs {
+namespace xs::golden {
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,11 +24,11 @@ namespace fs = std::filesystem;
 TEST(Golden, FramesMatchTheManifest) {
   const fs::path manifest = fs::path(XS_GOLDEN_DIR) / "frames.json";
   // Every scheme of both built-in scenes is covered (the manifest is regenerable but must not shrink).
-  const Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
+  const core::Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
   ASSERT_TRUE(loaded) << loaded.error().message;
-  ASSERT_EQ(loaded->cases.size(), 2u * AllHdrSchemes().size());
+  ASSERT_EQ(loaded->cases.size(), 2u * formats::AllHdrSchemes().size());
   for (const char* scene : {"hangar", "outdoor"}) {
-    for (const HdrScheme& scheme : AllHdrSchemes()) {
+    for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
       const std::string name = std::string("frame_") + scene + "_" + scheme.Name();
       bool found = false;
       for (const golden::CaseSpec& c : loaded->cases) {
@@ -51,7 +51,7 @@ TEST(Golden, FramesMatchTheManifest) {
 // (scenes/environment_map.h), each case at a fixed exposure.
 TEST(Golden, EnvmapFramesMatchTheManifest) {
   const fs::path manifest = fs::path(XS_GOLDEN_DIR) / "envmap_frames.json";
-  const Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
+  const core::Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
   ASSERT_TRUE(loaded) << loaded.error().message;
   ASSERT_EQ(loaded->cases.size(), 2u);
   for (const golden::CaseSpec& c : loaded->cases) {
@@ -62,4 +62,4 @@ TEST(Golden, EnvmapFramesMatchTheManifest) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::golden

@@ -19,7 +19,7 @@
 #include "golden/manifest.h"
 #include "golden/tolerance.h"
 
-namespace xs {
+namespace xs::golden {
 namespace {
 
 namespace fs = std::filesystem;
@@ -36,8 +36,8 @@ void WriteAll(const fs::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-ImageRgba8 Solid(int w, int h, uint8_t v) {
-  ImageRgba8 image;
+core::ImageRgba8 Solid(int w, int h, uint8_t v) {
+  core::ImageRgba8 image;
   image.width = w;
   image.height = h;
   image.pixels.assign(static_cast<std::size_t>(w * h * 4), v);
@@ -47,8 +47,8 @@ ImageRgba8 Solid(int w, int h, uint8_t v) {
 // --- the tolerance rule on hand-made images ----------------------------------------------------------------
 
 TEST(GoldenTolerance, FailPercentHardFailAndWarnLikeIdiff) {
-  const ImageRgba8 expected = Solid(10, 100, 100);  // 1000 pixels
-  ImageRgba8 actual = expected;
+  const core::ImageRgba8 expected = Solid(10, 100, 100);  // 1000 pixels
+  core::ImageRgba8 actual = expected;
   actual.pixels[0] = 102;          // pixel 0: error 2 (R)
   actual.pixels[4 * 1 + 3] = 101;  // pixel 1: error 1 (alpha counts too)
   golden::ToleranceRule rule;
@@ -78,7 +78,7 @@ TEST(GoldenTolerance, FailPercentHardFailAndWarnLikeIdiff) {
   frames.fail = 0;
   frames.fail_percent = 0.1;
   frames.hard_fail = 1;
-  ImageRgba8 one = expected;
+  core::ImageRgba8 one = expected;
   one.pixels[8] = 99;  // one pixel, one code
   EXPECT_EQ(golden::JudgeDisplay(one, expected, frames).verdict, golden::Verdict::kPass);
   one.pixels[8] = 98;  // two codes
@@ -86,12 +86,12 @@ TEST(GoldenTolerance, FailPercentHardFailAndWarnLikeIdiff) {
 }
 
 TEST(GoldenTolerance, DifferenceImageIsEightTimesTheCodeDifference) {
-  const ImageRgba8 expected = Solid(2, 1, 100);
-  ImageRgba8 actual = expected;
+  const core::ImageRgba8 expected = Solid(2, 1, 100);
+  core::ImageRgba8 actual = expected;
   actual.pixels[1] = 103;  // G of pixel 0: 3 codes
   actual.pixels[4] = 0;    // R of pixel 1: 100 codes -> clamped
   actual.pixels[7] = 0;    // alpha: the diff stays opaque
-  const ImageRgba8 diff = golden::DifferenceImage(actual, expected);
+  const core::ImageRgba8 diff = golden::DifferenceImage(actual, expected);
   EXPECT_EQ(diff.pixels, (std::vector<uint8_t>{0, 24, 0, 255, 255, 0, 0, 255}));
 }
 
@@ -169,13 +169,13 @@ TEST_F(GoldenRunTest, UpdateThenVerifyPassesAndKeepsTheManifest) {
 TEST_F(GoldenRunTest, ChangedPixelFailsWithActualExpectedAndDiff) {
   ASSERT_EQ(Run(true).exit_code, 0) << error_;
   // The expected image gets one pixel 5 codes brighter; the checksum no longer matches either.
-  const Expected<ImageRgba8> read = ReadImageRgba8((dir_ / "b_8888.png").string());
+  const core::Expected<core::ImageRgba8> read = core::ReadImageRgba8((dir_ / "b_8888.png").string());
   ASSERT_TRUE(read);
-  ImageRgba8 changed = *read;
-  ImageRgba8* png = &changed;
+  core::ImageRgba8 changed = *read;
+  core::ImageRgba8* png = &changed;
   const std::size_t at = (static_cast<std::size_t>(10) * 48 + 20) * 4;
   png->pixels[at] = static_cast<uint8_t>(png->pixels[at] < 128 ? png->pixels[at] + 5 : png->pixels[at] - 5);
-  ASSERT_TRUE(WriteImagePng8((dir_ / "b_8888.png").string(), *png));
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "b_8888.png").string(), *png));
   json m = Manifest();
   m["cases"][0]["expected"]["raw_fnv1a64"] = "0x0123456789abcdef";
   Save(m);
@@ -184,7 +184,8 @@ TEST_F(GoldenRunTest, ChangedPixelFailsWithActualExpectedAndDiff) {
   EXPECT_EQ(Case(r, "b_8888").outcome, golden::Outcome::kFail);
   EXPECT_NE(Case(r, "b_8888").message.find("no tolerance"), std::string::npos) << Case(r, "b_8888").message;
   EXPECT_EQ(Case(r, "a_7e3").outcome, golden::Outcome::kPass);
-  const Expected<ImageRgba8> diff = ReadImageRgba8((options_.out_folder / "b_8888-diff.png").string());
+  const core::Expected<core::ImageRgba8> diff =
+      core::ReadImageRgba8((options_.out_folder / "b_8888-diff.png").string());
   ASSERT_TRUE(diff);
   for (std::size_t i = 0; i < diff->pixels.size(); ++i) {
     const uint8_t want = i == at ? 40 : i % 4 == 3 ? 255 : 0;
@@ -234,7 +235,7 @@ TEST_F(GoldenRunTest, SizeMismatchAndFileErrors) {
   m["cases"][0]["expected"]["raw_bytes"] = 48 * 27 * 4;
   m["cases"][0]["expected"]["raw_fnv1a64"] = "0x0123456789abcdef";
   Save(m);
-  ASSERT_TRUE(WriteImagePng8((dir_ / "b_8888.png").string(), Solid(2, 2, 7)));
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "b_8888.png").string(), Solid(2, 2, 7)));
   r = Run(false);
   EXPECT_EQ(r.exit_code, golden::kExitSize);
   EXPECT_NE(Case(r, "b_8888").message.find("48x27 vs expected 2x2"), std::string::npos);
@@ -328,4 +329,4 @@ TEST_F(GoldenRunTest, JunitXmlIsStrictXmlWithOneTestcasePerCase) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::golden

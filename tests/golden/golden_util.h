@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace xs {
+namespace xs::golden {
 
 inline uint64_t Fnv1a64(const std::vector<uint8_t>& bytes, uint64_t hash = 0xcbf29ce484222325ull) {
   for (uint8_t b : bytes) {
@@ -42,4 +42,4 @@ inline std::string ReadText(const std::filesystem::path& path) {
   return s.str();
 }
 
-}  // namespace xs
+}  // namespace xs::golden

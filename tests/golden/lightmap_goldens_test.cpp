@@ -14,7 +14,7 @@
 #include "golden/manifest.h"
 #include "tests/golden/verify_manifest.h"
 
-namespace xs {
+namespace xs::golden {
 namespace {
 
 namespace fs = std::filesystem;
@@ -24,7 +24,7 @@ TEST(Golden, LightmappedFramesMatchTheManifest) {
   // bakes.
   ASSERT_EQ(setenv(frame::kLightmapCacheEnv, XS_LIGHTMAP_CACHE_DIR, 1), 0);
   const fs::path manifest = fs::path(XS_GOLDEN_DIR) / "lightmap_frames.json";
-  const Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
+  const core::Expected<golden::Manifest> loaded = golden::LoadManifest(manifest);
   ASSERT_TRUE(loaded) << loaded.error().message;
   ASSERT_GE(loaded->cases.size(), 3u);
   bool dxt5 = false;
@@ -40,4 +40,4 @@ TEST(Golden, LightmappedFramesMatchTheManifest) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::golden

@@ -32,15 +32,15 @@ using test::TriangleSoup;
 
 constexpr uint32_t kW = 16, kH = 16;
 
-constexpr ColorFormat kBlendableFormats[] = {
-    ColorFormat::k_8_8_8_8,
-    ColorFormat::k_8_8_8_8_GAMMA,
-    ColorFormat::k_2_10_10_10,
-    ColorFormat::k_2_10_10_10_AS_10_10_10_10,
-    ColorFormat::k_2_10_10_10_FLOAT,
-    ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16,
-    ColorFormat::k_16_16,
-    ColorFormat::k_16_16_16_16,
+constexpr formats::ColorFormat kBlendableFormats[] = {
+    formats::ColorFormat::k_8_8_8_8,
+    formats::ColorFormat::k_8_8_8_8_GAMMA,
+    formats::ColorFormat::k_2_10_10_10,
+    formats::ColorFormat::k_2_10_10_10_AS_10_10_10_10,
+    formats::ColorFormat::k_2_10_10_10_FLOAT,
+    formats::ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16,
+    formats::ColorFormat::k_16_16,
+    formats::ColorFormat::k_16_16_16_16,
 };
 
 // --- The reference rules (docs/evidence/xenos.md)
@@ -67,32 +67,32 @@ struct FormatRule {
 // 16_16 fixed point to [-32, 32]; 7e3 RGB clamps only the result to [0, 31.875] and its 2-bit alpha is
 // fixed point (§1.4, Xenia AddPSIColorFormatFlags); fp16/fp32 (host what-if only) clamp nothing.
 // 16_16 has no alpha channel: the shader's alpha (read by alpha factors) is clamped like its colour.
-FormatRule RuleFor(ColorFormat format) {
+FormatRule RuleFor(formats::ColorFormat format) {
   const ChannelRule unit{true, 0.0f, 1.0f, false};
   const ChannelRule fixed16{true, -32.0f, 32.0f, false};
   const ChannelRule float7e3{false, 0.0f, 31.875f, true};
   const ChannelRule none{};
   switch (format) {
-    case ColorFormat::k_8_8_8_8:
-    case ColorFormat::k_8_8_8_8_GAMMA:
+    case formats::ColorFormat::k_8_8_8_8:
+    case formats::ColorFormat::k_8_8_8_8_GAMMA:
       return {unit, unit, {{0, 0, 8}, {0, 8, 8}, {0, 16, 8}, {0, 24, 8}}};
-    case ColorFormat::k_2_10_10_10:
-    case ColorFormat::k_2_10_10_10_AS_10_10_10_10:
+    case formats::ColorFormat::k_2_10_10_10:
+    case formats::ColorFormat::k_2_10_10_10_AS_10_10_10_10:
       return {unit, unit, {{0, 0, 10}, {0, 10, 10}, {0, 20, 10}, {0, 30, 2}}};
-    case ColorFormat::k_2_10_10_10_FLOAT:
-    case ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
+    case formats::ColorFormat::k_2_10_10_10_FLOAT:
+    case formats::ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16:
       return {float7e3, unit, {{0, 0, 10}, {0, 10, 10}, {0, 20, 10}, {0, 30, 2}}};
-    case ColorFormat::k_16_16:
+    case formats::ColorFormat::k_16_16:
       return {fixed16, fixed16, {{0, 0, 16}, {0, 16, 16}, {}, {}}};
-    case ColorFormat::k_16_16_16_16:
+    case formats::ColorFormat::k_16_16_16_16:
       return {fixed16, fixed16, {{0, 0, 16}, {0, 16, 16}, {1, 0, 16}, {1, 16, 16}}};
-    case ColorFormat::k_16_16_FLOAT:
+    case formats::ColorFormat::k_16_16_FLOAT:
       return {none, none, {{0, 0, 16}, {0, 16, 16}, {}, {}}};
-    case ColorFormat::k_16_16_16_16_FLOAT:
+    case formats::ColorFormat::k_16_16_16_16_FLOAT:
       return {none, none, {{0, 0, 16}, {0, 16, 16}, {1, 0, 16}, {1, 16, 16}}};
-    case ColorFormat::k_32_FLOAT:
+    case formats::ColorFormat::k_32_FLOAT:
       return {none, none, {{0, 0, 32}, {}, {}, {}}};
-    case ColorFormat::k_32_32_FLOAT:
+    case formats::ColorFormat::k_32_32_FLOAT:
       return {none, none, {{0, 0, 32}, {1, 0, 32}, {}, {}}};
   }
   return {};
@@ -113,7 +113,8 @@ float ClampOutput(const ChannelRule& rule, float v) {
   return rule.fixed_point || rule.clamp_result_only ? ClampRef(v, rule.lo, rule.hi) : v;
 }
 
-float ReferenceFactor(BlendFactor factor, int c, const Float4& s, const Float4& d, const Float4& k) {
+float ReferenceFactor(BlendFactor factor, int c, const formats::Float4& s, const formats::Float4& d,
+                      const formats::Float4& k) {
   switch (factor) {
     case BlendFactor::kZero:
       return 0.0f;
@@ -170,16 +171,17 @@ float ReferenceOp(BlendOp op, float s, float sf, float d, float df) {
 }
 
 // The expected stored bits of one sample.
-PackedPixel ReferenceMerge(ColorFormat format, const BlendState& blend, int exp_bias, Float4 src,
-                           PackedPixel old, const Float4& constant) {
+formats::PackedPixel ReferenceMerge(formats::ColorFormat format, const BlendState& blend, int exp_bias,
+                                    formats::Float4 src, formats::PackedPixel old,
+                                    const formats::Float4& constant) {
   const FormatRule rule = RuleFor(format);
   const float scale = std::exp2(static_cast<float>(exp_bias));  // exact: 2^-32..2^31
   // all four outputs (Xenia; docs/evidence/xenos.md §2)
   for (float& v : src) v *= scale;
-  Float4 result = src;
+  formats::Float4 result = src;
   if (blend.enable) {
-    const Float4 dst_decoded = DecodePixel(format, old);
-    Float4 s{}, d{}, k{};
+    const formats::Float4 dst_decoded = formats::DecodePixel(format, old);
+    formats::Float4 s{}, d{}, k{};
     for (int c = 0; c < 4; ++c) {
       const ChannelRule& r = c == 3 ? rule.alpha : rule.rgb;
       s[c] = ClampInput(r, src[c]);
@@ -193,7 +195,7 @@ PackedPixel ReferenceMerge(ColorFormat format, const BlendState& blend, int exp_
       result[c] = ClampOutput(r, ReferenceOp(c == 3 ? blend.alpha_op : blend.color_op, s[c], sf, d[c], df));
     }
   }
-  PackedPixel bits = EncodePixel(format, result);
+  formats::PackedPixel bits = formats::EncodePixel(format, result);
   for (int c = 0; c < 4; ++c) {  // masked channels keep their old bits
     const ChannelBits& ch = rule.channel[c];
     if (ch.bits == 0 || ((blend.write_mask >> c) & 1) != 0) continue;
@@ -207,7 +209,8 @@ PackedPixel ReferenceMerge(ColorFormat format, const BlendState& blend, int exp_
 
 // Whether the reference pins the result down: min/max of a NaN in a channel the blender does not clamp has
 // no documented result.
-bool Predictable(ColorFormat format, const BlendState& blend, int exp_bias, const Float4& src) {
+bool Predictable(formats::ColorFormat format, const BlendState& blend, int exp_bias,
+                 const formats::Float4& src) {
   if (!blend.enable) return true;
   const FormatRule rule = RuleFor(format);
   const float scale = std::exp2(static_cast<float>(exp_bias));
@@ -228,9 +231,10 @@ bool Predictable(ColorFormat format, const BlendState& blend, int exp_bias, cons
 
 // One shader output per pixel: in-range values, edges, out-of-range (negative, > 1, > 32), ±Inf, NaN, -0,
 // denormals. 16_16 formats get no NaN (see ClampRef).
-std::vector<Vec4> SourceTable(ColorFormat format, uint32_t seed) {
+std::vector<Vec4> SourceTable(formats::ColorFormat format, uint32_t seed) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const bool fixed16 = format == ColorFormat::k_16_16 || format == ColorFormat::k_16_16_16_16;
+  const bool fixed16 =
+      format == formats::ColorFormat::k_16_16 || format == formats::ColorFormat::k_16_16_16_16;
   const std::vector<float> special = {
       0.0f,   -0.0f,  1.0f,    0.5f,   0.25f, 0.75f, 1.0f / 3.0f, -0.5f,       -1.0f,    1.5f,
       2.0f,   5.0f,   31.875f, 32.0f,  33.0f, 40.0f, 100.0f,      -40.0f,      1e-3f,    1e-6f,
@@ -251,20 +255,21 @@ std::vector<Vec4> SourceTable(ColorFormat format, uint32_t seed) {
 }
 
 // Cleared backgrounds: raw bits made with EncodePixel (ClearColor stores them as they are).
-std::vector<PackedPixel> Backgrounds(ColorFormat format) {
-  std::vector<Float4> values = {{0.3f, 0.6f, 0.9f, 0.5f},
-                                {0.0f, 0.0f, 0.0f, 0.0f},
-                                {1.0f, 1.0f, 1.0f, 1.0f},
-                                {0.05f, 0.7f, 0.2f, 0.34f}};
-  if (format == ColorFormat::k_2_10_10_10_FLOAT || format == ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16) {
+std::vector<formats::PackedPixel> Backgrounds(formats::ColorFormat format) {
+  std::vector<formats::Float4> values = {{0.3f, 0.6f, 0.9f, 0.5f},
+                                         {0.0f, 0.0f, 0.0f, 0.0f},
+                                         {1.0f, 1.0f, 1.0f, 1.0f},
+                                         {0.05f, 0.7f, 0.2f, 0.34f}};
+  if (format == formats::ColorFormat::k_2_10_10_10_FLOAT ||
+      format == formats::ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16) {
     values.push_back({20.0f, 31.875f, 0.01f, 0.7f});
   }
-  if (format == ColorFormat::k_16_16 || format == ColorFormat::k_16_16_16_16) {
+  if (format == formats::ColorFormat::k_16_16 || format == formats::ColorFormat::k_16_16_16_16) {
     values.push_back({-20.0f, 31.0f, -0.5f, 0.25f});
     values.push_back({32.0f, -32.0f, 2.5f, -3.0f});
   }
-  std::vector<PackedPixel> out;
-  for (const Float4& v : values) out.push_back(EncodePixel(format, v));
+  std::vector<formats::PackedPixel> out;
+  for (const formats::Float4& v : values) out.push_back(formats::EncodePixel(format, v));
   return out;
 }
 
@@ -301,7 +306,7 @@ std::vector<NamedBlend> BlendStates() {
   };
 }
 
-constexpr Float4 kConstant = {0.25f, 0.75f, 0.5f, 0.6f};
+constexpr formats::Float4 kConstant = {0.25f, 0.75f, 0.5f, 0.6f};
 
 TriangleSoup FullScreenQuad() {
   TriangleSoup soup;
@@ -313,11 +318,11 @@ TriangleSoup FullScreenQuad() {
 }
 
 struct FrameSpec {
-  ColorFormat format;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::ColorFormat format;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   int exp_bias = 0;
   BlendState blend;
-  PackedPixel background;
+  formats::PackedPixel background;
   std::vector<Vec4> source;
 };
 
@@ -340,7 +345,7 @@ PassOutput RenderFrame(Renderer& renderer, const FrameSpec& spec, std::string* e
   return renderer.EndPass();
 }
 
-std::string Hex(PackedPixel p) {
+std::string Hex(formats::PackedPixel p) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%08x:%08x", p.hi, p.lo);
   return buffer;
@@ -367,19 +372,19 @@ uint32_t CheckFrame(const PassOutput& frame, const FrameSpec& spec, const char* 
   for (uint32_t y = 0; y < kH; ++y)
     for (uint32_t x = 0; x < kW; ++x) {
       const Vec4& v = spec.source[y * kW + x];
-      const Float4 src = {v[0], v[1], v[2], v[3]};
+      const formats::Float4 src = {v[0], v[1], v[2], v[3]};
       if (!Predictable(spec.format, spec.blend, spec.exp_bias, src)) {
         if (unpredictable != nullptr) ++*unpredictable;
         continue;
       }
-      const PackedPixel expected =
+      const formats::PackedPixel expected =
           ReferenceMerge(spec.format, spec.blend, spec.exp_bias, src, spec.background, kConstant);
       for (uint32_t s = 0; s < image.samples; ++s) {
         const uint32_t i = image.WordIndex(x, y, s);
-        const PackedPixel got{image.words[i], image.words_per_sample == 2 ? image.words[i + 1] : 0u};
+        const formats::PackedPixel got{image.words[i], image.words_per_sample == 2 ? image.words[i + 1] : 0u};
         if (got != expected) {
           if (wrong++ < 4) {
-            ADD_FAILURE() << ColorFormatName(spec.format) << " " << what << " bias " << spec.exp_bias
+            ADD_FAILURE() << formats::ColorFormatName(spec.format) << " " << what << " bias " << spec.exp_bias
                           << " background " << Hex(spec.background) << " pixel (" << x << "," << y
                           << ") sample " << s << " src (" << v[0] << ", " << v[1] << ", " << v[2] << ", "
                           << v[3] << "): expected " << Hex(expected) << ", got " << Hex(got);
@@ -402,15 +407,15 @@ constexpr BlendState kCopy{true,
                            BlendFactor::kZero,
                            BlendOp::kAdd,
                            0xF};
-constexpr Float4 kZero4 = {0.0f, 0.0f, 0.0f, 0.0f};
-static_assert(BlendPixel(ColorFormat::k_8_8_8_8, AlphaBlend(), {1.0f, 0.0f, 0.0f, 0.25f},
-                         {0.0f, 0.0f, 1.0f, 1.0f}, kZero4) == Float4{0.25f, 0.0f, 0.75f, 0.8125f});
-static_assert(BlendPixel(ColorFormat::k_8_8_8_8, kCopy, {2.0f, -1.0f, 0.5f, 3.0f}, kZero4, kZero4) ==
-              Float4{1.0f, 0.0f, 0.5f, 1.0f});
-static_assert(BlendPixel(ColorFormat::k_2_10_10_10_FLOAT, kCopy, {40.0f, -1.0f, 2.0f, 2.0f}, kZero4,
-                         kZero4) == Float4{31.875f, 0.0f, 2.0f, 1.0f});
-static_assert(BlendPixel(ColorFormat::k_16_16_16_16_FLOAT, kCopy, {40.0f, -1.0f, 2.0f, 2.0f}, kZero4,
-                         kZero4) == Float4{40.0f, -1.0f, 2.0f, 2.0f});
+constexpr formats::Float4 kZero4 = {0.0f, 0.0f, 0.0f, 0.0f};
+static_assert(BlendPixel(formats::ColorFormat::k_8_8_8_8, AlphaBlend(), {1.0f, 0.0f, 0.0f, 0.25f},
+                         {0.0f, 0.0f, 1.0f, 1.0f}, kZero4) == formats::Float4{0.25f, 0.0f, 0.75f, 0.8125f});
+static_assert(BlendPixel(formats::ColorFormat::k_8_8_8_8, kCopy, {2.0f, -1.0f, 0.5f, 3.0f}, kZero4, kZero4) ==
+              formats::Float4{1.0f, 0.0f, 0.5f, 1.0f});
+static_assert(BlendPixel(formats::ColorFormat::k_2_10_10_10_FLOAT, kCopy, {40.0f, -1.0f, 2.0f, 2.0f}, kZero4,
+                         kZero4) == formats::Float4{31.875f, 0.0f, 2.0f, 1.0f});
+static_assert(BlendPixel(formats::ColorFormat::k_16_16_16_16_FLOAT, kCopy, {40.0f, -1.0f, 2.0f, 2.0f}, kZero4,
+                         kZero4) == formats::Float4{40.0f, -1.0f, 2.0f, 2.0f});
 static_assert(BlendEquation(BlendOp::kReverseSubtract, 0.5f, 0.5f, 1.0f, 1.0f) == 0.75f);
 static_assert(BlendFactorValue(BlendFactor::kSrcAlphaSaturate, 0, {0, 0, 0, 0.75f}, {0, 0, 0, 0.5f},
                                kZero4) == 0.5f);
@@ -420,19 +425,19 @@ TEST(Blend, EveryBlendableFormatAndStateMatchesTheCodecReference) {
   reference_options.reference = true;
   Renderer fast(fast_options), reference(reference_options);
   uint32_t frames = 0, unpredictable = 0;
-  for (ColorFormat format : kBlendableFormats) {
+  for (formats::ColorFormat format : kBlendableFormats) {
     uint32_t seed = 1;
     for (const NamedBlend& blend : BlendStates()) {
       for (int exp_bias : {0, -2, 3}) {
-        for (PackedPixel background : Backgrounds(format)) {
-          FrameSpec spec{format,      MsaaSamples::k1x, exp_bias,
-                         blend.state, background,       SourceTable(format, seed++)};
+        for (formats::PackedPixel background : Backgrounds(format)) {
+          FrameSpec spec{format,     formats::MsaaSamples::k1x,  exp_bias, blend.state,
+                         background, SourceTable(format, seed++)};
           const PassOutput a = RenderFrame(fast, spec);
           const PassOutput b = RenderFrame(reference, spec);
           EXPECT_EQ(CheckFrame(a, spec, blend.name, &unpredictable), 0u);
-          ExpectSameWords(
-              a.colors[0], b.colors[0],
-              std::string(ColorFormatName(format)) + " " + blend.name + " bias " + std::to_string(exp_bias));
+          ExpectSameWords(a.colors[0], b.colors[0],
+                          std::string(formats::ColorFormatName(format)) + " " + blend.name + " bias " +
+                              std::to_string(exp_bias));
           ++frames;
         }
       }
@@ -445,19 +450,19 @@ TEST(Blend, EveryBlendableFormatAndStateMatchesTheCodecReference) {
 // color_exp_bias over its whole range on a few states: 2^bias scales all four outputs before blending.
 TEST(Blend, ExponentBiasScalesAllFourOutputsBeforeBlending) {
   Renderer renderer;
-  for (ColorFormat format : kBlendableFormats) {
+  for (formats::ColorFormat format : kBlendableFormats) {
     for (int exp_bias : {-32, -8, -1, 1, 5, 31}) {
       for (const BlendState& blend : {BlendState{}, AlphaBlend(), AdditiveBlend()}) {
         FrameSpec spec{
-            format, MsaaSamples::k1x,       exp_bias,
-            blend,  Backgrounds(format)[0], SourceTable(format, static_cast<uint32_t>(100 + exp_bias))};
+            format, formats::MsaaSamples::k1x, exp_bias,
+            blend,  Backgrounds(format)[0],    SourceTable(format, static_cast<uint32_t>(100 + exp_bias))};
         EXPECT_EQ(CheckFrame(RenderFrame(renderer, spec), spec, "exp bias", nullptr), 0u);
       }
     }
   }
   // A direct instance: 8_8_8_8, bias -1, opaque: 1.0 -> 0.5 -> code 128 (trunc(0.5 * 255 + 0.5)); alpha too.
-  FrameSpec spec{ColorFormat::k_8_8_8_8,
-                 MsaaSamples::k1x,
+  FrameSpec spec{formats::ColorFormat::k_8_8_8_8,
+                 formats::MsaaSamples::k1x,
                  -1,
                  BlendState{},
                  {},
@@ -470,18 +475,19 @@ TEST(Blend, WriteMaskKeepsTheExactOldBitsOfMaskedChannels) {
   RendererOptions reference_options;
   reference_options.reference = true;
   Renderer fast, reference(reference_options);
-  for (ColorFormat format : kBlendableFormats) {
+  for (formats::ColorFormat format : kBlendableFormats) {
     const FormatRule rule = RuleFor(format);
     for (int mask_int : {0x0, 0x1, 0x2, 0x4, 0x8, 0x5, 0xA, 0x7, 0xE, 0xB}) {
       const auto mask = static_cast<uint8_t>(mask_int);
       for (BlendState blend : {BlendState{}, AlphaBlend(), AdditiveBlend()}) {
         blend.write_mask = mask;
-        FrameSpec spec{format, MsaaSamples::k1x,       0,
-                       blend,  Backgrounds(format)[3], SourceTable(format, 7u + mask)};
+        FrameSpec spec{format, formats::MsaaSamples::k1x, 0,
+                       blend,  Backgrounds(format)[3],    SourceTable(format, 7u + mask)};
         const PassOutput a = RenderFrame(fast, spec);
         const PassOutput b = RenderFrame(reference, spec);
         EXPECT_EQ(CheckFrame(a, spec, "write mask", nullptr), 0u) << "mask " << int{mask};
-        EXPECT_EQ(a.colors[0].words, b.colors[0].words) << ColorFormatName(format) << " mask " << int{mask};
+        EXPECT_EQ(a.colors[0].words, b.colors[0].words)
+            << formats::ColorFormatName(format) << " mask " << int{mask};
         // Directly: the masked channels' bits equal the background's in every pixel.
         uint32_t keep[2] = {0, 0};
         for (int c = 0; c < 4; ++c) {
@@ -505,9 +511,10 @@ TEST(Blend, MultisampledTargetsBlendEverySample) {
   RendererOptions reference_options;
   reference_options.reference = true;
   Renderer fast, reference(reference_options);
-  for (ColorFormat format :
-       {ColorFormat::k_8_8_8_8_GAMMA, ColorFormat::k_2_10_10_10_FLOAT, ColorFormat::k_16_16_16_16}) {
-    for (MsaaSamples msaa : {MsaaSamples::k2x, MsaaSamples::k4x}) {
+  for (formats::ColorFormat format :
+       {formats::ColorFormat::k_8_8_8_8_GAMMA, formats::ColorFormat::k_2_10_10_10_FLOAT,
+        formats::ColorFormat::k_16_16_16_16}) {
+    for (formats::MsaaSamples msaa : {formats::MsaaSamples::k2x, formats::MsaaSamples::k4x}) {
       FrameSpec spec{format, msaa, 1, AlphaBlend(), Backgrounds(format)[0], SourceTable(format, 55)};
       const PassOutput a = RenderFrame(fast, spec);
       EXPECT_EQ(CheckFrame(a, spec, "msaa alpha blend", nullptr), 0u);
@@ -519,26 +526,30 @@ TEST(Blend, MultisampledTargetsBlendEverySample) {
 // A few hand-computed instances of the rules above.
 TEST(Blend, KnownValues) {
   Renderer renderer;
-  const auto one_pixel = [&](ColorFormat format, const BlendState& blend, Float4 src, Float4 dst) {
-    FrameSpec spec{
-        format, MsaaSamples::k1x,         0,
-        blend,  EncodePixel(format, dst), std::vector<Vec4>(kW * kH, Vec4{src[0], src[1], src[2], src[3]})};
+  const auto one_pixel = [&](formats::ColorFormat format, const BlendState& blend, formats::Float4 src,
+                             formats::Float4 dst) {
+    FrameSpec spec{format,
+                   formats::MsaaSamples::k1x,
+                   0,
+                   blend,
+                   formats::EncodePixel(format, dst),
+                   std::vector<Vec4>(kW * kH, Vec4{src[0], src[1], src[2], src[3]})};
     const SurfaceImage image = RenderFrame(renderer, spec).colors[0];
-    return DecodePixel(format, {image.words[0], image.words_per_sample == 2 ? image.words[1] : 0u});
+    return formats::DecodePixel(format, {image.words[0], image.words_per_sample == 2 ? image.words[1] : 0u});
   };
   // Additive: 8888 saturates at 1; 7e3 RGB clamps only at 31.875, its 2-bit alpha at 1 (0.8 + 2/3 -> 3/3).
-  EXPECT_EQ(
-      one_pixel(ColorFormat::k_8_8_8_8, AdditiveBlend(), {0.8f, 0.8f, 0.8f, 0.8f}, {0.6f, 0.6f, 0.6f, 0.6f}),
-      (Float4{1.0f, 1.0f, 1.0f, 1.0f}));
-  EXPECT_EQ(one_pixel(ColorFormat::k_2_10_10_10_FLOAT, AdditiveBlend(), {0.75f, 20.0f, 3.0f, 0.8f},
+  EXPECT_EQ(one_pixel(formats::ColorFormat::k_8_8_8_8, AdditiveBlend(), {0.8f, 0.8f, 0.8f, 0.8f},
+                      {0.6f, 0.6f, 0.6f, 0.6f}),
+            (formats::Float4{1.0f, 1.0f, 1.0f, 1.0f}));
+  EXPECT_EQ(one_pixel(formats::ColorFormat::k_2_10_10_10_FLOAT, AdditiveBlend(), {0.75f, 20.0f, 3.0f, 0.8f},
                       {0.75f, 20.0f, 0.5f, 0.6f}),
-            (Float4{1.5f, 31.875f, 3.5f, 1.0f}));
+            (formats::Float4{1.5f, 31.875f, 3.5f, 1.0f}));
   // Alpha blend of a source of 5 over black with alpha 0.5: 8888 clamps the source to 1 -> 0.5 (code 128);
   // 7e3 RGB does not clamp sources -> 2.5 exactly.
-  EXPECT_EQ(
-      one_pixel(ColorFormat::k_8_8_8_8, AlphaBlend(), {5.0f, 5.0f, 5.0f, 0.5f}, {0.0f, 0.0f, 0.0f, 0.0f})[0],
-      128.0f / 255.0f);
-  EXPECT_EQ(one_pixel(ColorFormat::k_2_10_10_10_FLOAT, AlphaBlend(), {5.0f, 5.0f, 5.0f, 0.5f},
+  EXPECT_EQ(one_pixel(formats::ColorFormat::k_8_8_8_8, AlphaBlend(), {5.0f, 5.0f, 5.0f, 0.5f},
+                      {0.0f, 0.0f, 0.0f, 0.0f})[0],
+            128.0f / 255.0f);
+  EXPECT_EQ(one_pixel(formats::ColorFormat::k_2_10_10_10_FLOAT, AlphaBlend(), {5.0f, 5.0f, 5.0f, 0.5f},
                       {0.0f, 0.0f, 0.0f, 0.0f})[0],
             2.5f);
   // 16_16 subtract goes negative and clamps at -32 (code 0x8001): (1 - 31, -20 - 20).
@@ -550,16 +561,17 @@ TEST(Blend, KnownValues) {
                             BlendFactor::kOne,
                             BlendOp::kSubtract,
                             0xF};
-  const Float4 got =
-      one_pixel(ColorFormat::k_16_16, subtract, {1.0f, -20.0f, 0.0f, 1.0f}, {31.0f, 20.0f, 0.0f, 1.0f});
+  const formats::Float4 got = one_pixel(formats::ColorFormat::k_16_16, subtract, {1.0f, -20.0f, 0.0f, 1.0f},
+                                        {31.0f, 20.0f, 0.0f, 1.0f});
   EXPECT_NEAR(got[0], -30.0f, 0.001f);
   EXPECT_EQ(got[1], -32.0f);
 }
 
 // --- fp16 / fp32 targets ----------------------------------------------------------------------------------
 
-constexpr ColorFormat kFloatFormats[] = {ColorFormat::k_16_16_FLOAT, ColorFormat::k_16_16_16_16_FLOAT,
-                                         ColorFormat::k_32_FLOAT, ColorFormat::k_32_32_FLOAT};
+constexpr formats::ColorFormat kFloatFormats[] = {
+    formats::ColorFormat::k_16_16_FLOAT, formats::ColorFormat::k_16_16_16_16_FLOAT,
+    formats::ColorFormat::k_32_FLOAT, formats::ColorFormat::k_32_32_FLOAT};
 
 std::string Lower(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -574,14 +586,16 @@ TEST(FloatBlend, RefusedUnderTheRefusePolicyWithTheFormatNamed) {
   EXPECT_EQ(renderer.Options().float_blend, FloatBlendPolicy::kRefuse);
   for (int i = 0; i < 4; ++i) {
     for (const BlendState& blend : {AlphaBlend(), AdditiveBlend()}) {
-      FrameSpec spec{kFloatFormats[i], MsaaSamples::k1x, 0, blend, {}, SourceTable(kFloatFormats[i], 3)};
+      FrameSpec spec{
+          kFloatFormats[i], formats::MsaaSamples::k1x, 0, blend, {}, SourceTable(kFloatFormats[i], 3)};
       std::string error;
       RenderFrame(renderer, spec, &error);
       EXPECT_FALSE(error.empty()) << names[i];
       EXPECT_NE(Lower(error).find(Lower(names[i])), std::string::npos) << "message: " << error;
     }
     // Opaque writes are accepted and store the codec's encoding.
-    FrameSpec spec{kFloatFormats[i], MsaaSamples::k1x, 0, BlendState{}, {}, SourceTable(kFloatFormats[i], 4)};
+    FrameSpec spec{
+        kFloatFormats[i], formats::MsaaSamples::k1x, 0, BlendState{}, {}, SourceTable(kFloatFormats[i], 4)};
     std::string error;
     const PassOutput frame = RenderFrame(renderer, spec, &error);
     EXPECT_TRUE(error.empty()) << error;
@@ -591,7 +605,7 @@ TEST(FloatBlend, RefusedUnderTheRefusePolicyWithTheFormatNamed) {
   TargetSetup setup;
   setup.width_px = kW;
   setup.height_px = kH;
-  setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_16_16_16_16_FLOAT, 0}};
+  setup.colors = {{formats::ColorFormat::k_8_8_8_8, 0}, {formats::ColorFormat::k_16_16_16_16_FLOAT, 0}};
   EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   const std::vector<Vec4> table(kW * kH, Vec4{0.5f, 0.5f, 0.5f, 0.5f});
   const PixelTableShader shader(kW, kH, {table, table});
@@ -613,13 +627,14 @@ TEST(FloatBlend, HostPolicyBlendsInBinary32) {
   reference_options.reference = true;
   Renderer fast(fast_options), reference(reference_options);
   uint32_t seed = 500;
-  for (ColorFormat format : kFloatFormats) {
-    const bool f32 = format == ColorFormat::k_32_FLOAT || format == ColorFormat::k_32_32_FLOAT;
+  for (formats::ColorFormat format : kFloatFormats) {
+    const bool f32 =
+        format == formats::ColorFormat::k_32_FLOAT || format == formats::ColorFormat::k_32_32_FLOAT;
     for (const NamedBlend& blend : BlendStates()) {
       for (int exp_bias : {0, 2}) {
-        const PackedPixel background = EncodePixel(format, {0.3f, -2.5f, 1000.0f, 0.5f});
-        FrameSpec spec{format,      MsaaSamples::k1x, exp_bias,
-                       blend.state, background,       SourceTable(format, seed++)};
+        const formats::PackedPixel background = formats::EncodePixel(format, {0.3f, -2.5f, 1000.0f, 0.5f});
+        FrameSpec spec{format,     formats::MsaaSamples::k1x,  exp_bias, blend.state,
+                       background, SourceTable(format, seed++)};
         std::string error;
         const PassOutput a = RenderFrame(fast, spec, &error);
         ASSERT_TRUE(error.empty()) << error;
@@ -627,15 +642,18 @@ TEST(FloatBlend, HostPolicyBlendsInBinary32) {
         const SurfaceImage& image = a.colors[0];
         uint32_t wrong = 0;
         for (uint32_t p = 0; p < kW * kH; ++p) {
-          const Float4 src = {spec.source[p][0], spec.source[p][1], spec.source[p][2], spec.source[p][3]};
+          const formats::Float4 src = {spec.source[p][0], spec.source[p][1], spec.source[p][2],
+                                       spec.source[p][3]};
           if (!Predictable(format, blend.state, exp_bias, src)) continue;
-          const PackedPixel expected =
+          const formats::PackedPixel expected =
               ReferenceMerge(format, blend.state, exp_bias, src, background, kConstant);
           const uint32_t i = image.WordIndex(p % kW, p / kW, 0);
-          const PackedPixel got{image.words[i], image.words_per_sample == 2 ? image.words[i + 1] : 0u};
+          const formats::PackedPixel got{image.words[i],
+                                         image.words_per_sample == 2 ? image.words[i + 1] : 0u};
           bool ok = got == expected;
           if (!ok && f32) {  // compare the channels as floats, any NaN matching any NaN
-            const Float4 e = DecodePixel(format, expected), g = DecodePixel(format, got);
+            const formats::Float4 e = formats::DecodePixel(format, expected),
+                                  g = formats::DecodePixel(format, got);
             ok = true;
             for (int c = 0; c < 4; ++c) {
               ok &= (std::isnan(e[c]) && std::isnan(g[c])) ||
@@ -643,12 +661,13 @@ TEST(FloatBlend, HostPolicyBlendsInBinary32) {
             }
           }
           if (!ok && wrong++ < 3) {
-            ADD_FAILURE() << ColorFormatName(format) << " " << blend.name << " bias " << exp_bias << " pixel "
-                          << p << ": expected " << Hex(expected) << ", got " << Hex(got);
+            ADD_FAILURE() << formats::ColorFormatName(format) << " " << blend.name << " bias " << exp_bias
+                          << " pixel " << p << ": expected " << Hex(expected) << ", got " << Hex(got);
           }
         }
         EXPECT_EQ(wrong, 0u);
-        ExpectSameWords(a.colors[0], b.colors[0], std::string(ColorFormatName(format)) + " " + blend.name);
+        ExpectSameWords(a.colors[0], b.colors[0],
+                        std::string(formats::ColorFormatName(format)) + " " + blend.name);
       }
     }
   }

@@ -220,14 +220,14 @@ std::array<std::array<float, 2>, 3> RandomWindowTriangle(std::mt19937& rng, Shap
 }
 
 struct CoverageConfig {
-  MsaaSamples msaa;
+  formats::MsaaSamples msaa;
   bool reference;
   int bin_tile_px;
   SamplePattern pattern = SamplePattern::kD3D10Standard;
 };
 
 std::string ConfigName(const CoverageConfig& c) {
-  return std::string(MsaaName(c.msaa)) + (c.reference ? " reference" : " fast") + " bin " +
+  return std::string(formats::MsaaName(c.msaa)) + (c.reference ? " reference" : " fast") + " bin " +
          std::to_string(c.bin_tile_px) + (c.pattern == SamplePattern::kCentered ? " centered" : "");
 }
 
@@ -247,7 +247,7 @@ uint32_t CompareTriangles(const CoverageConfig& config, const std::vector<std::a
   options.sample_pattern = config.pattern;
   Renderer renderer(options);
   const std::vector<SampleOffset> offsets = SampleOffsets(config.msaa, config.pattern);
-  const TargetSetup setup = SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8, config.msaa);
+  const TargetSetup setup = SingleTarget(kSize, kSize, formats::ColorFormat::k_8_8_8_8, config.msaa);
   std::vector<uint8_t> coverage;
   uint32_t bad_triangles = 0;
   for (uint32_t i = 0; i < triangles.size(); ++i) {
@@ -261,7 +261,7 @@ uint32_t CompareTriangles(const CoverageConfig& config, const std::vector<std::a
     ReferenceCoverage(fixed, kSize, kSize, offsets, coverage, stats);
 
     const ConstantColorShader shader(TriangleColor(i));
-    const uint32_t color_bits = EncodePixel(ColorFormat::k_8_8_8_8, TriangleColor(i)).lo;
+    const uint32_t color_bits = formats::EncodePixel(formats::ColorFormat::k_8_8_8_8, TriangleColor(i)).lo;
     EXPECT_TRUE(renderer.BeginPass(setup).has_value());
     EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
     const auto drawn = renderer.Draw(MakeClipDraw(positions, &shader));
@@ -321,8 +321,9 @@ std::vector<std::array<Vec4, 3>> DyadicTriangles(uint32_t seed, uint32_t count) 
 }
 
 const CoverageConfig kConfigs[] = {
-    {MsaaSamples::k1x, false, 16}, {MsaaSamples::k1x, true, 64},  {MsaaSamples::k2x, false, 32},
-    {MsaaSamples::k2x, true, 16},  {MsaaSamples::k4x, false, 64}, {MsaaSamples::k4x, true, 32},
+    {formats::MsaaSamples::k1x, false, 16}, {formats::MsaaSamples::k1x, true, 64},
+    {formats::MsaaSamples::k2x, false, 32}, {formats::MsaaSamples::k2x, true, 16},
+    {formats::MsaaSamples::k4x, false, 64}, {formats::MsaaSamples::k4x, true, 32},
 };
 
 TEST(CoverageReference, RandomDyadicTrianglesMatchEverySample) {
@@ -345,7 +346,8 @@ TEST(CoverageReference, CenteredSamplePatternMatches) {
   const auto triangles = DyadicTriangles(99u, 400);
   for (bool reference : {false, true}) {
     ReferenceStats stats;
-    EXPECT_EQ(CompareTriangles({MsaaSamples::k4x, reference, 32, SamplePattern::kCentered}, triangles, stats),
+    EXPECT_EQ(CompareTriangles({formats::MsaaSamples::k4x, reference, 32, SamplePattern::kCentered},
+                               triangles, stats),
               0u);
   }
 }
@@ -451,7 +453,7 @@ struct ClipCheck {
 
 // Renders the triangles (one draw) additively (1/255 per covering triangle) and compares each sample far
 // from an edge with the analytic union: inside -> exactly one triangle covered it, outside -> none.
-ClipCheck CheckClippedCoverage(const std::vector<std::array<Vec4, 3>>& triangles, MsaaSamples msaa,
+ClipCheck CheckClippedCoverage(const std::vector<std::array<Vec4, 3>>& triangles, formats::MsaaSamples msaa,
                                bool reference, const char* what) {
   std::vector<Vec4> positions;
   std::vector<std::vector<Point2>> polygons;
@@ -462,7 +464,8 @@ ClipCheck CheckClippedCoverage(const std::vector<std::array<Vec4, 3>>& triangles
   RendererOptions options;
   options.reference = reference;
   Renderer renderer(options);
-  EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8, msaa)).has_value());
+  EXPECT_TRUE(
+      renderer.BeginPass(SingleTarget(kSize, kSize, formats::ColorFormat::k_8_8_8_8, msaa)).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   const ConstantColorShader shader({1.0f / 255.0f, 0.0f, 0.0f, 1.0f});
   PipelineState state;
@@ -486,7 +489,7 @@ ClipCheck CheckClippedCoverage(const std::vector<std::array<Vec4, 3>>& triangles
         const uint32_t expected = c > 0 ? 1u : 0u;
         check.inside += expected;
         if (count != expected && check.wrong++ < 5) {
-          ADD_FAILURE() << what << " " << MsaaName(msaa) << (reference ? " reference" : " fast")
+          ADD_FAILURE() << what << " " << formats::MsaaName(msaa) << (reference ? " reference" : " fast")
                         << ": pixel (" << x << "," << y << ") sample " << s << " covered " << count
                         << " times, expected " << expected;
         }
@@ -505,7 +508,7 @@ TEST(ClippedCoverage, HugeTrianglesPastTheGuardBandMatchTheAnalyticShape) {
                 static_cast<float>((0.5 - (y - 0.5) / kSize) * 2.0 * w), static_cast<float>(0.5 * w),
                 static_cast<float>(w)};
   };
-  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k4x}) {
+  for (formats::MsaaSamples msaa : {formats::MsaaSamples::k1x, formats::MsaaSamples::k4x}) {
     for (bool reference : {false, true}) {
       uint32_t inside = 0, checked = 0;
       // A rectangle from two triangles: x from -1e6 to 1e6 px, y in [y0, y1]; its diagonal crosses the
@@ -548,7 +551,7 @@ TEST(ClippedCoverage, HugeTrianglesPastTheGuardBandMatchTheAnalyticShape) {
           {{{window_to_clip(-3e6, -3e6, 1.0), window_to_clip(3e6, -3e6, 1.0), window_to_clip(0, 3e6, 1.0)}}},
           msaa, reference, "full cover");
       EXPECT_EQ(all.wrong, 0u);
-      EXPECT_EQ(all.inside, kSize * kSize * SampleCount(msaa));
+      EXPECT_EQ(all.inside, kSize * kSize * formats::SampleCount(msaa));
       // Not vacuous: most samples were classified, and both inside and outside occurred.
       EXPECT_GT(inside, checked / 5);
       EXPECT_LT(inside, checked);
@@ -606,7 +609,8 @@ TEST(ClippedCoverage, NearPlaneCrossingTrianglesClipToZNonNegative) {
     float min_z = 1.0f;
     for (std::size_t i = 0; i < triangles.size(); ++i) {
       const std::vector<Vec4> positions(triangles[i].begin(), triangles[i].end());
-      EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_32_FLOAT)).has_value());
+      EXPECT_TRUE(
+          renderer.BeginPass(SingleTarget(kSize, kSize, formats::ColorFormat::k_32_FLOAT)).has_value());
       constexpr uint32_t kSentinel = 0x7FC0DEADu;  // a NaN no shader output here produces
       EXPECT_TRUE(renderer.ClearColor(0, {kSentinel, 0u}).has_value());
       EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader)).has_value());
@@ -645,7 +649,8 @@ TEST(ClippedCoverage, NearPlaneCrossingTrianglesClipToZNonNegative) {
   // 4x: per-sample coverage of the same triangles against the analytic polygons.
   for (bool reference : {false, true}) {
     for (std::size_t i = 0; i < triangles.size(); i += 4) {
-      const ClipCheck check = CheckClippedCoverage({triangles[i]}, MsaaSamples::k4x, reference, "near plane");
+      const ClipCheck check =
+          CheckClippedCoverage({triangles[i]}, formats::MsaaSamples::k4x, reference, "near plane");
       EXPECT_EQ(check.wrong, 0u) << "triangle " << i;
     }
   }
@@ -681,7 +686,8 @@ TEST(ClippedCoverage, TrianglesOutsideNearOrFarDrawNothing) {
           }
         }
       }
-      EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
+      EXPECT_TRUE(
+          renderer.BeginPass(SingleTarget(kSize, kSize, formats::ColorFormat::k_8_8_8_8)).has_value());
       EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
       const ConstantColorShader shader({1.0f, 1.0f, 1.0f, 1.0f});
       EXPECT_TRUE(renderer.Draw(MakeClipDraw(positions, &shader)).has_value());
@@ -697,7 +703,7 @@ TEST(ClippedCoverage, TrianglesOutsideNearOrFarDrawNothing) {
   std::vector<Vec4> visible = {
       {-0.5f, -0.5f, 0.5f, 1.0f}, {0.5f, -0.5f, 0.5f, 1.0f}, {0.0f, 0.5f, 0.5f, 1.0f}};
   Renderer renderer;
-  EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, ColorFormat::k_8_8_8_8)).has_value());
+  EXPECT_TRUE(renderer.BeginPass(SingleTarget(kSize, kSize, formats::ColorFormat::k_8_8_8_8)).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
   const ConstantColorShader shader({1.0f, 1.0f, 1.0f, 1.0f});
   EXPECT_TRUE(renderer.Draw(MakeClipDraw(visible, &shader)).has_value());

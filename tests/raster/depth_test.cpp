@@ -28,23 +28,24 @@ using test::MakeDraw;
 using test::ScreenVertex;
 using test::TriangleSoup;
 
-constexpr DepthFormat kDepthFormats[] = {DepthFormat::kD24S8, DepthFormat::kD24FS8};
+constexpr formats::DepthFormat kDepthFormats[] = {formats::DepthFormat::kD24S8,
+                                                  formats::DepthFormat::kD24FS8};
 constexpr Vec4 kRed = {1.0f, 0.0f, 0.0f, 1.0f}, kGreen = {0.0f, 1.0f, 0.0f, 1.0f};
 constexpr uint32_t kRedBits = 0xFF0000FFu, kGreenBits = 0xFF00FF00u, kBackground = 0x11223344u;
 
-uint32_t Code(DepthFormat format, float z) {
-  return EncodeDepth24(format, z, Depth20e4Rounding::kNearestEven);
+uint32_t Code(formats::DepthFormat format, float z) {
+  return formats::EncodeDepth24(format, z, formats::Depth20e4Rounding::kNearestEven);
 }
 
-std::string Name(DepthFormat format) { return std::string(DepthFormatName(format)); }
+std::string Name(formats::DepthFormat format) { return std::string(formats::DepthFormatName(format)); }
 
-TargetSetup ColorAndDepth(uint32_t width, uint32_t height, DepthFormat depth,
-                          MsaaSamples msaa = MsaaSamples::k1x) {
+TargetSetup ColorAndDepth(uint32_t width, uint32_t height, formats::DepthFormat depth,
+                          formats::MsaaSamples msaa = formats::MsaaSamples::k1x) {
   TargetSetup setup;
   setup.width_px = width;
   setup.height_px = height;
   setup.msaa = msaa;
-  setup.colors.push_back({ColorFormat::k_8_8_8_8, 0});
+  setup.colors.push_back({formats::ColorFormat::k_8_8_8_8, 0});
   setup.depth = depth;
   return setup;
 }
@@ -93,9 +94,9 @@ TEST(Depth, CompareFunctionsAndWritesOnPackedWords) {
     RendererOptions options;
     options.reference = reference;
     Renderer renderer(options);
-    for (DepthFormat format : kDepthFormats) {
+    for (formats::DepthFormat format : kDepthFormats) {
       const float stored_z = 0.4375f;
-      const uint32_t clear = PackDepthStencil(Code(format, stored_z), 0xA5u);
+      const uint32_t clear = formats::PackDepthStencil(Code(format, stored_z), 0xA5u);
       for (float z : {0.25f, stored_z, 0.75f, 0.4375001f}) {
         for (CompareFunc func : kAllFuncs) {
           for (int mode = 0; mode < 3; ++mode) {  // test+write, test only, write without test
@@ -114,7 +115,7 @@ TEST(Depth, CompareFunctionsAndWritesOnPackedWords) {
             const bool pass = !state.depth_stencil.depth_test ||
                               ReferenceCompare(func, Code(format, z), Code(format, stored_z));
             const bool write = pass && state.depth_stencil.depth_test && state.depth_stencil.depth_write;
-            const uint32_t expected_depth = write ? PackDepthStencil(Code(format, z), 0xA5u) : clear;
+            const uint32_t expected_depth = write ? formats::PackDepthStencil(Code(format, z), 0xA5u) : clear;
             const std::string what = Name(format) + (reference ? " reference" : " fast") + " z " +
                                      std::to_string(z) + " func " + std::to_string(static_cast<int>(func)) +
                                      " mode " + std::to_string(mode);
@@ -144,8 +145,9 @@ TEST(Depth, InterpolatedDepthOfEverySampleIsTheEncodedPlane) {
     RendererOptions options;
     options.reference = reference;
     Renderer renderer(options);
-    for (DepthFormat format : kDepthFormats) {
-      for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k2x, MsaaSamples::k4x}) {
+    for (formats::DepthFormat format : kDepthFormats) {
+      for (formats::MsaaSamples msaa :
+           {formats::MsaaSamples::k1x, formats::MsaaSamples::k2x, formats::MsaaSamples::k4x}) {
         for (bool ccw : {false, true}) {
           TriangleSoup soup;
           const auto v = [&](float x, float y) {
@@ -163,7 +165,7 @@ TEST(Depth, InterpolatedDepthOfEverySampleIsTheEncodedPlane) {
           state.depth_stencil.depth_write = true;
           state.depth_stencil.depth_func = CompareFunc::kAlways;
           ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kSize, kSize, format, msaa)).has_value());
-          EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(0u, 0x3Cu)).has_value());
+          EXPECT_TRUE(renderer.ClearDepthStencil(formats::PackDepthStencil(0u, 0x3Cu)).has_value());
           ASSERT_TRUE(renderer.Draw(MakeDraw(soup, kSize, kSize, &shader, state)).has_value());
           const PassOutput frame = renderer.EndPass();
           const SurfaceImage& depth = *frame.depth;
@@ -174,10 +176,10 @@ TEST(Depth, InterpolatedDepthOfEverySampleIsTheEncodedPlane) {
               for (uint32_t s = 0; s < depth.samples; ++s) {
                 const double sx = x + 0.5 + offsets[s].x / 16.0, sy = y + 0.5 + offsets[s].y / 16.0;
                 const auto z = static_cast<float>(plane(sx, sy));
-                const uint32_t expected = PackDepthStencil(Code(format, z), 0x3Cu);
+                const uint32_t expected = formats::PackDepthStencil(Code(format, z), 0x3Cu);
                 const uint32_t got = depth.words[depth.WordIndex(x, y, s)];
                 if (got != expected && wrong++ < 3) {
-                  ADD_FAILURE() << Name(format) << " " << MsaaName(msaa)
+                  ADD_FAILURE() << Name(format) << " " << formats::MsaaName(msaa)
                                 << (reference ? " reference" : " fast") << " pixel (" << x << "," << y
                                 << ") sample " << s << ": z " << z << " expected 0x" << std::hex << expected
                                 << " got 0x" << got << std::dec;
@@ -200,7 +202,7 @@ TEST(Depth, InterpolatedDepthOfRandomTrianglesIsWithinTwoCodes) {
   const auto pos = [&](std::mt19937& r) { return std::round(uniform_pos(r) * 256.0f) / 256.0f; };
   const ConstantColorShader shader(kRed);
   Renderer renderer;
-  for (DepthFormat format : kDepthFormats) {
+  for (formats::DepthFormat format : kDepthFormats) {
     uint32_t checked = 0;
     for (int t = 0; t < 60; ++t) {
       TriangleSoup soup;
@@ -237,7 +239,7 @@ TEST(Depth, InterpolatedDepthOfRandomTrianglesIsWithinTwoCodes) {
                             area;
           const double z = p[0].z + b1 * (p[1].z - p[0].z) + b2 * (p[2].z - p[0].z);
           const auto expected = static_cast<int64_t>(Code(format, static_cast<float>(z)));
-          const auto got = static_cast<int64_t>(DepthBitsOf(frame.depth->words[y * kSize + x]));
+          const auto got = static_cast<int64_t>(formats::DepthBitsOf(frame.depth->words[y * kSize + x]));
           EXPECT_LE(std::llabs(got - expected), 2)
               << Name(format) << " triangle " << t << " pixel " << x << "," << y << " z " << z;
           ++checked;
@@ -280,7 +282,7 @@ TEST(Depth, ShaderWrittenDepthIsSaturatedBeforeConversion) {
     RendererOptions options;
     options.reference = reference;
     Renderer renderer(options);
-    for (DepthFormat format : kDepthFormats) {
+    for (formats::DepthFormat format : kDepthFormats) {
       PipelineState state;
       state.depth_stencil.depth_test = true;
       state.depth_stencil.depth_write = true;
@@ -294,11 +296,12 @@ TEST(Depth, ShaderWrittenDepthIsSaturatedBeforeConversion) {
       for (uint32_t i = 0; i < kW * kH; ++i) {
         const float v = table[i];
         const float saturated = std::isnan(v) || v <= 0.0f ? 0.0f : (v >= 1.0f ? 1.0f : v);
-        const uint32_t expected = PackDepthStencil(Code(format, saturated), 0xFFu);
+        const uint32_t expected = formats::PackDepthStencil(Code(format, saturated), 0xFFu);
         EXPECT_EQ(frame.depth->words[i], expected) << Name(format) << " shader depth " << v;
       }
       // Pixel 1 wrote 1.5: 1.0 in both formats.
-      EXPECT_EQ(DepthBitsOf(frame.depth->words[1]), format == DepthFormat::kD24FS8 ? 0xF00000u : 0xFFFFFFu);
+      EXPECT_EQ(formats::DepthBitsOf(frame.depth->words[1]),
+                format == formats::DepthFormat::kD24FS8 ? 0xF00000u : 0xFFFFFFu);
     }
   }
 }
@@ -351,7 +354,7 @@ TEST(Stencil, EveryOpWithMasksAndTwoSidedStateMatchesTheReference) {
     Renderer renderer(options);
     rng.seed(99);  // the same cases in both modes
     for (int iteration = 0; iteration < 400; ++iteration) {
-      const DepthFormat format = kDepthFormats[iteration % 2];
+      const formats::DepthFormat format = kDepthFormats[iteration % 2];
       StencilCase c;
       c.ds.stencil_test = true;
       c.ds.depth_test = rng() % 4 != 0;
@@ -374,7 +377,7 @@ TEST(Stencil, EveryOpWithMasksAndTwoSidedStateMatchesTheReference) {
       TriangleSoup soup;
       AddQuad(soup, -1.0f, -1.0f, kW / 2.0f, kH + 1.0f, c.z, false);     // front (clockwise)
       AddQuad(soup, kW / 2.0f, -1.0f, kW + 1.0f, kH + 1.0f, c.z, true);  // back
-      const uint32_t clear = PackDepthStencil(Code(format, c.stored_z), c.clear_stencil);
+      const uint32_t clear = formats::PackDepthStencil(Code(format, c.stored_z), c.clear_stencil);
       ASSERT_TRUE(renderer.BeginPass(ColorAndDepth(kW, kH, format)).has_value());
       EXPECT_TRUE(renderer.ClearColor(0, {kBackground, 0u}).has_value());
       EXPECT_TRUE(renderer.ClearDepthStencil(clear).has_value());
@@ -393,7 +396,7 @@ TEST(Stencil, EveryOpWithMasksAndTwoSidedStateMatchesTheReference) {
             (stored & ~uint32_t{c.ds.stencil_write_mask}) | (updated & c.ds.stencil_write_mask);
         const bool pass = stencil_pass && depth_pass;
         const uint32_t depth = pass && c.ds.depth_test && c.ds.depth_write ? incoming : stored_depth;
-        const uint32_t expected = PackDepthStencil(depth, stencil);
+        const uint32_t expected = formats::PackDepthStencil(depth, stencil);
         bool reported = false;  // one report per side
         for (uint32_t y = 0; y < kH; ++y)
           for (uint32_t x = side * kW / 2; x < (side + 1) * kW / 2; ++x) {
@@ -426,11 +429,11 @@ struct Sweep {
 };
 
 // For each delta, a 4x4 px cell: a red quad at z_far, then a green quad at z_far - delta.
-Sweep MeasureResolution(DepthFormat format, float z_far, int count) {
+Sweep MeasureResolution(formats::DepthFormat format, float z_far, int count) {
   Sweep sweep;
   sweep.z_far = z_far;
   const uint32_t code = Code(format, z_far);
-  sweep.step = DecodeDepth24(format, code) - DecodeDepth24(format, code - 1);
+  sweep.step = formats::DecodeDepth24(format, code) - formats::DecodeDepth24(format, code - 1);
   // The unit: a power of two, about step / 8, but no finer than z_far's binary32 ulp below z_far.
   const float ulp = z_far - std::nextafter(z_far, 0.0f);
   sweep.unit = std::max(std::exp2(std::floor(std::log2(sweep.step / 8.0f))), ulp);
@@ -453,7 +456,7 @@ Sweep MeasureResolution(DepthFormat format, float z_far, int count) {
   const ConstantColorShader red(kRed), green(kGreen);
   EXPECT_TRUE(renderer.BeginPass(ColorAndDepth(width, 4, format)).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
-  EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(0xFFFFFFu, 0u)).has_value());
+  EXPECT_TRUE(renderer.ClearDepthStencil(formats::PackDepthStencil(0xFFFFFFu, 0u)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(far_quads, width, 4, &red, state)).has_value());
   EXPECT_TRUE(renderer.Draw(MakeDraw(near_quads, width, 4, &green, state)).has_value());
   const PassOutput frame = renderer.EndPass();
@@ -467,7 +470,7 @@ Sweep MeasureResolution(DepthFormat format, float z_far, int count) {
 }
 
 // The smallest resolved delta; checks measured == predicted and monotonicity.
-float SmallestResolvedDelta(DepthFormat format, const Sweep& sweep) {
+float SmallestResolvedDelta(formats::DepthFormat format, const Sweep& sweep) {
   int first = -1;
   for (std::size_t j = 0; j < sweep.resolved.size(); ++j) {
     EXPECT_EQ(sweep.resolved[j], sweep.predicted[j])
@@ -488,10 +491,10 @@ TEST(DepthPrecision, D24S8ResolvesSmallerDifferencesNearOneAndD24FS8NearZero) {
   constexpr int kCount = 24;
   for (int k : {4, 10, 16}) {  // z_far = 1 - 2^-k
     const float z_far = 1.0f - std::exp2(static_cast<float>(-k));
-    const Sweep unorm = MeasureResolution(DepthFormat::kD24S8, z_far, kCount);
-    const Sweep fp = MeasureResolution(DepthFormat::kD24FS8, z_far, kCount);
-    const float unorm_delta = SmallestResolvedDelta(DepthFormat::kD24S8, unorm);
-    const float fp_delta = SmallestResolvedDelta(DepthFormat::kD24FS8, fp);
+    const Sweep unorm = MeasureResolution(formats::DepthFormat::kD24S8, z_far, kCount);
+    const Sweep fp = MeasureResolution(formats::DepthFormat::kD24FS8, z_far, kCount);
+    const float unorm_delta = SmallestResolvedDelta(formats::DepthFormat::kD24S8, unorm);
+    const float fp_delta = SmallestResolvedDelta(formats::DepthFormat::kD24FS8, fp);
     // The codec steps: 1/16777215 (decoded with Xenia's (n + n>>23) / 2^24: within 2^-47 of it) and 2^-21.
     EXPECT_NEAR(unorm.step, 1.0 / 16777215.0, 1e-13) << k;
     EXPECT_EQ(fp.step, std::exp2(-21.0f)) << k;
@@ -505,10 +508,10 @@ TEST(DepthPrecision, D24S8ResolvesSmallerDifferencesNearOneAndD24FS8NearZero) {
   }
   for (int k : {12, 16, 20}) {  // z_far = 2^-k
     const float z_far = std::exp2(static_cast<float>(-k));
-    const Sweep unorm = MeasureResolution(DepthFormat::kD24S8, z_far, kCount);
-    const Sweep fp = MeasureResolution(DepthFormat::kD24FS8, z_far, kCount);
-    const float unorm_delta = SmallestResolvedDelta(DepthFormat::kD24S8, unorm);
-    const float fp_delta = SmallestResolvedDelta(DepthFormat::kD24FS8, fp);
+    const Sweep unorm = MeasureResolution(formats::DepthFormat::kD24S8, z_far, kCount);
+    const Sweep fp = MeasureResolution(formats::DepthFormat::kD24FS8, z_far, kCount);
+    const float unorm_delta = SmallestResolvedDelta(formats::DepthFormat::kD24S8, unorm);
+    const float fp_delta = SmallestResolvedDelta(formats::DepthFormat::kD24FS8, fp);
     // Just below 2^-k lies the binade [2^(-k-1), 2^-k), step 2^(-k-1-20), while it is normal (k <= 13);
     // below 2^-14 20e4 is denormal with the fixed step 2^-34.
     EXPECT_EQ(fp.step, std::exp2(static_cast<float>(-std::min(k, 13) - 21))) << k;

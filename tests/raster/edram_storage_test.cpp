@@ -19,13 +19,13 @@ namespace {
 
 struct SurfaceCase {
   uint32_t base_tiles, pitch_px, height_px;
-  MsaaSamples msaa;
+  formats::MsaaSamples msaa;
   bool is_64bpp, is_depth;
 };
 
 std::string Describe(const SurfaceCase& c) {
   return "base " + std::to_string(c.base_tiles) + " pitch " + std::to_string(c.pitch_px) + " height " +
-         std::to_string(c.height_px) + " " + std::string(MsaaName(c.msaa)) +
+         std::to_string(c.height_px) + " " + std::string(formats::MsaaName(c.msaa)) +
          (c.is_64bpp ? " 64bpp" : " 32bpp") + (c.is_depth ? " depth" : " colour");
 }
 
@@ -33,7 +33,7 @@ std::vector<SurfaceCase> Cases() {
   std::vector<SurfaceCase> cases;
   const uint32_t bases[] = {0, 1, 700, 2000, 2040, 2047, 2048, 2050};  // 11-bit field: >= 2048 wraps
   const uint32_t pitches[] = {1, 37, 80, 100, 160, 333};
-  for (MsaaSamples msaa : kAllMsaaSamples) {
+  for (formats::MsaaSamples msaa : formats::kAllMsaaSamples) {
     for (int kind = 0; kind < 3; ++kind) {  // 32bpp colour, 64bpp colour, depth
       for (uint32_t base : bases) {
         for (uint32_t pitch : pitches) {
@@ -48,17 +48,17 @@ std::vector<SurfaceCase> Cases() {
 TEST(EdramStorage, DwordAddressEqualsTheEdramRuleForEverySample) {
   uint64_t checked = 0, wrapped = 0;
   for (const SurfaceCase& c : Cases()) {
-    const EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
+    const formats::EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
     const SurfaceAddressing addressing(surface, c.height_px);
     EXPECT_EQ(addressing.Is64bpp(), c.is_64bpp);
     uint32_t wrong = 0;
     for (uint32_t y = 0; y < c.height_px; ++y)
       for (uint32_t x = 0; x < c.pitch_px; ++x)
-        for (uint32_t s = 0; s < SampleCount(c.msaa); ++s) {
-          const uint32_t expected = EdramSampleDwordAddress(surface, x, y, s);
+        for (uint32_t s = 0; s < formats::SampleCount(c.msaa); ++s) {
+          const uint32_t expected = formats::EdramSampleDwordAddress(surface, x, y, s);
           const uint32_t got = addressing.DwordAddress(x, y, s);
           ++checked;
-          wrapped += expected < (c.base_tiles % kEdramTileCount) * kEdramTileDwords;
+          wrapped += expected < (c.base_tiles % formats::kEdramTileCount) * formats::kEdramTileDwords;
           if (got != expected && wrong++ < 3) {
             ADD_FAILURE() << Describe(c) << ": pixel (" << x << "," << y << ") sample " << s << ": " << got
                           << " != edram.h " << expected;
@@ -72,19 +72,19 @@ TEST(EdramStorage, DwordAddressEqualsTheEdramRuleForEverySample) {
 
 TEST(EdramStorage, BlockAddressesEqualTheEdramRuleInLaneOrder) {
   for (const SurfaceCase& c : Cases()) {
-    const EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
+    const formats::EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
     const SurfaceAddressing addressing(surface, c.height_px);
     uint32_t wrong = 0;
     for (uint32_t by = 0; by < c.height_px; by += (by % 8 == 0 ? 3 : 1)) {  // aligned and unaligned origins
       for (uint32_t bx = 0; bx < c.pitch_px; bx += (bx % 8 == 0 ? 3 : 1)) {
-        for (uint32_t s = 0; s < SampleCount(c.msaa); ++s) {
+        for (uint32_t s = 0; s < formats::SampleCount(c.msaa); ++s) {
           uint32_t lanes[16];
           addressing.BlockAddresses(bx, by, s, lanes);
           for (int lane = 0; lane < 16; ++lane) {
             const uint32_t x = bx + static_cast<uint32_t>(LaneX(lane)),
                            y = by + static_cast<uint32_t>(LaneY(lane));
             if (x >= c.pitch_px || y >= c.height_px) continue;  // outside: unspecified
-            const uint32_t expected = EdramSampleDwordAddress(surface, x, y, s);
+            const uint32_t expected = formats::EdramSampleDwordAddress(surface, x, y, s);
             if (lanes[lane] != expected && wrong++ < 3) {
               ADD_FAILURE() << Describe(c) << ": block (" << bx << "," << by << ") lane " << lane
                             << " pixel (" << x << "," << y << ") sample " << s << ": " << lanes[lane]
@@ -101,15 +101,15 @@ TEST(EdramStorage, BlockAddressesEqualTheEdramRuleInLaneOrder) {
 // A full-size surface: 1280x720 4x 64bpp (pitch 64 tiles, 90 tile rows = 5760 tiles: wraps the 2048 tiles
 // twice) and 4x depth from base 2047.
 TEST(EdramStorage, LargeSurfacesWrapSeveralTimes) {
-  for (const SurfaceCase& c : {SurfaceCase{300, 1280, 720, MsaaSamples::k4x, true, false},
-                               SurfaceCase{2047, 1280, 720, MsaaSamples::k4x, false, true}}) {
-    const EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
+  for (const SurfaceCase& c : {SurfaceCase{300, 1280, 720, formats::MsaaSamples::k4x, true, false},
+                               SurfaceCase{2047, 1280, 720, formats::MsaaSamples::k4x, false, true}}) {
+    const formats::EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
     const SurfaceAddressing addressing(surface, c.height_px);
     uint32_t wrong = 0;
     for (uint32_t y = 0; y < c.height_px; ++y)
       for (uint32_t x = 0; x < c.pitch_px; ++x)
         for (uint32_t s = 0; s < 4; ++s) {
-          const uint32_t expected = EdramSampleDwordAddress(surface, x, y, s);
+          const uint32_t expected = formats::EdramSampleDwordAddress(surface, x, y, s);
           ASSERT_LT(expected, EdramStorage::kDwords);
           if (addressing.DwordAddress(x, y, s) != expected && wrong++ < 3) {
             ADD_FAILURE() << Describe(c) << ": pixel (" << x << "," << y << ") sample " << s;

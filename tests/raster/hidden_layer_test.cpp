@@ -33,12 +33,12 @@ TEST(HiddenLayers, DiscardingCoveredLayersLeavesTheBytesOfTheReferencePath) {
   const VaryingColorShader varying;
   const DiscardHalfShader discard;
   for (int round = 0; round < 16; ++round) {
-    const MsaaSamples msaa = round % 4 == 3 ? MsaaSamples::k4x : MsaaSamples::k1x;
+    const formats::MsaaSamples msaa = round % 4 == 3 ? formats::MsaaSamples::k4x : formats::MsaaSamples::k1x;
     const bool depth = round % 2 == 1;
-    TargetSetup setup =
-        test::SingleTarget(kW, kH, round % 3 == 0 ? ColorFormat::k_2_10_10_10_FLOAT : ColorFormat::k_8_8_8_8,
-                           msaa, depth ? std::optional<DepthFormat>(DepthFormat::kD24S8) : std::nullopt);
-    if (round % 5 == 4) setup.colors.push_back({ColorFormat::k_8_8_8_8, 0});
+    TargetSetup setup = test::SingleTarget(
+        kW, kH, round % 3 == 0 ? formats::ColorFormat::k_2_10_10_10_FLOAT : formats::ColorFormat::k_8_8_8_8,
+        msaa, depth ? std::optional<formats::DepthFormat>(formats::DepthFormat::kD24S8) : std::nullopt);
+    if (round % 5 == 4) setup.colors.push_back({formats::ColorFormat::k_8_8_8_8, 0});
     // The draws: full-screen quads (covering layers) and random triangles with random states.
     std::vector<test::TriangleSoup> soups;
     std::vector<PipelineState> states;

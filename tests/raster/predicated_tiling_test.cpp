@@ -122,13 +122,14 @@ PassOutput RenderScene(Renderer& renderer, const TargetSetup& setup, const Trian
 // 80) * (64bpp ? 2 : 1), tile rows ceil(H * (>= 2x ? 2 : 1) / 16); one pass if the sum of tiles fits the
 // budget, else bands of floor(budget / row pitch) tile rows (at least one).
 uint32_t ExpectedPasses(const TargetSetup& setup, uint32_t budget_tiles) {
-  const uint32_t scale_x = setup.msaa == MsaaSamples::k4x ? 2 : 1,
-                 scale_y = setup.msaa == MsaaSamples::k1x ? 1 : 2;
+  const uint32_t scale_x = setup.msaa == formats::MsaaSamples::k4x ? 2 : 1,
+                 scale_y = setup.msaa == formats::MsaaSamples::k1x ? 1 : 2;
   const uint32_t columns = (setup.width_px * scale_x + 79) / 80;
   uint32_t row_pitch = 0;
   for (const ColorTargetSetup& c : setup.colors) {
-    const bool wide = c.format == ColorFormat::k_16_16_16_16 ||
-                      c.format == ColorFormat::k_16_16_16_16_FLOAT || c.format == ColorFormat::k_32_32_FLOAT;
+    const bool wide = c.format == formats::ColorFormat::k_16_16_16_16 ||
+                      c.format == formats::ColorFormat::k_16_16_16_16_FLOAT ||
+                      c.format == formats::ColorFormat::k_32_32_FLOAT;
     row_pitch += columns * (wide ? 2 : 1);
   }
   if (setup.depth) row_pitch += columns;
@@ -156,9 +157,9 @@ void ExpectSameSurface(const SurfaceImage& got, const SurfaceImage& expected, co
 struct TilingCase {
   const char* name;
   uint32_t width, height;
-  MsaaSamples msaa;
-  std::vector<ColorFormat> colors;
-  DepthFormat depth;
+  formats::MsaaSamples msaa;
+  std::vector<formats::ColorFormat> colors;
+  formats::DepthFormat depth;
   uint32_t edram_tiles;
 };
 
@@ -167,7 +168,7 @@ TargetSetup SetupOf(const TilingCase& c) {
   setup.width_px = c.width;
   setup.height_px = c.height;
   setup.msaa = c.msaa;
-  for (ColorFormat f : c.colors) setup.colors.push_back({f, 0});
+  for (formats::ColorFormat f : c.colors) setup.colors.push_back({f, 0});
   setup.depth = c.depth;
   return setup;
 }
@@ -183,44 +184,45 @@ TEST(PredicatedTiling, ForcedBandsGiveTheSinglePassBytes) {
       {"160x96 1x 2x8888+D24S8",
        160,
        96,
-       MsaaSamples::k1x,
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_8_8_8_8},
-       DepthFormat::kD24S8,
+       formats::MsaaSamples::k1x,
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_8_8_8_8},
+       formats::DepthFormat::kD24S8,
        20},
       {"160x96 1x one tile row per band",
        160,
        96,
-       MsaaSamples::k1x,
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_8_8_8_8},
-       DepthFormat::kD24S8,
+       formats::MsaaSamples::k1x,
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_8_8_8_8},
+       formats::DepthFormat::kD24S8,
        6},
       {"160x96 2x 2x8888+D24S8",
        160,
        96,
-       MsaaSamples::k2x,
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_8_8_8_8},
-       DepthFormat::kD24S8,
+       formats::MsaaSamples::k2x,
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_8_8_8_8},
+       formats::DepthFormat::kD24S8,
        40},
       {"160x96 4x 8888+16_16_16_16+D24FS8",
        160,
        96,
-       MsaaSamples::k4x,
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_16_16_16_16, ColorFormat::k_2_10_10_10_FLOAT},
-       DepthFormat::kD24FS8,
+       formats::MsaaSamples::k4x,
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_16_16_16_16,
+        formats::ColorFormat::k_2_10_10_10_FLOAT},
+       formats::DepthFormat::kD24FS8,
        40},
       {"150x90 1x uneven last band",
        150,
        90,
-       MsaaSamples::k1x,
-       {ColorFormat::k_2_10_10_10_FLOAT, ColorFormat::k_8_8_8_8_GAMMA},
-       DepthFormat::kD24FS8,
+       formats::MsaaSamples::k1x,
+       {formats::ColorFormat::k_2_10_10_10_FLOAT, formats::ColorFormat::k_8_8_8_8_GAMMA},
+       formats::DepthFormat::kD24FS8,
        20},
       {"budget below one tile row",
        160,
        40,
-       MsaaSamples::k2x,
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_8_8_8_8},
-       DepthFormat::kD24S8,
+       formats::MsaaSamples::k2x,
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_8_8_8_8},
+       formats::DepthFormat::kD24S8,
        3},
   };
   for (const TilingCase& c : cases) {
@@ -269,20 +271,20 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
   TargetSetup setup;
   setup.width_px = kW;
   setup.height_px = kH;
-  setup.colors = {{ColorFormat::k_8_8_8_8, 0}, {ColorFormat::k_8_8_8_8, 0}};
-  setup.depth = DepthFormat::kD24S8;
+  setup.colors = {{formats::ColorFormat::k_8_8_8_8, 0}, {formats::ColorFormat::k_8_8_8_8, 0}};
+  setup.depth = formats::DepthFormat::kD24S8;
 
-  RenderTargetSet set;
+  formats::RenderTargetSet set;
   set.width_px = kW;
   set.height_px = kH;
   set.color_count = 2;
-  set.color_formats[0] = set.color_formats[1] = ColorFormat::k_8_8_8_8;
-  set.depth_format = DepthFormat::kD24S8;
-  const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
+  set.color_formats[0] = set.color_formats[1] = formats::ColorFormat::k_8_8_8_8;
+  set.depth_format = formats::DepthFormat::kD24S8;
+  const formats::PredicatedTilingPlan plan = formats::PlanPredicatedTiling(set);
   ASSERT_TRUE(plan.possible);
   // docs/evidence/xenos.md §4.2: 720 tiles per 1x 32bpp surface
-  EXPECT_EQ(ComputeEdramFootprint(set).total_tiles, 2160u);
-  EXPECT_EQ(plan.passes, ExpectedPasses(setup, kEdramTileCount));
+  EXPECT_EQ(formats::ComputeEdramFootprint(set).total_tiles, 2160u);
+  EXPECT_EQ(plan.passes, ExpectedPasses(setup, formats::kEdramTileCount));
   EXPECT_GT(plan.passes, 1u);
 
   const TriangleSoup soup = RandomScene(kW, kH, 300, 5);
@@ -296,7 +298,7 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
 
   for (int t = 0; t < 2; ++t) {
     TargetSetup single = setup;
-    single.colors = {{ColorFormat::k_8_8_8_8, 0}};
+    single.colors = {{formats::ColorFormat::k_8_8_8_8, 0}};
     PipelineState single_state = state;
     single_state.blend[0] = state.blend[t];
     const PassOutput expected = RenderScene(renderer, single, soup, {t}, single_state);

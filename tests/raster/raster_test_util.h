@@ -90,8 +90,9 @@ class PixelTableShader final : public PixelShader {
   std::vector<std::vector<Vec4>> tables_;
 };
 
-inline TargetSetup SingleTarget(uint32_t width, uint32_t height, ColorFormat format,
-                                MsaaSamples msaa = MsaaSamples::k1x, std::optional<DepthFormat> depth = {}) {
+inline TargetSetup SingleTarget(uint32_t width, uint32_t height, formats::ColorFormat format,
+                                formats::MsaaSamples msaa = formats::MsaaSamples::k1x,
+                                std::optional<formats::DepthFormat> depth = {}) {
   TargetSetup setup;
   setup.width_px = width;
   setup.height_px = height;

@@ -18,7 +18,8 @@ using test::SingleTarget;
 using test::TriangleSoup;
 
 PassOutput RenderSoup(const RendererOptions& options, const TargetSetup& setup, const TriangleSoup& soup,
-                      const PixelShader& shader, const PipelineState& state = {}, PackedPixel clear = {}) {
+                      const PixelShader& shader, const PipelineState& state = {},
+                      formats::PackedPixel clear = {}) {
   Renderer renderer(options);
   EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
@@ -112,21 +113,22 @@ void ExpectEverySampleCoveredOnce(const PassOutput& frame) {
 
 TEST(FillRule, JitteredMeshCoversEveryPixelExactlyOnce) {
   const VaryingColorShader shader;
-  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k2x, MsaaSamples::k4x}) {
+  for (formats::MsaaSamples msaa :
+       {formats::MsaaSamples::k1x, formats::MsaaSamples::k2x, formats::MsaaSamples::k4x}) {
     for (uint32_t seed : {1u, 2u, 3u}) {
       const TriangleSoup soup = JitteredGrid(97, 61, 13, 9, seed, 1.0f / 255.0f);
-      ExpectEverySampleCoveredOnce(
-          RenderSoup({}, SingleTarget(97, 61, ColorFormat::k_8_8_8_8, msaa), soup, shader, Additive()));
+      ExpectEverySampleCoveredOnce(RenderSoup({}, SingleTarget(97, 61, formats::ColorFormat::k_8_8_8_8, msaa),
+                                              soup, shader, Additive()));
     }
   }
 }
 
 TEST(FillRule, FanAroundOneVertexCoversEveryPixelOnce) {
   const VaryingColorShader shader;
-  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k4x}) {
+  for (formats::MsaaSamples msaa : {formats::MsaaSamples::k1x, formats::MsaaSamples::k4x}) {
     const TriangleSoup soup = Fan(20.3125f, 17.6875f, -1.0f, -1.0f, 41.0f, 33.0f, 7);
-    ExpectEverySampleCoveredOnce(
-        RenderSoup({}, SingleTarget(40, 32, ColorFormat::k_8_8_8_8, msaa), soup, shader, Additive()));
+    ExpectEverySampleCoveredOnce(RenderSoup({}, SingleTarget(40, 32, formats::ColorFormat::k_8_8_8_8, msaa),
+                                            soup, shader, Additive()));
   }
 }
 
@@ -135,9 +137,10 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
   const TriangleSoup soup = JitteredGrid(203, 117, 17, 11, 7, 0.3f);
   PipelineState state;
   state.blend[0] = AlphaBlend();
-  for (ColorFormat format :
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_2_10_10_10_FLOAT, ColorFormat::k_8_8_8_8_GAMMA}) {
-    for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k4x}) {
+  for (formats::ColorFormat format :
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_2_10_10_10_FLOAT,
+        formats::ColorFormat::k_8_8_8_8_GAMMA}) {
+    for (formats::MsaaSamples msaa : {formats::MsaaSamples::k1x, formats::MsaaSamples::k4x}) {
       const TargetSetup setup = SingleTarget(203, 117, format, msaa);
       RendererOptions base;
       const PassOutput expected = RenderSoup(base, setup, soup, shader, state, {0x40404040u, 0});
@@ -150,7 +153,7 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
             options.reference = reference;
             const PassOutput got = RenderSoup(options, setup, soup, shader, state, {0x40404040u, 0});
             EXPECT_EQ(got.colors[0].words, expected.colors[0].words)
-                << ColorFormatName(format) << " threads " << threads << " bin " << bin << " ref "
+                << formats::ColorFormatName(format) << " threads " << threads << " bin " << bin << " ref "
                 << reference;
           }
         }
@@ -162,7 +165,8 @@ TEST(Determinism, ThreadsBinSizesAndTheReferencePathGiveIdenticalBytes) {
 // Clears are commands of a pass, as draws and restores are: outside BeginPass/EndPass they are errors and
 // record nothing (the next BeginPass would drop them), so EDRAM keeps what the last pass left.
 TEST(Renderer, ClearsOutsideAPassAreErrors) {
-  const TargetSetup setup = SingleTarget(8, 8, ColorFormat::k_8_8_8_8, MsaaSamples::k1x, DepthFormat::kD24S8);
+  const TargetSetup setup = SingleTarget(8, 8, formats::ColorFormat::k_8_8_8_8, formats::MsaaSamples::k1x,
+                                         formats::DepthFormat::kD24S8);
   Renderer renderer;
   EXPECT_FALSE(renderer.ClearColor(0, {0x11223344u, 0u}).has_value()) << "a new renderer";
   EXPECT_FALSE(renderer.ClearDepthStencil(0x55667788u).has_value()) << "a new renderer";
@@ -178,7 +182,7 @@ TEST(Renderer, ClearsOutsideAPassAreErrors) {
     for (uint32_t w : out.depth->words) EXPECT_EQ(w, 0xFFFFFF00u) << when;
   };
   expect_words(renderer.EndPass(), "the cleared pass");
-  const Expected<bool> late_color = renderer.ClearColor(0, {0xAABBCCDDu, 0u});
+  const core::Expected<bool> late_color = renderer.ClearColor(0, {0xAABBCCDDu, 0u});
   ASSERT_FALSE(late_color.has_value()) << "after EndPass";
   EXPECT_NE(late_color.error().message.find("outside"), std::string::npos) << late_color.error().message;
   EXPECT_FALSE(renderer.ClearDepthStencil(0u).has_value()) << "after EndPass";

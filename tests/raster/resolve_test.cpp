@@ -34,17 +34,18 @@ float FromBits(uint32_t u) {
 }
 
 // A colour surface whose dword `word` of sample `s` at (x, y) is fill(x, y, s, word).
-SurfaceImage MakeSurface(ColorFormat format, uint32_t w, uint32_t h, uint32_t samples,
+SurfaceImage MakeSurface(formats::ColorFormat format, uint32_t w, uint32_t h, uint32_t samples,
                          const std::function<uint32_t(uint32_t, uint32_t, uint32_t, uint32_t)>& fill) {
   SurfaceImage s;
   s.color_format = format;
   s.width_px = w;
   s.height_px = h;
   s.samples = samples;
-  s.words_per_sample = (format == ColorFormat::k_16_16_16_16 || format == ColorFormat::k_16_16_16_16_FLOAT ||
-                        format == ColorFormat::k_32_32_FLOAT)
-                           ? 2u
-                           : 1u;
+  s.words_per_sample =
+      (format == formats::ColorFormat::k_16_16_16_16 || format == formats::ColorFormat::k_16_16_16_16_FLOAT ||
+       format == formats::ColorFormat::k_32_32_FLOAT)
+          ? 2u
+          : 1u;
   for (uint32_t y = 0; y < h; ++y)
     for (uint32_t x = 0; x < w; ++x)
       for (uint32_t k = 0; k < samples; ++k)
@@ -52,7 +53,7 @@ SurfaceImage MakeSurface(ColorFormat format, uint32_t w, uint32_t h, uint32_t sa
   return s;
 }
 
-SurfaceImage MakeDepthSurface(DepthFormat format, uint32_t w, uint32_t h, uint32_t samples,
+SurfaceImage MakeDepthSurface(formats::DepthFormat format, uint32_t w, uint32_t h, uint32_t samples,
                               const std::function<uint32_t(uint32_t, uint32_t, uint32_t)>& fill) {
   SurfaceImage s;
   s.is_depth = true;
@@ -77,7 +78,7 @@ ResolveParams Params(CopyDestFormat dest, PixelRect rect, CopySampleSelect selec
 }
 
 ResolvedImage MustResolve(const SurfaceImage& s, const ResolveParams& p, const ResolveOptions& o = {}) {
-  Expected<ResolvedImage> r = Resolve(s, p, o);
+  core::Expected<ResolvedImage> r = Resolve(s, p, o);
   if (!r) ADD_FAILURE() << r.error().message;
   return r ? *r : ResolvedImage{};
 }
@@ -112,8 +113,8 @@ TEST(ResolveSampleSelect, SanitizeFollowsXeniaTable) {
   using S = CopySampleSelect;
   const auto bad = static_cast<S>(7);
   for (int code = 0; code <= 7; ++code) {
-    EXPECT_EQ(SanitizeCopySampleSelect(static_cast<S>(code), MsaaSamples::k1x, false), S::k0);
-    EXPECT_EQ(SanitizeCopySampleSelect(static_cast<S>(code), MsaaSamples::k1x, true), S::k0);
+    EXPECT_EQ(SanitizeCopySampleSelect(static_cast<S>(code), formats::MsaaSamples::k1x, false), S::k0);
+    EXPECT_EQ(SanitizeCopySampleSelect(static_cast<S>(code), formats::MsaaSamples::k1x, true), S::k0);
   }
   // 2x colour: 2 -> 0, 3 -> 1, above 01 -> 01.
   const std::array<S, 8> two_color = {S::k0, S::k1, S::k0, S::k1, S::k01, S::k01, S::k01, S::k01};
@@ -122,20 +123,20 @@ TEST(ResolveSampleSelect, SanitizeFollowsXeniaTable) {
   const std::array<S, 8> four_depth = {S::k0, S::k1, S::k2, S::k3, S::k0, S::k2, S::k0, S::k0};
   for (int code = 0; code <= 7; ++code) {
     const auto s = static_cast<S>(code);
-    EXPECT_EQ(SanitizeCopySampleSelect(s, MsaaSamples::k2x, false), two_color[code]) << code;
-    EXPECT_EQ(SanitizeCopySampleSelect(s, MsaaSamples::k2x, true), two_depth[code]) << code;
-    EXPECT_EQ(SanitizeCopySampleSelect(s, MsaaSamples::k4x, false), four_color[code]) << code;
-    EXPECT_EQ(SanitizeCopySampleSelect(s, MsaaSamples::k4x, true), four_depth[code]) << code;
+    EXPECT_EQ(SanitizeCopySampleSelect(s, formats::MsaaSamples::k2x, false), two_color[code]) << code;
+    EXPECT_EQ(SanitizeCopySampleSelect(s, formats::MsaaSamples::k2x, true), two_depth[code]) << code;
+    EXPECT_EQ(SanitizeCopySampleSelect(s, formats::MsaaSamples::k4x, false), four_color[code]) << code;
+    EXPECT_EQ(SanitizeCopySampleSelect(s, formats::MsaaSamples::k4x, true), four_depth[code]) << code;
   }
-  EXPECT_EQ(SanitizeCopySampleSelect(bad, MsaaSamples::k4x, false), S::k0123);
+  EXPECT_EQ(SanitizeCopySampleSelect(bad, formats::MsaaSamples::k4x, false), S::k0123);
 }
 
 TEST(ResolveSampleSelect, SingleSamplesPickTheirSample) {
   // 4x 32_FLOAT, sample k of pixel (x, y) holds float(100 * k + x + 8 * y).
-  const SurfaceImage s =
-      MakeSurface(ColorFormat::k_32_FLOAT, 8, 8, 4, [](uint32_t x, uint32_t y, uint32_t k, uint32_t) {
-        return Bits(static_cast<float>(100 * k + x + 8 * y));
-      });
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_FLOAT, 8, 8, 4,
+                                     [](uint32_t x, uint32_t y, uint32_t k, uint32_t) {
+                                       return Bits(static_cast<float>(100 * k + x + 8 * y));
+                                     });
   for (uint32_t k = 0; k < 4; ++k) {
     for (CopyDestFormat dest : {CopyDestFormat::k_32_FLOAT, CopyDestFormat::k_32_32_32_32_FLOAT}) {
       const ResolvedImage r = MustResolve(s, Params(dest, kRect8, static_cast<CopySampleSelect>(k)));
@@ -147,7 +148,7 @@ TEST(ResolveSampleSelect, SingleSamplesPickTheirSample) {
   }
   // 2x: k3 is sanitized to k1, k2 to k0.
   const SurfaceImage s2 =
-      MakeSurface(ColorFormat::k_32_FLOAT, 8, 8, 2,
+      MakeSurface(formats::ColorFormat::k_32_FLOAT, 8, 8, 2,
                   [](uint32_t, uint32_t, uint32_t k, uint32_t) { return Bits(static_cast<float>(k + 1)); });
   EXPECT_EQ(
       FromBits(MustResolve(s2, Params(CopyDestFormat::k_32_FLOAT, kRect8, CopySampleSelect::k3)).words[0]),
@@ -166,7 +167,7 @@ TEST(ResolveAverage, F32SumInSampleOrderThenOneScale) {
   std::vector<float> values(8 * 8 * 4);
   for (float& v : values) v = dist(rng);
   const SurfaceImage s = MakeSurface(
-      ColorFormat::k_32_FLOAT, 8, 8, 4,
+      formats::ColorFormat::k_32_FLOAT, 8, 8, 4,
       [&](uint32_t x, uint32_t y, uint32_t k, uint32_t) { return Bits(values[(y * 8 + x) * 4 + k]); });
   for (int32_t bias : {0, 3, -7}) {
     const float scale = std::ldexp(1.0f, bias);
@@ -192,7 +193,7 @@ TEST(ResolveAverage, F32SumInSampleOrderThenOneScale) {
 TEST(ResolveAverage, OrderOfOperationsIsVisible) {
   // 1 + 2^-24 rounds back to 1 at each step, so the f32 order gives exactly 0.25, not (1 + 3 * 2^-24) / 4.
   const std::array<float, 4> v = {1.0f, std::ldexp(1.0f, -24), std::ldexp(1.0f, -24), std::ldexp(1.0f, -24)};
-  const SurfaceImage s = MakeSurface(ColorFormat::k_32_FLOAT, 8, 8, 4,
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_FLOAT, 8, 8, 4,
                                      [&](uint32_t, uint32_t, uint32_t k, uint32_t) { return Bits(v[k]); });
   const ResolvedImage r = MustResolve(s, Params(CopyDestFormat::k_32_FLOAT, kRect8, CopySampleSelect::k0123));
   EXPECT_EQ(FromBits(r.words[0]), 0.25f);
@@ -203,7 +204,7 @@ TEST(ResolveAverage, Unorm8FourSamplesTo8888) {
   // 4x 8888: sample k's channel c code = (37 * k + 61 * c + 3 * x) & 255. Average decodes n / 255 per sample.
   const auto code = [](uint32_t x, uint32_t k, uint32_t c) { return (37 * k + 61 * c + 3 * x) & 255u; };
   const SurfaceImage s =
-      MakeSurface(ColorFormat::k_8_8_8_8, 8, 8, 4, [&](uint32_t x, uint32_t, uint32_t k, uint32_t) {
+      MakeSurface(formats::ColorFormat::k_8_8_8_8, 8, 8, 4, [&](uint32_t x, uint32_t, uint32_t k, uint32_t) {
         return code(x, k, 0) | code(x, k, 1) << 8 | code(x, k, 2) << 16 | code(x, k, 3) << 24;
       });
   const ResolvedImage r = MustResolve(s, Params(CopyDestFormat::k_8_8_8_8, kRect8, CopySampleSelect::k0123));
@@ -221,7 +222,7 @@ TEST(ResolveAverage, Unorm8FourSamplesTo8888) {
 }
 
 TEST(ResolveBias, PowersOfTwoBothWaysAndRange) {
-  const SurfaceImage s = MakeSurface(ColorFormat::k_32_FLOAT, 8, 8, 1,
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_FLOAT, 8, 8, 1,
                                      [](uint32_t, uint32_t, uint32_t, uint32_t) { return Bits(1.5f); });
   for (int32_t bias : {-32, -5, -1, 1, 3, 31}) {
     const ResolvedImage r =
@@ -233,7 +234,7 @@ TEST(ResolveBias, PowersOfTwoBothWaysAndRange) {
   EXPECT_FALSE(Resolve(s, Params(CopyDestFormat::k_32_FLOAT, kRect8, CopySampleSelect::k0, 32)).has_value());
   EXPECT_FALSE(Resolve(s, Params(CopyDestFormat::k_32_FLOAT, kRect8, CopySampleSelect::k0, -33)).has_value());
   // 8888 code 200 with bias -1 -> trunc(200/255 * 0.5 * 255 + 0.5) = 100; bias +1 saturates to 255.
-  const SurfaceImage c = MakeSurface(ColorFormat::k_8_8_8_8, 8, 8, 1,
+  const SurfaceImage c = MakeSurface(formats::ColorFormat::k_8_8_8_8, 8, 8, 1,
                                      [](uint32_t, uint32_t, uint32_t, uint32_t) { return 0xC8C8C8C8u; });
   EXPECT_EQ(MustResolve(c, Params(CopyDestFormat::k_8_8_8_8, kRect8, CopySampleSelect::k0, -1)).words[0],
             0x64646464u);
@@ -246,7 +247,7 @@ TEST(ResolveBias, PowersOfTwoBothWaysAndRange) {
 
 TEST(ResolveSwap, ConvertPathSwapsChannelsBitwisePathSwapsFields) {
   const uint32_t px = 0x44332211u;  // R = 0x11, G = 0x22, B = 0x33, A = 0x44
-  const SurfaceImage s = MakeSurface(ColorFormat::k_8_8_8_8, 8, 8, 1,
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_8_8_8_8, 8, 8, 1,
                                      [&](uint32_t, uint32_t, uint32_t, uint32_t) { return px; });
   ResolveParams p = Params(CopyDestFormat::k_8_8_8_8, kRect8);
   p.swap_red_blue = true;
@@ -257,13 +258,13 @@ TEST(ResolveSwap, ConvertPathSwapsChannelsBitwisePathSwapsFields) {
             u10(0x33) | u10(0x22) << 10 | u10(0x11) << 20 | Unorm(0x44 / 255.0f, 2) << 30);
 
   const uint32_t px10 = 0x1u | 0x2u << 10 | 0x3u << 20 | 2u << 30;
-  const SurfaceImage t = MakeSurface(ColorFormat::k_2_10_10_10, 8, 8, 1,
+  const SurfaceImage t = MakeSurface(formats::ColorFormat::k_2_10_10_10, 8, 8, 1,
                                      [&](uint32_t, uint32_t, uint32_t, uint32_t) { return px10; });
   p.dest_format = CopyDestFormat::k_2_10_10_10;
   EXPECT_EQ(MustResolve(t, p).words[0], 0x3u | 0x2u << 10 | 0x1u << 20 | 2u << 30);
 
   const SurfaceImage h = MakeSurface(
-      ColorFormat::k_16_16_16_16_FLOAT, 8, 8, 1,
+      formats::ColorFormat::k_16_16_16_16_FLOAT, 8, 8, 1,
       [](uint32_t, uint32_t, uint32_t, uint32_t w) { return w == 0 ? 0x2222'1111u : 0x4444'3333u; });
   p.dest_format = CopyDestFormat::k_16_16_16_16_FLOAT;
   const ResolvedImage rh = MustResolve(h, p);
@@ -271,7 +272,7 @@ TEST(ResolveSwap, ConvertPathSwapsChannelsBitwisePathSwapsFields) {
   EXPECT_EQ(rh.words[1], 0x4444'1111u);
 
   // 16_16_FLOAT: the bitwise path ignores the swap (Xenia); the convert path moves B (= 0) into R.
-  const SurfaceImage g = MakeSurface(ColorFormat::k_16_16_FLOAT, 8, 8, 1,
+  const SurfaceImage g = MakeSurface(formats::ColorFormat::k_16_16_FLOAT, 8, 8, 1,
                                      [](uint32_t, uint32_t, uint32_t, uint32_t) { return 0x4000'3C00u; });
   p.dest_format = CopyDestFormat::k_16_16_FLOAT;
   EXPECT_EQ(MustResolve(g, p).words[0], 0x4000'3C00u);
@@ -286,7 +287,7 @@ TEST(ResolveSwap, ConvertPathSwapsChannelsBitwisePathSwapsFields) {
 TEST(ResolveDestFormats, EachFormatPacksPerItsRule) {
   // 16_16_16_16_FLOAT RT holding (0.25, 0.5, 0.75, 1.0); bias 1 -> (0.5, 1, 1.5, 2) so no path is bitwise.
   const SurfaceImage s = MakeSurface(
-      ColorFormat::k_16_16_16_16_FLOAT, 8, 8, 1,
+      formats::ColorFormat::k_16_16_16_16_FLOAT, 8, 8, 1,
       [](uint32_t, uint32_t, uint32_t, uint32_t w) { return w == 0 ? 0x3800'3400u : 0x3C00'3A00u; });
   const std::array<float, 4> v = {0.5f, 1.0f, 1.5f, 2.0f};
   const auto go = [&](CopyDestFormat f) {
@@ -322,11 +323,11 @@ TEST(ResolveDestFormats, UnormRoundingAndSaturationMatchTheRule) {
   values.push_back(std::nanf(""));
   values.push_back(-0.0f);
   values.resize(64 * 20, 0.37f);
-  const SurfaceImage s =
-      MakeSurface(ColorFormat::k_32_32_FLOAT, 64, 20, 1, [&](uint32_t x, uint32_t y, uint32_t, uint32_t w) {
-        const float r = values[y * 64 + x];
-        return Bits(w == 0 ? r : 1.0f - r);
-      });
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_32_FLOAT, 64, 20, 1,
+                                     [&](uint32_t x, uint32_t y, uint32_t, uint32_t w) {
+                                       const float r = values[y * 64 + x];
+                                       return Bits(w == 0 ? r : 1.0f - r);
+                                     });
   const ResolvedImage r8 = MustResolve(s, Params(CopyDestFormat::k_8_8_8_8, {0, 0, 64, 24}));
   const ResolvedImage r10 = MustResolve(s, Params(CopyDestFormat::k_2_10_10_10, {0, 0, 64, 24}));
   ASSERT_EQ(r8.height_px, 20u);  // clipped to the surface
@@ -338,7 +339,7 @@ TEST(ResolveDestFormats, UnormRoundingAndSaturationMatchTheRule) {
 }
 
 TEST(ResolveDestFormats, MissingChannelFill) {
-  const SurfaceImage s = MakeSurface(ColorFormat::k_32_FLOAT, 8, 8, 1,
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_FLOAT, 8, 8, 1,
                                      [](uint32_t, uint32_t, uint32_t, uint32_t) { return Bits(1.0f); });
   EXPECT_EQ(MustResolve(s, Params(CopyDestFormat::k_8_8_8_8, kRect8)).words[0], 0x000000FFu);
   ResolveOptions one;
@@ -350,14 +351,14 @@ TEST(ResolveDestFormats, Fp16RangeAndRoundingComeFromTheUnknowns) {
   // 70000 exceeds the IEEE half max: 0x7BFF under kIeee65504. Under kExtended131008, 70000 = 2^16
   // * 1.068115234375 (exponent code 31), mantissa 0.068115234375 * 1024 = 69.75 -> 70 to nearest even, 69
   // toward zero.
-  const SurfaceImage s = MakeSurface(ColorFormat::k_32_FLOAT, 8, 8, 1,
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_FLOAT, 8, 8, 1,
                                      [](uint32_t, uint32_t, uint32_t, uint32_t) { return Bits(70000.0f); });
   const ResolveParams p = Params(CopyDestFormat::k_16_16_FLOAT, kRect8);
   EXPECT_EQ(MustResolve(s, p).words[0] & 0xFFFFu, 0x7BFFu);
   ResolveOptions ext;
-  ext.unknowns.fp16_range = Fp16Range::kExtended131008;
+  ext.unknowns.fp16_range = formats::Fp16Range::kExtended131008;
   EXPECT_EQ(MustResolve(s, p, ext).words[0] & 0xFFFFu, 0x7C00u | 70u);
-  ext.unknowns.fp16_rounding = Fp16Rounding::kTowardZero;
+  ext.unknowns.fp16_rounding = formats::Fp16Rounding::kTowardZero;
   EXPECT_EQ(MustResolve(s, p, ext).words[0] & 0xFFFFu, 0x7C00u | 69u);
 }
 
@@ -370,7 +371,7 @@ TEST(ResolveEndian, SwapsEachDwordAndTheTextureUndoesIt) {
   EXPECT_EQ(EndianSwap32(0x11223344u, Endian128::k8in32), 0x44332211u);
   EXPECT_EQ(EndianSwap32(0x11223344u, Endian128::k16in32), 0x33441122u);
   const SurfaceImage s = MakeSurface(
-      ColorFormat::k_16_16_16_16_FLOAT, 8, 8, 1,
+      formats::ColorFormat::k_16_16_16_16_FLOAT, 8, 8, 1,
       [](uint32_t x, uint32_t, uint32_t, uint32_t w) { return w == 0 ? 0x3800'3400u + x : 0x3C00'3A00u; });
   for (Endian128 e : {Endian128::kNone, Endian128::k8in16, Endian128::k8in32, Endian128::k16in32}) {
     ResolveParams p = Params(CopyDestFormat::k_16_16_16_16_FLOAT, kRect8);
@@ -383,7 +384,7 @@ TEST(ResolveEndian, SwapsEachDwordAndTheTextureUndoesIt) {
     EXPECT_EQ(bytes[0], w0 & 0xFFu);
     EXPECT_EQ(bytes[3], w0 >> 24);
     // The texture unit (fetch endianness = the resolve's) reads the original values back.
-    const Expected<Texture> t = ResolvedImageToTexture(r);
+    const core::Expected<Texture> t = ResolvedImageToTexture(r);
     ASSERT_TRUE(t.has_value()) << t.error().message;
     const std::array<float, 4> texel = FetchTexel(*t, 0, 0, 0, 0, false);
     EXPECT_EQ(texel[0], 0.25f);
@@ -398,18 +399,18 @@ TEST(ResolveEndian, SwapsEachDwordAndTheTextureUndoesIt) {
 
 TEST(ResolveBitwise, EquivalentFormatsCopyTheSelectedSampleBits) {
   struct Pair {
-    ColorFormat rt;
+    formats::ColorFormat rt;
     CopyDestFormat dest;
   };
   const std::array<Pair, 8> pairs = {
-      {{ColorFormat::k_8_8_8_8, CopyDestFormat::k_8_8_8_8},
-       {ColorFormat::k_8_8_8_8_GAMMA, CopyDestFormat::k_8_8_8_8},
-       {ColorFormat::k_2_10_10_10, CopyDestFormat::k_2_10_10_10},
-       {ColorFormat::k_2_10_10_10_AS_10_10_10_10, CopyDestFormat::k_2_10_10_10},
-       {ColorFormat::k_16_16_FLOAT, CopyDestFormat::k_16_16_FLOAT},
-       {ColorFormat::k_16_16_16_16_FLOAT, CopyDestFormat::k_16_16_16_16_FLOAT},
-       {ColorFormat::k_32_FLOAT, CopyDestFormat::k_32_FLOAT},
-       {ColorFormat::k_32_32_FLOAT, CopyDestFormat::k_32_32_FLOAT}}};
+      {{formats::ColorFormat::k_8_8_8_8, CopyDestFormat::k_8_8_8_8},
+       {formats::ColorFormat::k_8_8_8_8_GAMMA, CopyDestFormat::k_8_8_8_8},
+       {formats::ColorFormat::k_2_10_10_10, CopyDestFormat::k_2_10_10_10},
+       {formats::ColorFormat::k_2_10_10_10_AS_10_10_10_10, CopyDestFormat::k_2_10_10_10},
+       {formats::ColorFormat::k_16_16_FLOAT, CopyDestFormat::k_16_16_FLOAT},
+       {formats::ColorFormat::k_16_16_16_16_FLOAT, CopyDestFormat::k_16_16_16_16_FLOAT},
+       {formats::ColorFormat::k_32_FLOAT, CopyDestFormat::k_32_FLOAT},
+       {formats::ColorFormat::k_32_32_FLOAT, CopyDestFormat::k_32_32_FLOAT}}};
   std::mt19937 rng(11);
   for (const Pair& pair : pairs) {
     std::vector<uint32_t> words(16 * 8 * 4 * 2);
@@ -433,21 +434,21 @@ TEST(ResolveBitwise, ConvertingInsteadAgreesWhereTheRoundTripIsExact) {
   // 8888 (and gamma under both averaging rules): decode n/255 -> pack is the identity for all 2^8 codes.
   ResolveOptions convert;
   convert.bitwise_copy_when_equivalent = false;
-  const SurfaceImage c =
-      MakeSurface(ColorFormat::k_8_8_8_8_GAMMA, 256, 1, 1, [](uint32_t x, uint32_t, uint32_t, uint32_t) {
-        return x | (255 - x) << 8 | ((x * 7) & 255) << 16 | x << 24;
-      });
+  const SurfaceImage c = MakeSurface(formats::ColorFormat::k_8_8_8_8_GAMMA, 256, 1, 1,
+                                     [](uint32_t x, uint32_t, uint32_t, uint32_t) {
+                                       return x | (255 - x) << 8 | ((x * 7) & 255) << 16 | x << 24;
+                                     });
   for (GammaResolveAveraging g : {GammaResolveAveraging::kGammaSpace, GammaResolveAveraging::kLinear}) {
     convert.gamma_averaging = g;
     EXPECT_EQ(MustResolve(c, Params(CopyDestFormat::k_8_8_8_8, {0, 0, 256, 8}), convert).words, c.words);
   }
   // fp16: identity for every code under the extended range; under the IEEE range exponent-31 codes clamp.
   const SurfaceImage h =
-      MakeSurface(ColorFormat::k_16_16_FLOAT, 256, 256, 1,
+      MakeSurface(formats::ColorFormat::k_16_16_FLOAT, 256, 256, 1,
                   [](uint32_t x, uint32_t y, uint32_t, uint32_t) { return (y * 256 + x) | 0x3C00'0000u; });
   const ResolveParams p = Params(CopyDestFormat::k_16_16_FLOAT, {0, 0, 256, 256});
   ResolveOptions ext = convert;
-  ext.unknowns.fp16_range = Fp16Range::kExtended131008;
+  ext.unknowns.fp16_range = formats::Fp16Range::kExtended131008;
   EXPECT_EQ(MustResolve(h, p, ext).words, h.words);
   const ResolvedImage ieee = MustResolve(h, p, convert);
   for (uint32_t code = 0; code < 65536; ++code) {
@@ -463,12 +464,12 @@ TEST(ResolveBitwise, ConvertingInsteadAgreesWhereTheRoundTripIsExact) {
 TEST(ResolveClear, WritesRawBitsAfterTheCopy) {
   PassOutput frame;
   frame.colors.push_back(
-      MakeSurface(ColorFormat::k_2_10_10_10_FLOAT, 20, 20, 2,
+      MakeSurface(formats::ColorFormat::k_2_10_10_10_FLOAT, 20, 20, 2,
                   [](uint32_t x, uint32_t y, uint32_t k, uint32_t) { return x + 100 * y + 10000 * k; }));
-  frame.colors.push_back(MakeSurface(ColorFormat::k_16_16_16_16_FLOAT, 20, 20, 2,
+  frame.colors.push_back(MakeSurface(formats::ColorFormat::k_16_16_16_16_FLOAT, 20, 20, 2,
                                      [](uint32_t, uint32_t, uint32_t, uint32_t w) { return 7u + w; }));
-  frame.depth =
-      MakeDepthSurface(DepthFormat::kD24S8, 20, 20, 2, [](uint32_t, uint32_t, uint32_t) { return 0x12u; });
+  frame.depth = MakeDepthSurface(formats::DepthFormat::kD24S8, 20, 20, 2,
+                                 [](uint32_t, uint32_t, uint32_t) { return 0x12u; });
   const SurfaceImage before = frame.colors[0];
 
   ResolveParams p = Params(CopyDestFormat::k_16_16_16_16_FLOAT, {3, 3, 2, 2});  // expands to 0,0 8x8
@@ -476,14 +477,14 @@ TEST(ResolveClear, WritesRawBitsAfterTheCopy) {
   p.clear.color_bits = {0xDEADBEEFu, 0x01234567u};
   p.clear.depth = true;
   p.clear.depth_bits = 0xFFFFFF00u;
-  const Expected<ResolvedImage> r = ResolvePass(frame, p);
+  const core::Expected<ResolvedImage> r = ResolvePass(frame, p);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_EQ(r->source_rect, (PixelRect{0, 0, 8, 8}));
   // The copy saw the old contents: 7e3 code x + 100 y (+ the G field) of sample 0.
   const uint32_t old = before.words[before.WordIndex(5, 2, 0)];
   EXPECT_EQ(r->words[r->WordIndex(5, 2)] & 0xFFFFu,
-            XenosHalf::Encode(static_cast<float>(Float7e3Value(old & 0x3FFu)), Fp16Range::kIeee65504,
-                              Fp16Rounding::kNearestEven)
+            formats::XenosHalf::Encode(static_cast<float>(Float7e3Value(old & 0x3FFu)),
+                                       formats::Fp16Range::kIeee65504, formats::Fp16Rounding::kNearestEven)
                 .Bits());
   for (uint32_t y = 0; y < 20; ++y) {
     for (uint32_t x = 0; x < 20; ++x) {
@@ -516,7 +517,7 @@ TEST(ResolveClear, WritesRawBitsAfterTheCopy) {
 
 TEST(ResolveDepth, CopiesOneSampleIgnoringBiasAveragingAndSwap) {
   const SurfaceImage s = MakeDepthSurface(
-      DepthFormat::kD24FS8, 8, 8, 4,
+      formats::DepthFormat::kD24FS8, 8, 8, 4,
       [](uint32_t x, uint32_t y, uint32_t k) { return ((0x100000u * (k + 1) + x + 8 * y) << 8) | (k + 1); });
   ResolveParams p = Params(CopyDestFormat::k_32_FLOAT, kRect8, CopySampleSelect::k0123, 5);
   p.source = kDepthCopySource;
@@ -534,14 +535,14 @@ TEST(ResolveDepth, CopiesOneSampleIgnoringBiasAveragingAndSwap) {
       for (uint32_t x = 0; x < 8; ++x)
         EXPECT_EQ(r.words[r.WordIndex(x, y)], s.words[s.WordIndex(x, y, sample)]);
   }
-  const SurfaceImage d24 = MakeDepthSurface(DepthFormat::kD24S8, 8, 8, 2, [](uint32_t, uint32_t, uint32_t k) {
-    return k == 0 ? 0xFFFFFF07u : 0x80000003u;
-  });
+  const SurfaceImage d24 =
+      MakeDepthSurface(formats::DepthFormat::kD24S8, 8, 8, 2,
+                       [](uint32_t, uint32_t, uint32_t k) { return k == 0 ? 0xFFFFFF07u : 0x80000003u; });
   p.sample_select = CopySampleSelect::k01;  // 2x depth: -> k0
   const ResolvedImage r = MustResolve(d24, p);
   EXPECT_EQ(r.format, CopyDestFormat::k_24_8);
   EXPECT_EQ(r.words[0], 0xFFFFFF07u);
-  const ImageRgba32f f = DecodeResolvedImage(r);
+  const core::ImageRgba32f f = DecodeResolvedImage(r);
   EXPECT_EQ(f.pixels[0], 1.0f);
   EXPECT_EQ(f.pixels[1], 7.0f / 255.0f);
   // The source select must agree with the surface.
@@ -558,12 +559,14 @@ TEST(Resolve7e3, SingleSampleBias0ToFp16IsBitExactForEveryCode) {
   const auto r_code = [](uint32_t i) { return i & 1023u; };
   const auto g_code = [](uint32_t i) { return (i * 7u + 3u) & 1023u; };
   const auto b_code = [](uint32_t i) { return 1023u - (i & 1023u); };
-  for (ColorFormat rt : {ColorFormat::k_2_10_10_10_FLOAT, ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16}) {
+  for (formats::ColorFormat rt :
+       {formats::ColorFormat::k_2_10_10_10_FLOAT, formats::ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16}) {
     const SurfaceImage s = MakeSurface(rt, 64, 64, 1, [&](uint32_t x, uint32_t y, uint32_t, uint32_t) {
       const uint32_t i = y * 64 + x;
       return r_code(i) | g_code(i) << 10 | b_code(i) << 20 | (i >> 10) << 30;
     });
-    for (Fp16Rounding rounding : {Fp16Rounding::kNearestEven, Fp16Rounding::kTowardZero}) {
+    for (formats::Fp16Rounding rounding :
+         {formats::Fp16Rounding::kNearestEven, formats::Fp16Rounding::kTowardZero}) {
       ResolveOptions options;
       options.unknowns.fp16_rounding = rounding;
       const ResolvedImage r =
@@ -579,7 +582,7 @@ TEST(Resolve7e3, SingleSampleBias0ToFp16IsBitExactForEveryCode) {
           EXPECT_EQ(HalfValue(halves[c]), Float7e3Value(codes[c])) << "code " << codes[c];
           EXPECT_EQ(halves[c] & 0x8000u, 0u);
         }
-        if (rounding == Fp16Rounding::kNearestEven) {
+        if (rounding == formats::Fp16Rounding::kNearestEven) {
           EXPECT_EQ(hi >> 16, alpha_rne[i >> 10]) << i;
         }
       }
@@ -594,7 +597,7 @@ TEST(Resolve16_16, MinusOneClampIsAnOptionDefaultOff) {
   // Codes: 0x8001 = -32, -2048 = -2.00006, -1024 = -1.00003, -512, +512, 0x7FFF = +32.
   const std::array<int32_t, 6> codes = {-32767, -2048, -1024, -512, 512, 32767};
   const SurfaceImage s =
-      MakeSurface(ColorFormat::k_16_16, 8, 8, 1, [&](uint32_t x, uint32_t, uint32_t, uint32_t) {
+      MakeSurface(formats::ColorFormat::k_16_16, 8, 8, 1, [&](uint32_t x, uint32_t, uint32_t, uint32_t) {
         const uint32_t r = static_cast<uint32_t>(codes[x % 6]) & 0xFFFFu;
         return r | r << 16;
       });
@@ -621,14 +624,14 @@ TEST(ResolveDecode, XeniaShaderArithmeticUsesReciprocals) {
   xenia.decode_arithmetic = ResolveDecodeArithmetic::kXeniaShader;
   int differing = 0;
   for (uint32_t n = 0; n < 256; ++n) {
-    const Float4 codec = DecodeResolveSample(ColorFormat::k_8_8_8_8, {n}, {});
-    const Float4 shader = DecodeResolveSample(ColorFormat::k_8_8_8_8, {n}, xenia);
+    const formats::Float4 codec = DecodeResolveSample(formats::ColorFormat::k_8_8_8_8, {n}, {});
+    const formats::Float4 shader = DecodeResolveSample(formats::ColorFormat::k_8_8_8_8, {n}, xenia);
     EXPECT_EQ(codec[0], static_cast<float>(n) / 255.0f);
     EXPECT_EQ(shader[0], static_cast<float>(n) * (1.0f / 255.0f));
     differing += codec[0] != shader[0];
   }
   EXPECT_GT(differing, 0);  // the option is observable
-  const Float4 fixed = DecodeResolveSample(ColorFormat::k_16_16, {0x0400u}, xenia);
+  const formats::Float4 fixed = DecodeResolveSample(formats::ColorFormat::k_16_16, {0x0400u}, xenia);
   EXPECT_EQ(fixed[0], 1024.0f * (32.0f / 32767.0f));
 }
 
@@ -638,7 +641,7 @@ TEST(ResolveDecode, XeniaShaderArithmeticUsesReciprocals) {
 TEST(ResolveGamma, AveragingInGammaSpaceOrLinear) {
   // 2x 8_8_8_8_GAMMA, R codes 0 and 255, alpha 0 and 255.
   const SurfaceImage s =
-      MakeSurface(ColorFormat::k_8_8_8_8_GAMMA, 8, 8, 2,
+      MakeSurface(formats::ColorFormat::k_8_8_8_8_GAMMA, 8, 8, 2,
                   [](uint32_t, uint32_t, uint32_t k, uint32_t) { return k == 0 ? 0u : 0xFF0000FFu; });
   const ResolveParams p = Params(CopyDestFormat::k_8_8_8_8, kRect8, CopySampleSelect::k01);
   // Gamma space (Xenia): (0 + 1) * 0.5 -> trunc(127.5 + 0.5) = 128.
@@ -650,11 +653,13 @@ TEST(ResolveGamma, AveragingInGammaSpaceOrLinear) {
   linear.gamma_averaging = GammaResolveAveraging::kLinear;
   EXPECT_EQ(MustResolve(s, p, linear).words[0], 0x800000BFu);
   // The resolved 8888 texture of a gamma target reads back linear through the PWL table.
-  const Expected<Texture> t = ResolvedImageToTexture(g);
+  const core::Expected<Texture> t = ResolvedImageToTexture(g);
   ASSERT_TRUE(t.has_value());
   EXPECT_EQ(t->signs[0], TextureSign::kGamma);
-  EXPECT_EQ(FetchTexel(*t, 0, 0, 0, 0, false)[0], static_cast<float>(PwlGammaToLinear10(128)) / 1023.0f);
-  EXPECT_EQ(DecodeResolvedImage(g, true).pixels[0], static_cast<float>(PwlGammaToLinear10(128)) / 1023.0f);
+  EXPECT_EQ(FetchTexel(*t, 0, 0, 0, 0, false)[0],
+            static_cast<float>(formats::PwlGammaToLinear10(128)) / 1023.0f);
+  EXPECT_EQ(DecodeResolvedImage(g, true).pixels[0],
+            static_cast<float>(formats::PwlGammaToLinear10(128)) / 1023.0f);
   EXPECT_EQ(DecodeResolvedImage(g, false).pixels[0], 128.0f / 255.0f);
 }
 
@@ -665,7 +670,7 @@ TEST(ResolveCopyCommand, RawAndTheHalo3FrontBufferSettings) {
   // 7e3 1.0 = 0x180 in R, 0.5 = 0x100 in G, 31.875 = 0x3FF in B, alpha 3.
   const uint32_t px = 0x180u | 0x100u << 10 | 0x3FFu << 20 | 3u << 30;
   const SurfaceImage s =
-      MakeSurface(ColorFormat::k_2_10_10_10_FLOAT, 8, 8, 4,
+      MakeSurface(formats::ColorFormat::k_2_10_10_10_FLOAT, 8, 8, 4,
                   [&](uint32_t, uint32_t, uint32_t k, uint32_t) { return k == 0 ? px : 0u; });
   ResolveParams p = Params(CopyDestFormat::k_2_10_10_10, kRect8);
   // Xenia: converted to UNORM10 (1.0 -> 1023, 0.5 -> 512, 31.875 saturates).
@@ -702,7 +707,7 @@ TEST(ResolveRect, ExpandsOrRequiresAlignmentThenClips) {
   EXPECT_FALSE(ResolveRectangle({0, 0, 0, 8}, 64, 64, RectAlignment::kExpandTo8).has_value());
   EXPECT_FALSE(ResolveRectangle({64, 0, 8, 8}, 64, 64, RectAlignment::kExpandTo8).has_value());
   // The resolved image covers the rectangle, offset into the surface.
-  const SurfaceImage s = MakeSurface(ColorFormat::k_32_FLOAT, 32, 32, 1,
+  const SurfaceImage s = MakeSurface(formats::ColorFormat::k_32_FLOAT, 32, 32, 1,
                                      [](uint32_t x, uint32_t y, uint32_t, uint32_t) { return x + 100 * y; });
   const ResolvedImage r = MustResolve(s, Params(CopyDestFormat::k_32_FLOAT, {10, 17, 3, 3}));
   EXPECT_EQ(r.source_rect, (PixelRect{8, 16, 8, 8}));
@@ -714,16 +719,16 @@ TEST(ResolveRect, ExpandsOrRequiresAlignmentThenClips) {
 
 TEST(ResolveTexture, FormatsTheTextureUnitReads) {
   const SurfaceImage s = MakeSurface(
-      ColorFormat::k_32_FLOAT, 8, 8, 1,
+      formats::ColorFormat::k_32_FLOAT, 8, 8, 1,
       [](uint32_t x, uint32_t, uint32_t, uint32_t) { return Bits(static_cast<float>(x) * 0.5f); });
   for (CopyDestFormat f : {CopyDestFormat::k_8_8_8_8, CopyDestFormat::k_2_10_10_10,
                            CopyDestFormat::k_16_16_FLOAT, CopyDestFormat::k_16_16_16_16_FLOAT,
                            CopyDestFormat::k_32_FLOAT, CopyDestFormat::k_32_32_32_32_FLOAT}) {
     const ResolvedImage r = MustResolve(s, Params(f, kRect8));
-    const Expected<Texture> t = ResolvedImageToTexture(r);
+    const core::Expected<Texture> t = ResolvedImageToTexture(r);
     ASSERT_TRUE(t.has_value()) << CopyDestFormatName(f);
     EXPECT_EQ(t->WidthPx(), 8u);
-    const ImageRgba32f decoded = DecodeResolvedImage(r);
+    const core::ImageRgba32f decoded = DecodeResolvedImage(r);
     for (uint32_t x = 0; x < 8; ++x) {
       const float want = f == CopyDestFormat::k_8_8_8_8
                              ? static_cast<float>(Unorm(static_cast<float>(x) * 0.5f, 8)) / 255.0f
@@ -745,19 +750,20 @@ TEST(ResolvePass, ResolvesARendererFrame) {
   TargetSetup setup;
   setup.width_px = 16;
   setup.height_px = 16;
-  setup.msaa = MsaaSamples::k4x;
-  setup.colors.push_back({ColorFormat::k_2_10_10_10_FLOAT, 0});
+  setup.msaa = formats::MsaaSamples::k4x;
+  setup.colors.push_back({formats::ColorFormat::k_2_10_10_10_FLOAT, 0});
   ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   const uint32_t px = 0x180u | 0x100u << 10 | 0x080u << 20 | 2u << 30;  // (1, 0.5, 0.25, 2/3)
   EXPECT_TRUE(renderer.ClearColor(0, {px, 0}).has_value());
   PassOutput frame = renderer.EndPass();
   ResolveParams p = Params(CopyDestFormat::k_16_16_16_16_FLOAT, {0, 0, 16, 16}, CopySampleSelect::k0123);
-  const Expected<ResolvedImage> r = ResolvePass(frame, p);
+  const core::Expected<ResolvedImage> r = ResolvePass(frame, p);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   // Four equal samples average to themselves exactly.
   const float a = 2.0f / 3.0f;
   const uint32_t alpha =
-      XenosHalf::Encode((((a + a) + a) + a) * 0.25f, Fp16Range::kIeee65504, Fp16Rounding::kNearestEven)
+      formats::XenosHalf::Encode((((a + a) + a) + a) * 0.25f, formats::Fp16Range::kIeee65504,
+                                 formats::Fp16Rounding::kNearestEven)
           .Bits();
   EXPECT_EQ(r->words[0], 0x3800'3C00u);
   EXPECT_EQ(r->words[1], 0x3400u | alpha << 16);

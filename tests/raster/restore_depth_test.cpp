@@ -24,17 +24,18 @@ using test::TriangleSoup;
 
 constexpr Vec4 kRed = {1.0f, 0.0f, 0.0f, 1.0f}, kGreen = {0.0f, 1.0f, 0.0f, 1.0f};
 
-uint32_t Code(DepthFormat format, float z) {
-  return EncodeDepth24(format, z, Depth20e4Rounding::kNearestEven);
+uint32_t Code(formats::DepthFormat format, float z) {
+  return formats::EncodeDepth24(format, z, formats::Depth20e4Rounding::kNearestEven);
 }
 
-TargetSetup Targets(uint32_t width, uint32_t height, MsaaSamples msaa, const std::vector<ColorFormat>& colors,
-                    std::optional<DepthFormat> depth) {
+TargetSetup Targets(uint32_t width, uint32_t height, formats::MsaaSamples msaa,
+                    const std::vector<formats::ColorFormat>& colors,
+                    std::optional<formats::DepthFormat> depth) {
   TargetSetup setup;
   setup.width_px = width;
   setup.height_px = height;
   setup.msaa = msaa;
-  for (ColorFormat f : colors) setup.colors.push_back({f, 0});
+  for (formats::ColorFormat f : colors) setup.colors.push_back({f, 0});
   setup.depth = depth;
   return setup;
 }
@@ -94,7 +95,8 @@ PassOutput RenderDepthPass(Renderer& renderer, const TargetSetup& setup, const T
   const ConstantColorShader red(kRed);
   EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, {0u, 0u}).has_value());
-  EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0x5Au)).has_value());
+  EXPECT_TRUE(
+      renderer.ClearDepthStencil(formats::PackDepthStencil(Code(*setup.depth, 1.0f), 0x5Au)).has_value());
   EXPECT_TRUE(
       renderer
           .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &red, DepthState(CompareFunc::kLess, true)))
@@ -114,7 +116,8 @@ PassOutput RenderEqualPass(Renderer& renderer, const TargetSetup& setup, const T
     const auto restored = renderer.RestoreDepthStencil(*depth);
     EXPECT_TRUE(restored.has_value()) << (restored ? "" : restored.error().message);
   } else {
-    EXPECT_TRUE(renderer.ClearDepthStencil(PackDepthStencil(Code(*setup.depth, 1.0f), 0u)).has_value());
+    EXPECT_TRUE(
+        renderer.ClearDepthStencil(formats::PackDepthStencil(Code(*setup.depth, 1.0f), 0u)).has_value());
   }
   EXPECT_TRUE(renderer
                   .Draw(MakeDraw(soup, setup.width_px, setup.height_px, &green,
@@ -144,20 +147,20 @@ void ExpectSameWords(const SurfaceImage& got, const SurfaceImage& expected, cons
 
 struct RestoreCase {
   const char* name;
-  MsaaSamples msaa;
-  DepthFormat depth;
+  formats::MsaaSamples msaa;
+  formats::DepthFormat depth;
   uint32_t edram_tiles;  // kEdramTileCount = single pass
   bool bands_differ;     // the two target sets are split into different bands
 };
 
 const RestoreCase kCases[] = {
-    {"1x D24S8", MsaaSamples::k1x, DepthFormat::kD24S8, kEdramTileCount, false},
-    {"1x D24FS8", MsaaSamples::k1x, DepthFormat::kD24FS8, kEdramTileCount, false},
-    {"2x D24S8", MsaaSamples::k2x, DepthFormat::kD24S8, kEdramTileCount, false},
-    {"4x D24FS8", MsaaSamples::k4x, DepthFormat::kD24FS8, kEdramTileCount, false},
-    {"1x D24S8 tiled", MsaaSamples::k1x, DepthFormat::kD24S8, 8, true},
-    {"4x D24S8 tiled", MsaaSamples::k4x, DepthFormat::kD24S8, 13, true},
-    {"4x D24FS8 one tile row per band", MsaaSamples::k4x, DepthFormat::kD24FS8, 3, false},
+    {"1x D24S8", formats::MsaaSamples::k1x, formats::DepthFormat::kD24S8, formats::kEdramTileCount, false},
+    {"1x D24FS8", formats::MsaaSamples::k1x, formats::DepthFormat::kD24FS8, formats::kEdramTileCount, false},
+    {"2x D24S8", formats::MsaaSamples::k2x, formats::DepthFormat::kD24S8, formats::kEdramTileCount, false},
+    {"4x D24FS8", formats::MsaaSamples::k4x, formats::DepthFormat::kD24FS8, formats::kEdramTileCount, false},
+    {"1x D24S8 tiled", formats::MsaaSamples::k1x, formats::DepthFormat::kD24S8, 8, true},
+    {"4x D24S8 tiled", formats::MsaaSamples::k4x, formats::DepthFormat::kD24S8, 13, true},
+    {"4x D24FS8 one tile row per band", formats::MsaaSamples::k4x, formats::DepthFormat::kD24FS8, 3, false},
 };
 
 constexpr uint32_t kW = 83, kH = 57;  // not a multiple of a bin, a block or a tile
@@ -172,15 +175,15 @@ TEST(RestoreDepth, EqualPassesOnExactlyTheSamplesTheDepthPassCovered) {
       options.threads = reference ? 0 : 2;
       options.bin_tile_px = 16;
       Renderer renderer(options);
-      const TargetSetup setup_a = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8}, c.depth);
+      const TargetSetup setup_a = Targets(kW, kH, c.msaa, {formats::ColorFormat::k_8_8_8_8}, c.depth);
       const PassOutput a = RenderDepthPass(renderer, setup_a, soup);
       // A second target set: other formats, another EDRAM placement of the depth surface.
-      const TargetSetup setup_b =
-          Targets(kW, kH, c.msaa, {ColorFormat::k_16_16_16_16, ColorFormat::k_2_10_10_10}, c.depth);
+      const TargetSetup setup_b = Targets(
+          kW, kH, c.msaa, {formats::ColorFormat::k_16_16_16_16, formats::ColorFormat::k_2_10_10_10}, c.depth);
       const PassOutput b = RenderEqualPass(renderer, setup_b, soup, a.depth);
       const std::string what = std::string(c.name) + (reference ? " reference" : " fast");
       ASSERT_TRUE(a.depth && b.depth) << what;
-      if (c.edram_tiles < kEdramTileCount) {
+      if (c.edram_tiles < formats::kEdramTileCount) {
         EXPECT_GT(a.stats.bands, 1u) << what;
         EXPECT_GT(b.stats.bands, 1u) << what;
         if (c.bands_differ) {
@@ -227,10 +230,11 @@ TEST(RestoreDepth, EqualHoldsAcrossShaderPathsAndTheReferencePath) {
   const TriangleSoup soup = OverlappingScene(kW, kH, 40, 9);
   const MayDiscardVaryingShader late;
   const ConstantColorShader flat(kGreen);
-  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k4x}) {
+  for (formats::MsaaSamples msaa : {formats::MsaaSamples::k1x, formats::MsaaSamples::k4x}) {
     for (int variant = 0; variant < 4; ++variant) {
       const bool late_first = (variant & 1) != 0, reference_second = (variant & 2) != 0;
-      const TargetSetup setup = Targets(kW, kH, msaa, {ColorFormat::k_8_8_8_8}, DepthFormat::kD24FS8);
+      const TargetSetup setup =
+          Targets(kW, kH, msaa, {formats::ColorFormat::k_8_8_8_8}, formats::DepthFormat::kD24FS8);
       const auto render = [&](bool reference, const PixelShader& shader, const PipelineState& state,
                               const std::optional<SurfaceImage>& depth) {
         RendererOptions options;
@@ -242,7 +246,9 @@ TEST(RestoreDepth, EqualHoldsAcrossShaderPathsAndTheReferencePath) {
           EXPECT_TRUE(renderer.RestoreDepthStencil(*depth).has_value());
         } else {
           EXPECT_TRUE(
-              renderer.ClearDepthStencil(PackDepthStencil(Code(DepthFormat::kD24FS8, 1.0f), 0u)).has_value());
+              renderer
+                  .ClearDepthStencil(formats::PackDepthStencil(Code(formats::DepthFormat::kD24FS8, 1.0f), 0u))
+                  .has_value());
         }
         EXPECT_TRUE(renderer.Draw(MakeDraw(soup, kW, kH, &shader, state)).has_value());
         return renderer.EndPass();
@@ -273,8 +279,8 @@ TEST(RestoreDepth, ShiftedZAndAClearedDepthPassNowhere) {
     const TriangleSoup mesh = TilingMesh(kW, kH, 7, 5, 3, 0.0f);
     // 2^-10 in z: thousands of D24S8 codes, and at least one D24FS8 code at z < 1.
     const TriangleSoup shifted = TilingMesh(kW, kH, 7, 5, 3, 1.0f / 1024.0f);
-    const TargetSetup setup_a = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8}, c.depth);
-    const TargetSetup setup_b = Targets(kW, kH, c.msaa, {ColorFormat::k_8_8_8_8_GAMMA}, c.depth);
+    const TargetSetup setup_a = Targets(kW, kH, c.msaa, {formats::ColorFormat::k_8_8_8_8}, c.depth);
+    const TargetSetup setup_b = Targets(kW, kH, c.msaa, {formats::ColorFormat::k_8_8_8_8_GAMMA}, c.depth);
     const PassOutput a = RenderDepthPass(renderer, setup_a, mesh);
     ASSERT_TRUE(a.depth) << c.name;
     const auto count_written = [](const SurfaceImage& image) {
@@ -296,23 +302,25 @@ TEST(RestoreDepth, ShiftedZAndAClearedDepthPassNowhere) {
 // colour targets in front of the depth surface, the band split, the bin size and the threads.
 TEST(RestoreDepth, ArbitraryWordsRoundTripThroughEdram) {
   struct Layout {
-    std::vector<ColorFormat> colors;
+    std::vector<formats::ColorFormat> colors;
     uint32_t edram_tiles;
   };
-  const Layout layouts[] = {{{}, kEdramTileCount},
-                            {{ColorFormat::k_8_8_8_8}, kEdramTileCount},
-                            {{ColorFormat::k_16_16_16_16, ColorFormat::k_32_32_FLOAT}, kEdramTileCount},
-                            {{ColorFormat::k_32_32_FLOAT, ColorFormat::k_32_32_FLOAT}, 7},
-                            {{ColorFormat::k_8_8_8_8}, 3}};
+  const Layout layouts[] = {
+      {{}, formats::kEdramTileCount},
+      {{formats::ColorFormat::k_8_8_8_8}, formats::kEdramTileCount},
+      {{formats::ColorFormat::k_16_16_16_16, formats::ColorFormat::k_32_32_FLOAT}, formats::kEdramTileCount},
+      {{formats::ColorFormat::k_32_32_FLOAT, formats::ColorFormat::k_32_32_FLOAT}, 7},
+      {{formats::ColorFormat::k_8_8_8_8}, 3}};
   std::mt19937 rng(77);
-  for (MsaaSamples msaa : {MsaaSamples::k1x, MsaaSamples::k2x, MsaaSamples::k4x}) {
-    for (DepthFormat format : kAllDepthFormats) {
+  for (formats::MsaaSamples msaa :
+       {formats::MsaaSamples::k1x, formats::MsaaSamples::k2x, formats::MsaaSamples::k4x}) {
+    for (formats::DepthFormat format : formats::kAllDepthFormats) {
       SurfaceImage image;
       image.is_depth = true;
       image.depth_format = format;
       image.width_px = kW;
       image.height_px = kH;
-      image.samples = SampleCount(msaa);
+      image.samples = formats::SampleCount(msaa);
       image.words.resize(static_cast<size_t>(kW) * kH * image.samples);
       for (uint32_t& w : image.words) w = static_cast<uint32_t>(rng());
       for (const Layout& layout : layouts) {
@@ -328,11 +336,11 @@ TEST(RestoreDepth, ArbitraryWordsRoundTripThroughEdram) {
             EXPECT_TRUE(renderer.ClearColor(t, {0x01020304u, 0x05060708u}).has_value());
           ASSERT_TRUE(renderer.RestoreDepthStencil(image).has_value());
           const PassOutput out = renderer.EndPass();
-          const std::string what = std::string(DepthFormatName(format)) + " samples " +
+          const std::string what = std::string(formats::DepthFormatName(format)) + " samples " +
                                    std::to_string(image.samples) + " colours " +
                                    std::to_string(layout.colors.size()) + " tiles " +
                                    std::to_string(layout.edram_tiles) + " threads " + std::to_string(threads);
-          if (layout.edram_tiles < kEdramTileCount) {
+          if (layout.edram_tiles < formats::kEdramTileCount) {
             EXPECT_GT(out.stats.bands, 1u) << what;
           }
           ASSERT_TRUE(out.depth) << what;
@@ -354,19 +362,19 @@ SurfaceImage Uniform(const TargetSetup& setup, uint32_t word) {
   image.depth_format = *setup.depth;
   image.width_px = setup.width_px;
   image.height_px = setup.height_px;
-  image.samples = SampleCount(setup.msaa);
+  image.samples = formats::SampleCount(setup.msaa);
   image.words.assign(static_cast<size_t>(image.width_px) * image.height_px * image.samples, word);
   return image;
 }
 
 TEST(RestoreDepth, RunsInCommandOrderWithClearsAndDraws) {
   const ConstantColorShader red(kRed);
-  for (uint32_t edram_tiles : {kEdramTileCount, 3u}) {
+  for (uint32_t edram_tiles : {formats::kEdramTileCount, 3u}) {
     RendererOptions options;
     options.edram_tiles = edram_tiles;
     Renderer renderer(options);
-    const TargetSetup setup =
-        Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, DepthFormat::kD24S8);
+    const TargetSetup setup = Targets(kW, kH, formats::MsaaSamples::k2x, {formats::ColorFormat::k_8_8_8_8},
+                                      formats::DepthFormat::kD24S8);
     const SurfaceImage x = Uniform(setup, 0x12345678u), y = Uniform(setup, 0x9ABCDEF0u);
     const uint32_t clear = 0xFFFFFF00u;
     const auto depth_after = [&](const auto& record) {
@@ -397,12 +405,13 @@ TEST(RestoreDepth, RunsInCommandOrderWithClearsAndDraws) {
     full.vertices = {{-1.0f, -1.0f, 0.25f}, {w, -1.0f, 0.25f}, {-1.0f, h, 0.25f},
                      {w, -1.0f, 0.25f},     {w, h, 0.25f},     {-1.0f, h, 0.25f}};
     const PipelineState always = DepthState(CompareFunc::kAlways, true);
-    ExpectSameWords(depth_after([&] {
-                      ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
-                      ASSERT_TRUE(renderer.Draw(MakeDraw(full, kW, kH, &red, always)).has_value());
-                    }),
-                    Uniform(setup, PackDepthStencil(Code(DepthFormat::kD24S8, 0.25f), 0x78u)),
-                    what + " restore, draw");
+    ExpectSameWords(
+        depth_after([&] {
+          ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
+          ASSERT_TRUE(renderer.Draw(MakeDraw(full, kW, kH, &red, always)).has_value());
+        }),
+        Uniform(setup, formats::PackDepthStencil(Code(formats::DepthFormat::kD24S8, 0.25f), 0x78u)),
+        what + " restore, draw");
     ExpectSameWords(depth_after([&] {
                       ASSERT_TRUE(renderer.Draw(MakeDraw(full, kW, kH, &red, always)).has_value());
                       ASSERT_TRUE(renderer.RestoreDepthStencil(x).has_value());
@@ -413,7 +422,8 @@ TEST(RestoreDepth, RunsInCommandOrderWithClearsAndDraws) {
 
 TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
   Renderer renderer;
-  const TargetSetup setup = Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, DepthFormat::kD24FS8);
+  const TargetSetup setup = Targets(kW, kH, formats::MsaaSamples::k2x, {formats::ColorFormat::k_8_8_8_8},
+                                    formats::DepthFormat::kD24FS8);
   const SurfaceImage good = Uniform(setup, 0x11111111u);
   const uint32_t clear = 0xFFFFFF00u;
   struct Bad {
@@ -434,7 +444,7 @@ TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
     i.height_px -= 1;
     i.words.resize(static_cast<size_t>(i.width_px) * i.height_px * i.samples);
   });
-  add("other depth format", [](SurfaceImage& i) { i.depth_format = DepthFormat::kD24S8; });
+  add("other depth format", [](SurfaceImage& i) { i.depth_format = formats::DepthFormat::kD24S8; });
   add("1 sample", [](SurfaceImage& i) {
     i.samples = 1;
     i.words.resize(static_cast<size_t>(i.width_px) * i.height_px);
@@ -473,7 +483,8 @@ TEST(RestoreDepth, RefusesSurfacesThatDoNotMatchTheTargetSet) {
   ExpectSameWords(*renderer.EndPass().depth, Uniform(setup, clear), "restore before BeginPass");
   EXPECT_FALSE(Renderer().RestoreDepthStencil(good).has_value()) << "a new renderer";
   ASSERT_TRUE(
-      renderer.BeginPass(Targets(kW, kH, MsaaSamples::k2x, {ColorFormat::k_8_8_8_8}, {})).has_value());
+      renderer.BeginPass(Targets(kW, kH, formats::MsaaSamples::k2x, {formats::ColorFormat::k_8_8_8_8}, {}))
+          .has_value());
   EXPECT_FALSE(renderer.RestoreDepthStencil(good).has_value());
   EXPECT_FALSE(renderer.EndPass().depth.has_value());
 }

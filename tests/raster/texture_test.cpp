@@ -46,7 +46,7 @@ SamplerState LinearClamp() {
   return s;
 }
 
-void ExpectTexel(const Float4& got, const std::array<float, 4>& want, const char* what) {
+void ExpectTexel(const formats::Float4& got, const std::array<float, 4>& want, const char* what) {
   for (int c = 0; c < 4; ++c)
     EXPECT_EQ(Bits(got[c]), Bits(want[c])) << what << " c" << c << " " << got[c] << " vs " << want[c];
 }
@@ -153,8 +153,9 @@ std::vector<uint8_t> PatternBytes(std::size_t n, uint32_t seed) {
 TEST(Texture, BlockTexturesDecodeAsTheBlockCodecs) {
   for (TextureFormat format : {TextureFormat::k_DXT1, TextureFormat::k_DXT2_3, TextureFormat::k_DXT4_5,
                                TextureFormat::k_DXN, TextureFormat::k_CTX1, TextureFormat::k_DXT5A}) {
-    for (Bc1PaletteRounding rounding : {Bc1PaletteRounding::kXeniaFloorThirds,
-                                        Bc1PaletteRounding::kAmd43Over64, Bc1PaletteRounding::kD3D9Round}) {
+    for (formats::Bc1PaletteRounding rounding :
+         {formats::Bc1PaletteRounding::kXeniaFloorThirds, formats::Bc1PaletteRounding::kAmd43Over64,
+          formats::Bc1PaletteRounding::kD3D9Round}) {
       // 6 x 5 texels: 2 x 2 blocks, the right and bottom ones partly outside the level.
       const uint32_t w = 6, h = 5;
       const uint32_t block_bytes = TextureLayout(format).bytes_per_block;
@@ -169,32 +170,35 @@ TEST(Texture, BlockTexturesDecodeAsTheBlockCodecs) {
           std::array<uint32_t, 4> codes{};
           switch (format) {
             case TextureFormat::k_DXT1: {
-              const Rgba8 v = DecodeDxt1Block(std::span<const uint8_t, 8>(p, 8), rounding)[i];
+              const formats::Rgba8 v =
+                  formats::DecodeDxt1Block(std::span<const uint8_t, 8>(p, 8), rounding)[i];
               codes = {v.r, v.g, v.b, v.a};
               break;
             }
             case TextureFormat::k_DXT2_3: {
-              const Rgba8 v = DecodeDxt3Block(std::span<const uint8_t, 16>(p, 16), rounding)[i];
+              const formats::Rgba8 v =
+                  formats::DecodeDxt3Block(std::span<const uint8_t, 16>(p, 16), rounding)[i];
               codes = {v.r, v.g, v.b, v.a};
               break;
             }
             case TextureFormat::k_DXT4_5: {
-              const Rgba8 v = DecodeDxt5Block(std::span<const uint8_t, 16>(p, 16), rounding)[i];
+              const formats::Rgba8 v =
+                  formats::DecodeDxt5Block(std::span<const uint8_t, 16>(p, 16), rounding)[i];
               codes = {v.r, v.g, v.b, v.a};
               break;
             }
             case TextureFormat::k_DXN: {
-              const Rg8 v = DecodeDxnBlock(std::span<const uint8_t, 16>(p, 16))[i];
+              const formats::Rg8 v = formats::DecodeDxnBlock(std::span<const uint8_t, 16>(p, 16))[i];
               codes = {v.r, v.g, v.g, v.g};  // RGGG
               break;
             }
             case TextureFormat::k_CTX1: {
-              const Rg8 v = DecodeCtx1Block(std::span<const uint8_t, 8>(p, 8))[i];
+              const formats::Rg8 v = formats::DecodeCtx1Block(std::span<const uint8_t, 8>(p, 8))[i];
               codes = {v.r, v.g, v.g, v.g};
               break;
             }
             default: {
-              const uint8_t v = DecodeDxt5aBlock(std::span<const uint8_t, 8>(p, 8))[i];
+              const uint8_t v = formats::DecodeDxt5aBlock(std::span<const uint8_t, 8>(p, 8))[i];
               codes = {v, v, v, v};  // RRRR
             }
           }
@@ -217,7 +221,7 @@ TEST(Texture, BilinearIsTheWeightedSumOfFourTexels) {
   const double wx = 0.25, wy = 0.75;
   const double expected =
       (1 - wx) * (1 - wy) * 1 + wx * (1 - wy) * 2 + (1 - wx) * wy * 4 + wx * wy * 8;  // 4.0625
-  const Float4 got = SampleLevel(t, LinearClamp(), 0.375f, 0.625f, 0.0f);
+  const formats::Float4 got = SampleLevel(t, LinearClamp(), 0.375f, 0.625f, 0.0f);
   EXPECT_EQ(got[0], static_cast<float>(expected));
   EXPECT_EQ(got[3], 1.0f);
   // At a texel centre the filter returns the texel itself.
@@ -318,7 +322,7 @@ TEST(Texture, QuadLodPicksTheExpectedLevel) {
   SamplerState s = LinearClamp();
   s.mip_filter = MipFilter::kPoint;
   float u[4], v[4];
-  Float4 out[4];
+  formats::Float4 out[4];
   // 4 texels per pixel along x (du/dx = 4/16): rho = 4 -> LOD 2.
   AffineQuad(4.0f / 16, 0.0f, 0.0f, 1.0f / 16, u, v);
   SampleQuad(t, s, u, v, 0.0f, out);
@@ -354,7 +358,7 @@ TEST(Texture, TrilinearBlendsTwoLevelsByTheFraction) {
   SamplerState s = LinearClamp();
   s.mip_filter = MipFilter::kLinear;
   float u[4], v[4];
-  Float4 out[4];
+  formats::Float4 out[4];
   // du/dx = dv/dx = 4/16: rho^2 = 4^2 + 4^2 = 32 -> LOD 2.5 -> halfway between levels 2 and 3.
   AffineQuad(4.0f / 16, 4.0f / 16, 0.0f, 0.0f, u, v);
   SampleQuad(t, s, u, v, 0.0f, out);
@@ -388,7 +392,7 @@ TEST(Texture, FineAndCoarseDerivativesDifferOnANonAffineQuad) {
   // Top row steps 1 texel in u, bottom row 4 texels; v steps 1 texel.
   const float u[4] = {0.25f, 0.25f + 1.0f / 16, 0.25f, 0.25f + 4.0f / 16};
   const float v[4] = {0.25f, 0.25f, 0.25f + 1.0f / 16, 0.25f + 1.0f / 16};
-  Float4 out[4];
+  formats::Float4 out[4];
   SampleQuad(t, s, u, v, 0.0f, out);  // fine: lanes 2, 3 use the bottom row's ddx (rho 4 -> LOD 2)
   EXPECT_EQ(out[0][0], 0.0f);
   EXPECT_EQ(out[2][0], 2.0f);
@@ -491,7 +495,7 @@ TEST(Texture, CubeQuadLodFromProjectedDerivatives) {
   s.mip_filter = MipFilter::kPoint;
   // On +Z at the centre, u = (x + 1)/2: a step of 1/4 in x is 1/8 in u = 2 texels -> LOD 1.
   const float x[4] = {0.0f, 0.25f, 0.0f, 0.25f}, y[4] = {0.0f, 0.0f, 0.25f, 0.25f}, z[4] = {1, 1, 1, 1};
-  Float4 out[4];
+  formats::Float4 out[4];
   SampleCubeQuad(t, s, x, y, z, 0.0f, out);
   EXPECT_EQ(out[0][0], 1.0f);
   // The same directions scaled by 4 (a longer vector, same points on the face): same LOD.
@@ -574,7 +578,7 @@ TEST(Texture, GammaBeforeOrAfterFilter) {
   // 16 of the 256 differ from Lq / 1023 in the last bit).
   for (uint32_t g = 0; g < 256; ++g) {
     const float xenia = PwlGammaToLinearXeniaF32(static_cast<float>(g) / 255.0f);
-    EXPECT_NEAR(xenia * 1023.0f, static_cast<float>(PwlGammaToLinear10(g)), 1e-3f) << g;
+    EXPECT_NEAR(xenia * 1023.0f, static_cast<float>(formats::PwlGammaToLinear10(g)), 1e-3f) << g;
   }
   // Point-sampled with gamma after, Xenia's float rule stays within an ulp of the integer table.
   EXPECT_NEAR(Sample8888({TextureSign::kGamma}, 128, 0, true), 257.0f / 1023.0f, 3e-8f);
@@ -649,7 +653,7 @@ TEST(Texture, ResultsDoNotDependOnThreadOrOrder) {
       float u[4], v[4];
       AffineQuad(0.01f + fq * 1e-4f, 0.003f, -0.002f, 0.02f, u, v);
       for (int i = 0; i < 4; ++i) u[i] += u0, v[i] += v0;
-      Float4 out[4];
+      formats::Float4 out[4];
       SampleQuad(t, s, u, v, 0.25f, out);
       for (int i = 0; i < 4; ++i)
         for (int c = 0; c < 4; ++c) bits[(q * 4 + i) * 4 + c] = Bits(out[i][c]);

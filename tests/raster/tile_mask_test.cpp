@@ -22,7 +22,7 @@ using test::TriangleSoup;
 constexpr uint32_t kW = 100, kH = 70;  // not a multiple of any tile or bin size below
 
 PassOutput Render(const RendererOptions& options, const TargetSetup& setup, const TriangleSoup& soup,
-                  const PipelineState& state, PackedPixel clear) {
+                  const PipelineState& state, formats::PackedPixel clear) {
   Renderer renderer(options);
   EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   EXPECT_TRUE(renderer.ClearColor(0, clear).has_value());
@@ -37,10 +37,10 @@ TEST(TileMask, DrawsExactlyTheOnTilesWithTheUnmaskedBytes) {
   std::uniform_real_distribution<float> px(-10.0f, 110.0f), unit(0.0f, 1.0f);
   int on_pixels = 0, off_pixels = 0;
   for (int round = 0; round < 24; ++round) {
-    const ColorFormat format = round % 3 == 0   ? ColorFormat::k_8_8_8_8
-                               : round % 3 == 1 ? ColorFormat::k_2_10_10_10_FLOAT
-                                                : ColorFormat::k_2_10_10_10;
-    const MsaaSamples msaa = round % 4 == 3 ? MsaaSamples::k2x : MsaaSamples::k1x;
+    const formats::ColorFormat format = round % 3 == 0   ? formats::ColorFormat::k_8_8_8_8
+                                        : round % 3 == 1 ? formats::ColorFormat::k_2_10_10_10_FLOAT
+                                                         : formats::ColorFormat::k_2_10_10_10;
+    const formats::MsaaSamples msaa = round % 4 == 3 ? formats::MsaaSamples::k2x : formats::MsaaSamples::k1x;
     const TargetSetup setup = SingleTarget(kW, kH, format, msaa);
     TriangleSoup soup;
     for (int t = 0; t < 30; ++t)
@@ -54,7 +54,7 @@ TEST(TileMask, DrawsExactlyTheOnTilesWithTheUnmaskedBytes) {
     mask->tiles_x = static_cast<int32_t>((kW + mask->tile_px - 1) / mask->tile_px);
     mask->tiles_y = static_cast<int32_t>((kH + mask->tile_px - 1) / mask->tile_px);
     for (int i = 0; i < mask->tiles_x * mask->tiles_y; ++i) mask->on.push_back(rng() % 3 == 0 ? 0 : 1);
-    const PackedPixel clear{0x40302010u, 0u};
+    const formats::PackedPixel clear{0x40302010u, 0u};
 
     RendererOptions plain;
     const PassOutput unmasked = Render(plain, setup, soup, state, clear);
@@ -89,7 +89,7 @@ TEST(TileMask, DrawsExactlyTheOnTilesWithTheUnmaskedBytes) {
 
 TEST(TileMask, AMaskOfTheWrongSizeIsAnError) {
   Renderer renderer;
-  ASSERT_TRUE(renderer.BeginPass(SingleTarget(kW, kH, ColorFormat::k_8_8_8_8)).has_value());
+  ASSERT_TRUE(renderer.BeginPass(SingleTarget(kW, kH, formats::ColorFormat::k_8_8_8_8)).has_value());
   TriangleSoup soup;
   soup.vertices = {{0, 0}, {50, 0}, {0, 50}};
   PipelineState state;

@@ -47,17 +47,17 @@ TEST(UniformBlendLut, EqualsThePerSampleRuleOnRandomWords) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> value(-0.5f, 2.0f);
   int tables = 0;
-  for (ColorFormat format : kAllColorFormats) {
-    if (!Traits(format).Blendable() || Traits(format).Is64bpp()) continue;
+  for (formats::ColorFormat format : formats::kAllColorFormats) {
+    if (!formats::Traits(format).Blendable() || formats::Traits(format).Is64bpp()) continue;
     bool small_channels = true;  // the 8_8_8_8 and 2_10_10_10 families
-    for (const ChannelLayout& ch : Traits(format).channels)
+    for (const formats::ChannelLayout& ch : formats::Traits(format).channels)
       small_channels = small_channels && ch.bits > 0 && ch.bits <= 10;
     for (int k = 0; k < 300; ++k) {
       BlendState blend = k < 2 ? (k == 0 ? AlphaBlend() : AdditiveBlend()) : RandomBlend(rng);
-      const Float4 src = {value(rng), value(rng), value(rng), value(rng)};
-      const Float4 constant = {value(rng), value(rng), value(rng), value(rng)};
+      const formats::Float4 src = {value(rng), value(rng), value(rng), value(rng)};
+      const formats::Float4 constant = {value(rng), value(rng), value(rng), value(rng)};
       const int bias = k % 4 == 3 ? static_cast<int>(rng() % 9) - 4 : 0;
-      XenosUnknowns unknowns;
+      formats::XenosUnknowns unknowns;
       unknowns.quantize_source_before_blend = k % 5 == 4;
       const auto lut = MakeUniformBlendLut(format, blend, bias, src, constant, unknowns);
       const bool reads_dst_alpha = [&] {
@@ -68,20 +68,20 @@ TEST(UniformBlendLut, EqualsThePerSampleRuleOnRandomWords) {
         return false;
       }();
       if (k < 2 && small_channels) {
-        ASSERT_NE(lut, nullptr) << ColorFormatName(format);
+        ASSERT_NE(lut, nullptr) << formats::ColorFormatName(format);
       }
       if (lut == nullptr) {
         EXPECT_TRUE((reads_dst_alpha && blend.enable) || (blend.write_mask & 0xF) == 0 || !small_channels)
-            << ColorFormatName(format);
+            << formats::ColorFormatName(format);
         continue;
       }
       ++tables;
       for (int i = 0; i < 2000; ++i) {
         const uint32_t dst = static_cast<uint32_t>(rng());
-        const PackedPixel expected =
+        const formats::PackedPixel expected =
             OutputMergeSample(format, blend, bias, src, {dst, 0u}, constant, unknowns);
         ASSERT_EQ(lut->Apply(dst), expected.lo)
-            << ColorFormatName(format) << " state " << k << " dst " << dst;
+            << formats::ColorFormatName(format) << " state " << k << " dst " << dst;
       }
     }
   }
@@ -93,9 +93,10 @@ TEST(UniformBlendLut, FlatBlendedDrawsMatchTheReferencePath) {
   constexpr uint32_t kW = 40, kH = 24;
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  for (ColorFormat format :
-       {ColorFormat::k_8_8_8_8, ColorFormat::k_8_8_8_8_GAMMA, ColorFormat::k_2_10_10_10,
-        ColorFormat::k_2_10_10_10_FLOAT, ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16}) {
+  for (formats::ColorFormat format :
+       {formats::ColorFormat::k_8_8_8_8, formats::ColorFormat::k_8_8_8_8_GAMMA,
+        formats::ColorFormat::k_2_10_10_10, formats::ColorFormat::k_2_10_10_10_FLOAT,
+        formats::ColorFormat::k_2_10_10_10_FLOAT_AS_16_16_16_16}) {
     for (int k = 0; k < 12; ++k) {
       const BlendState blend = k == 0 ? AlphaBlend() : k == 1 ? AdditiveBlend() : RandomBlend(rng);
       std::vector<Vec4> background(kW * kH);
@@ -103,7 +104,7 @@ TEST(UniformBlendLut, FlatBlendedDrawsMatchTheReferencePath) {
       const test::PixelTableShader base(kW, kH, {background});
       const ConstantColorShader flat({unit(rng), unit(rng) * 2.0f, unit(rng), unit(rng)});
       const test::TriangleSoup quad{{{0, 0}, {kW, 0}, {0, kH}, {kW, 0}, {kW, kH}, {0, kH}}};
-      const MsaaSamples msaa = k % 3 == 2 ? MsaaSamples::k4x : MsaaSamples::k1x;
+      const formats::MsaaSamples msaa = k % 3 == 2 ? formats::MsaaSamples::k4x : formats::MsaaSamples::k1x;
       std::vector<uint32_t> words[2];
       for (int path = 0; path < 2; ++path) {
         RendererOptions options;
@@ -117,7 +118,7 @@ TEST(UniformBlendLut, FlatBlendedDrawsMatchTheReferencePath) {
         ASSERT_TRUE(renderer.Draw(test::MakeDraw(quad, kW, kH, &flat, state)).has_value());
         words[path] = renderer.EndPass(true).colors[0].words;
       }
-      EXPECT_EQ(words[0], words[1]) << ColorFormatName(format) << " state " << k;
+      EXPECT_EQ(words[0], words[1]) << formats::ColorFormatName(format) << " state " << k;
     }
   }
 }

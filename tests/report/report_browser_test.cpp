@@ -39,7 +39,7 @@ const fs::path& CompareFolder() {
         Artifacts() /
         ("compare-96x64-" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::create_directories(Artifacts());
-    std::optional<Scene> scene = MakeBuiltinScene("hangar");
+    std::optional<scenes::Scene> scene = scenes::MakeBuiltinScene("hangar");
     if (!scene) {
       ADD_FAILURE() << "no hangar scene";
       return out;
@@ -56,7 +56,7 @@ const fs::path& CompareFolder() {
     options.prepare.envmap_face_px = 16;
     options.prepare.sky_sh_face_px = 8;
     options.finish_folder = [](const fs::path& f) { return report::WriteReport(f); };
-    Expected<compare::CompareReport> report = compare::RunCompare(*scene, options);
+    core::Expected<compare::CompareReport> report = compare::RunCompare(*scene, options);
     if (!report) ADD_FAILURE() << report.error().message;
     return out;
   }();
@@ -77,9 +77,9 @@ TEST(ReportPage, SelfTestPassesInChromiumAndAScreenshotIsKept) {
       << "chromium not found: run scripts/install-deps.sh (or set XS_SKIP_BROWSER_TESTS=1)";
   const fs::path folder = CompareFolder();
   ASSERT_TRUE(fs::is_regular_file(folder / report::kReportFileName));
-  Expected<compare::RawDump> dump = compare::ReadRawIndex(folder);
+  core::Expected<compare::RawDump> dump = compare::ReadRawIndex(folder);
   ASSERT_TRUE(dump) << dump.error().message;
-  Expected<ImageRgba32f> reference = ReadImage((folder / "fp32.exr").string());
+  core::Expected<core::ImageRgba32f> reference = core::ReadImage((folder / "fp32.exr").string());
   ASSERT_TRUE(reference) << reference.error().message;
   const uint32_t w = dump->width_px;
 
@@ -103,11 +103,11 @@ TEST(ReportPage, SelfTestPassesInChromiumAndAScreenshotIsKept) {
       for (char& c : s) c = c == '/' ? '_' : c;
       return s;
     }();
-    Expected<ImageRgba32f> radiance = ReadImage((folder / (stem + ".exr")).string());
+    core::Expected<core::ImageRgba32f> radiance = core::ReadImage((folder / (stem + ".exr")).string());
     ASSERT_TRUE(radiance) << radiance.error().message;
     std::vector<std::vector<uint32_t>> words;
     for (const compare::RawTarget& t : scheme.targets) {
-      Expected<std::vector<uint32_t>> read = compare::ReadRawWords(folder, *dump, t);
+      core::Expected<std::vector<uint32_t>> read = compare::ReadRawWords(folder, *dump, t);
       ASSERT_TRUE(read) << read.error().message;
       words.push_back(std::move(*read));
     }
@@ -126,13 +126,14 @@ TEST(ReportPage, SelfTestPassesInChromiumAndAScreenshotIsKept) {
       const float* ref = &reference->pixels[p * 4];
       const double yt = Luminance(rgb), yr = Luminance(ref);
       const double error_stops = yt > 0 && yr > 0 ? std::log2(yt / yr) : 0.0;
-      nlohmann::json entry = {{"scheme", scheme.name},
-                              {"x", x},
-                              {"y", y},
-                              {"codes", codes},
-                              {"radiance", {F32Bits(rgb[0]), F32Bits(rgb[1]), F32Bits(rgb[2])}},
-                              {"reference", {F32Bits(ref[0]), F32Bits(ref[1]), F32Bits(ref[2])}},
-                              {"error_stops", error_stops}};
+      nlohmann::json entry = {
+          {"scheme", scheme.name},
+          {"x", x},
+          {"y", y},
+          {"codes", codes},
+          {"radiance", {formats::F32Bits(rgb[0]), formats::F32Bits(rgb[1]), formats::F32Bits(rgb[2])}},
+          {"reference", {formats::F32Bits(ref[0]), formats::F32Bits(ref[1]), formats::F32Bits(ref[2])}},
+          {"error_stops", error_stops}};
       if (!(yt > 0 && yr > 0) && yt != yr) entry.erase("error_stops");
       if (entry.contains("error_stops")) pixels.push_back(entry);
     }
@@ -165,7 +166,7 @@ TEST(ReportPage, SelfTestPassesInChromiumAndAScreenshotIsKept) {
 
 TEST(ReportPage, RebuildingFromTheFolderGivesTheSameBytes) {
   const fs::path folder = CompareFolder();
-  Expected<std::string> html = report::BuildReportHtml(folder);
+  core::Expected<std::string> html = report::BuildReportHtml(folder);
   ASSERT_TRUE(html) << html.error().message;
   std::ifstream in(folder / report::kReportFileName, std::ios::binary);
   const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -179,7 +180,7 @@ TEST(ReportPage, FolderErrorsAreOneLineAndNameThePath) {
   fs::remove_all(base);
   fs::create_directories(base / "empty");
   const auto message = [](const fs::path& f) {
-    Expected<std::string> html = report::BuildReportHtml(f);
+    core::Expected<std::string> html = report::BuildReportHtml(f);
     EXPECT_FALSE(html);
     return html ? std::string() : html.error().message;
   };

@@ -39,10 +39,11 @@ struct Words {
   }
 };
 
-nlohmann::json ChannelCase(const std::string& kind, int bits, ChannelKind cpp_kind,
+nlohmann::json ChannelCase(const std::string& kind, int bits, formats::ChannelKind cpp_kind,
                            const std::vector<uint32_t>& codes) {
   nlohmann::json expected = nlohmann::json::array();
-  for (uint32_t code : codes) expected.push_back(F32Bits(DecodeChannel(cpp_kind, bits, code)));
+  for (uint32_t code : codes)
+    expected.push_back(formats::F32Bits(formats::DecodeChannel(cpp_kind, bits, code)));
   return {{"kind", kind}, {"bits", bits}, {"codes", codes}, {"expected", expected}};
 }
 
@@ -58,11 +59,11 @@ nlohmann::json FormatLayouts() {
   dump.width_px = dump.height_px = 1;
   compare::RawScheme scheme;
   scheme.name = "all formats";
-  for (ColorFormat format : kAllColorFormats) {
+  for (formats::ColorFormat format : formats::kAllColorFormats) {
     compare::RawTarget target;
-    target.file = std::string(ColorFormatName(format));
+    target.file = std::string(formats::ColorFormatName(format));
     target.format = format;
-    target.words_per_sample = Traits(format).bits_per_pixel / 32;
+    target.words_per_sample = formats::Traits(format).bits_per_pixel / 32;
     scheme.targets.push_back(target);
   }
   dump.schemes.push_back(scheme);
@@ -121,14 +122,14 @@ TEST(ReportDecoders, AgreeBitForBitWithXenosFormatsInChromium) {
       << "chromium not found: run scripts/install-deps.sh (or set XS_SKIP_BROWSER_TESTS=1)";
   nlohmann::json cases;
   cases["channels"] = nlohmann::json::array({
-      ChannelCase("unorm", 2, ChannelKind::kUnorm, AllCodes(2)),
-      ChannelCase("unorm", 8, ChannelKind::kUnorm, AllCodes(8)),
-      ChannelCase("unorm", 10, ChannelKind::kUnorm, AllCodes(10)),
-      ChannelCase("unorm", 16, ChannelKind::kUnorm, AllCodes(16)),
-      ChannelCase("pwl_gamma8", 8, ChannelKind::kPwlGamma8, AllCodes(8)),
-      ChannelCase("float7e3", 10, ChannelKind::kFloat7e3, AllCodes(10)),
-      ChannelCase("fixed16", 16, ChannelKind::kFixed16, AllCodes(16)),
-      ChannelCase("xenos_half", 16, ChannelKind::kXenosHalf, AllCodes(16)),
+      ChannelCase("unorm", 2, formats::ChannelKind::kUnorm, AllCodes(2)),
+      ChannelCase("unorm", 8, formats::ChannelKind::kUnorm, AllCodes(8)),
+      ChannelCase("unorm", 10, formats::ChannelKind::kUnorm, AllCodes(10)),
+      ChannelCase("unorm", 16, formats::ChannelKind::kUnorm, AllCodes(16)),
+      ChannelCase("pwl_gamma8", 8, formats::ChannelKind::kPwlGamma8, AllCodes(8)),
+      ChannelCase("float7e3", 10, formats::ChannelKind::kFloat7e3, AllCodes(10)),
+      ChannelCase("fixed16", 16, formats::ChannelKind::kFixed16, AllCodes(16)),
+      ChannelCase("xenos_half", 16, formats::ChannelKind::kXenosHalf, AllCodes(16)),
   });
   // binary32: 2^17 patterns spread over every exponent (high 16 bits stepping, low bits random) plus the
   // edges.
@@ -140,32 +141,35 @@ TEST(ReportDecoders, AgreeBitForBitWithXenosFormatsInChromium) {
     f32_codes.push_back((high << 16) | (words.Next() & 0xFFFFu));
     f32_codes.push_back((high << 16) | (words.Next() >> 16));
   }
-  cases["channels"].push_back(ChannelCase("float32", 32, ChannelKind::kFloat32, f32_codes));
+  cases["channels"].push_back(ChannelCase("float32", 32, formats::ChannelKind::kFloat32, f32_codes));
 
   // Every colour format's pixel decode through its layout: 2048 random pixels each.
   cases["pixels"] = nlohmann::json::array();
   const nlohmann::json layouts = FormatLayouts();
-  for (std::size_t f = 0; f < kAllColorFormats.size(); ++f) {
+  for (std::size_t f = 0; f < formats::kAllColorFormats.size(); ++f) {
     nlohmann::json pixel_words = nlohmann::json::array(), expected = nlohmann::json::array();
     for (int i = 0; i < 2048; ++i) {
-      const PackedPixel pixel{words.Next(),
-                              Traits(kAllColorFormats[f]).bits_per_pixel > 32 ? words.Next() : 0u};
-      const Float4 v = DecodePixel(kAllColorFormats[f], pixel);
+      const formats::PackedPixel pixel{
+          words.Next(),
+          formats::Traits(formats::kAllColorFormats[f]).bits_per_pixel > 32 ? words.Next() : 0u};
+      const formats::Float4 v = formats::DecodePixel(formats::kAllColorFormats[f], pixel);
       pixel_words.push_back({pixel.lo, pixel.hi});
-      expected.push_back({F32Bits(v[0]), F32Bits(v[1]), F32Bits(v[2]), F32Bits(v[3])});
+      expected.push_back(
+          {formats::F32Bits(v[0]), formats::F32Bits(v[1]), formats::F32Bits(v[2]), formats::F32Bits(v[3])});
     }
     cases["pixels"].push_back({{"layout", layouts[f]}, {"words", pixel_words}, {"expected", expected}});
   }
 
   // Dual reconstruction on every (RT0, RT1) code pair of a channel.
-  const auto dual_case = [](const std::string& name, HdrScheme scheme) {
-    const int rt1_bits = Traits(scheme.dual.rt1_format).channels[0].bits;
+  const auto dual_case = [](const std::string& name, formats::HdrScheme scheme) {
+    const int rt1_bits = formats::Traits(scheme.dual.rt1_format).channels[0].bits;
     nlohmann::json expected = nlohmann::json::array();
     for (uint32_t c0 = 0; c0 < 256u; ++c0) {
       for (uint32_t c1 = 0; c1 < (1u << rt1_bits); ++c1) {
-        const float v0 = DecodeUnormF32Div(c0, 8), v1 = DecodeUnormF32Div(c1, rt1_bits);
-        const TargetValues decoded = {Float4{v0, v0, v0, 1.0f}, Float4{v1, v1, v1, 1.0f}};
-        expected.push_back(F32Bits(ReconstructRadiance(scheme, decoded)[0]));
+        const float v0 = formats::DecodeUnormF32Div(c0, 8), v1 = formats::DecodeUnormF32Div(c1, rt1_bits);
+        const formats::TargetValues decoded = {formats::Float4{v0, v0, v0, 1.0f},
+                                               formats::Float4{v1, v1, v1, 1.0f}};
+        expected.push_back(formats::F32Bits(formats::ReconstructRadiance(scheme, decoded)[0]));
       }
     }
     const nlohmann::json js_scheme = {
@@ -174,16 +178,16 @@ TEST(ReportDecoders, AgreeBitForBitWithXenosFormatsInChromium) {
         {"rt0_gamma2", scheme.dual.rt0_gamma2},
         {"rt1_gamma2", scheme.dual.rt1_gamma2},
         {"reconstruction",
-         scheme.dual.reconstruction == DualReconstruction::kMax ? "max" : "ldr_below_white"}};
+         scheme.dual.reconstruction == formats::DualReconstruction::kMax ? "max" : "ldr_below_white"}};
     return nlohmann::json{
         {"name", name}, {"rt1_bits", rt1_bits}, {"scheme", js_scheme}, {"expected", expected}};
   };
-  HdrScheme dual88{HdrSchemeKind::kDual, {}};
-  HdrScheme dual810 = dual88;
-  dual810.dual.rt1_format = ColorFormat::k_2_10_10_10;
-  HdrScheme ldr = dual88;
-  ldr.dual.reconstruction = DualReconstruction::kLdrBelowWhite;
-  HdrScheme gamma2 = dual88;
+  formats::HdrScheme dual88{formats::HdrSchemeKind::kDual, {}};
+  formats::HdrScheme dual810 = dual88;
+  dual810.dual.rt1_format = formats::ColorFormat::k_2_10_10_10;
+  formats::HdrScheme ldr = dual88;
+  ldr.dual.reconstruction = formats::DualReconstruction::kLdrBelowWhite;
+  formats::HdrScheme gamma2 = dual88;
   gamma2.dual.rt0_gamma2 = gamma2.dual.rt1_gamma2 = true;
   gamma2.dual.multiplier_log2 = 5;
   cases["dual"] = {dual_case("dual8+8", dual88), dual_case("dual8+10", dual810),
@@ -199,7 +203,7 @@ TEST(ReportDecoders, AgreeBitForBitWithXenosFormatsInChromium) {
   for (std::size_t i = 0; i + 2 < sweep.size(); ++i) {
     const glm::vec3 rgb(sweep[i], sweep[i + 1], sweep[(i * 7 + 3) % sweep.size()]);
     const glm::vec3 shown = shaders::ApplyCompositeColor(rgb);
-    inputs.push_back({F32Bits(rgb.x), F32Bits(rgb.y), F32Bits(rgb.z)});
+    inputs.push_back({formats::F32Bits(rgb.x), formats::F32Bits(rgb.y), formats::F32Bits(rgb.z)});
     display.push_back({shaders::EncodeDisplayCode(shown.x), shaders::EncodeDisplayCode(shown.y),
                        shaders::EncodeDisplayCode(shown.z)});
   }

@@ -22,7 +22,7 @@
 #include "scenes/mesh_builder.h"
 #include "scenes/unlit_draw.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 constexpr float kFrameAspect = 1152.0f / 640.0f;
@@ -671,4 +671,4 @@ TEST(BuiltinOutdoor, SkyGroundObjectsAndAnEyeHeightCamera) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

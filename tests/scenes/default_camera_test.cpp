@@ -10,7 +10,7 @@
 
 #include "scenes/unlit_draw.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 struct Case {
@@ -29,7 +29,7 @@ TEST(DefaultCamera, BoundingSphereFitsTheViewForSizesOffsetsOrbitsAndAspects) {
     bounds.min = c.lo;
     bounds.max = c.hi;
     const SceneCamera camera = OrbitCamera(bounds, c.yaw, c.pitch, c.aspect);
-    const Expected<glm::mat4> clip = ClipFromWorld(camera, static_cast<float>(c.aspect));
+    const core::Expected<glm::mat4> clip = ClipFromWorld(camera, static_cast<float>(c.aspect));
     ASSERT_TRUE(clip) << clip.error().message;
     const glm::dvec3 centre = (glm::dvec3(c.lo) + glm::dvec3(c.hi)) * 0.5;
     const double r = glm::length(glm::dvec3(c.hi) - glm::dvec3(c.lo)) * 0.5;
@@ -86,11 +86,11 @@ TEST(DefaultCamera, SelectsByIndexOrNameAndListsOtherwise) {
   EXPECT_EQ(SelectSceneCamera(scene, "1")->position, b.position);
   EXPECT_EQ(SelectSceneCamera(scene, "0")->position, a.position);
   EXPECT_EQ(SelectSceneCamera(scene, "top")->position, b.position);
-  const Expected<SceneCamera> bad = SelectSceneCamera(scene, "2");
+  const core::Expected<SceneCamera> bad = SelectSceneCamera(scene, "2");
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().message.find("1 'top'"), std::string::npos) << bad.error().message;
   EXPECT_FALSE(SelectSceneCamera(Scene{}, "0"));
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

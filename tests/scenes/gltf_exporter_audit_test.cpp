@@ -12,7 +12,7 @@
 
 #include "tests/scenes/gltf_test_builder.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 using namespace gltf_test;  // NOLINT: the shared builder and fixture
@@ -20,10 +20,11 @@ using namespace gltf_test;  // NOLINT: the shared builder and fixture
 // ---- Audit: every feature a common exporter writes, and the remaining malformed cases ---------------------
 
 TEST_F(GltfLoaderTest, AllFiveTextureSlotsWithSamplersTexcoordsAndTransforms) {
-  const ImageRgba8 red{1, 1, {255, 0, 0, 255}};
-  const ImageRgba8 green{1, 1, {0, 255, 0, 255}};
-  ASSERT_TRUE(WriteImagePng8((dir_ / "base color.png").string(), red).has_value());  // a space, as Blender
-  ASSERT_TRUE(WriteImagePng8((dir_ / "inline.png").string(), green).has_value());
+  const core::ImageRgba8 red{1, 1, {255, 0, 0, 255}};
+  const core::ImageRgba8 green{1, 1, {0, 255, 0, 255}};
+  ASSERT_TRUE(
+      core::WriteImagePng8((dir_ / "base color.png").string(), red).has_value());  // a space, as Blender
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "inline.png").string(), green).has_value());
   const std::string inline_png = "data:image/png;base64," + Base64(ReadBytes((dir_ / "inline.png").string()));
   GltfBuilder b;
   const int position = b.Floats(kTriangle, "VEC3");
@@ -127,8 +128,8 @@ TEST_F(GltfLoaderTest, AlphaModes) {
 // What Blender 3.x/4.x writes for a Principled BSDF with specular, IOR and transmission, a WebP texture with
 // a PNG fallback and a Basis Universal texture without one: material extensions used but not required.
 TEST_F(GltfLoaderTest, BlenderStyleExtensionsAndExtensionOnlyTextureSources) {
-  const ImageRgba8 grey{1, 1, {128, 128, 128, 255}};
-  ASSERT_TRUE(WriteImagePng8((dir_ / "fallback.png").string(), grey).has_value());
+  const core::ImageRgba8 grey{1, 1, {128, 128, 128, 255}};
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "fallback.png").string(), grey).has_value());
   Write("albedo.webp", "RIFF\x10\0\0\0WEBPVP8 not really");
   Write("rough.ktx2", "\xABKTX 20\xBB\r\n\x1A\n not really");
   GltfBuilder b;
@@ -200,7 +201,7 @@ TEST_F(GltfLoaderTest, UrisArePercentDecodedAndRelativeToTheFileOnly) {
   const std::string path = Write("sub/cwd.gltf", b.Json(mesh, "cwd_only.bin"));
   const fs::path previous = fs::current_path();
   fs::current_path(dir_);
-  Expected<Scene> scene = LoadGltf(path);
+  core::Expected<Scene> scene = LoadGltf(path);
   fs::current_path(previous);
   ASSERT_FALSE(scene.has_value());
   EXPECT_NE(scene.error().message.find("cwd_only.bin"), std::string::npos) << scene.error().message;
@@ -450,8 +451,8 @@ TEST_F(GltfLoaderTest, SpotConesAsBlenderWritesThem) {
 }
 
 TEST_F(GltfLoaderTest, TextureReadingAMissingTexcoordSetIsWarned) {
-  const ImageRgba8 pixel{1, 1, {1, 2, 3, 255}};
-  ASSERT_TRUE(WriteImagePng8((dir_ / "lightmap.png").string(), pixel).has_value());
+  const core::ImageRgba8 pixel{1, 1, {1, 2, 3, 255}};
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "lightmap.png").string(), pixel).has_value());
   GltfBuilder b;
   const int position = b.Floats(kTriangle, "VEC3");
   const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
@@ -474,8 +475,8 @@ TEST_F(GltfLoaderTest, TextureReadingAMissingTexcoordSetIsWarned) {
 
 // Numbers that are finite doubles but beyond float's range: converting them would be undefined behaviour.
 TEST_F(GltfLoaderTest, NumbersBeyondFloatRange) {
-  const ImageRgba8 pixel{1, 1, {1, 2, 3, 255}};
-  ASSERT_TRUE(WriteImagePng8((dir_ / "p.png").string(), pixel).has_value());
+  const core::ImageRgba8 pixel{1, 1, {1, 2, 3, 255}};
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "p.png").string(), pixel).has_value());
   GltfBuilder b;
   const int position = b.Floats(kTriangle, "VEC3");
   const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
@@ -516,9 +517,9 @@ TEST_F(GltfLoaderTest, NumbersBeyondFloatRange) {
 // a camera and a light on their own rotated nodes, a child mesh node, uint16 indices, POSITION/NORMAL/
 // TEXCOORD_0 in separate views, a PNG in a bufferView, a sampler with mipmaps.
 TEST_F(GltfLoaderTest, BlenderStyleGlbEndToEnd) {
-  const ImageRgba8 pixel{1, 1, {200, 100, 50, 255}};
+  const core::ImageRgba8 pixel{1, 1, {200, 100, 50, 255}};
   const std::string png_path = (dir_ / "albedo.png").string();
-  ASSERT_TRUE(WriteImagePng8(png_path, pixel).has_value());
+  ASSERT_TRUE(core::WriteImagePng8(png_path, pixel).has_value());
   GltfBuilder b;
   const int position = b.Floats({-1, 0, 1, 1, 0, 1, 1, 0, -1, -1, 0, -1}, "VEC3");
   const int normal = b.Floats({0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0}, "VEC3");
@@ -583,8 +584,8 @@ TEST_F(GltfLoaderTest, BlenderStyleGlbEndToEnd) {
 // Exporters on Windows may start the JSON with a UTF-8 byte-order mark, and non-ASCII file names arrive
 // percent-encoded as UTF-8.
 TEST_F(GltfLoaderTest, Utf8ByteOrderMarkAndNonAsciiUris) {
-  const ImageRgba8 pixel{1, 1, {9, 8, 7, 255}};
-  ASSERT_TRUE(WriteImagePng8((dir_ / "textur\xE2\x82\xAC.png").string(), pixel).has_value());
+  const core::ImageRgba8 pixel{1, 1, {9, 8, 7, 255}};
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "textur\xE2\x82\xAC.png").string(), pixel).has_value());
   GltfBuilder b;
   const int position = b.Floats(kTriangle, "VEC3");
   const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
@@ -603,4 +604,4 @@ TEST_F(GltfLoaderTest, Utf8ByteOrderMarkAndNonAsciiUris) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

@@ -12,7 +12,7 @@
 
 #include "tests/scenes/gltf_test_builder.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 using namespace gltf_test;  // NOLINT: the shared builder and fixture
@@ -227,8 +227,8 @@ TEST_F(GltfLoaderTest, MirroringTransformKeepsFrontFacesCounterClockwise) {
 }
 
 TEST_F(GltfLoaderTest, MaterialWithExternalPngTextureAndExtensions) {
-  const ImageRgba8 checker{2, 2, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128}};
-  ASSERT_TRUE(WriteImagePng8((dir_ / "checker.png").string(), checker).has_value());
+  const core::ImageRgba8 checker{2, 2, {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128}};
+  ASSERT_TRUE(core::WriteImagePng8((dir_ / "checker.png").string(), checker).has_value());
   GltfBuilder b;
   const int position = b.Floats(kTriangle, "VEC3");
   const int uv = b.Floats({0, 0, 1, 0, 0, 1}, "VEC2");
@@ -301,9 +301,9 @@ TEST_F(GltfLoaderTest, MissingImageIsAWarningAndNoTexture) {
 }
 
 TEST_F(GltfLoaderTest, GlbWithEmbeddedPng) {
-  const ImageRgba8 pixel{2, 2, {10, 20, 30, 255, 40, 50, 60, 255, 70, 80, 90, 255, 100, 110, 120, 255}};
+  const core::ImageRgba8 pixel{2, 2, {10, 20, 30, 255, 40, 50, 60, 255, 70, 80, 90, 255, 100, 110, 120, 255}};
   const std::string png_path = (dir_ / "embedded.png").string();
-  ASSERT_TRUE(WriteImagePng8(png_path, pixel).has_value());
+  ASSERT_TRUE(core::WriteImagePng8(png_path, pixel).has_value());
   std::ifstream png_file(png_path, std::ios::binary);
   const std::vector<uint8_t> png((std::istreambuf_iterator<char>(png_file)),
                                  std::istreambuf_iterator<char>());
@@ -431,4 +431,4 @@ TEST_F(GltfLoaderTest, UvTransformMatchesTheExtensionReadme) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

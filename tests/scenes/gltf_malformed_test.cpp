@@ -12,7 +12,7 @@
 
 #include "tests/scenes/gltf_test_builder.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 using namespace gltf_test;  // NOLINT: the shared builder and fixture
@@ -241,4 +241,4 @@ TEST_F(GltfLoaderTest, IntegerAttributesMustBeNormalized) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

@@ -154,15 +154,15 @@ class GltfLoaderTest : public ::testing::Test {
     return path;
   }
 
-  Scene Load(const std::string& path) const {
-    Expected<Scene> scene = LoadGltf(path);
+  scenes::Scene Load(const std::string& path) const {
+    core::Expected<scenes::Scene> scene = scenes::LoadGltf(path);
     EXPECT_TRUE(scene.has_value()) << scene.error().message;
-    return scene.has_value() ? std::move(scene).value() : Scene{};
+    return scene.has_value() ? std::move(scene).value() : scenes::Scene{};
   }
 
   // The load fails with one line that starts with the file's name and contains `reason`.
   void ExpectError(const std::string& path, const std::string& reason) const {
-    Expected<Scene> scene = LoadGltf(path);
+    core::Expected<scenes::Scene> scene = scenes::LoadGltf(path);
     ASSERT_FALSE(scene.has_value()) << "loaded " << path;
     const std::string& message = scene.error().message;
     EXPECT_EQ(message.rfind("cannot load '" + path + "': ", 0), 0u) << message;
@@ -190,7 +190,7 @@ inline int CountPrefixed(const std::vector<std::string>& lines, const std::strin
   return n;
 }
 
-inline std::string AllWarnings(const Scene& scene) {
+inline std::string AllWarnings(const scenes::Scene& scene) {
   std::string out;
   for (const std::string& w : scene.warnings) out += w + " | ";
   return out;

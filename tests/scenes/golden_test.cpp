@@ -33,7 +33,7 @@
 #include "xenos_formats/pwl_gamma.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 namespace fs = std::filesystem;
@@ -46,7 +46,7 @@ using raster::SampleBits;
 
 // `xenoscope render --out x.png`'s rule (raster/surface_readout.h): decoded, samples averaged, x255. Not
 // tone-mapped.
-ImageRgba8 DisplayImage(const raster::SurfaceImage& image) {
+core::ImageRgba8 DisplayImage(const raster::SurfaceImage& image) {
   return raster::ToUnorm8Display(raster::DecodeSamplesAveraged(image));
 }
 
@@ -87,7 +87,7 @@ enum class OracleMode { kOpaque, kBlend };
 struct OracleShape {
   std::vector<WindowPoint> outline;  // convex
   float z = 0.0f;
-  Float4 color{};
+  formats::Float4 color{};
   OracleMode mode = OracleMode::kOpaque;
 };
 
@@ -191,42 +191,42 @@ Side Classify(const std::vector<WindowPoint>& outline, int64_t sx, int64_t sy) {
 
 // The sample positions of the D3D10 standard pattern (1/16 px from the pixel centre), written out here from
 // the D3D10.1 specification's table; the renderer's order is taken from SampleOffsets once the set matches.
-std::vector<raster::SampleOffset> CheckedSampleOffsets(MsaaSamples msaa) {
+std::vector<raster::SampleOffset> CheckedSampleOffsets(formats::MsaaSamples msaa) {
   const std::vector<raster::SampleOffset> offsets =
       raster::SampleOffsets(msaa, raster::SamplePattern::kD3D10Standard);
   std::set<std::pair<int, int>> expected;
-  if (msaa == MsaaSamples::k1x) expected = {{0, 0}};
-  if (msaa == MsaaSamples::k2x) expected = {{4, 4}, {-4, -4}};
-  if (msaa == MsaaSamples::k4x) expected = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
+  if (msaa == formats::MsaaSamples::k1x) expected = {{0, 0}};
+  if (msaa == formats::MsaaSamples::k2x) expected = {{4, 4}, {-4, -4}};
+  if (msaa == formats::MsaaSamples::k4x) expected = {{-2, -6}, {6, -2}, {-6, 2}, {2, 6}};
   std::set<std::pair<int, int>> got;
   for (const raster::SampleOffset& o : offsets) got.insert({o.x, o.y});
   EXPECT_EQ(got, expected);
-  EXPECT_EQ(offsets.size(), SampleCount(msaa));
+  EXPECT_EQ(offsets.size(), formats::SampleCount(msaa));
   return offsets;
 }
 
 // The blend of AlphaBlend() on decoded values, as the output merger's read-modify-write: src * a +
 // dst * (1 - a) per channel in binary32 (inputs stay inside every format's clamp range in these scenes).
-Float4 AlphaBlendOver(const Float4& src, const Float4& dst) {
-  Float4 out{};
+formats::Float4 AlphaBlendOver(const formats::Float4& src, const formats::Float4& dst) {
+  formats::Float4 out{};
   for (int c = 0; c < 4; ++c) out[c] = src[c] * src[3] + dst[c] * (1.0f - src[3]);
   return out;
 }
 
 struct OracleSample {
   bool ambiguous = false;
-  PackedPixel bits;
+  formats::PackedPixel bits;
 };
 
 // Every sample of the frame per the oracle: clear, then the shapes in their list order (which must be the
 // order the draws execute), with a depth test LESS on world z (written by opaque shapes only).
-std::vector<OracleSample> OracleFrame(const std::vector<OracleShape>& shapes, ColorFormat format,
-                                      MsaaSamples msaa, const Float4& clear) {
+std::vector<OracleSample> OracleFrame(const std::vector<OracleShape>& shapes, formats::ColorFormat format,
+                                      formats::MsaaSamples msaa, const formats::Float4& clear) {
   const std::vector<raster::SampleOffset> offsets = CheckedSampleOffsets(msaa);
-  const uint32_t samples = SampleCount(msaa);
+  const uint32_t samples = formats::SampleCount(msaa);
   std::vector<OracleSample> frame(static_cast<std::size_t>(kSizePx) * kSizePx * samples);
   std::vector<float> depth(frame.size(), -1e30f);
-  const PackedPixel clear_bits = EncodePixel(format, clear);
+  const formats::PackedPixel clear_bits = formats::EncodePixel(format, clear);
   for (OracleSample& s : frame) s.bits = clear_bits;
   for (const OracleShape& shape : shapes) {
     for (uint32_t y = 0; y < kSizePx; ++y) {
@@ -238,11 +238,11 @@ std::vector<OracleSample> OracleFrame(const std::vector<OracleShape>& shapes, Co
           if (side == Side::kOnEdge) frame[i].ambiguous = true;
           if (side != Side::kInside || !(shape.z > depth[i])) continue;
           if (shape.mode == OracleMode::kOpaque) {
-            frame[i].bits = EncodePixel(format, shape.color);
+            frame[i].bits = formats::EncodePixel(format, shape.color);
             depth[i] = shape.z;
           } else {
-            frame[i].bits =
-                EncodePixel(format, AlphaBlendOver(shape.color, DecodePixel(format, frame[i].bits)));
+            frame[i].bits = formats::EncodePixel(
+                format, AlphaBlendOver(shape.color, formats::DecodePixel(format, frame[i].bits)));
           }
         }
       }
@@ -264,7 +264,7 @@ uint64_t ExpectMatchesOracle(const raster::SurfaceImage& image, const std::vecto
             oracle[(static_cast<std::size_t>(y) * image.width_px + x) * image.samples + s];
         if (expected.ambiguous) continue;
         ++compared;
-        const PackedPixel got = SampleBits(image, x, y, s);
+        const formats::PackedPixel got = SampleBits(image, x, y, s);
         if (got != expected.bits && wrong++ < 8) {
           ADD_FAILURE() << "pixel " << x << "," << y << " sample " << s << ": got " << Hex64(got.lo)
                         << ", oracle " << Hex64(expected.bits.lo);
@@ -279,14 +279,14 @@ uint64_t ExpectMatchesOracle(const raster::SurfaceImage& image, const std::vecto
 // ---------------------------------------------------------------------------------------------------------
 // The scenes.
 
-const Float4 kClear = {0.0f, 0.0f, 0.0f, 1.0f};
+const formats::Float4 kClear = {0.0f, 0.0f, 0.0f, 1.0f};
 
 struct GoldenCase {
   std::string name;
   std::string scene;  // which builder
   std::string description;
-  ColorFormat format = ColorFormat::k_8_8_8_8;
-  MsaaSamples msaa = MsaaSamples::k1x;
+  formats::ColorFormat format = formats::ColorFormat::k_8_8_8_8;
+  formats::MsaaSamples msaa = formats::MsaaSamples::k1x;
   std::function<void(GoldenScene&)> build;
   // Independent checks of the rendered frame (the oracle and anything scene-specific).
   std::function<void(const GoldenCase&, const GoldenScene&, const raster::SurfaceImage&)> check;
@@ -319,7 +319,7 @@ void BuildFan(GoldenScene& g) {
 
 void CheckFan(const GoldenCase& c, const GoldenScene& g, const raster::SurfaceImage& image) {
   const std::vector<OracleSample> oracle = OracleFrame(g.oracle(), c.format, c.msaa, kClear);
-  const PackedPixel clear_bits = EncodePixel(c.format, kClear);
+  const formats::PackedPixel clear_bits = formats::EncodePixel(c.format, kClear);
   uint64_t covered = 0, expected_covered = 0, compared = 0;
   for (uint32_t y = 0; y < kSizePx; ++y) {
     for (uint32_t x = 0; x < kSizePx; ++x) {
@@ -327,7 +327,7 @@ void CheckFan(const GoldenCase& c, const GoldenScene& g, const raster::SurfaceIm
       if (o.ambiguous) continue;
       ++compared;
       const bool inside = o.bits != clear_bits;
-      const PackedPixel got = SampleBits(image, x, y, 0);
+      const formats::PackedPixel got = SampleBits(image, x, y, 0);
       expected_covered += inside;
       covered += got != clear_bits;
       if (inside != (got != clear_bits)) ADD_FAILURE() << "coverage differs at " << x << "," << y;
@@ -340,11 +340,11 @@ void CheckFan(const GoldenCase& c, const GoldenScene& g, const raster::SurfaceIm
   EXPECT_EQ(covered, expected_covered);
   EXPECT_GT(compared, 4000u);
   // The centre vertex sits on pixel (32, 32)'s centre: its barycentric weight is exactly 1.
-  EXPECT_EQ(SampleBits(image, 32, 32, 0), EncodePixel(c.format, {1.0f, 1.0f, 1.0f, 1.0f}));
+  EXPECT_EQ(SampleBits(image, 32, 32, 0), formats::EncodePixel(c.format, {1.0f, 1.0f, 1.0f, 1.0f}));
   // Next to the centre the colour is still nearly white; near the rim it is nearly the rim vertex's.
-  const PackedPixel near_centre = SampleBits(image, 33, 32, 0);
+  const formats::PackedPixel near_centre = SampleBits(image, 33, 32, 0);
   for (int ch = 0; ch < 3; ++ch) EXPECT_GE((near_centre.lo >> (8 * ch)) & 0xFFu, 240u);
-  const PackedPixel near_rim = SampleBits(image, 59, 32, 0);  // next to rim vertex 3 (yellow)
+  const formats::PackedPixel near_rim = SampleBits(image, 59, 32, 0);  // next to rim vertex 3 (yellow)
   EXPECT_GE(near_rim.lo & 0xFFu, 240u);
   EXPECT_GE((near_rim.lo >> 8) & 0xFFu, 240u);
   EXPECT_LE((near_rim.lo >> 16) & 0xFFu, 30u);
@@ -366,7 +366,7 @@ void BuildBlendQuads(GoldenScene& g) {
   const glm::vec4 layer(0.75f, 0.25f, 1.0f, 0.5f);
   MeshInstance& layers = g.Rect(44.25, 4.25, 54.25, 14.25, 2.5f, g.Material(layer, AlphaMode::kBlend));
   g.AppendRect(layers, 48.25, 8.25, 60.25, 18.25, 0.5f);
-  const auto rgba = [](glm::vec4 v) { return Float4{v.r, v.g, v.b, v.a}; };
+  const auto rgba = [](glm::vec4 v) { return formats::Float4{v.r, v.g, v.b, v.a}; };
   g.Expect({GoldenScene::RectOutline(8.25, 8.25, 56.25, 56.25), 0.0f, rgba(grey), OracleMode::kOpaque});
   g.Expect({GoldenScene::RectOutline(20.25, 4.25, 24.25, 60.25), 3.0f, rgba(green), OracleMode::kOpaque});
   g.Expect({GoldenScene::RectOutline(4.25, 44.25, 30.25, 50.25), -1.0f, rgba(hidden), OracleMode::kOpaque});
@@ -378,7 +378,8 @@ void BuildBlendQuads(GoldenScene& g) {
 
 void CheckWholeFrame(const GoldenCase& c, const GoldenScene& g, const raster::SurfaceImage& image) {
   const uint64_t compared = ExpectMatchesOracle(image, OracleFrame(g.oracle(), c.format, c.msaa, kClear));
-  EXPECT_EQ(compared, uint64_t{kSizePx} * kSizePx * SampleCount(c.msaa));  // edges are off the sample grid
+  EXPECT_EQ(compared,
+            uint64_t{kSizePx} * kSizePx * formats::SampleCount(c.msaa));  // edges are off the sample grid
 }
 
 // 4x MSAA: a white triangle with three slanted edges on the 1/16 grid, and a 50 % blended quad across one
@@ -401,7 +402,7 @@ void CheckMsaaEdge(const GoldenCase& c, const GoldenScene& g, const raster::Surf
   const uint64_t compared = ExpectMatchesOracle(image, oracle);
   EXPECT_GT(compared, uint64_t{kSizePx} * kSizePx * 4 - 64);
   // Edge pixels exist with every partial coverage count (1, 2, 3 of 4 samples white).
-  const PackedPixel white = EncodePixel(c.format, {1.0f, 1.0f, 1.0f, 1.0f});
+  const formats::PackedPixel white = formats::EncodePixel(c.format, {1.0f, 1.0f, 1.0f, 1.0f});
   std::set<int> partial_counts;
   for (uint32_t y = 0; y < kSizePx; ++y) {
     for (uint32_t x = 0; x < kSizePx; ++x) {
@@ -449,27 +450,28 @@ void BuildTextured(GoldenScene& g) {
 
 void CheckTextured(const GoldenCase& c, const GoldenScene&, const raster::SurfaceImage& image) {
   const std::vector<uint8_t> texels = GradientTexels();
-  const PackedPixel clear_bits = EncodePixel(c.format, kClear);
-  Float4 board{};
+  const formats::PackedPixel clear_bits = formats::EncodePixel(c.format, kClear);
+  formats::Float4 board{};
   for (int ch = 0; ch < 4; ++ch) {
     const int code = (2 * kCheckerA[ch] + 2 * kCheckerB[ch] + 2) >> 2;  // level 1 of the box-filtered chain
-    board[ch] =
-        ch < 3 ? DecodePwlGammaToLinearF32(static_cast<uint32_t>(code)) : static_cast<float>(code) / 255.0f;
+    board[ch] = ch < 3 ? formats::DecodePwlGammaToLinearF32(static_cast<uint32_t>(code))
+                       : static_cast<float>(code) / 255.0f;
   }
   board[3] = 1.0f;  // OPAQUE
   uint64_t wrong = 0;
   for (uint32_t y = 0; y < kSizePx; ++y) {
     for (uint32_t x = 0; x < kSizePx; ++x) {
-      PackedPixel expected = clear_bits;
+      formats::PackedPixel expected = clear_bits;
       if (x >= 16 && x < 48 && y >= 16 && y < 48) {
         const std::size_t t = ((y - 16) / 4 * 8 + (x - 16) / 4) * 4;
-        expected = EncodePixel(
-            c.format, {DecodePwlGammaToLinearF32(texels[t]), DecodePwlGammaToLinearF32(texels[t + 1]),
-                       0.5f * DecodePwlGammaToLinearF32(texels[t + 2]), 1.0f});
+        expected =
+            formats::EncodePixel(c.format, {formats::DecodePwlGammaToLinearF32(texels[t]),
+                                            formats::DecodePwlGammaToLinearF32(texels[t + 1]),
+                                            0.5f * formats::DecodePwlGammaToLinearF32(texels[t + 2]), 1.0f});
       } else if (x >= 52 && x < 56 && y >= 8 && y < 12) {
-        expected = EncodePixel(c.format, board);
+        expected = formats::EncodePixel(c.format, board);
       }
-      const PackedPixel got = SampleBits(image, x, y, 0);
+      const formats::PackedPixel got = SampleBits(image, x, y, 0);
       if (got != expected && wrong++ < 8)
         ADD_FAILURE() << "pixel " << x << "," << y << ": got " << Hex64(got.lo) << ", expected "
                       << Hex64(expected.lo);
@@ -504,11 +506,11 @@ void CheckCullMask(const GoldenCase& c, const GoldenScene& g, const raster::Surf
   const uint64_t compared =
       ExpectMatchesOracle(image, OracleFrame(g.oracle(), c.format, c.msaa, kClear), in_mask);
   EXPECT_GT(compared, 3000u);
-  const PackedPixel clear_bits = EncodePixel(c.format, kClear);
+  const formats::PackedPixel clear_bits = formats::EncodePixel(c.format, kClear);
   for (uint32_t y = 44; y < 56; ++y) {
     for (uint32_t x = 8; x < 56; ++x) {
       const double alpha = (x + 0.5 - 8.0) / 48.0;  // linear in x across the quad
-      const PackedPixel got = SampleBits(image, x, y, 0);
+      const formats::PackedPixel got = SampleBits(image, x, y, 0);
       if (alpha < 0.49) {
         EXPECT_EQ(got, clear_bits) << x << "," << y;
       } else if (alpha > 0.51) {
@@ -522,32 +524,32 @@ void CheckCullMask(const GoldenCase& c, const GoldenScene& g, const raster::Surf
 
 std::vector<GoldenCase> AllCases() {
   std::vector<GoldenCase> cases;
-  cases.push_back({"fan_vertex_colors", "fan", "12-triangle fan, vertex colours, 1x", ColorFormat::k_8_8_8_8,
-                   MsaaSamples::k1x, BuildFan, CheckFan});
-  for (const auto& [suffix, format] :
-       {std::pair{"8888", ColorFormat::k_8_8_8_8}, std::pair{"7e3", ColorFormat::k_2_10_10_10_FLOAT},
-        std::pair{"gamma", ColorFormat::k_8_8_8_8_GAMMA}}) {
+  cases.push_back({"fan_vertex_colors", "fan", "12-triangle fan, vertex colours, 1x",
+                   formats::ColorFormat::k_8_8_8_8, formats::MsaaSamples::k1x, BuildFan, CheckFan});
+  for (const auto& [suffix, format] : {std::pair{"8888", formats::ColorFormat::k_8_8_8_8},
+                                       std::pair{"7e3", formats::ColorFormat::k_2_10_10_10_FLOAT},
+                                       std::pair{"gamma", formats::ColorFormat::k_8_8_8_8_GAMMA}}) {
     cases.push_back({std::string("blend_quads_") + suffix, "blend_quads",
                      "opaque panels with depth test, two overlapping BLEND quads sorted far to near", format,
-                     MsaaSamples::k1x, BuildBlendQuads, CheckWholeFrame});
+                     formats::MsaaSamples::k1x, BuildBlendQuads, CheckWholeFrame});
   }
   cases.push_back({"msaa4_edge", "msaa_edge", "slanted triangle edges and a blended quad at 4x MSAA",
-                   ColorFormat::k_8_8_8_8, MsaaSamples::k4x, BuildMsaaEdge, CheckMsaaEdge});
+                   formats::ColorFormat::k_8_8_8_8, formats::MsaaSamples::k4x, BuildMsaaEdge, CheckMsaaEdge});
   cases.push_back({"textured_quads", "textured", "NEAREST-magnified and trilinear-minified textures",
-                   ColorFormat::k_8_8_8_8, MsaaSamples::k1x, BuildTextured, CheckTextured});
+                   formats::ColorFormat::k_8_8_8_8, formats::MsaaSamples::k1x, BuildTextured, CheckTextured});
   cases.push_back({"cull_and_mask", "cull_mask", "single/double-sided culling and a MASK alpha test",
-                   ColorFormat::k_8_8_8_8, MsaaSamples::k1x, BuildCullMask, CheckCullMask});
+                   formats::ColorFormat::k_8_8_8_8, formats::MsaaSamples::k1x, BuildCullMask, CheckCullMask});
   return cases;
 }
 
 raster::PassOutput Render(const GoldenCase& c, GoldenScene& g, raster::RendererOptions options = {}) {
   Scene& scene = g.scene();
   scene.bounds = ComputeBounds(scene.meshes);
-  Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
+  core::Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
   EXPECT_TRUE(draws.has_value()) << (draws ? "" : draws.error().message);
   if (!draws) return {};
   raster::Renderer renderer(options);
-  Expected<raster::PassOutput> frame =
+  core::Expected<raster::PassOutput> frame =
       RenderUnlit(renderer, UnlitTargets(kSizePx, kSizePx, c.format, c.msaa), scene, *draws, kClear);
   EXPECT_TRUE(frame.has_value()) << (frame ? "" : frame.error().message);
   if (!frame) return {};
@@ -598,17 +600,17 @@ void WriteFailureImages(const GoldenCase& c, const raster::SurfaceImage& image,
                         const std::vector<uint8_t>& raw) {
   std::error_code ec;
   fs::create_directories(kFailureDir, ec);
-  const ImageRgba8 actual = DisplayImage(image);
+  const core::ImageRgba8 actual = DisplayImage(image);
   const fs::path base = kFailureDir / c.name;
-  (void)WriteImagePng8(base.string() + "-actual.png", actual);
-  (void)WriteFileAtomically(base.string() + "-actual.raw", raw);
-  Expected<ImageRgba8> expected = ReadImageRgba8((kGoldenDir / (c.name + ".png")).string());
+  (void)core::WriteImagePng8(base.string() + "-actual.png", actual);
+  (void)core::WriteFileAtomically(base.string() + "-actual.raw", raw);
+  core::Expected<core::ImageRgba8> expected = core::ReadImageRgba8((kGoldenDir / (c.name + ".png")).string());
   if (!expected || expected->width != actual.width || expected->height != actual.height) {
     std::fprintf(stderr, "golden %s: no expected PNG to compare with\n", c.name.c_str());
     return;
   }
-  (void)WriteImagePng8(base.string() + "-expected.png", *expected);
-  ImageRgba8 diff = actual;
+  (void)core::WriteImagePng8(base.string() + "-expected.png", *expected);
+  core::ImageRgba8 diff = actual;
   uint64_t differing = 0;
   for (std::size_t p = 0; p < diff.pixels.size(); p += 4) {
     bool any = false;
@@ -621,7 +623,7 @@ void WriteFailureImages(const GoldenCase& c, const raster::SurfaceImage& image,
     diff.pixels[p + 3] = 255;
     differing += any;
   }
-  (void)WriteImagePng8(base.string() + "-diff.png", diff);
+  (void)core::WriteImagePng8(base.string() + "-diff.png", diff);
   std::fprintf(stderr,
                "golden %s: %llu display pixels differ (raw bytes may differ where the display does not); "
                "images in %s\n",
@@ -639,7 +641,7 @@ TEST(Golden, RawBytesMatchTheManifest) {
         "tests/golden/README.md only.";
     manifest["hash"] = "fnv1a64";
     manifest["goldens"] = nlohmann::ordered_json::array();
-    std::vector<std::pair<std::string, ImageRgba8>> images;
+    std::vector<std::pair<std::string, core::ImageRgba8>> images;
     for (const GoldenCase& c : cases) {
       GoldenScene g;
       c.build(g);
@@ -651,8 +653,8 @@ TEST(Golden, RawBytesMatchTheManifest) {
       manifest["goldens"].push_back({{"name", c.name},
                                      {"scene", c.scene},
                                      {"description", c.description},
-                                     {"format", std::string(ColorFormatName(c.format))},
-                                     {"msaa", SampleCount(c.msaa)},
+                                     {"format", std::string(formats::ColorFormatName(c.format))},
+                                     {"msaa", formats::SampleCount(c.msaa)},
                                      {"width", kSizePx},
                                      {"height", kSizePx},
                                      {"raw_bytes", raw.size()},
@@ -660,12 +662,12 @@ TEST(Golden, RawBytesMatchTheManifest) {
       images.emplace_back(c.name, DisplayImage(frame.colors[0]));
     }
     for (const auto& [name, image] : images) {
-      const Status written = WriteImagePng8((kGoldenDir / (name + ".png")).string(), image);
+      const core::Status written = core::WriteImagePng8((kGoldenDir / (name + ".png")).string(), image);
       ASSERT_TRUE(written.has_value()) << written.error().message;
     }
     const std::string text = manifest.dump(2) + "\n";
-    const Status written =
-        WriteFileAtomically(manifest_path.string(), std::vector<uint8_t>(text.begin(), text.end()));
+    const core::Status written =
+        core::WriteFileAtomically(manifest_path.string(), std::vector<uint8_t>(text.begin(), text.end()));
     ASSERT_TRUE(written.has_value()) << written.error().message;
     std::printf("updated %s (%zu goldens)\n", manifest_path.c_str(), cases.size());
     return;
@@ -688,8 +690,8 @@ TEST(Golden, RawBytesMatchTheManifest) {
     const auto entry = std::find_if(manifest["goldens"].begin(), manifest["goldens"].end(),
                                     [&](const nlohmann::json& e) { return e.value("name", "") == c.name; });
     if (entry == manifest["goldens"].end()) continue;  // reported above
-    EXPECT_EQ(entry->value("format", ""), ColorFormatName(c.format)) << c.name;
-    EXPECT_EQ(entry->value("msaa", 0u), SampleCount(c.msaa)) << c.name;
+    EXPECT_EQ(entry->value("format", ""), formats::ColorFormatName(c.format)) << c.name;
+    EXPECT_EQ(entry->value("msaa", 0u), formats::SampleCount(c.msaa)) << c.name;
     EXPECT_EQ(entry->value("width", 0u), kSizePx) << c.name;
     EXPECT_EQ(entry->value("height", 0u), kSizePx) << c.name;
     GoldenScene g;
@@ -710,4 +712,4 @@ TEST(Golden, RawBytesMatchTheManifest) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

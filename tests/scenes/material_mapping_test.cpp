@@ -13,7 +13,7 @@
 
 #include "shaders_cpp/pixel/layered_material_shader.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 SceneImage Image2x2(std::vector<uint8_t> rgba) {
@@ -224,7 +224,7 @@ TEST(MaterialMapping, HaloMaterialTexel) {
 TEST(MaterialMapping, BrokenReferencesAreIgnoredWithAWarning) {
   Scene scene = TexturedScene();
   scene.materials[0].normal_texture.image = 9;        // out of range
-  scene.images[1].pixels = ImageRgba8{};              // metallicRoughness image failed to decode
+  scene.images[1].pixels = core::ImageRgba8{};        // metallicRoughness image failed to decode
   scene.materials[0].occlusion_texture.texcoord = 2;  // unsupported set
   const MappedMaterial out = MapSceneMaterial(scene, 0);
   EXPECT_EQ(out.params.normal_texture, nullptr);
@@ -268,4 +268,4 @@ TEST(MaterialMapping, MappedParamsUnderTheLayeredShader) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

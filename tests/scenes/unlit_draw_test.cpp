@@ -10,7 +10,7 @@
 
 #include "xenos_formats/rt_pixel_codec.h"
 
-namespace xs {
+namespace xs::scenes {
 namespace {
 
 glm::vec4 Project(const glm::mat4& m, glm::vec3 p) { return m * glm::vec4(p, 1.0f); }
@@ -26,7 +26,7 @@ SceneCamera Perspective(float yfov, float znear, float zfar) {
 
 TEST(UnlitCamera, PerspectiveMapsNearToZeroAndFarToW) {
   const float aspect = 1.5f;
-  const Expected<glm::mat4> m = ClipFromView(Perspective(1.0f, 0.5f, 100.0f), aspect);
+  const core::Expected<glm::mat4> m = ClipFromView(Perspective(1.0f, 0.5f, 100.0f), aspect);
   ASSERT_TRUE(m.has_value());
   const glm::vec4 near_point = Project(*m, {0.0f, 0.0f, -0.5f});
   EXPECT_NEAR(near_point.z / near_point.w, 0.0f, 1e-6f);
@@ -43,7 +43,7 @@ TEST(UnlitCamera, PerspectiveMapsNearToZeroAndFarToW) {
 }
 
 TEST(UnlitCamera, InfinitePerspectiveApproachesW) {
-  const Expected<glm::mat4> m = ClipFromView(Perspective(0.8f, 0.1f, 0.0f), 1.0f);
+  const core::Expected<glm::mat4> m = ClipFromView(Perspective(0.8f, 0.1f, 0.0f), 1.0f);
   ASSERT_TRUE(m.has_value());
   const glm::vec4 near_point = Project(*m, {0.0f, 0.0f, -0.1f});
   EXPECT_NEAR(near_point.z / near_point.w, 0.0f, 1e-6f);
@@ -59,7 +59,7 @@ TEST(UnlitCamera, OrthographicUsesYmagAndTheViewportAspect) {
   camera.ymag = 2.0f;
   camera.znear_m = 1.0f;
   camera.zfar_m = 9.0f;
-  const Expected<glm::mat4> m = ClipFromView(camera, 2.0f);
+  const core::Expected<glm::mat4> m = ClipFromView(camera, 2.0f);
   ASSERT_TRUE(m.has_value());
   const glm::vec4 p = Project(*m, {4.0f, -2.0f, -1.0f});
   EXPECT_EQ(p.x, 1.0f);
@@ -184,7 +184,7 @@ Scene OrderScene() {
 
 TEST(UnlitDraws, OpaqueAndMaskFirstThenBlendFarToNear) {
   const Scene scene = OrderScene();
-  const Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
+  const core::Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
   ASSERT_TRUE(draws.has_value()) << draws.error().message;
   EXPECT_EQ(draws->draw_meshes, (std::vector<int>{1, 4, 2, 0}));
   EXPECT_EQ(draws->triangles, 4u);
@@ -223,11 +223,11 @@ TEST(UnlitDraws, VertexStageProjectsAndPassesColourAndTransformedUv) {
   mesh.texcoords1 = {{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}};
   SceneMaterial& material = scene.materials[0];
   material.base_color_texture.image = -1;  // no texture: uv still passed through untransformed
-  const Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
+  const core::Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
   ASSERT_TRUE(draws.has_value());
   raster::VertexOutput out;
   draws->draws[0].vertex_stage(1, out);
-  const Expected<glm::mat4> m = ClipFromWorld(scene.camera, 1.0f);
+  const core::Expected<glm::mat4> m = ClipFromWorld(scene.camera, 1.0f);
   const glm::vec4 expected = *m * glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
   EXPECT_EQ(out.position, (raster::Vec4{expected.x, expected.y, expected.z, expected.w}));
   EXPECT_EQ(out.varyings[0], (raster::Vec4{0.25f, 0.5f, 0.75f, 1.0f}));
@@ -241,7 +241,7 @@ TEST(UnlitDraws, VertexStageProjectsAndPassesColourAndTransformedUv) {
   material.base_color_texture.image = 0;
   material.base_color_texture.texcoord = 1;
   material.base_color_texture.transform.offset = {0.5f, 0.25f};
-  const Expected<UnlitDraws> textured = BuildUnlitDraws(scene, scene.camera, 1.0f);
+  const core::Expected<UnlitDraws> textured = BuildUnlitDraws(scene, scene.camera, 1.0f);
   ASSERT_TRUE(textured.has_value());
   EXPECT_EQ(textured->textures.size(), 1u);
   textured->draws[0].vertex_stage(1, out);
@@ -251,7 +251,7 @@ TEST(UnlitDraws, VertexStageProjectsAndPassesColourAndTransformedUv) {
 TEST(UnlitDraws, BadMaterialIndexIsAnError) {
   Scene scene = OrderScene();
   scene.meshes[2].material = 7;
-  const Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
+  const core::Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
   ASSERT_FALSE(draws.has_value());
   EXPECT_NE(draws.error().message.find("blend far"), std::string::npos) << draws.error().message;
 }
@@ -297,27 +297,30 @@ TEST(UnlitShader, MultipliesFactorColourAndTexelAndForcesOpaqueAlpha) {
 
 TEST(RenderUnlit, BlendingIntoFp16IsRefusedUnlessHostPolicy) {
   const Scene scene = OrderScene();
-  const Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
+  const core::Expected<UnlitDraws> draws = BuildUnlitDraws(scene, scene.camera, 1.0f);
   ASSERT_TRUE(draws.has_value());
   const raster::TargetSetup targets =
-      UnlitTargets(32, 32, ColorFormat::k_16_16_16_16_FLOAT, MsaaSamples::k1x);
+      UnlitTargets(32, 32, formats::ColorFormat::k_16_16_16_16_FLOAT, formats::MsaaSamples::k1x);
   raster::Renderer refusing;
-  const Expected<raster::PassOutput> refused = RenderUnlit(refusing, targets, scene, *draws, {0, 0, 0, 1});
+  const core::Expected<raster::PassOutput> refused =
+      RenderUnlit(refusing, targets, scene, *draws, {0, 0, 0, 1});
   ASSERT_FALSE(refused.has_value());
   EXPECT_NE(refused.error().message.find("mesh 'blend far'"), std::string::npos) << refused.error().message;
   raster::RendererOptions host;
   host.float_blend = raster::FloatBlendPolicy::kHost;
   raster::Renderer blending(host);
-  const Expected<raster::PassOutput> frame = RenderUnlit(blending, targets, scene, *draws, {0, 0, 0, 1});
+  const core::Expected<raster::PassOutput> frame =
+      RenderUnlit(blending, targets, scene, *draws, {0, 0, 0, 1});
   ASSERT_TRUE(frame.has_value()) << frame.error().message;
   EXPECT_EQ(frame->colors.size(), 1u);
   ASSERT_TRUE(frame->depth.has_value());
   EXPECT_EQ(frame->stats.draws, 4u);
   // The renderer is usable again after a refused frame.
-  const Expected<raster::PassOutput> again = RenderUnlit(
-      refusing, UnlitTargets(32, 32, ColorFormat::k_8_8_8_8, MsaaSamples::k1x), scene, *draws, {0, 0, 0, 1});
+  const core::Expected<raster::PassOutput> again =
+      RenderUnlit(refusing, UnlitTargets(32, 32, formats::ColorFormat::k_8_8_8_8, formats::MsaaSamples::k1x),
+                  scene, *draws, {0, 0, 0, 1});
   EXPECT_TRUE(again.has_value());
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::scenes

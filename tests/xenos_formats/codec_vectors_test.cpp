@@ -26,7 +26,7 @@
 #include "xenos_formats/unorm.h"
 #include "xenos_formats/xenos_half.h"
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 using namespace codec_test;  // NOLINT: the shared sweep names and helpers
@@ -365,4 +365,4 @@ TEST(HaloOld7e3, IsTheNative7e3ValueOverThirtyTwoForEveryCode) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

@@ -7,7 +7,7 @@
 #include "tests/xenos_formats/encode_cases.h"
 #include "tests/xenos_formats/float_sweep.h"
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 class ExhaustiveEncode : public ::testing::TestWithParam<test::EncodeCase> {};
@@ -20,4 +20,4 @@ INSTANTIATE_TEST_SUITE_P(AllPatterns, ExhaustiveEncode, ::testing::ValuesIn(test
                          test::EncodeCaseName);
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

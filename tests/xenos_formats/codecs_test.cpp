@@ -29,7 +29,7 @@
 #include "xenos_formats/unorm.h"
 #include "xenos_formats/xenos_half.h"
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 using namespace codec_test;  // NOLINT: the shared sweep names and helpers
@@ -366,4 +366,4 @@ TEST(RoundTrip, PwlGammaEveryCode) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

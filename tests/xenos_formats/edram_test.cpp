@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 RenderTargetSet MakeSet(uint32_t width_px, uint32_t height_px, MsaaSamples msaa,
@@ -432,4 +432,4 @@ TEST(EdramAddressDeathTest, ProgrammerErrorsAbortWithOperands) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

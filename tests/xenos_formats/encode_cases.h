@@ -204,13 +204,13 @@ inline double Value20e4(uint32_t code) { return ref::Float20e4Value(code); }
 inline double ValueFixed16(uint32_t code) { return static_cast<double>(ref::DecodeFixed16(code)); }
 inline double ValueCode(uint32_t code) { return static_cast<double>(code); }  // unorm, PWL: code order
 
-template <Fp16Range kRange, Fp16Rounding kRounding>
+template <formats::Fp16Range kRange, formats::Fp16Rounding kRounding>
 uint32_t RefHalf(float x) {
   return ref::EncodeXenosHalf(x, kRange, kRounding);
 }
-template <Fp16Range kRange, Fp16Rounding kRounding>
+template <formats::Fp16Range kRange, formats::Fp16Rounding kRounding>
 uint32_t ImplHalf(float x) {
-  return XenosHalf::Encode(x, kRange, kRounding).Bits();
+  return formats::XenosHalf::Encode(x, kRange, kRounding).Bits();
 }
 template <int kBits>
 uint32_t RefUnorm(float x) {
@@ -218,17 +218,17 @@ uint32_t RefUnorm(float x) {
 }
 template <int kBits>
 uint32_t ImplUnorm(float x) {
-  return EncodeUnormF32MulAddTrunc(x, kBits);
+  return formats::EncodeUnormF32MulAddTrunc(x, kBits);
 }
 
-using R = Fp16Range;
-using Q = Fp16Rounding;
+using R = formats::Fp16Range;
+using Q = formats::Fp16Rounding;
 
 inline const std::array<EncodeCase, 14> kEncodeCases = {{
     {"f7e3_xenia", ref::EncodeFloat7e3XeniaShiftThenRne,
-     [](float x) { return Float7e3::EncodeXeniaShiftThenRne(x).Bits(); }, Value7e3, Bases7e3, true},
+     [](float x) { return formats::Float7e3::EncodeXeniaShiftThenRne(x).Bits(); }, Value7e3, Bases7e3, true},
     {"f7e3_exact_rne", ref::EncodeFloat7e3ExactRne,
-     [](float x) { return Float7e3::EncodeExactRne(x).Bits(); }, Value7e3, Bases7e3, true},
+     [](float x) { return formats::Float7e3::EncodeExactRne(x).Bits(); }, Value7e3, Bases7e3, true},
     {"f16_ieee_rne", RefHalf<R::kIeee65504, Q::kNearestEven>, ImplHalf<R::kIeee65504, Q::kNearestEven>,
      ValueHalf, BasesXenosHalf, true},
     {"f16_ieee_toward_zero", RefHalf<R::kIeee65504, Q::kTowardZero>, ImplHalf<R::kIeee65504, Q::kTowardZero>,
@@ -238,16 +238,18 @@ inline const std::array<EncodeCase, 14> kEncodeCases = {{
     {"f16_extended_toward_zero", RefHalf<R::kExtended131008, Q::kTowardZero>,
      ImplHalf<R::kExtended131008, Q::kTowardZero>, ValueHalf, BasesXenosHalf, true},
     {"f20e4_rne", ref::EncodeFloat20e4XeniaRne,
-     [](float x) { return Float20e4::EncodeXeniaShiftThenRne(x).Bits(); }, Value20e4, Bases20e4, true},
+     [](float x) { return formats::Float20e4::EncodeXeniaShiftThenRne(x).Bits(); }, Value20e4, Bases20e4,
+     true},
     {"f20e4_truncate", ref::EncodeFloat20e4XeniaTruncate,
-     [](float x) { return Float20e4::EncodeXeniaShiftThenTruncate(x).Bits(); }, Value20e4, Bases20e4, true},
+     [](float x) { return formats::Float20e4::EncodeXeniaShiftThenTruncate(x).Bits(); }, Value20e4, Bases20e4,
+     true},
     {"unorm2", RefUnorm<2>, ImplUnorm<2>, ValueCode, BasesUnorm<2>, false},
     {"unorm8", RefUnorm<8>, ImplUnorm<8>, ValueCode, BasesUnorm<8>, false},
     {"unorm10", RefUnorm<10>, ImplUnorm<10>, ValueCode, BasesUnorm<10>, false},
-    {"unorm24", ref::EncodeUnorm24, EncodeUnorm24F32MulRne, ValueCode, BasesUnorm24, false},
-    {"fixed16", ref::EncodeFixed16, [](float x) { return Fixed16::EncodeRoundHalfAway(x).Bits(); },
+    {"unorm24", ref::EncodeUnorm24, formats::EncodeUnorm24F32MulRne, ValueCode, BasesUnorm24, false},
+    {"fixed16", ref::EncodeFixed16, [](float x) { return formats::Fixed16::EncodeRoundHalfAway(x).Bits(); },
      ValueFixed16, BasesFixed16, false},
-    {"pwl_gamma8", ref::EncodePwlGamma, EncodeLinearToPwlGammaF32, ValueCode, BasesPwlGamma, false},
+    {"pwl_gamma8", ref::EncodePwlGamma, formats::EncodeLinearToPwlGammaF32, ValueCode, BasesPwlGamma, false},
 }};
 
 inline std::vector<EncodeCase> ExhaustiveEncodeCases() {

@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 // The one-stop log window multiplies a constant-step ladder's step/v by (sqrt2 - 1/sqrt2)/ln 2 (derived by
@@ -118,4 +118,4 @@ TEST(TalkExposureTable, EveryRowNamesASchemeAndTheValuesOfTheTalk) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

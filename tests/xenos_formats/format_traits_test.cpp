@@ -5,7 +5,7 @@
 
 #include <set>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 TEST(FormatTraits, SixtyFourBitFormatsAreExactlyTheXeniaList) {
@@ -68,4 +68,4 @@ TEST(ColorFormatNames, HardwareSpellingsAndAliasesParse) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

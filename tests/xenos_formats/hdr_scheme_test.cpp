@@ -5,7 +5,7 @@
 #include <bit>
 #include <cmath>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 TEST(HdrScheme, NamesRoundTripAndDualDefaultsToEightPlusEight) {
@@ -128,4 +128,4 @@ TEST(HdrScheme, LdrBelowWhiteReconstructionKeepsTheLdrTarget) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

@@ -26,7 +26,7 @@
 #include "xenos_formats/unorm.h"
 #include "xenos_formats/xenos_half.h"
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 using namespace codec_test;  // NOLINT: the shared sweep names and helpers
@@ -395,4 +395,4 @@ TEST(DepthStencil, EncodeSaturatesThenUsesTheFormatRule) {
 }
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

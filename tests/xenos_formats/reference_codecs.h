@@ -225,18 +225,18 @@ inline const std::vector<double> kXenosHalfMagnitudes = [] {
 inline double XenosHalfTableMagnitude(uint32_t code15) { return kXenosHalfMagnitudes[code15]; }
 
 // Range policy: IEEE maximum 65504 (0x7BFF, what Xenia clamps to) or the extended maximum 131008 (0x7FFF).
-inline double XenosHalfRangeMax(Fp16Range range) {
-  return range == Fp16Range::kIeee65504 ? 65504.0 : 131008.0;
+inline double XenosHalfRangeMax(formats::Fp16Range range) {
+  return range == formats::Fp16Range::kIeee65504 ? 65504.0 : 131008.0;
 }
 
 // NaN -> +0 (0x0000). Otherwise keep the sign, clamp the magnitude to the range maximum (+-Inf -> +-max), and
 // take the nearest fp16 magnitude (ties to the even code) or the largest one not above it (toward zero).
-inline uint32_t EncodeXenosHalf(float x, Fp16Range range, Fp16Rounding rounding) {
+inline uint32_t EncodeXenosHalf(float x, formats::Fp16Range range, formats::Fp16Rounding rounding) {
   if (std::isnan(x)) return 0;
   const uint32_t sign = std::signbit(x) ? 0x8000u : 0u;
   double magnitude = std::fabs(static_cast<double>(x));
   if (magnitude > XenosHalfRangeMax(range)) magnitude = XenosHalfRangeMax(range);
-  const uint32_t code15 = rounding == Fp16Rounding::kNearestEven
+  const uint32_t code15 = rounding == formats::Fp16Rounding::kNearestEven
                               ? NearestEvenCode(magnitude, 0x8000u, XenosHalfTableMagnitude)
                               : FloorCode(magnitude, 0x8000u, XenosHalfTableMagnitude);
   return sign | code15;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace xs {
+namespace xs::formats {
 namespace {
 
 using Block8 = std::array<uint8_t, 8>;
@@ -287,4 +287,4 @@ static_assert(DecodeDxt1Block(kRedBlock)[0] == Rgba8{255, 0, 0, 255});
 static_assert(Bc4Palette(0, 255)[6] == 0 && Bc4Palette(0, 255)[7] == 255);
 
 }  // namespace
-}  // namespace xs
+}  // namespace xs::formats

@@ -13,7 +13,9 @@
 
 namespace xs::bake {
 
-std::vector<uint8_t> EncodeBc3ImageSquishClusterFit(std::span<const Rgba8> texels, int width, int height);
-std::vector<uint8_t> EncodeBc3ImageStbHighQuality(std::span<const Rgba8> texels, int width, int height);
+std::vector<uint8_t> EncodeBc3ImageSquishClusterFit(std::span<const formats::Rgba8> texels, int width,
+                                                    int height);
+std::vector<uint8_t> EncodeBc3ImageStbHighQuality(std::span<const formats::Rgba8> texels, int width,
+                                                  int height);
 
 }  // namespace xs::bake

@@ -20,15 +20,15 @@ using test::Bc3TestPattern;
 constexpr Bc3TestPattern kPatterns[] = {Bc3TestPattern::kSmooth, Bc3TestPattern::kNoisyGradient,
                                         Bc3TestPattern::kEdges, Bc3TestPattern::kRandom};
 
-std::array<Rgba8, 16> BlockAt(const std::vector<Rgba8>& image, int width, int bx, int by) {
-  std::array<Rgba8, 16> block{};
+std::array<formats::Rgba8, 16> BlockAt(const std::vector<formats::Rgba8>& image, int width, int bx, int by) {
+  std::array<formats::Rgba8, 16> block{};
   for (int i = 0; i < 16; ++i)
     block[i] = image[static_cast<std::size_t>(by * 4 + i / 4) * width + bx * 4 + i % 4];
   return block;
 }
 
 uint64_t Bc4SquaredError(uint32_t a0, uint32_t a1, const std::array<uint8_t, 16>& values) {
-  const auto palette = Bc4Palette(a0, a1);
+  const auto palette = formats::Bc4Palette(a0, a1);
   uint64_t sum = 0;
   for (const uint8_t v : values) {
     int best = 1 << 30;
@@ -76,7 +76,7 @@ TEST(Bc4Encoder, ConstantAndTwoLevelBlocksAreExact) {
 
 // The best 5:6:5 pair for one colour by exhaustive search per channel (channels are independent given the
 // shared index; index 0/1 = an endpoint, 2/3 = one third of the way, symmetric), through Bc1Palette itself.
-uint64_t BestSingleColourError(const Rgba8& c) {
+uint64_t BestSingleColourError(const formats::Rgba8& c) {
   uint64_t best_total = UINT64_MAX;
   for (const bool third : {false, true}) {
     uint64_t total = 0;
@@ -87,9 +87,9 @@ uint64_t BestSingleColourError(const Rgba8& c) {
       for (int e0 = 0; e0 < (1 << bits); ++e0) {
         for (int e1 = 0; e1 < (third ? (1 << bits) : 1); ++e1) {
           const auto palette =
-              Bc1Palette(static_cast<uint32_t>(e0 << shift), static_cast<uint32_t>(e1 << shift), false,
-                         Bc1PaletteRounding::kXeniaFloorThirds);
-          const Rgba8 entry = palette[third ? 2 : 0];
+              formats::Bc1Palette(static_cast<uint32_t>(e0 << shift), static_cast<uint32_t>(e1 << shift),
+                                  false, formats::Bc1PaletteRounding::kXeniaFloorThirds);
+          const formats::Rgba8 entry = palette[third ? 2 : 0];
           const int got = channel == 0 ? entry.r : channel == 1 ? entry.g : entry.b;
           best = std::min(best, (v - got) * (v - got));
         }
@@ -104,15 +104,16 @@ uint64_t BestSingleColourError(const Rgba8& c) {
 TEST(Bc3Encoder, SingleColourBlocksAreOptimal) {
   for (int i = 0; i < 256 + 64; ++i) {
     const uint32_t h = test::TestHash(static_cast<uint32_t>(i));
-    const Rgba8 c =
-        i < 256 ? Rgba8{static_cast<uint8_t>(i), static_cast<uint8_t>(i), static_cast<uint8_t>(i), 255}
-                : Rgba8{static_cast<uint8_t>(h), static_cast<uint8_t>(h >> 8), static_cast<uint8_t>(h >> 16),
-                        static_cast<uint8_t>(h >> 24)};
-    std::array<Rgba8, 16> texels{};
+    const formats::Rgba8 c =
+        i < 256
+            ? formats::Rgba8{static_cast<uint8_t>(i), static_cast<uint8_t>(i), static_cast<uint8_t>(i), 255}
+            : formats::Rgba8{static_cast<uint8_t>(h), static_cast<uint8_t>(h >> 8),
+                             static_cast<uint8_t>(h >> 16), static_cast<uint8_t>(h >> 24)};
+    std::array<formats::Rgba8, 16> texels{};
     texels.fill(c);
     const auto block = EncodeBc3Block(texels);
     const uint64_t alpha_error = 0;  // constant alpha is exact (above)
-    EXPECT_EQ(Bc3BlockSquaredError(block, texels, Bc1PaletteRounding::kXeniaFloorThirds),
+    EXPECT_EQ(Bc3BlockSquaredError(block, texels, formats::Bc1PaletteRounding::kXeniaFloorThirds),
               BestSingleColourError(c) * 16 + alpha_error)
         << int{c.r} << "," << int{c.g} << "," << int{c.b};
   }
@@ -125,15 +126,17 @@ TEST(Bc3Encoder, IndicesPickTheNearestDecodedEntry) {
     for (int b = 0; b < 16; ++b) {
       const auto texels = BlockAt(image, 16, b % 4, b / 4);
       const auto block = EncodeBc3Block(texels);
-      const auto decoded = DecodeDxt5Block(block);
-      const auto colours = Bc1Palette(LoadLe16(block, 8), LoadLe16(block, 10), false, {});
-      const auto alphas = Bc4Palette(block[0], block[1]);
+      const auto decoded = formats::DecodeDxt5Block(block);
+      const auto colours =
+          formats::Bc1Palette(formats::LoadLe16(block, 8), formats::LoadLe16(block, 10), false, {});
+      const auto alphas = formats::Bc4Palette(block[0], block[1]);
       for (int i = 0; i < 16; ++i) {
-        const auto d2 = [&](const Rgba8& p) {
+        const auto d2 = [&](const formats::Rgba8& p) {
           return (p.r - texels[i].r) * (p.r - texels[i].r) + (p.g - texels[i].g) * (p.g - texels[i].g) +
                  (p.b - texels[i].b) * (p.b - texels[i].b);
         };
-        for (const Rgba8& p : colours) EXPECT_LE(d2(decoded[i]), d2(p)) << "block " << b << " texel " << i;
+        for (const formats::Rgba8& p : colours)
+          EXPECT_LE(d2(decoded[i]), d2(p)) << "block " << b << " texel " << i;
         for (const uint8_t a : alphas)
           EXPECT_LE(std::abs(decoded[i].a - texels[i].a), std::abs(a - texels[i].a));
       }
@@ -180,7 +183,7 @@ TEST(Bc3Encoder, EdgeBlocksRepeatTheLastRowAndColumn) {
   ASSERT_EQ(blocks.size(), 2u * 2u * 16u);
   for (int by = 0; by < 2; ++by) {
     for (int bx = 0; bx < 2; ++bx) {
-      std::array<Rgba8, 16> texels{};
+      std::array<formats::Rgba8, 16> texels{};
       for (int i = 0; i < 16; ++i)
         texels[i] = image[static_cast<std::size_t>(std::min(by * 4 + i / 4, h - 1)) * w +
                           std::min(bx * 4 + i % 4, w - 1)];

@@ -14,8 +14,9 @@ namespace xs::test {
 
 enum class Bc3TestPattern { kSmooth, kNoisyGradient, kEdges, kRandom };
 
-inline std::vector<Rgba8> MakeBc3TestImage(Bc3TestPattern pattern, int width, int height, uint32_t seed) {
-  std::vector<Rgba8> image(static_cast<std::size_t>(width) * height);
+inline std::vector<formats::Rgba8> MakeBc3TestImage(Bc3TestPattern pattern, int width, int height,
+                                                    uint32_t seed) {
+  std::vector<formats::Rgba8> image(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       const uint32_t h = TestHash(seed * 0x9E3779B9U ^ static_cast<uint32_t>(y * width + x));
@@ -51,7 +52,8 @@ inline std::vector<Rgba8> MakeBc3TestImage(Bc3TestPattern pattern, int width, in
 }
 
 // Peak signal-to-noise ratio in dB over r, g, b (and a when `with_alpha`), peak 255.
-inline double Bc3Psnr(const std::vector<Rgba8>& a, const std::vector<Rgba8>& b, bool with_alpha) {
+inline double Bc3Psnr(const std::vector<formats::Rgba8>& a, const std::vector<formats::Rgba8>& b,
+                      bool with_alpha) {
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     const double dr = a[i].r - b[i].r, dg = a[i].g - b[i].g, db = a[i].b - b[i].b, da = a[i].a - b[i].a;

@@ -263,8 +263,8 @@ double HalfEndpointGap(int bits) {
   double widest = 0.0;
   const uint32_t max_code = (1u << bits) - 1u;
   for (uint32_t v = 0; v < max_code; ++v) {
-    const uint32_t lo = bits == 5 ? Expand5To8(v) : Expand6To8(v);
-    const uint32_t hi = bits == 5 ? Expand5To8(v + 1) : Expand6To8(v + 1);
+    const uint32_t lo = bits == 5 ? formats::Expand5To8(v) : formats::Expand6To8(v);
+    const uint32_t hi = bits == 5 ? formats::Expand5To8(v + 1) : formats::Expand6To8(v + 1);
     widest = std::fmax(widest, (hi - lo) / 255.0);
   }
   return widest / 2.0;
@@ -272,7 +272,7 @@ double HalfEndpointGap(int bits) {
 
 bool OnEndpointGrid(double value, int bits) {
   for (uint32_t v = 0; v < (1u << bits); ++v) {
-    const uint32_t c8 = bits == 5 ? Expand5To8(v) : (bits == 6 ? Expand6To8(v) : v);
+    const uint32_t c8 = bits == 5 ? formats::Expand5To8(v) : (bits == 6 ? formats::Expand6To8(v) : v);
     if (value == c8 / 255.0) return true;
   }
   return false;

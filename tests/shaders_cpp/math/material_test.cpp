@@ -297,8 +297,8 @@ TEST(Material, LightVisibilityScalesOnlyThePunctualLights) {
 }
 
 // A 5×3 image whose pixel (x, y) holds (x, y, x + 10 y, 1) scaled into [0, 1).
-ImageRgba32f CoordinateImage() {
-  ImageRgba32f img;
+core::ImageRgba32f CoordinateImage() {
+  core::ImageRgba32f img;
   img.width = 5;
   img.height = 3;
   for (int y = 0; y < img.height; ++y)
@@ -311,7 +311,7 @@ ImageRgba32f CoordinateImage() {
 }
 
 TEST(GBuffer, TexelIsTheFlooredClampedPixel) {
-  const ImageRgba32f img = CoordinateImage();
+  const core::ImageRgba32f img = CoordinateImage();
   const auto at = [&](int x, int y) {
     const size_t i = (static_cast<size_t>(y) * 5u + static_cast<size_t>(x)) * 4u;
     return glm::vec4(img.pixels[i], img.pixels[i + 1], img.pixels[i + 2], img.pixels[i + 3]);
@@ -338,8 +338,8 @@ TEST(LayeredMaterialShader, ReadsAlbedoAndNormalFromTheGBuffer) {
   double rho = 0.0;
   const AreaSpecularTables tables = NormalViewTable(0.4f, &rho);
   LayeredMaterialShader shader = MakeShader(&tables);
-  const ImageRgba32f albedo = CoordinateImage();
-  ImageRgba32f normal = CoordinateImage();
+  const core::ImageRgba32f albedo = CoordinateImage();
+  core::ImageRgba32f normal = CoordinateImage();
   for (size_t i = 0; i < normal.pixels.size(); i += 4) normal.pixels[i + 2] = 0.9f;  // mostly +z, varied x, y
   std::mt19937 rng(21);
   raster::PixelInputs in{};
@@ -445,7 +445,7 @@ TEST(LayeredMaterialShader, TwoSidedNegatesTheNormalOnBackFaces) {
 // pixel (i, j): the D3D9 centre x_px = i + 1/2 floors to i.
 TEST(LayeredMaterialShader, ThroughTheRendererEachPixelReadsItsOwnGBufferTexel) {
   constexpr uint32_t kW = 13, kH = 7;
-  ImageRgba32f albedo;
+  core::ImageRgba32f albedo;
   albedo.width = static_cast<int>(kW);
   albedo.height = static_cast<int>(kH);
   for (uint32_t y = 0; y < kH; ++y)
@@ -463,7 +463,7 @@ TEST(LayeredMaterialShader, ThroughTheRendererEachPixelReadsItsOwnGBufferTexel) 
   raster::TargetSetup setup;
   setup.width_px = kW;
   setup.height_px = kH;
-  setup.colors.push_back({ColorFormat::k_32_32_FLOAT, 0});
+  setup.colors.push_back({formats::ColorFormat::k_32_32_FLOAT, 0});
   ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   const std::vector<raster::Vec4> clip = {
       {-1.0f, 1.0f, 0.5f, 1.0f}, {3.0f, 1.0f, 0.5f, 1.0f}, {-1.0f, -3.0f, 0.5f, 1.0f}};

@@ -53,7 +53,7 @@ float Value(uint32_t seed) {
 TEST(HdrSplitLanes, EqualsTheScalarSplitForEverySchemeAndTarget) {
   const std::vector<int64_t> targets = hwy::SupportedAndGeneratedTargets();
   ASSERT_GE(targets.size(), 2u);  // at least one SIMD target and the portable fallback
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
     const int outputs = HdrSchemeTargetCount(scheme);
     for (const int64_t target : targets) {
       hwy::SetSupportedTargetsForTest(target);

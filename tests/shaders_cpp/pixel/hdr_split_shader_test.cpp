@@ -58,18 +58,18 @@ class LaneShader final : public raster::PixelShader {
   bool writes_depth_, may_discard_, reads_depth_;
 };
 
-std::vector<HdrScheme> Schemes() {
-  const auto all = AllHdrSchemes();
-  std::vector<HdrScheme> schemes(all.begin(), all.end());
-  HdrScheme gamma{HdrSchemeKind::kDual, {}};
+std::vector<formats::HdrScheme> Schemes() {
+  const auto all = formats::AllHdrSchemes();
+  std::vector<formats::HdrScheme> schemes(all.begin(), all.end());
+  formats::HdrScheme gamma{formats::HdrSchemeKind::kDual, {}};
   gamma.dual.rt0_gamma2 = true;
   gamma.dual.rt1_gamma2 = true;
   gamma.dual.multiplier_log2 = 8;
   schemes.push_back(gamma);
-  HdrScheme one_gamma{HdrSchemeKind::kDual, {}};
+  formats::HdrScheme one_gamma{formats::HdrSchemeKind::kDual, {}};
   one_gamma.dual.rt1_gamma2 = true;
   one_gamma.dual.multiplier_log2 = 3;
-  one_gamma.dual.rt1_format = ColorFormat::k_2_10_10_10_FLOAT;
+  one_gamma.dual.rt1_format = formats::ColorFormat::k_2_10_10_10_FLOAT;
   schemes.push_back(one_gamma);
   return schemes;
 }
@@ -78,17 +78,17 @@ uint32_t Bits(float v) { return std::bit_cast<uint32_t>(v); }
 
 TEST(HdrSplitShader, EveryLaneIsSplitRadianceOfTheInnerColour) {
   const LaneShader inner;
-  for (const HdrScheme& scheme : Schemes()) {
+  for (const formats::HdrScheme& scheme : Schemes()) {
     const HdrSplitShader shader(&inner, scheme);
     PixelInputs in{};
     in.live_mask = 0xFFFFu;
     PixelOutputs out{};
     shader.Shade(in, out);
-    const bool fp32 = scheme.kind == HdrSchemeKind::kFp32;
+    const bool fp32 = scheme.kind == formats::HdrSchemeKind::kFp32;
     for (int lane = 0; lane < kBlockLanes; ++lane) {
       const float alpha = ValueOf(lane, 3);
-      const TargetValues split =
-          SplitRadiance(scheme, {ValueOf(lane, 0), ValueOf(lane, 1), ValueOf(lane, 2)}, alpha);
+      const formats::TargetValues split =
+          formats::SplitRadiance(scheme, {ValueOf(lane, 0), ValueOf(lane, 1), ValueOf(lane, 2)}, alpha);
       const std::string what = scheme.Name() + " lane " + std::to_string(lane);
       if (fp32) {
         // Target 0 = (r, g, -, a), target 1 = (b, a, -, a); the third component is not stored by 32_32.
@@ -110,7 +110,7 @@ TEST(HdrSplitShader, EveryLaneIsSplitRadianceOfTheInnerColour) {
 
 TEST(HdrSplitShader, NegativeAndNanColoursReachEveryTargetAsZeroAlphaUntouched) {
   const LaneShader inner;
-  for (const HdrScheme& scheme : Schemes()) {
+  for (const formats::HdrScheme& scheme : Schemes()) {
     const HdrSplitShader shader(&inner, scheme);
     PixelInputs in{};
     PixelOutputs out{};
@@ -119,7 +119,7 @@ TEST(HdrSplitShader, NegativeAndNanColoursReachEveryTargetAsZeroAlphaUntouched) 
     for (int lane = 0; lane < kBlockLanes; ++lane) {
       // Every stored colour component is >= +0 (fp32's target 1 holds alpha in its second component).
       for (int t = 0; t < targets; ++t)
-        for (int c = 0; c < (scheme.kind == HdrSchemeKind::kFp32 ? 2 - t : 3); ++c) {
+        for (int c = 0; c < (scheme.kind == formats::HdrSchemeKind::kFp32 ? 2 - t : 3); ++c) {
           const float v = out.color[t][c][lane];
           EXPECT_TRUE(v >= 0.0f) << scheme.Name() << " lane " << lane << " target " << t << " " << v;
           EXPECT_FALSE(std::signbit(v)) << scheme.Name() << " lane " << lane;
@@ -127,7 +127,7 @@ TEST(HdrSplitShader, NegativeAndNanColoursReachEveryTargetAsZeroAlphaUntouched) 
       // A colour component that is negative, -0 or NaN becomes +0 wherever it is stored.
       const float* stored[3] = {
           &out.color[0][0][lane], &out.color[0][1][lane],
-          scheme.kind == HdrSchemeKind::kFp32 ? &out.color[1][0][lane] : &out.color[0][2][lane]};
+          scheme.kind == formats::HdrSchemeKind::kFp32 ? &out.color[1][0][lane] : &out.color[0][2][lane]};
       for (int c = 0; c < 3; ++c)
         if (!(ValueOf(lane, c) > 0.0f)) {
           EXPECT_EQ(Bits(*stored[c]), 0u) << scheme.Name() << " lane " << lane << " component " << c;
@@ -138,13 +138,14 @@ TEST(HdrSplitShader, NegativeAndNanColoursReachEveryTargetAsZeroAlphaUntouched) 
 }
 
 TEST(HdrSplitShader, TargetCountsAndForwardedProperties) {
-  for (const HdrScheme& scheme : AllHdrSchemes()) {
-    const int expected = scheme.kind == HdrSchemeKind::kDual || scheme.kind == HdrSchemeKind::kFp32 ? 2 : 1;
+  for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
+    const int expected =
+        scheme.kind == formats::HdrSchemeKind::kDual || scheme.kind == formats::HdrSchemeKind::kFp32 ? 2 : 1;
     EXPECT_EQ(HdrSchemeTargetCount(scheme), expected) << scheme.Name();
     const LaneShader plain;
     EXPECT_EQ(HdrSplitShader(&plain, scheme).ColorOutputs(), expected) << scheme.Name();
   }
-  const HdrScheme scheme{HdrSchemeKind::k7e3, {}};
+  const formats::HdrScheme scheme{formats::HdrSchemeKind::k7e3, {}};
   for (int mask = 0; mask < 8; ++mask) {
     const LaneShader inner((mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0);
     const HdrSplitShader shader(&inner, scheme);
@@ -164,15 +165,16 @@ TEST(HdrSplitShader, TargetCountsAndForwardedProperties) {
 }
 
 // The colour targets a frame binds for a scheme (fp32: two k_32_32_FLOAT).
-std::vector<ColorFormat> TargetFormats(const HdrScheme& scheme) {
-  if (scheme.kind == HdrSchemeKind::kFp32) return {ColorFormat::k_32_32_FLOAT, ColorFormat::k_32_32_FLOAT};
-  std::vector<ColorFormat> formats;
+std::vector<formats::ColorFormat> TargetFormats(const formats::HdrScheme& scheme) {
+  if (scheme.kind == formats::HdrSchemeKind::kFp32)
+    return {formats::ColorFormat::k_32_32_FLOAT, formats::ColorFormat::k_32_32_FLOAT};
+  std::vector<formats::ColorFormat> formats;
   for (int t = 0; t < scheme.TargetCount(); ++t) formats.push_back(*scheme.Target(t).format);
   return formats;
 }
 
-raster::PassOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelShader& shader,
-                                  const raster::PipelineState& state, PackedPixel clear,
+raster::PassOutput DrawFullScreen(const formats::HdrScheme& scheme, const raster::PixelShader& shader,
+                                  const raster::PipelineState& state, formats::PackedPixel clear,
                                   raster::FloatBlendPolicy policy = raster::FloatBlendPolicy::kRefuse) {
   constexpr uint32_t kW = 12, kH = 9;
   raster::RendererOptions options;
@@ -181,7 +183,7 @@ raster::PassOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelSh
   raster::TargetSetup setup;
   setup.width_px = kW;
   setup.height_px = kH;
-  for (ColorFormat f : TargetFormats(scheme)) setup.colors.push_back({f, 0});
+  for (formats::ColorFormat f : TargetFormats(scheme)) setup.colors.push_back({f, 0});
   EXPECT_TRUE(renderer.BeginPass(setup).has_value());
   for (int t = 0; t < static_cast<int>(setup.colors.size()); ++t)
     EXPECT_TRUE(renderer.ClearColor(t, clear).has_value());
@@ -200,36 +202,37 @@ raster::PassOutput DrawFullScreen(const HdrScheme& scheme, const raster::PixelSh
 TEST(HdrSplitShader, ThroughTheRendererTheTargetsHoldTheEncodedSplit) {
   const raster::Vec4 colours[] = {
       {3.5f, 0.25f, -2.0f, 0.75f}, {0.001f, 1.0f, 200.0f, 1.0f}, {1e4f, 0.3f, 0.0f, 0.0f}};
-  for (const HdrScheme& scheme : Schemes()) {
+  for (const formats::HdrScheme& scheme : Schemes()) {
     for (const raster::Vec4& colour : colours) {
       const raster::ConstantColorShader inner(colour);
       const HdrSplitShader shader(&inner, scheme);
       const raster::PassOutput frame = DrawFullScreen(scheme, shader, {}, {0xDEADBEEFu, 0xDEADBEEFu});
-      const TargetValues split = SplitRadiance(scheme, {colour[0], colour[1], colour[2]}, colour[3]);
-      const std::vector<ColorFormat> formats = TargetFormats(scheme);
+      const formats::TargetValues split =
+          formats::SplitRadiance(scheme, {colour[0], colour[1], colour[2]}, colour[3]);
+      const std::vector<formats::ColorFormat> formats = TargetFormats(scheme);
       ASSERT_EQ(frame.colors.size(), formats.size()) << scheme.Name();
-      TargetValues decoded{};
+      formats::TargetValues decoded{};
       for (size_t t = 0; t < formats.size(); ++t) {
-        PackedPixel expected;
-        if (scheme.kind == HdrSchemeKind::kFp32) {
-          expected = t == 0 ? PackedPixel{Bits(split[0][0]), Bits(split[0][1])}
-                            : PackedPixel{Bits(split[0][2]), Bits(colour[3])};
+        formats::PackedPixel expected;
+        if (scheme.kind == formats::HdrSchemeKind::kFp32) {
+          expected = t == 0 ? formats::PackedPixel{Bits(split[0][0]), Bits(split[0][1])}
+                            : formats::PackedPixel{Bits(split[0][2]), Bits(colour[3])};
         } else {
-          expected = EncodePixel(formats[t], split[t]);
+          expected = formats::EncodePixel(formats[t], split[t]);
         }
         const raster::SurfaceImage& image = frame.colors[t];
         for (uint32_t p = 0; p < image.width_px * image.height_px; ++p) {
-          const PackedPixel got = {image.words[p * image.words_per_sample],
-                                   image.words_per_sample == 2 ? image.words[p * 2 + 1] : 0u};
+          const formats::PackedPixel got = {image.words[p * image.words_per_sample],
+                                            image.words_per_sample == 2 ? image.words[p * 2 + 1] : 0u};
           ASSERT_EQ(got, expected) << scheme.Name() << " target " << t << " pixel " << p;
         }
-        decoded[t] = DecodePixel(formats[t], expected);
+        decoded[t] = formats::DecodePixel(formats[t], expected);
       }
       // What the frame reconstructs is what the scheme's round trip says it holds.
-      if (scheme.kind == HdrSchemeKind::kFp32)
+      if (scheme.kind == formats::HdrSchemeKind::kFp32)
         decoded = {{{decoded[0][0], decoded[0][1], decoded[1][0], 1.0f}}};
-      const Float3 got = ReconstructRadiance(scheme, decoded);
-      const Float3 expected = RoundTripRadiance(scheme, {colour[0], colour[1], colour[2]});
+      const formats::Float3 got = formats::ReconstructRadiance(scheme, decoded);
+      const formats::Float3 expected = formats::RoundTripRadiance(scheme, {colour[0], colour[1], colour[2]});
       for (int c = 0; c < 3; ++c)
         EXPECT_EQ(Bits(got[static_cast<size_t>(c)]), Bits(expected[static_cast<size_t>(c)])) << scheme.Name();
     }
@@ -240,7 +243,7 @@ TEST(HdrSplitShader, ThroughTheRendererTheTargetsHoldTheEncodedSplit) {
 // blend of one RGBA binary32 target: out = src a + dst (1 - a) on r, g, b and on a. The values are dyadic, so
 // every product and sum is exact whatever the blender's order of operations.
 TEST(HdrSplitShader, Fp32PairBlendsLikeOneRgbaTarget) {
-  const HdrScheme fp32{HdrSchemeKind::kFp32, {}};
+  const formats::HdrScheme fp32{formats::HdrSchemeKind::kFp32, {}};
   const raster::Vec4 src = {3.5f, 0.25f, 2.0f, 0.25f};
   const float dst[4] = {1.0f, 4.0f, 8.0f, 0.5f};
   const raster::ConstantColorShader inner(src);
@@ -267,7 +270,7 @@ TEST(HdrSplitShader, Fp32PairBlendsLikeOneRgbaTarget) {
   raster::TargetSetup setup;
   setup.width_px = 4;
   setup.height_px = 4;
-  setup.colors = {{ColorFormat::k_32_32_FLOAT, 0}, {ColorFormat::k_32_32_FLOAT, 0}};
+  setup.colors = {{formats::ColorFormat::k_32_32_FLOAT, 0}, {formats::ColorFormat::k_32_32_FLOAT, 0}};
   ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   raster::DrawCall draw;
   draw.vertex_count = 3;

@@ -153,8 +153,8 @@ TEST(LightOnlyRadiance, EqualsTheWholeMaterialOnEdgeInputs) {
 }
 
 // A w×h float image with random rgb in [lo, hi).
-ImageRgba32f RandomImage(Gen& g, int w, int h, float lo, float hi) {
-  ImageRgba32f image;
+core::ImageRgba32f RandomImage(Gen& g, int w, int h, float lo, float hi) {
+  core::ImageRgba32f image;
   image.width = w;
   image.height = h;
   for (int i = 0; i < w * h; ++i)
@@ -164,8 +164,8 @@ ImageRgba32f RandomImage(Gen& g, int w, int h, float lo, float hi) {
 
 TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) {
   Gen g{std::mt19937(13)};
-  const ImageRgba32f albedo = RandomImage(g, 8, 8, 0.0f, 1.0f);
-  const ImageRgba32f normal = RandomImage(g, 8, 8, 0.0f, 1.0f);
+  const core::ImageRgba32f albedo = RandomImage(g, 8, 8, 0.0f, 1.0f);
+  const core::ImageRgba32f normal = RandomImage(g, 8, 8, 0.0f, 1.0f);
   // A material texture with varied texels, so the quad sampling (and its LOD) matters.
   std::vector<float> texels;
   for (int i = 0; i < 16 * 16; ++i)

@@ -266,7 +266,7 @@ TEST(SkyBackground, ThroughTheRendererEachPixelHoldsItsCentreRay) {
   raster::TargetSetup setup;
   setup.width_px = kW;
   setup.height_px = kH;
-  setup.colors.push_back({ColorFormat::k_32_32_FLOAT, 0});
+  setup.colors.push_back({formats::ColorFormat::k_32_32_FLOAT, 0});
   ASSERT_TRUE(renderer.BeginPass(setup).has_value());
   const std::vector<raster::Vec4> clip = {
       {-1.0f, 1.0f, 0.5f, 1.0f}, {3.0f, 1.0f, 0.5f, 1.0f}, {-1.0f, -3.0f, 0.5f, 1.0f}};

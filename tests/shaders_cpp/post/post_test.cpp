@@ -120,7 +120,8 @@ TEST(CompositeColorTest, MatrixContrastAndTransfer) {
   EXPECT_EQ(CompositeLumaAlpha(glm::vec3(-1.0f)), 0.0f);
 
   for (float linear : {0.0f, 0.001f, 0.18f, 0.5f, 0.99f, 1.0f, 2.0f}) {
-    EXPECT_EQ(EncodeDisplayCode(linear, DisplayTransfer::kPwlGamma), EncodeLinearToPwlGammaF32(linear));
+    EXPECT_EQ(EncodeDisplayCode(linear, DisplayTransfer::kPwlGamma),
+              formats::EncodeLinearToPwlGammaF32(linear));
   }
   EXPECT_EQ(EncodeDisplayCode(0.0f, DisplayTransfer::kSrgb), 0u);
   EXPECT_EQ(EncodeDisplayCode(1.0f, DisplayTransfer::kSrgb), 255u);
