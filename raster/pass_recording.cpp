@@ -80,14 +80,24 @@ core::Expected<bool> Renderer::Draw(const DrawCall& call) {
         mask->on.size() != static_cast<std::size_t>(mask->tiles_x) * mask->tiles_y)
       return core::MakeError("tile mask does not match the target set");
   }
-  // Vertex stage over every vertex.
-  std::vector<VertexOutput>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation or clearing
-  if (vertices.size() < call.vertex_count) vertices.resize(call.vertex_count);
+  // Vertex stage over every vertex, packed: the position and the draw's varyings only (1 + varying_count
+  // Vec4s per vertex instead of a whole VertexOutput), so that setup reads few cache lines per triangle.
+  // What the stage does not write is zero (every vertex starts from a cleared position and varyings).
+  const std::size_t stride = 1 + static_cast<std::size_t>(call.varying_count);
+  std::vector<Vec4>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation
+  if (vertices.size() < call.vertex_count * stride) vertices.resize(call.vertex_count * stride);
   constexpr uint64_t kChunkVertices = 4096;
   impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
     const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
-    for (uint64_t v = c * kChunkVertices; v < end; ++v)
-      call.vertex_stage(static_cast<uint32_t>(v), vertices[v]);
+    VertexOutput out;
+    for (uint64_t v = c * kChunkVertices; v < end; ++v) {
+      out.position = {};
+      for (int i = 0; i < call.varying_count; ++i) out.varyings[i] = {};
+      call.vertex_stage(static_cast<uint32_t>(v), out);
+      Vec4* packed = vertices.data() + v * stride;
+      packed[0] = out.position;
+      for (int i = 0; i < call.varying_count; ++i) packed[1 + i] = out.varyings[i];
+    }
   });
 
   DrawRecord draw;
@@ -133,6 +143,14 @@ core::Expected<bool> Renderer::Draw(const DrawCall& call) {
     context.sample_min_y = std::min(context.sample_min_y, o.y),
     context.sample_max_y = std::max(context.sample_max_y, o.y);
   }
+  // Every vertex projected once (a small-triangle mesh shares each vertex among ~6 triangles).
+  std::vector<ProjectedVertex>& projected = impl.projected_scratch;
+  if (projected.size() < call.vertex_count) projected.resize(call.vertex_count);
+  impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
+    const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
+    for (uint64_t v = c * kChunkVertices; v < end; ++v)
+      projected[v] = ProjectVertex(context, vertices[v * stride]);
+  });
   const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3
                                   : index_count >= 3                       ? index_count - 2
                                                                            : 0;
@@ -155,6 +173,13 @@ core::Expected<bool> Renderer::Draw(const DrawCall& call) {
         bin_on[static_cast<std::size_t>(by) * bins_x + bx] = mask->AnyOn(
             bx * bin_px, by * bin_px, std::min(w, (bx + 1) * bin_px), std::min(h, (by + 1) * bin_px));
   }
+  // The bin of a pixel coordinate (>= 0): a shift for power-of-two bins (the default), else a division.
+  const bool bin_pow2 = (bin_px & (bin_px - 1)) == 0;
+  int bin_shift = 0;
+  while ((1 << bin_shift) < bin_px) ++bin_shift;
+  const auto bin_of = [bin_pow2, bin_shift, bin_px](int32_t px) {
+    return bin_pow2 ? px >> bin_shift : px / bin_px;
+  };
   const auto setup_chunk = [&](uint64_t c) {
     DrawRecord::Chunk& chunk = draw.chunks[c];
     chunk.triangles.reserve(kChunkTriangles);
@@ -168,13 +193,15 @@ core::Expected<bool> Renderer::Draw(const DrawCall& call) {
       } else {  // odd strip triangles swap the first two to keep the winding
         i0 = index_at(t + 1), i1 = index_at(t), i2 = index_at(t + 2);
       }
-      SetupTriangle(context, vertices[i0], vertices[i1], vertices[i2], chunk.triangles, chunk.attributes);
+      const ProjectedVertex* triangle_projected[3] = {&projected[i0], &projected[i1], &projected[i2]};
+      SetupTriangle(context, &vertices[i0 * stride], &vertices[i1 * stride], &vertices[i2 * stride],
+                    chunk.triangles, chunk.attributes, triangle_projected);
     }
     // Counting sort of (bin, triangle) pairs: count, prefix-sum, place (stable, so submission order holds).
     chunk.bin_start.assign(bin_count + 1, 0u);
     for (const TriangleSetup& tri : chunk.triangles)
-      for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
-        for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+      for (int by = bin_of(tri.y0_px); by <= bin_of(tri.y1_px - 1); ++by)
+        for (int bx = bin_of(tri.x0_px); bx <= bin_of(tri.x1_px - 1); ++bx)
           chunk.bin_start[static_cast<std::size_t>(by) * bins_x + bx + 1] +=
               bin_on[static_cast<std::size_t>(by) * bins_x + bx];
     for (std::size_t b = 0; b < bin_count; ++b) chunk.bin_start[b + 1] += chunk.bin_start[b];
@@ -182,8 +209,8 @@ core::Expected<bool> Renderer::Draw(const DrawCall& call) {
     std::vector<uint32_t> cursor(chunk.bin_start.begin(), chunk.bin_start.end() - 1);
     for (uint32_t t = 0; t < chunk.triangles.size(); ++t) {
       const TriangleSetup& tri = chunk.triangles[t];
-      for (int by = tri.y0_px / bin_px; by <= (tri.y1_px - 1) / bin_px; ++by)
-        for (int bx = tri.x0_px / bin_px; bx <= (tri.x1_px - 1) / bin_px; ++bx)
+      for (int by = bin_of(tri.y0_px); by <= bin_of(tri.y1_px - 1); ++by)
+        for (int bx = bin_of(tri.x0_px); bx <= bin_of(tri.x1_px - 1); ++bx)
           if (bin_on[static_cast<std::size_t>(by) * bins_x + bx])
             chunk.bin_triangles[cursor[static_cast<std::size_t>(by) * bins_x + bx]++] = t;
     }
