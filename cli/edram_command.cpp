@@ -145,12 +145,12 @@ void PrintJson(const formats::RenderTargetSet& set, const formats::EdramFootprin
   out["base_tiles_per_band"] = !footprint.fits;
   nlohmann::ordered_json tiling;
   tiling["possible"] = plan.possible;
-  tiling["passes"] = plan.passes;
+  tiling["bands"] = plan.bands;
   tiling["rows_per_band"] = plan.rows_per_band;
   tiling["band_height_px"] = plan.band_height_px;
   tiling["band_tiles"] = plan.band_tiles;
   tiling["bands"] = nlohmann::ordered_json::array();
-  for (uint32_t band = 0; band < plan.passes; ++band) {
+  for (uint32_t band = 0; band < plan.bands; ++band) {
     const formats::PixelRowRange rows = formats::BandRows(plan, band);
     tiling["bands"].push_back({{"y_begin_px", rows.y_begin_px}, {"y_end_px", rows.y_end_px}});
   }
@@ -179,8 +179,8 @@ void PrintText(const formats::RenderTargetSet& set, const formats::EdramFootprin
                 footprint.row_pitch_tiles, formats::kEdramTileCount);
     return;
   }
-  std::printf("predicated tiling: %u pass%s, band height %u px (%u tile rows, %u tiles per band)\n",
-              plan.passes, plan.passes == 1 ? "" : "es", plan.band_height_px, plan.rows_per_band,
+  std::printf("predicated tiling: %u band%s, band height %u px (%u tile rows, %u tiles per band)\n",
+              plan.bands, plan.bands == 1 ? "" : "s", plan.band_height_px, plan.rows_per_band,
               plan.band_tiles);
   if (!footprint.fits) std::printf("* base of each surface's band storage under predicated tiling\n");
 }

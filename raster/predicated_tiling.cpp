@@ -177,13 +177,13 @@ PassOutput Renderer::EndPass(bool copy_out) {
   if (footprint.total_tiles > budget)
     rows_per_band = std::max<uint32_t>(1, budget / footprint.row_pitch_tiles);
   const uint32_t band_height_px = rows_per_band * formats::TileRowHeightPx(targets.msaa);
-  const uint32_t passes = (targets.height_px + band_height_px - 1) / band_height_px;
-  impl.stats.bands = passes;
+  const uint32_t bands = (targets.height_px + band_height_px - 1) / band_height_px;
+  impl.stats.bands = bands;
   impl.stats.edram_tiles = footprint.total_tiles;
 
   // Output images.
   const uint32_t samples = impl.samples;
-  const bool allocate = copy_out || passes > 1;
+  const bool allocate = copy_out || bands > 1;
   for (const ColorTargetSetup& c : targets.colors) {
     if (!allocate) break;
     SurfaceImage image;
@@ -215,7 +215,7 @@ PassOutput Renderer::EndPass(bool copy_out) {
   context.edram = impl.edram.Data();
   context.samples = samples;
   context.sample_offsets = impl.sample_offsets.data();
-  for (uint32_t band = 0; band < passes; ++band) {
+  for (uint32_t band = 0; band < bands; ++band) {
     const int32_t band_begin = static_cast<int32_t>(band * band_height_px);
     const int32_t band_end = static_cast<int32_t>(std::min(targets.height_px, (band + 1) * band_height_px));
     const uint32_t band_rows = static_cast<uint32_t>(band_end - band_begin);
@@ -237,7 +237,7 @@ PassOutput Renderer::EndPass(bool copy_out) {
     impl.RunParallel(static_cast<uint64_t>(bin_count), [&](uint64_t bin) {
       ExecuteBin(impl.commands, context, impl.bins_x, static_cast<int>(bin), band_begin, band_end);
     });
-    if (!copy_out && passes == 1) break;
+    if (!copy_out && bands == 1) break;
     // Raw copy-out of the band (a 1-sample, no-conversion resolve of every sample).
     const uint32_t* data = impl.edram.Data();
     for (std::size_t t = 0; t < output.colors.size(); ++t) {

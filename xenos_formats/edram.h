@@ -268,14 +268,14 @@ constexpr EdramFootprint ComputeEdramFootprint(const RenderTargetSet& set) {
 // --- Predicated tiling ---------------------------------------------------------------------------------
 
 // The screen split into horizontal bands of whole tile rows, each band small enough that every surface of
-// the set fits in EDRAM at once. rows_per_band = floor(2048 / row_pitch_tiles); passes = ceil(tile_rows /
+// the set fits in EDRAM at once. rows_per_band = floor(2048 / row_pitch_tiles); bands = ceil(tile_rows /
 // rows_per_band). A set that fits is one band. When one tile row of the set alone needs more than 2048
-// tiles the split is impossible: possible = false, passes = 0. The last band may be shorter.
+// tiles the split is impossible: possible = false, bands = 0. The last band may be shorter.
 // Band heights are whole tile rows (16 px at 1x, 8 px at 2x/4x), so always multiples of the 8-px resolve
 // granularity (Xenia kResolveAlignmentPixels, docs/evidence/xenos.md §4.3).
 struct PredicatedTilingPlan {
   bool possible = false;
-  uint32_t passes = 0;
+  uint32_t bands = 0;           // horizontal bands, each one pass over the draws
   uint32_t rows_per_band = 0;   // tile rows in every band but possibly the last
   uint32_t band_height_px = 0;  // pixels in every band but possibly the last (<= the set's height)
   uint32_t height_px = 0;       // the set's height, to cut the last band
@@ -292,7 +292,7 @@ constexpr PredicatedTilingPlan PlanPredicatedTiling(const EdramFootprint& footpr
   const uint32_t max_rows = kEdramTileCount / footprint.row_pitch_tiles;  // >= 1 here
   plan.possible = true;
   plan.rows_per_band = max_rows < footprint.tile_rows ? max_rows : footprint.tile_rows;
-  plan.passes = (footprint.tile_rows + plan.rows_per_band - 1) / plan.rows_per_band;
+  plan.bands = (footprint.tile_rows + plan.rows_per_band - 1) / plan.rows_per_band;
   const uint32_t band_px = plan.rows_per_band * TileRowHeightPx(msaa);
   plan.band_height_px = band_px < height_px ? band_px : height_px;
   uint32_t base = 0;
@@ -308,13 +308,13 @@ constexpr PredicatedTilingPlan PlanPredicatedTiling(const RenderTargetSet& set) 
   return PlanPredicatedTiling(ComputeEdramFootprint(set), set.height_px, set.msaa);
 }
 
-// Rows [y_begin_px, y_end_px) of band `band` (< passes).
+// Rows [y_begin_px, y_end_px) of band `band` (< bands).
 struct PixelRowRange {
   uint32_t y_begin_px = 0;
   uint32_t y_end_px = 0;
 };
 constexpr PixelRowRange BandRows(const PredicatedTilingPlan& plan, uint32_t band) {
-  edram_detail::Check(band < plan.passes, "band < plan.passes", band, plan.passes);
+  edram_detail::Check(band < plan.bands, "band < plan.bands", band, plan.bands);
   const uint32_t begin = band * plan.band_height_px;
   const uint32_t end = begin + plan.band_height_px;
   return {begin, end < plan.height_px ? end : plan.height_px};

@@ -33,7 +33,7 @@ TEST(EdramCli, Halo3SetFitsAsText) {
   EXPECT_TRUE(Contains(r.out, "d24s8")) << r.out;
   EXPECT_TRUE(Contains(r.out, "total: 1800 of 2048 tiles")) << r.out;
   EXPECT_TRUE(Contains(r.out, "fits: yes")) << r.out;
-  EXPECT_TRUE(Contains(r.out, "1 pass, band height 640 px")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "1 band, band height 640 px")) << r.out;
 }
 
 TEST(EdramCli, Halo3SetFitsAsJson) {
@@ -58,7 +58,7 @@ TEST(EdramCli, Halo3SetFitsAsJson) {
     EXPECT_EQ(s["tiles"], 600);
     EXPECT_EQ(s["base_tiles"], bases[i]);
   }
-  EXPECT_EQ(j["predicated_tiling"]["passes"], 1);
+  EXPECT_EQ(j["predicated_tiling"]["bands"], 1);
   EXPECT_EQ(j["predicated_tiling"]["band_height_px"], 640);
 }
 
@@ -67,7 +67,7 @@ TEST(EdramCli, SameSetAt720pNeedsTwoPassesAsText) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.out, "total: 2160 of 2048 tiles")) << r.out;
   EXPECT_TRUE(Contains(r.out, "fits: no")) << r.out;
-  EXPECT_TRUE(Contains(r.out, "2 passes, band height 672 px")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "2 bands, band height 672 px")) << r.out;
 }
 
 TEST(EdramCli, SameSetAt720pNeedsTwoPassesAsJson) {
@@ -75,7 +75,7 @@ TEST(EdramCli, SameSetAt720pNeedsTwoPassesAsJson) {
   EXPECT_EQ(j["total_tiles"], 2160);
   EXPECT_EQ(j["fits"], false);
   EXPECT_EQ(j["predicated_tiling"]["possible"], true);
-  EXPECT_EQ(j["predicated_tiling"]["passes"], 2);
+  EXPECT_EQ(j["predicated_tiling"]["bands"], 2);
   EXPECT_EQ(j["predicated_tiling"]["band_height_px"], 672);
   ASSERT_EQ(j["predicated_tiling"]["bands"].size(), 2u);
   EXPECT_EQ(j["predicated_tiling"]["bands"][1]["y_end_px"], 720);
@@ -86,12 +86,12 @@ TEST(EdramCli, Msaa4xColourAloneAt720p) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.out, "total: 2880 of 2048 tiles")) << r.out;
   EXPECT_TRUE(Contains(r.out, "fits: no")) << r.out;
-  EXPECT_TRUE(Contains(r.out, "2 passes")) << r.out;
+  EXPECT_TRUE(Contains(r.out, "2 bands")) << r.out;
   const nlohmann::json j = RunJson("edram --width 1280 --height 720 --msaa 4 --color 8888");
   EXPECT_EQ(j["msaa_samples"], 4);
   EXPECT_EQ(j["surfaces"][0]["tiles"], 2880);
   EXPECT_EQ(j["surfaces"][0]["pitch_tiles"], 32);
-  EXPECT_EQ(j["predicated_tiling"]["passes"], 2);
+  EXPECT_EQ(j["predicated_tiling"]["bands"], 2);
   EXPECT_EQ(j["predicated_tiling"]["band_height_px"], 512);
 }
 

@@ -284,8 +284,8 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
   ASSERT_TRUE(plan.possible);
   // docs/evidence/xenos.md §4.2: 720 tiles per 1x 32bpp surface
   EXPECT_EQ(formats::ComputeEdramFootprint(set).total_tiles, 2160u);
-  EXPECT_EQ(plan.passes, ExpectedPasses(setup, formats::kEdramTileCount));
-  EXPECT_GT(plan.passes, 1u);
+  EXPECT_EQ(plan.bands, ExpectedPasses(setup, formats::kEdramTileCount));
+  EXPECT_GT(plan.bands, 1u);
 
   const TriangleSoup soup = RandomScene(kW, kH, 300, 5);
   const PipelineState state = SceneState(2);
@@ -293,7 +293,7 @@ TEST(PredicatedTiling, Real720pTwoColourTargetsPlusDepthTilesAsPlanned) {
   options.threads = 2;
   Renderer renderer(options);
   const PassOutput tiled = RenderScene(renderer, setup, soup, {0, 1}, state);
-  EXPECT_EQ(tiled.stats.bands, plan.passes);
+  EXPECT_EQ(tiled.stats.bands, plan.bands);
   EXPECT_EQ(tiled.stats.edram_tiles, 2160u);
 
   for (int t = 0; t < 2; ++t) {

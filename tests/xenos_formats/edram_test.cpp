@@ -123,7 +123,7 @@ TEST(EdramFootprint, Halo3SetFitsIn1800Tiles) {
   EXPECT_EQ(footprint.surfaces[2].base_tiles, 1200u);
   const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
   EXPECT_TRUE(plan.possible);
-  EXPECT_EQ(plan.passes, 1u);
+  EXPECT_EQ(plan.bands, 1u);
   EXPECT_EQ(plan.band_height_px, 640u);
 }
 
@@ -137,7 +137,7 @@ TEST(EdramFootprint, SameSetAt720pNeedsTwoPasses) {
   EXPECT_FALSE(footprint.fits);
   const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
   EXPECT_TRUE(plan.possible);
-  EXPECT_EQ(plan.passes, 2u);
+  EXPECT_EQ(plan.bands, 2u);
   // One tile row of the set = 3 x 16 = 48 tiles; floor(2048 / 48) = 42 rows = 672 px; ceil(45 / 42) = 2.
   EXPECT_EQ(plan.rows_per_band, 42u);
   EXPECT_EQ(plan.band_height_px, 672u);
@@ -157,7 +157,7 @@ TEST(EdramFootprint, Msaa4xColourAloneAt720pNeedsTwoPasses) {
   EXPECT_FALSE(footprint.fits);
   const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
   // 32 pitch tiles; floor(2048 / 32) = 64 rows of 8 px = 512 px; 90 rows -> 2 passes.
-  EXPECT_EQ(plan.passes, 2u);
+  EXPECT_EQ(plan.bands, 2u);
   EXPECT_EQ(plan.band_height_px, 512u);
 }
 
@@ -218,13 +218,13 @@ TEST(PredicatedTiling, ImpossibleWhenOneTileRowExceedsEdram) {
   footprint.total_tiles = 20490;
   const PredicatedTilingPlan plan = PlanPredicatedTiling(footprint, 160, MsaaSamples::k1x);
   EXPECT_FALSE(plan.possible);
-  EXPECT_EQ(plan.passes, 0u);
+  EXPECT_EQ(plan.bands, 0u);
   footprint.row_pitch_tiles = 0;  // empty footprint: no division by zero
   EXPECT_FALSE(PlanPredicatedTiling(footprint, 160, MsaaSamples::k1x).possible);
   footprint.row_pitch_tiles = 2048;  // exactly one row per band is still possible
   const PredicatedTilingPlan one_row = PlanPredicatedTiling(footprint, 160, MsaaSamples::k1x);
   EXPECT_TRUE(one_row.possible);
-  EXPECT_EQ(one_row.passes, 10u);
+  EXPECT_EQ(one_row.bands, 10u);
   EXPECT_EQ(one_row.band_height_px, 16u);
 }
 
@@ -239,7 +239,7 @@ TEST(PredicatedTiling, AlwaysPossibleWithinTheSanityLimits) {
   const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
   EXPECT_TRUE(plan.possible);
   EXPECT_EQ(plan.rows_per_band, 1u);
-  EXPECT_EQ(plan.passes, 1024u);
+  EXPECT_EQ(plan.bands, 1024u);
 }
 
 // Each band, measured as a surface set of its own height, fits; bands are contiguous and cover the height;
@@ -253,14 +253,14 @@ TEST(PredicatedTiling, BandsFitAndCoverTheHeight) {
         const RenderTargetSet set = MakeSet(width, height, msaa, colors, DepthFormat::kD24S8);
         const PredicatedTilingPlan plan = PlanPredicatedTiling(set);
         ASSERT_TRUE(plan.possible);
-        ASSERT_GE(plan.passes, 1u);
-        EXPECT_EQ(plan.passes == 1, ComputeEdramFootprint(set).fits) << width << "x" << height;
+        ASSERT_GE(plan.bands, 1u);
+        EXPECT_EQ(plan.bands == 1, ComputeEdramFootprint(set).fits) << width << "x" << height;
         uint32_t next_y = 0;
-        for (uint32_t band = 0; band < plan.passes; ++band) {
+        for (uint32_t band = 0; band < plan.bands; ++band) {
           const PixelRowRange rows = BandRows(plan, band);
           ASSERT_EQ(rows.y_begin_px, next_y);
           ASSERT_GT(rows.y_end_px, rows.y_begin_px);
-          if (band + 1 < plan.passes) {
+          if (band + 1 < plan.bands) {
             EXPECT_EQ(rows.y_end_px - rows.y_begin_px, plan.band_height_px);
           }
           const RenderTargetSet band_set =
@@ -269,7 +269,7 @@ TEST(PredicatedTiling, BandsFitAndCoverTheHeight) {
           next_y = rows.y_end_px;
         }
         EXPECT_EQ(next_y, height);
-        if (plan.passes > 1) {
+        if (plan.bands > 1) {
           const uint32_t taller_px = plan.band_height_px + 16 / (msaa == MsaaSamples::k1x ? 1 : 2);
           EXPECT_FALSE(
               ComputeEdramFootprint(MakeSet(width, taller_px, msaa, colors, DepthFormat::kD24S8)).fits);
