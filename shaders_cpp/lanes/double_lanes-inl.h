@@ -15,7 +15,7 @@
 #include "shaders_cpp/lanes/float_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 using DD = hn::ScalableTag<double>;
@@ -52,7 +52,7 @@ HWY_INLINE LaneF Narrow(const LaneD& a) {
   return LoadF(f);
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

@@ -15,7 +15,7 @@
 // first), identical to the scalar code's std::min/std::max.
 //
 // Highway "-inl" header: included once per target by foreach_target.h from a file that defines
-// HWY_TARGET_INCLUDE; everything lives in xs::lanes::HWY_NAMESPACE.
+// HWY_TARGET_INCLUDE; everything lives in xs::shaders::lanes::HWY_NAMESPACE.
 #if defined(XS_SHADERS_LANES_FLOAT_LANES_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef XS_SHADERS_LANES_FLOAT_LANES_INL_H_
 #undef XS_SHADERS_LANES_FLOAT_LANES_INL_H_
@@ -29,7 +29,7 @@
 #include "shaders_cpp/lanes/lane_count.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 using DF = hn::ScalableTag<float>;
@@ -112,7 +112,7 @@ HWY_INLINE LaneF Clamp(const LaneF& x, const LaneF& lo, const LaneF& hi) {
   return r;
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

@@ -18,7 +18,7 @@
 #include "shaders_cpp/lanes/float_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 using DI = hn::RebindToSigned<DF>;
@@ -100,7 +100,7 @@ HWY_INLINE LaneF FromBits(const LaneI& a) {
   return r;
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

@@ -6,9 +6,9 @@
 
 #include "raster/limits.h"
 
-namespace xs::lanes {
+namespace xs::shaders::lanes {
 
 inline constexpr size_t kLanes = 16;
 static_assert(kLanes == static_cast<size_t>(raster::kBlockLanes), "one lane per pixel of raster's block");
 
-}  // namespace xs::lanes
+}  // namespace xs::shaders::lanes

@@ -16,7 +16,7 @@
 #include "shaders_cpp/lanes/float_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 struct LaneM {
@@ -87,7 +87,7 @@ HWY_INLINE uint32_t ToBits(const LaneM& mask) {
   return bits;
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

@@ -22,7 +22,7 @@
 #include "shaders_cpp/math/transcendentals.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 namespace kernel {
 namespace td = ::xs::shaders::transcendental_detail;
@@ -190,7 +190,7 @@ HWY_INLINE VD Atan2d(VD y, VD x) {
 }
 
 }  // namespace kernel
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

@@ -22,7 +22,7 @@
 #include "shaders_cpp/lanes/transcendental_kernels-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 namespace kernel {
@@ -129,7 +129,7 @@ HWY_INLINE LaneF Hypot(const LaneF& x, const LaneF& y) {
   return Select(Abs(x) == inf || Abs(y) == inf, inf, r);
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

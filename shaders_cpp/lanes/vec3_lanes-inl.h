@@ -23,7 +23,7 @@
 #include "shaders_cpp/lanes/mask_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 
 struct LaneV3 {
   LaneF x, y, z;
@@ -60,7 +60,7 @@ HWY_INLINE LaneV3 Cross(const LaneV3& a, const LaneV3& b) {
   return {a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y};
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

@@ -27,7 +27,7 @@
 #include "shaders_cpp/math/sh_rotation.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace area {
 
 // The table texels must be addressable with binary32 integers (exact below 2^24).
@@ -134,7 +134,7 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
 }
 
 }  // namespace area
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #endif  // per-target include guard

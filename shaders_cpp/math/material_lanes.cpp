@@ -17,7 +17,7 @@
 #include "shaders_cpp/math/area_specular_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 namespace material {
 
 using shaders::kMaterialLanes;
@@ -266,13 +266,13 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   Store3(SplatF(params.exposure) * (((diffuse + specular) + environment) + self_illum), rgb);
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace xs::lanes {
+namespace xs::shaders::lanes {
 HWY_EXPORT(EvaluateLayeredMaterialBlock);
-}  // namespace xs::lanes
+}  // namespace xs::shaders::lanes
 
 namespace xs::shaders {
 

@@ -25,7 +25,7 @@ inline constexpr float kRough = 0.45f, kMetal = 0.2f;
 #endif
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 
 // ShadeBenchHeavyScalar's expressions, operation for operation in the same order (constant subexpressions
 // are folded in binary32 as the compiler folds them in the scalar form).
@@ -87,13 +87,13 @@ void ShadeBenchHeavy(float light_y, float alpha, const raster::PixelInputs& in, 
   StoreF(SplatF(alpha), out.color[0][3]);
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace xs::lanes {
+namespace xs::shaders::lanes {
 HWY_EXPORT(ShadeBenchHeavy);
-}  // namespace xs::lanes
+}  // namespace xs::shaders::lanes
 
 namespace xs::shaders {
 

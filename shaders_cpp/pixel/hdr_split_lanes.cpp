@@ -10,7 +10,7 @@
 #include "shaders_cpp/lanes/mask_lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 
 // SplitRadiance (xenos_formats/hdr_scheme.cpp) on 16 lanes; `kind` 0 single target, 1 dual, 2 fp32 layout.
 void SplitRadianceBlock(int kind, float inverse_m, bool rt0_gamma2, bool rt1_gamma2,
@@ -43,13 +43,13 @@ void SplitRadianceBlock(int kind, float inverse_m, bool rt0_gamma2, bool rt1_gam
   StoreF(alpha, out.color[1][3]);  // target 0's alpha stays in place
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace xs::lanes {
+namespace xs::shaders::lanes {
 HWY_EXPORT(SplitRadianceBlock);
-}  // namespace xs::lanes
+}  // namespace xs::shaders::lanes
 
 namespace xs::shaders {
 

@@ -26,7 +26,7 @@
 #include "shaders_cpp/lanes/transcendentals-inl.h"
 
 HWY_BEFORE_NAMESPACE();
-namespace xs::lanes::HWY_NAMESPACE {
+namespace xs::shaders::lanes::HWY_NAMESPACE {
 
 int64_t CompiledTarget() { return HWY_TARGET; }
 
@@ -141,11 +141,11 @@ void EvalOperation(int op, const float* a, const float* b, const float* c, float
   }
 }
 
-}  // namespace xs::lanes::HWY_NAMESPACE
+}  // namespace xs::shaders::lanes::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-namespace xs::lanes {
+namespace xs::shaders::lanes {
 HWY_EXPORT(CompiledTarget);
 HWY_EXPORT(EvalFunction);
 HWY_EXPORT(EvalOperation);
@@ -346,5 +346,5 @@ TEST(Lanes, ExactOperationsEqualScalarOnEveryTarget) {
 }
 
 }  // namespace
-}  // namespace xs::lanes
+}  // namespace xs::shaders::lanes
 #endif  // HWY_ONCE
