@@ -276,7 +276,7 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
 
   core::Expected<scenes::Scene> scene = LoadSceneArgument(args.scene);
   if (!scene) return bad(scene.error().message);
-  if (core::Expected<bool> lit = ApplySceneLightingOptions(args.lighting, scene.value()); !lit)
+  if (core::Status lit = ApplySceneLightingOptions(args.lighting, scene.value()); !lit)
     return bad(lit.error().message);
   std::string name = std::filesystem::path(args.scene).stem().string();
   const std::string dir = args.out.empty() ? "lightmap_" + name : args.out;

@@ -294,7 +294,7 @@ int RunFrameRender(const RenderOptions& options) {
     PrintError(kCommand, scene.error().message);
     return kExitBadInput;
   }
-  if (core::Expected<bool> applied =
+  if (core::Status applied =
           ApplySceneOptions(options.lighting, options.width, options.height, scene.value());
       !applied) {
     PrintError(kCommand, applied.error().message);

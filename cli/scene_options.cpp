@@ -98,7 +98,7 @@ void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options) {
       "+X, pitch up)");
 }
 
-core::Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, scenes::Scene& scene) {
+core::Status ApplySceneLightingOptions(const SceneLightingOptions& options, scenes::Scene& scene) {
   scenes::SceneEnvironment& env = scene.environment;
   auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(options.envmap_rotation_deg))
@@ -173,18 +173,18 @@ core::Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& optio
   }
   if (background_none) env.background_visible = false;
   if (background) env.background_radiance = background;
-  return true;
+  return core::OkStatus();
 }
 
-core::Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect,
-                                             scenes::Scene& scene) {
+core::Status ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect,
+                                     scenes::Scene& scene) {
   if (!options.camera.empty() && !options.camera_orbit.empty())
     return core::MakeError("--camera and --camera-orbit exclude each other");
   if (!options.camera.empty()) {
     core::Expected<scenes::SceneCamera> camera = scenes::SelectSceneCamera(scene, options.camera);
     if (!camera) return camera.error();
     scene.camera = *camera;
-    return true;
+    return core::OkStatus();
   }
   if (!options.camera_orbit.empty()) {
     const size_t comma = options.camera_orbit.find(',');
@@ -196,16 +196,16 @@ core::Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options
       return core::MakeError("--camera-orbit '" + options.camera_orbit +
                              "': expected YAW,PITCH in degrees, pitch in [-89, 89], e.g. 30,20");
     scene.camera = scenes::OrbitCamera(scene.bounds, *yaw, *pitch, aspect);
-    return true;
+    return core::OkStatus();
   }
   if (scene.cameras.empty() && !scene.camera.from_file && scene.camera.name == "default" && aspect < 1.0)
     scene.camera = scenes::OrbitCamera(scene.bounds, 0.0, 0.0, aspect);
-  return true;
+  return core::OkStatus();
 }
 
-core::Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px,
-                                       uint32_t height_px, scenes::Scene& scene) {
-  if (core::Expected<bool> lit = ApplySceneLightingOptions(options, scene); !lit) return lit;
+core::Status ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px, uint32_t height_px,
+                               scenes::Scene& scene) {
+  if (core::Status lit = ApplySceneLightingOptions(options, scene); !lit) return lit;
   return ApplySceneCameraOptions(options, static_cast<double>(width_px) / static_cast<double>(height_px),
                                  scene);
 }

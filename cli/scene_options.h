@@ -27,7 +27,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/expected.h"
+#include "core/status.h"
 #include "scenes/scene.h"
 
 namespace xs::cli {
@@ -50,15 +50,15 @@ struct SceneLightingOptions {
 void AddSceneLightingOptions(CLI::App& command, SceneLightingOptions& options);
 
 // Rewrites scene.environment; errors name the option (and the file).
-core::Expected<bool> ApplySceneLightingOptions(const SceneLightingOptions& options, scenes::Scene& scene);
+core::Status ApplySceneLightingOptions(const SceneLightingOptions& options, scenes::Scene& scene);
 
 // Rewrites scene.camera for --camera / --camera-orbit, and for a scene on the default camera (no camera of
 // its own) refits it to the viewport's aspect (width / height) so a portrait frame holds the whole model.
-core::Expected<bool> ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect,
-                                             scenes::Scene& scene);
+core::Status ApplySceneCameraOptions(const SceneLightingOptions& options, double aspect,
+                                     scenes::Scene& scene);
 
 // Both of the above, lighting first, for a width_px x height_px frame (what render and compare run).
-core::Expected<bool> ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px,
-                                       uint32_t height_px, scenes::Scene& scene);
+core::Status ApplySceneOptions(const SceneLightingOptions& options, uint32_t width_px, uint32_t height_px,
+                               scenes::Scene& scene);
 
 }  // namespace xs::cli

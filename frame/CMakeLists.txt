@@ -1,9 +1,7 @@
 # xs_frame: the Halo 3 frame (passes, targets, states) over raster/, shaders_cpp/ and the baked data.
-# Depends on bake (and below) and core.
+# Links every module it includes directly (bake, scenes, shaders, raster, formats, core), not only the top one,
+# so that a header it uses never arrives by accident through another module's link line.
 file(GLOB XS_FRAME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT XS_FRAME_SOURCES)
-  return()  # no sources yet
-endif()
 add_library(xs_frame ${XS_FRAME_SOURCES})
 add_library(xs::frame ALIAS xs_frame)
 target_include_directories(xs_frame PUBLIC ${PROJECT_SOURCE_DIR})

@@ -19,12 +19,10 @@ core::Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context,
   setup.msaa = context.options.msaa;
   setup.colors = {{formats::ColorFormat::k_8_8_8_8, 0}, {formats::ColorFormat::k_2_10_10_10, 0}};
   setup.depth = formats::DepthFormat::kD24S8;
-  if (core::Expected<bool> ok = renderer.BeginPass(setup); !ok) return core::MakeError(ok.error().message);
-  if (core::Expected<bool> ok = renderer.ClearColor(0, {0u, 0u}); !ok)
-    return core::MakeError(ok.error().message);
-  if (core::Expected<bool> ok = renderer.ClearColor(1, {0u, 0u}); !ok)
-    return core::MakeError(ok.error().message);
-  if (core::Expected<bool> ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
+  if (core::Status ok = renderer.BeginPass(setup); !ok) return core::MakeError(ok.error().message);
+  if (core::Status ok = renderer.ClearColor(0, {0u, 0u}); !ok) return core::MakeError(ok.error().message);
+  if (core::Status ok = renderer.ClearColor(1, {0u, 0u}); !ok) return core::MakeError(ok.error().message);
+  if (core::Status ok = renderer.ClearDepthStencil(kDepthClearBits); !ok)
     return core::MakeError(ok.error().message);
   DrawStore store;
   uint64_t draws = 0;
@@ -39,7 +37,7 @@ core::Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context,
     state.depth_stencil = DepthState(raster::CompareFunc::kLess, true);
     if (material.alpha_mode == scenes::AlphaMode::kMask)
       state.alpha_test = {true, raster::CompareFunc::kGreaterEqual, material.alpha_cutoff};
-    if (core::Expected<bool> ok =
+    if (core::Status ok =
             DrawMesh(renderer, context, m, VisibilityVarying::kSun, store.Add(std::move(shader)), state);
         !ok)
       return core::MakeError(ok.error().message);

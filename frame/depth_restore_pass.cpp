@@ -5,21 +5,20 @@
 
 namespace xs::frame {
 
-core::Expected<bool> BeginLightingTargets(raster::Renderer& renderer, const LitContext& context,
-                                          const raster::SurfaceImage& depth) {
+core::Status BeginLightingTargets(raster::Renderer& renderer, const LitContext& context,
+                                  const raster::SurfaceImage& depth) {
   raster::TargetSetup setup;
   setup.width_px = context.options.width_px;
   setup.height_px = context.options.height_px;
   setup.msaa = context.options.msaa;
   for (formats::ColorFormat f : context.formats) setup.colors.push_back({f, 0});
   setup.depth = formats::DepthFormat::kD24S8;
-  if (core::Expected<bool> ok = renderer.BeginPass(setup); !ok) return core::MakeError(ok.error().message);
-  if (core::Expected<bool> ok = renderer.RestoreDepthStencil(depth); !ok)
-    return core::MakeError(ok.error().message);
+  if (core::Status ok = renderer.BeginPass(setup); !ok) return core::MakeError(ok.error().message);
+  if (core::Status ok = renderer.RestoreDepthStencil(depth); !ok) return core::MakeError(ok.error().message);
   for (size_t t = 0; t < context.formats.size(); ++t)
-    if (core::Expected<bool> ok = renderer.ClearColor(static_cast<int>(t), {0u, 0u}); !ok)
+    if (core::Status ok = renderer.ClearColor(static_cast<int>(t), {0u, 0u}); !ok)
       return core::MakeError(ok.error().message);
-  return true;
+  return core::OkStatus();
 }
 
 }  // namespace xs::frame

@@ -215,8 +215,7 @@ core::Expected<uint64_t> DrawDynamicLights(raster::Renderer& renderer, DrawStore
       state.tile_mask = tile_mask;
       state.depth_stencil = DepthState(raster::CompareFunc::kEqual, false);
       const raster::PixelShader* shader = AddLightOnlyShader(store, context, m, light, gbuffer);
-      if (core::Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kOne, shader, state);
-          !ok)
+      if (core::Status ok = DrawMesh(renderer, context, m, VisibilityVarying::kOne, shader, state); !ok)
         return core::MakeError(ok.error().message);
     }
   }

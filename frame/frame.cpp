@@ -61,7 +61,7 @@ core::Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOpt
       !context.fp32() && !can_blend && options.float_blend == FloatBlend::kSkipBlendedDraws;
 
   raster::Renderer renderer(renderer_options);
-  if (core::Expected<bool> ok = BeginLightingTargets(renderer, context, *gbuffer->output.depth); !ok)
+  if (core::Status ok = BeginLightingTargets(renderer, context, *gbuffer->output.depth); !ok)
     return core::MakeError(ok.error().message);
   DrawStore store;
   const core::SteadyClock::time_point static_start = core::SteadyClock::now();

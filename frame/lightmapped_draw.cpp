@@ -4,9 +4,9 @@
 
 namespace xs::frame {
 
-core::Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
-                                          const LightmapDrawBatch& batch, const raster::PixelShader* shader,
-                                          const raster::PipelineState& state) {
+core::Status DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
+                                  const LightmapDrawBatch& batch, const raster::PixelShader* shader,
+                                  const raster::PipelineState& state) {
   const scenes::MeshInstance& mesh = context.scene().meshes[m];
   const MeshPrepared& prepared = context.prepared.meshes[m];
   const glm::mat4 clip = context.clip;
@@ -21,9 +21,9 @@ core::Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitC
   draw.varying_count = shaders::kLayeredMaterialVaryingCount;
   draw.pixel_shader = shader;
   draw.state = state;
-  if (core::Expected<bool> ok = renderer.Draw(draw); !ok)
+  if (core::Status ok = renderer.Draw(draw); !ok)
     return core::MakeError("mesh '" + mesh.name + "': " + ok.error().message);
-  return true;
+  return core::OkStatus();
 }
 
 }  // namespace xs::frame

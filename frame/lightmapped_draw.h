@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "core/expected.h"
+#include "core/status.h"
 #include "frame/lightmap_frame.h"
 #include "frame/pass_common.h"
 #include "raster/renderer.h"
@@ -15,8 +15,8 @@ namespace xs::frame {
 
 // Draws the corners of `batch` of scene mesh `m` non-indexed (corner i = vertex indices[batch.corners[i]]);
 // the PRT varying is (1, 1, sun visibility, 0): the light map carries the occlusion. Errors name the mesh.
-core::Expected<bool> DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
-                                          const LightmapDrawBatch& batch, const raster::PixelShader* shader,
-                                          const raster::PipelineState& state);
+core::Status DrawLightmappedBatch(raster::Renderer& renderer, const LitContext& context, size_t m,
+                                  const LightmapDrawBatch& batch, const raster::PixelShader* shader,
+                                  const raster::PipelineState& state);
 
 }  // namespace xs::frame

@@ -69,9 +69,9 @@ raster::VertexStage MeshVertexStage(const scenes::MeshInstance& mesh, const Mesh
 
 }  // namespace
 
-core::Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
-                              VisibilityVarying visibility, const raster::PixelShader* shader,
-                              const raster::PipelineState& state) {
+core::Status DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
+                      VisibilityVarying visibility, const raster::PixelShader* shader,
+                      const raster::PipelineState& state) {
   const scenes::MeshInstance& mesh = context.scene().meshes[m];
   raster::DrawCall draw;
   draw.topology = raster::Topology::kTriangleList;
@@ -81,9 +81,9 @@ core::Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& cont
   draw.varying_count = shaders::kLayeredMaterialVaryingCount;
   draw.pixel_shader = shader;
   draw.state = state;
-  if (core::Expected<bool> ok = renderer.Draw(draw); !ok)
+  if (core::Status ok = renderer.Draw(draw); !ok)
     return core::MakeError("mesh '" + mesh.name + "': " + ok.error().message);
-  return true;
+  return core::OkStatus();
 }
 
 shaders::MaterialLighting StaticLighting(const PreparedScene& prepared) {

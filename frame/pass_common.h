@@ -11,8 +11,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/expected.h"
 #include "core/image_io.h"
+#include "core/status.h"
 #include "frame/frame.h"
 #include "frame/prepared_scene.h"
 #include "raster/renderer.h"
@@ -78,9 +78,9 @@ void WriteMeshVertex(const scenes::MeshInstance& mesh, const glm::mat4& clip, ui
                      const glm::vec2& uv1, const glm::vec3& prt_terms, raster::VertexOutput& out);
 
 // Draws scene mesh `m` (LayeredMaterial varyings) with `shader` and `state`; errors name the mesh.
-core::Expected<bool> DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
-                              VisibilityVarying visibility, const raster::PixelShader* shader,
-                              const raster::PipelineState& state);
+core::Status DrawMesh(raster::Renderer& renderer, const LitContext& context, size_t m,
+                      VisibilityVarying visibility, const raster::PixelShader* shader,
+                      const raster::PipelineState& state);
 
 // The albedo and normal images the lighting passes read (from the albedo+normal pass).
 struct GBufferImages {

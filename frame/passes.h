@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/expected.h"
 #include "core/image_io.h"
+#include "core/status.h"
 #include "frame/frame.h"
 #include "frame/pass_common.h"
 #include "raster/renderer.h"
@@ -50,8 +50,8 @@ core::Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context,
 
 // Depth restore (depth_restore_pass.cpp): begins the lighting target set (the scheme's colour targets,
 // cleared, and D24S8), with the depth and stencil of the albedo+normal pass restored into it.
-core::Expected<bool> BeginLightingTargets(raster::Renderer& renderer, const LitContext& context,
-                                          const raster::SurfaceImage& depth);
+core::Status BeginLightingTargets(raster::Renderer& renderer, const LitContext& context,
+                                  const raster::SurfaceImage& depth);
 
 // "static lighting" (static_lighting_pass.cpp): the opaque meshes again, depth EQUAL, lit by the SH probe,
 // area specular, environment and the sun. Returns the draw count.

@@ -50,8 +50,7 @@ core::Expected<uint64_t> DrawSky(raster::Renderer& renderer, DrawStore& store, c
   draw.pixel_shader =
       store.Add(std::make_unique<shaders::HdrSplitShader>(background, context.options.scheme));
   draw.state.depth_stencil = DepthState(raster::CompareFunc::kLessEqual, false);
-  if (core::Expected<bool> ok = renderer.Draw(draw); !ok)
-    return core::MakeError("background: " + ok.error().message);
+  if (core::Status ok = renderer.Draw(draw); !ok) return core::MakeError("background: " + ok.error().message);
   return uint64_t{1};
 }
 

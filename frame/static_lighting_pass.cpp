@@ -24,14 +24,14 @@ core::Expected<uint64_t> DrawStaticLighting(raster::Renderer& renderer, DrawStor
       for (const LightmapDrawBatch& batch : lightmap->batches[m]) {
         const raster::PixelShader* shader =
             AddLitShader(store, context, m, lightmapped, &gbuffer, true, lightmap->sources[batch.page].get());
-        if (core::Expected<bool> ok = DrawLightmappedBatch(renderer, context, m, batch, shader, state); !ok)
+        if (core::Status ok = DrawLightmappedBatch(renderer, context, m, batch, shader, state); !ok)
           return core::MakeError(ok.error().message);
         ++draws;
       }
       continue;
     }
     const raster::PixelShader* shader = AddLitShader(store, context, m, lighting, &gbuffer, true);
-    if (core::Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
+    if (core::Status ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
       return core::MakeError(ok.error().message);
     ++draws;
   }

@@ -32,7 +32,7 @@ core::Expected<uint64_t> DrawTransparents(raster::Renderer& renderer, DrawStore&
     for (size_t t = 0; t < context.formats.size(); ++t) state.blend[t] = raster::AlphaBlend();
     state.depth_stencil = DepthState(raster::CompareFunc::kLess, false);
     const raster::PixelShader* shader = AddLitShader(store, context, m, lighting, nullptr, true);
-    if (core::Expected<bool> ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
+    if (core::Status ok = DrawMesh(renderer, context, m, VisibilityVarying::kSun, shader, state); !ok)
       return core::MakeError(ok.error().message);
   }
   return draws;

@@ -11,19 +11,19 @@
 
 namespace xs::raster {
 
-core::Expected<bool> Renderer::ClearColor(int target, formats::PackedPixel bits) {
+core::Status Renderer::ClearColor(int target, formats::PackedPixel bits) {
   if (!impl_->in_pass) return core::MakeError("ClearColor outside BeginPass/EndPass");
   impl_->commands.emplace_back(ClearCommand{target, bits});
-  return true;
+  return core::OkStatus();
 }
 
-core::Expected<bool> Renderer::ClearDepthStencil(uint32_t packed_bits) {
+core::Status Renderer::ClearDepthStencil(uint32_t packed_bits) {
   if (!impl_->in_pass) return core::MakeError("ClearDepthStencil outside BeginPass/EndPass");
   impl_->commands.emplace_back(ClearCommand{-1, {packed_bits, 0}});
-  return true;
+  return core::OkStatus();
 }
 
-core::Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
+core::Status Renderer::RestoreDepthStencil(SurfaceImage image) {
   if (!impl_->in_pass) return core::MakeError("RestoreDepthStencil outside BeginPass/EndPass");
   const TargetSetup& t = impl_->targets;
   if (!t.depth) return core::MakeError("restore of depth/stencil into a target set without depth");
@@ -33,10 +33,10 @@ core::Expected<bool> Renderer::RestoreDepthStencil(SurfaceImage image) {
     return core::MakeError("restored depth/stencil surface does not match the target set");
   }
   impl_->commands.emplace_back(RestoreDepthCommand{std::make_shared<const SurfaceImage>(std::move(image))});
-  return true;
+  return core::OkStatus();
 }
 
-core::Expected<bool> Renderer::Draw(const DrawCall& call) {
+core::Status Renderer::Draw(const DrawCall& call) {
   Impl& impl = *impl_;
   if (!impl.in_pass) return core::MakeError("Draw outside BeginPass/EndPass");
   if (call.pixel_shader == nullptr) return core::MakeError("draw without a pixel shader");
@@ -220,7 +220,7 @@ core::Expected<bool> Renderer::Draw(const DrawCall& call) {
   for (const DrawRecord::Chunk& chunk : draw.chunks) impl.stats.triangles_setup += chunk.triangles.size();
   impl.stats.draws += 1;
   impl.commands.emplace_back(std::move(draw));
-  return true;
+  return core::OkStatus();
 }
 
 }  // namespace xs::raster

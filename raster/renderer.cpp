@@ -25,7 +25,7 @@ Renderer::~Renderer() = default;
 
 const EdramStorage& Renderer::Edram() const { return impl_->edram; }
 
-core::Expected<bool> Renderer::BeginPass(const TargetSetup& targets) {
+core::Status Renderer::BeginPass(const TargetSetup& targets) {
   if (targets.width_px == 0 || targets.height_px == 0 || targets.width_px > kMaxTargetSizePx ||
       targets.height_px > kMaxTargetSizePx) {
     return core::MakeError("render target size " + std::to_string(targets.width_px) + "x" +
@@ -50,7 +50,7 @@ core::Expected<bool> Renderer::BeginPass(const TargetSetup& targets) {
   impl.bins_x = static_cast<int>((targets.width_px + options_.bin_tile_px - 1) / options_.bin_tile_px);
   impl.bins_y = static_cast<int>((targets.height_px + options_.bin_tile_px - 1) / options_.bin_tile_px);
   impl.stats = {};
-  return true;
+  return core::OkStatus();
 }
 
 }  // namespace xs::raster

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "core/expected.h"
+#include "core/status.h"
 #include "raster/edram_storage.h"
 #include "raster/output_merger.h"
 #include "raster/setup.h"
@@ -105,19 +105,19 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Starts a pass on a target set. Errors: sizes out of range, more than 4 colour targets.
-  core::Expected<bool> BeginPass(const TargetSetup& targets);
+  core::Status BeginPass(const TargetSetup& targets);
   // Clears write raw bit patterns (docs/evidence/xenos.md §4.4), like the resolve-clear of the hardware. A
   // clear of a target the set lacks does nothing. Errors: outside BeginPass/EndPass (as for Draw: the
   // command would be dropped by the next BeginPass).
-  core::Expected<bool> ClearColor(int target, formats::PackedPixel bits);
-  core::Expected<bool> ClearDepthStencil(uint32_t packed_bits);
+  core::Status ClearColor(int target, formats::PackedPixel bits);
+  core::Status ClearDepthStencil(uint32_t packed_bits);
   // Writes a depth/stencil surface copied out of an earlier pass (same size, format and sample count) back
   // into EDRAM, in command order, as Halo 3's depth-restore shaders do between its passes. Errors: outside
   // BeginPass/EndPass, a target set without depth, a surface that does not match it.
-  core::Expected<bool> RestoreDepthStencil(SurfaceImage image);
+  core::Status RestoreDepthStencil(SurfaceImage image);
   // Runs the vertex stage and setup now, bins the triangles; pixels are produced by EndPass.
   // Errors: blending into an fp16/fp32 target under FloatBlendPolicy::kRefuse, bad index ranges, no shader.
-  core::Expected<bool> Draw(const DrawCall& draw);
+  core::Status Draw(const DrawCall& draw);
   // Executes every recorded command (in predicated-tiling bands when the set exceeds EDRAM) and, unless
   // `copy_out` is false, copies the surfaces out of EDRAM. Without copy-out a single-band pass's pixels stay
   // in EDRAM (Edram()), as on the console before a resolve; predicated tiling always copies each band out.

@@ -263,20 +263,20 @@ raster::TargetSetup UnlitTargets(uint32_t width_px, uint32_t height_px, formats:
 core::Expected<raster::PassOutput> RenderUnlit(raster::Renderer& renderer, const raster::TargetSetup& targets,
                                                const Scene& scene, const UnlitDraws& draws,
                                                const formats::Float4& clear_rgba) {
-  const core::Expected<bool> begin = renderer.BeginPass(targets);
+  const core::Status begin = renderer.BeginPass(targets);
   if (!begin) return begin.error();
   for (int t = 0; t < static_cast<int>(targets.colors.size()); ++t) {
-    const core::Expected<bool> cleared =
+    const core::Status cleared =
         renderer.ClearColor(t, formats::EncodePixel(targets.colors[static_cast<std::size_t>(t)].format,
                                                     clear_rgba, renderer.Options().unknowns));
     if (!cleared) return cleared.error();
   }
   if (targets.depth) {
-    const core::Expected<bool> cleared = renderer.ClearDepthStencil(kUnlitDepthClearBits);
+    const core::Status cleared = renderer.ClearDepthStencil(kUnlitDepthClearBits);
     if (!cleared) return cleared.error();
   }
   for (std::size_t d = 0; d < draws.draws.size(); ++d) {
-    const core::Expected<bool> drawn = renderer.Draw(draws.draws[d]);
+    const core::Status drawn = renderer.Draw(draws.draws[d]);
     if (!drawn) {
       (void)renderer.EndPass(false);
       const int m = draws.draw_meshes[d];

@@ -182,7 +182,7 @@ TEST(Renderer, ClearsOutsideAPassAreErrors) {
     for (uint32_t w : out.depth->words) EXPECT_EQ(w, 0xFFFFFF00u) << when;
   };
   expect_words(renderer.EndPass(), "the cleared pass");
-  const core::Expected<bool> late_color = renderer.ClearColor(0, {0xAABBCCDDu, 0u});
+  const core::Status late_color = renderer.ClearColor(0, {0xAABBCCDDu, 0u});
   ASSERT_FALSE(late_color.has_value()) << "after EndPass";
   EXPECT_NE(late_color.error().message.find("outside"), std::string::npos) << late_color.error().message;
   EXPECT_FALSE(renderer.ClearDepthStencil(0u).has_value()) << "after EndPass";
