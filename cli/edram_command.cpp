@@ -145,7 +145,7 @@ void PrintJson(const formats::RenderTargetSet& set, const formats::EdramFootprin
   out["base_tiles_per_band"] = !footprint.fits;
   nlohmann::ordered_json tiling;
   tiling["possible"] = plan.possible;
-  tiling["bands"] = plan.bands;
+  tiling["band_count"] = plan.bands;
   tiling["rows_per_band"] = plan.rows_per_band;
   tiling["band_height_px"] = plan.band_height_px;
   tiling["band_tiles"] = plan.band_tiles;

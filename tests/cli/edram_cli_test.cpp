@@ -58,7 +58,7 @@ TEST(EdramCli, Halo3SetFitsAsJson) {
     EXPECT_EQ(s["tiles"], 600);
     EXPECT_EQ(s["base_tiles"], bases[i]);
   }
-  EXPECT_EQ(j["predicated_tiling"]["bands"], 1);
+  EXPECT_EQ(j["predicated_tiling"]["band_count"], 1);
   EXPECT_EQ(j["predicated_tiling"]["band_height_px"], 640);
 }
 
@@ -70,12 +70,12 @@ TEST(EdramCli, SameSetAt720pNeedsTwoPassesAsText) {
   EXPECT_TRUE(Contains(r.out, "2 bands, band height 672 px")) << r.out;
 }
 
-TEST(EdramCli, SameSetAt720pNeedsTwoPassesAsJson) {
+TEST(EdramCli, SameSetAt720pNeedsTwoBandsAsJson) {
   const nlohmann::json j = RunJson("edram --width 1280 --height 720 --color 8888,7e3 --depth d24s8");
   EXPECT_EQ(j["total_tiles"], 2160);
   EXPECT_EQ(j["fits"], false);
   EXPECT_EQ(j["predicated_tiling"]["possible"], true);
-  EXPECT_EQ(j["predicated_tiling"]["bands"], 2);
+  EXPECT_EQ(j["predicated_tiling"]["band_count"], 2);
   EXPECT_EQ(j["predicated_tiling"]["band_height_px"], 672);
   ASSERT_EQ(j["predicated_tiling"]["bands"].size(), 2u);
   EXPECT_EQ(j["predicated_tiling"]["bands"][1]["y_end_px"], 720);
@@ -91,7 +91,7 @@ TEST(EdramCli, Msaa4xColourAloneAt720p) {
   EXPECT_EQ(j["msaa_samples"], 4);
   EXPECT_EQ(j["surfaces"][0]["tiles"], 2880);
   EXPECT_EQ(j["surfaces"][0]["pitch_tiles"], 32);
-  EXPECT_EQ(j["predicated_tiling"]["bands"], 2);
+  EXPECT_EQ(j["predicated_tiling"]["band_count"], 2);
   EXPECT_EQ(j["predicated_tiling"]["band_height_px"], 512);
 }
 

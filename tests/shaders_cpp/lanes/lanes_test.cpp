@@ -24,6 +24,7 @@
 #include "shaders_cpp/lanes/int_lanes-inl.h"
 #include "shaders_cpp/lanes/mask_lanes-inl.h"
 #include "shaders_cpp/lanes/transcendentals-inl.h"
+#include "tests/test_hash.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace xs::shaders::lanes::HWY_NAMESPACE {
@@ -230,15 +231,6 @@ float ScalarOperation(int op, float x, float y, float z) {
   }
 }
 
-uint32_t Hash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
-
 // Every 4099th bit pattern, the special values, then random arguments in [-range, range]; padded to lanes.
 std::vector<float> Inputs(uint32_t seed, float range) {
   std::vector<float> v = {0.0f,
@@ -265,7 +257,7 @@ std::vector<float> Inputs(uint32_t seed, float range) {
     v.push_back(std::bit_cast<float>(static_cast<uint32_t>(bits)));
   }
   for (uint32_t i = 0; i < 200000; ++i) {
-    v.push_back(range * (static_cast<float>(Hash(seed * 7919u + i) >> 8) * 0x1p-23f - 1.0f));
+    v.push_back(range * (static_cast<float>(test::TestHash(seed * 7919u + i) >> 8) * 0x1p-23f - 1.0f));
   }
   while (v.size() % kLanes != 0) v.push_back(0.25f);
   return v;

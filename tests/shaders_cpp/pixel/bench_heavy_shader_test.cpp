@@ -14,18 +14,10 @@
 #include <vector>
 
 #include "hwy/targets.h"
+#include "tests/test_hash.h"
 
 namespace xs::shaders {
 namespace {
-
-uint32_t Hash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
 
 float Special(uint32_t h) {
   static const float kSpecials[] = {0.0f,
@@ -52,7 +44,7 @@ float Special(uint32_t h) {
 void FillBlock(uint32_t b, int kind, raster::PixelInputs& in) {
   in.varying_count = 2;
   for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
-    const uint32_t h = Hash(b * 64u + static_cast<uint32_t>(lane));
+    const uint32_t h = test::TestHash(b * 64u + static_cast<uint32_t>(lane));
     if (kind == 0) {
       const float u = static_cast<float>(h & 0xFFFFu) * 0x1p-15f - 1.0f;
       const float v = static_cast<float>(h >> 16) * 0x1p-15f - 1.0f;
@@ -63,10 +55,11 @@ void FillBlock(uint32_t b, int kind, raster::PixelInputs& in) {
     }
     for (int i = 0; i < 2; ++i)
       for (int c = 0; c < 4; ++c) {
-        const uint32_t hc = Hash(h + static_cast<uint32_t>(i * 4 + c) * 0x9E3779B9u);
+        const uint32_t hc = test::TestHash(h + static_cast<uint32_t>(i * 4 + c) * 0x9E3779B9u);
         float value = static_cast<float>(hc >> 8) * 0x1p-21f - 4.0f;
         if (kind == 2 && (hc & 7u) == 0) value = Special(hc >> 3);
-        if (kind == 2 && (hc & 15u) == 1) value = std::bit_cast<float>(Hash(hc));  // any bit pattern
+        if (kind == 2 && (hc & 15u) == 1)
+          value = std::bit_cast<float>(test::TestHash(hc));  // any bit pattern
         in.varyings[i][c][lane] = value;
       }
   }

@@ -13,19 +13,11 @@
 
 #include "hwy/targets.h"
 #include "shaders_cpp/pixel/hdr_split_shader.h"
+#include "tests/test_hash.h"
 #include "xenos_formats/hdr_scheme.h"
 
 namespace xs::shaders {
 namespace {
-
-uint32_t Hash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
 
 float Value(uint32_t seed) {
   static const float kSpecials[] = {0.0f,
@@ -44,10 +36,10 @@ float Value(uint32_t seed) {
                                     std::numeric_limits<float>::quiet_NaN(),
                                     -std::numeric_limits<float>::quiet_NaN(),
                                     0.5f};
-  const uint32_t h = Hash(seed);
+  const uint32_t h = test::TestHash(seed);
   if ((h & 7u) == 0) return kSpecials[(h >> 3) % 16];
-  if ((h & 7u) == 1) return std::bit_cast<float>(Hash(h));  // any bit pattern
-  return static_cast<float>(h >> 8) * 0x1p-20f - 2.0f;      // [-2, 14)
+  if ((h & 7u) == 1) return std::bit_cast<float>(test::TestHash(h));  // any bit pattern
+  return static_cast<float>(h >> 8) * 0x1p-20f - 2.0f;                // [-2, 14)
 }
 
 TEST(HdrSplitLanes, EqualsTheScalarSplitForEverySchemeAndTarget) {
