@@ -3,7 +3,9 @@
 // stdout: one line per case ("PASS  name  ..."), then a summary line. stderr: a one-line error
 // "xenoscope golden: ..." for a manifest or file error; progress only when stderr is a terminal.
 // Exit status, like OpenImageIO's idiff: 0 all pass, 1 only warnings, 2 a failure, 3 a size mismatch, 4 a
-// file error (manifest, scene, image, writing); command-line errors exit 4 too.
+// file error (manifest, scene, image, writing). Command-line errors never reach this command: the CLI11
+// parser rejects them first and exits 2, as for every command (README's exit-code table) — which in idiff's
+// codes would read as "a failure"; an open question, not yet decided.
 #include <algorithm>
 #include <cstdio>
 #include <memory>
