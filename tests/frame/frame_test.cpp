@@ -12,6 +12,7 @@
 #include "core/image_io.h"
 #include "raster/surface_readout.h"
 #include "shaders_cpp/post/tone_curve.h"
+#include "tests/frame/frame_test_mesh.h"
 #include "xenos_formats/hdr_scheme.h"
 #include "xenos_formats/rt_pixel_codec.h"
 #include "xenos_formats/xenos_half.h"
@@ -19,18 +20,7 @@
 namespace xs::frame {
 namespace {
 
-// A quad from four corners (counter-clockwise seen from the side `normal` points to).
-void AddQuad(scenes::MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-  const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
-  for (const glm::vec3& p : {a, b, c, d}) {
-    mesh.positions.push_back(p);
-    mesh.normals.push_back(n);
-    mesh.texcoords0.push_back(glm::vec2(0.0f));
-    mesh.colors.push_back(glm::vec4(1.0f));
-  }
-  mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-}
+using frame_test::AddQuad;  // tests/frame/frame_test_mesh.h
 
 // An axis-aligned box, faces outwards.
 scenes::MeshInstance Box(glm::vec3 lo, glm::vec3 hi, int material) {

@@ -16,6 +16,7 @@
 #include "frame/frame.h"
 #include "frame/lightmap_cache.h"
 #include "frame/lightmap_frame.h"
+#include "tests/frame/frame_test_mesh.h"
 #include "xenos_formats/hdr_scheme.h"
 
 namespace xs::frame {
@@ -24,17 +25,7 @@ namespace {
 constexpr float kRho = 0.5f, kLe = 100.0f, kSky = 1.0e6f;
 constexpr uint32_t kBounces = 3;
 
-void AddQuad(scenes::MeshInstance& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-  const uint32_t base = static_cast<uint32_t>(mesh.positions.size());
-  for (const glm::vec3& p : {a, b, c, d}) {
-    mesh.positions.push_back(p);
-    mesh.normals.push_back(n);
-    mesh.texcoords0.push_back(glm::vec2(0.0f));
-    mesh.colors.push_back(glm::vec4(1.0f));
-  }
-  mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-}
+using frame_test::AddQuad;  // tests/frame/frame_test_mesh.h
 
 // The closed box [0, 1]^3, one quad per wall, faces inwards (counter-clockwise seen from inside), albedo ρ,
 // emission Le; a uniform sky of 1e6 cd/m² all round outside; the camera at the centre looking down -z.

@@ -20,42 +20,13 @@
 #include "shaders_cpp/pixel/gbuffer_view.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 #include "shaders_cpp/pixel/light_only_shader.h"
+#include "tests/shaders_cpp/shader_input_gen.h"
 
 namespace xs::shaders {
 namespace {
 
-uint32_t Bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-struct Gen {
-  std::mt19937 rng;
-  bool edges = false;
-  float Uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
-  float Value(float lo, float hi) {
-    if (edges && std::uniform_int_distribution<int>(0, 7)(rng) == 0) {
-      static const float kEdges[] = {0.0f,
-                                     -0.0f,
-                                     1e-40f,
-                                     -1e-40f,
-                                     1e30f,
-                                     -1e30f,
-                                     1e-30f,
-                                     std::numeric_limits<float>::infinity(),
-                                     -std::numeric_limits<float>::infinity(),
-                                     std::numeric_limits<float>::quiet_NaN(),
-                                     1.0f,
-                                     -1.0f};
-      return kEdges[std::uniform_int_distribution<int>(0, 11)(rng)];
-    }
-    return Uniform(lo, hi);
-  }
-  glm::vec3 Vec(float lo, float hi) { return {Value(lo, hi), Value(lo, hi), Value(lo, hi)}; }
-  bool Coin() { return std::uniform_int_distribution<int>(0, 1)(rng) == 1; }
-  int Int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
-};
+using shader_test::Bits;
+using shader_test::Gen;
 
 MaterialParams RandomParams(Gen& g) {
   MaterialParams p;

@@ -13,42 +13,14 @@
 #include "shaders_cpp/math/material.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 #include "shaders_cpp/pixel/light_only_shader.h"
+#include "tests/shaders_cpp/shader_input_gen.h"
 
 namespace xs::shaders {
 namespace {
 
-uint32_t Bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-// Random values with a share of edge cases (±0, denormals, huge, tiny, ±inf, NaN) when `edges`.
-struct Gen {
-  std::mt19937 rng;
-  bool edges = false;
-  float Uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
-  float Value(float lo, float hi) {
-    if (edges && std::uniform_int_distribution<int>(0, 9)(rng) == 0) {
-      static const float kEdges[] = {0.0f,
-                                     -0.0f,
-                                     1e-40f,
-                                     -1e-40f,
-                                     1e30f,
-                                     -1e30f,
-                                     1e-30f,
-                                     std::numeric_limits<float>::infinity(),
-                                     -std::numeric_limits<float>::infinity(),
-                                     std::numeric_limits<float>::quiet_NaN(),
-                                     1.0f,
-                                     -1.0f};
-      return kEdges[std::uniform_int_distribution<int>(0, 11)(rng)];
-    }
-    return Uniform(lo, hi);
-  }
-  glm::vec3 Vec(float lo, float hi) { return {Value(lo, hi), Value(lo, hi), Value(lo, hi)}; }
-  bool Coin() { return std::uniform_int_distribution<int>(0, 1)(rng) == 1; }
-};
+// Edge cases one in ten (tests/shaders_cpp/shader_input_gen.h).
+using shader_test::Bits;
+using shader_test::Gen;
 
 MaterialParams RandomParams(Gen& g) {
   MaterialParams p;
@@ -126,7 +98,7 @@ glm::vec3 FullMaterial(const MaterialParams& params, const PunctualLight& light,
 }
 
 TEST(LightOnlyRadiance, EqualsTheWholeMaterialUnderOneLightBitForBit) {
-  Gen g{std::mt19937(11)};
+  Gen g{std::mt19937(11), false, 10};
   int nonzero = 0;
   for (int i = 0; i < 200000; ++i) {
     const MaterialParams p = RandomParams(g);
@@ -142,7 +114,7 @@ TEST(LightOnlyRadiance, EqualsTheWholeMaterialUnderOneLightBitForBit) {
 }
 
 TEST(LightOnlyRadiance, EqualsTheWholeMaterialOnEdgeInputs) {
-  Gen g{std::mt19937(12), true};
+  Gen g{std::mt19937(12), true, 10};
   for (int i = 0; i < 200000; ++i) {
     const MaterialParams p = RandomParams(g);
     const PunctualLight l = RandomLight(g);
@@ -163,7 +135,7 @@ core::ImageRgba32f RandomImage(Gen& g, int w, int h, float lo, float hi) {
 }
 
 TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) {
-  Gen g{std::mt19937(13)};
+  Gen g{std::mt19937(13), false, 10};
   const core::ImageRgba32f albedo = RandomImage(g, 8, 8, 0.0f, 1.0f);
   const core::ImageRgba32f normal = RandomImage(g, 8, 8, 0.0f, 1.0f);
   // A material texture with varied texels, so the quad sampling (and its LOD) matters.
