@@ -6,6 +6,7 @@
 #include "raster/block_interpolation.h"
 #include "raster/depth_stencil_test.h"
 #include "raster/edram_merge.h"
+#include "raster/flat_spans.h"
 #include "raster/limits.h"
 
 namespace xs::raster {
@@ -16,6 +17,19 @@ struct EdgeLanes {
   alignas(16) int32_t offset[3][kBlockLanes];
   int64_t sample_delta[3][kMaxSamples];
 };
+
+// Whether every sample position of the 4x4 block at (bx, by) is covered: the block-level test of
+// DrawBlockFast (every edge non-negative over [16 bx, 16 bx + 63] x [16 by, 16 by + 63]).
+bool BlockFullyCovered(const TriangleSetup& tri, int32_t bx, int32_t by) {
+  const int64_t x_lo = int64_t{bx} * kSubpixelScale, y_lo = int64_t{by} * kSubpixelScale;
+  const int64_t span = kBlockSizePx * kSubpixelScale - 1;
+  for (int e = 0; e < 3; ++e) {
+    const int64_t base = tri.a[e] * x_lo + tri.b[e] * y_lo + tri.c[e] + tri.bias[e];
+    if (base + std::min<int64_t>(tri.a[e] * span, 0) + std::min<int64_t>(tri.b[e] * span, 0) < 0)
+      return false;
+  }
+  return true;
+}
 
 // One 4x4 block: block-level trivial accept/reject, incremental edge stepping, inputs only as the draw needs
 // them, and the structure-of-arrays encode/blend of output_merger.h.
@@ -259,10 +273,35 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
     if (min_v < 0) rect_full = false;
     if (min_v < -kNarrow || max_v > kNarrow) narrow = false;
   }
+  const BinRect clip{x0, y0, x1, y1};
+  // Flat draws over a rectangle at least two blocks wide: the fully covered blocks inside it in runs along
+  // each row of blocks, as row spans (flat_spans.h); the other blocks as below. When every block is fully
+  // covered (rect_full), so is every pixel of the rectangle.
+  if (x1 - x0 >= 2 * kBlockSizePx && FlatSpansApply(band, draw)) {
+    if (rect_full) {
+      FlatSpans(band, draw, x0, y0, x1, y1);
+      return;
+    }
+    for (int32_t by = y0 & ~(kBlockSizePx - 1); by < y1; by += kBlockSizePx) {
+      const bool rows_inside = by >= y0 && by + kBlockSizePx <= y1;
+      int32_t run_x0 = 0, run_x1 = 0;  // the run of fully covered blocks, [run_x0, run_x1); empty if equal
+      for (int32_t bx = x0 & ~(kBlockSizePx - 1); bx < x1; bx += kBlockSizePx) {
+        if (rows_inside && bx >= x0 && bx + kBlockSizePx <= x1 && BlockFullyCovered(tri, bx, by)) {
+          if (run_x0 == run_x1) run_x0 = bx;
+          run_x1 = bx + kBlockSizePx;
+          continue;
+        }
+        if (run_x0 != run_x1) FlatSpans(band, draw, run_x0, by, run_x1, by + kBlockSizePx);
+        run_x0 = run_x1 = 0;
+        DrawBlockFast(band, draw, tri, attributes, lanes, clip, bx, by, false, narrow, in, out);
+      }
+      if (run_x0 != run_x1) FlatSpans(band, draw, run_x0, by, run_x1, by + kBlockSizePx);
+    }
+    return;
+  }
   for (int32_t by = y0 & ~(kBlockSizePx - 1); by < y1; by += kBlockSizePx)
     for (int32_t bx = x0 & ~(kBlockSizePx - 1); bx < x1; bx += kBlockSizePx)
-      DrawBlockFast(band, draw, tri, attributes, lanes, BinRect{x0, y0, x1, y1}, bx, by, rect_full, narrow,
-                    in, out);
+      DrawBlockFast(band, draw, tri, attributes, lanes, clip, bx, by, rect_full, narrow, in, out);
 }
 
 }  // namespace xs::raster

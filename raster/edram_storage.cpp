@@ -28,6 +28,9 @@ SurfaceAddressing::SurfaceAddressing(const formats::EdramSurface& surface, uint3
     column_[sx] =
         static_cast<uint32_t>((tile_part + uint64_t{ix} * dwords_per_sample) % EdramStorage::kDwords);
   }
+  run_.assign(sample_columns, 1u);
+  for (uint32_t sx = sample_columns; sx-- > 1;)
+    if (column_[sx] == column_[sx - 1] + 1u) run_[sx - 1] = run_[sx] + 1u;
 }
 
 }  // namespace xs::raster

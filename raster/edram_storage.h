@@ -55,6 +55,20 @@ class SurfaceAddressing {
     return true;
   }
 
+  // For 1x 32bpp surfaces: whether the surface is one, so that RowRun applies.
+  bool RowRuns() const { return scale_x_ == 1 && scale_y_ == 1 && !is_64bpp_; }
+  // For 1x 32bpp surfaces (RowRuns) and a pixel inside the surface: its dword address, and how many pixels
+  // from x on along the row (x included, >= 1) lie in consecutive dwords from there (to the end of its EDRAM
+  // tile row, or to the 2048-tile wrap).
+  uint32_t RowRun(uint32_t x_px, uint32_t y_px, uint32_t* address) const {
+    uint32_t a = base_dwords_ + row_[y_px] + column_[x_px];
+    a -= a >= EdramStorage::kDwords ? EdramStorage::kDwords : 0u;
+    a -= a >= EdramStorage::kDwords ? EdramStorage::kDwords : 0u;
+    *address = a;
+    const uint32_t to_wrap = EdramStorage::kDwords - a;
+    return run_[x_px] < to_wrap ? run_[x_px] : to_wrap;
+  }
+
   // The addresses of sample `sample` of the 4x4 block at (x_px, y_px), in the shader's lane order
   // (shader.h LaneX/LaneY). Pixels outside the surface get unspecified addresses and must not be used.
   void BlockAddresses(uint32_t x_px, uint32_t y_px, uint32_t sample, uint32_t out[16]) const {
@@ -82,6 +96,7 @@ class SurfaceAddressing {
   bool is_64bpp_ = false;
   std::vector<uint32_t> row_;     // per sample row
   std::vector<uint32_t> column_;  // per sample column
+  std::vector<uint32_t> run_;  // per sample column: columns from it on whose column_ values are consecutive
 };
 
 }  // namespace xs::raster

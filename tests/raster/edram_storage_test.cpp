@@ -2,7 +2,7 @@
 // xenos_formats/edram.h EdramSampleDwordAddress (docs/evidence/xenos.md §4.1), for every sample of surfaces
 // with 1x/2x/4x MSAA, 32/64bpp colour and depth (the swapped half tiles), pitches that are and are not
 // multiples of the 80-sample tile, and bases near and past the 2048-tile wrap: DwordAddress one sample at a
-// time and BlockAddresses for 4x4 blocks (aligned and not) in the shader's lane order.
+// time, BlockAddresses for 4x4 blocks (aligned and not) in the shader's lane order, and RowRun.
 #include "raster/edram_storage.h"
 
 #include <gtest/gtest.h>
@@ -96,6 +96,40 @@ TEST(EdramStorage, BlockAddressesEqualTheEdramRuleInLaneOrder) {
     }
     EXPECT_EQ(wrong, 0u) << Describe(c);
   }
+}
+
+// RowRun (the flat draws' row spans) on 1x 32bpp surfaces: the pixel's own address, and a run of pixels in
+// consecutive dwords that ends where the next pixel's dword does not follow (an EDRAM tile edge, the depth
+// half-tile swap, the 2048-tile wrap) or at the surface's last column. Other surfaces refuse row runs.
+TEST(EdramStorage, RowRunsAreMaximalRunsOfConsecutiveDwords) {
+  uint64_t runs = 0, wrapped_runs = 0;
+  for (const SurfaceCase& c : Cases()) {
+    const formats::EdramSurface surface{c.base_tiles, c.pitch_px, c.msaa, c.is_64bpp, c.is_depth};
+    const SurfaceAddressing addressing(surface, c.height_px);
+    const bool applies = c.msaa == formats::MsaaSamples::k1x && !c.is_64bpp;
+    EXPECT_EQ(addressing.RowRuns(), applies) << Describe(c);
+    if (!applies) continue;
+    uint32_t wrong = 0;
+    for (uint32_t y = 0; y < c.height_px; ++y) {
+      for (uint32_t x = 0; x < c.pitch_px; ++x) {
+        uint32_t address = 0;
+        const uint32_t n = addressing.RowRun(x, y, &address);
+        bool ok =
+            n >= 1 && x + n <= c.pitch_px && address == formats::EdramSampleDwordAddress(surface, x, y, 0);
+        for (uint32_t i = 1; ok && i < n; ++i)
+          ok = formats::EdramSampleDwordAddress(surface, x + i, y, 0) == address + i;
+        if (ok && x + n < c.pitch_px)  // maximal: the next pixel does not follow
+          ok = formats::EdramSampleDwordAddress(surface, x + n, y, 0) != address + n;
+        ++runs;
+        wrapped_runs += address + n == EdramStorage::kDwords;
+        if (!ok && wrong++ < 3)
+          ADD_FAILURE() << Describe(c) << ": pixel (" << x << "," << y << ") run " << n << " at " << address;
+      }
+    }
+    EXPECT_EQ(wrong, 0u) << Describe(c);
+  }
+  EXPECT_GT(runs, 100000u);
+  EXPECT_GT(wrapped_runs, 0u);  // a run was cut by the wrap past tile 2047
 }
 
 // A full-size surface: 1280x720 4x 64bpp (pitch 64 tiles, 90 tile rows = 5760 tiles: wraps the 2048 tiles
