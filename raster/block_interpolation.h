@@ -1,10 +1,11 @@
 // The fast path's perspective-correct interpolation of one 4x4 block at the pixel centres, for triangles
 // whose edge values fit int32 there (DrawTriangleFast's `narrow`) and draws without centroid sampling: the
-// barycentrics from the int32 edge values, one reciprocal 1/w per lane and (v/w plane) * w per varying
-// component, nothing but zeros for quads without a covered pixel, four lanes (one quad) at a time as SSE2
-// where available and as the scalar loop elsewhere. Owns: only that arithmetic, which is the reference path's
-// operation for operation (same operands, same order, correctly rounded binary32: tests compare the paths
-// byte for byte). Does not own: coverage, the int64 path for wide triangles or centroids (block_execute.cpp).
+// barycentrics from the int32 edge values, one reciprocal 1/w per lane (one per block for affine triangles)
+// and (v/w plane) * w per varying component, nothing but zeros for quads without a covered pixel, four lanes
+// (one quad) at a time as SSE2 where available and as the scalar loop elsewhere. Owns: only that arithmetic,
+// which is the reference path's operation for operation (same operands, same order, correctly rounded
+// binary32: tests compare the paths byte for byte). Does not own: coverage, the int64 path for wide triangles
+// or centroids (block_execute.cpp).
 #pragma once
 
 #include <cstdint>
@@ -24,7 +25,12 @@ inline void InterpolateBlockNarrow(const TriangleSetup& tri, const float* planes
                                    int32_t base1, const int32_t* offset1, int32_t base2,
                                    const int32_t* offset2, bool write_z, uint32_t live_mask,
                                    PixelInputs& in) {
+  // Affine triangles (the same w at the three vertices: both 1/w plane differences zero, 1/w non-zero):
+  // each lane's 1/w sum is inv_w[0] + (+-0) + (+-0) = inv_w[0] exactly (b1, b2 are finite), so its
+  // reciprocal is the same correctly rounded quotient in every lane and is computed once.
+  const bool affine = tri.inv_w[1] == 0.0f && tri.inv_w[2] == 0.0f && tri.inv_w[0] != 0.0f;
 #if XS_HAVE_SSE2
+  const __m128 w_affine = _mm_div_ps(_mm_set1_ps(1.0f), _mm_set1_ps(tri.inv_w[0]));
   const __m128 inv_area2 = _mm_set1_ps(tri.inv_area2);
   const __m128i e1_base = _mm_set1_epi32(base1), e2_base = _mm_set1_epi32(base2);
   for (int g = 0; g < kBlockLanes / 4; ++g) {
@@ -47,10 +53,11 @@ inline void InterpolateBlockNarrow(const TriangleSetup& tri, const float* planes
       _mm_storeu_ps(in.z + 4 * g, z);
     }
     if (varying_count == 0) continue;
-    const __m128 inv_w =
-        _mm_add_ps(_mm_add_ps(_mm_set1_ps(tri.inv_w[0]), _mm_mul_ps(b1, _mm_set1_ps(tri.inv_w[1]))),
-                   _mm_mul_ps(b2, _mm_set1_ps(tri.inv_w[2])));
-    const __m128 w = _mm_div_ps(_mm_set1_ps(1.0f), inv_w);
+    const __m128 w = affine ? w_affine
+                            : _mm_div_ps(_mm_set1_ps(1.0f),
+                                         _mm_add_ps(_mm_add_ps(_mm_set1_ps(tri.inv_w[0]),
+                                                               _mm_mul_ps(b1, _mm_set1_ps(tri.inv_w[1]))),
+                                                    _mm_mul_ps(b2, _mm_set1_ps(tri.inv_w[2]))));
     for (int v = 0; v < varying_count; ++v) {
       for (int c = 0; c < 4; ++c) {
         const float* p = planes + v * 12 + c * 3;
@@ -72,7 +79,8 @@ inline void InterpolateBlockNarrow(const TriangleSetup& tri, const float* planes
     const float b2 = static_cast<float>(base2 + offset2[lane]) * tri.inv_area2;
     if (write_z) in.z[lane] = tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
     if (varying_count == 0) continue;
-    const float w = 1.0f / (tri.inv_w[0] + b1 * tri.inv_w[1] + b2 * tri.inv_w[2]);
+    const float w =
+        affine ? 1.0f / tri.inv_w[0] : 1.0f / (tri.inv_w[0] + b1 * tri.inv_w[1] + b2 * tri.inv_w[2]);
     for (int v = 0; v < varying_count; ++v)
       for (int c = 0; c < 4; ++c) {
         const float* p = planes + v * 12 + c * 3;

@@ -115,22 +115,17 @@ void MergeTargets(const BandContext& band, const DrawRecord& draw, int32_t bx, i
     const BlockColor& src = uniform_sources ? draw.uniform_block[t] : shader_out;
     const bool plain = !blend.enable && (blend.write_mask & 0xF) == 0xF;
     if (plain && skip_plain) continue;
-    uint32_t lo[kBlockLanes], hi[kBlockLanes];
+    alignas(16) uint32_t lo[kBlockLanes];
+    uint32_t hi[kBlockLanes];
     if (plain) EncodeBlock(target.format, src, lo, hi, band.options->unknowns);
     uint32_t row_start[4];
     const bool contiguous = band.samples == 1 && sample_mask[0] != 0 &&
                             addressing.BlockRowStarts(static_cast<uint32_t>(bx),
                                                       static_cast<uint32_t>(by - band.band_y0), row_start);
     if (contiguous && plain) {
-      // Unblended 1x 32bpp: write the covered lanes row by row (the rows are contiguous dwords).
-      const uint32_t m = sample_mask[0];
-      for (int row = 0; row < 4; ++row) {
-        uint32_t* dst = band.edram + row_start[row];
-        for (int x = 0; x < 4; ++x) {
-          const int lane = LaneAt(x, row);
-          if ((m >> lane) & 1u) dst[x] = lo[lane];
-        }
-      }
+      // Unblended 1x 32bpp: write the covered lanes row by row (the rows are contiguous dwords; the block
+      // lies inside this thread's bin).
+      StoreBlockRowsMasked(lo, sample_mask[0], row_start, band.edram);
       continue;
     }
     if (contiguous && MergeRowsFused(band, target, blend, src, constant, sample_mask[0], row_start)) continue;
