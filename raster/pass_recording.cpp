@@ -80,12 +80,26 @@ core::Status Renderer::Draw(const DrawCall& call) {
         mask->on.size() != static_cast<std::size_t>(mask->tiles_x) * mask->tiles_y)
       return core::MakeError("tile mask does not match the target set");
   }
+  DrawRecord draw;
+  draw.state = call.state;
+  SetupContext context = MakeSetupContext(impl.targets.width_px, impl.targets.height_px, options_.snap,
+                                          &draw.state, call.varying_count);
+  for (const SampleOffset& o : impl.sample_offsets) {
+    context.sample_min_x = std::min(context.sample_min_x, o.x),
+    context.sample_max_x = std::max(context.sample_max_x, o.x);
+    context.sample_min_y = std::min(context.sample_min_y, o.y),
+    context.sample_max_y = std::max(context.sample_max_y, o.y);
+  }
   // Vertex stage over every vertex, packed: the position and the draw's varyings only (1 + varying_count
   // Vec4s per vertex instead of a whole VertexOutput), so that setup reads few cache lines per triangle.
-  // What the stage does not write is zero (every vertex starts from a cleared position and varyings).
+  // What the stage does not write is zero (every vertex starts from a cleared position and varyings). Each
+  // vertex is projected once, in the same pass (a small-triangle mesh shares each vertex among ~6
+  // triangles; one fork-join for both).
   const std::size_t stride = 1 + static_cast<std::size_t>(call.varying_count);
   std::vector<Vec4>& vertices = impl.vertex_scratch;  // reused: no per-draw allocation
   if (vertices.size() < call.vertex_count * stride) vertices.resize(call.vertex_count * stride);
+  std::vector<ProjectedVertex>& projected = impl.projected_scratch;
+  if (projected.size() < call.vertex_count) projected.resize(call.vertex_count);
   constexpr uint64_t kChunkVertices = 4096;
   impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
     const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
@@ -97,11 +111,10 @@ core::Status Renderer::Draw(const DrawCall& call) {
       Vec4* packed = vertices.data() + v * stride;
       packed[0] = out.position;
       for (int i = 0; i < call.varying_count; ++i) packed[1 + i] = out.varyings[i];
+      projected[v] = ProjectVertex(context, out.position);
     }
   });
 
-  DrawRecord draw;
-  draw.state = call.state;
   draw.shader = call.pixel_shader;
   draw.varying_count = call.varying_count;
   draw.color_outputs = outputs;
@@ -135,22 +148,6 @@ core::Status Renderer::Draw(const DrawCall& call) {
           MakeUniformBlendLut(target.format, blend, target.exp_bias, src, constant, options_.unknowns);
     }
   }
-  SetupContext context = MakeSetupContext(impl.targets.width_px, impl.targets.height_px, options_.snap,
-                                          &draw.state, call.varying_count);
-  for (const SampleOffset& o : impl.sample_offsets) {
-    context.sample_min_x = std::min(context.sample_min_x, o.x),
-    context.sample_max_x = std::max(context.sample_max_x, o.x);
-    context.sample_min_y = std::min(context.sample_min_y, o.y),
-    context.sample_max_y = std::max(context.sample_max_y, o.y);
-  }
-  // Every vertex projected once (a small-triangle mesh shares each vertex among ~6 triangles).
-  std::vector<ProjectedVertex>& projected = impl.projected_scratch;
-  if (projected.size() < call.vertex_count) projected.resize(call.vertex_count);
-  impl.RunParallel((call.vertex_count + kChunkVertices - 1) / kChunkVertices, [&](uint64_t c) {
-    const uint64_t end = std::min<uint64_t>(call.vertex_count, (c + 1) * kChunkVertices);
-    for (uint64_t v = c * kChunkVertices; v < end; ++v)
-      projected[v] = ProjectVertex(context, vertices[v * stride]);
-  });
   const uint64_t triangle_count = call.topology == Topology::kTriangleList ? index_count / 3
                                   : index_count >= 3                       ? index_count - 2
                                                                            : 0;
