@@ -180,6 +180,7 @@ core::Status Renderer::Draw(const DrawCall& call) {
   const auto setup_chunk = [&](uint64_t c) {
     DrawRecord::Chunk& chunk = draw.chunks[c];
     chunk.triangles.reserve(kChunkTriangles);
+    chunk.attributes.reserve(kChunkTriangles * 12 * static_cast<std::size_t>(call.varying_count));
     const uint64_t end = std::min(triangle_count, (c + 1) * kChunkTriangles);
     for (uint64_t t = c * kChunkTriangles; t < end; ++t) {
       uint32_t i0, i1, i2;

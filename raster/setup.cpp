@@ -158,8 +158,12 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
 
   int count = 3;
   // Unclipped triangles (the common case) are read in place; clipped ones from the polygon buffers.
-  const Vec4* position[12] = {v0, v1, v2};
-  const Vec4* varyings[12] = {v0 + 1, v1 + 1, v2 + 1};
+  // (Assigned, not brace-initialised: that would zero the other nine entries of each with a `rep stos` per
+  // triangle.)
+  const Vec4* position[12];
+  const Vec4* varyings[12];
+  position[0] = v0, position[1] = v1, position[2] = v2;
+  varyings[0] = v0 + 1, varyings[1] = v1 + 1, varyings[2] = v2 + 1;
   std::array<ProjectedVertex, 12> projected;
   std::array<ClipVertex, 12> polygon_a, polygon_b;
   if (projected_vertices != nullptr && projected_vertices[0]->inside && projected_vertices[1]->inside &&
@@ -257,14 +261,16 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
     tri.inv_w[1] = p1.inv_w - p0.inv_w;
     tri.inv_w[2] = p2.inv_w - p0.inv_w;
     tri.attr_offset = static_cast<uint32_t>(attributes.size());
+    attributes.resize(attributes.size() + static_cast<std::size_t>(varying_count) * 12);
+    float* plane = attributes.data() + tri.attr_offset;
     for (int v = 0; v < varying_count; ++v) {
-      for (int c = 0; c < 4; ++c) {
+      for (int c = 0; c < 4; ++c, plane += 3) {
         const float g0 = varyings[index[0]][v][c] * p0.inv_w;
         const float g1 = varyings[index[1]][v][c] * p1.inv_w;
         const float g2 = varyings[index[2]][v][c] * p2.inv_w;
-        attributes.push_back(g0);
-        attributes.push_back(g1 - g0);
-        attributes.push_back(g2 - g0);
+        plane[0] = g0;
+        plane[1] = g1 - g0;
+        plane[2] = g2 - g0;
       }
     }
     out.push_back(tri);
