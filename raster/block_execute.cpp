@@ -245,10 +245,24 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
   for (int e = 0; e < 3; ++e) {
     const int32_t ax = static_cast<int32_t>(tri.a[e] * kSubpixelScale);
     const int32_t by16 = static_cast<int32_t>(tri.b[e] * kSubpixelScale);
+#if XS_HAVE_SSE2
+    // Quad q holds x = {0, 1, 0, 1} + 2 (q & 1), y = {0, 0, 1, 1} + 2 (q >> 1) (shader.h LaneAt): the same
+    // int32 sums as the scalar form below.
+    static_assert(LaneX(5) == 3 && LaneY(5) == 0 && LaneX(10) == 0 && LaneY(10) == 3);
+    const __m128i x_part = _mm_and_si128(_mm_set1_epi32(ax), _mm_set_epi32(-1, 0, -1, 0));
+    const __m128i y_part = _mm_and_si128(_mm_set1_epi32(by16), _mm_set_epi32(-1, -1, 0, 0));
+    const __m128i quad = _mm_add_epi32(x_part, y_part);
+    for (int q = 0; q < 4; ++q) {
+      const int32_t base = ((q & 1) ? ax + ax : 0) + ((q >> 1) ? by16 + by16 : 0);
+      _mm_store_si128(reinterpret_cast<__m128i*>(lanes.offset[e] + 4 * q),
+                      _mm_add_epi32(_mm_set1_epi32(base), quad));
+    }
+#else
     const int32_t xs4[4] = {0, ax, ax + ax, ax + ax + ax};
     const int32_t ys4[4] = {0, by16, by16 + by16, by16 + by16 + by16};
     for (int lane = 0; lane < kBlockLanes; ++lane)
       lanes.offset[e][lane] = xs4[LaneX(lane)] + ys4[LaneY(lane)];
+#endif
     for (uint32_t s = 0; s < samples; ++s)
       lanes.sample_delta[e][s] = tri.a[e] * sample_offsets[s].x + tri.b[e] * sample_offsets[s].y;
   }

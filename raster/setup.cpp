@@ -261,7 +261,8 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
     tri.inv_w[1] = p1.inv_w - p0.inv_w;
     tri.inv_w[2] = p2.inv_w - p0.inv_w;
     tri.attr_offset = static_cast<uint32_t>(attributes.size());
-    attributes.resize(attributes.size() + static_cast<std::size_t>(varying_count) * 12);
+    if (varying_count > 0)
+      attributes.resize(attributes.size() + static_cast<std::size_t>(varying_count) * 12);
     float* plane = attributes.data() + tri.attr_offset;
     for (int v = 0; v < varying_count; ++v) {
       for (int c = 0; c < 4; ++c, plane += 3) {
