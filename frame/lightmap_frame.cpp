@@ -12,6 +12,7 @@
 #include "bake/lightmap/lightmap_bake.h"
 #include "bake/lightmap/lightmap_compress.h"
 #include "bake/lightmap/lightmap_files.h"
+#include "raster/decoded_texels.h"
 
 namespace xs::frame {
 
@@ -157,6 +158,7 @@ core::Expected<std::shared_ptr<FrameLightmap>> LoadFrameLightmap(const scenes::S
             levels[0].bytes = dds->blocks;
             lm->textures.push_back(
                 raster::MakeTexture2DFromLevels(raster::TextureFormat::k_DXT4_5, std::move(levels)));
+            raster::PrepareDecodedTexels(lm->textures.back());
             const raster::Texture* t = &lm->textures.back();
             if (k < 4)
               (b ? page->map.linear_b : page->map.linear_a)[static_cast<size_t>(k)] = t;

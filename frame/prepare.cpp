@@ -16,6 +16,7 @@
 #include "frame/environment.h"
 #include "frame/frame.h"
 #include "frame/prepared_scene.h"
+#include "raster/decoded_texels.h"
 #include "scenes/light_mapping.h"
 #include "scenes/material_mapping.h"
 #include "shaders_cpp/math/prt.h"
@@ -118,6 +119,7 @@ core::Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const s
     const bake::EnvmapMipChain chain =
         bake::DivideEnvmapBySh(bake::PrefilterEnvmap(source, bake::EnvmapPrefilterMethod::kHaloBinomial), sh);
     prepared->environment = bake::EnvmapChainToTextureF32(chain);
+    raster::PrepareDecodedTexels(prepared->environment);
   }
   stage("area-specular tables");
   prepared->tables = bake::BakeAreaSpecularTables(

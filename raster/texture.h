@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -23,6 +24,8 @@
 #include "xenos_formats/texture_blocks.h"
 
 namespace xs::raster {
+
+struct DecodedTexels;  // raster/decoded_texels.h
 
 // xenos.h DataDimension numbering (k2DOrStacked = 1, kCube = 3); 1D and 3D are not modelled.
 enum class TextureDimension : uint8_t { k2D = 1, kCube = 3 };
@@ -44,6 +47,9 @@ struct Texture {
   // faces[face][level]: one face for 2D, six in CubeFace order for cubes; every face has the same chain,
   // level l of size max(1, w >> l) x max(1, h >> l).
   std::vector<std::vector<TextureLevel>> faces;
+  // Optional decoded texels (decoded_texels.h PrepareDecodedTexels): sampling reads them while they match
+  // this texture, else decodes the bytes; the same bits either way.
+  std::shared_ptr<const DecodedTexels> decoded;
 
   uint32_t WidthPx() const { return faces.front().front().width_px; }
   uint32_t HeightPx() const { return faces.front().front().height_px; }

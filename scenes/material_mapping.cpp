@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 
+#include "raster/decoded_texels.h"
 #include "scenes/unlit_draw.h"
 #include "shaders_cpp/math/cook_torrance.h"
 
@@ -12,8 +14,11 @@ namespace xs::scenes {
 namespace {
 
 raster::Texture LinearTexture(const SceneImage& image) {
-  return raster::MakeTexture2DFromRgba8(image.pixels.pixels, static_cast<uint32_t>(image.pixels.width),
-                                        static_cast<uint32_t>(image.pixels.height), true);
+  raster::Texture texture =
+      raster::MakeTexture2DFromRgba8(image.pixels.pixels, static_cast<uint32_t>(image.pixels.width),
+                                     static_cast<uint32_t>(image.pixels.height), true);
+  raster::PrepareDecodedTexels(texture);
+  return texture;
 }
 
 bool ImageUsable(const Scene& scene, int index) {
@@ -120,8 +125,10 @@ MappedMaterial MapSceneMaterial(const Scene& scene, int index, const MaterialMap
           HaloMaterialTexel(src.pixels[i + 1], src.pixels[i + 2], m.metallic_factor, m.roughness_factor);
       for (int c = 0; c < 4; ++c) codes[i + static_cast<size_t>(c)] = Code(t[c]);
     }
-    auto tex = std::make_shared<const raster::Texture>(raster::MakeTexture2DFromRgba8(
-        codes, static_cast<uint32_t>(src.width), static_cast<uint32_t>(src.height), true));
+    raster::Texture material = raster::MakeTexture2DFromRgba8(codes, static_cast<uint32_t>(src.width),
+                                                              static_cast<uint32_t>(src.height), true);
+    raster::PrepareDecodedTexels(material);
+    auto tex = std::make_shared<const raster::Texture>(std::move(material));
     const SceneSampler* s = mr.sampler >= 0 && static_cast<size_t>(mr.sampler) < scene.samplers.size()
                                 ? &scene.samplers[static_cast<size_t>(mr.sampler)]
                                 : nullptr;

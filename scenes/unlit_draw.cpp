@@ -5,6 +5,7 @@
 #include <span>
 #include <utility>
 
+#include "raster/decoded_texels.h"
 #include "shaders_cpp/math/transcendentals_f64.h"
 #include "xenos_formats/rt_pixel_codec.h"
 
@@ -136,6 +137,7 @@ raster::Texture UnlitBaseColorTexture(const SceneImage& image) {
                                      static_cast<uint32_t>(image.pixels.height), true);
   texture.signs = {raster::TextureSign::kGamma, raster::TextureSign::kGamma, raster::TextureSign::kGamma,
                    raster::TextureSign::kUnsigned};
+  raster::PrepareDecodedTexels(texture);
   return texture;
 }
 
