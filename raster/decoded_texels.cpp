@@ -1,6 +1,8 @@
 // The decoded-texel table (decoded_texels.h).
 #include "raster/decoded_texels.h"
 
+#include <algorithm>
+
 namespace xs::raster {
 
 bool DecodeDependsOnGammaModel(TextureFormat format, const std::array<TextureSign, 4>& signs) {
@@ -10,6 +12,13 @@ bool DecodeDependsOnGammaModel(TextureFormat format, const std::array<TextureSig
       return true;
   }
   return false;
+}
+
+bool ByteCodeFormat(TextureFormat format) {
+  const TextureFormatLayout layout = TextureLayout(format);
+  for (int c = 0; c < layout.component_count; ++c)
+    if (layout.kinds[c] != ComponentKind::kFixed || layout.bits[c] != 8) return false;
+  return layout.component_count > 0;
 }
 
 void PrepareDecodedTexels(Texture& texture, bool gamma_after_filter) {
@@ -23,6 +32,20 @@ void PrepareDecodedTexels(Texture& texture, bool gamma_after_filter) {
   decoded->defer_gamma = gamma_after_filter;
   decoded->any_model = !DecodeDependsOnGammaModel(texture.format, texture.signs);
   decoded->faces.resize(texture.faces.size());
+  const TextureFormatLayout layout = TextureLayout(texture.format);
+  // The stored component output c replicates (texture_format.h DecodeTexelCodes); every format has one.
+  std::array<std::size_t, 4> source{};
+  for (int c = 0; c < 4; ++c)
+    source[static_cast<std::size_t>(c)] =
+        static_cast<std::size_t>(std::clamp(c, 0, layout.component_count - 1));
+  decoded->byte_codes = ByteCodeFormat(texture.format);
+  if (decoded->byte_codes) {
+    // DecodeTexelCodes of an 8-bit fixed component: FixedComponentF32 of its code under its sign.
+    for (int c = 0; c < 4; ++c)
+      for (uint32_t k = 0; k < 256; ++k)
+        decoded->code_values[c][k] =
+            FixedComponentF32(k, 8, texture.signs[source[static_cast<std::size_t>(c)]], gamma_after_filter);
+  }
   for (uint32_t f = 0; f < texture.faces.size(); ++f) {
     for (uint32_t l = 0; l < texture.faces[f].size(); ++l) {
       const TextureLevel& level = texture.faces[f][l];
@@ -31,11 +54,26 @@ void PrepareDecodedTexels(Texture& texture, bool gamma_after_filter) {
       d.height_px = level.height_px;
       d.source = level.bytes.data();
       d.source_size = level.bytes.size();
-      d.texels.resize(std::size_t{level.width_px} * level.height_px);
-      for (uint32_t y = 0; y < level.height_px; ++y)
-        for (uint32_t x = 0; x < level.width_px; ++x)
-          d.texels[std::size_t{y} * level.width_px + x].c =
-              FetchTexel(texture, f, l, x, y, gamma_after_filter);
+      const std::size_t count = std::size_t{level.width_px} * level.height_px;
+      if (decoded->byte_codes) {
+        d.codes.resize(count);
+        for (uint32_t y = 0; y < level.height_px; ++y) {
+          for (uint32_t x = 0; x < level.width_px; ++x) {
+            const TexelCodes codes =
+                FetchTexelCodes(texture.format, level.bytes, level.width_px, x, y, texture.bc1_rounding);
+            uint32_t packed = 0;
+            for (int c = 0; c < 4; ++c)
+              packed |= (codes[source[static_cast<std::size_t>(c)]] & 0xFFu) << (8 * c);
+            d.codes[std::size_t{y} * level.width_px + x] = packed;
+          }
+        }
+      } else {
+        d.texels.resize(count);
+        for (uint32_t y = 0; y < level.height_px; ++y)
+          for (uint32_t x = 0; x < level.width_px; ++x)
+            d.texels[std::size_t{y} * level.width_px + x].c =
+                FetchTexel(texture, f, l, x, y, gamma_after_filter);
+      }
       decoded->faces[f].push_back(std::move(d));
     }
   }

@@ -10,8 +10,13 @@
 // decodes as before. So a changed format or sign, a replaced level, and a copy of the texture (whose levels
 // are new allocations) all fall back. Not detected: writing into a level's bytes in place after preparing —
 // prepare after the texture is final (moving a Texture keeps its tables valid).
-// Memory: 16 bytes per texel of every level (4x an 8_8_8_8 texture, 2x 16_16_16_16_FLOAT, 1x
-// 32_32_32_32_FLOAT; a full mip chain adds a third), shared by copies of the shared_ptr.
+// Two forms, by format. Formats whose components are all 8-bit fixed point (k_8, k_8_8, k_8_8_8_8 and the
+// block formats DXT1/2_3/4_5, DXN, DXT5A, CTX1) keep each texel's four output codes (blocks decoded,
+// replication applied) in 4 bytes and one 256-entry value table per output component (sign mode and gamma
+// applied): the same value, read as table[c][code]. Memory: 4 bytes per texel (1x an 8_8_8_8 texture, 4x
+// DXT4_5, 8x DXT1) plus 4 KB. The other formats keep the four floats: 16 bytes per texel (2x
+// 16_16_16_16_FLOAT, 4x 2_10_10_10 and 7e3, 1x 32_32_32_32_FLOAT). A full mip chain adds a third. Shared by
+// copies of the shared_ptr.
 #pragma once
 
 #include <array>
@@ -33,7 +38,9 @@ struct DecodedLevel {
   uint32_t height_px = 0;
   const uint8_t* source = nullptr;  // TextureLevel::bytes.data() and .size() when this was decoded
   std::size_t source_size = 0;
-  std::vector<DecodedTexel> texels;  // row-major, width_px * height_px
+  // Row-major, width_px * height_px, one of the two by DecodedTexels::byte_codes:
+  std::vector<DecodedTexel> texels;  // the values
+  std::vector<uint32_t> codes;       // output component c's 8-bit code in bits 8c .. 8c + 7
 };
 
 struct DecodedTexels {
@@ -44,7 +51,12 @@ struct DecodedTexels {
   bool defer_gamma = false;  // the TextureUnitModel::gamma_after_filter it was decoded for
   bool any_model = false;    // no fixed component under kGamma: the texels are the same for both models
   std::vector<std::vector<DecodedLevel>> faces;  // faces[face][level], as Texture::faces
+  bool byte_codes = false;  // levels keep codes; value of output c = code_values[c][code]
+  std::array<std::array<float, 256>, 4> code_values{};
 };
+
+// True if every component of `format` is an 8-bit fixed-point code (the decoded form keeps codes).
+bool ByteCodeFormat(TextureFormat format);
 
 // True if a component of `format` under `signs` decodes differently when gamma is deferred.
 bool DecodeDependsOnGammaModel(TextureFormat format, const std::array<TextureSign, 4>& signs);

@@ -1,7 +1,12 @@
-// The out-of-line rules of sampler.h: deterministic log2, mip-level selection, cube-face selection.
+// The out-of-line rules of sampler.h: deterministic log2 and cube-face selection.
 #include "raster/sampler.h"
 
+#include <array>
 #include <bit>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace xs::raster {
 
@@ -31,38 +36,51 @@ float LodFromRhoSquared(float rho_squared) {
   return static_cast<float>(0.5 * Log2Deterministic(static_cast<double>(rho_squared)));
 }
 
-MipSelection SelectMipLevels(const SamplerState& sampler, float lod, uint32_t level_count) {
-  float total = lod + sampler.lod_bias;
-  if (formats::F32IsNan(total)) total = 0.0f;
-  if (sampler.model.lod_fraction_bits > 0) {
-    const auto scale = static_cast<float>(uint32_t{1} << sampler.model.lod_fraction_bits);
-    const float scaled = total * scale;
-    // Only finite values of moderate size are truncated; the clamps below handle the rest.
-    if (scaled > -kMaxTexelCoordinate && scaled < kMaxTexelCoordinate) total = FloorF32(scaled) / scale;
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr double kInvLn2 = 1.4426950408889634;  // 1 / ln 2 rounded to double
+// The series coefficients 1 / (2k + 1), k = 0 .. 11, each one correctly rounded division.
+constexpr std::array<double, 12> kAtanhSeries = {1.0 / 1.0,  1.0 / 3.0,  1.0 / 5.0,  1.0 / 7.0,
+                                                 1.0 / 9.0,  1.0 / 11.0, 1.0 / 13.0, 1.0 / 15.0,
+                                                 1.0 / 17.0, 1.0 / 19.0, 1.0 / 21.0, 1.0 / 23.0};
+}  // namespace
+
+void LodFromRhoSquared4(const float rho_squared[4], float lod[4]) {
+#if defined(__SSE2__)
+  // Log2Deterministic on two lanes per register, operation for operation; lanes that LodFromRhoSquared
+  // answers without the logarithm (NaN, <= 0, +Inf) are then taken from it.
+  const __m128i exponent_mask = _mm_set1_epi64x(0x7FF);
+  const __m128i mantissa_mask = _mm_set1_epi64x(0x000FFFFFFFFFFFFFll);
+  const __m128i one_bits = _mm_set1_epi64x(0x3FF0000000000000ll);
+  for (int pair = 0; pair < 4; pair += 2) {
+    const __m128d x =
+        _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(rho_squared + pair))));
+    const __m128i bits = _mm_castpd_si128(x);
+    const __m128i biased = _mm_and_si128(_mm_srli_epi64(bits, 52), exponent_mask);
+    __m128d exponent = _mm_sub_pd(_mm_cvtepi32_pd(_mm_shuffle_epi32(biased, _MM_SHUFFLE(2, 0, 2, 0))),
+                                  _mm_set1_pd(1023.0));  // exact: small integers
+    __m128d m = _mm_castsi128_pd(_mm_or_si128(_mm_and_si128(bits, mantissa_mask), one_bits));
+    const __m128d above = _mm_cmpgt_pd(m, _mm_set1_pd(kSqrt2));
+    m = _mm_or_pd(_mm_and_pd(above, _mm_mul_pd(m, _mm_set1_pd(0.5))), _mm_andnot_pd(above, m));
+    exponent = _mm_add_pd(exponent, _mm_and_pd(above, _mm_set1_pd(1.0)));  // + 0.0 elsewhere: exact
+    const __m128d one = _mm_set1_pd(1.0);
+    const __m128d s = _mm_div_pd(_mm_sub_pd(m, one), _mm_add_pd(m, one));
+    const __m128d s2 = _mm_mul_pd(s, s);
+    __m128d series = _mm_set1_pd(kAtanhSeries[11]);
+    for (int k = 10; k >= 0; --k) series = _mm_add_pd(_mm_mul_pd(series, s2), _mm_set1_pd(kAtanhSeries[k]));
+    const __m128d ln_m = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(2.0), s), series);
+    const __m128d log2 = _mm_add_pd(exponent, _mm_mul_pd(ln_m, _mm_set1_pd(kInvLn2)));
+    const __m128 result = _mm_cvtpd_ps(_mm_mul_pd(_mm_set1_pd(0.5), log2));
+    _mm_storel_pi(reinterpret_cast<__m64*>(lod + pair), result);
   }
-  if (total < sampler.min_lod) total = sampler.min_lod;
-  if (total > sampler.max_lod) total = sampler.max_lod;
-  MipSelection selection;
-  selection.magnify = total <= 0.0f;  // decided before the clamp to the chain, as OpenGL's lambda <= 0
-  const float last = static_cast<float>(level_count - 1u);
-  if (total > last) total = last;
-  if (total < 0.0f) total = 0.0f;
-  switch (sampler.mip_filter) {
-    case MipFilter::kBaseMap:
-      break;
-    case MipFilter::kPoint:
-      selection.level0 = selection.level1 = static_cast<uint32_t>(FloorF32(total + 0.5f));
-      break;
-    case MipFilter::kLinear: {
-      const float floor_lod = FloorF32(total);
-      selection.level0 = static_cast<uint32_t>(floor_lod);
-      selection.level1 = selection.level0 + 1u < level_count ? selection.level0 + 1u : selection.level0;
-      selection.weight = selection.level1 == selection.level0 ? 0.0f : total - floor_lod;
-      break;
-    }
+  for (int lane = 0; lane < 4; ++lane) {
+    const float r = rho_squared[lane];
+    if (formats::F32IsNan(r) || !(r > 0.0f) || formats::F32Bits(r) == formats::kF32PositiveInfinityBits)
+      lod[lane] = LodFromRhoSquared(r);
   }
-  if (selection.level0 >= level_count) selection.level0 = selection.level1 = level_count - 1u;
-  return selection;
+#else
+  for (int lane = 0; lane < 4; ++lane) lod[lane] = LodFromRhoSquared(rho_squared[lane]);
+#endif
 }
 
 CubeFaceCoord SelectCubeFace(float x, float y, float z) {

@@ -153,6 +153,8 @@ double Log2Deterministic(double x);
 // The LOD from the squared footprint rho^2: 0.5 * log2(rho^2) in double, rounded once to binary32.
 // rho^2 <= 0 -> -Inf, +Inf -> +Inf, NaN -> NaN (SelectMipLevels maps a NaN LOD to 0).
 float LodFromRhoSquared(float rho_squared);
+// LodFromRhoSquared of four lanes, the same bits (the same double operations, two lanes per SSE2 register).
+void LodFromRhoSquared4(const float rho_squared[4], float lod[4]);
 
 // The squared footprint of one lane, the D3D-style maximum of the two derivative vectors' lengths in texels:
 // rho^2 = max((du/dx W)^2 + (dv/dx H)^2, (du/dy W)^2 + (dv/dy H)^2), each product and sum one binary32
@@ -188,7 +190,39 @@ struct MipSelection {
   uint32_t level1 = 0;
   float weight = 0.0f;  // of level1
 };
-MipSelection SelectMipLevels(const SamplerState& sampler, float lod, uint32_t level_count);
+inline MipSelection SelectMipLevels(const SamplerState& sampler, float lod, uint32_t level_count) {
+  float total = lod + sampler.lod_bias;
+  if (formats::F32IsNan(total)) total = 0.0f;
+  if (sampler.model.lod_fraction_bits > 0) {
+    const auto scale = static_cast<float>(uint32_t{1} << sampler.model.lod_fraction_bits);
+    const float scaled = total * scale;
+    // Only finite values of moderate size are truncated; the clamps below handle the rest.
+    if (scaled > -kMaxTexelCoordinate && scaled < kMaxTexelCoordinate) total = FloorF32(scaled) / scale;
+  }
+  if (total < sampler.min_lod) total = sampler.min_lod;
+  if (total > sampler.max_lod) total = sampler.max_lod;
+  MipSelection selection;
+  selection.magnify = total <= 0.0f;  // decided before the clamp to the chain, as OpenGL's lambda <= 0
+  const float last = static_cast<float>(level_count - 1u);
+  if (total > last) total = last;
+  if (total < 0.0f) total = 0.0f;
+  switch (sampler.mip_filter) {
+    case MipFilter::kBaseMap:
+      break;
+    case MipFilter::kPoint:
+      selection.level0 = selection.level1 = static_cast<uint32_t>(FloorF32(total + 0.5f));
+      break;
+    case MipFilter::kLinear: {
+      const float floor_lod = FloorF32(total);
+      selection.level0 = static_cast<uint32_t>(floor_lod);
+      selection.level1 = selection.level0 + 1u < level_count ? selection.level0 + 1u : selection.level0;
+      selection.weight = selection.level1 == selection.level0 ? 0.0f : total - floor_lod;
+      break;
+    }
+  }
+  if (selection.level0 >= level_count) selection.level0 = selection.level1 = level_count - 1u;
+  return selection;
+}
 
 // --- Cube faces
 // ------------------------------------------------------------------------------------------------

@@ -80,9 +80,11 @@ Value FilterLevel(const Texture& texture, const SamplerState& sampler, uint32_t 
 #if defined(__SSE2__)
 using Vec = __m128;
 Vec LoadTexel(const DecodedTexel& t) { return _mm_load_ps(t.c.data()); }
+Vec MakeVec(float a, float b, float c, float d) { return _mm_setr_ps(a, b, c, d); }
 Vec LoadValue(const Value& v) { return _mm_loadu_ps(v.data()); }
 Vec Splat(float x) { return _mm_set1_ps(x); }
 Vec LerpVec(Vec a, Vec b, Vec w) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), w)); }
+Vec MulVec(Vec a, Vec b) { return _mm_mul_ps(a, b); }
 Value StoreValue(Vec v) {
   Value out;
   _mm_storeu_ps(out.data(), v);
@@ -91,9 +93,15 @@ Value StoreValue(Vec v) {
 #else
 using Vec = Value;
 Vec LoadTexel(const DecodedTexel& t) { return t.c; }
+Vec MakeVec(float a, float b, float c, float d) { return {a, b, c, d}; }
 Vec LoadValue(const Value& v) { return v; }
 Vec Splat(float x) { return {x, x, x, x}; }
 Vec LerpVec(const Vec& a, const Vec& b, const Vec& w) { return Lerp(a, b, w[0]); }
+Vec MulVec(const Vec& a, const Vec& b) {
+  Vec out;
+  for (int c = 0; c < 4; ++c) out[c] = a[c] * b[c];
+  return out;
+}
 Value StoreValue(const Vec& v) { return v; }
 #endif
 
@@ -107,14 +115,28 @@ int32_t AddressFast(AddressMode mode, int32_t i, uint32_t n) {
   return a ? static_cast<int32_t>(*a) : -1;
 }
 
+// The two decoded forms, read by texel index.
+struct ValueReader {
+  const DecodedTexel* texels;
+  Vec operator()(std::size_t i) const { return LoadTexel(texels[i]); }
+};
+struct CodeReader {
+  const uint32_t* codes;
+  const std::array<std::array<float, 256>, 4>* values;
+  Vec operator()(std::size_t i) const {
+    const uint32_t k = codes[i];
+    const auto& t = *values;
+    return MakeVec(t[0][k & 0xFFu], t[1][(k >> 8) & 0xFFu], t[2][(k >> 16) & 0xFFu], t[3][k >> 24]);
+  }
+};
+
 // FilterLevel over decoded texels.
-Vec FilterDecoded(const DecodedLevel& d, const SamplerState& sampler, TextureFilter filter, float u,
-                  float v) {
-  const uint32_t w = d.width_px, h = d.height_px;
-  const DecodedTexel* texels = d.texels.data();
+template <typename Reader>
+Vec FilterDecodedWith(const Reader& read, uint32_t w, uint32_t h, const SamplerState& sampler,
+                      TextureFilter filter, float u, float v) {
   const auto at = [&](int32_t x, int32_t y) {
     return x < 0 || y < 0 ? LoadValue(sampler.border_color)
-                          : LoadTexel(texels[static_cast<std::size_t>(y) * w + static_cast<uint32_t>(x)]);
+                          : read(static_cast<std::size_t>(y) * w + static_cast<uint32_t>(x));
   };
   if (filter == TextureFilter::kPoint) {
     return at(AddressFast(sampler.address_u, PointTexelIndex(u, w), w),
@@ -132,32 +154,55 @@ Vec FilterDecoded(const DecodedLevel& d, const SamplerState& sampler, TextureFil
   return LerpVec(top, bottom, Splat(ty.weight));
 }
 
+Vec FilterDecoded(const DecodedTexels& decoded, const DecodedLevel& d, const SamplerState& sampler,
+                  TextureFilter filter, float u, float v) {
+  if (decoded.byte_codes) {
+    return FilterDecodedWith(CodeReader{d.codes.data(), &decoded.code_values}, d.width_px, d.height_px,
+                             sampler, filter, u, v);
+  }
+  return FilterDecodedWith(ValueReader{d.texels.data()}, d.width_px, d.height_px, sampler, filter, u, v);
+}
+
 // One level filtered, from the decoded texels when they match, else by the reference path.
 Value FilterAnyLevel(const Texture& texture, const DecodedTexels* decoded, const SamplerState& sampler,
                      uint32_t face, uint32_t level, TextureFilter filter, float u, float v) {
   const DecodedLevel* d = decoded != nullptr ? DecodedLevelFor(*decoded, texture, face, level) : nullptr;
-  if (d != nullptr) return StoreValue(FilterDecoded(*d, sampler, filter, u, v));
+  if (d != nullptr) return StoreValue(FilterDecoded(*decoded, *d, sampler, filter, u, v));
   return FilterLevel(texture, sampler, face, level, filter, u, v);
+}
+
+// True if gamma_after_filter linearises output component c of this texture.
+bool GammaAfterFilter(const Texture& texture, const SamplerState& sampler, int c) {
+  return sampler.model.gamma_after_filter &&
+         EffectiveSign(texture.format, texture.signs, c) == TextureSign::kGamma &&
+         EffectiveKind(texture.format, c) == ComponentKind::kFixed;
 }
 
 formats::Float4 SampleFace(const Texture& texture, const DecodedTexels* decoded, const SamplerState& sampler,
                            uint32_t face, float u, float v, float lod) {
   const MipSelection mip = SelectMipLevels(sampler, lod, texture.LevelCount());
   const TextureFilter filter = mip.magnify ? sampler.mag_filter : sampler.min_filter;
+  const float scale =
+      formats::F32FromBits(static_cast<uint32_t>(127 + texture.exp_adjust) << 23);  // 2^exp_adjust, exact
+  // Decoded path: the levels' tables, the lerp of the levels and the scale four components at a time.
+  const DecodedLevel* d0 =
+      decoded != nullptr ? DecodedLevelFor(*decoded, texture, face, mip.level0) : nullptr;
+  const DecodedLevel* d1 =
+      d0 != nullptr && mip.weight != 0.0f ? DecodedLevelFor(*decoded, texture, face, mip.level1) : d0;
+  if (d0 != nullptr && d1 != nullptr && !sampler.model.gamma_after_filter) {
+    Vec value = FilterDecoded(*decoded, *d0, sampler, filter, u, v);
+    if (mip.weight != 0.0f)
+      value = LerpVec(value, FilterDecoded(*decoded, *d1, sampler, filter, u, v), Splat(mip.weight));
+    return StoreValue(MulVec(value, Splat(scale)));
+  }
   Value value = FilterAnyLevel(texture, decoded, sampler, face, mip.level0, filter, u, v);
   if (mip.weight != 0.0f)
     value =
         Lerp(value, FilterAnyLevel(texture, decoded, sampler, face, mip.level1, filter, u, v), mip.weight);
-  const float scale =
-      formats::F32FromBits(static_cast<uint32_t>(127 + texture.exp_adjust) << 23);  // 2^exp_adjust, exact
   formats::Float4 out;
   for (int c = 0; c < 4; ++c) {
     float x = value[c];
-    if (sampler.model.gamma_after_filter &&
-        EffectiveSign(texture.format, texture.signs, c) == TextureSign::kGamma &&
-        EffectiveKind(texture.format, c) == ComponentKind::kFixed) {
-      x = PwlGammaToLinearXeniaF32(x);
-    }
+    if (GammaAfterFilter(texture, sampler, c)) x = PwlGammaToLinearXeniaF32(x);
     out[c] = x * scale;
   }
   return out;
@@ -184,12 +229,15 @@ void SampleQuad(const Texture& texture, const SamplerState& sampler, const float
                 float bias, formats::Float4 out[4]) {
   Check(texture.dimension == TextureDimension::k2D, "SampleLevel needs a 2D texture");
   const DecodedTexels* decoded = MatchingDecodedTexels(texture, sampler.model.gamma_after_filter);
+  float rho2[4], lod[4];
   for (int lane = 0; lane < 4; ++lane) {
     const QuadDerivativeLanes d = DerivativeLanes(sampler.model.derivatives, lane);
-    const float rho2 = FootprintSquared(u[d.x1] - u[d.x0], v[d.x1] - v[d.x0], u[d.y1] - u[d.y0],
-                                        v[d.y1] - v[d.y0], texture.WidthPx(), texture.HeightPx());
-    out[lane] = SampleFace(texture, decoded, sampler, 0, u[lane], v[lane], LodFromRhoSquared(rho2) + bias);
+    rho2[lane] = FootprintSquared(u[d.x1] - u[d.x0], v[d.x1] - v[d.x0], u[d.y1] - u[d.y0], v[d.y1] - v[d.y0],
+                                  texture.WidthPx(), texture.HeightPx());
   }
+  LodFromRhoSquared4(rho2, lod);
+  for (int lane = 0; lane < 4; ++lane)
+    out[lane] = SampleFace(texture, decoded, sampler, 0, u[lane], v[lane], lod[lane] + bias);
 }
 
 void SampleCubeQuad(const Texture& texture, const SamplerState& sampler, const float x[4], const float y[4],
@@ -197,6 +245,8 @@ void SampleCubeQuad(const Texture& texture, const SamplerState& sampler, const f
   Check(texture.dimension == TextureDimension::kCube, "SampleCubeLevel needs a cube texture");
   const DecodedTexels* decoded = MatchingDecodedTexels(texture, sampler.model.gamma_after_filter);
   const float* dirs[3] = {x, y, z};
+  float rho2[4], lod[4];
+  CubeFaceCoord own[4];
   for (int lane = 0; lane < 4; ++lane) {
     const QuadDerivativeLanes d = DerivativeLanes(sampler.model.derivatives, lane);
     // The face of the lane whose position the derivatives are taken at (lane itself for fine, 0 for coarse).
@@ -217,11 +267,14 @@ void SampleCubeQuad(const Texture& texture, const SamplerState& sampler, const f
     const float dv_dx = face_derivative(c.t_axis, c.t_sign, tc, d.x0, d.x1);
     const float du_dy = face_derivative(c.s_axis, c.s_sign, sc, d.y0, d.y1);
     const float dv_dy = face_derivative(c.t_axis, c.t_sign, tc, d.y0, d.y1);
-    const float rho2 = FootprintSquared(du_dx, dv_dx, du_dy, dv_dy, texture.WidthPx(), texture.HeightPx());
+    rho2[lane] = FootprintSquared(du_dx, dv_dx, du_dy, dv_dy, texture.WidthPx(), texture.HeightPx());
     // The lane's own face (the same as c when the derivatives were taken at the lane).
-    const CubeFaceCoord own = at == lane ? c : SelectCubeFace(x[lane], y[lane], z[lane]);
-    out[lane] = SampleFace(texture, decoded, sampler, static_cast<uint32_t>(own.face), own.u, own.v,
-                           LodFromRhoSquared(rho2) + bias);
+    own[lane] = at == lane ? c : SelectCubeFace(x[lane], y[lane], z[lane]);
+  }
+  LodFromRhoSquared4(rho2, lod);
+  for (int lane = 0; lane < 4; ++lane) {
+    out[lane] = SampleFace(texture, decoded, sampler, static_cast<uint32_t>(own[lane].face), own[lane].u,
+                           own[lane].v, lod[lane] + bias);
   }
 }
 

@@ -238,6 +238,30 @@ TEST(DecodedTexels, AMatchingTableIsRead) {
   EXPECT_EQ(SampleLevel(t, s, 0.3f, 0.6f, 0.0f)[0], 7.0f);
   t.decoded.reset();
   EXPECT_EQ(SampleLevel(t, s, 0.3f, 0.6f, 0.0f)[0], 0.5f);
+  // The byte-code form: the value tables are what is read.
+  std::vector<uint8_t> rgba8(4 * 4 * 4, 51);  // 0.2
+  Texture b = MakeTexture2DFromRgba8(rgba8, 4, 4, false);
+  PrepareDecodedTexels(b);
+  ASSERT_TRUE(b.decoded->byte_codes);
+  auto poisoned_codes = std::make_shared<DecodedTexels>(*b.decoded);
+  poisoned_codes->code_values[2][51] = 9.0f;
+  b.decoded = poisoned_codes;
+  EXPECT_EQ(SampleLevel(b, s, 0.3f, 0.6f, 0.0f)[2], 9.0f);
+  EXPECT_EQ(SampleLevel(b, s, 0.3f, 0.6f, 0.0f)[1], 0.2f);
+}
+
+TEST(DecodedTexels, TheFormOfEachFormat) {
+  for (const TextureFormat format : kAllTextureFormats) {
+    const TextureFormatLayout layout = TextureLayout(format);
+    bool all_8_bit_fixed = true;
+    for (int c = 0; c < layout.component_count; ++c)
+      all_8_bit_fixed = all_8_bit_fixed && layout.kinds[c] == ComponentKind::kFixed && layout.bits[c] == 8;
+    EXPECT_EQ(ByteCodeFormat(format), all_8_bit_fixed) << TextureFormatName(format);
+  }
+  EXPECT_TRUE(ByteCodeFormat(TextureFormat::k_DXT4_5));
+  EXPECT_TRUE(ByteCodeFormat(TextureFormat::k_8_8_8_8));
+  EXPECT_FALSE(ByteCodeFormat(TextureFormat::k_2_10_10_10));
+  EXPECT_FALSE(ByteCodeFormat(TextureFormat::k_16_16_16_16_FLOAT));
 }
 
 // After any change the table no longer describes, sampling gives the changed texture's reference result.
