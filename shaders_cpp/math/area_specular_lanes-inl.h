@@ -56,10 +56,24 @@ HWY_INLINE LaneF Gather(const float* base, const LaneI& index) {
   return r;
 }
 
-// AreaSpecularRadiance(tables, world_cs, n, v, m, f0, options) per lane; tables as TablesFitLanes.
-HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables, const shaders::ShRgb9f& cs,
+// The world SH as AreaSpecularRadiance reads it: c0 and the linear band's vector l = (−c3, −c1, c2) per
+// lane (each LaneV3 over the R, G, B channels), band 2 as its quadratic form (ShBand2Form), the same for
+// every lane.
+struct ShLanes {
+  LaneV3 c0, l0, l1, l2;
+  std::array<glm::vec3, 6> band2_form;
+};
+HWY_INLINE ShLanes UniformShLanes(const shaders::ShRgb9f& cs) {
+  return {Splat3(cs[0]), Splat3(-cs[3]), Splat3(-cs[1]), Splat3(cs[2]), shaders::ShBand2Form(cs)};
+}
+HWY_INLINE const LaneF& Channel(const LaneV3& a, int c) { return c == 0 ? a.x : (c == 1 ? a.y : a.z); }
+
+// AreaSpecularRadiance(tables, world_cs, n, v, m, f0, options) per lane, with the lanes' own SH (`sh`) and
+// dominant light (`dominant_light`, used only with options.apply_r_dot_l); tables as TablesFitLanes.
+HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables, const ShLanes& sh,
                                        const LaneV3& n, const LaneV3& v, const LaneF& m, const LaneV3& f0,
-                                       const shaders::AreaSpecularOptions& options) {
+                                       const shaders::AreaSpecularOptions& options,
+                                       const LaneV3& dominant_light) {
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
   // AreaSpecularLocalFrame
   const LaneV3 tangent = v - Dot(v, n) * n;
@@ -71,9 +85,8 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
   const LaneV3 fy = Cross(n, fx);
   const LaneF sin_theta_v = Dot(v, fx);
 
-  // HaloRotateShToLocalFrame<float>(cs, fx, fy, n): the uniform parts first.
-  const glm::vec3 l0 = -cs[3], l1 = -cs[1], l2 = cs[2];
-  const std::array<glm::vec3, 6> f = shaders::ShBand2Form(cs);
+  // HaloRotateShToLocalFrame<float>(cs, fx, fy, n).
+  const std::array<glm::vec3, 6>& f = sh.band2_form;
   auto form = [&f](const LaneV3& u, const LaneV3& w, int c) {
     return (
         (((u.x * w.x) * SplatF(f[0][c]) + (u.y * w.y) * SplatF(f[1][c])) + (u.z * w.z) * SplatF(f[2][c])) +
@@ -86,18 +99,18 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
   // lambda[stored index k][channel], k over kAreaSpecularStoredIndices = 0, 2, 3, 6, 7, 8.
   LaneF lambda[6][3];
   for (int c = 0; c < 3; ++c) {
-    lambda[0][c] = SplatF(cs[0][c]);
-    lambda[1][c] = (n.x * SplatF(l0[c]) + n.y * SplatF(l1[c])) + n.z * SplatF(l2[c]);
-    lambda[2][c] = -((fx.x * SplatF(l0[c]) + fx.y * SplatF(l1[c])) + fx.z * SplatF(l2[c]));
+    const LaneF &l0 = Channel(sh.l0, c), &l1 = Channel(sh.l1, c), &l2 = Channel(sh.l2, c);
+    lambda[0][c] = Channel(sh.c0, c);
+    lambda[1][c] = (n.x * l0 + n.y * l1) + n.z * l2;
+    lambda[2][c] = -((fx.x * l0 + fx.y * l1) + fx.z * l2);
     lambda[3][c] = k20 * form(n, n, c);
     lambda[4][c] = k2 * form(fx, n, c);
     lambda[5][c] = k22 * (form(fx, fx, c) - form(fy, fy, c));
   }
   if (options.apply_r_dot_l) {  // AreaSpecularRDotL; λ1…λ8 (here the stored 2, 3, 6, 7, 8) times r·l
     const LaneV3 r = (SplatF(2.0f) * Dot(n, v)) * n - v;
-    const LaneF r_dot_l =
-        SplatF(shaders::kAreaSpecularRDotLFloor) +
-        SplatF(shaders::kAreaSpecularRDotLSlope) * Max(Dot(Splat3(options.dominant_light), r), zero);
+    const LaneF r_dot_l = SplatF(shaders::kAreaSpecularRDotLFloor) +
+                          SplatF(shaders::kAreaSpecularRDotLSlope) * Max(Dot(dominant_light, r), zero);
     for (int k = 1; k < 6; ++k)
       for (int c = 0; c < 3; ++c) lambda[k][c] = lambda[k][c] * r_dot_l;
   }
@@ -131,6 +144,14 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
     }
   }
   return f0 * specular_part + (LaneV3{one, one, one} - f0) * schlick_part;
+}
+
+// The same with one SH and dominant light for every lane (world_cs, options.dominant_light).
+HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables, const shaders::ShRgb9f& cs,
+                                       const LaneV3& n, const LaneV3& v, const LaneF& m, const LaneV3& f0,
+                                       const shaders::AreaSpecularOptions& options) {
+  return AreaSpecularRadiance(tables, UniformShLanes(cs), n, v, m, f0, options,
+                              Splat3(options.dominant_light));
 }
 
 }  // namespace area

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "shaders_cpp/math/sh_dominant_light.h"
 #include "shaders_cpp/math/transcendentals.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -146,9 +147,51 @@ HWY_INLINE LaneV3 IrradianceZonal(const shaders::ShRgb9f& cs, const LaneV3& n) {
   return sum;
 }
 
+// The shipped light-map texel of every lane and what material.cpp derives from it.
+struct LightmapLanes {
+  LaneV3 d;             // LightmapDominantDirection (sh_dominant_light.h DominantLightDirection)
+  LaneV3 intensity;     // I
+  LaneV3 remainder[4];  // λ − I·(K0, K1·d) with Halo's constants (lightmap_sh 0..3; band 2 zero)
+};
+HWY_INLINE LightmapLanes LoadLightmap(const shaders::MaterialSurfaceBlock& s) {
+  const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
+  LightmapLanes t;
+  LaneV3 linear[4];
+  for (int i = 0; i < 4; ++i) linear[i] = Load3(s.lightmap_linear[i]);
+  t.intensity = Load3(s.lightmap_intensity);
+  // DominantLightDirection: v = (−c3·w, −c1·w, c2·w), (0, 0, 1) unless |v|² > 0, else v / sqrt(|v|²).
+  const LaneV3 w = Splat3(shaders::HaloLuminanceWeights<float>());
+  const LaneV3 dv{-Dot(linear[3], w), -Dot(linear[1], w), Dot(linear[2], w)};
+  const LaneF length2 = Dot(dv, dv);
+  t.d = Select3(length2 > zero, dv / Sqrt(length2), LaneV3{zero, zero, one});
+  // HaloLinearShWithDominantLightExitRadiance's remainder (material.cpp's lightmap_sh is the same).
+  const LaneV3 k1_i = SplatF(static_cast<float>(shaders::kHaloShK1)) * t.intensity;
+  t.remainder[0] = linear[0] - SplatF(static_cast<float>(shaders::kHaloShK0)) * t.intensity;
+  t.remainder[1] = linear[1] + t.d.y * k1_i;
+  t.remainder[2] = linear[2] - t.d.z * k1_i;
+  t.remainder[3] = linear[3] + t.d.x * k1_i;
+  return t;
+}
+// sh_dominant_light.h's HaloLinearShWithDominantLightExitRadiance(λ, d, I, n) from the remainder.
+HWY_INLINE LaneV3 LightmapExitRadiance(const LightmapLanes& t, const LaneV3& n) {
+  const LaneF zero = SplatF(0.0f);
+  // IrradianceLinearZonal (basis ShBasis4), then LambertianExitRadiance.
+  const float a0_y0 = static_cast<float>(shaders::kShCosineA0) * static_cast<float>(shaders::kShK0);
+  const LaneF a1 = SplatF(static_cast<float>(shaders::kShCosineA1));
+  const LaneF y1 = SplatF(-static_cast<float>(shaders::kShK1)) * n.y;
+  const LaneF y2 = SplatF(static_cast<float>(shaders::kShK1)) * n.z;
+  const LaneF y3 = SplatF(-static_cast<float>(shaders::kShK1)) * n.x;
+  const LaneV3 irradiance =
+      SplatF(a0_y0) * t.remainder[0] +
+      (((a1 * y1) * t.remainder[1] + (a1 * y2) * t.remainder[2]) + (a1 * y3) * t.remainder[3]);
+  const LaneF cosine = Max(Dot(n, t.d), zero);
+  return irradiance * SplatF(static_cast<float>(std::numbers::inv_pi)) +
+         (cosine * SplatF(static_cast<float>(shaders::kHaloDominantCosineScale))) * t.intensity;
+}
+
 }  // namespace material
 
-// material.cpp's EvaluateLayeredMaterialTerms(...).total without a light map, Cook–Torrance lobe.
+// material.cpp's EvaluateLayeredMaterialTerms(...).total, Cook–Torrance lobe, shipped light map or none.
 void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
                                   const shaders::MaterialLightingRef& lighting,
                                   const shaders::MaterialSurfaceBlock& s, uint32_t lanes,
@@ -197,10 +240,26 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const LaneF inv_pi = SplatF(static_cast<float>(std::numbers::inv_pi));
   const LaneM specular_on = !(ks == zero);
   const LaneF occlusion = LoadF(s.occlusion), light_visibility = LoadF(s.light_visibility);
-  const LaneF specular_occlusion = LoadF(s.specular_occlusion);
+  // A light map replaces the PRT terms by 1, the probe by its remainder SH and the r·l direction by d.
+  const bool lightmapped = s.lightmap;
+  const LaneF specular_occlusion = lightmapped ? one : LoadF(s.specular_occlusion);
+  const LaneF prt_ratio = lightmapped ? one : LoadF(s.prt_ratio);
+  LightmapLanes lightmap;
+  area::ShLanes sh_lanes;
+  LaneV3 dominant_light;
+  if (lightmapped) {
+    lightmap = LoadLightmap(s);
+    sh_lanes = {lightmap.remainder[0], Neg3(lightmap.remainder[3]), Neg3(lightmap.remainder[1]),
+                lightmap.remainder[2], shaders::ShBand2Form(shaders::ShRgb9f{})};
+    dominant_light = lightmap.d;
+  } else {
+    sh_lanes = area::UniformShLanes(*lighting.sh);
+    dominant_light = Splat3(params.area_specular.dominant_light);
+  }
 
-  const LaneV3 indirect_diffuse =
-      (Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) * (LoadF(s.prt_ratio) * occlusion);
+  const LaneV3 indirect_diffuse = (lightmapped ? Max3(LightmapExitRadiance(lightmap, n), zero)
+                                               : Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) *
+                                  (prt_ratio * occlusion);
   LaneV3 direct_diffuse = zero3, analytic = zero3;
   for (const shaders::PunctualLight& light : lighting.lights) {
     const Sample sample = PunctualSample(light, position, lighting.attenuation);
@@ -209,6 +268,12 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
         specular_on, analytic + CookTorrance(n, vertex_n, v, sample, m, f0, params.cook_torrance), analytic);
   }
   const LaneV3 diffuse = (kd * albedo) * (indirect_diffuse + direct_diffuse * light_visibility);
+  // The light map's dominant light: Cook–Torrance only, unshadowed (material.cpp).
+  LaneV3 lightmap_analytic = zero3;
+  if (lightmapped) {
+    const Sample sample{lightmap.d, lightmap.intensity};
+    lightmap_analytic = CookTorrance(n, vertex_n, v, sample, m, f0, params.cook_torrance);
+  }
 
   // Area specular (§4.2, §4.3) on lanes when the tables allow it, else per lane; max(sh_glossy, 0).
   const uint32_t spec_lanes = ToBits(specular_on) & lanes;
@@ -217,9 +282,9 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const bool has_env = lighting.environment != nullptr;
   LaneV3 sh_glossy = zero3;
   if (spec_lanes != 0 && tables_on_lanes) {
-    sh_glossy = Max3(
-        area::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, n, v, m, f0, params.area_specular),
-        zero);
+    sh_glossy = Max3(area::AreaSpecularRadiance(*lighting.area_tables, sh_lanes, n, v, m, f0,
+                                                params.area_specular, dominant_light),
+                     zero);
   }
   // The environment map (and area tables too large for lanes) per lane in scalar code.
   LaneV3 environment = zero3;
@@ -228,7 +293,12 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
     alignas(64) float m_a[kMaterialLanes], ks_a[kMaterialLanes], ke_a[kMaterialLanes];
     alignas(64) float occ_a[kMaterialLanes], so_a[kMaterialLanes];
     alignas(64) float sh_glossy_a[3][kMaterialLanes], env_a[3][kMaterialLanes] = {};
+    alignas(64) float lm_a[5][3][kMaterialLanes];  // the light map's remainder SH 0..3 and d
     Store3(n, n_a), Store3(v, v_a), Store3(f0, f0_a), Store3(sh_glossy, sh_glossy_a);
+    if (lightmapped) {
+      for (int i = 0; i < 4; ++i) Store3(lightmap.remainder[i], lm_a[i]);
+      Store3(lightmap.d, lm_a[4]);
+    }
     StoreF(m, m_a), StoreF(ks, ks_a), StoreF(ke, ke_a), StoreF(occlusion, occ_a);
     StoreF(specular_occlusion, so_a);
     for (int lane = 0; lane < kMaterialLanes; ++lane) {
@@ -238,9 +308,16 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
       const glm::vec3 lf0(f0_a[0][lane], f0_a[1][lane], f0_a[2][lane]);
       glm::vec3 lane_glossy(sh_glossy_a[0][lane], sh_glossy_a[1][lane], sh_glossy_a[2][lane]);
       if (has_tables && !tables_on_lanes) {
-        lane_glossy = glm::max(shaders::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, ln, lv,
-                                                             m_a[lane], lf0, params.area_specular),
-                               glm::vec3(0.0f));
+        shaders::AreaSpecularOptions area_options = params.area_specular;
+        shaders::ShRgb9f lane_sh{};
+        if (lightmapped) {
+          for (int i = 0; i < 4; ++i) lane_sh[i] = {lm_a[i][0][lane], lm_a[i][1][lane], lm_a[i][2][lane]};
+          area_options.dominant_light = {lm_a[4][0][lane], lm_a[4][1][lane], lm_a[4][2][lane]};
+        }
+        lane_glossy = glm::max(
+            shaders::AreaSpecularRadiance(*lighting.area_tables, lightmapped ? lane_sh : *lighting.sh, ln, lv,
+                                          m_a[lane], lf0, area_options),
+            glm::vec3(0.0f));
         for (int c = 0; c < 3; ++c) sh_glossy_a[c][lane] = lane_glossy[c];
       }
       if (has_env && ke_a[lane] != 0.0f) {  // material.cpp's environment term
@@ -255,12 +332,12 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
     sh_glossy = Load3(sh_glossy_a);
     environment = Load3(env_a);
   }
-  const LaneV3 specular =
-      Select3(specular_on,
-              (ks * (analytic * (light_visibility * SplatF(params.analytical_contribution)) +
-                     sh_glossy * (occlusion * SplatF(params.area_contribution)))) *
-                  specular_occlusion,
-              zero3);
+  LaneV3 analytic_sum = analytic * (light_visibility * SplatF(params.analytical_contribution));
+  if (lightmapped) analytic_sum = analytic_sum + lightmap_analytic * SplatF(params.analytical_contribution);
+  const LaneV3 specular = Select3(
+      specular_on,
+      (ks * (analytic_sum + sh_glossy * (occlusion * SplatF(params.area_contribution)))) * specular_occlusion,
+      zero3);
   const LaneV3 self_illum =
       (Splat3(params.self_illum_color) * Load3(s.self_illum_texel)) * SplatF(params.self_illum_intensity);
   Store3(SplatF(params.exposure) * (((diffuse + specular) + environment) + self_illum), rgb);
@@ -290,6 +367,14 @@ void MaterialSurfaceBlock::Set(int lane, const MaterialParams& params, const Mat
   prt_ratio[lane] = s.prt_ratio;
   specular_occlusion[lane] = s.specular_occlusion;
   light_visibility[lane] = s.light_visibility;
+  if (s.lightmap) SetLightmap(lane, s.lightmap->shipped);
+}
+
+void MaterialSurfaceBlock::SetLightmap(int lane, const LightmapTexelLinearDominantf& texel) {
+  for (int c = 0; c < 3; ++c) {
+    for (int i = 0; i < 4; ++i) lightmap_linear[i][c][lane] = texel.linear[static_cast<size_t>(i)][c];
+    lightmap_intensity[c][lane] = texel.dominant_intensity[c];
+  }
 }
 
 void EvaluateLayeredMaterialBlock(const MaterialParams& params, const MaterialLightingRef& lighting,

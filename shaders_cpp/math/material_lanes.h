@@ -12,8 +12,13 @@
 // On lanes: the normalisations, the material texture rule, F0, the SH irradiance, every punctual light with
 // the Cook–Torrance lobe, and the sum. Per lane in scalar code, on the lanes of `lanes` only (the others'
 // results are unspecified): the area specular (AreaSpecularRadiance) and the environment map.
+// Light-mapped blocks (MaterialSurfaceBlock::lightmap, the shipped layout only: every lane's texel in
+// lightmap_linear / lightmap_intensity) on lanes too: the dominant direction, Halo's diffuse with the
+// dominant light, the remainder SH of the area specular with the lanes' own r·l direction, and the
+// dominant light's Cook–Torrance term (material.h MaterialLightmapTexel).
 // Not covered (MaterialLanesSupported is false, use the scalar function): the simple-light lobe
-// (PunctualSpecularModel::kSimpleLightPhong) and light-mapped pixels (MaterialSurface::lightmap).
+// (PunctualSpecularModel::kSimpleLightPhong); the early 9-coefficient light-map layout
+// (MaterialLightmapTexel::full) is not representable in the block.
 //
 // G-buffer normals: with decode_gbuffer_normal set, `normal` holds the G-buffer texel's rgb and the lanes
 // apply DecodeGBufferNormal(rgb, vertex_normal) (gbuffer_view.h) first.
@@ -43,12 +48,20 @@ struct MaterialSurfaceBlock {
   alignas(64) float prt_ratio[kMaterialLanes];
   alignas(64) float specular_occlusion[kMaterialLanes];
   alignas(64) float light_visibility[kMaterialLanes];
+  // With `lightmap`: each lane's shipped light-map texel (MaterialLightmapTexel::shipped), [coefficient]
+  // [channel][lane]; prt_ratio and specular_occlusion are then not read (the texel replaces them).
+  alignas(64) float lightmap_linear[4][3][kMaterialLanes];
+  alignas(64) float lightmap_intensity[3][kMaterialLanes];
   glm::vec3 eye{0.0f, 0.0f, 1.0f};  // the same for every lane
   bool has_material_texel = false;  // the same for every lane
   bool decode_gbuffer_normal = false;
+  bool lightmap = false;  // every lane light-mapped (shipped layout) or none
 
-  // Lane `lane` from `s` (its lightmap must be empty; albedo as above).
+  // Lane `lane` from `s` (albedo as above). Its lightmap must be empty when `lightmap` is false, and a
+  // shipped texel when it is true.
   void Set(int lane, const MaterialParams& params, const MaterialSurface& s);
+  // Lane `lane`'s light-map texel.
+  void SetLightmap(int lane, const LightmapTexelLinearDominantf& texel);
 };
 
 // What the lanes read of MaterialLighting, with the lights as a span (so that a one-light pass needs no

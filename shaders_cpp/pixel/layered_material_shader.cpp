@@ -252,12 +252,18 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
   set.occlusion =
       !sh_zero || lighting.area_tables != nullptr || lighting.environment != nullptr || lightmap != nullptr;
   set.emissive = params.self_illum_intensity != 0.0f;
-  if (lightmap == nullptr && MaterialLanesSupported(params)) {  // on lanes (material_lanes.h), live lanes
+  if ((lightmap == nullptr || lightmap->ShippedLayout()) && MaterialLanesSupported(params)) {
+    // On lanes (material_lanes.h), live lanes.
     const uint32_t live = in.live_mask;
     MaterialSurfaceBlock block;
     block.decode_gbuffer_normal = gb_normal;
     float albedo_alpha[raster::kBlockLanes];
     LayeredMaterialBlockSurfaces(params, in, live, eye, two_sided, set, block, albedo_alpha);
+    if (lightmap != nullptr) {  // the light-map texel at uv1 (lightmap_sampling.h)
+      const auto& uv = in.varyings[kLayeredMaterialUvVarying];
+      block.lightmap = true;
+      lightmap->SampleBlock(uv[2], uv[3], live, block);
+    }
     if (gb_albedo) GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
     if (gb_normal) GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
     float rgb[3][raster::kBlockLanes];

@@ -37,8 +37,9 @@
 // from its own varyings and its own 2×2 quad (SampleQuad's derivatives, the derived tangent frame), so the
 // output does not depend on which other quads share the block (raster/shader.h's reference-mode contract).
 // Lanes: Shade evaluates the material for the whole block at once on SIMD lanes (material_lanes.h), live
-// lanes only, with the same bits as EvaluateLayeredMaterial per lane; light-mapped shading and the
-// simple-light lobe take the scalar per-lane path.
+// lanes only, with the same bits as EvaluateLayeredMaterial per lane, light-mapped blocks included (the
+// page's SampleBlock); the simple-light lobe and the early 9-coefficient light-map layout take the scalar
+// per-lane path.
 // Dual HDR hook: ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target
 // HDR scheme (docs/evidence/halo3.md §1) and target 1 receives the same value as target 0; any rescaling of
 // the second target belongs to whoever sets it up.

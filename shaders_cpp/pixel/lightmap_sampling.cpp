@@ -52,6 +52,14 @@ MaterialLightmapTexel FloatLightmapPage::Sample(float u, float v) const {
   return out;
 }
 
+void LightmapPageSource::SampleBlock(const float* u, const float* v, uint32_t live,
+                                     MaterialSurfaceBlock& block) const {
+  for (int lane = 0; lane < kMaterialLanes; ++lane) {
+    const bool on = (live >> lane) & 1u;
+    block.SetLightmap(lane, on ? Sample(u[lane], v[lane]).shipped : LightmapTexelLinearDominantf{});
+  }
+}
+
 raster::SamplerState Dxt5LightmapPage::LightmapDxt5Sampler() {
   raster::SamplerState s;
   s.mag_filter = s.min_filter = raster::TextureFilter::kLinear;

@@ -24,6 +24,7 @@
 #include "raster/texture.h"
 #include "shaders_cpp/math/lightmap_decode.h"
 #include "shaders_cpp/math/material.h"
+#include "shaders_cpp/math/material_lanes.h"
 
 namespace xs::shaders {
 
@@ -32,6 +33,12 @@ class LightmapPageSource {
  public:
   virtual ~LightmapPageSource() = default;
   virtual MaterialLightmapTexel Sample(float u, float v) const = 0;
+  // Whether every texel of Sample is the shipped layout (MaterialLightmapTexel::full false), the one
+  // MaterialSurfaceBlock holds.
+  virtual bool ShippedLayout() const { return true; }
+  // Sample(u[lane], v[lane]).shipped into block.lightmap_* for the lanes of `live` (zeros elsewhere); the
+  // page must be ShippedLayout. The same bits as Sample per lane.
+  virtual void SampleBlock(const float* u, const float* v, uint32_t live, MaterialSurfaceBlock& block) const;
 };
 
 // Float texels, planar: shipped[3i + c] (i < 4 linear SH, i = 4 dominant intensity; c = R, G, B), and, when
@@ -43,6 +50,7 @@ class FloatLightmapPage final : public LightmapPageSource {
   std::array<std::vector<float>, 15> shipped;
   std::array<std::vector<float>, 27> sh9;
   MaterialLightmapTexel Sample(float u, float v) const override;
+  bool ShippedLayout() const override { return !full; }
 };
 
 // The bilinear weights and texel indices of FloatLightmapPage's rule (header comment), for tests.

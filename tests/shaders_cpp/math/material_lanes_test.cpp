@@ -2,8 +2,9 @@
 // EvaluateLayeredMaterial lane by lane, bit for bit, on every Highway target compiled in, over random and
 // edge inputs (±0, denormals, huge, tiny, ±Inf, NaN): SH and zero SH, area tables (lanes path) or none, 0–3
 // punctual lights of every kind and both distance laws, both texture rules, both Fresnel models, the clamp
-// on and off, G-buffer normals decoded on lanes. And the two shaders that use it (LayeredMaterialShader,
-// LightOnlyShader) against the scalar per-lane evaluation they ran before, textures and G-buffer included.
+// on and off, G-buffer normals decoded on lanes, shipped light-map texels. And the two shaders that use it
+// (LayeredMaterialShader, LightOnlyShader) against the scalar per-lane evaluation they ran before, textures
+// and G-buffer included.
 #include "shaders_cpp/math/material_lanes.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@
 #include "shaders_cpp/pixel/gbuffer_view.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 #include "shaders_cpp/pixel/light_only_shader.h"
+#include "shaders_cpp/pixel/lightmap_sampling.h"
 #include "tests/shaders_cpp/shader_input_gen.h"
 
 namespace xs::shaders {
@@ -94,6 +96,15 @@ void RandomSurfaces(Gen& g, const MaterialLighting& lighting, MaterialSurface s[
   if (g.Int(0, 3) == 0) s[1].normal = s[1].eye - s[1].position;  // v parallel to n: the frame's helper axis
 }
 
+// A shipped light-map texel; one in eight has a zero linear band (the dominant direction's fallback).
+MaterialLightmapTexel RandomLightmapTexel(Gen& g) {
+  MaterialLightmapTexel t;
+  const bool flat = g.Int(0, 7) == 0;
+  for (size_t i = 0; i < 4; ++i) t.shipped.linear[i] = i > 0 && flat ? glm::vec3(0.0f) : g.Vec(-1.0f, 1.0f);
+  t.shipped.dominant_intensity = g.Vec(0.0f, 2.0f);
+  return t;
+}
+
 // Tables with random texels (the lanes evaluate whatever the tables hold).
 AreaSpecularTables RandomTables(Gen& g) {
   AreaSpecularTables t;
@@ -150,6 +161,9 @@ void RunKernelCases(bool edges, uint32_t seed) {
       b.eye = s[0].eye;
       b.has_material_texel = s[0].has_material_texel;
       b.decode_gbuffer_normal = g.Int(0, 3) == 0;
+      b.lightmap = g.Int(0, 2) == 0;  // shipped light-map texels replace the probe and the PRT terms
+      if (b.lightmap)
+        for (MaterialSurface& x : s) x.lightmap = RandomLightmapTexel(g);
       for (int lane = 0; lane < kMaterialLanes; ++lane) b.Set(lane, p, s[lane]);
       if (b.decode_gbuffer_normal) {  // the lanes decode; the reference gets the decoded normal
         for (int lane = 0; lane < kMaterialLanes; ++lane) {
@@ -221,7 +235,8 @@ glm::vec3 ScalarLayeredLane(const LayeredMaterialShader& sh, const raster::Pixel
   set.normal = sh.gbuffer.normal == nullptr;
   bool sh_zero = true;
   for (const glm::vec3& c : sh.lighting.sh) sh_zero = sh_zero && c == glm::vec3(0.0f);
-  set.occlusion = !sh_zero || sh.lighting.area_tables != nullptr || sh.lighting.environment != nullptr;
+  set.occlusion = !sh_zero || sh.lighting.area_tables != nullptr || sh.lighting.environment != nullptr ||
+                  sh.lightmap != nullptr;
   set.emissive = sh.params.self_illum_intensity != 0.0f;
   MaterialSurface surfaces[4];
   float albedo_alpha[4];
@@ -232,9 +247,34 @@ glm::vec3 ScalarLayeredLane(const LayeredMaterialShader& sh, const raster::Pixel
   if (sh.gbuffer.normal)
     s.normal = DecodeGBufferNormal(glm::vec3(GBufferTexel(*sh.gbuffer.normal, in.x_px[lane], in.y_px[lane])),
                                    s.vertex_normal);
+  if (sh.lightmap != nullptr) {
+    const auto& uv = in.varyings[kLayeredMaterialUvVarying];
+    s.lightmap = sh.lightmap->Sample(uv[2][lane], uv[3][lane]);
+  }
   *alpha = sh.alpha * albedo_alpha[lane % 4];
   return EvaluateLayeredMaterial(sh.params, sh.lighting, s);
 }
+
+// A float light-map page with random texels (shipped layout), and a source that samples it through
+// LightmapPageSource's default SampleBlock (per lane).
+FloatLightmapPage RandomLightmapPage(Gen& g) {
+  FloatLightmapPage page;
+  page.width = static_cast<uint32_t>(g.Int(1, 9));
+  page.height = static_cast<uint32_t>(g.Int(1, 9));
+  for (size_t k = 0; k < page.shipped.size(); ++k) {
+    page.shipped[k].resize(size_t{page.width} * page.height);
+    for (float& x : page.shipped[k]) x = k < 12 ? g.Value(-1.0f, 1.0f) : g.Value(0.0f, 2.0f);
+  }
+  return page;
+}
+class PerLaneLightmapSource final : public LightmapPageSource {
+ public:
+  explicit PerLaneLightmapSource(const FloatLightmapPage& page) : page_(page) {}
+  MaterialLightmapTexel Sample(float u, float v) const override { return page_.Sample(u, v); }
+
+ private:
+  const FloatLightmapPage& page_;
+};
 
 TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTarget) {
   Gen g{std::mt19937(23)};
@@ -265,7 +305,18 @@ TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTar
       sh.two_sided = g.Coin();
       sh.alpha = g.Uniform(0, 1);
       sh.color_outputs = g.Int(1, 2);
-      const raster::PixelInputs in = RandomInputs(g, i);
+      raster::PixelInputs in = RandomInputs(g, i);
+      // One in three light-mapped (as the static pass draws them: G-buffer, no lights), through the float
+      // page's own SampleBlock or the default per-lane one; uv1 mostly on the page.
+      Gen lm_gen{std::mt19937(static_cast<uint32_t>(1000 + i)), i % 2 == 1};
+      const FloatLightmapPage page = RandomLightmapPage(lm_gen);
+      const PerLaneLightmapSource per_lane(page);
+      if (i % 3 == 0) {
+        sh.lightmap = i % 6 == 0 ? static_cast<const LightmapPageSource*>(&page) : &per_lane;
+        for (int lane = 0; lane < raster::kBlockLanes; ++lane)
+          for (int c = 2; c < 4; ++c)
+            in.varyings[kLayeredMaterialUvVarying][c][lane] = lm_gen.Value(-0.2f, 1.2f);
+      }
       raster::PixelOutputs out{};
       sh.Shade(in, out);
       for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
