@@ -1,7 +1,8 @@
 // "postprocess": bloom (4x4 downsample with the curve, blur chain, composite), Xenon combine, colour matrix,
 // contrast, the tone curve and the display transfer (PWL gamma or sRGB) to RGBA8; and the scene-referred
-// radiance (exposed / exposure) beside it.
+// radiance (exposed / exposure) beside it. The per-pixel part runs on FrameOptions::threads (pixel_loop.h).
 #include "frame/passes.h"
+#include "frame/pixel_loop.h"
 #include "shaders_cpp/post/bloom_chain.h"
 
 namespace xs::frame {
@@ -32,16 +33,18 @@ void Postprocess(const FrameOptions& options, float exposure, const core::ImageR
   result.display.pixels.assign(static_cast<size_t>(w) * static_cast<size_t>(h) * 4, 255);
   result.radiance = exposed;
   const float inverse_exposure = 1.0f / exposure;  // a power of two when the stops are integers
-  for (size_t i = 0; i < hdr.rgb.size(); ++i) {
-    glm::vec3 c = hdr.rgb[i];
-    if (options.bloom) c = shaders::CombineBloom(c, glm::vec4(bloom.rgb[i], 1.0f));
-    const glm::vec3 display = shaders::ApplyCompositeColor(c, options.composite);
-    for (int k = 0; k < 3; ++k) {
-      result.display.pixels[i * 4 + static_cast<size_t>(k)] =
-          static_cast<uint8_t>(shaders::EncodeDisplayCode(display[k], options.display));
-      result.radiance.pixels[i * 4 + static_cast<size_t>(k)] *= inverse_exposure;
+  ForEachPixelRange(options.threads, hdr.rgb.size(), [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      glm::vec3 c = hdr.rgb[i];
+      if (options.bloom) c = shaders::CombineBloom(c, glm::vec4(bloom.rgb[i], 1.0f));
+      const glm::vec3 display = shaders::ApplyCompositeColor(c, options.composite);
+      for (int k = 0; k < 3; ++k) {
+        result.display.pixels[i * 4 + static_cast<size_t>(k)] =
+            static_cast<uint8_t>(shaders::EncodeDisplayCode(display[k], options.display));
+        result.radiance.pixels[i * 4 + static_cast<size_t>(k)] *= inverse_exposure;
+      }
     }
-  }
+  });
 }
 
 }  // namespace xs::frame

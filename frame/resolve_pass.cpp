@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "frame/passes.h"
+#include "frame/pixel_loop.h"
 #include "raster/resolve.h"
 
 namespace xs::frame {
@@ -82,18 +83,20 @@ core::Expected<ResolvedFrame> ResolveTargets(const LitContext& context, const ra
   out.exposed.width = static_cast<int>(width_px);
   out.exposed.height = static_cast<int>(height_px);
   out.exposed.pixels.assign(pixels * 4, 1.0f);
-  for (size_t i = 0; i < pixels; ++i) {
-    formats::Float3 rgb;
-    if (context.fp32()) {
-      rgb = {decoded[0].pixels[i * 4], decoded[0].pixels[i * 4 + 1], decoded[1].pixels[i * 4]};
-    } else {
-      formats::TargetValues values{};
-      for (size_t t = 0; t < decoded.size(); ++t)
-        for (size_t c = 0; c < 4; ++c) values[t][c] = decoded[t].pixels[i * 4 + c];
-      rgb = formats::ReconstructRadiance(context.options.scheme, values);
+  ForEachPixelRange(context.options.threads, pixels, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      formats::Float3 rgb;
+      if (context.fp32()) {
+        rgb = {decoded[0].pixels[i * 4], decoded[0].pixels[i * 4 + 1], decoded[1].pixels[i * 4]};
+      } else {
+        formats::TargetValues values{};
+        for (size_t t = 0; t < decoded.size(); ++t)
+          for (size_t c = 0; c < 4; ++c) values[t][c] = decoded[t].pixels[i * 4 + c];
+        rgb = formats::ReconstructRadiance(context.options.scheme, values);
+      }
+      for (size_t c = 0; c < 3; ++c) out.exposed.pixels[i * 4 + c] = rgb[c];
     }
-    for (size_t c = 0; c < 3; ++c) out.exposed.pixels[i * 4 + c] = rgb[c];
-  }
+  });
   return out;
 }
 

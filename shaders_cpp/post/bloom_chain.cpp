@@ -24,16 +24,23 @@ constexpr std::array<float, 11> kBinomial11 = {1.0f / 1024,   10.0f / 1024,  45.
                                                210.0f / 1024, 252.0f / 1024, 210.0f / 1024, 120.0f / 1024,
                                                45.0f / 1024,  10.0f / 1024,  1.0f / 1024};
 
-glm::vec3 Bilinear(const RgbImage& image, double u, double v) {
-  const double x = u * image.width - 0.5, y = v * image.height - 0.5;
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
-  auto texel = [&](int xi, int yi) {
-    return image.At(std::clamp(xi, 0, image.width - 1), std::clamp(yi, 0, image.height - 1));
-  };
-  const glm::vec3 top = texel(x0, y0) * (1.0f - fx) + texel(x0 + 1, y0) * fx;
-  const glm::vec3 bottom = texel(x0, y0 + 1) * (1.0f - fx) + texel(x0 + 1, y0 + 1) * fx;
-  return top * (1.0f - fy) + bottom * fy;
+// One axis of the upsample's bilinear tap at coordinate t in [0, 1] (texel centres at (i + 0.5)/size,
+// clamp to edge): x = t·size − 0.5 in binary64, x0 = floor(x), f = float(x − x0), g = 1 − f; the texels x0
+// and x0 + 1, clamped. A tap is (texel(x0, y0)·gx + texel(x1, y0)·fx)·gy + (texel(x0, y1)·gx +
+// texel(x1, y1)·fx)·fy in binary32.
+struct Axis {
+  int i0 = 0, i1 = 0;
+  float f = 0.0f, g = 1.0f;
+};
+Axis AxisAt(double t, int size) {
+  const double x = t * size - 0.5;
+  const int x0 = static_cast<int>(std::floor(x));
+  Axis a;
+  a.f = static_cast<float>(x - x0);
+  a.g = 1.0f - a.f;
+  a.i0 = std::clamp(x0, 0, size - 1);
+  a.i1 = std::clamp(x0 + 1, 0, size - 1);
+  return a;
 }
 
 }  // namespace
@@ -95,11 +102,27 @@ RgbImage BloomChain(const RgbImage& hdr, const BloomChainParams& params) {
   }
   RgbImage out = Blank(hdr.width, hdr.height);
   const float scale = params.strength / static_cast<float>(levels);
+  // The bilinear tap of every level at every pixel centre, its per-column and per-row parts (Axis) computed
+  // once per level.
+  std::vector<std::vector<Axis>> columns, rows;
+  for (const RgbImage& b : blurred) {
+    std::vector<Axis> c(static_cast<size_t>(hdr.width)), r(static_cast<size_t>(hdr.height));
+    for (int x = 0; x < hdr.width; ++x) c[static_cast<size_t>(x)] = AxisAt((x + 0.5) / hdr.width, b.width);
+    for (int y = 0; y < hdr.height; ++y) r[static_cast<size_t>(y)] = AxisAt((y + 0.5) / hdr.height, b.height);
+    columns.push_back(std::move(c));
+    rows.push_back(std::move(r));
+  }
   for (int y = 0; y < hdr.height; ++y)
     for (int x = 0; x < hdr.width; ++x) {
-      const double u = (x + 0.5) / hdr.width, v = (y + 0.5) / hdr.height;
       glm::vec3 sum(0.0f);
-      for (const RgbImage& b : blurred) sum += Bilinear(b, u, v);
+      for (size_t k = 0; k < blurred.size(); ++k) {
+        const RgbImage& b = blurred[k];
+        const Axis& ax = columns[k][static_cast<size_t>(x)];
+        const Axis& ay = rows[k][static_cast<size_t>(y)];
+        const glm::vec3 top = b.At(ax.i0, ay.i0) * ax.g + b.At(ax.i1, ay.i0) * ax.f;
+        const glm::vec3 bottom = b.At(ax.i0, ay.i1) * ax.g + b.At(ax.i1, ay.i1) * ax.f;
+        sum += top * ay.g + bottom * ay.f;
+      }
       At(out, x, y) = sum * scale;
     }
   return out;

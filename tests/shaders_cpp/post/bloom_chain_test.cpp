@@ -1,7 +1,8 @@
 // The bloom image chain (bloom_chain.h): the 4x4 curve downsample (curve of the block mean, edge blocks
 // clamped), the 2x2 box, the 11-tap binomial blur (exact C(10,i) C(10,j) / 2^20 impulse response, unit gain,
 // edge clamping in closed form) and BloomChain (constant in -> constant out, strength linear, levels clamped,
-// odd sizes) against an independent double-precision implementation of the documented algorithm.
+// odd sizes) against an independent double-precision implementation of the documented algorithm, and its
+// upsample bit for bit against the per-pixel binary32 form.
 #include "shaders_cpp/post/bloom_chain.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
@@ -278,6 +280,53 @@ TEST(BloomChainTest, MatchesADoublePrecisionReference) {
         for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(got.rgb[i][c] - expected[i][c]));
       EXPECT_GT(peak, 0.0);
       EXPECT_LE(worst, 2e-6 * peak) << w << "x" << h << " levels " << levels << " peak " << peak;
+    }
+  }
+}
+
+// The upsample written per pixel as the header specifies it, in binary32 (bilinear tap per level at the pixel
+// centre, summed in level order, times strength / levels): BloomChain must give these bits exactly.
+glm::vec3 LiteralTap(const RgbImage& image, double u, double v) {
+  const double x = u * image.width - 0.5, y = v * image.height - 0.5;
+  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  auto texel = [&](int xi, int yi) {
+    return image.At(std::clamp(xi, 0, image.width - 1), std::clamp(yi, 0, image.height - 1));
+  };
+  const glm::vec3 top = texel(x0, y0) * (1.0f - fx) + texel(x0 + 1, y0) * fx;
+  const glm::vec3 bottom = texel(x0, y0 + 1) * (1.0f - fx) + texel(x0 + 1, y0 + 1) * fx;
+  return top * (1.0f - fy) + bottom * fy;
+}
+
+TEST(BloomChainTest, UpsampleHasTheBitsOfThePerPixelBilinearForm) {
+  for (const auto& [w, h] : {std::pair{64, 32}, std::pair{37, 23}, std::pair{5, 3}, std::pair{1, 1}}) {
+    RgbImage hdr = RandomHdr(w, h, static_cast<uint32_t>(w * 7 + h));
+    hdr.rgb[0] = glm::vec3(3e38f, 1e-40f, -0.0f);  // huge, denormal, −0
+    for (int levels = 1; levels <= 6; ++levels) {
+      BloomChainParams params;
+      params.levels = levels;
+      params.strength = 1.3f;
+      std::vector<RgbImage> blurred;
+      RgbImage level = DownsampleBloom4x4(hdr, params.curve);
+      for (int k = 0; k < levels; ++k) {
+        if (k > 0) level = Downsample2x2(level);
+        blurred.push_back(BinomialBlur11(level));
+      }
+      const RgbImage got = BloomChain(hdr, params);
+      const float scale = params.strength / static_cast<float>(levels);
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+          glm::vec3 sum(0.0f);
+          for (const RgbImage& b : blurred) sum += LiteralTap(b, (x + 0.5) / w, (y + 0.5) / h);
+          const glm::vec3 want = sum * scale;
+          const glm::vec3& have = got.At(x, y);
+          for (int c = 0; c < 3; ++c) {
+            uint32_t a = 0, b = 0;
+            std::memcpy(&a, &want[c], 4);
+            std::memcpy(&b, &have[c], 4);
+            ASSERT_EQ(a, b) << w << "x" << h << " levels " << levels << " at " << x << "," << y;
+          }
+        }
     }
   }
 }

@@ -1,0 +1,32 @@
+// The per-pixel loops of the frame's CPU passes (postprocess, the resolve's reconstruction) split over
+// FrameOptions::threads. Owns: the split. Each pixel is computed from its own inputs and written to its own
+// slots only, so the split (and the thread count) cannot change a bit; threads <= 1 runs the loop on the
+// caller, in order, as before.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+
+#include <tbb/task_arena.h>
+
+#include "core/parallel_for.h"
+
+namespace xs::frame {
+
+// body(begin, end) for consecutive ranges covering [0, count), on up to `threads` threads.
+template <typename Body>
+void ForEachPixelRange(int threads, size_t count, const Body& body) {
+  constexpr size_t kChunk = 16384;
+  const size_t chunks = (count + kChunk - 1) / kChunk;
+  if (threads <= 1 || chunks <= 1) {
+    body(size_t{0}, count);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    core::ParallelFor(size_t{0}, chunks,
+                      [&](size_t k) { body(k * kChunk, std::min(count, (k + 1) * kChunk)); });
+  });
+}
+
+}  // namespace xs::frame
