@@ -60,6 +60,22 @@ void LightmapPageSource::SampleBlock(const float* u, const float* v, uint32_t li
   }
 }
 
+void FloatLightmapPage::SampleBlock(const float* u, const float* v, uint32_t live,
+                                    MaterialSurfaceBlock& block) const {
+  for (int lane = 0; lane < kMaterialLanes; ++lane) {
+    if (((live >> lane) & 1u) == 0 || width == 0 || height == 0) {
+      block.SetLightmap(lane, LightmapTexelLinearDominantf{});
+      continue;
+    }
+    const LightmapBilinearTaps t = LightmapBilinear(width, height, u[lane], v[lane]);
+    for (size_t c = 0; c < 3; ++c) {
+      for (size_t i = 0; i < 4; ++i)
+        block.lightmap_linear[i][c][lane] = Bilinear(shipped[3 * i + c], width, t);
+      block.lightmap_intensity[c][lane] = Bilinear(shipped[12 + c], width, t);
+    }
+  }
+}
+
 raster::SamplerState Dxt5LightmapPage::LightmapDxt5Sampler() {
   raster::SamplerState s;
   s.mag_filter = s.min_filter = raster::TextureFilter::kLinear;

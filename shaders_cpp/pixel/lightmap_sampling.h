@@ -51,6 +51,8 @@ class FloatLightmapPage final : public LightmapPageSource {
   std::array<std::vector<float>, 27> sh9;
   MaterialLightmapTexel Sample(float u, float v) const override;
   bool ShippedLayout() const override { return !full; }
+  // The taps once per lane, the 15 channels straight into the block (the bits of Sample).
+  void SampleBlock(const float* u, const float* v, uint32_t live, MaterialSurfaceBlock& block) const override;
 };
 
 // The bilinear weights and texel indices of FloatLightmapPage's rule (header comment), for tests.

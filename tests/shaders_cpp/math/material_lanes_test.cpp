@@ -3,8 +3,8 @@
 // edge inputs (±0, denormals, huge, tiny, ±Inf, NaN): SH and zero SH, area tables (lanes path) or none, 0–3
 // punctual lights of every kind and both distance laws, both texture rules, both Fresnel models, the clamp
 // on and off, G-buffer normals decoded on lanes, shipped light-map texels. And the two shaders that use it
-// (LayeredMaterialShader, LightOnlyShader) against the scalar per-lane evaluation they ran before, textures
-// and G-buffer included.
+// (LayeredMaterialShader, LightOnlyShader) against the scalar per-lane evaluation they ran before, textures,
+// G-buffer and float light-map pages included.
 #include "shaders_cpp/math/material_lanes.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,12 @@
 // Light-mapped shading (shaders_cpp/pixel/lightmap_sampling.h, material.h MaterialLightmapTexel): the float
 // page's bilinear rule against a double reference, the material's light-map diffuse against Halo's formula
 // written out by hand (docs/evidence/halo3.md §3.3), the 9-coefficient texel against the same SH given as the
-// probe, and the pixel shader sampling the page at uv1.
+// probe, the pixel shader sampling the page at uv1, and SampleBlock against Sample.
 #include "shaders_cpp/pixel/lightmap_sampling.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
 
@@ -84,6 +86,49 @@ MaterialParams DiffuseOnly() {
 // The shipped texel's diffuse is Halo's ravi_order_2_with_dominant_light, written out here in double from
 // docs/evidence/halo3.md §3.1 and §3.3: d from the luminance-weighted band-1 vectors, the light subtracted
 // with 0.2820948 / 0.4886025, the remainder's l ≤ 1 irradiance / π, plus 0.281·max(n·d, 0)·I.
+// SampleBlock (the float page's own and the base class's per-lane one) gives Sample's bits on the live lanes
+// and zeros elsewhere, at random, off-page and non-finite uv.
+TEST(LightmapSampling, SampleBlockEqualsSamplePerLane) {
+  struct PerLane final : LightmapPageSource {
+    const FloatLightmapPage* page = nullptr;
+    MaterialLightmapTexel Sample(float u, float v) const override { return page->Sample(u, v); }
+  };
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<float> coord(-0.3f, 1.3f);
+  const float kEdges[] = {0.0f, -0.0f, 1.0f, 1e30f, -1e30f, 1e-40f, INFINITY, -INFINITY, NAN};
+  for (const auto& [w, h] : {std::pair{1u, 1u}, std::pair{5u, 3u}, std::pair{16u, 9u}, std::pair{0u, 4u}}) {
+    const FloatLightmapPage page = RandomPage(w, h, false, w * 31 + h);
+    PerLane per_lane;
+    per_lane.page = &page;
+    for (int block = 0; block < 200; ++block) {
+      float u[kMaterialLanes], v[kMaterialLanes];
+      for (int lane = 0; lane < kMaterialLanes; ++lane) {
+        u[lane] = rng() % 8 == 0 ? kEdges[rng() % 9] : coord(rng);
+        v[lane] = rng() % 8 == 0 ? kEdges[rng() % 9] : coord(rng);
+      }
+      const uint32_t live = block % 4 == 0 ? 0xffffu : static_cast<uint32_t>(rng()) & 0xffffu;
+      for (const LightmapPageSource* source : {static_cast<const LightmapPageSource*>(&page),
+                                               static_cast<const LightmapPageSource*>(&per_lane)}) {
+        MaterialSurfaceBlock b;
+        source->SampleBlock(u, v, live, b);
+        for (int lane = 0; lane < kMaterialLanes; ++lane) {
+          const LightmapTexelLinearDominantf want =
+              (live >> lane) & 1u ? page.Sample(u[lane], v[lane]).shipped : LightmapTexelLinearDominantf{};
+          for (int c = 0; c < 3; ++c) {
+            for (size_t i = 0; i < 4; ++i)
+              ASSERT_EQ(std::bit_cast<uint32_t>(want.linear[i][c]),
+                        std::bit_cast<uint32_t>(b.lightmap_linear[i][c][lane]))
+                  << w << "x" << h << " lane " << lane;
+            ASSERT_EQ(std::bit_cast<uint32_t>(want.dominant_intensity[c]),
+                      std::bit_cast<uint32_t>(b.lightmap_intensity[c][lane]))
+                << w << "x" << h << " lane " << lane;
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(LightmapMaterial, ShippedDiffuseIsHalosFormulaAndReplacesProbeAndPrt) {
   LightmapTexelLinearDominantf texel;
   texel.linear = {glm::vec3(3.0f, 2.5f, 2.0f), glm::vec3(0.4f, 0.3f, 0.1f), glm::vec3(1.1f, 0.9f, 0.7f),
