@@ -245,17 +245,7 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const LaneF specular_occlusion = lightmapped ? one : LoadF(s.specular_occlusion);
   const LaneF prt_ratio = lightmapped ? one : LoadF(s.prt_ratio);
   LightmapLanes lightmap;
-  area::ShLanes sh_lanes;
-  LaneV3 dominant_light;
-  if (lightmapped) {
-    lightmap = LoadLightmap(s);
-    sh_lanes = {lightmap.remainder[0], Neg3(lightmap.remainder[3]), Neg3(lightmap.remainder[1]),
-                lightmap.remainder[2], shaders::ShBand2Form(shaders::ShRgb9f{})};
-    dominant_light = lightmap.d;
-  } else {
-    sh_lanes = area::UniformShLanes(*lighting.sh);
-    dominant_light = Splat3(params.area_specular.dominant_light);
-  }
+  if (lightmapped) lightmap = LoadLightmap(s);
 
   const LaneV3 indirect_diffuse = (lightmapped ? Max3(LightmapExitRadiance(lightmap, n), zero)
                                                : Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) *
@@ -282,9 +272,18 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const bool has_env = lighting.environment != nullptr;
   LaneV3 sh_glossy = zero3;
   if (spec_lanes != 0 && tables_on_lanes) {
-    sh_glossy = Max3(area::AreaSpecularRadiance(*lighting.area_tables, sh_lanes, n, v, m, f0,
-                                                params.area_specular, dominant_light),
-                     zero);
+    if (lightmapped) {  // the remainder SH (band 2 zero) and the r·l direction d, per lane
+      const area::ShLanes sh_lanes{lightmap.remainder[0], Neg3(lightmap.remainder[3]),
+                                   Neg3(lightmap.remainder[1]), lightmap.remainder[2],
+                                   shaders::ShBand2Form(shaders::ShRgb9f{})};
+      sh_glossy = Max3(area::AreaSpecularRadiance(*lighting.area_tables, sh_lanes, n, v, m, f0,
+                                                  params.area_specular, lightmap.d),
+                       zero);
+    } else {
+      sh_glossy = Max3(
+          area::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, n, v, m, f0, params.area_specular),
+          zero);
+    }
   }
   // The environment map (and area tables too large for lanes) per lane in scalar code.
   LaneV3 environment = zero3;

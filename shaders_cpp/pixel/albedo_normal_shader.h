@@ -20,7 +20,11 @@ class AlbedoNormalShader final : public raster::PixelShader {
   float alpha = 1.0f;
   bool two_sided = false;  // as LayeredMaterialShader::two_sided
 
+  // Live quads only: the textures per quad, the normal on lanes (normal_mapping_lanes.h); the bits of
+  // ShadeScalar on every live lane.
   void Shade(const raster::PixelInputs& in, raster::PixelOutputs& out) const override;
+  // The reference: every lane through LayeredMaterialQuadSurfaces and the scalar normal encode.
+  void ShadeScalar(const raster::PixelInputs& in, raster::PixelOutputs& out) const;
   int ColorOutputs() const override { return 2; }
 };
 

@@ -23,10 +23,13 @@ glm::vec2 LaneUv(const raster::PixelInputs& in, const MaterialUv& channel, int l
   return glm::vec2(uv.x, uv.y);
 }
 
-// Samples `texture` over the quad at the channel's uv (SampleQuad: LOD from the quad).
-void SampleQuadChannel(const raster::Texture& texture, const raster::SamplerState& sampler,
-                       const raster::PixelInputs& in, const MaterialUv& channel, int quad, glm::vec2 uv[4],
-                       xs::formats::Float4 texels[4]) {
+glm::vec3 Rgb(const xs::formats::Float4& t) { return glm::vec3(t[0], t[1], t[2]); }
+
+}  // namespace
+
+void SampleMaterialQuad(const raster::Texture& texture, const raster::SamplerState& sampler,
+                        const raster::PixelInputs& in, const MaterialUv& channel, int quad, glm::vec2 uv[4],
+                        xs::formats::Float4 texels[4]) {
   float u[4], v[4];
   for (int i = 0; i < 4; ++i) {
     uv[i] = LaneUv(in, channel, quad * 4 + i);
@@ -35,10 +38,6 @@ void SampleQuadChannel(const raster::Texture& texture, const raster::SamplerStat
   }
   raster::SampleQuad(texture, sampler, u, v, 0.0f, texels);
 }
-
-glm::vec3 Rgb(const xs::formats::Float4& t) { return glm::vec3(t[0], t[1], t[2]); }
-
-}  // namespace
 
 glm::vec3 DecodeNormalTexel(const glm::vec3& texel, float scale) {
   const glm::vec3 n = (texel * 2.0f - 1.0f) * glm::vec3(scale, scale, 1.0f);
@@ -102,14 +101,14 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
   glm::vec2 uv[4];
   xs::formats::Float4 texels[4] = {};
   if (textures.albedo && params.albedo_texture != nullptr) {
-    SampleQuadChannel(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv, texels);
+    SampleMaterialQuad(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv, texels);
     for (int i = 0; i < 4; ++i) {
       surfaces[i].albedo_texel = Rgb(texels[i]);
       if (params.albedo_texture_alpha) albedo_alpha[i] = texels[i][3];
     }
   }
   if (textures.normal && params.normal_texture != nullptr) {
-    SampleQuadChannel(*params.normal_texture, params.normal_sampler, in, params.normal_uv, quad, uv, texels);
+    SampleMaterialQuad(*params.normal_texture, params.normal_sampler, in, params.normal_uv, quad, uv, texels);
     const auto& tv = in.varyings[kLayeredMaterialTangentVarying];
     for (int i = 0; i < 4; ++i) {
       const int lane = quad * 4 + i;
@@ -134,22 +133,22 @@ void LayeredMaterialQuadSurfaces(const MaterialParams& params, const raster::Pix
   }
   if (textures.lighting) {
     if (params.material_texture != nullptr) {
-      SampleQuadChannel(*params.material_texture, params.material_sampler, in, params.material_uv, quad, uv,
-                        texels);
+      SampleMaterialQuad(*params.material_texture, params.material_sampler, in, params.material_uv, quad, uv,
+                         texels);
       for (int i = 0; i < 4; ++i) {
         surfaces[i].material_texel = glm::vec4(texels[i][0], texels[i][1], texels[i][2], texels[i][3]);
         surfaces[i].has_material_texel = true;
       }
     }
     if (params.occlusion_texture != nullptr && textures.occlusion) {
-      SampleQuadChannel(*params.occlusion_texture, params.occlusion_sampler, in, params.occlusion_uv, quad,
-                        uv, texels);
+      SampleMaterialQuad(*params.occlusion_texture, params.occlusion_sampler, in, params.occlusion_uv, quad,
+                         uv, texels);
       for (int i = 0; i < 4; ++i)  // glTF: 1 + strength · (R − 1)
         surfaces[i].occlusion = 1.0f + params.occlusion_strength * (texels[i][0] - 1.0f);
     }
     if (params.emissive_texture != nullptr && textures.emissive) {
-      SampleQuadChannel(*params.emissive_texture, params.emissive_sampler, in, params.emissive_uv, quad, uv,
-                        texels);
+      SampleMaterialQuad(*params.emissive_texture, params.emissive_sampler, in, params.emissive_uv, quad, uv,
+                         texels);
       for (int i = 0; i < 4; ++i) surfaces[i].self_illum_texel = Rgb(texels[i]);
     }
   }
@@ -206,8 +205,8 @@ void LayeredMaterialBlockSurfaces(const MaterialParams& params, const raster::Pi
     glm::vec2 uv[4];
     xs::formats::Float4 texels[4] = {};
     if (albedo_tex) {
-      SampleQuadChannel(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv,
-                        texels);
+      SampleMaterialQuad(*params.albedo_texture, params.albedo_sampler, in, params.albedo_uv, quad, uv,
+                         texels);
       for (int i = 0; i < 4; ++i) {
         const glm::vec3 a = params.albedo * Rgb(texels[i]);
         for (int c = 0; c < 3; ++c) block.albedo[c][quad * 4 + i] = a[c];
@@ -215,20 +214,20 @@ void LayeredMaterialBlockSurfaces(const MaterialParams& params, const raster::Pi
       }
     }
     if (material_tex) {
-      SampleQuadChannel(*params.material_texture, params.material_sampler, in, params.material_uv, quad, uv,
-                        texels);
+      SampleMaterialQuad(*params.material_texture, params.material_sampler, in, params.material_uv, quad, uv,
+                         texels);
       for (int i = 0; i < 4; ++i)
         for (int c = 0; c < 4; ++c) block.material_texel[c][quad * 4 + i] = texels[i][c];
     }
     if (occlusion_tex) {
-      SampleQuadChannel(*params.occlusion_texture, params.occlusion_sampler, in, params.occlusion_uv, quad,
-                        uv, texels);
+      SampleMaterialQuad(*params.occlusion_texture, params.occlusion_sampler, in, params.occlusion_uv, quad,
+                         uv, texels);
       for (int i = 0; i < 4; ++i)  // glTF: 1 + strength · (R − 1)
         block.occlusion[quad * 4 + i] = 1.0f + params.occlusion_strength * (texels[i][0] - 1.0f);
     }
     if (emissive_tex) {
-      SampleQuadChannel(*params.emissive_texture, params.emissive_sampler, in, params.emissive_uv, quad, uv,
-                        texels);
+      SampleMaterialQuad(*params.emissive_texture, params.emissive_sampler, in, params.emissive_uv, quad, uv,
+                         texels);
       for (int i = 0; i < 4; ++i)
         for (int c = 0; c < 3; ++c) block.self_illum_texel[c][quad * 4 + i] = texels[i][c];
     }

@@ -79,6 +79,12 @@ std::optional<glm::vec4> QuadDerivedTangent(const glm::vec3& dp_dx, const glm::v
                                             const glm::vec2& duv_dx, const glm::vec2& duv_dy,
                                             const glm::vec3& normal);
 
+// Samples `texture` over quad `quad` at the channel's uv (MaterialUv: set and transform per lane), with
+// SampleQuad (LOD from the quad); uv[i] and texels[i] are lane 4·quad + i's.
+void SampleMaterialQuad(const raster::Texture& texture, const raster::SamplerState& sampler,
+                        const raster::PixelInputs& in, const MaterialUv& channel, int quad, glm::vec2 uv[4],
+                        xs::formats::Float4 texels[4]);
+
 // Which textures LayeredMaterialQuadSurfaces samples (each only if its pointer is set).
 struct QuadTextureSet {
   bool albedo = true;
