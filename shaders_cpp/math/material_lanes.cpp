@@ -191,12 +191,15 @@ HWY_INLINE LaneV3 LightmapExitRadiance(const LightmapLanes& t, const LaneV3& n) 
 
 }  // namespace material
 
-// material.cpp's EvaluateLayeredMaterialTerms(...).total, Cook–Torrance lobe, shipped light map or none.
-void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
-                                  const shaders::MaterialLightingRef& lighting,
-                                  const shaders::MaterialSurfaceBlock& s, uint32_t lanes,
-                                  float rgb[3][shaders::kMaterialLanes]) {
-  using namespace material;
+namespace material {
+
+// material.cpp's EvaluateLayeredMaterialTerms(...).total, Cook–Torrance lobe, with a shipped light map
+// (kLightmapped, s.lightmap) or none; one instance each so that the probe path has no light-map code.
+template <bool kLightmapped>
+HWY_INLINE void EvaluateBlock(const shaders::MaterialParams& params,
+                              const shaders::MaterialLightingRef& lighting,
+                              const shaders::MaterialSurfaceBlock& s, uint32_t lanes,
+                              float rgb[3][shaders::kMaterialLanes]) {
   using shaders::kMaterialLanes;
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
   const LaneV3 zero3{zero, zero, zero};
@@ -241,11 +244,11 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const LaneM specular_on = !(ks == zero);
   const LaneF occlusion = LoadF(s.occlusion), light_visibility = LoadF(s.light_visibility);
   // A light map replaces the PRT terms by 1, the probe by its remainder SH and the r·l direction by d.
-  const bool lightmapped = s.lightmap;
+  constexpr bool lightmapped = kLightmapped;
   const LaneF specular_occlusion = lightmapped ? one : LoadF(s.specular_occlusion);
   const LaneF prt_ratio = lightmapped ? one : LoadF(s.prt_ratio);
   LightmapLanes lightmap;
-  if (lightmapped) lightmap = LoadLightmap(s);
+  if constexpr (lightmapped) lightmap = LoadLightmap(s);
 
   const LaneV3 indirect_diffuse = (lightmapped ? Max3(LightmapExitRadiance(lightmap, n), zero)
                                                : Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) *
@@ -260,7 +263,7 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const LaneV3 diffuse = (kd * albedo) * (indirect_diffuse + direct_diffuse * light_visibility);
   // The light map's dominant light: Cook–Torrance only, unshadowed (material.cpp).
   LaneV3 lightmap_analytic = zero3;
-  if (lightmapped) {
+  if constexpr (lightmapped) {
     const Sample sample{lightmap.d, lightmap.intensity};
     lightmap_analytic = CookTorrance(n, vertex_n, v, sample, m, f0, params.cook_torrance);
   }
@@ -272,7 +275,7 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const bool has_env = lighting.environment != nullptr;
   LaneV3 sh_glossy = zero3;
   if (spec_lanes != 0 && tables_on_lanes) {
-    if (lightmapped) {  // the remainder SH (band 2 zero) and the r·l direction d, per lane
+    if constexpr (lightmapped) {  // the remainder SH (band 2 zero) and the r·l direction d, per lane
       const area::ShLanes sh_lanes{lightmap.remainder[0], Neg3(lightmap.remainder[3]),
                                    Neg3(lightmap.remainder[1]), lightmap.remainder[2],
                                    shaders::ShBand2Form(shaders::ShRgb9f{})};
@@ -332,7 +335,8 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
     environment = Load3(env_a);
   }
   LaneV3 analytic_sum = analytic * (light_visibility * SplatF(params.analytical_contribution));
-  if (lightmapped) analytic_sum = analytic_sum + lightmap_analytic * SplatF(params.analytical_contribution);
+  if constexpr (lightmapped)
+    analytic_sum = analytic_sum + lightmap_analytic * SplatF(params.analytical_contribution);
   const LaneV3 specular = Select3(
       specular_on,
       (ks * (analytic_sum + sh_glossy * (occlusion * SplatF(params.area_contribution)))) * specular_occlusion,
@@ -340,6 +344,18 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
   const LaneV3 self_illum =
       (Splat3(params.self_illum_color) * Load3(s.self_illum_texel)) * SplatF(params.self_illum_intensity);
   Store3(SplatF(params.exposure) * (((diffuse + specular) + environment) + self_illum), rgb);
+}
+
+}  // namespace material
+
+void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
+                                  const shaders::MaterialLightingRef& lighting,
+                                  const shaders::MaterialSurfaceBlock& s, uint32_t lanes,
+                                  float rgb[3][shaders::kMaterialLanes]) {
+  if (s.lightmap)
+    material::EvaluateBlock<true>(params, lighting, s, lanes, rgb);
+  else
+    material::EvaluateBlock<false>(params, lighting, s, lanes, rgb);
 }
 
 }  // namespace xs::shaders::lanes::HWY_NAMESPACE
