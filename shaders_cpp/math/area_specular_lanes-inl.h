@@ -56,24 +56,41 @@ HWY_INLINE LaneF Gather(const float* base, const LaneI& index) {
   return r;
 }
 
-// The world SH as AreaSpecularRadiance reads it: c0 and the linear band's vector l = (−c3, −c1, c2) per
-// lane (each LaneV3 over the R, G, B channels), band 2 as its quadratic form (ShBand2Form), the same for
-// every lane.
+HWY_INLINE const LaneF& Channel(const LaneV3& a, int c) { return c == 0 ? a.x : (c == 1 ? a.y : a.z); }
+
+// The lighting AreaSpecularRadiance reads, per lane: c0 and the linear band's vector l = (−c3, −c1, c2) (each
+// over the R, G, B channels), band 2 as its quadratic form (ShBand2Form, the same for every lane), and the
+// r·l direction.
 struct ShLanes {
   LaneV3 c0, l0, l1, l2;
   std::array<glm::vec3, 6> band2_form;
+  LaneV3 dominant;
+  LaneF C0(int c) const { return Channel(c0, c); }
+  LaneF L0(int c) const { return Channel(l0, c); }
+  LaneF L1(int c) const { return Channel(l1, c); }
+  LaneF L2(int c) const { return Channel(l2, c); }
+  const std::array<glm::vec3, 6>& Form() const { return band2_form; }
+  LaneV3 Dominant() const { return dominant; }
 };
-HWY_INLINE ShLanes UniformShLanes(const shaders::ShRgb9f& cs) {
-  return {Splat3(cs[0]), Splat3(-cs[3]), Splat3(-cs[1]), Splat3(cs[2]), shaders::ShBand2Form(cs)};
-}
-HWY_INLINE const LaneF& Channel(const LaneV3& a, int c) { return c == 0 ? a.x : (c == 1 ? a.y : a.z); }
+// The same for one world SH and dominant light on every lane (splatted where used).
+struct UniformSh {
+  const shaders::ShRgb9f& cs;
+  std::array<glm::vec3, 6> band2_form;
+  glm::vec3 dominant;
+  LaneF C0(int c) const { return SplatF(cs[0][c]); }
+  LaneF L0(int c) const { return SplatF(-cs[3][c]); }
+  LaneF L1(int c) const { return SplatF(-cs[1][c]); }
+  LaneF L2(int c) const { return SplatF(cs[2][c]); }
+  const std::array<glm::vec3, 6>& Form() const { return band2_form; }
+  LaneV3 Dominant() const { return Splat3(dominant); }
+};
 
-// AreaSpecularRadiance(tables, world_cs, n, v, m, f0, options) per lane, with the lanes' own SH (`sh`) and
-// dominant light (`dominant_light`, used only with options.apply_r_dot_l); tables as TablesFitLanes.
-HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables, const ShLanes& sh,
+// AreaSpecularRadiance(tables, world_cs, n, v, m, f0, options) per lane, the lighting from `sh` (ShLanes or
+// UniformSh; its dominant light is used only with options.apply_r_dot_l); tables as TablesFitLanes.
+template <typename Sh>
+HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables, const Sh& sh,
                                        const LaneV3& n, const LaneV3& v, const LaneF& m, const LaneV3& f0,
-                                       const shaders::AreaSpecularOptions& options,
-                                       const LaneV3& dominant_light) {
+                                       const shaders::AreaSpecularOptions& options) {
   const LaneF zero = SplatF(0.0f), one = SplatF(1.0f);
   // AreaSpecularLocalFrame
   const LaneV3 tangent = v - Dot(v, n) * n;
@@ -86,7 +103,7 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
   const LaneF sin_theta_v = Dot(v, fx);
 
   // HaloRotateShToLocalFrame<float>(cs, fx, fy, n).
-  const std::array<glm::vec3, 6>& f = sh.band2_form;
+  const std::array<glm::vec3, 6>& f = sh.Form();
   auto form = [&f](const LaneV3& u, const LaneV3& w, int c) {
     return (
         (((u.x * w.x) * SplatF(f[0][c]) + (u.y * w.y) * SplatF(f[1][c])) + (u.z * w.z) * SplatF(f[2][c])) +
@@ -99,8 +116,8 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
   // lambda[stored index k][channel], k over kAreaSpecularStoredIndices = 0, 2, 3, 6, 7, 8.
   LaneF lambda[6][3];
   for (int c = 0; c < 3; ++c) {
-    const LaneF &l0 = Channel(sh.l0, c), &l1 = Channel(sh.l1, c), &l2 = Channel(sh.l2, c);
-    lambda[0][c] = Channel(sh.c0, c);
+    const LaneF l0 = sh.L0(c), l1 = sh.L1(c), l2 = sh.L2(c);
+    lambda[0][c] = sh.C0(c);
     lambda[1][c] = (n.x * l0 + n.y * l1) + n.z * l2;
     lambda[2][c] = -((fx.x * l0 + fx.y * l1) + fx.z * l2);
     lambda[3][c] = k20 * form(n, n, c);
@@ -110,7 +127,7 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
   if (options.apply_r_dot_l) {  // AreaSpecularRDotL; λ1…λ8 (here the stored 2, 3, 6, 7, 8) times r·l
     const LaneV3 r = (SplatF(2.0f) * Dot(n, v)) * n - v;
     const LaneF r_dot_l = SplatF(shaders::kAreaSpecularRDotLFloor) +
-                          SplatF(shaders::kAreaSpecularRDotLSlope) * Max(Dot(dominant_light, r), zero);
+                          SplatF(shaders::kAreaSpecularRDotLSlope) * Max(Dot(sh.Dominant(), r), zero);
     for (int k = 1; k < 6; ++k)
       for (int c = 0; c < 3; ++c) lambda[k][c] = lambda[k][c] * r_dot_l;
   }
@@ -150,8 +167,8 @@ HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables
 HWY_INLINE LaneV3 AreaSpecularRadiance(const shaders::AreaSpecularTables& tables, const shaders::ShRgb9f& cs,
                                        const LaneV3& n, const LaneV3& v, const LaneF& m, const LaneV3& f0,
                                        const shaders::AreaSpecularOptions& options) {
-  return AreaSpecularRadiance(tables, UniformShLanes(cs), n, v, m, f0, options,
-                              Splat3(options.dominant_light));
+  return AreaSpecularRadiance(tables, UniformSh{cs, shaders::ShBand2Form(cs), options.dominant_light}, n, v,
+                              m, f0, options);
 }
 
 }  // namespace area

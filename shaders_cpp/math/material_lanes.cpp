@@ -276,12 +276,15 @@ HWY_INLINE void EvaluateBlock(const shaders::MaterialParams& params,
   LaneV3 sh_glossy = zero3;
   if (spec_lanes != 0 && tables_on_lanes) {
     if constexpr (lightmapped) {  // the remainder SH (band 2 zero) and the r·l direction d, per lane
-      const area::ShLanes sh_lanes{lightmap.remainder[0], Neg3(lightmap.remainder[3]),
-                                   Neg3(lightmap.remainder[1]), lightmap.remainder[2],
-                                   shaders::ShBand2Form(shaders::ShRgb9f{})};
-      sh_glossy = Max3(area::AreaSpecularRadiance(*lighting.area_tables, sh_lanes, n, v, m, f0,
-                                                  params.area_specular, lightmap.d),
-                       zero);
+      const area::ShLanes sh_lanes{lightmap.remainder[0],
+                                   Neg3(lightmap.remainder[3]),
+                                   Neg3(lightmap.remainder[1]),
+                                   lightmap.remainder[2],
+                                   shaders::ShBand2Form(shaders::ShRgb9f{}),
+                                   lightmap.d};
+      sh_glossy =
+          Max3(area::AreaSpecularRadiance(*lighting.area_tables, sh_lanes, n, v, m, f0, params.area_specular),
+               zero);
     } else {
       sh_glossy = Max3(
           area::AreaSpecularRadiance(*lighting.area_tables, *lighting.sh, n, v, m, f0, params.area_specular),
