@@ -37,8 +37,9 @@
 // from its own varyings and its own 2×2 quad (SampleQuad's derivatives, the derived tangent frame), so the
 // output does not depend on which other quads share the block (raster/shader.h's reference-mode contract).
 // Lanes: Shade evaluates the material for the whole block at once on SIMD lanes (material_lanes.h), live
-// lanes only, with the same bits as EvaluateLayeredMaterial per lane; light-mapped shading and the
-// simple-light lobe take the scalar per-lane path.
+// lanes only, with the same bits as EvaluateLayeredMaterial per lane, light-mapped blocks included (the
+// page's SampleBlock); the simple-light lobe and the early 9-coefficient light-map layout take the scalar
+// per-lane path.
 // Dual HDR hook: ColorOutputs() returns `color_outputs` (1 by default). Set it to 2 for Halo's dual-target
 // HDR scheme (docs/evidence/halo3.md §1) and target 1 receives the same value as target 0; any rescaling of
 // the second target belongs to whoever sets it up.
@@ -77,6 +78,12 @@ glm::vec3 PerturbNormal(const glm::vec3& vertex_normal, const glm::vec4& tangent
 std::optional<glm::vec4> QuadDerivedTangent(const glm::vec3& dp_dx, const glm::vec3& dp_dy,
                                             const glm::vec2& duv_dx, const glm::vec2& duv_dy,
                                             const glm::vec3& normal);
+
+// Samples `texture` over quad `quad` at the channel's uv (MaterialUv: set and transform per lane), with
+// SampleQuad (LOD from the quad); uv[i] and texels[i] are lane 4·quad + i's.
+void SampleMaterialQuad(const raster::Texture& texture, const raster::SamplerState& sampler,
+                        const raster::PixelInputs& in, const MaterialUv& channel, int quad, glm::vec2 uv[4],
+                        xs::formats::Float4 texels[4]);
 
 // Which textures LayeredMaterialQuadSurfaces samples (each only if its pointer is set).
 struct QuadTextureSet {
