@@ -24,3 +24,4 @@ add_subdirectory(report)
 add_subdirectory(golden)
 add_subdirectory(cli)
 add_subdirectory(fuzz)  # corpus replay of the fuzz harnesses
+add_subdirectory(lint)  # source-tree lints (no build)
