@@ -53,6 +53,11 @@ core::Expected<Json> ParseText(const fs::path& path, const std::string& text) {
     if (colon != std::string::npos) what = what.substr(colon + 2);
     return core::MakeError(path.string() + ": " + LineColumn(text, e.byte > 0 ? e.byte - 1 : 0) +
                            ": not valid JSON: " + what);
+  } catch (const Json::out_of_range& e) {  // a number beyond double, e.g. 1E999 (error 406; found by fuzzing)
+    std::string what = e.what();
+    const std::size_t bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    return core::MakeError(path.string() + ": not valid JSON: " + what);
   }
 }
 

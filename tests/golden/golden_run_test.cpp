@@ -283,6 +283,11 @@ TEST_F(GoldenRunTest, ManifestErrorsNameTheFileAndTheJsonLocation) {
   expect_error(R"({"cases": [{"name": "x", "scene": "outdoor", "format": "8_8_8_8",
                               "expected": {"raw_fnv1a64": ["0x12"]}}]})",
                "/cases/0/expected/raw_fnv1a64/0");
+  // A number beyond double: nlohmann throws out_of_range (406), not parse_error; it escaped and aborted until
+  // the golden_manifest fuzzer found it (tests/fuzz/golden_manifest/found_number_overflow_out_of_range_406).
+  WriteAll(manifest_, R"({"cases": 1E999})");
+  EXPECT_EQ(Run(false).exit_code, golden::kExitFileError);
+  EXPECT_EQ(error_, path + ": not valid JSON: number overflow parsing '1E999'");
   fs::remove(manifest_);
   EXPECT_EQ(Run(false).exit_code, golden::kExitFileError);
   EXPECT_EQ(error_, path + ": cannot be read");
