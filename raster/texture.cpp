@@ -5,20 +5,14 @@
 #include <cstdlib>
 #include <utility>
 
+#include "raster/texture_check.h"
 #include "xenos_formats/hardware_unknowns.h"
 
 namespace xs::raster {
 
 namespace {
 
-[[noreturn]] void CheckFailed(const char* condition, uint64_t value, uint64_t limit) {
-  std::fprintf(stderr, "raster/texture: check failed: %s (value %llu, limit %llu)\n", condition,
-               static_cast<unsigned long long>(value), static_cast<unsigned long long>(limit));
-  std::abort();
-}
-void Check(bool ok, const char* condition, uint64_t value = 0, uint64_t limit = 0) {
-  if (!ok) CheckFailed(condition, value, limit);
-}
+using texture_detail::Check;
 
 uint32_t MipSize(uint32_t size, uint32_t level) {
   const uint32_t s = level < 32u ? size >> level : 0u;

@@ -7,6 +7,7 @@
 
 #include "raster/decoded_texels.h"
 #include "raster/texture.h"
+#include "raster/texture_check.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -16,14 +17,7 @@ namespace xs::raster {
 
 namespace {
 
-[[noreturn]] void CheckFailed(const char* condition, uint64_t value, uint64_t limit) {
-  std::fprintf(stderr, "raster/texture: check failed: %s (value %llu, limit %llu)\n", condition,
-               static_cast<unsigned long long>(value), static_cast<unsigned long long>(limit));
-  std::abort();
-}
-void Check(bool ok, const char* condition, uint64_t value = 0, uint64_t limit = 0) {
-  if (!ok) CheckFailed(condition, value, limit);
-}
+using texture_detail::Check;
 
 }  // namespace
 
