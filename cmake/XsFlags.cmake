@@ -26,13 +26,6 @@ endif()
 # the fuzzer is guided by the code under test, not only by the harness file.
 if(XS_FUZZ)
   target_compile_options(xs_sanitize INTERFACE -fsanitize=fuzzer-no-link)
-  # Highway compiles each per-target file (shaders_cpp's lanes) once per SIMD target; with ASan, UBSan and
-  # coverage counters clang-14 took over 40 minutes on shaders_cpp/math/material_lanes.cpp alone on the
-  # 2-core machine. The harnesses fuzz parsers and decoders, not the SIMD targets (every target gives the same
-  # bits, tested in the release build), so the fuzz build compiles AVX2 and the baseline only (Highway 1.0.3's
-  # detect_targets.h: HWY_DISABLED_TARGETS; HWY_COMPILE_ONLY_STATIC would break the qualified names our
-  # HWY_DYNAMIC_DISPATCH calls use). AVX3 = 1 << 8, SSE4 = 1 << 11, SSSE3 = 1 << 12.
-  target_compile_definitions(xs_sanitize INTERFACE "HWY_DISABLED_TARGETS=((1LL<<8)|(1LL<<11)|(1LL<<12))")
 endif()
 # ThreadSanitizer (the tsan preset): every target of the project; TBB itself is not instrumented (README).
 option(XS_TSAN "Build with ThreadSanitizer" OFF)
