@@ -8,7 +8,10 @@
 #include <limits>
 #include <random>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
+
+#include "shaders_cpp/math/punctual_light.h"
 
 namespace xs::shaders::shader_test {
 
@@ -45,5 +48,23 @@ struct Gen {
   bool Coin() { return std::uniform_int_distribution<int>(0, 1)(rng) == 1; }
   int Int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 };
+
+// A random directional, point or spot light (range 0 = unlimited half the time); the lane tests' shared draw.
+inline PunctualLight RandomLight(Gen& g) {
+  PunctualLight l;
+  const int kind = g.Int(0, 2);
+  l.kind = kind == 0   ? PunctualLightKind::kDirectional
+           : kind == 1 ? PunctualLightKind::kPoint
+                       : PunctualLightKind::kSpot;
+  l.color = g.Vec(0.0f, 1.0f);
+  l.intensity = g.Value(0.0f, 500.0f);
+  l.position = g.Vec(-5.0f, 5.0f);
+  const glm::vec3 d(g.Uniform(-1, 1), g.Uniform(-1, 1), g.Uniform(-1, 1));
+  l.direction = glm::dot(d, d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 0, -1);
+  l.range_m = g.Coin() ? 0.0f : g.Value(0.5f, 12.0f);
+  l.inner_cone_rad = g.Uniform(0.0f, 0.5f);
+  l.outer_cone_rad = l.inner_cone_rad + g.Uniform(0.0f, 0.8f);
+  return l;
+}
 
 }  // namespace xs::shaders::shader_test

@@ -29,6 +29,7 @@ namespace {
 
 using shader_test::Bits;
 using shader_test::Gen;
+using shader_test::RandomLight;
 
 MaterialParams RandomParams(Gen& g) {
   MaterialParams p;
@@ -52,23 +53,6 @@ MaterialParams RandomParams(Gen& g) {
   p.area_specular.dominant_light = glm::dot(d, d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 0, 1);
   p.exposure = g.Value(1e-4f, 4.0f);
   return p;
-}
-
-PunctualLight RandomLight(Gen& g) {
-  PunctualLight l;
-  const int kind = g.Int(0, 2);
-  l.kind = kind == 0   ? PunctualLightKind::kDirectional
-           : kind == 1 ? PunctualLightKind::kPoint
-                       : PunctualLightKind::kSpot;
-  l.color = g.Vec(0.0f, 1.0f);
-  l.intensity = g.Value(0.0f, 500.0f);
-  l.position = g.Vec(-5.0f, 5.0f);
-  const glm::vec3 d(g.Uniform(-1, 1), g.Uniform(-1, 1), g.Uniform(-1, 1));
-  l.direction = glm::dot(d, d) > 1e-6f ? glm::normalize(d) : glm::vec3(0, 0, -1);
-  l.range_m = g.Coin() ? 0.0f : g.Value(0.5f, 12.0f);
-  l.inner_cone_rad = g.Uniform(0.0f, 0.5f);
-  l.outer_cone_rad = l.inner_cone_rad + g.Uniform(0.0f, 0.8f);
-  return l;
 }
 
 // One block's surfaces; lane 0 of some blocks sits on a light or on the eye, lane 1 has v ∥ n.
