@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <vector>
 
 #include "core/parallel_for.h"
 #include "shaders_cpp/math/cook_torrance.h"
@@ -28,6 +29,15 @@ AreaSpecularEntry IntegrateAreaSpecularEntry(double m, double sin_theta_v,
   const double dphi = 2.0 * pi / quadrature.phi_count;
   // Integrand prefactor 2/(π N·V) times the cell area du·dφ.
   const double scale = 2.0 / (pi * cv) * du * dphi;
+  // cos φ and sin φ of the azimuth midpoints, the same for every s-row: computed once (the same calls on the
+  // same arguments, so the same bits as computing them inside the row loop).
+  std::vector<double> cos_phi(static_cast<std::size_t>(quadrature.phi_count));
+  std::vector<double> sin_phi(static_cast<std::size_t>(quadrature.phi_count));
+  for (int b = 0; b < quadrature.phi_count; ++b) {
+    const double phi = (b + 0.5) * dphi;
+    cos_phi[static_cast<std::size_t>(b)] = shaders::CosD(phi);
+    sin_phi[static_cast<std::size_t>(b)] = shaders::SinD(phi);
+  }
   for (int a = 0; a < quadrature.u_count; ++a) {
     // u = 1 − (1 − s)³: s is the grid variable; du = 3 (1 − s)² ds.
     const double one_minus_s = 1.0 - (a + 0.5) * du;
@@ -37,8 +47,8 @@ AreaSpecularEntry IntegrateAreaSpecularEntry(double m, double sin_theta_v,
     const double sin_h = std::sqrt(tan2) * cos_h;
     sh::ShCoefficients9 row_c{}, row_d{};
     for (int b = 0; b < quadrature.phi_count; ++b) {
-      const double phi = (b + 0.5) * dphi;
-      const glm::dvec3 h(sin_h * shaders::CosD(phi), sin_h * shaders::SinD(phi), cos_h);
+      const glm::dvec3 h(sin_h * cos_phi[static_cast<std::size_t>(b)],
+                         sin_h * sin_phi[static_cast<std::size_t>(b)], cos_h);
       const double v_dot_h = glm::dot(v, h);
       if (!(v_dot_h > 0.0)) continue;
       const glm::dvec3 l = (2.0 * v_dot_h) * h - v;

@@ -7,7 +7,7 @@
 
 #include <tbb/task_arena.h>
 
-#include "bake/area_specular_tables.h"
+#include "bake/area_specular_frame_tables.h"
 #include "bake/envmap_prefilter.h"
 #include "bake/prt_bake.h"
 #include "bake/sun_visibility.h"
@@ -27,11 +27,6 @@
 namespace xs::frame {
 
 namespace {
-
-// Area-specular quadrature for the frame's tables: 128 x 128 midpoints (the bake default is 512; 128 keeps
-// PrepareScene near 0.2 s and moves table texels by ~1e-3 relative, far below the table's own
-// interpolation error, bake/area_specular_tables.h).
-constexpr bake::AreaSpecularQuadrature kFrameAreaQuadrature{128, 128};
 
 core::Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const scenes::Scene& scene,
                                                                          const PrepareOptions& options);
@@ -122,9 +117,9 @@ core::Expected<std::shared_ptr<const PreparedScene>> PrepareSceneOnArena(const s
     raster::PrepareDecodedTexels(prepared->environment);
   }
   stage("area-specular tables");
-  prepared->tables = bake::BakeAreaSpecularTables(
-      options.talk_area_tables ? bake::kAreaSpecularTalkResolution : bake::kAreaSpecularDefaultResolution,
-      kFrameAreaQuadrature);
+  // Integrated at build time (bake/area_specular_frame_tables.h), the same bits as a bake here.
+  prepared->tables = bake::FrameAreaSpecularTables(
+      options.talk_area_tables ? bake::kAreaSpecularTalkResolution : bake::kAreaSpecularDefaultResolution);
 
   // Lights.
   if (sky_model && env.sun_light && prepared->sun_direction.y > 0.0) {

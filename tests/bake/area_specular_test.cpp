@@ -5,15 +5,18 @@
 // integral of Halo's BRDF (cook_torrance.h, Schlick Fresnel) times an SH-reconstructed lighting environment.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "bake/area_specular_frame_tables.h"
 #include "bake/area_specular_tables.h"
 #include "core/image_io.h"
 #include "shaders_cpp/math/area_specular.h"
@@ -117,6 +120,32 @@ TEST(AreaSpecularTables, BakeIndependentOfThreadCount) {
     serial = BakeAreaSpecularTables(resolution, quadrature);
   }
   EXPECT_EQ(parallel.texels, serial.texels);
+}
+
+std::vector<uint32_t> TexelBits(const sh::AreaSpecularTables& tables) {
+  std::vector<uint32_t> bits;
+  for (float f : tables.texels) bits.push_back(std::bit_cast<uint32_t>(f));
+  return bits;
+}
+
+// The tables embedded at build time (bake/area_specular_frame_tables.h) against the integrator run here, bit
+// for bit, at both frame resolutions; another resolution is integrated on the spot.
+TEST(AreaSpecularFrameTables, EmbeddedTablesEqualAFreshBakeBitForBit) {
+  for (const AreaSpecularTableResolution& resolution :
+       {kAreaSpecularTalkResolution, kAreaSpecularDefaultResolution}) {
+    ASSERT_TRUE(HasEmbeddedFrameAreaSpecularTables(resolution));
+    const sh::AreaSpecularTables embedded = FrameAreaSpecularTables(resolution);
+    const sh::AreaSpecularTables fresh = BakeAreaSpecularTables(resolution, kFrameAreaSpecularQuadrature);
+    ASSERT_TRUE(embedded.Valid());
+    EXPECT_EQ(embedded.view_count, fresh.view_count);
+    EXPECT_EQ(embedded.roughness_count, fresh.roughness_count);
+    EXPECT_EQ(TexelBits(embedded), TexelBits(fresh))
+        << resolution.view_count << "x" << resolution.roughness_count;
+  }
+  const AreaSpecularTableResolution other{3, 2};
+  EXPECT_FALSE(HasEmbeddedFrameAreaSpecularTables(other));
+  EXPECT_EQ(TexelBits(FrameAreaSpecularTables(other)),
+            TexelBits(BakeAreaSpecularTables(other, kFrameAreaSpecularQuadrature)));
 }
 
 TEST(AreaSpecularTables, ImagesAndExrRoundTrip) {
