@@ -131,6 +131,29 @@ TEST_F(RenderCli, InputErrorsAreOneLineExitTwoAndWriteNothing) {
   EXPECT_EQ(fs::file_size(Path("h.raw")), 8u * 8u * 8u);
 }
 
+// OpenImageIO lives in a module loaded on the first image read or write (core/image_codec_module.h): without
+// it, a command that writes no image still works, and one that writes a PNG fails with one line naming the
+// module, a non-zero status and no image file.
+TEST_F(RenderCli, MissingImageModuleFailsOnlyTheImageWrite) {
+  const std::string module = Path("no_such_module.so");
+  const std::string prefix = "XENOSCOPE_IMAGE_MODULE='" + module + "' ";
+  const CliResult raw =
+      RunCli("render " + Path("quad.gltf") + " --format 8888 --width 8 --height 8 --raw " + Path("ok.raw"),
+             "", prefix);
+  EXPECT_EQ(raw.exit_code, 0) << raw.err;
+  EXPECT_EQ(fs::file_size(Path("ok.raw")), 8u * 8u * 4u);
+  const CliResult png =
+      RunCli("render " + Path("quad.gltf") + " --format 8888 --width 8 --height 8 --out " + Path("x.png"), "",
+             prefix);
+  EXPECT_NE(png.exit_code, 0);
+  EXPECT_TRUE(OneLine(png.err)) << png.err;
+  EXPECT_NE(png.err.find("cannot write '" + Path("x.png") + "': image support is unavailable: cannot load '" +
+                         module + "'"),
+            std::string::npos)
+      << png.err;
+  EXPECT_EQ(Files(), (std::vector<std::string>{"ok.raw", "quad.gltf"}));
+}
+
 TEST_F(RenderCli, BadOptionValuesAreRejectedByTheParser) {
   for (const char* args : {" --width 0", " --height 9000", " --threads -2", " --float-blend maybe"}) {
     const CliResult r = RunCli("render " + Path("quad.gltf") + args + " --raw " + Path("y.raw"));
