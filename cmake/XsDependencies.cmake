@@ -9,6 +9,7 @@ find_package(TBB CONFIG REQUIRED)                       # libtbb-dev: worker thr
 find_package(CLI11 CONFIG REQUIRED)                     # libcli11-dev: argument parsing (cli)
 find_package(nlohmann_json 3 CONFIG REQUIRED)           # nlohmann-json3-dev: JSON output (cli)
 find_package(hwy CONFIG REQUIRED)                       # libhwy-dev: Google Highway SIMD lanes, run-time dispatch (shaders_cpp)
+find_package(PNG REQUIRED)                              # libpng-dev: the display PNG writer (core/png_encode.h)
 find_package(ZLIB REQUIRED)                             # zlib1g-dev: crc32 of raw dumps, deflate of report data
 if(XS_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)                   # libgtest-dev: the test suite

@@ -1,9 +1,9 @@
 // The image codec module: OpenImageIO's readers and writers live in a separate shared library
-// (libxs_image_oiio.so, built from core/oiio/), loaded by core on the first image read, header read or write,
-// so that a process that touches no image file never loads OpenImageIO and its ~250 dependencies (start-up
-// time, docs/benchmarks.md). Owns: the table of functions the module exports, its ABI version, and finding
-// and loading it (ImageCodec). Does not own: the public image API (core/image_io.h, core/image_header.h),
-// which forwards here.
+// (libxs_image_oiio.so, built from core/oiio/), loaded by core on the first image read, header read or EXR
+// write, so that a process that touches no image file never loads OpenImageIO and its ~250 dependencies
+// (start-up time, docs/benchmarks.md). Owns: the table of functions the module exports, its ABI version, and
+// finding and loading it (ImageCodec). Does not own: the public image API (core/image_io.h,
+// core/image_header.h), which forwards here.
 //
 // The module is built by the same build as the program (same compiler, same C++ library), so the table uses
 // C++ types. It is looked up as XENOSCOPE_IMAGE_MODULE when that variable is set (tests), else beside the
@@ -40,8 +40,8 @@ struct ImageCodecModule {
   Expected<ImageHeader> (*read_header_file)(const std::string& path) = nullptr;
   Expected<ImageHeader> (*read_header_memory)(std::span<const uint8_t> bytes,
                                               const std::string& name) = nullptr;
-  // The encoded file's bytes (the caller writes them atomically). Sizes are checked by the caller.
-  Expected<std::vector<uint8_t>> (*encode_png8)(const std::string& path, const ImageRgba8& image) = nullptr;
+  // The encoded file's bytes (the caller writes them atomically). Sizes are checked by the caller. (PNG is
+  // written in-process, core/png_encode.h.)
   Expected<std::vector<uint8_t>> (*encode_exr)(const std::string& path, const ImageRgba32f& image,
                                                ExrPixelType pixel_type) = nullptr;
 };

@@ -5,9 +5,11 @@
 #include "core/atomic_file.h"
 #include "core/image_codec_module.h"
 #include "core/image_header.h"
+#include "core/png_encode.h"
 
-// The codecs are OpenImageIO's, in the image codec module loaded on first use (core/image_codec_module.h);
-// this file checks what needs no codec, forwards, and writes the encoded bytes atomically.
+// The codecs are OpenImageIO's, in the image codec module loaded on first use (core/image_codec_module.h),
+// except the PNG writer (libpng, core/png_encode.h); this file checks what needs no codec, forwards, and
+// writes the encoded bytes atomically.
 namespace xs::core {
 
 namespace {
@@ -73,9 +75,7 @@ Expected<ImageRgba8> ReadImageRgba8(const std::string& path) {
 
 Status WriteImagePng8(const std::string& path, const ImageRgba8& image) {
   if (Status ok = CheckWritable(path, image.width, image.height, image.pixels.size(), 4); !ok) return ok;
-  const Expected<const ImageCodecModule*> codec = ImageCodec();
-  if (!codec) return WriteError(path, codec.error().message);
-  return WriteEncoded(path, (*codec)->encode_png8(path, image));
+  return WriteEncoded(path, EncodePng8(path, image));  // libpng in-process: no codec module
 }
 
 Status WriteImageExr(const std::string& path, const ImageRgba32f& image, ExrPixelType pixel_type) {

@@ -11,6 +11,7 @@ packages=(
   libsquish-dev libstb-dev  # BC3 encoder references (tests, bench)
   openimageio-tools  # OpenImageIOConfig.cmake references its binaries (iconvert ...)
   zlib1g-dev         # report data deflate, raw-dump crc32
+  libpng-dev         # the display PNG writer (core/png_encode.h)
   chromium           # the report's browser tests (headless)
   libxml2-utils  # xmllint: the golden tests check the JUnit XML with a strict parser
   bsdutils       # script(1): a pseudo-terminal for the bake progress test (Essential, listed to be explicit)

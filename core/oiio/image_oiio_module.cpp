@@ -229,12 +229,6 @@ Expected<ImageHeader> ReadHeaderMemory(std::span<const uint8_t> bytes, const std
   return HeaderOf(OIIO::ImageInput::open(name, &config, &reader), name);
 }
 
-Expected<std::vector<uint8_t>> EncodePng8(const std::string& path, const ImageRgba8& image) {
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // the codes are stored as given, never un-premultiplied
-  return Encode(path, "png", spec, OIIO::TypeDesc::UINT8, image.pixels.data());
-}
-
 Expected<std::vector<uint8_t>> EncodeExr(const std::string& path, const ImageRgba32f& image,
                                          ExrPixelType pixel_type) {
   OIIO::ImageSpec spec(image.width, image.height, 4,
@@ -244,7 +238,7 @@ Expected<std::vector<uint8_t>> EncodeExr(const std::string& path, const ImageRgb
 }
 
 const ImageCodecModule kModule{kImageCodecModuleAbi, ReadFile,         ReadMemory, ReadFileRgba8,
-                               ReadHeaderFile,       ReadHeaderMemory, EncodePng8, EncodeExr};
+                               ReadHeaderFile,       ReadHeaderMemory, EncodeExr};
 
 }  // namespace
 

@@ -131,27 +131,25 @@ TEST_F(RenderCli, InputErrorsAreOneLineExitTwoAndWriteNothing) {
   EXPECT_EQ(fs::file_size(Path("h.raw")), 8u * 8u * 8u);
 }
 
-// OpenImageIO lives in a module loaded on the first image read or write (core/image_codec_module.h): without
-// it, a command that writes no image still works, and one that writes a PNG fails with one line naming the
-// module, a non-zero status and no image file.
-TEST_F(RenderCli, MissingImageModuleFailsOnlyTheImageWrite) {
+// OpenImageIO lives in a module loaded on the first image read or EXR write (core/image_codec_module.h);
+// PNG is written in-process (core/png_encode.h). Without the module, raw and PNG output still work, and an
+// EXR output fails with one line naming the module, a non-zero status and no EXR file.
+TEST_F(RenderCli, MissingImageModuleFailsOnlyWhatNeedsIt) {
   const std::string module = Path("no_such_module.so");
   const std::string prefix = "XENOSCOPE_IMAGE_MODULE='" + module + "' ";
-  const CliResult raw =
-      RunCli("render " + Path("quad.gltf") + " --format 8888 --width 8 --height 8 --raw " + Path("ok.raw"),
-             "", prefix);
-  EXPECT_EQ(raw.exit_code, 0) << raw.err;
+  const std::string quad = "render " + Path("quad.gltf") + " --format 8888 --width 8 --height 8";
+  const CliResult ok = RunCli(quad + " --raw " + Path("ok.raw") + " --out " + Path("ok.png"), "", prefix);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(fs::file_size(Path("ok.raw")), 8u * 8u * 4u);
-  const CliResult png =
-      RunCli("render " + Path("quad.gltf") + " --format 8888 --width 8 --height 8 --out " + Path("x.png"), "",
-             prefix);
-  EXPECT_NE(png.exit_code, 0);
-  EXPECT_TRUE(OneLine(png.err)) << png.err;
-  EXPECT_NE(png.err.find("cannot write '" + Path("x.png") + "': image support is unavailable: cannot load '" +
+  EXPECT_EQ(ReadWhole(Path("ok.png")).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const CliResult exr = RunCli(quad + " --out " + Path("x.exr"), "", prefix);
+  EXPECT_NE(exr.exit_code, 0);
+  EXPECT_TRUE(OneLine(exr.err)) << exr.err;
+  EXPECT_NE(exr.err.find("cannot write '" + Path("x.exr") + "': image support is unavailable: cannot load '" +
                          module + "'"),
             std::string::npos)
-      << png.err;
-  EXPECT_EQ(Files(), (std::vector<std::string>{"ok.raw", "quad.gltf"}));
+      << exr.err;
+  EXPECT_EQ(Files(), (std::vector<std::string>{"ok.png", "ok.raw", "quad.gltf"}));
 }
 
 TEST_F(RenderCli, BadOptionValuesAreRejectedByTheParser) {
