@@ -54,7 +54,7 @@ core::Expected<std::shared_ptr<const frame::FrameLightmap>> ResolveSceneLightmap
     if (!lm) return core::MakeError(lm.error().message);
     return std::shared_ptr<const frame::FrameLightmap>(std::move(*lm));
   }
-  if (!scenes::MakeBuiltinScene(scene_argument) || scene_argument == "stops" ||
+  if (!scenes::IsBuiltinScene(scene_argument) || scene_argument == "stops" ||
       scene_argument.find('/') != std::string::npos)
     return std::shared_ptr<const frame::FrameLightmap>();
   frame::LightmapCacheRequest request;

@@ -1,6 +1,7 @@
 #include "scenes/builtin_assembly.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -152,13 +153,17 @@ SceneLight PointLight(std::string name, glm::vec3 position, glm::vec3 color, flo
 }
 
 glm::vec3 MeanLinearColor(const SceneImage& image) {
+  // The sRGB decode of each of the 256 codes, computed once (the same expression on the same code, so the
+  // same double as decoding per pixel); the sum runs in pixel order as before.
+  std::array<double, 256> decoded{};
+  for (size_t code = 0; code < decoded.size(); ++code) {
+    const double e = static_cast<double>(code) / 255.0;
+    decoded[code] = e <= 0.04045 ? e / 12.92 : shaders::PowD((e + 0.055) / 1.055, 2.4);
+  }
   glm::dvec3 sum(0.0);
   const std::vector<uint8_t>& px = image.pixels.pixels;
   for (size_t i = 0; i < px.size(); i += 4) {
-    for (int c = 0; c < 3; ++c) {
-      const double e = px[i + static_cast<size_t>(c)] / 255.0;
-      sum[c] += e <= 0.04045 ? e / 12.92 : shaders::PowD((e + 0.055) / 1.055, 2.4);
-    }
+    for (int c = 0; c < 3; ++c) sum[c] += decoded[px[i + static_cast<size_t>(c)]];
   }
   return glm::vec3(sum / static_cast<double>(px.size() / 4));
 }

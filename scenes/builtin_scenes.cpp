@@ -29,4 +29,10 @@ std::optional<Scene> MakeBuiltinScene(std::string_view name) {
   return std::nullopt;
 }
 
+bool IsBuiltinScene(std::string_view name) {
+  for (const BuiltinSceneInfo& info : BuiltinScenes())
+    if (info.name == name) return true;
+  return false;
+}
+
 }  // namespace xs::scenes

@@ -45,6 +45,9 @@ const std::vector<BuiltinSceneInfo>& BuiltinScenes();
 // The named scene, or nullopt for an unknown name. Scene::source is the name.
 std::optional<Scene> MakeBuiltinScene(std::string_view name);
 
+// Whether MakeBuiltinScene(name) makes a scene, without making it (no geometry, no textures).
+bool IsBuiltinScene(std::string_view name);
+
 // The hangar's shell in world metres (tests and documentation): x in [-half_width, half_width], y in
 // [0, height], z in [-half_depth, half_depth]; the opening is in the far wall z = -half_depth, x in
 // [-opening_half_width, opening_half_width], y in [0, opening_height]. The side bays extend the side walls

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -30,32 +31,76 @@ float Hash01(uint32_t seed, int x, int y) {
 }
 
 // Value noise with `period` lattice cells across a `size` pixel texture, wrapping (so the texture tiles).
-float PeriodicValueNoise(uint32_t seed, int period, int size, int px, int py) {
-  const float fx = static_cast<float>(px) * static_cast<float>(period) / static_cast<float>(size);
-  const float fy = static_cast<float>(py) * static_cast<float>(period) / static_cast<float>(size);
-  const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-  const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
-  const float sx = tx * tx * (3.0f - 2.0f * tx), sy = ty * ty * (3.0f - 2.0f * ty);
-  const auto at = [&](int x, int y) {
-    return Hash01(seed, ((x % period) + period) % period, ((y % period) + period) % period);
-  };
-  const float a = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * sx;
-  const float b = at(x0, y0 + 1) + (at(x0 + 1, y0 + 1) - at(x0, y0 + 1)) * sx;
-  return a + (b - a) * sy;
-}
-
-// Fractal sum of octaves from `base_period` doubling, amplitudes halving; normalised to [0, 1].
-float PeriodicFbm(uint32_t seed, int base_period, int octaves, int size, int px, int py) {
-  float sum = 0.0f, weight = 0.0f, amplitude = 1.0f;
-  int period = base_period;
-  for (int o = 0; o < octaves; ++o) {
-    sum += amplitude * PeriodicValueNoise(seed + static_cast<uint32_t>(o) * 7919u, period, size, px, py);
-    weight += amplitude;
-    amplitude *= 0.5f;
-    period *= 2;
+// The period x period lattice values Hash01(seed, x, y) and, per pixel coordinate, the cell, its wrapped
+// neighbour and the smoothstep weight are computed once into tables (the same values the per-pixel
+// computation gave: tests/scenes/builtin_textures_test.cpp compares the images with a per-pixel reference,
+// byte for byte); the bilinear blend is the same operations in the same order.
+class PeriodicValueNoise {
+ public:
+  PeriodicValueNoise(uint32_t seed, int period, int size) : period_(period), size_(size) {
+    lattice_.resize(static_cast<size_t>(period) * static_cast<size_t>(period));
+    for (int y = 0; y < period; ++y)
+      for (int x = 0; x < period; ++x) lattice_[Index(x, y)] = Hash01(seed, x, y);
+    // Each pixel coordinate's cell, its wrapped neighbour and smoothstep weight: the same for x and y.
+    axis_.resize(static_cast<size_t>(std::max(size, 0)));
+    for (int p = 0; p < size; ++p) axis_[static_cast<size_t>(p)] = AxisOf(p);
   }
-  return sum / weight;
-}
+
+  float operator()(int px, int py) const {
+    const Axis ax = Along(px), ay = Along(py);
+    const float c00 = lattice_[Index(ax.i0, ay.i0)], c10 = lattice_[Index(ax.i1, ay.i0)];
+    const float c01 = lattice_[Index(ax.i0, ay.i1)], c11 = lattice_[Index(ax.i1, ay.i1)];
+    const float a = c00 + (c10 - c00) * ax.s;
+    const float b = c01 + (c11 - c01) * ax.s;
+    return a + (b - a) * ay.s;
+  }
+
+ private:
+  struct Axis {
+    int i0, i1;  // lattice columns (rows) of the cell, wrapped into [0, period)
+    float s;     // smoothstep of the position in the cell
+  };
+  Axis AxisOf(int p) const {
+    const float f = static_cast<float>(p) * static_cast<float>(period_) / static_cast<float>(size_);
+    const int p0 = static_cast<int>(std::floor(f));
+    const float t = f - static_cast<float>(p0);
+    return {Wrap(p0), Wrap(p0 + 1), t * t * (3.0f - 2.0f * t)};
+  }
+  Axis Along(int p) const { return p >= 0 && p < size_ ? axis_[static_cast<size_t>(p)] : AxisOf(p); }
+  int Wrap(int v) const { return ((v % period_) + period_) % period_; }
+  size_t Index(int x, int y) const {
+    return static_cast<size_t>(y) * static_cast<size_t>(period_) + static_cast<size_t>(x);
+  }
+  int period_, size_;
+  std::vector<float> lattice_;
+  std::vector<Axis> axis_;
+};
+
+// Fractal sum of octaves from `base_period` doubling, amplitudes halving; normalised to [0, 1]. Octave o
+// uses seed + 7919·o.
+class PeriodicFbm {
+ public:
+  PeriodicFbm(uint32_t seed, int base_period, int octaves, int size) {
+    int period = base_period;
+    for (int o = 0; o < octaves; ++o) {
+      octaves_.emplace_back(seed + static_cast<uint32_t>(o) * 7919u, period, size);
+      period *= 2;
+    }
+  }
+
+  float operator()(int px, int py) const {
+    float sum = 0.0f, weight = 0.0f, amplitude = 1.0f;
+    for (const PeriodicValueNoise& octave : octaves_) {
+      sum += amplitude * octave(px, py);
+      weight += amplitude;
+      amplitude *= 0.5f;
+    }
+    return sum / weight;
+  }
+
+ private:
+  std::vector<PeriodicValueNoise> octaves_;
+};
 
 uint8_t LinearToSrgbCode(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
@@ -91,10 +136,11 @@ void PutPixel(SceneImage& image, int x, int y, uint8_t r, uint8_t g, uint8_t b, 
 
 SceneImage ConcreteAlbedo() {
   SceneImage image = MakeImage("concrete albedo (procedural)");
+  const PeriodicFbm mottle_noise(101u, 8, 5, kTexturePx), stain_noise(202u, 2, 2, kTexturePx);
   for (int y = 0; y < kTexturePx; ++y) {
     for (int x = 0; x < kTexturePx; ++x) {
-      const float mottle = PeriodicFbm(101u, 8, 5, kTexturePx, x, y);
-      const float stain = PeriodicFbm(202u, 2, 2, kTexturePx, x, y);
+      const float mottle = mottle_noise(x, y);
+      const float stain = stain_noise(x, y);
       const float grain = Hash01(305u, x, y) - 0.5f;
       float albedo = 0.34f * (1.0f + 0.45f * (mottle - 0.5f) + 0.12f * grain) * (0.85f + 0.25f * stain);
       if (Hash01(303u, x, y) < 0.025f) albedo *= 0.55f;
@@ -109,6 +155,7 @@ SceneImage ConcreteAlbedo() {
 SceneImage TileAlbedo() {
   SceneImage image = MakeImage("floor tile albedo (procedural)");
   constexpr int kTile = 128;
+  const PeriodicFbm warp_noise(406u, 4, 4, kTexturePx), grain_noise(407u, 32, 2, kTexturePx);
   for (int y = 0; y < kTexturePx; ++y) {
     for (int x = 0; x < kTexturePx; ++x) {
       const int tx = x % kTile, ty = y % kTile;
@@ -118,10 +165,10 @@ SceneImage TileAlbedo() {
         linear = glm::vec3(0.16f, 0.155f, 0.15f);
       } else {
         const float shade = 0.8f + 0.4f * Hash01(405u, x / kTile, y / kTile);
-        const float warp = PeriodicFbm(406u, 4, 4, kTexturePx, x, y);
+        const float warp = warp_noise(x, y);
         const float vein =
             shaders::Pow(std::abs(shaders::Sin(0.045f * static_cast<float>(x + y) + 9.0f * warp)), 24.0f);
-        const float grain = PeriodicFbm(407u, 32, 2, kTexturePx, x, y);
+        const float grain = grain_noise(x, y);
         linear =
             shade * (glm::vec3(0.045f, 0.05f, 0.055f) * (0.85f + 0.3f * grain) + vein * glm::vec3(0.12f));
       }
@@ -180,11 +227,13 @@ SceneImage PanelNormal() {
 
 SceneImage PanelMetalRoughness() {
   SceneImage image = MakeImage("metal panel metallic-roughness (procedural)");
+  const PeriodicFbm blotch_noise(509u, 4, 4, kTexturePx), wear_noise(511u, 16, 3, kTexturePx);
+  const PeriodicValueNoise streak_noise(510u, 64, kTexturePx);
   for (int y = 0; y < kTexturePx; ++y) {
     for (int x = 0; x < kTexturePx; ++x) {
-      const float blotch = PeriodicFbm(509u, 4, 4, kTexturePx, x, y);
-      const float streak = PeriodicValueNoise(510u, 64, kTexturePx, x, y / 16) - 0.5f;
-      const float wear = PeriodicFbm(511u, 16, 3, kTexturePx, x, y);
+      const float blotch = blotch_noise(x, y);
+      const float streak = streak_noise(x, y / 16) - 0.5f;
+      const float wear = wear_noise(x, y);
       float roughness = 0.22f + 0.14f * blotch + 0.05f * streak;
       float metallic = 0.0f;
       const int d = PanelEdgeDistance(x, y);
