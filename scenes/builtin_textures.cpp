@@ -213,10 +213,19 @@ float PanelHeight(int x, int y) {
 SceneImage PanelNormal() {
   SceneImage image = MakeImage("metal panel normal (procedural)");
   constexpr float kSlope = 0.45f;
+  // The height field once per pixel (PanelHeight wraps, so the neighbours are the wrapped entries).
+  std::vector<float> heights(size_t{kTexturePx} * kTexturePx);
+  for (int y = 0; y < kTexturePx; ++y)
+    for (int x = 0; x < kTexturePx; ++x) heights[static_cast<size_t>(y) * kTexturePx + x] = PanelHeight(x, y);
+  const auto height = [&](int x, int y) {
+    x = (x + kTexturePx) % kTexturePx;
+    y = (y + kTexturePx) % kTexturePx;
+    return heights[static_cast<size_t>(y) * kTexturePx + static_cast<size_t>(x)];
+  };
   for (int y = 0; y < kTexturePx; ++y) {
     for (int x = 0; x < kTexturePx; ++x) {
-      const float dhdx = 0.5f * (PanelHeight(x + 1, y) - PanelHeight(x - 1, y));
-      const float dhdy = 0.5f * (PanelHeight(x, y + 1) - PanelHeight(x, y - 1));
+      const float dhdx = 0.5f * (height(x + 1, y) - height(x - 1, y));
+      const float dhdy = 0.5f * (height(x, y + 1) - height(x, y - 1));
       const glm::vec3 n = glm::normalize(glm::vec3(-kSlope * dhdx, kSlope * dhdy, 1.0f));
       PutPixel(image, x, y, UnormCode(n.x * 0.5f + 0.5f), UnormCode(n.y * 0.5f + 0.5f),
                UnormCode(n.z * 0.5f + 0.5f));

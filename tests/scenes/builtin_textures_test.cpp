@@ -1,6 +1,7 @@
 // The built-in scenes' procedural textures (scenes/builtin_textures.h) build their value-noise lattices once
-// per octave into tables; this test keeps the spec-literal form (one splitmix64 hash per lattice corner per
-// pixel, as the textures were first written) and compares every byte of the images. Also MeanLinearColor
+// per octave into tables and the panel height field once per pixel; this test keeps the spec-literal form
+// (one splitmix64 hash per lattice corner per pixel, the height evaluated per tap, as the textures were first
+// written) and compares every byte of the four images. Also MeanLinearColor
 // (its 256-code decode table) against the per-pixel decode, and IsBuiltinScene against MakeBuiltinScene.
 #include <gtest/gtest.h>
 
@@ -165,6 +166,18 @@ std::vector<uint8_t> ReferenceMetalRoughness() {
   return px;
 }
 
+std::vector<uint8_t> ReferencePanelNormal() {
+  std::vector<uint8_t> px = Blank();
+  for (int y = 0; y < kPx; ++y)
+    for (int x = 0; x < kPx; ++x) {
+      const float dhdx = 0.5f * (Height(x + 1, y) - Height(x - 1, y));
+      const float dhdy = 0.5f * (Height(x, y + 1) - Height(x, y - 1));
+      const glm::vec3 n = glm::normalize(glm::vec3(-0.45f * dhdx, 0.45f * dhdy, 1.0f));
+      Put(px, x, y, Unorm(n.x * 0.5f + 0.5f), Unorm(n.y * 0.5f + 0.5f), Unorm(n.z * 0.5f + 0.5f));
+    }
+  return px;
+}
+
 // --- The tests ---------------------------------------------------------------------------------------------
 
 void ExpectSameImage(const SceneImage& image, const std::vector<uint8_t>& reference) {
@@ -176,10 +189,11 @@ void ExpectSameImage(const SceneImage& image, const std::vector<uint8_t>& refere
   EXPECT_EQ(differing, 0u) << image.name;
 }
 
-TEST(BuiltinTextures, NoiseTexturesEqualThePerPixelHashReferenceByteForByte) {
+TEST(BuiltinTextures, TexturesEqualThePerPixelReferenceByteForByte) {
   ExpectSameImage(ConcreteAlbedo(), ReferenceConcrete());
   ExpectSameImage(TileAlbedo(), ReferenceTile());
   ExpectSameImage(PanelMetalRoughness(), ReferenceMetalRoughness());
+  ExpectSameImage(PanelNormal(), ReferencePanelNormal());
 }
 
 TEST(BuiltinTextures, MeanLinearColorEqualsThePerPixelDecode) {
