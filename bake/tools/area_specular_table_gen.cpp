@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <string>
 
+#include <tbb/global_control.h>
+
 #include "bake/area_specular_frame_tables.h"
 #include "bake/area_specular_tables.h"
 
@@ -35,6 +37,9 @@ int main(int argc, char** argv) {
   const std::string path = argv[1];
   const std::string temporary = path + ".tmp";
   namespace bake = xs::bake;
+  // One thread: the result does not depend on it (area_specular_tables.h), and a sanitizer build (tsan
+  // preset) then runs no thread it would have to reason about while building.
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
   const xs::shaders::AreaSpecularTables talk =
       bake::BakeAreaSpecularTables(bake::kAreaSpecularTalkResolution, bake::kFrameAreaSpecularQuadrature);
   const xs::shaders::AreaSpecularTables full =
