@@ -1,5 +1,8 @@
 // "albedo+normal": the talk's first pass. Opaque and masked meshes into RT0 = albedo (k_8_8_8_8) and
 // RT1 = shading normal (k_2_10_10_10, n/2 + 1/2) with D24S8 depth (LESS, write; MASK: alpha test).
+#include <tbb/task_arena.h>
+
+#include "core/parallel_for.h"
 #include "core/stopwatch.h"
 #include "frame/passes.h"
 #include "raster/surface_readout.h"
@@ -48,6 +51,18 @@ core::Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context,
   passes.push_back(MakePass("albedo+normal", core::SecondsSince(start), draws, &out.output));
   out.images.albedo = raster::DecodeSamplesAveraged(out.output.colors[0]);
   out.images.normal = raster::DecodeSamplesAveraged(out.output.colors[1]);
+  // The lighting shaders read both per block (gbuffer_view.h); rows on the frame's threads (copies only).
+  GBufferImages& images = out.images;
+  shaders::InitGBufferBlocks(images.albedo, images.normal, images.blocks);
+  const auto fill = [&](int row) {
+    shaders::FillGBufferBlockRows(images.albedo, images.normal, row, row + 1, images.blocks);
+  };
+  if (options.threads <= 1) {
+    for (int row = 0; row < images.blocks.blocks_y; ++row) fill(row);
+  } else {
+    tbb::task_arena arena(options.threads);
+    arena.execute([&] { core::ParallelFor(0, images.blocks.blocks_y, fill); });
+  }
   return out;
 }
 

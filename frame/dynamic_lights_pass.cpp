@@ -160,7 +160,7 @@ const raster::PixelShader* AddLightOnlyShader(DrawStore& store, const LitContext
   shader->eye = context.eye;
   shader->alpha = prepared.meshes[m].material.alpha;
   shader->two_sided = prepared.meshes[m].material.double_sided;
-  shader->gbuffer = {&gbuffer.albedo, &gbuffer.normal};
+  shader->gbuffer = {&gbuffer.albedo, &gbuffer.normal, &gbuffer.blocks};
   const raster::PixelShader* inner = store.Add(std::move(shader));
   return store.Add(std::make_unique<shaders::HdrSplitShader>(inner, context.options.scheme));
 }

@@ -109,7 +109,7 @@ const raster::PixelShader* AddLitShader(DrawStore& store, const LitContext& cont
   shader->eye = context.eye;
   shader->alpha = prepared.meshes[m].material.alpha;
   shader->two_sided = prepared.meshes[m].material.double_sided;
-  if (gbuffer != nullptr) shader->gbuffer = {&gbuffer->albedo, &gbuffer->normal};
+  if (gbuffer != nullptr) shader->gbuffer = {&gbuffer->albedo, &gbuffer->normal, &gbuffer->blocks};
   shader->lightmap = lightmap;
   const raster::PixelShader* inner = store.Add(std::move(shader));
   return store.Add(std::make_unique<shaders::HdrSplitShader>(inner, context.options.scheme));

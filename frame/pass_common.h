@@ -20,6 +20,7 @@
 #include "raster/state.h"
 #include "scenes/scene.h"
 #include "shaders_cpp/math/material.h"
+#include "shaders_cpp/pixel/gbuffer_view.h"
 #include "shaders_cpp/pixel/lightmap_sampling.h"
 #include "xenos_formats/color_format.h"
 #include "xenos_formats/depth_stencil.h"
@@ -85,6 +86,7 @@ core::Status DrawMesh(raster::Renderer& renderer, const LitContext& context, siz
 // The albedo and normal images the lighting passes read (from the albedo+normal pass).
 struct GBufferImages {
   core::ImageRgba32f albedo, normal;
+  shaders::GBufferBlocks blocks;  // both images per 4×4 block (what the lighting shaders read)
 };
 
 // The static lights of the scene: the SH probe, the area-specular tables, the environment and the sun.

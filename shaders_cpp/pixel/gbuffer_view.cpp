@@ -1,9 +1,13 @@
 #include "shaders_cpp/pixel/gbuffer_view.h"
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+
+#include "raster/shader.h"
 
 namespace xs::shaders {
 namespace {
@@ -24,7 +28,90 @@ void CheckImage(const core::ImageRgba32f& image) {
   }
 }
 
+// The block of view.blocks whose pixel centres the lanes of `lanes` hold (raster/shader.h's lane order), or
+// nullptr. Exact: x_px == float(4·bx + LaneX(lane)) + 0.5f for every such lane (and y likewise), so that
+// floor(x_px) is that pixel, which lies inside the images (no clamp).
+const float* BlockOf(const GBufferBlocks& blocks, const float* x_px, const float* y_px, uint32_t lanes) {
+  if (lanes == 0) return nullptr;
+  const int first = std::countr_zero(lanes);
+  const float fx = std::floor(x_px[first]) - static_cast<float>(raster::LaneX(first));
+  const float fy = std::floor(y_px[first]) - static_cast<float>(raster::LaneY(first));
+  if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(blocks.blocks_x * 4) &&
+        fy < static_cast<float>(blocks.blocks_y * 4)))
+    return nullptr;  // also NaN
+  const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
+  if ((x0 & 3) != 0 || (y0 & 3) != 0) return nullptr;
+  bool regular = true;
+  for (int lane = 0; lane < 16; ++lane) {
+    const bool on = (lanes >> lane) & 1u;
+    const bool match = x_px[lane] == static_cast<float>(x0 + raster::LaneX(lane)) + 0.5f &&
+                       y_px[lane] == static_cast<float>(y0 + raster::LaneY(lane)) + 0.5f;
+    regular = regular && (!on || match);
+  }
+  if (!regular) return nullptr;
+  const size_t block =
+      static_cast<size_t>(y0 / 4) * static_cast<size_t>(blocks.blocks_x) + static_cast<size_t>(x0 / 4);
+  return blocks.rgb.data() + block * GBufferBlocks::kFloatsPerBlock;
+}
+
 }  // namespace
+
+void InitGBufferBlocks(const core::ImageRgba32f& albedo, const core::ImageRgba32f& normal,
+                       GBufferBlocks& out) {
+  CheckImage(albedo);
+  CheckImage(normal);
+  if (albedo.width != normal.width || albedo.height != normal.height) {
+    std::fprintf(stderr, "InitGBufferBlocks: albedo %dx%d and normal %dx%d differ\n", albedo.width,
+                 albedo.height, normal.width, normal.height);
+    std::abort();
+  }
+  out.width_px = albedo.width;
+  out.height_px = albedo.height;
+  out.blocks_x = albedo.width / 4;
+  out.blocks_y = albedo.height / 4;
+  out.rgb.assign(
+      static_cast<size_t>(out.blocks_x) * static_cast<size_t>(out.blocks_y) * GBufferBlocks::kFloatsPerBlock,
+      0.0f);
+}
+
+void FillGBufferBlockRows(const core::ImageRgba32f& albedo, const core::ImageRgba32f& normal, int row_begin,
+                          int row_end, GBufferBlocks& out) {
+  const size_t w = static_cast<size_t>(albedo.width);
+  for (int by = row_begin; by < row_end; ++by) {
+    for (int bx = 0; bx < out.blocks_x; ++bx) {
+      float* block = out.rgb.data() +
+                     (static_cast<size_t>(by) * static_cast<size_t>(out.blocks_x) + static_cast<size_t>(bx)) *
+                         GBufferBlocks::kFloatsPerBlock;
+      for (int lane = 0; lane < 16; ++lane) {
+        const size_t i = (static_cast<size_t>(by * 4 + raster::LaneY(lane)) * w +
+                          static_cast<size_t>(bx * 4 + raster::LaneX(lane))) *
+                         4u;
+        for (int c = 0; c < 3; ++c) {
+          block[c * 16 + lane] = albedo.pixels[i + static_cast<size_t>(c)];
+          block[(3 + c) * 16 + lane] = normal.pixels[i + static_cast<size_t>(c)];
+        }
+      }
+    }
+  }
+}
+
+void GBufferBlockAlbedoNormal(const GBufferView& view, const float* x_px, const float* y_px, uint32_t lanes,
+                              float (*albedo)[16], float (*normal)[16]) {
+  if (view.blocks != nullptr &&
+      (view.blocks->width_px != view.albedo->width || view.blocks->height_px != view.albedo->height)) {
+    std::fprintf(stderr, "GBufferBlockAlbedoNormal: blocks of %dx%d for images of %dx%d\n",
+                 view.blocks->width_px, view.blocks->height_px, view.albedo->width, view.albedo->height);
+    std::abort();
+  }
+  const float* block = view.blocks != nullptr ? BlockOf(*view.blocks, x_px, y_px, lanes) : nullptr;
+  if (block == nullptr) {
+    GBufferBlockRgb(*view.albedo, x_px, y_px, lanes, albedo);
+    GBufferBlockRgb(*view.normal, x_px, y_px, lanes, normal);
+    return;
+  }
+  std::memcpy(albedo, block, 3 * 16 * sizeof(float));
+  std::memcpy(normal, block + 3 * 16, 3 * 16 * sizeof(float));
+}
 
 glm::vec4 GBufferTexel(const core::ImageRgba32f& image, float x_px, float y_px) {
   CheckImage(image);

@@ -263,8 +263,12 @@ void LayeredMaterialShader::Shade(const raster::PixelInputs& in, raster::PixelOu
       block.lightmap = true;
       lightmap->SampleBlock(uv[2], uv[3], live, block);
     }
-    if (gb_albedo) GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
-    if (gb_normal) GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
+    if (gb_albedo && gb_normal) {
+      GBufferBlockAlbedoNormal(gbuffer, in.x_px, in.y_px, live, block.albedo, block.normal);
+    } else {
+      if (gb_albedo) GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
+      if (gb_normal) GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
+    }
     float rgb[3][raster::kBlockLanes];
     EvaluateLayeredMaterialBlock(params, MaterialLightingRef::Of(lighting), block, live, rgb);
     for (int t = 0; t < targets; ++t) {

@@ -83,8 +83,7 @@ void LightOnlyShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs&
     block.decode_gbuffer_normal = true;
     float albedo_alpha[raster::kBlockLanes];
     LayeredMaterialBlockSurfaces(params, in, live, eye, two_sided, set, block, albedo_alpha);
-    GBufferBlockRgb(*gbuffer.albedo, in.x_px, in.y_px, live, block.albedo);
-    GBufferBlockRgb(*gbuffer.normal, in.x_px, in.y_px, live, block.normal);
+    GBufferBlockAlbedoNormal(gbuffer, in.x_px, in.y_px, live, block.albedo, block.normal);
     static const ShRgb9f kZeroSh{};
     MaterialLightingRef lighting;
     lighting.sh = &kZeroSh;

@@ -4,7 +4,7 @@
 // punctual lights of every kind and both distance laws, both texture rules, both Fresnel models, the clamp
 // on and off, G-buffer normals decoded on lanes, shipped light-map texels. And the two shaders that use it
 // (LayeredMaterialShader, LightOnlyShader) against the scalar per-lane evaluation they ran before, textures,
-// G-buffer and float light-map pages included.
+// G-buffer (images and their per-block copy) and float light-map pages included.
 #include "shaders_cpp/math/material_lanes.h"
 
 #include <gtest/gtest.h>
@@ -185,6 +185,13 @@ core::ImageRgba32f RandomImage(Gen& g, int w, int h) {
   return image;
 }
 
+GBufferBlocks BlocksOf(const core::ImageRgba32f& albedo, const core::ImageRgba32f& normal) {
+  GBufferBlocks blocks;
+  InitGBufferBlocks(albedo, normal, blocks);
+  FillGBufferBlockRows(albedo, normal, 0, blocks.blocks_y, blocks);
+  return blocks;
+}
+
 raster::Texture RandomTexture(Gen& g) {
   std::vector<float> texels;
   for (int i = 0; i < 16 * 16; ++i)
@@ -263,6 +270,7 @@ class PerLaneLightmapSource final : public LightmapPageSource {
 TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTarget) {
   Gen g{std::mt19937(23)};
   const core::ImageRgba32f gb_albedo = RandomImage(g, 8, 8), gb_normal = RandomImage(g, 8, 8);
+  const GBufferBlocks gb_blocks = BlocksOf(gb_albedo, gb_normal);
   const raster::Texture albedo = RandomTexture(g), normal = RandomTexture(g), material = RandomTexture(g);
   const raster::Texture occlusion = RandomTexture(g), emissive = RandomTexture(g);
   const AreaSpecularTables tables = RandomTables(g);
@@ -285,6 +293,7 @@ TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTar
       for (int k = g.Int(0, 2); k > 0; --k) sh.lighting.lights.push_back(RandomLight(g));
       if (g.Int(0, 3) == 0) sh.gbuffer.albedo = &gb_albedo;
       if (g.Int(0, 3) == 0) sh.gbuffer.normal = &gb_normal;
+      if (i % 4 < 2) sh.gbuffer.blocks = &gb_blocks;  // read when both images are (same bits)
       sh.eye = g.Vec(-6.0f, 6.0f);
       sh.two_sided = g.Coin();
       sh.alpha = g.Uniform(0, 1);
@@ -322,6 +331,7 @@ TEST(MaterialLanes, LayeredMaterialShaderLiveLanesEqualTheScalarShaderOnEveryTar
 TEST(MaterialLanes, LightOnlyShaderLiveLanesEqualLightOnlyRadianceOnEveryTarget) {
   Gen g{std::mt19937(24)};
   const core::ImageRgba32f gb_albedo = RandomImage(g, 8, 8), gb_normal = RandomImage(g, 8, 8);
+  const GBufferBlocks gb_blocks = BlocksOf(gb_albedo, gb_normal);
   const raster::Texture material = RandomTexture(g);
   for (const int64_t target : hwy::SupportedAndGeneratedTargets()) {
     hwy::SetSupportedTargetsForTest(target);
@@ -333,7 +343,7 @@ TEST(MaterialLanes, LightOnlyShaderLiveLanesEqualLightOnlyRadianceOnEveryTarget)
       sh.light = RandomLight(g);
       sh.attenuation =
           g.Coin() ? DistanceAttenuation::kInverseSquareRangeWindow : DistanceAttenuation::kInverseSquare;
-      sh.gbuffer = {&gb_albedo, &gb_normal};
+      sh.gbuffer = {&gb_albedo, &gb_normal, i % 4 < 2 ? &gb_blocks : nullptr};  // the blocks: same bits
       sh.eye = g.Vec(-6.0f, 6.0f);
       sh.two_sided = g.Coin();
       sh.alpha = g.Uniform(0, 1);
