@@ -1,6 +1,8 @@
 #include "shaders_cpp/math/material_lanes.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -147,6 +149,14 @@ HWY_INLINE LaneV3 IrradianceZonal(const shaders::ShRgb9f& cs, const LaneV3& n) {
   return sum;
 }
 
+// Whether every coefficient is +0 (the bit pattern: −0 would give −0 terms).
+HWY_INLINE bool ShIsPositiveZero(const shaders::ShRgb9f& cs) {
+  for (const glm::vec3& c : cs)
+    for (int k = 0; k < 3; ++k)
+      if (std::bit_cast<uint32_t>(c[k]) != 0u) return false;
+  return true;
+}
+
 // The shipped light-map texel of every lane and what material.cpp derives from it.
 struct LightmapLanes {
   LaneV3 d;             // LightmapDominantDirection (sh_dominant_light.h DominantLightDirection)
@@ -250,9 +260,17 @@ HWY_INLINE void EvaluateBlock(const shaders::MaterialParams& params,
   LightmapLanes lightmap;
   if constexpr (lightmapped) lightmap = LoadLightmap(s);
 
-  const LaneV3 indirect_diffuse = (lightmapped ? Max3(LightmapExitRadiance(lightmap, n), zero)
-                                               : Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) *
-                                  (prt_ratio * occlusion);
+  LaneV3 indirect_diffuse;
+  if constexpr (lightmapped) {
+    indirect_diffuse = Max3(LightmapExitRadiance(lightmap, n), zero) * (prt_ratio * occlusion);
+  } else if (ShIsPositiveZero(*lighting.sh) &&
+             (ToBits(n.x - n.x == zero && n.y - n.y == zero && n.z - n.z == zero) & lanes) == lanes) {
+    // SH of +0 only (the light-only pass) and a finite n on every lane asked for: each term is +0 · (finite)
+    // = ±0, their sum +0 (round to nearest), so max(+0, 0) / π = +0, the value not computed.
+    indirect_diffuse = zero3 * (prt_ratio * occlusion);
+  } else {
+    indirect_diffuse = Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi * (prt_ratio * occlusion);
+  }
   LaneV3 direct_diffuse = zero3, analytic = zero3;
   for (const shaders::PunctualLight& light : lighting.lights) {
     const Sample sample = PunctualSample(light, position, lighting.attenuation);
