@@ -1,6 +1,8 @@
 #include "shaders_cpp/pixel/layered_material_shader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "raster/sampler.h"
 #include "raster/texture.h"
@@ -166,24 +168,25 @@ void LayeredMaterialBlockSurfaces(const MaterialParams& params, const raster::Pi
   const auto& vn = in.varyings[kLayeredMaterialNormalVarying];
   const auto& prt = in.varyings[kLayeredMaterialPrtVarying];
   const glm::vec3 albedo = params.albedo * glm::vec3(1.0f);  // params.albedo · albedo_texel, texel 1
+  // Whole rows (copies and fills: GCC 12 kept the per-lane form scalar).
+  constexpr size_t kRow = sizeof(float) * kLanes;
   for (int c = 0; c < 3; ++c) {
-    for (int lane = 0; lane < kLanes; ++lane) {
-      block.position[c][lane] = pos[c][lane];
-      const float n = flip ? -vn[c][lane] : vn[c][lane];
-      block.vertex_normal[c][lane] = n;
-      block.normal[c][lane] = n;
-      block.albedo[c][lane] = albedo[c];
-      block.self_illum_texel[c][lane] = 1.0f;
+    std::memcpy(block.position[c], pos[c], kRow);
+    if (flip) {
+      for (int lane = 0; lane < kLanes; ++lane) block.vertex_normal[c][lane] = -vn[c][lane];
+    } else {
+      std::memcpy(block.vertex_normal[c], vn[c], kRow);
     }
+    std::memcpy(block.normal[c], block.vertex_normal[c], kRow);
+    std::fill_n(block.albedo[c], kLanes, albedo[c]);
+    std::fill_n(block.self_illum_texel[c], kLanes, 1.0f);
   }
-  for (int lane = 0; lane < kLanes; ++lane) {
-    for (int c = 0; c < 4; ++c) block.material_texel[c][lane] = 1.0f;
-    block.occlusion[lane] = 1.0f;
-    block.prt_ratio[lane] = prt[0][lane];
-    block.specular_occlusion[lane] = prt[1][lane];
-    block.light_visibility[lane] = prt[2][lane];
-    albedo_alpha[lane] = 1.0f;
-  }
+  for (int c = 0; c < 4; ++c) std::fill_n(block.material_texel[c], kLanes, 1.0f);
+  std::fill_n(block.occlusion, kLanes, 1.0f);
+  std::memcpy(block.prt_ratio, prt[0], kRow);
+  std::memcpy(block.specular_occlusion, prt[1], kRow);
+  std::memcpy(block.light_visibility, prt[2], kRow);
+  std::fill_n(albedo_alpha, kLanes, 1.0f);
   if (textures.normal && params.normal_texture != nullptr) {  // normal mapping: the per-quad path
     for (int quad = 0; quad < kLanes / 4; ++quad) {
       if (((live >> (quad * 4)) & 0xFu) == 0) continue;
