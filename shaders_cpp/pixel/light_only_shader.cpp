@@ -20,6 +20,24 @@ bool Finite(const glm::vec3& a) { return std::isfinite(a.x) && std::isfinite(a.y
 
 }  // namespace
 
+bool LightMissesLanes(const PunctualLight& light, DistanceAttenuation law, const float (*pos)[16],
+                      uint32_t lanes) {
+  if (lanes == 0 || law != DistanceAttenuation::kInverseSquareRangeWindow ||
+      light.kind == PunctualLightKind::kDirectional || !(light.range_m > 0.0f))
+    return false;
+  // ratio = distance / range ≥ 1 makes ratio² · ratio² ≥ 1 and the window max(1 − that, 0) = 0 (rounding is
+  // monotonic); the margin covers any difference in how distance rounds.
+  const float limit = light.range_m * (1.0f + 1e-5f);
+  for (int lane = 0; lane < 16; ++lane) {
+    if (((lanes >> lane) & 1u) == 0) continue;
+    const float ox = light.position.x - pos[0][lane], oy = light.position.y - pos[1][lane],
+                oz = light.position.z - pos[2][lane];
+    const float distance = std::sqrt((ox * ox + oy * oy) + oz * oz);
+    if (!(distance >= limit)) return false;  // also NaN
+  }
+  return true;
+}
+
 glm::vec3 LightOnlyRadiance(const MaterialParams& params, const PunctualLight& light, DistanceAttenuation law,
                             const MaterialSurface& surface) {
   const glm::vec3 n = SafeNormalize(surface.normal, glm::vec3(0.0f, 0.0f, 1.0f));
@@ -79,6 +97,12 @@ void LightOnlyShader::Shade(const raster::PixelInputs& in, raster::PixelOutputs&
   set.emissive = false;
   if (MaterialLanesSupported(params)) {  // on lanes: the full material with zero SH (header comment)
     const uint32_t live = in.live_mask;
+    if (params.self_illum_intensity == 0.0f &&
+        LightMissesLanes(light, attenuation, in.varyings[kLayeredMaterialPositionVarying], live)) {
+      for (int lane = 0; lane < raster::kBlockLanes; ++lane)  // out of reach (header comment): rgb +0
+        if ((live & (1u << lane)) != 0) out.color[0][3][lane] = alpha;
+      return;
+    }
     MaterialSurfaceBlock block;
     block.decode_gbuffer_normal = true;
     float albedo_alpha[raster::kBlockLanes];

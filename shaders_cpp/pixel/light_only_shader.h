@@ -27,6 +27,12 @@
 // outputs are 0 and never written); every live lane equals LayeredMaterialShader's on the same inputs.
 // With the Cook–Torrance lobe Shade runs on SIMD lanes (material_lanes.h: the full material with zero SH,
 // which is LightOnlyRadiance bit for bit, as above) and reads the G-buffer once per block.
+// Out of reach: when self-illumination is off (the light pass's case) and the light's range window is 0 at
+// every live lane (LightMissesLanes), Shade writes rgb +0 (and alpha) without shading. There every term of
+// the sum has the factor irradiance = radiant · 0 (±0, or NaN with a non-finite operand), so the full result
+// is ±0 or NaN per channel; the HDR split that wraps the shader in the frame (hdr_split_shader.h: v > 0 ? v :
+// 0) makes +0 of all three, so the frame's bytes are those of shading the lanes (light_only_shader_test).
+// The lanes of a block the light reaches are shaded as above, bit for bit.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -37,6 +43,12 @@
 #include "shaders_cpp/pixel/gbuffer_view.h"
 
 namespace xs::shaders {
+
+// True if `law` has the range window and it is exactly 0 at the position pos[c][lane] of every lane of
+// `lanes` (non-empty): distance ≥ range there, with distance computed as the lanes compute it
+// (material_lanes.cpp PunctualSample) and a margin of 1e-5 · range; a point or spot light with a range only.
+bool LightMissesLanes(const PunctualLight& light, DistanceAttenuation law, const float (*pos)[16],
+                      uint32_t lanes);
 
 // Exposed radiance of one punctual light's term (header comment).
 glm::vec3 LightOnlyRadiance(const MaterialParams& params, const PunctualLight& light, DistanceAttenuation law,

@@ -366,7 +366,16 @@ TEST(MaterialLanes, LightOnlyShaderLiveLanesEqualLightOnlyRadianceOnEveryTarget)
         s.normal = DecodeGBufferNormal(glm::vec3(GBufferTexel(gb_normal, in.x_px[lane], in.y_px[lane])),
                                        s.vertex_normal);
         const glm::vec3 want = LightOnlyRadiance(sh.params, sh.light, sh.attenuation, s);
-        for (int c = 0; c < 3; ++c) ExpectSameBits(want[c], out.color[0][c][lane], "light-only", i, lane, c);
+        if (LightMissesLanes(sh.light, sh.attenuation, in.varyings[kLayeredMaterialPositionVarying],
+                             in.live_mask)) {  // out of reach: +0 for the full term's ±0 or NaN
+          for (int c = 0; c < 3; ++c) {
+            ASSERT_EQ(Bits(out.color[0][c][lane]), 0u) << i << " " << lane;
+            ASSERT_TRUE(std::isnan(want[c]) || want[c] == 0.0f) << i << " " << lane << ": " << want[c];
+          }
+        } else {
+          for (int c = 0; c < 3; ++c)
+            ExpectSameBits(want[c], out.color[0][c][lane], "light-only", i, lane, c);
+        }
         ExpectSameBits(sh.alpha, out.color[0][3][lane], "light-only alpha", i, lane, 3);
       }
     }

@@ -1,6 +1,9 @@
 // The light-only shader (shaders_cpp/pixel/light_only_shader.h) against the whole layered material under the
 // same single light (material.h, layered_material_shader.h), which is what the dynamic-light pass ran before:
-// bit for bit on random and edge inputs, as a pure function and as a pixel shader on the G-buffer.
+// bit for bit on random and edge inputs, as a pure function and as a pixel shader on the G-buffer; blocks
+// the light cannot reach (LightMissesLanes) give +0 where the full term is ±0 or NaN, the same after every
+// scheme's HDR split (what the frame writes).
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -11,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "shaders_cpp/math/material.h"
+#include "shaders_cpp/pixel/hdr_split_shader.h"
 #include "shaders_cpp/pixel/layered_material_shader.h"
 #include "shaders_cpp/pixel/light_only_shader.h"
 #include "tests/shaders_cpp/shader_input_gen.h"
@@ -118,8 +122,8 @@ core::ImageRgba32f RandomImage(Gen& g, int w, int h, float lo, float hi) {
   return image;
 }
 
-TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) {
-  Gen g{std::mt19937(13), false, 10};
+void RunShaderCases(bool near_range, uint32_t seed) {
+  Gen g{std::mt19937(seed), false, 10};
   const core::ImageRgba32f albedo = RandomImage(g, 8, 8, 0.0f, 1.0f);
   const core::ImageRgba32f normal = RandomImage(g, 8, 8, 0.0f, 1.0f);
   // A material texture with varied texels, so the quad sampling (and its LOD) matters.
@@ -128,12 +132,12 @@ TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) {
     texels.insert(texels.end(), {g.Uniform(0, 1), g.Uniform(0, 1), g.Uniform(0, 1), g.Uniform(0.05f, 1)});
   const raster::Texture material =
       raster::MakeTexture2DFromF32(raster::TextureFormat::k_32_32_32_32_FLOAT, texels, 16, 16, true);
-  int compared = 0;
+  int compared = 0, missed_blocks = 0;
   for (int i = 0; i < 400; ++i) {
     MaterialParams p = RandomParams(g);
     p.self_illum_intensity = 0.0f;  // the pass's setting
     if (g.Coin()) p.material_texture = &material;
-    const PunctualLight light = RandomLight(g);
+    PunctualLight light = RandomLight(g);
     raster::PixelInputs in{};
     in.varying_count = kLayeredMaterialVaryingCount;
     for (int v = 0; v < kLayeredMaterialVaryingCount; ++v)
@@ -153,6 +157,17 @@ TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) {
     in.front_facing = g.Coin();
     const bool two_sided = g.Coin();
     const glm::vec3 eye = g.Vec(-6.0f, 6.0f);
+    if (near_range && light.kind != PunctualLightKind::kDirectional) {
+      // A range about the distance to one live lane: blocks on both sides of the window's edge.
+      const int lane = std::countr_zero(in.live_mask | 0x10000u) & 15;
+      const auto& pos = in.varyings[kLayeredMaterialPositionVarying];
+      const glm::vec3 offset = light.position - glm::vec3(pos[0][lane], pos[1][lane], pos[2][lane]);
+      light.range_m =
+          std::sqrt(glm::dot(offset, offset)) * g.Uniform(0.99f, 1.01f) * (i % 3 == 0 ? 0.5f : 1.0f);
+    }
+    const bool missed = LightMissesLanes(light, DistanceAttenuation::kInverseSquareRangeWindow,
+                                         in.varyings[kLayeredMaterialPositionVarying], in.live_mask);
+    missed_blocks += missed ? 1 : 0;
 
     LayeredMaterialShader full;
     full.params = p;
@@ -175,13 +190,41 @@ TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) {
     for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
       if ((in.live_mask >> lane & 1u) == 0) continue;
       ++compared;
-      for (int c = 0; c < 4; ++c)
+      for (int c = 0; c < 4; ++c) {
+        if (missed && c < 3) {  // out of reach: +0 here, ±0 or NaN in the full term
+          ASSERT_EQ(Bits(b.color[0][c][lane]), 0u) << "block " << i << " lane " << lane;
+          const float v = a.color[0][c][lane];
+          ASSERT_TRUE(std::isnan(v) || v == 0.0f) << "block " << i << " lane " << lane << ": " << v;
+          continue;
+        }
         ASSERT_EQ(Bits(a.color[0][c][lane]), Bits(b.color[0][c][lane]))
             << "block " << i << " lane " << lane << " channel " << c;
+      }
+    }
+    // What the frame writes: every scheme's split of the two, bit for bit, on every live lane.
+    for (const formats::HdrScheme& scheme : formats::AllHdrSchemes()) {
+      const HdrSplitShader split_full(&full, scheme), split_fast(&fast, scheme);
+      raster::PixelOutputs sa{}, sb{};
+      split_full.Shade(in, sa);
+      split_fast.Shade(in, sb);
+      for (int t = 0; t < split_full.ColorOutputs(); ++t)
+        for (int lane = 0; lane < raster::kBlockLanes; ++lane) {
+          if ((in.live_mask >> lane & 1u) == 0) continue;
+          for (int c = 0; c < 4; ++c)
+            ASSERT_EQ(Bits(sa.color[t][c][lane]), Bits(sb.color[t][c][lane]))
+                << "split block " << i << " target " << t << " lane " << lane << " channel " << c;
+        }
     }
   }
   EXPECT_GT(compared, 2000);
+  if (near_range) {
+    EXPECT_GT(missed_blocks, 40);
+  }
 }
+
+TEST(LightOnlyShader, LiveLanesEqualTheLayeredMaterialShaderOnTheGBuffer) { RunShaderCases(false, 13); }
+// Ranges at the edge of the block: out-of-reach blocks and blocks just inside.
+TEST(LightOnlyShader, BlocksOutOfReachGiveTheSplitOfTheFullTerm) { RunShaderCases(true, 14); }
 
 }  // namespace
 }  // namespace xs::shaders
