@@ -1,6 +1,5 @@
 #include "shaders_cpp/pixel/gbuffer_view.h"
 
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
@@ -28,27 +27,38 @@ void CheckImage(const core::ImageRgba32f& image) {
   }
 }
 
-// The block of view.blocks whose pixel centres the lanes of `lanes` hold (raster/shader.h's lane order), or
-// nullptr. Exact: x_px == float(4·bx + LaneX(lane)) + 0.5f for every such lane (and y likewise), so that
-// floor(x_px) is that pixel, which lies inside the images (no clamp).
+// Pixel-centre offsets of the 16 lanes within their block (raster/shader.h's lane order).
+struct LaneCentres {
+  float x[16], y[16];
+};
+constexpr LaneCentres MakeLaneCentres() {
+  LaneCentres c{};
+  for (int lane = 0; lane < 16; ++lane) {
+    c.x[lane] = static_cast<float>(raster::LaneX(lane)) + 0.5f;
+    c.y[lane] = static_cast<float>(raster::LaneY(lane)) + 0.5f;
+  }
+  return c;
+}
+constexpr LaneCentres kLaneCentres = MakeLaneCentres();
+
+// The block of view.blocks whose pixel centres all 16 lanes hold (raster/shader.h's lane order: the fast
+// path's blocks), or nullptr. Exact: x_px == float(4·bx) + (LaneX + 0.5f) for every lane (a sum of small
+// integers and a half, exact in binary32), so floor(x_px) is that pixel, inside the images (no clamp); y
+// likewise. `lanes` must be non-empty (the other lanes' positions are checked too: a stricter test).
 const float* BlockOf(const GBufferBlocks& blocks, const float* x_px, const float* y_px, uint32_t lanes) {
   if (lanes == 0) return nullptr;
-  const int first = std::countr_zero(lanes);
-  const float fx = std::floor(x_px[first]) - static_cast<float>(raster::LaneX(first));
-  const float fy = std::floor(y_px[first]) - static_cast<float>(raster::LaneY(first));
+  const float fx = x_px[0] - 0.5f, fy = y_px[0] - 0.5f;  // exact for the centres of pixels below 2^23
   if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(blocks.blocks_x * 4) &&
         fy < static_cast<float>(blocks.blocks_y * 4)))
     return nullptr;  // also NaN
   const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
   if ((x0 & 3) != 0 || (y0 & 3) != 0) return nullptr;
-  bool regular = true;
-  for (int lane = 0; lane < 16; ++lane) {
-    const bool on = (lanes >> lane) & 1u;
-    const bool match = x_px[lane] == static_cast<float>(x0 + raster::LaneX(lane)) + 0.5f &&
-                       y_px[lane] == static_cast<float>(y0 + raster::LaneY(lane)) + 0.5f;
-    regular = regular && (!on || match);
-  }
-  if (!regular) return nullptr;
+  const float bx = static_cast<float>(x0), by = static_cast<float>(y0);
+  int mismatches = 0;
+  for (int lane = 0; lane < 16; ++lane)
+    mismatches += static_cast<int>(x_px[lane] != bx + kLaneCentres.x[lane]) +
+                  static_cast<int>(y_px[lane] != by + kLaneCentres.y[lane]);
+  if (mismatches != 0) return nullptr;
   const size_t block =
       static_cast<size_t>(y0 / 4) * static_cast<size_t>(blocks.blocks_x) + static_cast<size_t>(x0 / 4);
   return blocks.rgb.data() + block * GBufferBlocks::kFloatsPerBlock;

@@ -50,8 +50,8 @@ void GBufferBlockRgb(const core::ImageRgba32f& image, const float* x_px, const f
                      float (*rgb)[16]);
 // GBufferBlockRgb of view.albedo into `albedo` and of view.normal into `normal` (both required), on the lanes
 // of `lanes`; the other lanes are left alone, or, when the block is read from view.blocks, hold their pixels'
-// values. view.blocks is used when every lane of `lanes` has the pixel centre of one block of it (x_px =
-// 4·bx + LaneX + 0.5, y_px likewise), where floor and clamp give those very pixels.
+// values. view.blocks is used when all 16 lanes hold the pixel centres of one block of it (x_px =
+// 4·bx + LaneX + 0.5, y_px likewise: raster's fast path), where floor and clamp give those very pixels.
 void GBufferBlockAlbedoNormal(const GBufferView& view, const float* x_px, const float* y_px, uint32_t lanes,
                               float (*albedo)[16], float (*normal)[16]);
 // n · 0.5 + 0.5 and its inverse normalize(2 v − 1) (`fallback` if that is zero).
