@@ -205,7 +205,9 @@ namespace material {
 
 // material.cpp's EvaluateLayeredMaterialTerms(...).total, Cook–Torrance lobe, with a shipped light map
 // (kLightmapped, s.lightmap) or none; one instance each so that the probe path has no light-map code.
-template <bool kLightmapped>
+// kZeroSh: the SH is +0 only (ShIsPositiveZero; the light-only pass), an instance of its own so that the
+// probe path's code is the former one.
+template <bool kLightmapped, bool kZeroSh = false>
 HWY_INLINE void EvaluateBlock(const shaders::MaterialParams& params,
                               const shaders::MaterialLightingRef& lighting,
                               const shaders::MaterialSurfaceBlock& s, uint32_t lanes,
@@ -261,15 +263,17 @@ HWY_INLINE void EvaluateBlock(const shaders::MaterialParams& params,
   if constexpr (lightmapped) lightmap = LoadLightmap(s);
 
   LaneV3 indirect_diffuse;
-  if constexpr (lightmapped) {
-    indirect_diffuse = Max3(LightmapExitRadiance(lightmap, n), zero) * (prt_ratio * occlusion);
-  } else if (ShIsPositiveZero(*lighting.sh) &&
-             (ToBits(n.x - n.x == zero && n.y - n.y == zero && n.z - n.z == zero) & lanes) == lanes) {
-    // SH of +0 only (the light-only pass) and a finite n on every lane asked for: each term is +0 · (finite)
-    // = ±0, their sum +0 (round to nearest), so max(+0, 0) / π = +0, the value not computed.
-    indirect_diffuse = zero3 * (prt_ratio * occlusion);
+  if constexpr (kZeroSh) {
+    // SH of +0 only and a finite n on every lane asked for: each term is +0 · (finite) = ±0, their sum +0
+    // (round to nearest), so max(+0, 0) / π = +0, the value not computed.
+    if ((ToBits(n.x - n.x == zero && n.y - n.y == zero && n.z - n.z == zero) & lanes) == lanes)
+      indirect_diffuse = zero3 * (prt_ratio * occlusion);
+    else
+      indirect_diffuse = Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi * (prt_ratio * occlusion);
   } else {
-    indirect_diffuse = Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi * (prt_ratio * occlusion);
+    indirect_diffuse = (lightmapped ? Max3(LightmapExitRadiance(lightmap, n), zero)
+                                    : Max3(IrradianceZonal(*lighting.sh, n), zero) * inv_pi) *
+                       (prt_ratio * occlusion);
   }
   LaneV3 direct_diffuse = zero3, analytic = zero3;
   for (const shaders::PunctualLight& light : lighting.lights) {
@@ -375,6 +379,8 @@ void EvaluateLayeredMaterialBlock(const shaders::MaterialParams& params,
                                   float rgb[3][shaders::kMaterialLanes]) {
   if (s.lightmap)
     material::EvaluateBlock<true>(params, lighting, s, lanes, rgb);
+  else if (material::ShIsPositiveZero(*lighting.sh))
+    material::EvaluateBlock<false, true>(params, lighting, s, lanes, rgb);
   else
     material::EvaluateBlock<false>(params, lighting, s, lanes, rgb);
 }
