@@ -2,7 +2,7 @@
 // xenos_formats codecs. Owns: only vector transcriptions whose every lane equals the scalar codec bit for bit
 // (MAXPS/MINPS return their second operand for NaN and for equal operands, exactly the scalar `a > b ? a : b`
 // rule of ClampNanToLow; CVTTPS2DQ truncates like the scalar conversion; IEEE mul/add/div round identically).
-// Lanes a vector path cannot take (7e3 and fp16 denormals) are encoded by the scalar codec. SSE2 is part of
+// Lanes a vector path cannot take (fp16 denormals) are encoded by the scalar codec. SSE2 is part of
 // the x86-64 baseline; other targets use the scalar codecs.
 #pragma once
 
@@ -34,7 +34,13 @@ inline __m128i EncodeUnorm4(const float* v, int bits) {
   return _mm_cvttps_epi32(x);
 }
 
-// Float7e3 encode for 4 lanes: the normal path (>= 0.25) in vector form, denormal lanes by the scalar codec.
+// Float7e3 encode for 4 lanes, both roundings of float7e3.h, every lane in vector form. For the clamped x
+// in [0, 0.25) (u < 0x3E800000, the 7e3 denormals; f32 denormals and zero included):
+//  - EncodeXeniaShiftThenRne shifts the significand right by min(125 - e, 24) before rounding, i.e. it
+//    rounds t = floor(x * 2^25) at bit 16 (x * 2^25 < 2^23 is exact in binary32 and CVTTPS2DQ floors it);
+//  - EncodeExactRne is RNE(x * 2^9): x * 512 < 128 is exact, and adding then subtracting 2^23 rounds it to
+//    an integer, ties to even (the binary32 spacing at 2^23 is 1).
+// tests/raster/encode_lanes_test.cpp compares every lane with the scalar codec.
 inline __m128i Encode7e34(const float* v, formats::Float7e3Rounding rounding) {
   const __m128 x =
       _mm_min_ps(_mm_max_ps(_mm_loadu_ps(v), _mm_setzero_ps()), _mm_set1_ps(formats::Float7e3::kMaxValue));
@@ -43,18 +49,19 @@ inline __m128i Encode7e34(const float* v, formats::Float7e3Rounding rounding) {
   t = _mm_add_epi32(
       t, _mm_add_epi32(_mm_set1_epi32(0x7FFF), _mm_and_si128(_mm_srli_epi32(t, 16), _mm_set1_epi32(1))));
   __m128i code = _mm_and_si128(_mm_srli_epi32(t, 16), _mm_set1_epi32(0x3FF));
-  const int denormal =
-      _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(u, _mm_set1_epi32(0x3E800000 - 1)))) ^ 0xF;
-  if (denormal != 0) {
-    alignas(16) uint32_t lanes[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(lanes), code);
-    for (int k = 0; k < 4; ++k) {
-      if (!((denormal >> k) & 1)) continue;
-      lanes[k] = rounding == formats::Float7e3Rounding::kExactRne
-                     ? formats::Float7e3::EncodeExactRne(v[k]).Bits()
-                     : formats::Float7e3::EncodeXeniaShiftThenRne(v[k]).Bits();
+  const __m128i denormal = _mm_cmplt_epi32(u, _mm_set1_epi32(0x3E800000));  // u >= 0: x is clamped
+  if (_mm_movemask_ps(_mm_castsi128_ps(denormal)) != 0) {
+    __m128i small;
+    if (rounding == formats::Float7e3Rounding::kExactRne) {
+      const __m128 two23 = _mm_set1_ps(8388608.0f);
+      small = _mm_cvttps_epi32(_mm_sub_ps(_mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(512.0f)), two23), two23));
+    } else {
+      const __m128i f = _mm_cvttps_epi32(_mm_mul_ps(x, _mm_set1_ps(33554432.0f)));  // floor(x * 2^25)
+      const __m128i r = _mm_add_epi32(
+          f, _mm_add_epi32(_mm_set1_epi32(0x7FFF), _mm_and_si128(_mm_srli_epi32(f, 16), _mm_set1_epi32(1))));
+      small = _mm_srli_epi32(r, 16);
     }
-    code = _mm_load_si128(reinterpret_cast<const __m128i*>(lanes));
+    code = _mm_or_si128(_mm_andnot_si128(denormal, code), _mm_and_si128(denormal, small));
   }
   return code;
 }
