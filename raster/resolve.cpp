@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
+
+#include "raster/resolve_channel_lut.h"
 
 #include "xenos_formats/depth_stencil.h"
 #include "xenos_formats/fixed16.h"
@@ -360,33 +363,49 @@ core::Expected<ResolvedImage> Resolve(const SurfaceImage& source, const ResolveP
   const float factor = ExpBiasFactor(params.exp_bias, count);
   const bool gamma_linear = out.source_is_gamma && options.gamma_averaging == GammaResolveAveraging::kLinear;
 
-  out.words.reserve(std::size_t{out.width_px} * out.height_px * out.words_per_texel);
+  // One texel's conversion from its selected samples (`sample_at(k)` = the bits of sample first + k):
+  // bitwise, or decode, average, bias, swap, pack; the endian swap included.
+  const auto convert = [&](const auto& sample_at) {
+    DestTexelWords words{};
+    if (bitwise) {
+      formats::PackedPixel bits = sample_at(0u);
+      if (params.swap_red_blue) bits = SwapRedBlueBits(rt, bits);
+      words = {bits.lo, bits.hi, 0, 0};
+    } else {
+      formats::Float4 sum = DecodeResolveSample(rt, sample_at(0u), options);
+      for (uint32_t k = 1; k < count; ++k) {  // selections are consecutive samples: 0-1, 2-3, 0-3
+        const formats::Float4 next = DecodeResolveSample(rt, sample_at(k), options);
+        for (std::size_t c = 0; c < 4; ++c) sum[c] += next[c];
+      }
+      formats::Float4 value;
+      for (std::size_t c = 0; c < 4; ++c) value[c] = sum[c] * factor;
+      if (gamma_linear) {
+        for (std::size_t c = 0; c < 3; ++c)
+          value[c] = formats::DecodeUnormF32Div(formats::EncodeLinearToPwlGammaF32(value[c]), 8);
+      }
+      if (params.swap_red_blue) std::swap(value[0], value[2]);
+      words = PackResolveTexel(params.dest_format, value, options.unknowns);
+    }
+    for (uint32_t w = 0; w < out.words_per_texel; ++w) words[w] = EndianSwap32(words[w], params.dest_endian);
+    return words;
+  };
+
+  const uint32_t texels = out.width_px * out.height_px;
+  out.words.resize(std::size_t{texels} * out.words_per_texel);
+  // A one-sample conversion of a format whose channels decode independently, over enough texels: by the
+  // per-channel table of resolve_channel_lut.h, built from `convert` itself (the same bits).
+  std::optional<ResolveChannelLut> lut;
+  if (!bitwise && count == 1 && !gamma_linear && texels >= kResolveChannelLutMinTexels)
+    lut = MakeResolveChannelLut(rt, [&](uint32_t bits) {
+      return convert([bits](uint32_t) { return formats::PackedPixel{bits, 0u}; });
+    });
+  uint32_t* dst = out.words.data();
   for (uint32_t y = 0; y < out.height_px; ++y) {
-    for (uint32_t x = 0; x < out.width_px; ++x) {
+    for (uint32_t x = 0; x < out.width_px; ++x, dst += out.words_per_texel) {
       const uint32_t sx = rect->x_px + x, sy = rect->y_px + y;
-      DestTexelWords words{};
-      if (bitwise) {
-        formats::PackedPixel bits = sample_bits(sx, sy, first);
-        if (params.swap_red_blue) bits = SwapRedBlueBits(rt, bits);
-        words = {bits.lo, bits.hi, 0, 0};
-      } else {
-        formats::Float4 sum = DecodeResolveSample(rt, sample_bits(sx, sy, first), options);
-        for (uint32_t k = 1; k < count; ++k) {  // selections are consecutive samples: 0-1, 2-3, 0-3
-          const formats::Float4 next = DecodeResolveSample(rt, sample_bits(sx, sy, first + k), options);
-          for (std::size_t c = 0; c < 4; ++c) sum[c] += next[c];
-        }
-        formats::Float4 value;
-        for (std::size_t c = 0; c < 4; ++c) value[c] = sum[c] * factor;
-        if (gamma_linear) {
-          for (std::size_t c = 0; c < 3; ++c)
-            value[c] = formats::DecodeUnormF32Div(formats::EncodeLinearToPwlGammaF32(value[c]), 8);
-        }
-        if (params.swap_red_blue) std::swap(value[0], value[2]);
-        words = PackResolveTexel(params.dest_format, value, options.unknowns);
-      }
-      for (uint32_t w = 0; w < out.words_per_texel; ++w) {
-        out.words.push_back(EndianSwap32(words[w], params.dest_endian));
-      }
+      const DestTexelWords words = lut ? lut->Convert(source.words[source.WordIndex(sx, sy, first)])
+                                       : convert([&](uint32_t k) { return sample_bits(sx, sy, first + k); });
+      for (uint32_t w = 0; w < out.words_per_texel; ++w) dst[w] = words[w];
     }
   }
   return out;
@@ -480,8 +499,23 @@ core::ImageRgba32f DecodeResolvedImage(const ResolvedImage& image, bool gamma_to
   core::ImageRgba32f out;
   out.width = static_cast<int>(image.width_px);
   out.height = static_cast<int>(image.height_px);
-  out.pixels.reserve(std::size_t{image.width_px} * image.height_px * 4u);
+  const std::size_t texels = std::size_t{image.width_px} * image.height_px;
+  out.pixels.resize(texels * 4u);
   const bool gamma = gamma_to_linear && image.format == CopyDestFormat::k_8_8_8_8;
+  if (image.format == CopyDestFormat::k_16_16_16_16_FLOAT && image.words_per_texel == 2 &&
+      texels >= kResolveChannelLutMinTexels) {
+    // Every fp16 code's value once (HalfChannel, as below), then four lookups per texel.
+    std::vector<float> half(1u << 16);
+    for (uint32_t code = 0; code < half.size(); ++code) half[code] = HalfChannel(code);
+    float* p = out.pixels.data();
+    for (std::size_t i = 0; i < texels; ++i, p += 4) {
+      const uint32_t lo = EndianSwap32(image.words[2 * i], image.endian);
+      const uint32_t hi = EndianSwap32(image.words[2 * i + 1], image.endian);
+      p[0] = half[lo & 0xFFFFu], p[1] = half[lo >> 16], p[2] = half[hi & 0xFFFFu], p[3] = half[hi >> 16];
+    }
+    return out;
+  }
+  float* dst = out.pixels.data();
   for (uint32_t y = 0; y < image.height_px; ++y) {
     for (uint32_t x = 0; x < image.width_px; ++x) {
       DestTexelWords w{};
@@ -537,7 +571,7 @@ core::ImageRgba32f DecodeResolvedImage(const ResolvedImage& image, bool gamma_to
                   formats::F32FromBits(w[3])};
           break;
       }
-      out.pixels.insert(out.pixels.end(), rgba.begin(), rgba.end());
+      for (std::size_t c = 0; c < 4; ++c) *dst++ = rgba[c];
     }
   }
   return out;
