@@ -84,6 +84,9 @@ core::Status Renderer::Draw(const DrawCall& call) {
   draw.state = call.state;
   SetupContext context = MakeSetupContext(impl.targets.width_px, impl.targets.height_px, options_.snap,
                                           &draw.state, call.varying_count);
+  context.sample_offsets = impl.sample_offsets.data();
+  context.samples = static_cast<uint32_t>(impl.sample_offsets.size());
+  context.drop_sampleless = !options_.reference;
   for (const SampleOffset& o : impl.sample_offsets) {
     context.sample_min_x = std::min(context.sample_min_x, o.x),
     context.sample_max_x = std::max(context.sample_max_x, o.x);

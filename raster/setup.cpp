@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 
+#include "raster/renderer.h"
 #include "xenos_formats/f32_bits.h"
 
 namespace xs::raster {
@@ -72,6 +73,27 @@ bool Project(const SetupContext& context, const Vec4& p, ProjectedVertex& out) {
   out.z = state.viewport.min_z + ndc_z * (state.viewport.max_z - state.viewport.min_z);
   out.inv_w = inv_w;
   return true;
+}
+
+// Whether any sample of a pixel of the triangle's box is covered: E_e + bias_e >= 0 for the three edges at
+// X = 16 x + 8 + offset.x, Y = 16 y + 8 + offset.y (setup.h).
+bool CoversASample(const SetupContext& context, const TriangleSetup& tri) {
+  static constexpr SampleOffset kCentre{0, 0};
+  const SampleOffset* offsets = context.sample_offsets != nullptr ? context.sample_offsets : &kCentre;
+  const uint32_t samples = context.sample_offsets != nullptr ? context.samples : 1u;
+  for (int32_t y = tri.y0_px; y < tri.y1_px; ++y) {
+    for (int32_t x = tri.x0_px; x < tri.x1_px; ++x) {
+      for (uint32_t s = 0; s < samples; ++s) {
+        const int64_t sx = int64_t{x} * kSubpixelScale + kSubpixelScale / 2 + offsets[s].x;
+        const int64_t sy = int64_t{y} * kSubpixelScale + kSubpixelScale / 2 + offsets[s].y;
+        bool inside = true;
+        for (int e = 0; e < 3 && inside; ++e)
+          inside = tri.a[e] * sx + tri.b[e] * sy + tri.c[e] + tri.bias[e] >= 0;
+        if (inside) return true;
+      }
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -253,6 +275,9 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
     tri.y1_px = static_cast<int32_t>(
         std::min<int64_t>(FloorDiv(max_y - half - context.sample_min_y, kSubpixelScale) + 1, clip_y1));
     if (tri.x0_px >= tri.x1_px || tri.y0_px >= tri.y1_px) continue;
+    if (context.drop_sampleless && tri.x1_px - tri.x0_px <= kSampleTestBoxPx &&
+        tri.y1_px - tri.y0_px <= kSampleTestBoxPx && !CoversASample(context, tri))
+      continue;
     const ProjectedVertex &p0 = projected[index[0]], &p1 = projected[index[1]], &p2 = projected[index[2]];
     tri.z[0] = p0.z;
     tri.z[1] = p1.z - p0.z;

@@ -21,6 +21,10 @@
 
 namespace xs::raster {
 
+struct SampleOffset;  // renderer.h
+
+constexpr int32_t kSampleTestBoxPx = 2;
+
 struct SnapSettings {
   PixelCenter pixel_center = PixelCenter::kD3D9;
   VertexQuantization quantization = VertexQuantization::k1_16;
@@ -57,6 +61,11 @@ struct SetupContext {
   int32_t clip_x0 = 0, clip_y0 = 0, clip_x1 = 0, clip_y1 = 0;
   // Extent of the sample offsets from the pixel centre, in 1/16 px (all 0 at 1x): bounds the pixel box.
   int32_t sample_min_x = 0, sample_max_x = 0, sample_min_y = 0, sample_max_y = 0;
+  // The sample offsets themselves (1/16 px from the pixel centre) and whether SetupTriangle drops a small
+  // triangle that covers none of them (see SetupTriangle); the reference path keeps every triangle.
+  const SampleOffset* sample_offsets = nullptr;
+  uint32_t samples = 1;
+  bool drop_sampleless = false;
 };
 
 SetupContext MakeSetupContext(uint32_t target_width_px, uint32_t target_height_px, const SnapSettings& snap,
@@ -71,7 +80,10 @@ struct ProjectedVertex {  // no member initialisers: SetupTriangle keeps 12 of t
 };
 ProjectedVertex ProjectVertex(const SetupContext& context, const Vec4& clip_position);
 
-// Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`. Each
+// Clips, sets up and appends the triangle (0, 1 or several after clipping) to `out` / `attributes`. With
+// context.drop_sampleless, a triangle whose pixel box spans at most kSampleTestBoxPx x kSampleTestBoxPx
+// pixels and which covers none of their samples (the coverage rule above, the one block_execute.cpp and
+// block_reference.cpp apply) is not appended: it would produce no pixel, no depth and no stencil update. Each
 // vertex is 1 + context.varying_count consecutive Vec4s: the clip-space position, then the varyings.
 // `projected_vertices` (optional): ProjectVertex of the three, computed once per vertex of a draw; a
 // triangle whose three are inside skips the clip tests and the projection (the same values either way).
