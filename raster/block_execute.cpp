@@ -1,6 +1,7 @@
 #include "raster/block_execute.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "raster/block_codec_sse2.h"
 #include "raster/block_interpolation.h"
@@ -28,6 +29,36 @@ bool BlockFullyCovered(const TriangleSetup& tri, int32_t bx, int32_t by) {
     if (base + std::min<int64_t>(tri.a[e] * span, 0) + std::min<int64_t>(tri.b[e] * span, 0) < 0)
       return false;
   }
+  return true;
+}
+
+// The depth test of a block's lanes `mask` for the commonest state (one sample, depth test without stencil,
+// the block's rows inside the surface): each row of the block is 4 consecutive dwords
+// (SurfaceAddressing::BlockRowStarts), and each lane takes DepthStencilSample's steps without the stencil
+// (encode z, compare with the stored depth, write on a pass with depth write; a failing lane leaves the word
+// as it was, which DepthStencilSample rewrites unchanged). Returns false, touching nothing, when the state
+// or the block does not fit; then the caller runs DepthStencilSample per lane.
+template <typename ZOfLane>
+bool DepthOnlyBlock1x(const BandContext& band, const DrawRecord& draw, int32_t bx, int32_t by, uint32_t& mask,
+                      const ZOfLane& z_of_lane) {
+  const DepthStencilState& ds = draw.state.depth_stencil;
+  if (band.samples != 1 || ds.stencil_test || !ds.depth_test) return false;
+  uint32_t rows[4];
+  if (!band.depth_addressing.BlockRowStarts(static_cast<uint32_t>(bx),
+                                            static_cast<uint32_t>(by - band.band_y0), rows))
+    return false;
+  const formats::DepthFormat format = *band.targets->depth;
+  const formats::Depth20e4Rounding rounding = band.options->unknowns.depth20e4_rounding;
+  uint32_t passed = 0;
+  for (uint32_t m = mask; m != 0; m &= m - 1) {
+    const int lane = std::countr_zero(m);
+    uint32_t& word = band.edram[rows[LaneY(lane)] + static_cast<uint32_t>(LaneX(lane))];
+    const uint32_t new_depth = formats::EncodeDepth24(format, z_of_lane(lane), rounding);
+    if (!Compare<uint32_t>(ds.depth_func, new_depth, formats::DepthBitsOf(word))) continue;
+    passed |= 1u << lane;
+    if (ds.depth_write) word = formats::PackDepthStencil(new_depth, formats::StencilOf(word));
+  }
+  mask = passed;
   return true;
 }
 
@@ -117,7 +148,11 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
     const float b2 = static_cast<float>(e_center[2][lane] + tri.a[2] * ox + tri.b[2] * oy) * tri.inv_area2;
     return tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
   };
-  if (draw.early_z && has_depth_work) {
+  if (draw.early_z && has_depth_work &&
+      DepthOnlyBlock1x(band, draw, bx, by, sample_mask[0], [&](int lane) { return sample_z(lane, 0); })) {
+    pixel_mask = sample_mask[0];
+    if (pixel_mask == 0) return;
+  } else if (draw.early_z && has_depth_work) {
     pixel_mask = 0;
     for (uint32_t s = 0; s < samples; ++s) {
       for (int lane = 0; lane < kBlockLanes; ++lane) {
@@ -217,7 +252,11 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
         keep &= ~(1u << lane);
   }
   for (uint32_t s = 0; s < samples; ++s) sample_mask[s] &= keep;
-  if (!draw.early_z && has_depth_work) {
+  const bool writes_depth = draw.shader->WritesDepth();
+  if (!draw.early_z && has_depth_work && DepthOnlyBlock1x(band, draw, bx, by, sample_mask[0], [&](int lane) {
+        return writes_depth ? out.depth[lane] : sample_z(lane, 0);
+      })) {
+  } else if (!draw.early_z && has_depth_work) {
     for (uint32_t s = 0; s < samples; ++s) {
       for (int lane = 0; lane < kBlockLanes; ++lane) {
         if (!((sample_mask[s] >> lane) & 1u)) continue;
