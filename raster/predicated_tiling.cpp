@@ -238,10 +238,25 @@ PassOutput Renderer::EndPass(bool copy_out) {
       ExecuteBin(impl.commands, context, impl.bins_x, static_cast<int>(bin), band_begin, band_end);
     });
     if (!copy_out && bands == 1) break;
-    // Raw copy-out of the band (a 1-sample, no-conversion resolve of every sample).
+    // Raw copy-out of the band (a 1-sample, no-conversion resolve of every sample). 1x 32bpp surfaces row
+    // by row in runs of consecutive dwords (SurfaceAddressing::RowRun: the same words as DwordAddress).
     const uint32_t* data = impl.edram.Data();
+    const auto copy_rows = [&](const SurfaceAddressing& addressing, SurfaceImage& image) {
+      if (!addressing.RowRuns()) return false;
+      for (uint32_t y = static_cast<uint32_t>(band_begin); y < static_cast<uint32_t>(band_end); ++y) {
+        for (uint32_t x = 0; x < image.width_px;) {
+          uint32_t a = 0;
+          const uint32_t run =
+              std::min(addressing.RowRun(x, y - static_cast<uint32_t>(band_begin), &a), image.width_px - x);
+          std::copy_n(data + a, run, image.words.begin() + image.WordIndex(x, y, 0));
+          x += run;
+        }
+      }
+      return true;
+    };
     for (std::size_t t = 0; t < output.colors.size(); ++t) {
       SurfaceImage& image = output.colors[t];
+      if (copy_rows(color_addressing[t], image)) continue;
       for (uint32_t y = static_cast<uint32_t>(band_begin); y < static_cast<uint32_t>(band_end); ++y)
         for (uint32_t x = 0; x < image.width_px; ++x)
           for (uint32_t s = 0; s < samples; ++s) {
@@ -251,7 +266,7 @@ PassOutput Renderer::EndPass(bool copy_out) {
             if (image.words_per_sample == 2) image.words[w + 1] = data[a + 1];
           }
     }
-    if (output.depth) {
+    if (output.depth && !copy_rows(context.depth_addressing, *output.depth)) {
       SurfaceImage& image = *output.depth;
       for (uint32_t y = static_cast<uint32_t>(band_begin); y < static_cast<uint32_t>(band_end); ++y)
         for (uint32_t x = 0; x < image.width_px; ++x)
