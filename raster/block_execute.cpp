@@ -64,6 +64,8 @@ bool DepthOnlyBlock1x(const BandContext& band, const DrawRecord& draw, int32_t b
 
 // One 4x4 block: block-level trivial accept/reject, incremental edge stepping, inputs only as the draw needs
 // them, and the structure-of-arrays encode/blend of output_merger.h.
+// kHasDepthWork = HasDepthWork(band, draw): the draws without depth work get a body without the depth code.
+template <bool kHasDepthWork>
 void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const TriangleSetup& tri,
                    const float* attributes, const EdgeLanes& lanes, const BinRect& r, int32_t bx, int32_t by,
                    bool known_full, bool narrow, PixelInputs& in, PixelOutputs& out) {
@@ -101,7 +103,7 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
   int64_t e_center[3][kBlockLanes];
   const int64_t cx0 = x_lo + kSubpixelScale / 2, cy0 = y_lo + kSubpixelScale / 2;
   const bool need_bary = draw.varying_count > 0 || draw.needs_z;
-  const bool has_depth_work = HasDepthWork(band, draw);
+  constexpr bool has_depth_work = kHasDepthWork;
   const bool centroid_any = draw.state.centroid_mask != 0 && samples > 1;
   // The int64 edge values at the pixel centres: for depth/stencil and centroids, and for the barycentrics
   // of triangles whose edge values may exceed int32 (see `narrow`).
@@ -148,20 +150,20 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
     const float b2 = static_cast<float>(e_center[2][lane] + tri.a[2] * ox + tri.b[2] * oy) * tri.inv_area2;
     return tri.z[0] + b1 * tri.z[1] + b2 * tri.z[2];
   };
-  if (draw.early_z && has_depth_work &&
-      DepthOnlyBlock1x(band, draw, bx, by, sample_mask[0], [&](int lane) { return sample_z(lane, 0); })) {
-    pixel_mask = sample_mask[0];
-    if (pixel_mask == 0) return;
-  } else if (draw.early_z && has_depth_work) {
-    pixel_mask = 0;
-    for (uint32_t s = 0; s < samples; ++s) {
-      for (int lane = 0; lane < kBlockLanes; ++lane) {
-        if (!((sample_mask[s] >> lane) & 1u)) continue;
-        if (!DepthStencilSample(band, draw, tri, static_cast<uint32_t>(bx + LaneX(lane)),
-                                static_cast<uint32_t>(by + LaneY(lane)), s, sample_z(lane, s)))
-          sample_mask[s] &= ~(1u << lane);
+  if (draw.early_z && has_depth_work) {
+    if (DepthOnlyBlock1x(band, draw, bx, by, sample_mask[0], [&](int lane) { return sample_z(lane, 0); })) {
+      pixel_mask = sample_mask[0];
+    } else {
+      pixel_mask = 0;
+      for (uint32_t s = 0; s < samples; ++s) {
+        for (int lane = 0; lane < kBlockLanes; ++lane) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          if (!DepthStencilSample(band, draw, tri, static_cast<uint32_t>(bx + LaneX(lane)),
+                                  static_cast<uint32_t>(by + LaneY(lane)), s, sample_z(lane, s)))
+            sample_mask[s] &= ~(1u << lane);
+        }
+        pixel_mask |= sample_mask[s];
       }
-      pixel_mask |= sample_mask[s];
     }
     if (pixel_mask == 0) return;
   }
@@ -252,18 +254,18 @@ void DrawBlockFast(const BandContext& band, const DrawRecord& draw, const Triang
         keep &= ~(1u << lane);
   }
   for (uint32_t s = 0; s < samples; ++s) sample_mask[s] &= keep;
-  const bool writes_depth = draw.shader->WritesDepth();
-  if (!draw.early_z && has_depth_work && DepthOnlyBlock1x(band, draw, bx, by, sample_mask[0], [&](int lane) {
-        return writes_depth ? out.depth[lane] : sample_z(lane, 0);
-      })) {
-  } else if (!draw.early_z && has_depth_work) {
-    for (uint32_t s = 0; s < samples; ++s) {
-      for (int lane = 0; lane < kBlockLanes; ++lane) {
-        if (!((sample_mask[s] >> lane) & 1u)) continue;
-        const float z = draw.shader->WritesDepth() ? out.depth[lane] : sample_z(lane, s);
-        if (!DepthStencilSample(band, draw, tri, static_cast<uint32_t>(bx + LaneX(lane)),
-                                static_cast<uint32_t>(by + LaneY(lane)), s, z))
-          sample_mask[s] &= ~(1u << lane);
+  if (!draw.early_z && has_depth_work) {
+    const bool writes_depth = draw.shader->WritesDepth();
+    if (!DepthOnlyBlock1x(band, draw, bx, by, sample_mask[0],
+                          [&](int lane) { return writes_depth ? out.depth[lane] : sample_z(lane, 0); })) {
+      for (uint32_t s = 0; s < samples; ++s) {
+        for (int lane = 0; lane < kBlockLanes; ++lane) {
+          if (!((sample_mask[s] >> lane) & 1u)) continue;
+          const float z = writes_depth ? out.depth[lane] : sample_z(lane, s);
+          if (!DepthStencilSample(band, draw, tri, static_cast<uint32_t>(bx + LaneX(lane)),
+                                  static_cast<uint32_t>(by + LaneY(lane)), s, z))
+            sample_mask[s] &= ~(1u << lane);
+        }
       }
     }
   }
@@ -327,6 +329,7 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
     if (min_v < -kNarrow || max_v > kNarrow) narrow = false;
   }
   const BinRect clip{x0, y0, x1, y1};
+  const auto draw_block = HasDepthWork(band, draw) ? DrawBlockFast<true> : DrawBlockFast<false>;
   // Flat draws over a rectangle at least two blocks wide: the fully covered blocks inside it in runs along
   // each row of blocks, as row spans (flat_spans.h); the other blocks as below. When every block is fully
   // covered (rect_full), so is every pixel of the rectangle.
@@ -346,7 +349,7 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
         }
         if (run_x0 != run_x1) FlatSpans(band, draw, run_x0, by, run_x1, by + kBlockSizePx);
         run_x0 = run_x1 = 0;
-        DrawBlockFast(band, draw, tri, attributes, lanes, clip, bx, by, false, narrow, in, out);
+        draw_block(band, draw, tri, attributes, lanes, clip, bx, by, false, narrow, in, out);
       }
       if (run_x0 != run_x1) FlatSpans(band, draw, run_x0, by, run_x1, by + kBlockSizePx);
     }
@@ -354,7 +357,7 @@ void DrawTriangleFast(const BandContext& band, const DrawRecord& draw, const Tri
   }
   for (int32_t by = y0 & ~(kBlockSizePx - 1); by < y1; by += kBlockSizePx)
     for (int32_t bx = x0 & ~(kBlockSizePx - 1); bx < x1; bx += kBlockSizePx)
-      DrawBlockFast(band, draw, tri, attributes, lanes, clip, bx, by, rect_full, narrow, in, out);
+      draw_block(band, draw, tri, attributes, lanes, clip, bx, by, rect_full, narrow, in, out);
 }
 
 }  // namespace xs::raster

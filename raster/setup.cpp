@@ -77,7 +77,7 @@ bool Project(const SetupContext& context, const Vec4& p, ProjectedVertex& out) {
 
 // Whether any sample of a pixel of the triangle's box is covered: E_e + bias_e >= 0 for the three edges at
 // X = 16 x + 8 + offset.x, Y = 16 y + 8 + offset.y (setup.h).
-bool CoversASample(const SetupContext& context, const TriangleSetup& tri) {
+[[gnu::noinline]] bool CoversASample(const SetupContext& context, const TriangleSetup& tri) {
   static constexpr SampleOffset kCentre{0, 0};
   const SampleOffset* offsets = context.sample_offsets != nullptr ? context.sample_offsets : &kCentre;
   const uint32_t samples = context.sample_offsets != nullptr ? context.samples : 1u;
@@ -275,8 +275,8 @@ void SetupTriangle(const SetupContext& context, const Vec4* v0, const Vec4* v1, 
     tri.y1_px = static_cast<int32_t>(
         std::min<int64_t>(FloorDiv(max_y - half - context.sample_min_y, kSubpixelScale) + 1, clip_y1));
     if (tri.x0_px >= tri.x1_px || tri.y0_px >= tri.y1_px) continue;
-    if (context.drop_sampleless && tri.x1_px - tri.x0_px <= kSampleTestBoxPx &&
-        tri.y1_px - tri.y0_px <= kSampleTestBoxPx && !CoversASample(context, tri))
+    if (tri.x1_px - tri.x0_px <= kSampleTestBoxPx && tri.y1_px - tri.y0_px <= kSampleTestBoxPx &&
+        context.drop_sampleless && !CoversASample(context, tri))
       continue;
     const ProjectedVertex &p0 = projected[index[0]], &p1 = projected[index[1]], &p2 = projected[index[2]];
     tri.z[0] = p0.z;
