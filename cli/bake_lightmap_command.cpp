@@ -18,8 +18,9 @@
 //   xenoscope bake merge SHARD... --out DIR [--no-compress]
 //     Combines every shard of one bake and writes exactly the files the unsharded bake writes (but for the
 //     timing in lightmap_run.json).
-// Exit status: 0; 2 with one line for bad input; 1 when the bake or a file fails. A failed run writes
-// nothing: a new --out folder appears only complete (OutFolder below).
+// Exit status: 0; 2 with one line for bad input (options, scene, a layout beyond the limits); 1 when a file
+// cannot be written. A failed or interrupted run leaves --out as it was (OutFolder below).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -38,6 +39,8 @@
 #include "cli/commands.h"
 #include "cli/scene_options.h"
 #include "cli/scene_source.h"
+#include "core/atomic_folder.h"
+#include "core/signal_cleanup.h"
 #include "core/terminal_progress.h"
 
 namespace xs::cli {
@@ -88,6 +91,17 @@ std::optional<double> ParsePositive(const std::string& text) {
   if (text.empty() || end != text.c_str() + text.size() || !(v > 0.0) || v > bake::kLightmapMaxTexelsPerMeter)
     return std::nullopt;
   return v;
+}
+
+// A limit as the user would type it ("10000", "0.5").
+std::string ShortNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+std::string PageSizeRange() {
+  return std::to_string(bake::kLightmapMinPageSizePx) + ".." + std::to_string(bake::kLightmapMaxPageSizePx);
 }
 
 const char* Env(const char* name) {
@@ -147,66 +161,78 @@ bool ParseShard(const BakeLightmapArgs& args, uint32_t& index, uint32_t& count, 
   return true;
 }
 
-// The --out folder, written atomically as a whole: when it does not exist yet, the files go into a fresh
-// sibling "<dir>.partial-<pid>" that is renamed to `dir` once every file is written (and removed after a
-// failure), so a failed or interrupted run leaves no folder; an existing folder is written into (each file
-// replaced atomically, lightmap.json last).
+// The --out folder. Every file is first written into a fresh sibling temporary ".<dir>.tmp-<pid>-<n>"
+// (core/atomic_folder.h: registered for removal on SIGINT / SIGTERM / SIGHUP, and one a SIGKILLed bake left
+// is removed by the next bake into the same folder). Commit: when `dir` does not exist, the temporary is
+// renamed to it (so a failed or interrupted run leaves no folder); when it exists (a previous bake, shards of
+// other processes, the user's own files), the new files are moved into it one by one, lightmap.json last,
+// with the signal path deferred for those renames (core::SignalDeferral), so an interrupt leaves either
+// the previous bake or the new one, never a mix; other files in the folder are kept.
 class OutFolder {
  public:
   // Checks that `dir` can be made (its parent exists); creates nothing. Error text in `why`.
   bool Check(const std::string& dir, std::string& why) {
-    final_ = dir;
+    final_ = core::FolderDestinationPath(dir);
     std::error_code error;
-    if (std::filesystem::is_directory(dir, error)) return true;
-    if (std::filesystem::exists(dir, error)) {
+    if (std::filesystem::is_directory(final_, error)) return true;
+    if (std::filesystem::exists(final_, error)) {
       why = "--out '" + dir + "' exists and is not a folder";
       return false;
     }
-    const std::filesystem::path parent = std::filesystem::path(dir).parent_path();
+    const std::filesystem::path parent = final_.parent_path();
     if (!parent.empty() && !std::filesystem::is_directory(parent, error)) {
       why = "the folder of --out '" + dir + "' does not exist";
       return false;
     }
-    staged_ = true;
     return true;
   }
-  // The folder to write into (created now when staged); empty after an error in `why`.
+  // The folder to write into (the temporary, created now); empty after an error in `why`.
   std::string Open(std::string& why) {
-    if (!staged_) return final_;
-    std::string name = final_;
-    while (name.size() > 1 && name.back() == '/') name.pop_back();
-    write_ = name + ".partial-" + std::to_string(static_cast<long long>(getpid()));
-    std::error_code error;
-    std::filesystem::remove_all(write_, error);
-    if (!std::filesystem::create_directory(write_, error)) {
-      why = "cannot create a folder beside --out '" + final_ + "': " + error.message();
-      write_.clear();
+    core::AtomicFolderOptions options;
+    options.writer = "xenoscope bake";
+    core::Expected<core::AtomicFolder> folder = core::AtomicFolder::Create(final_, options);
+    if (!folder) {
+      why = folder.error().message;
+      return "";
     }
-    return write_;
+    temporary_.emplace(std::move(folder.value()));
+    return temporary_->temporary().string();
   }
   bool Commit(std::string& why) {
-    if (!staged_) return true;
     std::error_code error;
-    std::filesystem::rename(write_, final_, error);
+    if (!std::filesystem::exists(final_, error)) {
+      const core::Status renamed = temporary_->Commit(false);
+      if (renamed) return true;
+      if (!std::filesystem::exists(final_, error)) {
+        why = renamed.error().message;
+        return false;
+      }
+    }
+    // The folder exists (or appeared meanwhile, e.g. made by another shard): move the files in.
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(temporary_->temporary(), error))
+      files.push_back(entry.path());
     if (error) {
-      why = "cannot rename '" + write_ + "' to --out '" + final_ + "': " + error.message();
-      Abandon();
+      why = "cannot list '" + temporary_->temporary().string() + "': " + error.message();
       return false;
     }
-    write_.clear();
+    std::sort(files.begin(), files.end(), [](const auto& x, const auto& y) {
+      return std::pair(x.filename() == "lightmap.json", x) < std::pair(y.filename() == "lightmap.json", y);
+    });
+    const core::SignalDeferral deferral;  // a signal now takes effect after the last rename
+    for (const std::filesystem::path& file : files) {
+      std::filesystem::rename(file, final_ / file.filename(), error);
+      if (error) {
+        why = "cannot move '" + file.string() + "' into --out '" + final_.string() + "': " + error.message();
+        return false;
+      }
+    }
     return true;
   }
-  void Abandon() {
-    if (write_.empty()) return;
-    std::error_code error;
-    std::filesystem::remove_all(write_, error);
-    write_.clear();
-  }
-  ~OutFolder() { Abandon(); }
 
  private:
-  std::string final_, write_;
-  bool staged_ = false;
+  std::filesystem::path final_;
+  std::optional<core::AtomicFolder> temporary_;  // its destructor removes what is left of it
 };
 
 uint32_t ThreadsUsed(uint32_t threads) {
@@ -251,10 +277,12 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   if (!bounces) return bad("--bounces '" + args.bounces + "' is not an integer in 0..16");
   options.bounces = static_cast<uint32_t>(*bounces);
   const auto tpm = ParsePositive(args.texels_per_meter);
-  if (!tpm) return bad("--texels-per-meter '" + args.texels_per_meter + "' is not a number in (0, 10000]");
+  if (!tpm)
+    return bad("--texels-per-meter '" + args.texels_per_meter + "' is not a number in (0, " +
+               ShortNumber(bake::kLightmapMaxTexelsPerMeter) + "]");
   options.texels_per_meter = *tpm;
   const auto page = ParseUnsigned(args.page_size, bake::kLightmapMinPageSizePx, bake::kLightmapMaxPageSizePx);
-  if (!page) return bad("--page-size '" + args.page_size + "' is not an integer in 8..16384");
+  if (!page) return bad("--page-size '" + args.page_size + "' is not an integer in " + PageSizeRange());
   options.page_size_cap_px = static_cast<uint32_t>(*page);
   const auto seed = ParseUnsigned(args.seed, 0, UINT64_MAX);
   if (!seed) return bad("--seed '" + args.seed + "' is not an unsigned integer");
@@ -290,8 +318,11 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
       bake::LightmapSession::Prepare(*scene, options);
   if (!session) {
     progress.Done();
+    // The scene or the options: a chart beyond the page cap, a layout beyond kLightmapMaxTexels, a bad
+    // sun or environment — bad input (README "Exit codes": a size beyond a limit is 2). Nothing was
+    // written. (An Embree device that cannot be made, the one internal cause, is reported the same way.)
     PrintError(kCommand, session.error().message);
-    return kExitFailed;  // nothing was written
+    return kExitBadInput;
   }
   const bake::LightmapSession& s = *session.value();
   const std::vector<bake::LightmapTexelSum> sums = s.BakeShard(shard, shard_count, [&](double f) {
@@ -384,7 +415,8 @@ void AddBakeLightmapCommands(CLI::App& bake, int& exit_code) {
       ->type_name("B");
   lm->add_option("--texels-per-meter", a->texels_per_meter, "light-map texel density (default 4)")
       ->type_name("T");
-  lm->add_option("--page-size", a->page_size, "page size cap in texels, 8..16384 (default 1024)")
+  lm->add_option("--page-size", a->page_size,
+                 "page size cap in texels, " + PageSizeRange() + " (default 1024)")
       ->type_name("N");
   lm->add_option("--seed", a->seed, "random seed (default 1)")->type_name("S");
   lm->add_option("--punctual", a->punctual, "dynamic (default: frame-time lights) or static (baked)")

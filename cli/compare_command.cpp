@@ -146,6 +146,15 @@ int RunCompareCommand(const CompareCommandOptions& options) {
   run.output_folder = options.out;
   run.force = options.force;
   run.prepare.prt_strata = options.prt_strata;
+  // What RunCompare would refuse, refused before a first-use light-map bake (which can take a minute).
+  if (core::Status size = frame::CheckFrameSize(run.width_px, run.height_px, run.msaa); !size) {
+    PrintError(kCommand, "--width, --height, --msaa: " + size.error().message);
+    return kExitBadInput;
+  }
+  if (core::Status folder = compare::CheckCompareOutputFolder(run); !folder) {
+    PrintError(kCommand, folder.error().message);
+    return kExitBadInput;
+  }
   core::Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
       ResolveSceneLightmap(options.lightmap, options.scene, *scene, isatty(STDERR_FILENO) == 1);
   if (!lightmap) {

@@ -306,6 +306,11 @@ int RunFrameRender(const RenderOptions& options) {
   frame::PrepareOptions prepare_options;
   prepare_options.progress = terminal;
   prepare_options.prt_strata = options.prt_strata;
+  // RenderFrame's size limits, checked before a first-use light-map bake (which can take a minute).
+  if (core::Status size = frame::CheckFrameSize(options.width, options.height, *msaa); !size) {
+    PrintError(kCommand, "--width, --height, --msaa: " + size.error().message);
+    return kExitBadInput;
+  }
   core::Expected<std::shared_ptr<const frame::FrameLightmap>> lightmap =
       ResolveSceneLightmap(options.lightmap, options.scene, *scene, terminal);
   if (!lightmap) {

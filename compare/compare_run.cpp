@@ -28,7 +28,23 @@ std::string FileStem(const std::string& name) {
   return stem;
 }
 
+core::AtomicFolderOptions FolderOptions(const CompareOptions& options) {
+  core::AtomicFolderOptions folder_options;
+  folder_options.marker_file_name = kMarkerFileName;
+  folder_options.owner = "xenoscope compare";
+  folder_options.writer = "compare";
+  folder_options.force = options.force;
+  return folder_options;
+}
+
 }  // namespace
+
+core::Status CheckCompareOutputFolder(const CompareOptions& options) {
+  core::Expected<core::FolderDestination> destination = core::CheckFolderDestination(
+      core::FolderDestinationPath(options.output_folder), FolderOptions(options));
+  if (!destination) return destination.error();
+  return core::OkStatus();
+}
 
 core::Expected<CompareReport> RunCompare(const scenes::Scene& scene, const CompareOptions& options,
                                          CompareFailure* failure) {
@@ -54,11 +70,7 @@ core::Expected<CompareReport> RunCompare(const scenes::Scene& scene, const Compa
   }
 
   const fs::path folder = core::FolderDestinationPath(options.output_folder);
-  core::AtomicFolderOptions folder_options;
-  folder_options.marker_file_name = kMarkerFileName;
-  folder_options.owner = "xenoscope compare";
-  folder_options.writer = "compare";
-  folder_options.force = options.force;
+  const core::AtomicFolderOptions folder_options = FolderOptions(options);
   core::Expected<core::FolderDestination> destination = core::CheckFolderDestination(folder, folder_options);
   if (!destination) return fail(CompareFailure::kInput, destination.error().message);
   // One compare per output folder at a time: the lock ".<name>.lock" beside it (core/lock_file.h).

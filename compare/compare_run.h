@@ -32,6 +32,7 @@
 #include "compare/metrics.h"
 #include "compare/stops_wedge_measure.h"
 #include "core/expected.h"
+#include "core/status.h"
 #include "frame/frame.h"
 #include "scenes/scene.h"
 #include "xenos_formats/hdr_scheme.h"
@@ -99,5 +100,10 @@ enum class CompareFailure { kInput, kOutput };
 // disk; `failure` (if given) says which kind of error it was.
 core::Expected<CompareReport> RunCompare(const scenes::Scene& scene, const CompareOptions& options,
                                          CompareFailure* failure = nullptr);
+
+// RunCompare's first check of options.output_folder (a folder name whose parent exists; absent, made by
+// compare, or refused unless options.force), with the same one-line errors, for a caller that checks the
+// options before long work of its own (the CLI, before a first-use light-map bake). An input error.
+core::Status CheckCompareOutputFolder(const CompareOptions& options);
 
 }  // namespace xs::compare

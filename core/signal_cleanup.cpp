@@ -29,6 +29,10 @@ static_assert(std::atomic<int>::is_always_lock_free);
 
 std::array<Slot, kSlots> g_slots;
 
+// SignalDeferral: how many are alive, and the signal that arrived meanwhile (0: none).
+std::atomic<int> g_deferrals{0};
+std::atomic<int> g_deferred_signal{0};
+
 // getdents64 records (linux_dirent64).
 struct Dirent64 {
   uint64_t ino;
@@ -74,7 +78,18 @@ void RemoveRegistered() {
   }
 }
 
+void CleanUpAndReraise(int signal_number);
+
 void Handler(int signal_number) {
+  if (g_deferrals.load(std::memory_order_acquire) > 0) {
+    int none = 0;
+    g_deferred_signal.compare_exchange_strong(none, signal_number);  // the first one wins
+    return;
+  }
+  CleanUpAndReraise(signal_number);
+}
+
+void CleanUpAndReraise(int signal_number) {
   const int saved_errno = errno;
   RemoveRegistered();
   struct sigaction action {};
@@ -100,6 +115,15 @@ void InstallSignalCleanup() {
     if (previous.sa_handler == SIG_IGN) continue;  // e.g. started under nohup: keep ignoring
     ::sigaction(s, &action, nullptr);
   }
+}
+
+SignalDeferral::SignalDeferral() { g_deferrals.fetch_add(1, std::memory_order_acq_rel); }
+
+SignalDeferral::~SignalDeferral() {
+  // A signal after the decrement takes the normal path in the handler; one before it was stored.
+  if (g_deferrals.fetch_sub(1, std::memory_order_acq_rel) != 1) return;
+  const int pending = g_deferred_signal.exchange(0, std::memory_order_acq_rel);
+  if (pending != 0) CleanUpAndReraise(pending);
 }
 
 int RegisterTemporary(const std::string& path) {

@@ -32,4 +32,16 @@ void UnregisterTemporary(int slot);
 // how many were removed; errors are ignored (a leftover that cannot be removed stays).
 int RemoveStaleTemporaries(const std::string& folder, const std::string& prefix);
 
+// Holds off the signal path while alive: a SIGINT / SIGTERM / SIGHUP that arrives (on any thread) is only
+// remembered, and acted on (temporaries removed, signal re-raised) when the last deferral ends. For a short
+// sequence of renames that must not be cut in half (cli/bake_lightmap_command.cpp moving a finished bake's
+// files into an existing folder); never around long work, or Ctrl-C would seem ignored. Nests; thread-safe.
+class SignalDeferral {
+ public:
+  SignalDeferral();
+  ~SignalDeferral();
+  SignalDeferral(const SignalDeferral&) = delete;
+  SignalDeferral& operator=(const SignalDeferral&) = delete;
+};
+
 }  // namespace xs::core

@@ -121,19 +121,24 @@ core::Expected<LitFrame> RenderLit(const PreparedScene& prepared, const FrameOpt
   return lit;
 }
 
+core::Status CheckFrameSize(uint32_t width_px, uint32_t height_px, formats::MsaaSamples msaa) {
+  if (width_px == 0 || height_px == 0 || width_px > raster::kMaxTargetSizePx ||
+      height_px > raster::kMaxTargetSizePx)
+    return core::MakeError("frame size " + std::to_string(width_px) + "x" + std::to_string(height_px) +
+                           " is outside 1.." + std::to_string(raster::kMaxTargetSizePx));
+  const uint64_t pixel_samples = static_cast<uint64_t>(width_px) * height_px * formats::SampleCount(msaa);
+  if (pixel_samples > kMaxFramePixelSamples)
+    return core::MakeError("frame " + std::to_string(width_px) + "x" + std::to_string(height_px) + " at " +
+                           std::string(formats::MsaaName(msaa)) + " MSAA is " +
+                           std::to_string(pixel_samples) + " pixel samples, more than the frame's limit of " +
+                           std::to_string(kMaxFramePixelSamples));
+  return core::OkStatus();
+}
+
 core::Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options) {
   const core::SteadyClock::time_point frame_start = core::SteadyClock::now();
-  if (options.width_px == 0 || options.height_px == 0 || options.width_px > raster::kMaxTargetSizePx ||
-      options.height_px > raster::kMaxTargetSizePx)
-    return core::MakeError("frame size " + std::to_string(options.width_px) + "x" +
-                           std::to_string(options.height_px) + " is outside 1..8192");
-  const uint64_t pixel_samples =
-      static_cast<uint64_t>(options.width_px) * options.height_px * formats::SampleCount(options.msaa);
-  if (pixel_samples > kMaxFramePixelSamples)
-    return core::MakeError(
-        "frame " + std::to_string(options.width_px) + "x" + std::to_string(options.height_px) + " at " +
-        std::string(formats::MsaaName(options.msaa)) + " MSAA is " + std::to_string(pixel_samples) +
-        " pixel samples, more than the frame's limit of " + std::to_string(kMaxFramePixelSamples));
+  if (core::Status size = CheckFrameSize(options.width_px, options.height_px, options.msaa); !size)
+    return size.error();
   core::TerminalProgress progress("xenoscope frame " + options.scheme.Name());
   auto stage = [&](const std::string& text) {
     if (options.progress) progress.Stage(text);

@@ -49,6 +49,7 @@
 
 #include "core/expected.h"
 #include "core/image_io.h"
+#include "core/status.h"
 #include "raster/renderer.h"
 #include "scenes/scene.h"
 #include "shaders_cpp/post/bloom.h"
@@ -170,5 +171,8 @@ const std::vector<std::string>& PrepareWarnings(const PreparedScene& prepared);
 // (ClipFromWorld's errors).
 inline constexpr uint64_t kMaxFramePixelSamples = 1ull << 25;  // e.g. 4096 x 4096 at 2x, 8192 x 4096 at 1x
 core::Expected<FrameResult> RenderFrame(const PreparedScene& prepared, const FrameOptions& options);
+// RenderFrame's size checks alone (the same one-line errors), for callers that check options before long
+// work of their own (the CLI, before a first-use light-map bake).
+core::Status CheckFrameSize(uint32_t width_px, uint32_t height_px, formats::MsaaSamples msaa);
 
 }  // namespace xs::frame

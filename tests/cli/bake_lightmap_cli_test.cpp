@@ -166,10 +166,10 @@ TEST_F(BakeLightmapCli, BadOptionsAreOneLineExitTwoAndWriteNothing) {
 
 TEST_F(BakeLightmapCli, FailedBakeLeavesNoFolder) {
   // A 2 m quad at 100 texels per metre is a 200-texel chart: larger than an 8-texel page, so the plan fails
-  // after the options were accepted.
+  // after the options were accepted: bad input (a size beyond a limit), exit status 2.
   const test::CliResult r = Run("bake lightmap " + Quad() +
                                 " --quality draft --texels-per-meter 100 --page-size 8 --out " + Path("lm"));
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.err.rfind("xenoscope bake lightmap: ", 0), 0u) << r.err;
   EXPECT_EQ(Files(), std::vector<std::string>{"quad.gltf"});

@@ -1,7 +1,7 @@
-// Interrupted runs: the real binary is started, interrupted mid-run (SIGINT, SIGTERM, SIGKILL) and the
-// output folder inspected: the previous output is byte-for-byte what it was, and no temporary, partial or
-// lock file is left (after SIGKILL: until the next run, which removes them). Two compares into one folder:
-// the second refuses with one line.
+// Interrupted runs (compare, render, bake tables, bake lightmap): the real binary is started, interrupted
+// mid-run (SIGINT, SIGTERM, SIGKILL) and the output folder inspected: the previous output is byte-for-byte
+// what it was, and no temporary, partial or lock file is left (after SIGKILL: until the next run, which
+// removes them). Two compares into one folder: the second refuses with one line.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -14,6 +14,7 @@
 #include <map>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "tests/cli/cli_fixtures.h"
@@ -56,6 +57,23 @@ bool WaitForEntry(const std::string& dir, const std::string& prefix, pid_t pid, 
     int status = 0;
     if (waitpid(pid, &status, WNOHANG) == pid) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+// Waits until a folder in `dir` whose name starts with `prefix` holds a file (or the process ends).
+bool WaitForFileInEntry(const std::string& dir, const std::string& prefix, pid_t pid, double seconds = 120) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      if (e.path().filename().string().rfind(prefix, 0) == 0 && e.is_directory(ec) &&
+          !fs::is_empty(e.path(), ec))
+        return true;
+    }
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return false;
 }
@@ -171,6 +189,59 @@ TEST_F(Interrupt, SigintDuringRenderKeepsThePreviousImage) {
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
   EXPECT_EQ(Names(), (std::vector<std::string>{"frame.png", "quad.gltf"}));
   EXPECT_EQ(test::ReadWhole(Work("frame.png")), "previous");
+}
+
+// A bake of the hangar that spends seconds writing (one 394 x 396 page: EXR pages and ten DXT5 pages)
+// after a short bake, into work/out; the "previous bake" there is a stand-in whose bytes must survive.
+std::vector<std::string> SlowWriteBake(const std::string& out) {
+  return {"bake", "lightmap", "hangar", "--samples", "1", "--bounces", "0", "--threads", "1", "--out", out};
+}
+
+TEST_F(Interrupt, SignalsDuringBakeLightmapKeepThePreviousBakeAndLeaveNothing) {
+  fs::create_directory(Work("out"));
+  Write("work/out/lightmap.json", "previous bake");
+  Write("work/out/lightmap_page0.exr", "previous page");
+  Write("work/out/notes.txt", "the user's own file");
+  const auto before = Contents(Work("out"));
+  // Interrupted while writing (the temporary holds a first file: the bake is done, its files are being
+  // written): SIGINT into the existing folder, SIGTERM into one that does not exist yet.
+  for (const auto& [signal_number, out] : {std::pair<int, std::string>{SIGINT, "out"}, {SIGTERM, "fresh"}}) {
+    const pid_t pid = Start(SlowWriteBake(Work(out)), Work());
+    ASSERT_TRUE(WaitForFileInEntry(Work(), "." + out + ".tmp-", pid)) << test::ReadWhole(Path("run.err"));
+    kill(pid, signal_number);
+    const int status = WaitStatus(pid);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number)
+        << status << " " << test::ReadWhole(Path("run.err"));
+    EXPECT_EQ(Names(), (std::vector<std::string>{"out", "quad.gltf"})) << out;
+    EXPECT_EQ(Contents(Work("out")), before);
+  }
+}
+
+TEST_F(Interrupt, TemporariesOfASigkilledBakeAreRemovedByTheNextBake) {
+  const pid_t pid = Start(SlowWriteBake(Work("lm")), Work());
+  ASSERT_TRUE(WaitForFileInEntry(Work(), ".lm.tmp-", pid)) << test::ReadWhole(Path("run.err"));
+  kill(pid, SIGKILL);
+  WaitStatus(pid);
+  const std::vector<std::string> left = Names();  // the temporary folder is left, and no lm
+  ASSERT_EQ(left.size(), 2u);
+  EXPECT_EQ(left[0].rfind(".lm.tmp-" + std::to_string(pid) + "-", 0), 0u) << left[0];
+  const test::CliResult next =
+      test::RunCli("bake lightmap '" + Work("quad.gltf") + "' --quality draft --out '" + Work("lm") + "'");
+  ASSERT_EQ(next.exit_code, 0) << next.err;
+  EXPECT_EQ(Names(), (std::vector<std::string>{"lm", "quad.gltf"}));
+  EXPECT_TRUE(fs::is_regular_file(Work("lm/lightmap.json")));
+}
+
+TEST_F(Interrupt, ABakeIntoAnExistingFolderReplacesItsFilesAndKeepsOthers) {
+  fs::create_directory(Work("out"));
+  Write("work/out/lightmap.json", "previous bake");
+  Write("work/out/notes.txt", "the user's own file");
+  const test::CliResult r =
+      test::RunCli("bake lightmap '" + Work("quad.gltf") + "' --quality draft --out '" + Work("out") + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Names(), (std::vector<std::string>{"out", "quad.gltf"}));
+  EXPECT_NE(test::ReadWhole(Work("out/lightmap.json")), "previous bake");
+  EXPECT_EQ(test::ReadWhole(Work("out/notes.txt")), "the user's own file");
 }
 
 }  // namespace

@@ -156,5 +156,25 @@ TEST_F(Limits, RenderTargetSizesBeyondTheEdramLimitAreRefused) {
   EXPECT_TRUE(Files().empty());
 }
 
+// Options that the frame or compare would refuse are refused before the first-use light-map bake of a
+// built-in scene (about a minute): the empty --lightmap-cache stays empty, and the error comes at once.
+TEST_F(Limits, FrameSizeAndCompareFolderAreCheckedBeforeAFirstUseBake) {
+  std::filesystem::create_directory(Path("cache"));
+  std::filesystem::create_directory(Path("foreign"));
+  Write("foreign/mine.txt", "not compare's");
+  const std::string cache = " --lightmap-cache '" + Path("cache") + "'";
+  for (const std::string& command : {std::string("render"), std::string("compare")}) {
+    ExpectOneLineNaming(RunCapped(command + " hangar --width 8192 --height 8192 --msaa 4" + cache),
+                        {"xenoscope " + command + ": ", "--width, --height, --msaa", "8192x8192",
+                         "more than the frame's limit of 33554432"});
+  }
+  ExpectOneLineNaming(RunCapped("compare hangar --out '" + Path("none/out") + "'" + cache),
+                      {"xenoscope compare: ", Path("none/out"), "no folder"});
+  ExpectOneLineNaming(RunCapped("compare hangar --out '" + Path("foreign") + "'" + cache),
+                      {"xenoscope compare: ", Path("foreign"), "--force"});
+  EXPECT_TRUE(Files("cache").empty());
+  EXPECT_EQ(Files(), (std::vector<std::string>{"cache", "foreign"}));
+}
+
 }  // namespace
 }  // namespace xs::cli

@@ -10,6 +10,22 @@ set(XS_FUZZ_LINK_texture_blocks xs::formats)
 set(XS_FUZZ_LINK_golden_manifest xs::golden)
 set(XS_FUZZ_LINK_lightmap_json xs::frame)
 
+# The fuzz build's one exception to "every library instrumented": the four files that dispatch over Highway
+# targets (shaders_cpp's 16-lane material, normal mapping, HDR split, the bench shader). clang-14 with
+# ASan + UBSan + coverage at -O2 -g had not compiled material_lanes.cpp alone after 40 min (five targets),
+# nor after 20 min with two; at -O1 -g0 without instrumentation it takes about 4 min (2026-12-20, nice -n 19
+# on a shared machine). No harness reaches them: they are per-pixel shading kernels of the frame, linked in
+# only because scenes/ and frame/ link xs::shaders, while the harnesses exercise readers and decoders. So
+# they are compiled as plain -O1 here (-fno-sanitize=all drops ASan, UBSan and the coverage counters;
+# DIRECTORY: the property must reach xs_shaders' own directory).
+if(XS_FUZZ)
+  set(XS_FUZZ_UNINSTRUMENTED math/material_lanes.cpp pixel/normal_mapping_lanes.cpp pixel/hdr_split_lanes.cpp
+                             pixel/bench_heavy_shader.cpp)
+  list(TRANSFORM XS_FUZZ_UNINSTRUMENTED PREPEND ${PROJECT_SOURCE_DIR}/shaders_cpp/)
+  set_source_files_properties(${XS_FUZZ_UNINSTRUMENTED} DIRECTORY ${PROJECT_SOURCE_DIR}/shaders_cpp
+                              PROPERTIES COMPILE_OPTIONS "-O1;-g0;-fno-sanitize=all")
+endif()
+
 foreach(harness ${XS_FUZZ_HARNESSES})
   if(XS_FUZZ)
     set(target xs_fuzz_${harness})
