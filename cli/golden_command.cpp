@@ -8,6 +8,7 @@
 // codes would read as "a failure"; an open question, not yet decided.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
@@ -28,6 +29,17 @@ struct GoldenCommandOptions {
 };
 
 int RunGoldenCommand(const GoldenCommandOptions& options) {
+  // The JUnit file is written after every case has rendered: a folder that is not there is a file error
+  // now, not after minutes of rendering.
+  if (!options.junit.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(options.junit).parent_path();
+    std::error_code error;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, error)) {
+      std::fprintf(stderr, "xenoscope golden: --junit '%s': no folder '%s'\n", options.junit.c_str(),
+                   folder.string().c_str());
+      return golden::kExitFileError;
+    }
+  }
   golden::RunOptions run;
   run.out_folder = options.out;
   run.threads = options.threads >= 0 ? options.threads

@@ -1,6 +1,7 @@
 // xenoscope: bit-exact study of the Xbox 360 (Xenos) render-target path. Parsing and dispatch only.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
 #include "cli/cli_common.h"
 #include "cli/commands.h"
@@ -33,7 +34,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    xs::cli::PrintError("", e.what());
+    // "xenoscope <command>: ..." as every other error (README "Exit codes"): the subcommands met so far.
+    std::string command;
+    for (const CLI::App* at = &app; !at->get_subcommands().empty();) {
+      at = at->get_subcommands().front();
+      command += (command.empty() ? "" : " ") + at->get_name();
+    }
+    xs::cli::PrintError(command, e.what());
     return xs::cli::kExitBadInput;
   }
   std::fflush(stdout);
