@@ -167,7 +167,8 @@ bool ParseShard(const BakeLightmapArgs& args, uint32_t& index, uint32_t& count, 
 // renamed to it (so a failed or interrupted run leaves no folder); when it exists (a previous bake, shards of
 // other processes, the user's own files), the new files are moved into it one by one, lightmap.json last,
 // with the signal path deferred for those renames (core::SignalDeferral), so an interrupt leaves either
-// the previous bake or the new one, never a mix; other files in the folder are kept.
+// the previous bake or the new one, never a mix; other files in the folder are kept. A shard's one file goes
+// straight into an existing folder (Open).
 class OutFolder {
  public:
   // Checks that `dir` can be made (its parent exists); creates nothing. Error text in `why`.
@@ -186,8 +187,13 @@ class OutFolder {
     }
     return true;
   }
-  // The folder to write into (the temporary, created now); empty after an error in `why`.
-  std::string Open(std::string& why) {
+  // The folder to write into (the temporary, created now); empty after an error in `why`. A shard (one
+  // file, written atomically by itself) goes straight into an existing folder: shards of one bake on
+  // several machines share it, and a temporary folder there could be taken for a SIGKILLed run's by a
+  // machine where its pid does not run.
+  std::string Open(bool single_file, std::string& why) {
+    std::error_code exists_error;
+    if (single_file && std::filesystem::is_directory(final_, exists_error)) return final_.string();
     core::AtomicFolderOptions options;
     options.writer = "xenoscope bake";
     core::Expected<core::AtomicFolder> folder = core::AtomicFolder::Create(final_, options);
@@ -199,6 +205,7 @@ class OutFolder {
     return temporary_->temporary().string();
   }
   bool Commit(std::string& why) {
+    if (!temporary_) return true;  // written in place (Open)
     std::error_code error;
     if (!std::filesystem::exists(final_, error)) {
       const core::Status renamed = temporary_->Commit(false);
@@ -338,7 +345,7 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
     progress.Stage("writing the shard");
     const std::string file =
         "lightmap_shard_" + std::to_string(shard) + "_of_" + std::to_string(shard_count) + ".xslm";
-    const std::string write_dir = out.Open(why);
+    const std::string write_dir = out.Open(/*single_file=*/true, why);
     if (write_dir.empty()) return failed(why);
     const core::Status status = bake::WriteLightmapShard((std::filesystem::path(write_dir) / file).string(),
                                                          s.Plan(), shard, shard_count, sums);
@@ -354,7 +361,7 @@ int RunBakeLightmap(const BakeLightmapArgs& args) {
   progress.Stage("dilating and writing");
   const bake::LightmapResult result = bake::FinishLightmap(s.Plan(), sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string write_dir = out.Open(why);
+  const std::string write_dir = out.Open(/*single_file=*/false, why);
   if (write_dir.empty()) return failed(why);
   const core::Status status = bake::WriteLightmapFolder(write_dir, s.Plan(), result, seconds,
                                                         ThreadsUsed(options.threads), !args.no_compress);
@@ -385,7 +392,7 @@ int RunBakeMerge(const MergeArgs& args) {
   }
   const bake::LightmapResult result = bake::FinishLightmap(merged->plan, merged->sums);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string write_dir = out.Open(why);
+  const std::string write_dir = out.Open(/*single_file=*/false, why);
   const core::Status status = write_dir.empty() ? core::Status(core::MakeError(why))
                                                 : bake::WriteLightmapFolder(write_dir, merged->plan, result,
                                                                             seconds, 1, !args.no_compress);
