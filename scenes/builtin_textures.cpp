@@ -9,98 +9,11 @@
 
 #include <glm/glm.hpp>
 
+#include "scenes/value_noise.h"
 #include "shaders_cpp/math/transcendentals.h"
 
 namespace xs::scenes::builtin_detail {
 namespace {
-
-// --- Deterministic noise for the procedural textures -------------------------------------------------------
-
-uint64_t SplitMix64(uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-// A uniform value in [0, 1) for a lattice point of one seed.
-float Hash01(uint32_t seed, int x, int y) {
-  const uint64_t key = (uint64_t{seed} << 40) ^ (uint64_t{static_cast<uint32_t>(x)} << 20) ^
-                       uint64_t { static_cast<uint32_t>(y) };
-  return static_cast<float>(SplitMix64(key) >> 40) / static_cast<float>(uint64_t{1} << 24);
-}
-
-// Value noise with `period` lattice cells across a `size` pixel texture, wrapping (so the texture tiles).
-// The period x period lattice values Hash01(seed, x, y) and, per pixel coordinate, the cell, its wrapped
-// neighbour and the smoothstep weight are computed once into tables (the same values the per-pixel
-// computation gave: tests/scenes/builtin_textures_test.cpp compares the images with a per-pixel reference,
-// byte for byte); the bilinear blend is the same operations in the same order.
-class PeriodicValueNoise {
- public:
-  PeriodicValueNoise(uint32_t seed, int period, int size) : period_(period), size_(size) {
-    lattice_.resize(static_cast<size_t>(period) * static_cast<size_t>(period));
-    for (int y = 0; y < period; ++y)
-      for (int x = 0; x < period; ++x) lattice_[Index(x, y)] = Hash01(seed, x, y);
-    // Each pixel coordinate's cell, its wrapped neighbour and smoothstep weight: the same for x and y.
-    axis_.resize(static_cast<size_t>(std::max(size, 0)));
-    for (int p = 0; p < size; ++p) axis_[static_cast<size_t>(p)] = AxisOf(p);
-  }
-
-  float operator()(int px, int py) const {
-    const Axis ax = Along(px), ay = Along(py);
-    const float c00 = lattice_[Index(ax.i0, ay.i0)], c10 = lattice_[Index(ax.i1, ay.i0)];
-    const float c01 = lattice_[Index(ax.i0, ay.i1)], c11 = lattice_[Index(ax.i1, ay.i1)];
-    const float a = c00 + (c10 - c00) * ax.s;
-    const float b = c01 + (c11 - c01) * ax.s;
-    return a + (b - a) * ay.s;
-  }
-
- private:
-  struct Axis {
-    int i0, i1;  // lattice columns (rows) of the cell, wrapped into [0, period)
-    float s;     // smoothstep of the position in the cell
-  };
-  Axis AxisOf(int p) const {
-    const float f = static_cast<float>(p) * static_cast<float>(period_) / static_cast<float>(size_);
-    const int p0 = static_cast<int>(std::floor(f));
-    const float t = f - static_cast<float>(p0);
-    return {Wrap(p0), Wrap(p0 + 1), t * t * (3.0f - 2.0f * t)};
-  }
-  Axis Along(int p) const { return p >= 0 && p < size_ ? axis_[static_cast<size_t>(p)] : AxisOf(p); }
-  int Wrap(int v) const { return ((v % period_) + period_) % period_; }
-  size_t Index(int x, int y) const {
-    return static_cast<size_t>(y) * static_cast<size_t>(period_) + static_cast<size_t>(x);
-  }
-  int period_, size_;
-  std::vector<float> lattice_;
-  std::vector<Axis> axis_;
-};
-
-// Fractal sum of octaves from `base_period` doubling, amplitudes halving; normalised to [0, 1]. Octave o
-// uses seed + 7919·o.
-class PeriodicFbm {
- public:
-  PeriodicFbm(uint32_t seed, int base_period, int octaves, int size) {
-    int period = base_period;
-    for (int o = 0; o < octaves; ++o) {
-      octaves_.emplace_back(seed + static_cast<uint32_t>(o) * 7919u, period, size);
-      period *= 2;
-    }
-  }
-
-  float operator()(int px, int py) const {
-    float sum = 0.0f, weight = 0.0f, amplitude = 1.0f;
-    for (const PeriodicValueNoise& octave : octaves_) {
-      sum += amplitude * octave(px, py);
-      weight += amplitude;
-      amplitude *= 0.5f;
-    }
-    return sum / weight;
-  }
-
- private:
-  std::vector<PeriodicValueNoise> octaves_;
-};
 
 uint8_t LinearToSrgbCode(float linear) {
   const float c = std::clamp(linear, 0.0f, 1.0f);
@@ -188,8 +101,8 @@ int PanelEdgeDistance(int x, int y) {
   return std::min(std::min(tx, kPanel - tx), std::min(ty, kPanel - ty));
 }
 
-// Height of the metal panels: a 2 px groove at every joint, a 4 px bevel up to the panel face, and domed
-// rivets every 32 px along each edge, 12 px inside it. Wraps.
+}  // namespace
+
 float PanelHeight(int x, int y) {
   x = ((x % kTexturePx) + kTexturePx) % kTexturePx;
   y = ((y % kTexturePx) + kTexturePx) % kTexturePx;
@@ -207,8 +120,6 @@ float PanelHeight(int x, int y) {
   }
   return h;
 }
-
-}  // namespace
 
 SceneImage PanelNormal() {
   SceneImage image = MakeImage("metal panel normal (procedural)");
