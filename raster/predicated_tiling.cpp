@@ -16,6 +16,17 @@
 #include "xenos_formats/format_traits.h"
 
 namespace xs::raster {
+
+formats::RenderTargetSet RenderTargetSetOf(const TargetSetup& targets) {
+  formats::RenderTargetSet set;
+  set.width_px = targets.width_px;
+  set.height_px = targets.height_px;
+  set.msaa = targets.msaa;
+  set.color_count = static_cast<uint32_t>(targets.colors.size());
+  for (std::size_t i = 0; i < targets.colors.size(); ++i) set.color_formats[i] = targets.colors[i].format;
+  set.depth_format = targets.depth;
+  return set;
+}
 namespace {
 
 void ClearRect(const BandContext& band, const ClearCommand& clear, const BinRect& rect) {
@@ -164,13 +175,7 @@ PassOutput Renderer::EndPass(bool copy_out) {
   const TargetSetup& targets = impl.targets;
   PassOutput output;
   // EDRAM placement: the set's footprint; predicated tiling in horizontal bands when it exceeds the budget.
-  formats::RenderTargetSet set;
-  set.width_px = targets.width_px;
-  set.height_px = targets.height_px;
-  set.msaa = targets.msaa;
-  set.color_count = static_cast<uint32_t>(targets.colors.size());
-  for (std::size_t i = 0; i < targets.colors.size(); ++i) set.color_formats[i] = targets.colors[i].format;
-  set.depth_format = targets.depth;
+  const formats::RenderTargetSet set = RenderTargetSetOf(targets);
   const formats::EdramFootprint footprint = formats::ComputeEdramFootprint(set);
   const uint32_t budget = std::min<uint32_t>(options_.edram_tiles, formats::kEdramTileCount);
   uint32_t rows_per_band = footprint.tile_rows;

@@ -72,6 +72,10 @@ struct TargetSetup {
   std::optional<formats::DepthFormat> depth;
 };
 
+// The render-target set of `targets` as xenos_formats describes it (for its EDRAM footprint and
+// predicated-tiling plan): size, MSAA, the colour formats in order, the depth format.
+formats::RenderTargetSet RenderTargetSetOf(const TargetSetup& targets);
+
 enum class Topology : uint8_t { kTriangleList, kTriangleStrip };
 
 struct DrawCall {

@@ -46,14 +46,7 @@ void ExpectCopyOutEqualsEdram(const TargetSetup& setup, uint32_t seed) {
   ASSERT_TRUE(in_edram.colors.empty());
   const uint32_t* edram = kept.Edram().Data();
 
-  formats::RenderTargetSet set;
-  set.width_px = setup.width_px;
-  set.height_px = setup.height_px;
-  set.msaa = setup.msaa;
-  set.color_count = static_cast<uint32_t>(setup.colors.size());
-  for (std::size_t i = 0; i < setup.colors.size(); ++i) set.color_formats[i] = setup.colors[i].format;
-  set.depth_format = setup.depth;
-  const formats::EdramFootprint footprint = formats::ComputeEdramFootprint(set);
+  const formats::EdramFootprint footprint = formats::ComputeEdramFootprint(RenderTargetSetOf(setup));
   uint32_t base = 0;
   std::size_t color = 0;
   for (std::size_t i = 0; i < footprint.surface_count; ++i) {
