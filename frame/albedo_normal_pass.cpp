@@ -1,10 +1,8 @@
 // "albedo+normal": the talk's first pass. Opaque and masked meshes into RT0 = albedo (k_8_8_8_8) and
 // RT1 = shading normal (k_2_10_10_10, n/2 + 1/2) with D24S8 depth (LESS, write; MASK: alpha test).
-#include <tbb/task_arena.h>
-
-#include "core/parallel_for.h"
 #include "core/stopwatch.h"
 #include "frame/passes.h"
+#include "frame/pixel_loop.h"
 #include "raster/surface_readout.h"
 #include "shaders_cpp/pixel/albedo_normal_shader.h"
 
@@ -54,15 +52,11 @@ core::Expected<AlbedoNormal> RenderAlbedoNormal(const LitContext& context,
   // The lighting shaders read both per block (gbuffer_view.h); rows on the frame's threads (copies only).
   GBufferImages& images = out.images;
   shaders::InitGBufferBlocks(images.albedo, images.normal, images.blocks);
-  const auto fill = [&](int row) {
-    shaders::FillGBufferBlockRows(images.albedo, images.normal, row, row + 1, images.blocks);
-  };
-  if (options.threads <= 1) {
-    for (int row = 0; row < images.blocks.blocks_y; ++row) fill(row);
-  } else {
-    tbb::task_arena arena(options.threads);
-    arena.execute([&] { core::ParallelFor(0, images.blocks.blocks_y, fill); });
-  }
+  ForEachRange(options.threads, static_cast<size_t>(images.blocks.blocks_y), 1,
+               [&](size_t begin, size_t end) {
+                 shaders::FillGBufferBlockRows(images.albedo, images.normal, static_cast<int>(begin),
+                                               static_cast<int>(end), images.blocks);
+               });
   return out;
 }
 

@@ -13,11 +13,11 @@
 
 namespace xs::frame {
 
-// body(begin, end) for consecutive ranges covering [0, count), on up to `threads` threads.
+// body(begin, end) for consecutive ranges of `chunk` items (the last one shorter) covering [0, count), on up
+// to `threads` threads.
 template <typename Body>
-void ForEachPixelRange(int threads, size_t count, const Body& body) {
-  constexpr size_t kChunk = 16384;
-  const size_t chunks = (count + kChunk - 1) / kChunk;
+void ForEachRange(int threads, size_t count, size_t chunk, const Body& body) {
+  const size_t chunks = (count + chunk - 1) / chunk;
   if (threads <= 1 || chunks <= 1) {
     body(size_t{0}, count);
     return;
@@ -25,8 +25,14 @@ void ForEachPixelRange(int threads, size_t count, const Body& body) {
   tbb::task_arena arena(threads);
   arena.execute([&] {
     core::ParallelFor(size_t{0}, chunks,
-                      [&](size_t k) { body(k * kChunk, std::min(count, (k + 1) * kChunk)); });
+                      [&](size_t k) { body(k * chunk, std::min(count, (k + 1) * chunk)); });
   });
+}
+
+// body(begin, end) for consecutive pixel ranges covering [0, count), on up to `threads` threads.
+template <typename Body>
+void ForEachPixelRange(int threads, size_t count, const Body& body) {
+  ForEachRange(threads, count, 16384, body);
 }
 
 }  // namespace xs::frame
